@@ -1,0 +1,347 @@
+"""Rigid-rod tether model (Section II.A, Eqs. 1-14), nondimensional, with a numba RK4 core.
+
+State (nondimensional, the notation of Table 1)::
+
+    state = [theta, theta', phi, phi', lambda, lambda'],   ()' = d/d(w t)
+
+``theta`` is the in-plane and ``phi`` the out-of-plane libration angle [rad], ``lambda = l / L_f``
+the length ratio. The tether is a straight inextensible rod from the mother satellite (the system
+centre of mass, assumption 6) to the subsatellite ``m2``; its mass is ``m_t = rho lambda L_f``
+(Eq. 5). The Lorentz force on a uniform current ``I`` (so ``I* = I``, Eq. 14) enters through the
+generalized forces of Eqs. 12-13, with the sign of Eq. 13 corrected (physics notes, errata table):
+
+    Q_theta = (I l^2/2) cos phi [sin phi (B_x cos theta + B_y sin theta) - B_z cos phi]   (Eq. 12)
+    Q_phi   = +(I l^2/2) (B_y cos theta - B_x sin theta)                               (Eq. 13, corrected)
+
+The field is the one at the mother satellite (:func:`tether_env.magnetic.field_at_time`), constant
+along the tether as in the paper.
+
+Time step: the RK4 kernel is run with ``dtau <= DTAU_MAX = 1e-3`` rad of orbit (0.85 s for
+Table 1). Evidence (``tests/test_rigid.py``): from Case 1's initial state {10 deg, 0, 10 deg, 0,
+1, 0} with fixed length and no current, the largest drift of the invariant ``E`` of notes item
+2.2 over 20 rad of orbit was measured as 1.3e-4 (dtau = 0.1), 3.1e-7 (0.03), 1.3e-9 (0.01),
+2.8e-12 (0.003) and 1.0e-14 (0.001, round-off level): fourth order, as expected. The test demands
+1e-8, so 1e-3 leaves a margin of six orders while costing ~10 ms per 20 rad; it also resolves
+the zero-order-hold current and tension histories of a controller (typically 1 s = 1.2e-3 rad).
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from .magnetic import field_at_time
+from .params import InitialConditions, NumericsParams, TetherParams, kernel_params
+from .simulation import (
+    STATUS_NONFINITE,
+    STATUS_OK,
+    STATUS_TUMBLING,
+    Controls,
+    Measurements,
+    Simulator,
+)
+
+DTAU_MAX = 1.0e-3  # largest RK4 step in nondimensional time w t [rad]; see the module docstring
+
+N_STATE = 6
+I_THETA, I_THETA_RATE, I_PHI, I_PHI_RATE, I_LAMBDA, I_LAMBDA_RATE = range(N_STATE)
+
+
+# ---------------------------------------------------------------------------------------------
+# numba core: small pure functions of plain floats / arrays
+# ---------------------------------------------------------------------------------------------
+@njit(cache=True)
+def generalized_forces(theta, phi, length, current, bx, by, bz):
+    """Generalized Lorentz forces on the rigid rod ``(Q_theta, Q_phi)`` [N m].
+
+    Eq. (12) as printed and Eq. (13) with the corrected sign (physics notes, errata table):
+    ``Q_phi = +(I l^2/2)(B_y cos theta - B_x sin theta)``. Uniform current, ``I* = I`` (Eq. 14).
+
+    Args:
+        theta, phi: libration angles [rad].
+        length: tether length ``l`` [m].
+        current: uniform current ``I`` [A], positive from the mother satellite to ``m2``.
+        bx, by, bz: field in the orbital frame [T].
+    """
+    ct = math.cos(theta)
+    st = math.sin(theta)
+    cp = math.cos(phi)
+    sp = math.sin(phi)
+    half = 0.5 * current * length * length
+    q_theta = half * cp * (sp * (bx * ct + by * st) - bz * cp)
+    q_phi = half * (by * ct - bx * st)
+    return q_theta, q_phi
+
+
+@njit(cache=True)
+def mass_parameters(length_ratio, kp):
+    """``(m_t, Gamma_1, Gamma_2, Gamma_3)`` at ``lambda = length_ratio``: Eq. (5) and Eq. (4).
+
+    ``m_t = rho lambda L_f`` [kg]; the Gammas are dimensionless.
+    """
+    mt = kp.rho * length_ratio * kp.full_length
+    m2 = kp.m2
+    g1 = (m2 + 0.5 * mt) / (m2 + mt / 3.0)
+    g2 = mt / (2.0 * (m2 + mt))
+    g3 = (m2 + 0.5 * mt) / (m2 + mt)
+    return mt, g1, g2, g3
+
+
+@njit(cache=True)
+def length_bracket(theta, theta_rate, phi, phi_rate):
+    """The bracket of Eq. (3): ``phi'^2 + (theta'+1)^2 cos^2 phi + 3 cos^2 theta cos^2 phi - 1``."""
+    cp2 = math.cos(phi) ** 2
+    return phi_rate * phi_rate + (theta_rate + 1.0) ** 2 * cp2 + 3.0 * math.cos(theta) ** 2 * cp2 - 1.0
+
+
+@njit(cache=True)
+def constraint_tension(state, kp):
+    """Tension [N] that holds ``lambda'' = 0`` (Eq. 3 solved for ``u``, times ``(m2 + m_t) L_f w^2``).
+
+    ``u = Gamma_3 lambda [phi'^2 + (theta'+1)^2 cos^2 phi + 3 cos^2 theta cos^2 phi - 1]
+    - Gamma_2 lambda'^2 / lambda``. May be negative (a rod could push; a tether cannot).
+    """
+    lam = state[I_LAMBDA]
+    lam_rate = state[I_LAMBDA_RATE]
+    mt, g1, g2, g3 = mass_parameters(lam, kp)
+    u = g3 * lam * length_bracket(state[I_THETA], state[I_THETA_RATE], state[I_PHI], state[I_PHI_RATE]) \
+        - g2 * lam_rate * lam_rate / lam
+    return u * (kp.m2 + mt) * kp.full_length * kp.omega * kp.omega
+
+
+@njit(cache=True)
+def rigid_rhs(state, out, current, tension, fixed_length, time_s, kp):
+    """Right-hand side of Eqs. (1)-(3): writes ``d state / d tau`` (``tau = w t``) into ``out``.
+
+    Args:
+        state: ``[theta, theta', phi, phi', lambda, lambda']`` (rad, nondimensional rates).
+        out: array of 6 floats, overwritten.
+        current: uniform current ``I`` [A].
+        tension: deployer tension ``T`` [N]; clamped at 0 here (the Python layer validates).
+            Ignored when ``fixed_length`` is true.
+        fixed_length: if true, ``lambda'' = 0`` (the reel holds the length; the tension is then
+            the constraint force, see :func:`constraint_tension`).
+        time_s: time [s] at which the field is evaluated (:func:`field_at_time`).
+        kp: :class:`tether_env.params.KernelParams`.
+
+    ``u = T / ((m2 + m_t) L_f w^2)`` (Eq. 3), ``m_t = rho lambda L_f`` (Eq. 5), Gammas of Eq. (4).
+    """
+    th = state[0]
+    thd = state[1]
+    ph = state[2]
+    phd = state[3]
+    lam = state[4]
+    lamd = state[5]
+    mt, g1, g2, g3 = mass_parameters(lam, kp)
+    length = lam * kp.full_length
+    w2 = kp.omega * kp.omega
+    bx, by, bz = field_at_time(time_s, kp)
+    q_th, q_ph = generalized_forces(th, ph, length, current, bx, by, bz)
+    inertia_w2 = (kp.m2 + mt / 3.0) * length * length * w2  # (m2 + m_t/3) lambda^2 L_f^2 w^2
+    sp = math.sin(ph)
+    cp = math.cos(ph)
+    st = math.sin(th)
+    ct = math.cos(th)
+    lr = lamd / lam
+    out[0] = thd
+    out[1] = 2.0 * (thd + 1.0) * (phd * sp / cp - g1 * lr) - 3.0 * st * ct + q_th / (inertia_w2 * cp * cp)  # Eq. (1)
+    out[2] = phd
+    out[3] = -2.0 * g1 * lr * phd - ((thd + 1.0) ** 2 + 3.0 * ct * ct) * sp * cp + q_ph / inertia_w2  # Eq. (2)
+    out[4] = lamd
+    if fixed_length:
+        out[5] = 0.0
+    else:
+        t = tension if tension > 0.0 else 0.0
+        u = t / ((kp.m2 + mt) * kp.full_length * w2)
+        out[5] = -g2 * lamd * lamd / lam + g3 * lam * length_bracket(th, thd, ph, phd) - u  # Eq. (3)
+
+
+@njit(cache=True)
+def _state_status(state, kp):
+    for k in range(N_STATE):
+        if not math.isfinite(state[k]):
+            return STATUS_NONFINITE
+    if state[4] <= 0.0:  # zero or negative length: the equations are singular
+        return STATUS_NONFINITE
+    if math.cos(state[0]) * math.cos(state[2]) < kp.cos_tumble:
+        return STATUS_TUMBLING
+    return STATUS_OK
+
+
+@njit(cache=True)
+def advance_rigid(state, time_s, n_steps, dtau, current, tension, fixed_length, kp):
+    """Advance ``state`` by ``n_steps`` classical RK4 steps of ``dtau`` (nondimensional time).
+
+    ``state`` is **modified in place**. The field is evaluated at each RK4 stage time
+    ``time_s + c dtau / w`` (``c`` = 0, 1/2, 1/2, 1). After every step the run stops with
+    ``STATUS_NONFINITE`` if a state entry is non-finite (or ``lambda <= 0``) -- the last valid
+    state is then restored, so no NaN is left in ``state`` -- or with ``STATUS_TUMBLING`` if
+    ``cos(theta) cos(phi) < kp.cos_tumble`` (the tumbling state, which is finite, is kept).
+
+    Args:
+        state: ``[theta, theta', phi, phi', lambda, lambda']``, modified in place.
+        time_s: time at the start [s].
+        n_steps: number of steps.
+        dtau: step in ``w t`` [rad]; see ``DTAU_MAX``.
+        current, tension, fixed_length, kp: as in :func:`rigid_rhs`.
+
+    Returns:
+        ``(status_code, time_s)``: a status code of :mod:`tether_env.simulation` and the time [s]
+        reached (the time of the failing step on failure).
+    """
+    k1 = np.empty(N_STATE)
+    k2 = np.empty(N_STATE)
+    k3 = np.empty(N_STATE)
+    k4 = np.empty(N_STATE)
+    tmp = np.empty(N_STATE)
+    saved = np.empty(N_STATE)
+    dt_s = dtau / kp.omega
+    t0 = time_s
+    t = time_s
+    for n in range(n_steps):
+        t = t0 + n * dt_s
+        for k in range(N_STATE):
+            saved[k] = state[k]
+        rigid_rhs(state, k1, current, tension, fixed_length, t, kp)
+        for k in range(N_STATE):
+            tmp[k] = state[k] + 0.5 * dtau * k1[k]
+        rigid_rhs(tmp, k2, current, tension, fixed_length, t + 0.5 * dt_s, kp)
+        for k in range(N_STATE):
+            tmp[k] = state[k] + 0.5 * dtau * k2[k]
+        rigid_rhs(tmp, k3, current, tension, fixed_length, t + 0.5 * dt_s, kp)
+        for k in range(N_STATE):
+            tmp[k] = state[k] + dtau * k3[k]
+        rigid_rhs(tmp, k4, current, tension, fixed_length, t + dt_s, kp)
+        for k in range(N_STATE):
+            state[k] = state[k] + dtau / 6.0 * (k1[k] + 2.0 * k2[k] + 2.0 * k3[k] + k4[k])
+        t = t0 + (n + 1) * dt_s
+        code = _state_status(state, kp)
+        if code != STATUS_OK:
+            if code == STATUS_NONFINITE:
+                for k in range(N_STATE):
+                    state[k] = saved[k]
+            return code, t
+    return STATUS_OK, t
+
+
+@njit(cache=True)
+def jacobi_integral(state, kp):
+    """Jacobi integral of the straight inextensible rod [J].
+
+    ``J = 1/2 I_r w^2 [phi'^2 + theta'^2 cos^2 phi - (3 cos^2 theta cos^2 phi - sin^2 phi)]`` with
+    ``I_r = (m2 + m_t/3) l^2``: the continuum Jacobi integral of physics notes item 2.3 for a
+    straight rigid tether. ``E`` of item 2.2 equals ``2 J / (I_r w^2) + 3``.
+    """
+    th = state[0]
+    thd = state[1]
+    ph = state[2]
+    phd = state[3]
+    lam = state[4]
+    mt = kp.rho * lam * kp.full_length
+    length = lam * kp.full_length
+    ir = (kp.m2 + mt / 3.0) * length * length
+    cp2 = math.cos(ph) ** 2
+    sp2 = math.sin(ph) ** 2
+    return 0.5 * ir * kp.omega ** 2 * (phd * phd + thd * thd * cp2 - (3.0 * math.cos(th) ** 2 * cp2 - sp2))
+
+
+# ---------------------------------------------------------------------------------------------
+# Python layer
+# ---------------------------------------------------------------------------------------------
+class RigidSimulator(Simulator):
+    """Rigid-rod model behind the :class:`tether_env.simulation.Simulator` API (SI in and out).
+
+    * ``controls.tension is None`` locks the reel: ``lambda'`` is set to 0 at the start of the
+      interval and ``lambda'' = 0`` (fixed length); the measured tension is then the constraint
+      tension of Eq. (3). Otherwise the commanded tension (>= 0 N, clipped to the tension limit
+      by the base class) drives Eq. (3).
+    * ``controls.attachment_velocity`` is ignored: the rod is attached at the centre of mass;
+      offsets, attachment angles and deflections are measured as zeros.
+    * ``controls.current`` is the uniform current ``I = I*``.
+
+    Attributes:
+        state: the nondimensional state ``[theta, theta', phi, phi', lambda, lambda']`` (a NumPy
+            array, advanced in place).
+        kp: the :class:`tether_env.params.KernelParams`.
+    """
+
+    model_name = "rigid"
+
+    def __init__(self, tether: TetherParams | None = None, numerics: NumericsParams | None = None,
+                 initial: InitialConditions | None = None):
+        super().__init__(tether, numerics, initial)
+        self.kp = kernel_params(self.tether, self.numerics)
+        ic = self.initial
+        self.state = np.array([ic.theta, ic.theta_rate, ic.phi, ic.phi_rate, ic.length_ratio, ic.length_ratio_rate],
+                              dtype=float)
+
+    def set_state(self, state, time_s: float | None = None) -> None:
+        """Replace the state.
+
+        Args:
+            state: an :class:`InitialConditions` or six numbers
+                ``[theta, theta', phi, phi', lambda, lambda']`` (rad, nondimensional rates,
+                ``lambda = l / L_f > 0``).
+            time_s: optionally, a new simulated time [s].
+        """
+        if isinstance(state, InitialConditions):
+            state = [state.theta, state.theta_rate, state.phi, state.phi_rate, state.length_ratio,
+                     state.length_ratio_rate]
+        arr = np.asarray(state, dtype=float).reshape(-1)
+        if arr.shape != (N_STATE,) or not np.all(np.isfinite(arr)):
+            raise ValueError(f"state must be six finite numbers [theta, theta', phi, phi', lambda, lambda'], got {state!r}")
+        if arr[I_LAMBDA] <= 0.0:
+            raise ValueError(f"state lambda (length ratio) must be > 0, got {arr[I_LAMBDA]!r}")
+        self.state[:] = arr
+        if time_s is not None:
+            time_s = float(time_s)
+            if not math.isfinite(time_s):
+                raise ValueError(f"time_s must be finite, got {time_s!r}")
+            self.time_s = time_s
+
+    def _advance(self, duration_s: float, controls: Controls):
+        w = self.kp.omega
+        n_steps = max(1, int(math.ceil(duration_s * w / DTAU_MAX - 1e-9)))
+        dtau = duration_s * w / n_steps
+        fixed = controls.tension is None
+        if fixed:
+            self.state[I_LAMBDA_RATE] = 0.0
+        tension = 0.0 if fixed else float(controls.tension)
+        code, t = advance_rigid(self.state, self.time_s, n_steps, dtau, float(controls.current), tension, fixed,
+                                self.kp)
+        if code == STATUS_OK:
+            self.time_s = self.time_s + duration_s  # exact, no accumulated round-off from the steps
+        else:
+            self.time_s = float(t)
+        return code, float(t)
+
+    def measure(self) -> Measurements:
+        """The state in SI units (see :class:`tether_env.simulation.Measurements`)."""
+        s = self.state
+        w = self.kp.omega
+        lf = self.kp.full_length
+        if self.controls.tension is None:
+            tension = float(constraint_tension(s, self.kp))
+        else:
+            tension = float(self.controls.tension)
+        length = float(s[I_LAMBDA] * lf)
+        return Measurements(
+            time_s=float(self.time_s),
+            theta=float(s[I_THETA]),
+            phi=float(s[I_PHI]),
+            theta_rate=float(s[I_THETA_RATE] * w),
+            phi_rate=float(s[I_PHI_RATE] * w),
+            length=length,
+            length_rate=float(s[I_LAMBDA_RATE] * lf * w),
+            tension=tension,
+            current=float(self.controls.current),
+            offset=np.zeros(2),
+            offset_rate=np.zeros(2),
+            attachment_angle=np.zeros(2),
+            deflection=np.zeros(2),
+            energy=float(jacobi_integral(s, self.kp)),
+            field=np.array(field_at_time(float(self.time_s), self.kp)),
+            n_deployed=1,
+            chord_length=length,
+        )
