@@ -1,0 +1,369 @@
+"""Speed benchmark of the simulators: ``python -m tether_env.benchmark [--quick] [--json FILE]``.
+
+Everything is measured in the same run, with ``time.perf_counter``, best of 3 repeats, after a
+warm-up call (the warm-up, which loads the numba cache or compiles, is reported separately).
+
+Sections (each a function ``section(results, quick) -> None`` that adds a key to ``results``;
+:data:`SECTIONS` is the ordered registry, extend it with :func:`register_section`, e.g. for a
+later "environment steps per second" section):
+
+* ``machine``: processor, cores, Python / numpy / numba versions.
+* ``warmup``: wall time of the first simulator construction + ``advance`` in this process.
+* ``flexible45``: the Table 1 flexible model (45 elements) at its default step: simulated
+  seconds per wall second, wall time for one orbit (5336 s), microseconds per step and per
+  force evaluation (``flexible.compute_accelerations``; the scheme does one per step).
+* ``scaling``: per-step and per-force-evaluation cost for N = 15, 45, 90, 180, and per element.
+* ``naive``: speed ratio against the plain-NumPy reference ``tests/naive.py`` (same scheme, step).
+* ``rigid``: wall time for 20 rad of orbit of the rigid model.
+* ``fresh_process``: import + build + ``advance(1 s)`` in a new Python process (second of two
+  runs, so the numba cache is warm).
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import platform
+import subprocess
+import sys
+import time
+
+import numpy as np
+from numba import njit
+
+from .flexible import FlexibleSimulator, compute_accelerations
+from .params import InitialConditions, NumericsParams, TetherParams
+
+ORBIT_S = 5336.0  # one orbit of Table 1 [s] (2 pi / w = 5336.0 s)
+REPEATS = 3
+ORBIT_TARGET_S = 0.2  # target wall time for one orbit of the 45-element model [s]
+
+
+def best_of(fn, repeats=REPEATS, setup=None):
+    """Smallest wall time [s] of ``fn()`` over ``repeats`` runs (``setup()`` untimed before each)."""
+    best = math.inf
+    for _ in range(repeats):
+        if setup is not None:
+            setup()
+        t0 = time.perf_counter()
+        fn()
+        best = min(best, time.perf_counter() - t0)
+    return best
+
+
+@njit(cache=True)
+def _force_loop(pos, natural, n, current, bx, by, bz, reel_rate, kp, acc, mass, tension, lorentz, n_calls):
+    """``n_calls`` force evaluations (the cost of the right-hand side inside the integrator)."""
+    total = 0.0
+    for _ in range(n_calls):
+        total += compute_accelerations(pos, natural, n, current, bx, by, bz, reel_rate, kp, acc, mass, tension, lorentz)
+    return total
+
+
+def _case_initial():
+    return InitialConditions.from_degrees(theta_deg=5.0, phi_deg=10.0)
+
+
+def _flexible(n_elements):
+    return FlexibleSimulator(TetherParams(), NumericsParams(n_elements=n_elements), _case_initial())
+
+
+def measure_flexible(n_elements, n_steps, quick=False):
+    """Per-step and per-force-evaluation cost of the flexible model with ``n_elements`` elements."""
+    sim = _flexible(n_elements)
+    dt = sim.dt
+    sim.advance(10 * dt, current=0.5)  # warm (already compiled by the warm-up section)
+
+    def run():
+        sim.advance(n_steps * dt, current=0.5)
+
+    def reset():
+        sim.reset()
+
+    t_steps = best_of(run, setup=reset)
+    # force evaluations alone, in a numba loop
+    sim.reset()
+    bx, by, bz = 1e-5, 2e-5, 3e-5
+    n = sim.n_deployed
+    n_calls = n_steps
+    args = (sim.pos, sim.natural, n, 0.5, bx, by, bz, 0.0, sim.kp, sim._acc, sim._mass, sim._tension, sim._lorentz)
+    _force_loop(*args, 10)
+    t_rhs = best_of(lambda: _force_loop(*args, n_calls))
+    us_step = 1e6 * t_steps / n_steps
+    us_rhs = 1e6 * t_rhs / n_calls
+    return {
+        "n_elements": n_elements,
+        "dt_s": dt,
+        "steps_timed": n_steps,
+        "us_per_step": us_step,
+        "us_per_rhs": us_rhs,
+        "ns_per_step_per_element": 1e3 * us_step / n_elements,
+        "ns_per_rhs_per_element": 1e3 * us_rhs / n_elements,
+        "sim_s_per_wall_s": dt / (us_step * 1e-6),
+    }
+
+
+# ---------------------------------------------------------------------------------------------
+# sections
+# ---------------------------------------------------------------------------------------------
+def section_machine(results, quick):
+    import numba
+
+    results["machine"] = {
+        "processor": platform.processor() or platform.machine(),
+        "machine": platform.machine(),
+        "cores": os.cpu_count(),
+        "python": platform.python_version(),
+        "numpy": np.__version__,
+        "numba": numba.__version__,
+        "platform": platform.platform(),
+    }
+
+
+def section_warmup(results, quick):
+    t0 = time.perf_counter()
+    sim = _flexible(45)
+    sim.advance(1.0, current=0.5)
+    sim.measure()
+    t_flex = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    sim = _flexible(45)
+    _force_loop(sim.pos, sim.natural, sim.n_deployed, 0.5, 1e-5, 2e-5, 3e-5, 0.0, sim.kp, sim._acc, sim._mass,
+                sim._tension, sim._lorentz, 1)
+    t_loop = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    from .rigid import RigidSimulator
+
+    rs = RigidSimulator(initial=_case_initial())
+    rs.advance(1.0, current=0.5)
+    rs.measure()
+    t_rigid = time.perf_counter() - t0
+    results["warmup"] = {"flexible_first_call_s": t_flex, "force_loop_first_call_s": t_loop,
+                         "rigid_first_call_s": t_rigid}
+
+
+def section_flexible45(results, quick):
+    sim = _flexible(45)
+    dt = sim.dt
+    duration = ORBIT_S / 10.0 if quick else ORBIT_S
+
+    def run():
+        st = sim.advance(duration, current=0.5)
+        assert st.ok, st
+
+    wall = best_of(run, setup=sim.reset)
+    n_steps = int(math.floor(duration / dt + 1e-9))
+    per = measure_flexible(45, 20_000 if quick else 100_000)
+    orbit_wall = wall * ORBIT_S / duration
+    results["flexible45"] = {
+        "dt_s": dt,
+        "simulated_s": duration,
+        "wall_s": wall,
+        "sim_s_per_wall_s": duration / wall,
+        "orbit_wall_s": orbit_wall,
+        "orbit_target_s": ORBIT_TARGET_S,
+        "orbit_target_met": orbit_wall <= ORBIT_TARGET_S,
+        "us_per_step": 1e6 * wall / n_steps,
+        "us_per_step_fixed_block": per["us_per_step"],
+        "us_per_rhs": per["us_per_rhs"],
+        "rhs_fraction_of_step": per["us_per_rhs"] / per["us_per_step"],
+    }
+
+
+def section_scaling(results, quick):
+    rows = []
+    for n_el in (15, 45, 90, 180):
+        n_steps = max(2_000, (200_000 if not quick else 40_000) * 15 // n_el)
+        rows.append(measure_flexible(n_el, n_steps, quick))
+    results["scaling"] = rows
+
+
+def _load_naive():
+    here = os.path.dirname(os.path.abspath(__file__))
+    tests_dir = os.path.join(os.path.dirname(here), "tests")
+    if not os.path.isfile(os.path.join(tests_dir, "naive.py")):
+        return None
+    if tests_dir not in sys.path:
+        sys.path.insert(0, tests_dir)
+    try:
+        import naive  # type: ignore
+    except ImportError:
+        return None
+    return naive
+
+
+def section_naive(results, quick):
+    naive = _load_naive()
+    if naive is None:
+        results["naive"] = {"skipped": "tests/naive.py not found (install from a source checkout)"}
+        return
+    n_steps = 100 if quick else 500
+    sim = _flexible(45)
+    n = sim.n_deployed
+    dt = sim.dt
+    pos0 = sim.node_positions()
+    vel0 = sim.node_velocities()
+    natural = sim.natural.copy()
+
+    def run_naive():
+        p, v = pos0, vel0
+        for k in range(n_steps):
+            p, v = naive.naive_step(p, v, natural, n, dt, 0.5, k * dt, sim.tether, sim.numerics)
+
+    t_naive = best_of(run_naive)
+
+    # 500 kernel steps take well under 1 ms: time a 50 times longer run in one call, so that
+    # neither the timer resolution nor the Python overhead of ``advance`` enters the ratio
+    blocks = 50
+    t_kernel = best_of(lambda: sim.advance(blocks * n_steps * dt, current=0.5), setup=sim.reset) / blocks
+    results["naive"] = {
+        "steps": n_steps,
+        "naive_us_per_step": 1e6 * t_naive / n_steps,
+        "numba_us_per_step": 1e6 * t_kernel / n_steps,
+        "speed_ratio": t_naive / t_kernel,
+    }
+
+
+def section_rigid(results, quick):
+    from .rigid import RigidSimulator
+
+    tether = TetherParams()
+    duration = 20.0 / tether.orbit_rate
+    sim = RigidSimulator(tether, initial=InitialConditions.from_degrees(10.0, 0.0, 10.0, 0.0, 1.0, 0.0))
+
+    def reset():
+        sim.set_state(InitialConditions.from_degrees(10.0, 0.0, 10.0, 0.0, 1.0, 0.0), time_s=0.0)
+
+    wall = best_of(lambda: sim.advance(duration, current=0.5), setup=reset)
+    results["rigid"] = {"simulated_rad": 20.0, "simulated_s": duration, "wall_s": wall,
+                        "sim_s_per_wall_s": duration / wall}
+
+
+FRESH_CMD = ("import time; t=time.time(); from tether_env.flexible import FlexibleSimulator; "
+             "s=FlexibleSimulator(); s.advance(1.0); print(time.time()-t)")
+
+
+def section_fresh_process(results, quick):
+    times = []
+    for _ in range(2):
+        out = subprocess.run([sys.executable, "-c", FRESH_CMD], capture_output=True, text=True, timeout=600)
+        if out.returncode != 0:
+            results["fresh_process"] = {"error": out.stderr.strip()[-500:]}
+            return
+        times.append(float(out.stdout.strip().splitlines()[-1]))
+    results["fresh_process"] = {"first_s": times[0], "second_s": times[1],
+                                "recompiles": times[1] > 2.0}
+
+
+SECTIONS = [
+    ("machine", section_machine),
+    ("warmup", section_warmup),
+    ("flexible45", section_flexible45),
+    ("scaling", section_scaling),
+    ("naive", section_naive),
+    ("rigid", section_rigid),
+    ("fresh_process", section_fresh_process),
+]
+
+
+def register_section(name, fn, after=None):
+    """Add a section ``fn(results, quick)`` (e.g. environment steps per second) to :data:`SECTIONS`."""
+    names = [s[0] for s in SECTIONS]
+    if name in names:
+        SECTIONS[names.index(name)] = (name, fn)
+        return
+    idx = len(SECTIONS) if after is None else names.index(after) + 1
+    SECTIONS.insert(idx, (name, fn))
+
+
+def run_benchmark(quick=False, sections=None) -> dict:
+    """Run the benchmark sections (all, or the named ones) and return the results dict."""
+    results = {"quick": bool(quick)}
+    for name, fn in SECTIONS:
+        if sections is not None and name not in sections and name not in ("machine", "warmup"):
+            continue
+        fn(results, quick)
+    return results
+
+
+# ---------------------------------------------------------------------------------------------
+# report
+# ---------------------------------------------------------------------------------------------
+def format_report(r: dict) -> str:
+    lines = []
+    m = r.get("machine", {})
+    lines.append("tether_env benchmark" + (" (quick)" if r.get("quick") else ""))
+    lines.append(f"machine: {m.get('processor')} ({m.get('machine')}), {m.get('cores')} cores; "
+                 f"python {m.get('python')}, numpy {m.get('numpy')}, numba {m.get('numba')}")
+    lines.append(f"timing: time.perf_counter, best of {REPEATS}, after a warm-up call")
+    if "warmup" in r:
+        w = r["warmup"]
+        lines.append(f"warm-up (cache load / compile, excluded below): flexible {w['flexible_first_call_s']:.3f} s, "
+                     f"force loop {w['force_loop_first_call_s']:.3f} s, rigid {w['rigid_first_call_s']:.3f} s")
+    if "flexible45" in r:
+        f = r["flexible45"]
+        lines.append("")
+        lines.append(f"Flexible model, N = 45, dt = {f['dt_s']:.5f} s (one force evaluation per step)")
+        lines.append(f"  simulated s per wall s   {f['sim_s_per_wall_s']:12.0f}")
+        ok = "met" if f["orbit_target_met"] else "NOT met"
+        lines.append(f"  wall time for one orbit  {f['orbit_wall_s']:12.4f} s   (target <= {f['orbit_target_s']} s: {ok})")
+        lines.append(f"  per step                 {f['us_per_step']:12.3f} us")
+        lines.append(f"  per force evaluation     {f['us_per_rhs']:12.3f} us   ({100 * f['rhs_fraction_of_step']:.0f} % of a step)")
+    if "scaling" in r:
+        lines.append("")
+        lines.append("Scaling with the element count (default step for each N)")
+        lines.append(f"  {'N':>5} {'dt [s]':>9} {'us/step':>9} {'us/RHS':>9} {'ns/step/N':>10} {'ns/RHS/N':>9} {'orbit [s]':>10}")
+        for row in r["scaling"]:
+            orbit = ORBIT_S / row["sim_s_per_wall_s"]
+            lines.append(f"  {row['n_elements']:>5} {row['dt_s']:>9.5f} {row['us_per_step']:>9.3f} {row['us_per_rhs']:>9.3f} "
+                         f"{row['ns_per_step_per_element']:>10.2f} {row['ns_per_rhs_per_element']:>9.2f} {orbit:>10.3f}")
+        lines.append("  (orbit wall time also grows with N through the step, dt ~ 1/N: total cost ~ N^2)")
+    if "naive" in r:
+        nv = r["naive"]
+        lines.append("")
+        if "skipped" in nv:
+            lines.append(f"Plain-NumPy reference: speed ratio skipped ({nv['skipped']})")
+        else:
+            lines.append(f"Plain-NumPy reference (tests/naive.py, same scheme and step, N = 45, {nv['steps']} steps)")
+            lines.append(f"  numpy {nv['naive_us_per_step']:.1f} us/step, numba {nv['numba_us_per_step']:.3f} us/step: "
+                         f"speed ratio {nv['speed_ratio']:.0f}x")
+    if "rigid" in r:
+        rg = r["rigid"]
+        lines.append("")
+        lines.append(f"Rigid model: 20 rad of orbit ({rg['simulated_s']:.0f} s) in {1e3 * rg['wall_s']:.2f} ms "
+                     f"({rg['sim_s_per_wall_s']:.3g} simulated s per wall s)")
+    if "fresh_process" in r:
+        fp = r["fresh_process"]
+        lines.append("")
+        if "error" in fp:
+            lines.append(f"Fresh process: failed: {fp['error']}")
+        else:
+            verdict = "recompiles" if fp["recompiles"] else "numba cache used, no recompilation"
+            lines.append(f"Fresh process (import + build + advance 1 s): first {fp['first_s']:.2f} s, "
+                         f"second {fp['second_s']:.2f} s ({verdict})")
+    # sections registered later and not known to this report: print raw
+    known = {"quick", "machine", "warmup", "flexible45", "scaling", "naive", "rigid", "fresh_process"}
+    for key, val in r.items():
+        if key not in known:
+            lines.append("")
+            lines.append(f"{key}: {json.dumps(val, default=str)}")
+    return "\n".join(lines)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--quick", action="store_true", help="shorter runs")
+    ap.add_argument("--json", metavar="FILE", help="also write the results as JSON")
+    ap.add_argument("--sections", nargs="*", help=f"run only these sections ({', '.join(s[0] for s in SECTIONS)})")
+    args = ap.parse_args(argv)
+    results = run_benchmark(quick=args.quick, sections=args.sections)
+    print(format_report(results))
+    if args.json:
+        with open(args.json, "w") as fh:
+            json.dump(results, fh, indent=2, default=str)
+    return results
+
+
+if __name__ == "__main__":
+    main()
