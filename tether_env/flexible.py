@@ -289,14 +289,144 @@ def _remove_element(pos, vel, natural, n, kp, mass):
 
 
 @njit(cache=True)
+def _drift(pos, vel, n, dt, cw, sw, s_over, c_over):
+    """Exact flow of ``dr/dt = v, dv/dt = -2 w k x v`` for ``dt`` (nodes 1..n, in place)."""
+    for j in range(1, n + 1):
+        vx = vel[j, 0]
+        vy = vel[j, 1]
+        pos[j, 0] += vx * s_over + vy * c_over
+        pos[j, 1] += -vx * c_over + vy * s_over
+        pos[j, 2] += vel[j, 2] * dt
+        vel[j, 0] = vx * cw + vy * sw
+        vel[j, 1] = -vx * sw + vy * cw
+
+
+@njit(cache=True)
+def _kick(vel, acc, n, half):
+    for j in range(1, n + 1):
+        vel[j, 0] += half * acc[j, 0]
+        vel[j, 1] += half * acc[j, 1]
+        vel[j, 2] += half * acc[j, 2]
+
+
+@njit(cache=True)
+def _move_attachment(pos, vel, vy, vz, dt, lim):
+    """Move the attachment point for ``dt``; only outward motion stops at the offset limit.
+
+    Returns the displacement ``(dy, dz)`` [m]; the effective velocity goes into ``vel[0]``.
+    """
+    old_y = pos[0, 1]
+    old_z = pos[0, 2]
+    new_y = old_y + vy * dt
+    new_z = old_z + vz * dt
+    if new_y > lim and vy > 0.0:
+        new_y = max(old_y, lim)
+    if new_y < -lim and vy < 0.0:
+        new_y = min(old_y, -lim)
+    if new_z > lim and vz > 0.0:
+        new_z = max(old_z, lim)
+    if new_z < -lim and vz < 0.0:
+        new_z = min(old_z, -lim)
+    pos[0, 1] = new_y
+    pos[0, 2] = new_z
+    vel[0, 1] = (new_y - old_y) / dt
+    vel[0, 2] = (new_z - old_z) / dt
+    return new_y - old_y, new_z - old_z
+
+
+@njit(cache=True)
+def _attachment_work(ex, ey, ez, h1, dy, dz, ea):
+    """``-T(0) . ds0`` [J] for an attachment displacement ``(0, dy, dz)``.
+
+    ``(ex, ey, ez)`` is element 1 (node 1 minus attachment) [m], ``h1`` its natural length [m].
+    """
+    d1 = math.sqrt(ex * ex + ey * ey + ez * ez)
+    t1 = ea * (d1 / h1 - 1.0)
+    if t1 > 0.0 and d1 > 0.0:
+        return -t1 / d1 * (ey * dy + ez * dz)
+    return 0.0
+
+
+@njit(cache=True)
+def _reel(pos, vel, natural, n, dt, tension_cmd, decay, kp, aux):
+    """Exact flow of the deployer's tension servo for ``dt`` at frozen node states.
+
+    ``dh_1/dt = (h_target - h_1)/tau`` (exponential approach, ``decay = exp(-dt/tau)``), limited to
+    the reel speed, the full length and a shortest last element. Adds ``dh * dJ/dh_1`` to the reel
+    work and returns ``dh`` [m].
+    """
+    ea = kp.ea
+    ex = pos[1, 0] - pos[0, 0]
+    ey = pos[1, 1] - pos[0, 1]
+    ez = pos[1, 2] - pos[0, 2]
+    d1 = math.sqrt(ex * ex + ey * ey + ez * ez)
+    h1 = natural[1]
+    gap = d1 / (1.0 + tension_cmd / ea) - h1
+    vmax = kp.reel_speed_limit
+    if abs(gap) > vmax * kp.reel_time_constant:
+        dh = min(vmax * dt, abs(gap))
+        if gap < 0.0:
+            dh = -dh
+    else:
+        dh = gap * (1.0 - decay)
+    deployed = 0.0
+    for j in range(1, n + 1):
+        deployed += natural[j]
+    if deployed + dh > kp.full_length:
+        dh = kp.full_length - deployed
+    h_min = 0.25 * kp.remove_length
+    if h1 + dh < h_min:
+        dh = h_min - h1
+    if dh != 0.0:
+        # dJ/dh_1 at frozen positions and velocities: node 1's mass grows by rho dh,
+        # the elastic energy of element 1 changes by -T (1 + eps/2) dh.
+        v2 = vel[1, 0] ** 2 + vel[1, 1] ** 2 + vel[1, 2] ** 2
+        pot = -0.5 * kp.omega * kp.omega * (3.0 * pos[1, 0] ** 2 - pos[1, 2] ** 2)
+        eps = d1 / (h1 + 0.5 * dh) - 1.0
+        elastic = 0.0
+        if eps > 0.0:
+            elastic = -ea * eps * (1.0 + 0.5 * eps)
+        aux[AUX_W_REEL] += dh * (kp.rho * (0.5 * v2 + pot) + elastic)
+        natural[1] = h1 + dh
+    return dh
+
+
+@njit(cache=True)
+def _flux_power(pos, vel, rate, rho):
+    """Power of the momentum-flux force ``-(rho/2) rate^2 e_1`` on node 1 [W]."""
+    if rate == 0.0:
+        return 0.0
+    ex = pos[1, 0] - pos[0, 0]
+    ey = pos[1, 1] - pos[0, 1]
+    ez = pos[1, 2] - pos[0, 2]
+    d1 = math.sqrt(ex * ex + ey * ey + ez * ez)
+    if d1 == 0.0:
+        return 0.0
+    return -0.5 * rho * rate * rate * (ex * vel[1, 0] + ey * vel[1, 1] + ez * vel[1, 2]) / d1
+
+
+@njit(cache=True)
+def _lorentz_power(lorentz, vel, n):
+    p = 0.0
+    for j in range(1, n + 1):
+        p += lorentz[j, 0] * vel[j, 0] + lorentz[j, 1] * vel[j, 1] + lorentz[j, 2] * vel[j, 2]
+    return p
+
+
+@njit(cache=True)
 def advance_flexible(pos, vel, natural, n_arr, aux, n_steps, dt, current, tension_cmd,
                      att_vy, att_vz, kp, acc, mass, tension, lorentz, backup_pos, backup_vel, backup_nat):
     """Advance the continuum model by ``n_steps`` steps of ``dt`` under constant controls.
 
+    One step is the symmetric composition ``K(dt/2) D(dt/2) R(dt) D(dt/2) K(dt/2)`` of the kick
+    ``K`` (position-dependent forces), the drift ``D`` (exact drift + Coriolis flow, attachment
+    motion) and the reel ``R`` (exact servo flow), so it is second order; with the reel locked it
+    reduces to ``K D(dt) K`` with one force evaluation per step (first-same-as-last).
+
     Args:
-        pos, vel: node positions and velocities (N+1, 3) [m, m/s], row 0 the attachment point;
+        pos, vel: node positions and velocities (N+2, 3) [m, m/s], row 0 the attachment point;
             modified in place.
-        natural: natural element lengths (N+1,) [m]; modified in place.
+        natural: natural element lengths (N+2,) [m]; modified in place.
         n_arr: int64 array ``[n]`` (deployed elements); modified in place.
         aux: float array of length ``AUX_SIZE`` (time, reel rate, work accumulators); modified.
         n_steps, dt: number of steps and step [s].
@@ -305,8 +435,8 @@ def advance_flexible(pos, vel, natural, n_arr, aux, n_steps, dt, current, tensio
         att_vy, att_vz: commanded attachment velocity [m/s].
         kp: ``params.KernelParams``.
         acc, mass, tension, lorentz: work arrays (see :func:`compute_accelerations`).
-        backup_pos, backup_vel, backup_nat: work arrays; on failure the state is restored from
-            the last finite state so that no NaN is ever left behind.
+        backup_pos, backup_vel, backup_nat: work arrays; on failure the state is restored to the
+            one at the start of the call, so that no NaN is ever left behind.
 
     Returns:
         ``(status, time_s)``: a ``simulation.STATUS_*`` code and the time it refers to.
@@ -322,13 +452,17 @@ def advance_flexible(pos, vel, natural, n_arr, aux, n_steps, dt, current, tensio
     backup_time = aux[AUX_TIME]
     backup_rate = aux[AUX_REEL_RATE]
 
-    w = kp.omega
-    big_w = 2.0 * w  # Coriolis rotation rate of the in-plane velocity
+    big_w = 2.0 * kp.omega  # Coriolis rotation rate of the in-plane velocity
+    half = 0.5 * dt
     cw = math.cos(big_w * dt)
     sw = math.sin(big_w * dt)
     s_over = sw / big_w
     c_over = (1.0 - cw) / big_w
-    half = 0.5 * dt
+    cw2 = math.cos(big_w * half)
+    sw2 = math.sin(big_w * half)
+    s_over2 = sw2 / big_w
+    c_over2 = (1.0 - cw2) / big_w
+    decay = math.exp(-dt / kp.reel_time_constant)
     ea = kp.ea
     rho = kp.rho
     lim = kp.offset_limit
@@ -337,90 +471,33 @@ def advance_flexible(pos, vel, natural, n_arr, aux, n_steps, dt, current, tensio
     reel_rate = aux[AUX_REEL_RATE]
     if reel_locked:
         reel_rate = 0.0
-    h_min = 0.25 * kp.remove_length
 
     bx, by, bz = field_at_time(t, kp)
     compute_accelerations(pos, natural, n, current, bx, by, bz, reel_rate, kp, acc, mass, tension, lorentz)
-    # power of the non-conservative node forces at the start of the step (trapezoid rule)
-    p_lor_old = 0.0
-    for j in range(1, n + 1):
-        p_lor_old += lorentz[j, 0] * vel[j, 0] + lorentz[j, 1] * vel[j, 1] + lorentz[j, 2] * vel[j, 2]
+    p_lor_old = _lorentz_power(lorentz, vel, n)
+    p_flux_old = _flux_power(pos, vel, reel_rate, rho)
     status = STATUS_OK
     for step in range(n_steps):
-        # half kick
-        for j in range(1, n + 1):
-            vel[j, 0] += half * acc[j, 0]
-            vel[j, 1] += half * acc[j, 1]
-            vel[j, 2] += half * acc[j, 2]
-        # exact drift + Coriolis flow
-        for j in range(1, n + 1):
-            vx = vel[j, 0]
-            vy = vel[j, 1]
-            pos[j, 0] += vx * s_over + vy * c_over
-            pos[j, 1] += -vx * c_over + vy * s_over
-            pos[j, 2] += vel[j, 2] * dt
-            vel[j, 0] = vx * cw + vy * sw
-            vel[j, 1] = -vx * sw + vy * cw
-        # attachment point: only outward motion is stopped at the offset limit
-        old_y = pos[0, 1]
-        old_z = pos[0, 2]
-        new_y = old_y + att_vy * dt
-        new_z = old_z + att_vz * dt
-        if new_y > lim and att_vy > 0.0:
-            new_y = max(old_y, lim)
-        if new_y < -lim and att_vy < 0.0:
-            new_y = min(old_y, -lim)
-        if new_z > lim and att_vz > 0.0:
-            new_z = max(old_z, lim)
-        if new_z < -lim and att_vz < 0.0:
-            new_z = min(old_z, -lim)
-        # work of the attachment: -T(0) . ds0, tension of element 1 at mid-step
-        dx = pos[1, 0] - pos[0, 0]
-        dy1 = pos[1, 1] - 0.5 * (old_y + new_y)
-        dz1 = pos[1, 2] - 0.5 * (old_z + new_z)
-        d1 = math.sqrt(dx * dx + dy1 * dy1 + dz1 * dz1)
-        t1 = ea * (d1 / natural[1] - 1.0)
-        if t1 > 0.0 and d1 > 0.0:
-            aux[AUX_W_ATTACH] -= t1 / d1 * (dy1 * (new_y - old_y) + dz1 * (new_z - old_z))
-        pos[0, 1] = new_y
-        pos[0, 2] = new_z
-        vel[0, 1] = (new_y - old_y) / dt
-        vel[0, 2] = (new_z - old_z) / dt
-        # reel: tension servo on the natural length of element 1
-        if not reel_locked:
-            ex = pos[1, 0] - pos[0, 0]
-            ey = pos[1, 1] - pos[0, 1]
-            ez = pos[1, 2] - pos[0, 2]
-            d1 = math.sqrt(ex * ex + ey * ey + ez * ez)
-            h1 = natural[1]
-            h_target = d1 / (1.0 + tension_cmd / ea)
-            rate = (h_target - h1) / kp.reel_time_constant
-            if rate > kp.reel_speed_limit:
-                rate = kp.reel_speed_limit
-            elif rate < -kp.reel_speed_limit:
-                rate = -kp.reel_speed_limit
-            dh = rate * dt
-            # never more than the full length out, never shorter than h_min for the last element
-            deployed = 0.0
-            for j in range(1, n + 1):
-                deployed += natural[j]
-            if deployed + dh > kp.full_length:
-                dh = kp.full_length - deployed
-            if h1 + dh < h_min:
-                dh = h_min - h1
+        _kick(vel, acc, n, half)
+        if reel_locked:
+            x1 = pos[1, 0]
+            y1 = pos[1, 1] - pos[0, 1]
+            z1 = pos[1, 2] - pos[0, 2]
+            _drift(pos, vel, n, dt, cw, sw, s_over, c_over)
+            dy, dz = _move_attachment(pos, vel, att_vy, att_vz, dt, lim)
+            # time-centred attachment work: element 1 at mid-step
+            aux[AUX_W_ATTACH] += _attachment_work(
+                0.5 * (pos[1, 0] + x1) - pos[0, 0], 0.5 * (pos[1, 1] - pos[0, 1] + y1),
+                0.5 * (pos[1, 2] - pos[0, 2] + z1), natural[1], dy, dz, ea)
+        else:
+            # first half: drift, then the work of the half move at its end point ...
+            _drift(pos, vel, n, half, cw2, sw2, s_over2, c_over2)
+            dy, dz = _move_attachment(pos, vel, att_vy, att_vz, half, lim)
+            aux[AUX_W_ATTACH] += _attachment_work(pos[1, 0] - pos[0, 0], pos[1, 1] - pos[0, 1], pos[1, 2] - pos[0, 2],
+                                                  natural[1], dy, dz, ea)
+            dh = _reel(pos, vel, natural, n, dt, tension_cmd, decay, kp, aux)
             reel_rate = dh / dt
-            if dh != 0.0:
-                # dJ/dh_1 at fixed positions and velocities: node-1 mass grows by rho dh
-                v2 = vel[1, 0] ** 2 + vel[1, 1] ** 2 + vel[1, 2] ** 2
-                pot = -0.5 * kp.omega * kp.omega * (3.0 * pos[1, 0] ** 2 - pos[1, 2] ** 2)
-                h_mid = h1 + 0.5 * dh
-                eps = d1 / h_mid - 1.0
-                elastic = 0.0
-                if eps > 0.0:
-                    elastic = -ea * eps * (1.0 + 0.5 * eps)
-                aux[AUX_W_REEL] += dh * (rho * (0.5 * v2 + pot) + elastic)
-                natural[1] = h1 + dh
-            # element management (rare): insertion / removal, J jump recorded
+            # element management (rare): insertion / removal, with the jump of J recorded
             if natural[1] > kp.insert_length and n < n_total:
                 j_before = jacobi_integral(pos, vel, natural, n, kp, mass)
                 n = _insert_element(pos, vel, natural, n, kp)
@@ -431,28 +508,23 @@ def advance_flexible(pos, vel, natural, n_arr, aux, n_steps, dt, current, tensio
                 n = _remove_element(pos, vel, natural, n, kp, mass)
                 aux[AUX_W_EVENTS] += jacobi_integral(pos, vel, natural, n, kp, mass) - j_before
                 aux[AUX_N_EVENTS] += 1.0
-        t += dt
-        bx, by, bz = field_at_time(t, kp)
-        total = compute_accelerations(pos, natural, n, current, bx, by, bz, reel_rate, kp, acc, mass, tension, lorentz)
-        # half kick
-        for j in range(1, n + 1):
-            vel[j, 0] += half * acc[j, 0]
-            vel[j, 1] += half * acc[j, 1]
-            vel[j, 2] += half * acc[j, 2]
-        p_lor = 0.0
-        for j in range(1, n + 1):
-            p_lor += lorentz[j, 0] * vel[j, 0] + lorentz[j, 1] * vel[j, 1] + lorentz[j, 2] * vel[j, 2]
-        aux[AUX_W_LORENTZ] += half * (p_lor + p_lor_old)
-        p_lor_old = p_lor
-        if reel_rate != 0.0:
-            # work of the flux force -(rho/2) rate^2 e_1 on node 1
+            # ... second half: the work at its start point (together a midpoint rule)
             ex = pos[1, 0] - pos[0, 0]
             ey = pos[1, 1] - pos[0, 1]
             ez = pos[1, 2] - pos[0, 2]
-            d1 = math.sqrt(ex * ex + ey * ey + ez * ez)
-            if d1 > 0.0:
-                aux[AUX_W_REEL] -= dt * 0.5 * rho * reel_rate * reel_rate * (
-                    ex * vel[1, 0] + ey * vel[1, 1] + ez * vel[1, 2]) / d1
+            dy, dz = _move_attachment(pos, vel, att_vy, att_vz, half, lim)
+            aux[AUX_W_ATTACH] += _attachment_work(ex, ey, ez, natural[1], dy, dz, ea)
+            _drift(pos, vel, n, half, cw2, sw2, s_over2, c_over2)
+        t += dt
+        bx, by, bz = field_at_time(t, kp)
+        total = compute_accelerations(pos, natural, n, current, bx, by, bz, reel_rate, kp, acc, mass, tension, lorentz)
+        _kick(vel, acc, n, half)
+        p_lor = _lorentz_power(lorentz, vel, n)
+        aux[AUX_W_LORENTZ] += half * (p_lor + p_lor_old)
+        p_lor_old = p_lor
+        p_flux = _flux_power(pos, vel, reel_rate, rho)
+        aux[AUX_W_REEL] += half * (p_flux + p_flux_old)
+        p_flux_old = p_flux
         # failure checks: non-finite state, tumbling chord
         cx = pos[n, 0] - pos[0, 0]
         cy = pos[n, 1] - pos[0, 1]
@@ -475,9 +547,8 @@ def advance_flexible(pos, vel, natural, n_arr, aux, n_steps, dt, current, tensio
             for c in range(3):
                 pos[j, c] = backup_pos[j, c]
                 vel[j, c] = backup_vel[j, c]
-        n = backup_n
+        n_arr[0] = backup_n
         aux[AUX_REEL_RATE] = backup_rate
-        n_arr[0] = n
         aux[AUX_TIME] = backup_time
         return status, t
     n_arr[0] = n

@@ -197,12 +197,20 @@ def stable_time_step_limit(tether: TetherParams, numerics: NumericsParams) -> fl
     return 2.0 / omega_max
 
 
-def default_time_step(tether: TetherParams, numerics: NumericsParams, safety: float = 0.8) -> float:
+def default_time_step(tether: TetherParams, numerics: NumericsParams, safety: float = 0.5) -> float:
     """Default integrator step: ``safety`` times the stability limit, rounded down to 1/n s.
 
     Rounding to an integer fraction of a second makes every control interval that is a whole
     number of seconds an exact number of steps. For Table 1 (N = 45, EA = 40 kN) this gives
-    1/21 s = 0.0476 s against a limit of 0.0612 s.
+    1/33 s = 0.0303 s against a linear stability limit of 0.0609 s.
+
+    Why 0.5 and not closer to the limit: the linear limit holds while the tether is taut. When
+    elements go slack and snap taut again (violent attachment motion, retrieval), the scheme
+    heats the system at steps near the limit. Measured (random attachment velocity +-3 m/s held
+    for 2 s, 1000 s, starting from a 5 deg libration): the energy-budget residual grew to
+    10,000 J at 0.8 of the limit (dt = 1/21 s), 366 J at 1/24 s, 4 J at 1/27 s and stayed below
+    0.6 J at 1/33 s. With +-5 m/s it still grows (405 J at 1/33 s, 71 J at 1/42 s, 1.9 J at
+    1/84 s): such motion needs a smaller ``time_step``; the simulators report the residual.
     """
     limit = safety * stable_time_step_limit(tether, numerics)
     if limit >= 1.0:

@@ -1,0 +1,1 @@
+"""Stable-Baselines3 agents: algorithm factory, hyperparameters, residual wrapper (issue 5)."""

@@ -1,0 +1,1 @@
+"""Reference controllers: the paper's mission-function and wave-absorbing laws (issue 4)."""
