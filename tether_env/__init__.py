@@ -25,6 +25,16 @@ from .simulation import Controls, Measurements, RunStatus, SimulationError, Simu
 
 __version__ = "0.1.0"
 
+# Gymnasium registration (the environment module is imported lazily by gymnasium.make).
+import math as _math
+
+import gymnasium as _gym
+
+if "TetherLibration-v0" not in _gym.registry:
+    # 20 rad of orbit (w t) at the default control_dt = 1 s; equals tether_env.env.episode_steps().
+    _gym.register(id="TetherLibration-v0", entry_point="tether_env.env:TetherLibrationEnv",
+                  max_episode_steps=int(_math.ceil(20.0 / (TetherParams().orbit_rate * 1.0) - 1e-9)))
+
 MODELS = ("flexible", "rigid")
 
 
