@@ -43,6 +43,7 @@ OBS_NAMES = (
     "field_x", "field_y", "field_z", "sin_phase", "cos_phase", "target_length",
 )
 OBS_SIZE = len(OBS_NAMES)
+OBS_BOUND = 1000.0  # observation entries are clipped to +-OBS_BOUND (finite Box bounds)
 COST_NAMES = ("theta", "phi", "current", "length", "deflection")
 DEFLECTION_SCALE = 1000.0  # m
 
@@ -119,6 +120,12 @@ def _observe(meas, current, cfg, obs, terms):
     obs[17] = math.sin(phase)
     obs[18] = math.cos(phase)
     obs[19] = cfg[C_TARGET] / lf
+    for k in range(obs.shape[0]):
+        v = obs[k]
+        if v > OBS_BOUND:
+            obs[k] = OBS_BOUND
+        elif v < -OBS_BOUND:
+            obs[k] = -OBS_BOUND
     half_dtau = 0.5 * cfg[C_DTAU]
     th = meas[M_THETA]
     ph = meas[M_PHI]
@@ -239,9 +246,10 @@ class TetherLibrationEnv(gym.Env):
 
     ## Observation Space
 
-    ``Box(-inf, inf, (20,), float32)``, sensor quantities only (no node states), each divided by
-    the scale below (``w`` = orbit rate 1.1775e-3 rad/s, ``L_f`` = 20 km). Optional Gaussian noise
-    of standard deviation ``obs_noise_scale`` is added to every scaled entry.
+    ``Box(-1000, 1000, (20,), float32)``, sensor quantities only (no node states), each divided by
+    the scale below (``w`` = orbit rate 1.1775e-3 rad/s, ``L_f`` = 20 km) and clipped to +-1000
+    (reached only far outside normal operation). Optional Gaussian noise of standard deviation
+    ``obs_noise_scale`` is added to every scaled entry.
 
     | index | entry | units | scale |
     |---|---|---|---|
@@ -459,7 +467,7 @@ class TetherLibrationEnv(gym.Env):
             names.append("attach_vz")
         self.action_names = tuple(names)
         self.action_space = spaces.Box(-1.0, 1.0, (len(names),), dtype=np.float32)
-        self.observation_space = spaces.Box(-np.inf, np.inf, (OBS_SIZE,), dtype=np.float32)
+        self.observation_space = spaces.Box(-OBS_BOUND, OBS_BOUND, (OBS_SIZE,), dtype=np.float32)
 
         t = self.tether
         cfg = np.zeros(CFG_SIZE)
@@ -557,6 +565,7 @@ class TetherLibrationEnv(gym.Env):
         obs = self._obs.copy()
         if self.obs_noise_scale > 0.0:
             obs += self.np_random.normal(0.0, self.obs_noise_scale, OBS_SIZE).astype(np.float32)
+            np.clip(obs, -OBS_BOUND, OBS_BOUND, out=obs)
         return obs
 
     # -- gymnasium API ---------------------------------------------------------------------

@@ -44,6 +44,19 @@ def transverse_exaggerated(nodes: np.ndarray, exaggeration: float):
     return origin + along[:, None] * e[None, :] + exaggeration * perp
 
 
+def _backend_is_interactive(backend: str) -> bool:
+    """Whether the matplotlib ``backend`` can open a window (works across matplotlib versions)."""
+    try:  # matplotlib >= 3.9
+        from matplotlib.backends import BackendFilter, backend_registry
+
+        names = backend_registry.list_builtin(BackendFilter.INTERACTIVE)
+    except ImportError:
+        from matplotlib import rcsetup
+
+        names = rcsetup.interactive_bk
+    return backend.lower() in {b.lower() for b in names}
+
+
 class TetherRenderer:
     """Draws frames; holds the matplotlib objects (not pickled by the environment)."""
 
@@ -61,10 +74,8 @@ class TetherRenderer:
 
         if self.mode == "human":
             import matplotlib.pyplot as plt
-            from matplotlib import rcsetup
 
-            backend = matplotlib.get_backend()
-            self._interactive = backend.lower() in {b.lower() for b in rcsetup.interactive_bk}
+            self._interactive = _backend_is_interactive(matplotlib.get_backend())
             if self._interactive:
                 plt.ion()
                 self._fig = plt.figure(figsize=(FRAME_SIZE[0] / DPI, FRAME_SIZE[1] / DPI), dpi=DPI)

@@ -1,0 +1,357 @@
+"""Gymnasium environment TetherLibration-v0 (tether_env.env)."""
+from __future__ import annotations
+
+import math
+import pickle
+import warnings
+
+import gymnasium as gym
+import matplotlib
+import numpy as np
+import pytest
+
+matplotlib.use("Agg")
+
+import tether_env  # noqa: E402,F401  (registers the environment)
+from tether_env.env import (  # noqa: E402
+    COST_NAMES, ENV_ID, OBS_NAMES, TetherLibrationEnv, benchmark_env, episode_steps, equilibrium_tension,
+)
+from tether_env.params import TetherParams  # noqa: E402
+
+W = TetherParams().orbit_rate
+SHORT = 0.03  # rad of orbit: ~25 steps of 1 s
+QUIET = dict(theta_range_deg=0.0, phi_range_deg=0.0, rate_range=0.0)
+
+
+def _rollout(env, actions, seed=0):
+    out = [env.reset(seed=seed)]
+    for a in actions:
+        out.append(env.step(a))
+    return out
+
+
+def _same(a, b):
+    """Bit-identical comparison of nested obs / reward / info structures."""
+    if isinstance(a, dict):
+        return a.keys() == b.keys() and all(_same(a[k], b[k]) for k in a)
+    if isinstance(a, (tuple, list)):
+        return len(a) == len(b) and all(_same(x, y) for x, y in zip(a, b))
+    if isinstance(a, np.ndarray):
+        return a.dtype == b.dtype and a.shape == b.shape and a.tobytes() == b.tobytes()
+    return type(a) is type(b) and (a == b or (a != a and b != b))
+
+
+# --- registration and checkers -------------------------------------------------------------------
+def test_registration():
+    spec = gym.spec(ENV_ID)
+    assert spec.max_episode_steps == episode_steps() == math.ceil(20.0 / W)
+    env = gym.make(ENV_ID)
+    assert isinstance(env.unwrapped, TetherLibrationEnv)
+    assert env.action_space.shape == (4,) and env.action_space.dtype == np.float32
+    assert env.observation_space.shape == (len(OBS_NAMES),) and env.observation_space.dtype == np.float32
+    env.close()
+
+
+@pytest.mark.parametrize("model", ["flexible", "rigid"])
+@pytest.mark.parametrize("scenario", ["stationkeeping", "deployment", "retrieval"])
+def test_checkers(model, scenario):
+    from gymnasium.utils.env_checker import check_env as gym_check
+    from stable_baselines3.common.env_checker import check_env as sb3_check
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        env = gym.make(ENV_ID, model=model, scenario=scenario, duration=SHORT, render_mode="rgb_array").unwrapped
+        gym_check(env, skip_render_check=False)
+        env.close()
+        env = TetherLibrationEnv(model=model, scenario=scenario, duration=SHORT)
+        sb3_check(env, warn=True)
+        env.close()
+
+
+def test_checker_through_make_and_subset_of_actuators():
+    from gymnasium.utils.env_checker import check_env as gym_check
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        for acts in (("current",), ("tension",), ("offset",), ("current", "offset")):
+            env = gym.make(ENV_ID, actuators=acts, duration=SHORT)
+            assert env.action_space.shape == ({"offset": 2}.get(acts[-1], 1) + len(acts) - 1,)
+            gym_check(env.unwrapped)
+            env.close()
+
+
+# --- determinism and pickling ----------------------------------------------------------------------
+@pytest.mark.parametrize("model", ["flexible", "rigid"])
+def test_determinism_and_pickle(model):
+    kw = dict(model=model, duration=0.1, obs_noise_scale=0.01)
+    rng = np.random.default_rng(1)
+    actions = rng.uniform(-1.2, 1.2, size=(40, 4)).astype(np.float32)
+    a = _rollout(TetherLibrationEnv(**kw), actions)
+    b = _rollout(TetherLibrationEnv(**kw), actions)
+    assert _same(a, b)
+    # pickle round-trip in the middle of an episode continues identically
+    env = TetherLibrationEnv(**kw)
+    env.reset(seed=0)
+    for k in range(20):
+        env.step(actions[k])
+    clone = pickle.loads(pickle.dumps(env))
+    rest_a = [env.step(x) for x in actions[20:]]
+    rest_b = [clone.step(x) for x in actions[20:]]
+    assert _same(rest_a, rest_b)
+    assert _same(rest_a, a[21:])
+    # a different seed gives a different start
+    c = TetherLibrationEnv(**kw).reset(seed=2)
+    assert not _same(a[0], c)
+
+
+# --- reward, info, observation ---------------------------------------------------------------------
+def test_reward_is_weighted_sum_of_terms():
+    weights = dict(theta_cost_weight=0.7, phi_cost_weight=1.3, current_cost_weight=0.2, length_cost_weight=3.0,
+                   deflection_cost_weight=0.5)
+    env = TetherLibrationEnv(duration=0.05, **weights)
+    env.reset(seed=3)
+    w = [weights[f"{n}_cost_weight"] for n in COST_NAMES]
+    rng = np.random.default_rng(0)
+    for _ in range(30):
+        obs, reward, term, trunc, info = env.step(rng.uniform(-1, 1, 4).astype(np.float32))
+        assert type(reward) is float and type(term) is bool and type(trunc) is bool
+        terms = [info[f"cost_{n}"] for n in COST_NAMES]
+        assert reward == -(w[0] * terms[0] + w[1] * terms[1] + w[2] * terms[2] + w[3] * terms[3] + w[4] * terms[4])
+        dtau = W * env.control_dt
+        assert info["cost_theta"] == pytest.approx(0.5 * info["theta"] ** 2 * dtau, rel=1e-12)
+        assert info["cost_phi"] == pytest.approx(0.5 * info["phi"] ** 2 * dtau, rel=1e-12)
+        assert info["cost_current"] == pytest.approx(0.5 * (info["current"] / 1.75) ** 2 * dtau, rel=1e-12)
+        assert info["cost_length"] == pytest.approx(0.5 * ((info["length"] - 20000.0) / 20000.0) ** 2 * dtau,
+                                                    rel=1e-12, abs=1e-300)
+        d = info["deflection"] / 1000.0
+        assert info["cost_deflection"] == pytest.approx(0.5 * (d[0] ** 2 + d[1] ** 2) * dtau, rel=1e-12, abs=1e-300)
+        if term or trunc:
+            break
+
+
+def test_info_and_observation_contents():
+    env = TetherLibrationEnv(**QUIET)
+    obs, info = env.reset(seed=0, options={"initial": {"theta_deg": 3.0, "phi_deg": -4.0, "phi_rate": 1e-5}})
+    for key in ("time_s", "theta", "phi", "theta_rate", "phi_rate", "length", "length_rate", "current", "tension",
+                "offset", "deflection", "energy"):
+        assert key in info
+    assert info["theta"] == pytest.approx(math.radians(3.0), abs=1e-6)
+    assert info["phi"] == pytest.approx(math.radians(-4.0), abs=1e-6)
+    assert info["phi_rate"] == pytest.approx(1e-5, rel=1e-3)
+    assert info["length"] == pytest.approx(20000.0)
+    o = dict(zip(OBS_NAMES, obs.tolist()))
+    assert o["theta"] == pytest.approx(math.radians(3.0) / 0.2, rel=1e-5)
+    assert o["phi"] == pytest.approx(math.radians(-4.0) / 0.2, rel=1e-5)
+    assert o["length"] == pytest.approx(1.0) and o["target_length"] == 1.0
+    assert o["tension"] == pytest.approx(info["tension"] / equilibrium_tension(20000.0, env.tether), rel=1e-5)
+    assert o["cos_phase"] == 1.0 and o["sin_phase"] == 0.0
+    b = np.array([o["field_x"], o["field_y"], o["field_z"]])
+    assert np.allclose(b, [0.0, math.sin(math.radians(51.2)), math.cos(math.radians(51.2))], atol=1e-6)
+    # action mapping: current, tension, attachment velocity
+    obs, r, term, trunc, info = env.step(np.array([0.5, 0.0, 0.2, -0.4], dtype=np.float32))
+    assert info["current"] == pytest.approx(0.5 * 1.75)
+    assert env._ctrl[1] == pytest.approx(equilibrium_tension(20000.0, env.tether))
+    assert np.allclose(env._ctrl[2:], [1.0, -2.0])
+    assert np.allclose(info["offset"], [1.0, -2.0], atol=1e-9)  # 1 s at (1, -2) m/s
+    # out-of-range actions are clipped
+    e1, e2 = TetherLibrationEnv(), TetherLibrationEnv()
+    e1.reset(seed=0)
+    e2.reset(seed=0)
+    assert _same(e1.step(np.array([5, -3, 2, -9], np.float32)), e2.step(np.array([1, -1, 1, -1], np.float32)))
+    # scenario targets
+    assert TetherLibrationEnv(scenario="retrieval").reset(seed=0)[1]["target_length"] == pytest.approx(400.0)
+    info = TetherLibrationEnv(scenario="deployment", **QUIET).reset(seed=0)[1]
+    assert info["length"] == pytest.approx(400.0) and info["phi"] == pytest.approx(math.radians(30.0), abs=1e-6)
+    assert info["length_rate"] == pytest.approx(15.0)
+
+
+def test_disabled_actuators_are_passive():
+    env = TetherLibrationEnv(actuators=("current",), **QUIET)
+    env.reset(seed=0)
+    for _ in range(5):
+        _, _, _, _, info = env.step(np.array([1.0], np.float32))
+    assert info["current"] == pytest.approx(1.75)
+    assert np.all(info["offset"] == 0.0)
+    assert info["length"] == pytest.approx(20000.0, abs=1e-9)  # reel locked
+    assert info["length_rate"] == 0.0
+
+
+# --- episode end --------------------------------------------------------------------------------------
+def test_truncation_at_duration():
+    env = TetherLibrationEnv(duration=0.01, control_dt=2.0)
+    n = episode_steps(0.01, 2.0)
+    assert env.max_steps == n == math.ceil(0.01 / (2.0 * W))
+    env.reset(seed=0)
+    for k in range(n):
+        _, _, term, trunc, _ = env.step(np.zeros(4, np.float32))
+        assert not term
+        assert trunc == (k == n - 1)
+    with pytest.raises(RuntimeError):
+        env.step(np.zeros(4, np.float32))
+
+
+def test_termination_reasons():
+    # deflection beyond the limit
+    env = TetherLibrationEnv(max_deflection=1e-3)
+    env.reset(seed=0)
+    _, _, term, _, info = env.step(np.array([1.0, 0.0, 1.0, 1.0], np.float32))
+    assert term and "deflection" in info["termination_reason"]
+    # persistent slack: zero tension commanded (rigid: the measured tension is the commanded one)
+    env = TetherLibrationEnv(model="rigid", actuators=("tension",), max_slack_s=5.0, control_dt=1.0)
+    env.reset(seed=0)
+    for k in range(6):
+        _, _, term, _, info = env.step(np.array([-1.0], np.float32))
+        assert term == (k == 5)
+    assert "slack" in info["termination_reason"]
+    # tumbling (the simulator's reason)
+    for model in ("rigid", "flexible"):
+        env = TetherLibrationEnv(model=model, actuators=("current",), control_dt=20.0)
+        env.reset(seed=0, options={"initial": {"theta_deg": 80.0, "theta_rate": 0.01}})
+        for _ in range(50):
+            _, _, term, trunc, info = env.step(np.zeros(1, np.float32))
+            if term:
+                break
+        assert term and "tumbling" in info["termination_reason"], model
+
+
+# --- rendering -------------------------------------------------------------------------------------------
+@pytest.mark.parametrize("model", ["flexible", "rigid"])
+def test_render_modes(model):
+    env = TetherLibrationEnv(model=model, render_mode="rgb_array")
+    env.reset(seed=0)
+    env.step(np.array([1.0, 0.0, 1.0, -1.0], np.float32))
+    frame = env.render()
+    assert isinstance(frame, np.ndarray) and frame.dtype == np.uint8 and frame.ndim == 3 and frame.shape[2] == 3
+    assert frame.shape[0] >= 100 and frame.shape[1] >= 100 and frame.std() > 0
+    env.close()
+    env = TetherLibrationEnv(model=model, render_mode="human")  # headless: draws off-screen, returns None
+    env.reset(seed=0)
+    env.step(env.action_space.sample())
+    assert env.render() is None
+    env.close()
+    assert TetherLibrationEnv.metadata["render_fps"] > 0
+    with pytest.warns(UserWarning):
+        TetherLibrationEnv().render()
+
+
+# --- invalid input ----------------------------------------------------------------------------------
+def test_unknown_kwarg_is_type_error():
+    with pytest.raises(TypeError):
+        TetherLibrationEnv(not_a_kwarg=1)
+    with pytest.raises(TypeError):
+        gym.make(ENV_ID, controldt=1.0)
+
+
+BAD_VALUES = [
+    ("model", "elastic", "flexible"), ("scenario", "docking", "stationkeeping"), ("dipole", "quadrupole", "nontilted"),
+    ("inclination_deg", 200.0, "[0, 180]"), ("inclination_deg", float("nan"), "[0, 180]"),
+    ("inclination_deg", "abc", "[0, 180]"), ("n_elements", 1, "[2, 400]"), ("n_elements", 4.5, "[2, 400]"),
+    ("n_elements", True, "[2, 400]"), ("control_dt", 0.0, "[0.05, 600]"), ("control_dt", 1000.0, "[0.05, 600]"),
+    ("duration", 0.0, "(0, 1000]"), ("duration", -1.0, "(0, 1000]"), ("actuators", (), "subset"),
+    ("actuators", ("thrusters",), "subset"), ("actuators", ("current", "current"), "subset"),
+    ("actuators", 3, "subset"), ("theta_cost_weight", -1.0, "[0, 1e+06]"), ("phi_cost_weight", math.inf, "[0, 1e+06]"),
+    ("current_cost_weight", -0.1, "[0, 1e+06]"), ("length_cost_weight", None, "[0, 1e+06]"),
+    ("deflection_cost_weight", -2.0, "[0, 1e+06]"), ("theta_range_deg", 50.0, "[0, 45]"),
+    ("phi_range_deg", -1.0, "[0, 45]"), ("rate_range", 1.0, "[0, 0.01]"), ("length_range_m", -5.0, "[0, 5000]"),
+    ("obs_noise_scale", -0.1, "[0, 10]"), ("attachment_speed", 0.0, "(0, 10]"), ("attachment_speed", 11.0, "(0, 10]"),
+    ("max_deflection", 0.0, "(0, 100000]"), ("max_slack_s", -1.0, "[0, 100000]"), ("render_mode", "ascii", "rgb_array"),
+    ("render_exaggeration", 0.0, "(0, 10000]"),
+]
+
+
+@pytest.mark.parametrize("name,value,expected", BAD_VALUES)
+def test_bad_values_are_value_errors(name, value, expected):
+    with pytest.raises(ValueError, match=name) as err:
+        TetherLibrationEnv(**{name: value})
+    assert expected in str(err.value)
+
+
+def test_bad_actions_and_options():
+    env = TetherLibrationEnv()
+    twin = TetherLibrationEnv()
+    env.reset(seed=0)
+    twin.reset(seed=0)
+    env.step(np.full(4, 0.3, np.float32))
+    twin.step(np.full(4, 0.3, np.float32))
+    before = (env.sim.pos.copy(), env.sim.vel.copy(), env._meas.copy(), env._steps)
+    for bad in (np.array([np.nan, 0, 0, 0], np.float32), np.array([0, np.inf, 0, 0]), [0.0, 0.0, -np.inf, 0.0]):
+        with pytest.raises(ValueError, match="finite"):
+            env.step(bad)
+    with pytest.raises(ValueError, match="shape"):
+        env.step(np.zeros(3, np.float32))
+    after = (env.sim.pos, env.sim.vel, env._meas, env._steps)
+    assert all(np.array_equal(x, y) for x, y in zip(before[:3], after[:3])) and before[3] == after[3]
+    a = np.full(4, -0.2, np.float32)
+    assert _same(env.step(a), twin.step(a))  # the state was left untouched
+    rigid = TetherLibrationEnv(model="rigid")
+    rigid.reset(seed=0)
+    with pytest.raises(ValueError, match="finite"):
+        rigid.step(np.array([0, 0, np.nan, 0], np.float32))
+    # reset options
+    for opts in ({"bogus": 1}, {"initial": {"theta": 1.0}}, {"initial": {"theta_deg": 120.0}},
+                 {"initial": {"length_m": -1.0}}, {"initial": {"phi_deg": float("nan")}}, {"initial": 3}):
+        with pytest.raises(ValueError):
+            env.reset(seed=0, options=opts)
+    with pytest.raises(RuntimeError):
+        TetherLibrationEnv(model="rigid").step(np.zeros(4, np.float32))
+
+
+# --- physics through the environment -------------------------------------------------------------
+def _zero_crossing_period(t, x):
+    """Mean period from linearly interpolated zero crossings (two per period)."""
+    s = np.sign(x)
+    idx = np.nonzero(s[:-1] * s[1:] < 0)[0]
+    tc = t[idx] - x[idx] * (t[idx + 1] - t[idx]) / (x[idx + 1] - x[idx])
+    assert len(tc) >= 4
+    return 2.0 * np.mean(np.diff(tc))
+
+
+@pytest.mark.parametrize("model", ["rigid", "flexible"])
+def test_small_librations_at_analytic_periods(model):
+    """Only the current enabled, zero action: in-plane 2 pi/(sqrt(3) w), out-of-plane 2 pi/(2 w)."""
+    env = TetherLibrationEnv(model=model, actuators=("current",), control_dt=20.0, duration=11.0, **QUIET)
+    env.reset(seed=0, options={"initial": {"theta_deg": 1.0, "phi_deg": 1.0}})
+    t, th, ph = [], [], []
+    while True:
+        _, _, term, trunc, info = env.step(np.zeros(1, np.float32))
+        assert not term
+        t.append(info["time_s"])
+        th.append(info["theta"])
+        ph.append(info["phi"])
+        if trunc:
+            break
+    t, th, ph = map(np.asarray, (t, th, ph))
+    assert _zero_crossing_period(t, th) == pytest.approx(2 * math.pi / (math.sqrt(3) * W), rel=0.03)
+    assert _zero_crossing_period(t, ph) == pytest.approx(2 * math.pi / (2 * W), rel=0.03)
+    assert 2 * math.pi / (math.sqrt(3) * W) == pytest.approx(3081, abs=1)
+
+
+# --- vectorized use -------------------------------------------------------------------------------
+def test_async_vector_env():
+    venv = gym.vector.AsyncVectorEnv([lambda: gym.make("tether_env:" + ENV_ID, duration=SHORT) for _ in range(2)], context="spawn")
+    obs, infos = venv.reset(seed=[0, 1])
+    assert obs.shape == (2, len(OBS_NAMES))
+    for _ in range(3):
+        obs, rew, term, trunc, infos = venv.step(venv.action_space.sample())
+        assert rew.shape == (2,)
+    venv.close()
+
+
+def test_sb3_subproc_vec_env():
+    from stable_baselines3.common.vec_env import SubprocVecEnv
+
+    venv = SubprocVecEnv([lambda: gym.make(ENV_ID, duration=SHORT) for _ in range(2)], start_method="fork")
+    venv.seed(0)
+    obs = venv.reset()
+    assert obs.shape == (2, len(OBS_NAMES))
+    for _ in range(3):
+        obs, rew, done, infos = venv.step(np.zeros((2, 4), np.float32))
+    venv.close()
+
+
+def test_benchmark_env_runs():
+    out = benchmark_env(n_steps=300)
+    for key in ("steps_per_s", "us_per_step", "kernel_us_per_step", "physics_us_per_step", "overhead_share",
+                "steps_per_s_gym_make"):
+        assert out[key] > 0
+    assert 0.0 < out["overhead_share"] < 1.0
