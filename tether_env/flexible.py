@@ -26,14 +26,13 @@ whole tether mass ``rho sum h_j`` and the resultant Lorentz force is exactly
 Deployment and retrieval (variable number of elements, Section II.B)
 -------------------------------------------------------------------
 A constant total of ``N`` elements of natural length ``h = L_f/N`` including those inside the
-deployer. Only the deployer element (element 1) changes length. The deployer is a tension
-servo: with a commanded tension ``T_c`` the reel rate is::
-
-    dh_1/dt = clip((h_target - h_1)/tau, -v_max, +v_max),   h_target = |d_1| / (1 + T_c/EA)
-
-so the tension at the deployer relaxes to ``T_c`` with time constant ``tau`` (``h_target`` is the
-natural length at which element 1 would carry ``T_c``). A locked reel keeps ``h_1`` fixed. The
-total natural length never exceeds ``L_f``. Material reeled out or in exerts on node 1 the
+deployer. Only the deployer element (element 1) changes length. The deployer is an ideal tension
+servo with a reel-speed limit ``v_max``: with a commanded tension ``T_c``, after every step it
+sets the natural length of element 1 to ``h_1 = |d_1| / (1 + T_c/EA)``, at which Hooke's law gives
+``T_c``, as long as that needs no more than ``v_max dt`` of reel travel (beyond, the reel runs at
+``+-v_max``). So every force evaluation sees the commanded tension at the deployer. This is the input the
+rigid model takes (the tension ``u`` of Eq. 3). A locked reel keeps ``h_1`` fixed. The total
+natural length never exceeds ``L_f``. Material reeled out or in exerts on node 1 the
 momentum-flux force ``-(rho/2) (dh_1/dt)^2 e_1`` of the rigid model's ``-Gamma_2 lambda'^2/lambda``
 term (Eq. 3), so that the two models agree for a stiff tether.
 
@@ -348,12 +347,17 @@ def _attachment_work(ex, ey, ez, h1, dy, dz, ea):
 
 
 @njit(cache=True)
-def _reel(pos, vel, natural, n, dt, tension_cmd, decay, kp, aux):
-    """Exact flow of the deployer's tension servo for ``dt`` at frozen node states.
+def _reel(pos, vel, natural, n, dt, tension_cmd, kp, aux):
+    """The deployer after a step: an ideal tension servo with a reel-speed limit.
 
-    ``dh_1/dt = (h_target - h_1)/tau`` (exponential approach, ``decay = exp(-dt/tau)``), limited to
-    the reel speed, the full length and a shortest last element. Adds ``dh * dJ/dh_1`` to the reel
-    work and returns ``dh`` [m].
+    The natural length of element 1 becomes ``h_target = |d_1| / (1 + T_c/EA)``, the length at
+    which Hooke's law gives the commanded tension ``T_c``, provided that needs no more than
+    ``v_max dt`` of reel travel (otherwise the reel runs at ``+-v_max``). The total natural length
+    never exceeds ``L_f`` and the last element never gets shorter than ``h**/4``. Applied to the
+    positions just before each force evaluation, so every kick sees element 1 at ``T_c``.
+
+    Adds the exact change of ``J`` with ``h_1`` at frozen states (node 1's mass grows by
+    ``rho dh``; element 1's elastic energy changes) to the reel work. Returns ``dh`` [m].
     """
     ea = kp.ea
     ex = pos[1, 0] - pos[0, 0]
@@ -361,14 +365,12 @@ def _reel(pos, vel, natural, n, dt, tension_cmd, decay, kp, aux):
     ez = pos[1, 2] - pos[0, 2]
     d1 = math.sqrt(ex * ex + ey * ey + ez * ez)
     h1 = natural[1]
-    gap = d1 / (1.0 + tension_cmd / ea) - h1
-    vmax = kp.reel_speed_limit
-    if abs(gap) > vmax * kp.reel_time_constant:
-        dh = min(vmax * dt, abs(gap))
-        if gap < 0.0:
-            dh = -dh
-    else:
-        dh = gap * (1.0 - decay)
+    dh = d1 / (1.0 + tension_cmd / ea) - h1
+    travel = kp.reel_speed_limit * dt
+    if dh > travel:
+        dh = travel
+    elif dh < -travel:
+        dh = -travel
     deployed = 0.0
     for j in range(1, n + 1):
         deployed += natural[j]
@@ -378,16 +380,19 @@ def _reel(pos, vel, natural, n, dt, tension_cmd, decay, kp, aux):
     if h1 + dh < h_min:
         dh = h_min - h1
     if dh != 0.0:
-        # dJ/dh_1 at frozen positions and velocities: node 1's mass grows by rho dh,
-        # the elastic energy of element 1 changes by -T (1 + eps/2) dh.
+        # Work of the deployer: paying out dh at the strain it leaves element 1 with costs
+        # dJ/dh_1 = rho (v1^2/2 + potential) - T (1 + eps/2) (node 1's mass grows by rho dh; the
+        # brake absorbs T dh). Not the frozen-state difference of the elastic energy: the drift
+        # over-stretches element 1 by about dh in every step, and that is a splitting artefact
+        # that the next kick undoes, not energy the reel takes.
         v2 = vel[1, 0] ** 2 + vel[1, 1] ** 2 + vel[1, 2] ** 2
         pot = -0.5 * kp.omega * kp.omega * (3.0 * pos[1, 0] ** 2 - pos[1, 2] ** 2)
-        eps = d1 / (h1 + 0.5 * dh) - 1.0
+        natural[1] = h1 + dh
+        eps = d1 / natural[1] - 1.0
         elastic = 0.0
         if eps > 0.0:
             elastic = -ea * eps * (1.0 + 0.5 * eps)
         aux[AUX_W_REEL] += dh * (kp.rho * (0.5 * v2 + pot) + elastic)
-        natural[1] = h1 + dh
     return dh
 
 
@@ -418,10 +423,10 @@ def advance_flexible(pos, vel, natural, n_arr, aux, n_steps, dt, current, tensio
                      att_vy, att_vz, kp, acc, mass, tension, lorentz, backup_pos, backup_vel, backup_nat):
     """Advance the continuum model by ``n_steps`` steps of ``dt`` under constant controls.
 
-    One step is the symmetric composition ``K(dt/2) D(dt/2) R(dt) D(dt/2) K(dt/2)`` of the kick
-    ``K`` (position-dependent forces), the drift ``D`` (exact drift + Coriolis flow, attachment
-    motion) and the reel ``R`` (exact servo flow), so it is second order; with the reel locked it
-    reduces to ``K D(dt) K`` with one force evaluation per step (first-same-as-last).
+    One step is ``K(dt/2) D(dt) R K(dt/2)``: the kick ``K`` (position-dependent forces), the
+    drift ``D`` (exact drift + Coriolis flow, attachment motion) and, with an active reel, the
+    servo ``R`` that sets ``h_1`` from the new positions (:func:`_reel`) before the forces are
+    evaluated; one force evaluation per step (first-same-as-last), second order.
 
     Args:
         pos, vel: node positions and velocities (N+2, 3) [m, m/s], row 0 the attachment point;
@@ -462,7 +467,6 @@ def advance_flexible(pos, vel, natural, n_arr, aux, n_steps, dt, current, tensio
     sw2 = math.sin(big_w * half)
     s_over2 = sw2 / big_w
     c_over2 = (1.0 - cw2) / big_w
-    decay = math.exp(-dt / kp.reel_time_constant)
     ea = kp.ea
     rho = kp.rho
     lim = kp.offset_limit
@@ -475,28 +479,21 @@ def advance_flexible(pos, vel, natural, n_arr, aux, n_steps, dt, current, tensio
     bx, by, bz = field_at_time(t, kp)
     compute_accelerations(pos, natural, n, current, bx, by, bz, reel_rate, kp, acc, mass, tension, lorentz)
     p_lor_old = _lorentz_power(lorentz, vel, n)
-    p_flux_old = _flux_power(pos, vel, reel_rate, rho)
+    p_reel_old = _flux_power(pos, vel, reel_rate, rho)
     status = STATUS_OK
     for step in range(n_steps):
         _kick(vel, acc, n, half)
-        if reel_locked:
-            x1 = pos[1, 0]
-            y1 = pos[1, 1] - pos[0, 1]
-            z1 = pos[1, 2] - pos[0, 2]
-            _drift(pos, vel, n, dt, cw, sw, s_over, c_over)
-            dy, dz = _move_attachment(pos, vel, att_vy, att_vz, dt, lim)
-            # time-centred attachment work: element 1 at mid-step
-            aux[AUX_W_ATTACH] += _attachment_work(
-                0.5 * (pos[1, 0] + x1) - pos[0, 0], 0.5 * (pos[1, 1] - pos[0, 1] + y1),
-                0.5 * (pos[1, 2] - pos[0, 2] + z1), natural[1], dy, dz, ea)
-        else:
-            # first half: drift, then the work of the half move at its end point ...
-            _drift(pos, vel, n, half, cw2, sw2, s_over2, c_over2)
-            dy, dz = _move_attachment(pos, vel, att_vy, att_vz, half, lim)
-            aux[AUX_W_ATTACH] += _attachment_work(pos[1, 0] - pos[0, 0], pos[1, 1] - pos[0, 1], pos[1, 2] - pos[0, 2],
-                                                  natural[1], dy, dz, ea)
-            dh = _reel(pos, vel, natural, n, dt, tension_cmd, decay, kp, aux)
-            reel_rate = dh / dt
+        x1 = pos[1, 0]
+        y1 = pos[1, 1] - pos[0, 1]
+        z1 = pos[1, 2] - pos[0, 2]
+        _drift(pos, vel, n, dt, cw, sw, s_over, c_over)
+        dy, dz = _move_attachment(pos, vel, att_vy, att_vz, dt, lim)
+        # time-centred attachment work: element 1 at mid-step
+        aux[AUX_W_ATTACH] += _attachment_work(
+            0.5 * (pos[1, 0] + x1) - pos[0, 0], 0.5 * (pos[1, 1] - pos[0, 1] + y1),
+            0.5 * (pos[1, 2] - pos[0, 2] + z1), natural[1], dy, dz, ea)
+        if not reel_locked:
+            reel_rate = _reel(pos, vel, natural, n, dt, tension_cmd, kp, aux) / dt
             # element management (rare): insertion / removal, with the jump of J recorded
             if natural[1] > kp.insert_length and n < n_total:
                 j_before = jacobi_integral(pos, vel, natural, n, kp, mass)
@@ -508,13 +505,6 @@ def advance_flexible(pos, vel, natural, n_arr, aux, n_steps, dt, current, tensio
                 n = _remove_element(pos, vel, natural, n, kp, mass)
                 aux[AUX_W_EVENTS] += jacobi_integral(pos, vel, natural, n, kp, mass) - j_before
                 aux[AUX_N_EVENTS] += 1.0
-            # ... second half: the work at its start point (together a midpoint rule)
-            ex = pos[1, 0] - pos[0, 0]
-            ey = pos[1, 1] - pos[0, 1]
-            ez = pos[1, 2] - pos[0, 2]
-            dy, dz = _move_attachment(pos, vel, att_vy, att_vz, half, lim)
-            aux[AUX_W_ATTACH] += _attachment_work(ex, ey, ez, natural[1], dy, dz, ea)
-            _drift(pos, vel, n, half, cw2, sw2, s_over2, c_over2)
         t += dt
         bx, by, bz = field_at_time(t, kp)
         total = compute_accelerations(pos, natural, n, current, bx, by, bz, reel_rate, kp, acc, mass, tension, lorentz)
@@ -522,9 +512,9 @@ def advance_flexible(pos, vel, natural, n_arr, aux, n_steps, dt, current, tensio
         p_lor = _lorentz_power(lorentz, vel, n)
         aux[AUX_W_LORENTZ] += half * (p_lor + p_lor_old)
         p_lor_old = p_lor
-        p_flux = _flux_power(pos, vel, reel_rate, rho)
-        aux[AUX_W_REEL] += half * (p_flux + p_flux_old)
-        p_flux_old = p_flux
+        p_reel = _flux_power(pos, vel, reel_rate, rho)
+        aux[AUX_W_REEL] += half * (p_reel + p_reel_old)
+        p_reel_old = p_reel
         # failure checks: non-finite state, tumbling chord
         cx = pos[n, 0] - pos[0, 0]
         cy = pos[n, 1] - pos[0, 1]

@@ -62,7 +62,6 @@ class TetherParams:
         attachment_speed_limit: bound on each attachment-velocity component [m/s].
         tension_limit: largest tension the deployer can command [N].
         reel_speed_limit: largest pay-out / reel-in speed of the deployer [m/s].
-        reel_time_constant: time constant of the deployer's tension servo [s] (see ``flexible``).
     """
 
     full_length: float = 20_000.0
@@ -84,7 +83,6 @@ class TetherParams:
     attachment_speed_limit: float = 10.0
     tension_limit: float = 200.0
     reel_speed_limit: float = 50.0
-    reel_time_constant: float = 1.0
 
     def __post_init__(self):
         _check_range("full_length", self.full_length, 100.0, 1.0e6)
@@ -107,7 +105,6 @@ class TetherParams:
         _check_range("attachment_speed_limit", self.attachment_speed_limit, 0.0, 1000.0)
         _check_range("tension_limit", self.tension_limit, 0.0, 1.0e6)
         _check_range("reel_speed_limit", self.reel_speed_limit, 0.0, 1000.0)
-        _check_range("reel_time_constant", self.reel_time_constant, 1.0e-3, 1000.0)
 
     # Derived quantities -------------------------------------------------------------------
     @property
@@ -243,7 +240,6 @@ class KernelParams(NamedTuple):
     attachment_speed_limit: float  # [m/s]
     tension_limit: float  # [N]
     reel_speed_limit: float  # [m/s]
-    reel_time_constant: float  # [s]
     cos_tumble: float  # cosine of the tumble angle
 
 
@@ -274,7 +270,6 @@ def kernel_params(tether: TetherParams, numerics: NumericsParams | None = None) 
         attachment_speed_limit=tether.attachment_speed_limit,
         tension_limit=tether.tension_limit,
         reel_speed_limit=tether.reel_speed_limit,
-        reel_time_constant=tether.reel_time_constant,
         cos_tumble=math.cos(math.radians(numerics.tumble_angle_deg)),
     )
 

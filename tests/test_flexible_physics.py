@@ -1,0 +1,297 @@
+"""Physics of the flexible continuum model against independent facts.
+
+Each test compares the simulator with an analytic result (physics notes, section 2), a
+conservation law, the rigid-rod model, or a convergence study.
+"""
+import math
+
+import numpy as np
+import pytest
+
+from tether_env import InitialConditions, NumericsParams, TetherParams
+from tether_env.flexible import AUX_W_EVENTS, FlexibleSimulator
+from tether_env.rigid import RigidSimulator
+
+TETHER = TetherParams()
+W = TETHER.orbit_rate
+ORBIT = TETHER.orbit_period
+RHO, M2, L, EA = TETHER.linear_density, TETHER.subsatellite_mass, TETHER.full_length, TETHER.axial_stiffness
+MT = RHO * L
+
+
+def equilibrium_tension(length):
+    """Notes 2.4: T(0) = 3 w^2 l (m2 + rho l / 2)."""
+    return 3.0 * W * W * length * (M2 + RHO * length / 2.0)
+
+
+def crossing_period(t, x):
+    """Mean period from linearly interpolated zero crossings."""
+    x = x - x.mean()
+    i = np.where(np.diff(np.sign(x)) != 0)[0]
+    tc = t[i] - x[i] * (t[i + 1] - t[i]) / (x[i + 1] - x[i])
+    return 2.0 * np.mean(np.diff(tc))
+
+
+def spectral_peak(x, dt, low=0.0):
+    """Angular frequency of the largest spectral peak above ``low`` (zero-padded FFT) [rad/s]."""
+    x = (x - x.mean()) * np.hanning(len(x))
+    n = 16 * len(x)
+    f = np.fft.rfftfreq(n, dt) * 2.0 * np.pi
+    s = np.abs(np.fft.rfft(x, n=n))
+    s[f < low] = 0.0
+    return f[np.argmax(s)]
+
+
+@pytest.fixture(scope="module")
+def free_libration():
+    """Two orbits of 1 deg in- and out-of-plane libration, fixed length, no current."""
+    sim = FlexibleSimulator(initial=InitialConditions.from_degrees(theta_deg=1.0, phi_deg=1.0))
+    return sim.run(2.5 * ORBIT, control_dt=5.0)
+
+
+def test_small_libration_periods(free_libration):
+    h = free_libration
+    in_plane = crossing_period(h["time_s"], h["theta"])
+    out_of_plane = crossing_period(h["time_s"], h["phi"])
+    assert in_plane == pytest.approx(2 * math.pi / (math.sqrt(3) * W), rel=0.03)  # 3081 s
+    assert out_of_plane == pytest.approx(2 * math.pi / (2 * W), rel=0.03)  # 2668 s
+    assert in_plane == pytest.approx(3081.0, rel=0.03) and out_of_plane == pytest.approx(2668.0, rel=0.03)
+
+
+def test_jacobi_integral_conserved(free_libration):
+    """Notes 2.3: attachment fixed, no reeling, no current: J conserved (drift < 1e-5 rel.)."""
+    e = free_libration["energy"]
+    assert np.ptp(e) / abs(e[0]) < 1e-5
+    # a sharper statement: relative to the libration energy J - J_equilibrium as well
+    j_eq = -1.5 * W * W * (M2 * L**2 + MT * L**2 / 3.0)
+    assert np.ptp(e) / abs(e[0] - j_eq) < 1e-3
+
+
+def test_energy_budget_closes_with_current_and_attachment_motion():
+    """dJ/dt = int I (r' x B) . r_t ds - T(0) . s0_t (notes 2.3), integrated over 1000 s."""
+    rng = np.random.default_rng(7)
+    sim = FlexibleSimulator(initial=InitialConditions.from_degrees(theta_deg=5.0, phi_deg=5.0))
+    for _ in range(500):
+        sim.advance(2.0, current=rng.uniform(-1.75, 1.75), attachment_velocity=rng.uniform(-1.0, 1.0, 2))
+    b = sim.energy_budget()
+    scale = abs(b["lorentz"]) + abs(b["attachment"])
+    assert abs(b["lorentz"]) > 1.0 and abs(b["attachment"]) > 1.0  # both inputs did work
+    assert abs(b["residual"]) < 1e-3 * scale
+
+
+def test_energy_budget_closes_while_reeling():
+    """Reel work (pay-out against tension, mass flux) closes the budget too, events included."""
+    sim = FlexibleSimulator(initial=InitialConditions.from_degrees(theta_deg=2.0, phi_deg=2.0, length_ratio=0.5))
+    for _ in range(100):
+        sim.advance(5.0, current=0.5, tension=0.6 * equilibrium_tension(sim.measure().length))
+    for _ in range(100):
+        sim.advance(5.0, current=-0.5, tension=1.4 * equilibrium_tension(sim.measure().length))
+    b = sim.energy_budget()
+    assert b["n_events"] >= 2
+    assert abs(b["residual"]) < 1e-3 * (abs(b["reel"]) + abs(b["lorentz"]))
+
+
+def test_equilibrium_tension_and_axial_mode():
+    """Notes 2.4 and 2.6: start unstretched on the vertical and let it ring.
+
+    The time-averaged deployer tension is the static 17.47 N, the mean stretch about 8.7 m,
+    and the tension oscillates at sqrt(EA/(L (m2 + mt/3)) + 3 w^2) = 0.098 rad/s.
+    """
+    sim = FlexibleSimulator(initial=InitialConditions())
+    pos = sim.node_positions()
+    pos[:, 0] = np.cumsum(sim.natural[: sim.n_deployed + 1])  # natural lengths: no stretch
+    pos[:, 1:] = 0.0
+    sim.set_nodes(pos, np.zeros_like(pos))
+    h = sim.run(4000.0, control_dt=1.0)
+    settled = slice(200, None)
+    assert equilibrium_tension(L) == pytest.approx(17.47, rel=2e-3)
+    assert h["tension"][settled].mean() == pytest.approx(17.47, rel=0.02)
+    assert (h["chord_length"][settled] - L).mean() == pytest.approx(8.7, rel=0.1)
+    axial = math.sqrt(EA / (L * (M2 + MT / 3.0)) + 3.0 * W * W)
+    assert axial == pytest.approx(0.098, rel=0.01)
+    assert spectral_peak(h["tension"][settled], 1.0, low=0.02) == pytest.approx(axial, rel=0.05)
+
+
+@pytest.mark.parametrize("component", [1, 2], ids=["in-plane", "out-of-plane"])
+def test_first_transverse_mode(component):
+    """Notes 2.5: a half-sine transverse shape rings at the first string mode, 0.0210 rad/s."""
+    sim = FlexibleSimulator(initial=InitialConditions())
+    pos = sim.node_positions()
+    s = np.concatenate([[0.0], np.cumsum(sim.natural[1: sim.n_deployed + 1])])
+    pos[:, component] += 50.0 * np.sin(np.pi * s / s[-1])
+    sim.set_nodes(pos, sim.node_velocities())
+    h = sim.run(6000.0, control_dt=2.0)
+    # independent value: kL tan(kL) = mt/m2 on its second root, omega = k c with c = sqrt(T/rho)
+    from scipy.optimize import brentq
+
+    kl = brentq(lambda x: x * math.tan(x) - MT / M2, math.pi + 1e-9, 1.5 * math.pi - 1e-6)
+    c = math.sqrt(0.5 * (equilibrium_tension(L) + 3 * W * W * M2 * L) / RHO)  # mean of T(0), T(L)
+    assert kl * c / L == pytest.approx(0.0210, rel=0.03)
+    peak = spectral_peak(h["deflection"][:, component - 1], 2.0, low=0.01)
+    assert peak == pytest.approx(kl * c / L, rel=0.05)
+
+
+def _history(sim, current=0.3, duration=ORBIT, samples=100):
+    out = []
+    for _ in range(samples):
+        sim.advance(duration / samples, current=current)
+        m = sim.measure()
+        out.append((m.theta, m.phi))
+    return np.array(out)
+
+
+def test_time_step_convergence_second_order():
+    """Halving dt shrinks the change of a one-orbit libration history by 4 (Strang splitting)."""
+    ic = InitialConditions.from_degrees(theta_deg=5.0, phi_deg=5.0)
+    base = 1.0 / 33.0
+    runs = [_history(FlexibleSimulator(numerics=NumericsParams(time_step=base / 2**k), initial=ic)) for k in range(3)]
+    e1 = np.abs(runs[0] - runs[1]).max()
+    e2 = np.abs(runs[1] - runs[2]).max()
+    assert e1 / e2 == pytest.approx(4.0, rel=0.15)
+
+
+def test_element_count_convergence_second_order():
+    """Doubling N shrinks the change of a one-orbit history by about 4 (central differences)."""
+    ic = InitialConditions.from_degrees(theta_deg=5.0, phi_deg=5.0)
+    runs = [_history(FlexibleSimulator(numerics=NumericsParams(n_elements=n, time_step=1 / 88), initial=ic))
+            for n in (15, 30, 60)]
+    e1 = np.abs(runs[0] - runs[1]).max()
+    e2 = np.abs(runs[1] - runs[2]).max()
+    assert 3.0 < e1 / e2 < 5.5
+
+
+@pytest.mark.parametrize("current", [0.0, 1.0])
+def test_stiff_flexible_follows_rigid(current):
+    """With EA x 100 the continuum's chord angles follow the rigid rod within 0.2 deg for an orbit."""
+    ic = InitialConditions.from_degrees(theta_deg=10.0, phi_deg=10.0)
+    flexible = _history(FlexibleSimulator(tether=TETHER.replace(axial_stiffness=100 * EA), initial=ic), current)
+    rigid = _history(RigidSimulator(initial=ic), current)
+    assert np.degrees(np.abs(flexible - rigid).max()) < 0.2
+
+
+def test_deployment_length_follows_rigid_model():
+    """Same tension history (a feedback law on the rigid model's state) applied to both models.
+
+    From 0.4 km at 15 m/s: the stiff flexible model's natural length follows the rigid model's
+    within 0.5 % over 3000 s (8 elements inserted and more), and the angles within 0.2 deg.
+    """
+    ic = InitialConditions.from_degrees(phi_deg=5.0, length_ratio=0.02, length_ratio_rate=15.0 / (L * W))
+    flexible = FlexibleSimulator(tether=TETHER.replace(axial_stiffness=100 * EA), initial=ic)
+    rigid = RigidSimulator(initial=ic)
+    rows = []
+    for _ in range(300):
+        m = rigid.measure()
+        tension = max(0.0, equilibrium_tension(m.length)
+                      * (1.0 + 2.4 * (m.length - 10_000.0) / L + 4.0 * m.length_rate / (L * W)))
+        flexible.advance(10.0, tension=tension)
+        rigid.advance(10.0, tension=tension)
+        mf, mr = flexible.measure(), rigid.measure()
+        rows.append((mf.length, mr.length, mf.theta - mr.theta, mf.phi - mr.phi, mf.tension - tension))
+    rows = np.array(rows)
+    assert rows[-1, 1] > 10_000.0 and flexible.n_deployed > 20
+    assert np.max(np.abs(rows[:, 0] - rows[:, 1]) / rows[:, 1]) < 5e-3
+    assert np.degrees(np.abs(rows[:, 2:4]).max()) < 0.2
+    assert np.abs(rows[:, 4]).max() < 1e-9  # the deployer holds the commanded tension
+
+
+def test_equatorial_orbit_keeps_phi_zero():
+    """Notes 2.9: i = 0, non-tilted dipole, phi = phi' = 0: phi stays 0 for any current."""
+    rng = np.random.default_rng(3)
+    sim = FlexibleSimulator(tether=TETHER.replace(inclination_deg=0.0),
+                            initial=InitialConditions.from_degrees(theta_deg=5.0))
+    thetas = []
+    for _ in range(300):
+        sim.advance(10.0, current=rng.choice([-1.75, 1.75]), attachment_velocity=(rng.uniform(-1, 1), 0.0))
+        m = sim.measure()
+        assert abs(m.phi) < 1e-12 and abs(m.phi_rate) < 1e-12
+        thetas.append(m.theta)
+    free = _history(FlexibleSimulator(tether=TETHER.replace(inclination_deg=0.0),
+                                      initial=InitialConditions.from_degrees(theta_deg=5.0)), 0.0, 3000.0, 300)
+    assert np.abs(np.array(thetas) - free[:, 0]).max() > 1e-3  # the current did act in plane
+
+
+def test_insertion_and_removal_conserve_mass_and_length_without_energy_kick():
+    """Deploy then retrieve: every event keeps the tether mass and natural length.
+
+    The jump of J at an event is bounded by moving the new node's mass rho h_1 through at most
+    h* in the gravity-gradient potential near the deployer, 1.5 w^2 rho h* (h*)^2 (about 0.6 J);
+    summed over all events it stays a small fraction of the reel work.
+    """
+    sim = FlexibleSimulator(initial=InitialConditions.from_degrees(theta_deg=2.0, length_ratio=0.3))
+    h_star = 1.5 * L / 45
+    bound = 1.5 * W * W * RHO * h_star**3
+    events = 0
+    steps_per_interval = int(round(5.0 / sim.dt))
+    for k in range(400):
+        tension = equilibrium_tension(sim.measure().length) * (0.7 if k < 200 else 1.3)
+        for _ in range(steps_per_interval):  # step by step, to look at each event alone
+            n_before = sim.n_deployed
+            length_before = sim.natural[1: n_before + 1].sum()
+            mass_before = sim.total_mass()
+            jump_before = sim.aux[AUX_W_EVENTS]
+            sim.advance(sim.dt, tension=tension)
+            if sim.n_deployed != n_before:
+                events += 1
+                assert abs(sim.aux[AUX_W_EVENTS] - jump_before) < bound
+                # natural length and mass change only by this step's reel travel
+                travel = sim.natural[1: sim.n_deployed + 1].sum() - length_before
+                assert abs(travel) <= TETHER.reel_speed_limit * sim.dt + 1e-9
+                assert sim.total_mass() - mass_before == pytest.approx(RHO * travel, abs=1e-12)
+        assert sim.total_mass() == pytest.approx(M2 + RHO * sim.measure().length, rel=1e-14)
+    assert events >= 10
+    b = sim.energy_budget()
+    assert abs(b["events"]) < 0.01 * abs(b["reel"])
+    assert abs(b["residual"]) < 1e-3 * abs(b["reel"])
+
+
+def test_divergence_stops_with_reason_and_no_nan():
+    """A step far above the stability limit blows up: the run stops, the state stays finite."""
+    sim = FlexibleSimulator(numerics=NumericsParams(time_step=0.5), initial=InitialConditions.from_degrees(theta_deg=5))
+    status = None
+    for _ in range(200):
+        status = sim.advance(10.0)
+        if not status.ok:
+            break
+    assert not status.ok and status.reason and status.time_s > 0.0
+    m = sim.measure()
+    assert all(np.all(np.isfinite(np.atleast_1d(v))) for v in m.as_dict().values())
+    with pytest.raises(RuntimeError, match="stopped"):
+        sim.advance(1.0)
+
+
+def test_tumbling_stops_with_reason():
+    sim = FlexibleSimulator(initial=InitialConditions.from_degrees(theta_deg=60.0, theta_rate=2.0))
+    status = sim.advance(3000.0)
+    assert not status.ok and "tumbling" in status.reason
+
+
+@pytest.mark.parametrize("kwargs, name", [
+    ({"subsatellite_mass": -1.0}, "subsatellite_mass"),
+    ({"axial_stiffness": 0.0}, "axial_stiffness"),
+    ({"inclination_deg": 200.0}, "inclination_deg"),
+    ({"current_limit": float("nan")}, "current_limit"),
+    ({"dipole": "quadrupole"}, "dipole"),
+])
+def test_bad_tether_parameters(kwargs, name):
+    with pytest.raises(ValueError, match=name):
+        TetherParams(**kwargs)
+
+
+@pytest.mark.parametrize("kwargs, name", [
+    ({"n_elements": 1}, "n_elements"), ({"n_elements": 4.5}, "n_elements"), ({"time_step": -0.1}, "time_step"),
+    ({"insert_ratio": 5.0}, "insert_ratio"),
+])
+def test_bad_numerics(kwargs, name):
+    with pytest.raises(ValueError, match=name):
+        NumericsParams(**kwargs)
+
+
+@pytest.mark.parametrize("kwargs, name", [
+    ({"duration_s": -1.0}, "duration_s"), ({"duration_s": 1.0, "current": float("inf")}, "current"),
+    ({"duration_s": 1.0, "tension": -2.0}, "tension"),
+    ({"duration_s": 1.0, "attachment_velocity": (1.0, float("nan"))}, "attachment_velocity"),
+])
+def test_bad_controls(kwargs, name):
+    sim = FlexibleSimulator()
+    with pytest.raises(ValueError, match=name):
+        sim.advance(**kwargs)
