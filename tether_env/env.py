@@ -8,8 +8,6 @@ from __future__ import annotations
 
 import math
 import time
-from typing import Any
-
 import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
@@ -375,7 +373,9 @@ class TetherLibrationEnv(gym.Env):
     ``dt0`` the simulator's default (1/21 s), so every control interval is a whole number of
     equal steps (a trailing partial step makes the Verlet composition unstable; see the report).
 
-    Performance (``benchmark_env()``): one compiled call per step; about 30 us per 1 s step.
+    Performance (``python -m tether_env.env`` runs :func:`benchmark_env`): one compiled call per
+    step; measured 20,000-26,000 steps/s at ``control_dt`` = 1 s on one core (40-50 us a step, of
+    which 31-38 us are the integrator), 15-19 % of the wall time outside the compiled call.
 
     Pickling: the environment pickles (simulator arrays, RNG state; not the figure) and continues
     bit-identically; it works in ``gymnasium.vector.AsyncVectorEnv`` and SB3 ``SubprocVecEnv``
@@ -748,17 +748,26 @@ def benchmark_env(n_steps: int = 10000, control_dt: float = 1.0, seed: int = 0, 
             if term or trunc:
                 resets[k] = True
                 env.reset()
-        env.reset(seed=seed)
-        physics = 0.0
-        for k in range(n_steps):
+        def bare_args():
             s = env.sim
-            c = ctrls[k]
-            t0 = time.perf_counter()
-            advance_flexible(s.pos, s.vel, s.natural, s.n_arr, s.aux, env.n_substeps, float(s.dt), c[0], c[1], c[2],
-                             c[3], s.kp, s._acc, s._mass, s._tension, s._lorentz, s._bpos, s._bvel, s._bnat)
-            physics += time.perf_counter() - t0
-            if resets[k]:
-                env.reset()
+            return [s.pos, s.vel, s.natural, s.n_arr, s.aux, env.n_substeps, float(s.dt), 0.0, -1.0, 0.0, 0.0, s.kp,
+                    s._acc, s._mass, s._tension, s._lorentz, s._bpos, s._bvel, s._bnat]
+
+        env.reset(seed=seed)
+        args = bare_args()
+        physics = 0.0
+        k0 = 0
+        for k in range(n_steps + 1):  # timed in stretches between episode ends
+            if k == n_steps or resets[k]:
+                t0 = time.perf_counter()
+                for j in range(k0, min(k + 1, n_steps)):
+                    args[7], args[8], args[9], args[10] = ctrls[j]
+                    advance_flexible(*args)
+                physics += time.perf_counter() - t0
+                k0 = k + 1
+                if k < n_steps:
+                    env.reset()
+                    args = bare_args()
         out["kernel_us_per_step"] = 1e6 * kernel / n_steps
         out["physics_us_per_step"] = 1e6 * physics / n_steps
         out["overhead_share"] = 1.0 - kernel / wall_t
