@@ -367,11 +367,13 @@ class TetherLibrationEnv(gym.Env):
     unstable once that gain exceeds about 2: ``dt < 2 h_1 / c``, i.e. 3.4 s for the shortest
     element at equilibrium tension and 2.4 s at twice that tension. 1 s keeps a factor 2.4 of margin
     in every scenario, resolves the 300 s first transverse mode and the 151 s wave transit with
-    150-300 samples, and costs 21 integrator steps (20 us) per step. RL users who want fewer
+    150-300 samples, and costs 33 integrator steps (about 35 us) per step. RL users who want fewer
     decisions can use up to 2 s (or a frame-skip wrapper) without losing wave absorption.
+    (Table re-measured with the current kernel, default step 1/33 s: identical to 4 digits.)
     The integrator step of the flexible model is ``control_dt / ceil(control_dt / dt0)`` with
-    ``dt0`` the simulator's default (1/21 s), so every control interval is a whole number of
-    equal steps (a trailing partial step makes the Verlet composition unstable; see the report).
+    ``dt0`` the simulator's default step, so every control interval is a whole number of equal
+    steps: with the earlier 0.8-of-the-limit step, a trailing partial step (``control_dt`` = 0.5 s
+    at 1/21 s) made the Verlet composition unstable, the energy growing without any input.
 
     Performance (``python -m tether_env.env`` runs :func:`benchmark_env`): one compiled call per
     step; measured 20,000-26,000 steps/s at ``control_dt`` = 1 s on one core (40-50 us a step, of
