@@ -8,7 +8,8 @@ import math
 import numpy as np
 import pytest
 
-from tether_env import InitialConditions, NumericsParams, TetherParams
+from tether_env import InitialConditions, NumericsParams, TetherParams, analysis
+from tether_env.analysis import crossing_period, spectral_peak
 from tether_env.flexible import AUX_W_EVENTS, FlexibleSimulator
 from tether_env.rigid import RigidSimulator
 
@@ -20,26 +21,7 @@ MT = RHO * L
 
 
 def equilibrium_tension(length):
-    """Notes 2.4: T(0) = 3 w^2 l (m2 + rho l / 2)."""
-    return 3.0 * W * W * length * (M2 + RHO * length / 2.0)
-
-
-def crossing_period(t, x):
-    """Mean period from linearly interpolated zero crossings."""
-    x = x - x.mean()
-    i = np.where(np.diff(np.sign(x)) != 0)[0]
-    tc = t[i] - x[i] * (t[i + 1] - t[i]) / (x[i + 1] - x[i])
-    return 2.0 * np.mean(np.diff(tc))
-
-
-def spectral_peak(x, dt, low=0.0):
-    """Angular frequency of the largest spectral peak above ``low`` (zero-padded FFT) [rad/s]."""
-    x = (x - x.mean()) * np.hanning(len(x))
-    n = 16 * len(x)
-    f = np.fft.rfftfreq(n, dt) * 2.0 * np.pi
-    s = np.abs(np.fft.rfft(x, n=n))
-    s[f < low] = 0.0
-    return f[np.argmax(s)]
+    return analysis.equilibrium_tension(TETHER, length)
 
 
 @pytest.fixture(scope="module")
@@ -92,14 +74,16 @@ def test_energy_budget_closes_while_reeling():
 
 
 def test_equilibrium_tension_and_axial_mode():
-    """Notes 2.4 and 2.6: start unstretched on the vertical and let it ring.
+    """Notes 2.4 and 2.6: start at half the static stretch on the vertical and let it ring.
 
     The time-averaged deployer tension is the static 17.47 N, the mean stretch about 8.7 m,
     and the tension oscillates at sqrt(EA/(L (m2 + mt/3)) + 3 w^2) = 0.098 rad/s.
     """
     sim = FlexibleSimulator(initial=InitialConditions())
     pos = sim.node_positions()
-    pos[:, 0] = np.cumsum(sim.natural[: sim.n_deployed + 1])  # natural lengths: no stretch
+    # half the static stretch: the tether rings about equilibrium without going slack
+    unstretched = np.cumsum(sim.natural[: sim.n_deployed + 1])
+    pos[:, 0] = unstretched + 0.5 * (pos[:, 0] - unstretched)
     pos[:, 1:] = 0.0
     sim.set_nodes(pos, np.zeros_like(pos))
     h = sim.run(4000.0, control_dt=1.0)
@@ -107,7 +91,7 @@ def test_equilibrium_tension_and_axial_mode():
     assert equilibrium_tension(L) == pytest.approx(17.47, rel=2e-3)
     assert h["tension"][settled].mean() == pytest.approx(17.47, rel=0.02)
     assert (h["chord_length"][settled] - L).mean() == pytest.approx(8.7, rel=0.1)
-    axial = math.sqrt(EA / (L * (M2 + MT / 3.0)) + 3.0 * W * W)
+    axial = analysis.longitudinal_frequency(TETHER)
     assert axial == pytest.approx(0.098, rel=0.01)
     assert spectral_peak(h["tension"][settled], 1.0, low=0.02) == pytest.approx(axial, rel=0.05)
 
@@ -122,13 +106,10 @@ def test_first_transverse_mode(component):
     sim.set_nodes(pos, sim.node_velocities())
     h = sim.run(6000.0, control_dt=2.0)
     # independent value: kL tan(kL) = mt/m2 on its second root, omega = k c with c = sqrt(T/rho)
-    from scipy.optimize import brentq
-
-    kl = brentq(lambda x: x * math.tan(x) - MT / M2, math.pi + 1e-9, 1.5 * math.pi - 1e-6)
-    c = math.sqrt(0.5 * (equilibrium_tension(L) + 3 * W * W * M2 * L) / RHO)  # mean of T(0), T(L)
-    assert kl * c / L == pytest.approx(0.0210, rel=0.03)
+    expected = analysis.transverse_mode_frequency(TETHER)
+    assert expected == pytest.approx(0.0210, rel=0.03)
     peak = spectral_peak(h["deflection"][:, component - 1], 2.0, low=0.01)
-    assert peak == pytest.approx(kl * c / L, rel=0.05)
+    assert peak == pytest.approx(expected, rel=0.05)
 
 
 def _history(sim, current=0.3, duration=ORBIT, samples=100):

@@ -731,15 +731,22 @@ class FlexibleSimulator(Simulator):
         self.initial = initial or self.initial
         pos, vel, natural, n, rate = straight_tether_state(self.tether, self.numerics, self.initial)
         N = self.numerics.n_elements
-        # one spare row so that an insertion at n == N - 1 never writes out of bounds
-        self.pos = np.zeros((N + 2, 3))
-        self.vel = np.zeros((N + 2, 3))
-        self.natural = np.zeros(N + 2)
+        # one spare row so that an insertion at n == N - 1 never writes out of bounds; arrays are
+        # reset in place, so references to them (the environment keeps some) stay valid
+        if not hasattr(self, "pos"):
+            self.pos = np.zeros((N + 2, 3))
+            self.vel = np.zeros((N + 2, 3))
+            self.natural = np.zeros(N + 2)
+            self.n_arr = np.zeros(1, dtype=np.int64)
+            self.aux = np.zeros(AUX_SIZE)
+        self.pos[:] = 0.0
+        self.vel[:] = 0.0
+        self.natural[:] = 0.0
+        self.aux[:] = 0.0
         self.pos[: N + 1] = pos
         self.vel[: N + 1] = vel
         self.natural[: N + 1] = natural
-        self.n_arr = np.array([n], dtype=np.int64)
-        self.aux = np.zeros(AUX_SIZE)
+        self.n_arr[0] = n
         self.aux[AUX_REEL_RATE] = rate
         self.time_s = 0.0
         self.status = RunStatus()
@@ -802,13 +809,9 @@ class FlexibleSimulator(Simulator):
         )
 
     def _advance(self, duration_s, controls):
-        n_full = int(math.floor(duration_s / self.dt + 1e-9))
-        rest = duration_s - n_full * self.dt
-        status, t = 0, self.aux[AUX_TIME]
-        if n_full > 0:
-            status, t = self._kernel(n_full, self.dt, controls)
-        if status == 0 and rest > 1e-9 * self.dt:
-            status, t = self._kernel(1, rest, controls)
+        # equal steps no longer than self.dt: a trailing sliver of a step would be inaccurate
+        n_steps = max(1, int(math.ceil(duration_s / self.dt - 1e-9)))
+        status, t = self._kernel(n_steps, duration_s / n_steps, controls)
         self.time_s = float(self.aux[AUX_TIME])
         return status, float(t)
 

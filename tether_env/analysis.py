@@ -1,0 +1,89 @@
+"""Small analysis helpers: analytic reference values and signal measurements.
+
+The analytic values are those of ``shared/physics-notes.md`` section 2, written from the
+parameters (not from the simulators), so that tests and the verification table compare the
+simulators with something independent of them.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .params import TetherParams
+
+
+def equilibrium_tension(tether: TetherParams, length: float | None = None) -> float:
+    """Tension at the deployer of a tether hanging on the local vertical [N] (notes 2.4).
+
+    ``T(0) = 3 w^2 l (m2 + rho l / 2)``; 17.47 N for Table 1.
+    """
+    length = tether.full_length if length is None else length
+    w = tether.orbit_rate
+    return 3.0 * w * w * length * (tether.subsatellite_mass + tether.linear_density * length / 2.0)
+
+
+def libration_frequencies(tether: TetherParams) -> tuple[float, float]:
+    """Small-libration angular frequencies ``(sqrt(3) w, 2 w)`` [rad/s] (notes 2.1)."""
+    w = tether.orbit_rate
+    return math.sqrt(3.0) * w, 2.0 * w
+
+
+def longitudinal_frequency(tether: TetherParams) -> float:
+    """``sqrt(EA / (L (m2 + mt/3)) + 3 w^2)`` [rad/s] (notes 2.6)."""
+    w = tether.orbit_rate
+    return math.sqrt(tether.axial_stiffness / (tether.full_length * (tether.subsatellite_mass + tether.tether_mass / 3.0))
+                     + 3.0 * w * w)
+
+
+def transverse_mode_frequency(tether: TetherParams, mode: int = 1) -> float:
+    """String mode with the subsatellite at the tip: ``kL tan(kL) = mt/m2``, ``omega = k c`` [rad/s].
+
+    ``mode = 1`` is the root just above ``pi`` (the first string mode, 0.0210 rad/s for Table 1;
+    the root below ``pi/2`` is the pendulum-like libration itself). ``c = sqrt(T/rho)`` with the
+    mean of the tensions at the deployer and at the tip (notes 2.5).
+    """
+    from scipy.optimize import brentq
+
+    ratio = tether.tether_mass / tether.subsatellite_mass
+    kl = brentq(lambda x: x * math.tan(x) - ratio, mode * math.pi + 1e-12, (mode + 0.5) * math.pi - 1e-9)
+    w = tether.orbit_rate
+    tip = 3.0 * w * w * tether.subsatellite_mass * tether.full_length
+    c = math.sqrt(0.5 * (equilibrium_tension(tether) + tip) / tether.linear_density)
+    return kl * c / tether.full_length
+
+
+def crossing_period(t, x) -> float:
+    """Mean period of a signal from its linearly interpolated zero crossings (mean removed)."""
+    t = np.asarray(t, dtype=float)
+    x = np.asarray(x, dtype=float) - np.mean(x)
+    i = np.where(np.diff(np.sign(x)) != 0)[0]
+    if len(i) < 3:
+        raise ValueError("need at least three zero crossings to measure a period")
+    tc = t[i] - x[i] * (t[i + 1] - t[i]) / (x[i + 1] - x[i])
+    return 2.0 * float(np.mean(np.diff(tc)))
+
+
+def spectral_peak(x, dt: float, low: float = 0.0) -> float:
+    """Angular frequency [rad/s] of the largest peak above ``low`` (Hann window, 16x zero padding)."""
+    x = np.asarray(x, dtype=float)
+    x = (x - x.mean()) * np.hanning(len(x))
+    n = 16 * len(x)
+    f = np.fft.rfftfreq(n, dt) * 2.0 * np.pi
+    s = np.abs(np.fft.rfft(x, n=n))
+    s[f < low] = 0.0
+    return float(f[np.argmax(s)])
+
+
+def libration_costs(history: dict, omega: float) -> dict:
+    """Cost functions of Eqs. 43-46 over a recorded history, with ``dt`` in ``w t`` (rad).
+
+    ``J_phi = 1/2 int phi^2``, ``J_theta = 1/2 int theta^2``, ``J_phi_theta = J_phi + J_theta``,
+    ``J_I = 1/2 int I^2`` (trapezoid rule on the samples).
+    """
+    tau = np.asarray(history["time_s"]) * omega
+    trap = getattr(np, "trapezoid", None) or np.trapz
+    j_phi = 0.5 * float(trap(np.asarray(history["phi"]) ** 2, tau))
+    j_theta = 0.5 * float(trap(np.asarray(history["theta"]) ** 2, tau))
+    j_current = 0.5 * float(trap(np.asarray(history["current"]) ** 2, tau))
+    return {"J_theta": j_theta, "J_phi": j_phi, "J_phi_theta": j_phi + j_theta, "J_I": j_current}
