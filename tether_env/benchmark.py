@@ -256,6 +256,15 @@ def section_fresh_process(results, quick):
                                 "recompiles": times[1] > 2.0}
 
 
+def section_env(results, quick):
+    """Environment steps per second (default configuration, random actions) and overhead share."""
+    from .env import benchmark_env
+
+    r = benchmark_env(n_steps=2000 if quick else 10000, control_dt=1.0)
+    results["env"] = {k: r[k] for k in ("steps_per_s", "us_per_step", "kernel_us_per_step", "physics_us_per_step",
+                                         "overhead_share", "overhead_share_vs_physics", "steps_per_s_gym_make") if k in r}
+
+
 SECTIONS = [
     ("machine", section_machine),
     ("warmup", section_warmup),
@@ -264,6 +273,7 @@ SECTIONS = [
     ("naive", section_naive),
     ("rigid", section_rigid),
     ("fresh_process", section_fresh_process),
+    ("env", section_env),
 ]
 
 
@@ -342,8 +352,18 @@ def format_report(r: dict) -> str:
             verdict = "recompiles" if fp["recompiles"] else "numba cache used, no recompilation"
             lines.append(f"Fresh process (import + build + advance 1 s): first {fp['first_s']:.2f} s, "
                          f"second {fp['second_s']:.2f} s ({verdict})")
+    if "env" in r:
+        e = r["env"]
+        lines.append("")
+        lines.append("Environment TetherLibration-v0 (flexible, default kwargs, control_dt = 1 s, random actions)")
+        lines.append(f"  steps per second          {e['steps_per_s']:12.0f}   (through gym.make: {e.get('steps_per_s_gym_make', float('nan')):.0f};"
+                     f" target >= 5000)")
+        lines.append(f"  per step                  {e['us_per_step']:12.1f} us; compiled step call {e['kernel_us_per_step']:.1f} us, "
+                     f"of which integration {e['physics_us_per_step']:.1f} us")
+        lines.append(f"  wall time outside the compiled step call {100 * e['overhead_share']:.0f} %, outside the integrator "
+                     f"{100 * e['overhead_share_vs_physics']:.0f} % (target <= 30 %)")
     # sections registered later and not known to this report: print raw
-    known = {"quick", "machine", "warmup", "flexible45", "scaling", "naive", "rigid", "fresh_process"}
+    known = {"quick", "machine", "warmup", "flexible45", "scaling", "naive", "rigid", "fresh_process", "env"}
     for key, val in r.items():
         if key not in known:
             lines.append("")
