@@ -85,14 +85,23 @@ def _elements(pos, natural, n, tether):
     return d, length, tension
 
 
-def naive_forces(pos, natural, n, current, field, reel_rate, tether):
-    """Position-dependent node forces ``(n+1, 3)`` [N] (all but Coriolis); row 0 zero."""
+def naive_forces(pos, natural, n, current, field, reel_rate, tether, vel=None):
+    """Node forces ``(n+1, 3)`` [N] (all but Coriolis); row 0 zero.
+
+    With ``vel`` and ``tether.axial_damping > 0`` the taut elements add the Kelvin-Voigt term
+    ``eta * d(eps)/dt``, the total kept >= 0.
+    """
     r = np.asarray(pos, dtype=float)[: n + 1]
     w = math.sqrt(tether.mu_earth / tether.orbit_radius**3)
     m = naive_masses(natural, n, tether)
     d, length, tension = _elements(pos, natural, n, tether)
     safe = np.where(length > 0.0, length, 1.0)
     e = np.where((length > 0.0)[:, None], d / safe[:, None], 0.0)  # unit tangents e_1..e_n
+    if vel is not None and tether.axial_damping > 0.0:
+        h = np.asarray(natural, dtype=float)[1:n + 1]
+        strain_rate = np.einsum("ij,ij->i", e, np.diff(np.asarray(vel, dtype=float)[: n + 1], axis=0)) / h
+        taut = tension > 0.0
+        tension = np.where(taut, np.maximum(tension + tether.axial_damping * strain_rate, 0.0), 0.0)
     te = tension[:, None] * e  # T_j e_j
     force = np.zeros((n + 1, 3))
     # tension: node j gets T_{j+1} e_{j+1} - T_j e_j
@@ -112,9 +121,9 @@ def naive_forces(pos, natural, n, current, field, reel_rate, tether):
     return force, m
 
 
-def naive_accelerations(pos, natural, n, current, time_s, reel_rate, tether):
+def naive_accelerations(pos, natural, n, current, time_s, reel_rate, tether, vel=None):
     """Accelerations ``(n+1, 3)`` without Coriolis [m/s^2]; row 0 zero."""
-    force, m = naive_forces(pos, natural, n, current, naive_field(time_s, tether), reel_rate, tether)
+    force, m = naive_forces(pos, natural, n, current, naive_field(time_s, tether), reel_rate, tether, vel)
     acc = np.zeros_like(force)
     acc[1:] = force[1:] / m[1:, None]
     return acc
@@ -124,7 +133,7 @@ def naive_rhs(pos, vel, natural, n, current, time_s, reel_rate, tether, numerics
     """Right-hand side ``(dpos, dvel)``, each ``(n+1, 3)``, row 0 zero (attachment prescribed)."""
     w = math.sqrt(tether.mu_earth / tether.orbit_radius**3)
     v = np.asarray(vel, dtype=float)[: n + 1]
-    acc = naive_accelerations(pos, natural, n, current, time_s, reel_rate, tether)
+    acc = naive_accelerations(pos, natural, n, current, time_s, reel_rate, tether, vel)
     omega = np.array([0.0, 0.0, w])
     dvel = acc - 2.0 * np.cross(omega[None, :], v)
     dpos = v.copy()

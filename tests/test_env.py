@@ -254,7 +254,7 @@ BAD_VALUES = [
     ("deflection_cost_weight", -2.0, "[0, 1e+06]"), ("theta_range_deg", 50.0, "[0, 45]"),
     ("phi_range_deg", -1.0, "[0, 45]"), ("rate_range", 1.0, "[0, 0.01]"), ("length_range_m", -5.0, "[0, 5000]"),
     ("obs_noise_scale", -0.1, "[0, 10]"), ("attachment_speed", 0.0, "(0, 10]"), ("attachment_speed", 11.0, "(0, 10]"),
-    ("max_deflection", 0.0, "(0, 100000]"), ("max_slack_s", -1.0, "[0, 100000]"), ("render_mode", "ascii", "rgb_array"),
+    ("max_deflection", 0.0, "(0, 100000]"), ("max_slack_s", -1.0, "[0, 100000]"), ("axial_damping", -5.0, "[0, 100000]"), ("render_mode", "ascii", "rgb_array"),
     ("render_exaggeration", 0.0, "(0, 10000]"),
 ]
 

@@ -276,3 +276,26 @@ def test_bad_controls(kwargs, name):
     sim = FlexibleSimulator()
     with pytest.raises(ValueError, match=name):
         sim.advance(**kwargs)
+
+
+def test_axial_material_damping_rate_and_budget():
+    """Kelvin-Voigt damping eta: the fundamental axial mode (uniform strain, tip mass) decays at
+    sigma = eta omega^2 / (2 EA); the dissipated work closes the energy budget."""
+    eta = 2.0e4
+    tether = TETHER.replace(axial_damping=eta)
+    sim = FlexibleSimulator(tether=tether, initial=InitialConditions())
+    pos = sim.node_positions()
+    unstretched = np.cumsum(sim.natural[: sim.n_deployed + 1])
+    pos[:, 0] = unstretched + 0.5 * (pos[:, 0] - unstretched)
+    sim.set_nodes(pos, np.zeros_like(pos))
+    h = sim.run(1500.0, control_dt=0.5)
+    x = h["chord_length"] - L
+    x = x - x[-400:].mean()
+    t = h["time_s"]
+    peaks = [i for i in range(1, len(x) - 1) if x[i] > x[i - 1] and x[i] >= x[i + 1] and x[i] > 0]
+    slope = np.polyfit(t[peaks], np.log(x[peaks]), 1)[0]
+    omega = analysis.longitudinal_frequency(tether)
+    assert -slope == pytest.approx(eta * omega**2 / (2.0 * EA), rel=0.05)
+    b = sim.energy_budget()
+    assert b["damping"] < 0.0
+    assert abs(b["residual"]) < 1e-3 * abs(b["damping"])

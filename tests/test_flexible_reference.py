@@ -64,13 +64,13 @@ def kernel_rhs(pos, vel, natural, n, current, time_s, reel_rate, kp, N):
     return dpos[: n + 1], dvel[: n + 1], tension[1: n + 1]
 
 
-CONFIGS = [(N, dipole) for N in (45, 7) for dipole in ("nontilted", "tilted")]
+CONFIGS = [(N, dipole, 0.0) for N in (45, 7) for dipole in ("nontilted", "tilted")] + [(45, "nontilted", 3000.0)]
 
 
-@pytest.mark.parametrize("N,dipole", CONFIGS)
-def test_rhs_matches_naive(N, dipole):
+@pytest.mark.parametrize("N,dipole,damping", CONFIGS)
+def test_rhs_matches_naive(N, dipole, damping):
     rng = np.random.default_rng(1000 * N + (dipole == "tilted"))
-    tether = TetherParams(dipole=dipole)
+    tether = TetherParams(dipole=dipole, axial_damping=damping)
     numerics = NumericsParams(n_elements=N)
     kp = kernel_params(tether, numerics)
     ns = sorted({1, 2, 3, N - 1, N} | set(int(k) for k in rng.integers(1, N + 1, 6)))

@@ -53,11 +53,11 @@ def best_of(fn, repeats=REPEATS, setup=None):
 
 
 @njit(cache=True)
-def _force_loop(pos, natural, n, current, bx, by, bz, reel_rate, kp, acc, mass, tension, lorentz, n_calls):
+def _force_loop(pos, vel, natural, n, current, bx, by, bz, reel_rate, kp, acc, mass, tension, lorentz, n_calls):
     """``n_calls`` force evaluations (the cost of the right-hand side inside the integrator)."""
     total = 0.0
     for _ in range(n_calls):
-        total += compute_accelerations(pos, natural, n, current, bx, by, bz, reel_rate, kp, acc, mass, tension, lorentz)
+        total += compute_accelerations(pos, vel, natural, n, current, bx, by, bz, reel_rate, kp, acc, mass, tension, lorentz)
     return total
 
 
@@ -87,7 +87,7 @@ def measure_flexible(n_elements, n_steps, quick=False):
     bx, by, bz = 1e-5, 2e-5, 3e-5
     n = sim.n_deployed
     n_calls = n_steps
-    args = (sim.pos, sim.natural, n, 0.5, bx, by, bz, 0.0, sim.kp, sim._acc, sim._mass, sim._tension, sim._lorentz)
+    args = (sim.pos, sim.vel, sim.natural, n, 0.5, bx, by, bz, 0.0, sim.kp, sim._acc, sim._mass, sim._tension, sim._lorentz)
     _force_loop(*args, 10)
     t_rhs = best_of(lambda: _force_loop(*args, n_calls))
     us_step = 1e6 * t_steps / n_steps
@@ -129,7 +129,7 @@ def section_warmup(results, quick):
     t_flex = time.perf_counter() - t0
     t0 = time.perf_counter()
     sim = _flexible(45)
-    _force_loop(sim.pos, sim.natural, sim.n_deployed, 0.5, 1e-5, 2e-5, 3e-5, 0.0, sim.kp, sim._acc, sim._mass,
+    _force_loop(sim.pos, sim.vel, sim.natural, sim.n_deployed, 0.5, 1e-5, 2e-5, 3e-5, 0.0, sim.kp, sim._acc, sim._mass,
                 sim._tension, sim._lorentz, 1)
     t_loop = time.perf_counter() - t0
     t0 = time.perf_counter()

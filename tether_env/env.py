@@ -238,7 +238,7 @@ class TetherLibrationEnv(gym.Env):
     ``T_eq(l) = 3 w^2 l (m2 + rho l / 2)`` is the equilibrium tension at the deployed length ``l``
     at the start of the step (17.47 N at 20 km), so ``a = 0`` is neutral, ``a = -1`` zero tension
     and ``a = +1`` twice the equilibrium; the deployer is a tension servo (reel speed up to
-    50 m/s). The attachment offset is kept within +-10 m by the simulator, which stops only the
+    20 m/s). The attachment offset is kept within +-10 m by the simulator, which stops only the
     outward motion at the limit. A disabled actuator is passive: current 0, reel locked (fixed
     natural length), attachment fixed. The rigid model ignores the attachment velocity.
 
@@ -347,6 +347,7 @@ class TetherLibrationEnv(gym.Env):
     | ``attachment_speed`` | 5.0 | (0, 10] m/s | attachment velocity at ``a = 1`` |
     | ``max_deflection`` | 2000.0 | (0, 1e5] m | termination limit |
     | ``max_slack_s`` | 60.0 | [0, 1e5] s | termination after this long slack |
+    | ``axial_damping`` | 0.0 | [0, 1e5] N s | Kelvin-Voigt material damping of the tether (``TetherParams.axial_damping``); a little (1000 N s: 0.06 % of critical on the 64 s axial mode, 35 % on the grid-scale modes) keeps violent exploration (bang-bang tension, attachment jerks) numerically well resolved |
     | ``render_mode`` | ``None`` | ``None``, ``"human"``, ``"rgb_array"`` | rendering |
     | ``render_exaggeration`` | 20.0 | (0, 1e4] | factor on the drawn deflection from the chord |
 
@@ -398,7 +399,7 @@ class TetherLibrationEnv(gym.Env):
                  theta_range_deg: float = 2.0, phi_range_deg: float = 2.0, rate_range: float = 1e-5,
                  length_range_m: float = 0.0, obs_noise_scale: float = 0.0, attachment_speed: float = 5.0,
                  max_deflection: float = 2000.0, max_slack_s: float = 60.0, render_mode: str | None = None,
-                 render_exaggeration: float = 20.0):
+                 render_exaggeration: float = 20.0, axial_damping: float = 0.0):
         super().__init__()
         if model not in MODELS:
             raise ValueError(f"model must be one of {MODELS}, got {model!r}")
@@ -443,10 +444,12 @@ class TetherLibrationEnv(gym.Env):
         self.max_slack_s = _check_real("max_slack_s", max_slack_s, 0.0, 1e5)
         self.render_exaggeration = _check_real("render_exaggeration", render_exaggeration, 0.0, 1e4, low_open=True)
         self.render_mode = render_mode
+        self.axial_damping = _check_real("axial_damping", axial_damping, 0.0, 1e5)
 
         pre = preset(SCENARIOS[scenario])
         self.preset = pre
-        self.tether = pre.tether.replace(inclination_deg=self.inclination_deg, dipole=dipole)
+        self.tether = pre.tether.replace(inclination_deg=self.inclination_deg, dipole=dipole,
+                                         axial_damping=self.axial_damping)
         numerics = pre.numerics.replace(n_elements=self.n_elements)
         dt0 = default_time_step(self.tether, numerics)
         self.n_substeps = max(1, int(math.ceil(self.control_dt / dt0 - 1e-9)))

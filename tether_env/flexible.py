@@ -75,6 +75,7 @@ AUX_W_ATTACH = 3  # accumulated work of the moving attachment point [J]
 AUX_W_REEL = 4  # accumulated reel work (pay-out against tension, mass flux) [J]
 AUX_W_EVENTS = 5  # accumulated jumps of J at element insertion/removal [J]
 AUX_N_EVENTS = 6  # number of insertions + removals
+AUX_W_DAMPING = 7  # accumulated work of the axial material damping [J] (<= 0)
 AUX_SIZE = 8
 
 # Layout of the measurement vector written by ``measure_kernel``.
@@ -101,11 +102,13 @@ def node_masses(natural, n, kp, mass):
 
 
 @njit(cache=True)
-def compute_accelerations(pos, natural, n, current, bx, by, bz, reel_rate, kp, acc, mass, tension, lorentz):
-    """Position-dependent accelerations of nodes ``1..n`` [m/s^2] (everything but Coriolis).
+def compute_accelerations(pos, vel, natural, n, current, bx, by, bz, reel_rate, kp, acc, mass, tension, lorentz):
+    """Accelerations of nodes ``1..n`` [m/s^2] from every force but Coriolis.
 
     Args:
         pos: node positions (N+1, 3) [m]; row 0 is the attachment point.
+        vel: node velocities (N+1, 3) [m/s], for the axial material damping only
+            (``T = EA eps + eta d(eps)/dt`` while taut, never below zero; ``eta = kp.axial_damping``).
         natural: natural element lengths (N+1,) [m]; entry j for element j (entry 0 unused).
         n: number of deployed elements.
         current: tether current [A]; bx, by, bz: magnetic field [T].
@@ -113,6 +116,7 @@ def compute_accelerations(pos, natural, n, current, bx, by, bz, reel_rate, kp, a
         kp: ``params.KernelParams``.
         acc, mass, tension, lorentz: work arrays (modified in place): accelerations (N+1, 3),
             node masses (N+1,), element tensions (N+1,) [N], node Lorentz forces (N+1, 3) [N].
+            ``tension[0]`` receives the power of the damping forces [W] (``<= 0``).
 
     Returns:
         Sum of the element lengths [m] (non-finite if the state is).
@@ -129,6 +133,8 @@ def compute_accelerations(pos, natural, n, current, bx, by, bz, reel_rate, kp, a
         lorentz[j, 1] = 0.0
         lorentz[j, 2] = 0.0
     total = 0.0
+    eta = kp.axial_damping
+    damping_power = 0.0
     for j in range(1, n + 1):
         dx = pos[j, 0] - pos[j - 1, 0]
         dy = pos[j, 1] - pos[j - 1, 1]
@@ -139,6 +145,15 @@ def compute_accelerations(pos, natural, n, current, bx, by, bz, reel_rate, kp, a
         t = ea * (d / h - 1.0)
         if t < 0.0:
             t = 0.0
+        elif eta > 0.0 and d > 0.0:
+            # Kelvin-Voigt: eta * strain rate, d(eps)/dt = (d_j . (v_j - v_{j-1})) / (|d_j| h_j)
+            ddot = (dx * (vel[j, 0] - vel[j - 1, 0]) + dy * (vel[j, 1] - vel[j - 1, 1])
+                    + dz * (vel[j, 2] - vel[j - 1, 2])) / d
+            td = eta * ddot / h
+            if t + td < 0.0:
+                td = -t
+            t += td
+            damping_power -= td * ddot
         tension[j] = t
         if d > 0.0:
             f = t / d
@@ -178,6 +193,7 @@ def compute_accelerations(pos, natural, n, current, bx, by, bz, reel_rate, kp, a
             acc[1, 0] -= g * dx
             acc[1, 1] -= g * dy
             acc[1, 2] -= g * dz
+    tension[0] = damping_power
     for j in range(1, n + 1):
         inv = 1.0 / mass[j]
         acc[j, 0] = (acc[j, 0] + lorentz[j, 0]) * inv
@@ -194,7 +210,7 @@ def flexible_rhs(pos, vel, natural, n, current, time_s, reel_rate, kp, dpos, dve
     field is evaluated at ``time_s``. Work arrays as in :func:`compute_accelerations`.
     """
     bx, by, bz = field_at_time(time_s, kp)
-    compute_accelerations(pos, natural, n, current, bx, by, bz, reel_rate, kp, acc, mass, tension, lorentz)
+    compute_accelerations(pos, vel, natural, n, current, bx, by, bz, reel_rate, kp, acc, mass, tension, lorentz)
     two_w = 2.0 * kp.omega
     for j in range(1, n + 1):
         dpos[j, 0] = vel[j, 0]
@@ -477,8 +493,9 @@ def advance_flexible(pos, vel, natural, n_arr, aux, n_steps, dt, current, tensio
         reel_rate = 0.0
 
     bx, by, bz = field_at_time(t, kp)
-    compute_accelerations(pos, natural, n, current, bx, by, bz, reel_rate, kp, acc, mass, tension, lorentz)
+    compute_accelerations(pos, vel, natural, n, current, bx, by, bz, reel_rate, kp, acc, mass, tension, lorentz)
     p_lor_old = _lorentz_power(lorentz, vel, n)
+    p_damp_old = tension[0]
     p_reel_old = _flux_power(pos, vel, reel_rate, rho)
     status = STATUS_OK
     for step in range(n_steps):
@@ -507,12 +524,16 @@ def advance_flexible(pos, vel, natural, n_arr, aux, n_steps, dt, current, tensio
                 aux[AUX_N_EVENTS] += 1.0
         t += dt
         bx, by, bz = field_at_time(t, kp)
-        total = compute_accelerations(pos, natural, n, current, bx, by, bz, reel_rate, kp, acc, mass, tension, lorentz)
+        total = compute_accelerations(pos, vel, natural, n, current, bx, by, bz, reel_rate, kp, acc, mass, tension,
+                                      lorentz)
         _kick(vel, acc, n, half)
         p_lor = _lorentz_power(lorentz, vel, n)
         aux[AUX_W_LORENTZ] += half * (p_lor + p_lor_old)
         p_lor_old = p_lor
         p_reel = _flux_power(pos, vel, reel_rate, rho)
+        if kp.axial_damping > 0.0:
+            aux[AUX_W_DAMPING] += half * (tension[0] + p_damp_old)
+            p_damp_old = tension[0]
         aux[AUX_W_REEL] += half * (p_reel + p_reel_old)
         p_reel_old = p_reel
         # failure checks: non-finite state, tumbling chord
@@ -788,9 +809,10 @@ class FlexibleSimulator(Simulator):
             "attachment": float(self.aux[AUX_W_ATTACH]),
             "reel": float(self.aux[AUX_W_REEL]),
             "events": float(self.aux[AUX_W_EVENTS]),
+            "damping": float(self.aux[AUX_W_DAMPING]),
         }
         w["delta_energy"] = self.energy() - self.energy0
-        w["residual"] = w["delta_energy"] - (w["lorentz"] + w["attachment"] + w["reel"] + w["events"])
+        w["residual"] = w["delta_energy"] - (w["lorentz"] + w["attachment"] + w["reel"] + w["events"] + w["damping"])
         w["n_events"] = int(self.aux[AUX_N_EVENTS])
         return w
 

@@ -46,6 +46,8 @@ class TetherParams:
         subsatellite_mass: ``m2`` [kg] (200 kg).
         linear_density: ``rho`` [kg/m] (1 kg/km = 1e-3 kg/m).
         axial_stiffness: ``EA`` [N] (40 kN).
+        axial_damping: Kelvin-Voigt material damping ``eta`` of the flexible model [N s]: the
+            tension is ``EA eps + eta d(eps)/dt`` while taut (0: none, as in the paper).
         orbit_radius: radius of the mother satellite's circular orbit ``R`` [m] (6600 km).
         mu_earth: Earth's gravitational parameter [m^3/s^2].
         inclination_deg: orbit inclination ``i`` [deg] (51.2 deg).
@@ -68,6 +70,7 @@ class TetherParams:
     subsatellite_mass: float = 200.0
     linear_density: float = 1.0e-3
     axial_stiffness: float = 40_000.0
+    axial_damping: float = 0.0
     orbit_radius: float = 6_600_000.0
     mu_earth: float = MU_EARTH
     inclination_deg: float = 51.2
@@ -82,13 +85,14 @@ class TetherParams:
     offset_limit: float = 10.0
     attachment_speed_limit: float = 10.0
     tension_limit: float = 200.0
-    reel_speed_limit: float = 50.0
+    reel_speed_limit: float = 20.0
 
     def __post_init__(self):
         _check_range("full_length", self.full_length, 100.0, 1.0e6)
         _check_range("subsatellite_mass", self.subsatellite_mass, 0.0, 1.0e6, low_open=True)
         _check_range("linear_density", self.linear_density, 0.0, 10.0, low_open=True)
         _check_range("axial_stiffness", self.axial_stiffness, 1.0, 1.0e10)
+        _check_range("axial_damping", self.axial_damping, 0.0, 1.0e9)
         _check_range("orbit_radius", self.orbit_radius, 6.4e6, 1.0e8)
         _check_range("mu_earth", self.mu_earth, 0.0, None, low_open=True)
         _check_range("inclination_deg", self.inclination_deg, 0.0, 180.0)
@@ -191,7 +195,10 @@ def stable_time_step_limit(tether: TetherParams, numerics: NumericsParams) -> fl
         (k1 + 2.0 * k) / m1,  # node next to the short deployer element (node 0 is prescribed)
     )
     omega_max = math.sqrt(max(rows))
-    return 2.0 / omega_max
+    # Kelvin-Voigt damping, taken explicitly, shrinks the limit of a mode of damping ratio zeta to
+    # omega dt < 2 (sqrt(1 + zeta^2) - zeta); zeta = eta omega / (2 EA) for every element.
+    zeta = tether.axial_damping * omega_max / (2.0 * tether.axial_stiffness)
+    return 2.0 * (math.sqrt(1.0 + zeta * zeta) - zeta) / omega_max
 
 
 def default_time_step(tether: TetherParams, numerics: NumericsParams, safety: float = 0.5) -> float:
@@ -221,6 +228,7 @@ class KernelParams(NamedTuple):
     omega: float  # orbit rate w [rad/s]
     rho: float  # linear density [kg/m]
     ea: float  # axial stiffness EA [N]
+    axial_damping: float  # Kelvin-Voigt damping eta [N s]
     m2: float  # subsatellite mass [kg]
     full_length: float  # L_f [m]
     element_length: float  # h = L_f / N [m]
@@ -251,6 +259,7 @@ def kernel_params(tether: TetherParams, numerics: NumericsParams | None = None) 
         omega=tether.orbit_rate,
         rho=tether.linear_density,
         ea=tether.axial_stiffness,
+        axial_damping=tether.axial_damping,
         m2=tether.subsatellite_mass,
         full_length=tether.full_length,
         element_length=h,
