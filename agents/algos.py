@@ -1,0 +1,135 @@
+"""Algorithm factory and hyperparameters (rl-zoo3 style YAML).
+
+``agents/hyperparams.yml`` holds one section per algorithm (``ppo``, ``sac``, ``td3``, ...), each
+keyed by environment id with a ``default`` key, as in rl-zoo3's per-algorithm files::
+
+    ppo:
+      default: {policy: MlpPolicy, n_steps: 1024, ...}
+      TetherLibration-v0: {...}   # overrides `default` for this env id
+
+A flat rl-zoo3 file (top-level keys are env ids / ``default``, e.g. a copy of rl-zoo3's
+``ppo.yml``) is accepted as well. Keys that are not constructor arguments of the algorithm
+(``n_timesteps``, ``n_envs``, ``normalize``, ``env_kwargs``, ``residual``, ``residual_scale``,
+``noise_type``, ``noise_std``, ``policy``) are handled by :func:`split_hyperparams`.
+"""
+from __future__ import annotations
+
+import copy
+import os
+from typing import Any
+
+import yaml
+from stable_baselines3 import A2C, DDPG, PPO, SAC, TD3
+
+ALGOS: dict[str, type] = {"ppo": PPO, "sac": SAC, "td3": TD3, "a2c": A2C, "ddpg": DDPG}
+try:  # optional: sb3-contrib
+    from sb3_contrib import TQC  # type: ignore
+
+    ALGOS["tqc"] = TQC
+except ImportError:  # pragma: no cover - depends on the installation
+    pass
+
+OFF_POLICY = ("sac", "td3", "ddpg", "tqc")
+HYPERPARAMS_PATH = os.path.join(os.path.dirname(__file__), "hyperparams.yml")
+# keys of a hyperparameter entry that are not constructor arguments of the algorithm
+META_KEYS = ("n_timesteps", "n_envs", "normalize", "env_kwargs", "residual", "residual_scale",
+             "noise_type", "noise_std", "policy", "eval_freq", "eval_episodes")
+
+ACTIVATIONS = {"tanh": "Tanh", "relu": "ReLU", "elu": "ELU", "leaky_relu": "LeakyReLU", "gelu": "GELU"}
+
+
+def canonical_env_id(env_id: str) -> str:
+    """``"TetherLibration-v0"`` -> ``"tether_env:TetherLibration-v0"`` (importable in spawned workers)."""
+    if ":" not in env_id and env_id.startswith("TetherLibration"):
+        return "tether_env:" + env_id
+    return env_id
+
+
+def short_env_id(env_id: str) -> str:
+    """Env id without a ``module:`` prefix (the key used in hyperparameter files)."""
+    return env_id.split(":", 1)[1] if ":" in env_id else env_id
+
+
+def load_hyperparams(algo: str, env_id: str, path: str | None = None) -> dict[str, Any]:
+    """The hyperparameters of ``algo`` for ``env_id``: the ``default`` entry updated by the env id's.
+
+    ``path`` defaults to ``agents/hyperparams.yml``. Returns a new dict (empty if nothing matches).
+    """
+    path = path or HYPERPARAMS_PATH
+    with open(path) as f:
+        data = yaml.safe_load(f) or {}
+    if not isinstance(data, dict):
+        raise ValueError(f"{path}: expected a mapping at the top level")
+    section = data.get(algo, data if not any(k in ALGOS for k in data) else {})
+    if section is None:
+        section = {}
+    out: dict[str, Any] = {}
+    for key in ("default", short_env_id(env_id), env_id):
+        entry = section.get(key)
+        if entry:
+            out.update(copy.deepcopy(entry))
+    return out
+
+
+def _schedule(value):
+    """rl-zoo3 ``"lin_3e-4"`` strings to a linear schedule; numbers unchanged."""
+    if isinstance(value, str) and value.startswith("lin_"):
+        start = float(value[4:])
+
+        def schedule(progress_remaining: float) -> float:
+            return progress_remaining * start
+
+        return schedule
+    if isinstance(value, str):
+        return float(value)
+    return value
+
+
+def _policy_kwargs(pk):
+    import torch.nn as nn
+
+    if pk is None:
+        return None
+    if isinstance(pk, str):  # rl-zoo3 writes "dict(net_arch=[64, 64])"
+        pk = eval(pk, {"__builtins__": {}}, {"dict": dict, "nn": nn, "list": list})  # noqa: S307 - trusted config
+    pk = dict(pk)
+    act = pk.get("activation_fn")
+    if isinstance(act, str):
+        name = ACTIVATIONS.get(act.lower(), act.split(".")[-1])
+        pk["activation_fn"] = getattr(nn, name)
+    return pk
+
+
+def split_hyperparams(hp: dict[str, Any]) -> tuple[dict[str, Any], dict[str, Any]]:
+    """Split an entry into ``(meta, algo_kwargs)`` (see ``META_KEYS``)."""
+    meta = {k: hp[k] for k in META_KEYS if k in hp}
+    kwargs = {k: v for k, v in hp.items() if k not in META_KEYS}
+    return meta, kwargs
+
+
+def make_model(algo: str, env, hyperparams: dict[str, Any], seed: int | None = None,
+               tensorboard_log: str | None = None, verbose: int = 0):
+    """Build ``ALGOS[algo]`` on ``env`` from a hyperparameter entry (meta keys are ignored here)."""
+    import numpy as np
+
+    algo = algo.lower()
+    if algo not in ALGOS:
+        raise ValueError(f"algo must be one of {sorted(ALGOS)}, got {algo!r}")
+    meta, kwargs = split_hyperparams(hyperparams)
+    for k in ("learning_rate", "clip_range"):
+        if k in kwargs:
+            kwargs[k] = _schedule(kwargs[k])
+    if "policy_kwargs" in kwargs:
+        kwargs["policy_kwargs"] = _policy_kwargs(kwargs["policy_kwargs"])
+    if "train_freq" in kwargs and isinstance(kwargs["train_freq"], list):
+        kwargs["train_freq"] = tuple(kwargs["train_freq"])
+    noise_type = meta.get("noise_type")
+    if noise_type and algo in OFF_POLICY:
+        from stable_baselines3.common.noise import NormalActionNoise, OrnsteinUhlenbeckActionNoise
+
+        n = env.action_space.shape[0]
+        std = float(meta.get("noise_std", 0.1))
+        cls = {"normal": NormalActionNoise, "ornstein-uhlenbeck": OrnsteinUhlenbeckActionNoise}[noise_type]
+        kwargs["action_noise"] = cls(mean=np.zeros(n), sigma=std * np.ones(n))
+    policy = meta.get("policy", "MlpPolicy")
+    return ALGOS[algo](policy, env, seed=seed, tensorboard_log=tensorboard_log, verbose=verbose, **kwargs)

@@ -1,0 +1,72 @@
+"""Command-line helpers: an ``argparse`` parser built from a dataclass, and env-kwargs parsing."""
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import typing
+from typing import Any
+
+
+def _parse_value(text: str):
+    """``key=value`` values: JSON if it parses (numbers, true/false, lists, null), else the string."""
+    try:
+        return json.loads(text)
+    except json.JSONDecodeError:
+        low = text.lower()
+        if low in ("true", "false"):
+            return low == "true"
+        if low in ("none", "null"):
+            return None
+        return text
+
+
+def parse_env_kwargs(items) -> dict[str, Any]:
+    """``['{"a": 1}']`` (JSON dict) or ``['a=1', 'b=x']`` (key=value pairs, values JSON-parsed)."""
+    out: dict[str, Any] = {}
+    for item in items or []:
+        item = item.strip()
+        if not item:
+            continue
+        if item.startswith("{"):
+            d = json.loads(item)
+            if not isinstance(d, dict):
+                raise ValueError(f"expected a JSON object, got {item!r}")
+            out.update(d)
+        elif "=" in item:
+            k, v = item.split("=", 1)
+            out[k.strip()] = _parse_value(v.strip())
+        else:
+            raise ValueError(f"expected a JSON object or key=value, got {item!r}")
+    return out
+
+
+def _field_help(cls) -> dict[str, str]:
+    """Per-field help from ``field(metadata={"help": ...})``."""
+    return {f.name: f.metadata.get("help", "") for f in dataclasses.fields(cls)}
+
+
+def parser_from_dataclass(cls, prog: str | None = None, description: str | None = None) -> argparse.ArgumentParser:
+    """``--field-name`` options for each field of ``cls`` (defaults, types and help from the dataclass)."""
+    p = argparse.ArgumentParser(prog=prog, description=description or (cls.__doc__ or "").strip(),
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    hints = typing.get_type_hints(cls)
+    helps = _field_help(cls)
+    for f in dataclasses.fields(cls):
+        name = "--" + f.name.replace("_", "-")
+        default = f.default if f.default is not dataclasses.MISSING else (
+            f.default_factory() if f.default_factory is not dataclasses.MISSING else None)
+        h = helps.get(f.name, "") + f" (default: {default!r})"
+        t = hints[f.name]
+        args = typing.get_args(t)
+        base = next((a for a in args if a is not type(None)), t) if args else t
+        kind = f.metadata.get("kind")
+        if kind == "kv":
+            p.add_argument(name, nargs="*", default=default, metavar="JSON|KEY=VALUE", help=h)
+        elif base is bool:
+            p.add_argument(name, action=argparse.BooleanOptionalAction, default=default, help=h)
+        else:
+            choices = f.metadata.get("choices")
+            p.add_argument(name, type=base if base in (int, float, str) else str, default=default,
+                           choices=choices, help=h)
+    return p

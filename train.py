@@ -1,0 +1,439 @@
+"""Train a Stable-Baselines3 agent on TetherLibration-v0 (or another env id).
+
+    python train.py                       # the default agent (see agents/hyperparams.yml), < 30 min on 2 cores
+    python train.py --algo sac --total-timesteps 200000 --env-kwargs '{"scenario": "retrieval"}'
+    python train.py --residual --residual-scale 0.3 --n-envs 2 --out runs/mine
+    python train.py --resume runs/mine/checkpoints/rl_model_100000_steps.zip --total-timesteps 100000
+
+Hyperparameters come from ``--hyperparams`` (rl-zoo3 format: a section per algorithm keyed by env
+id with a ``default`` key); explicit options override them. A run writes to ``--out``: the model
+(``model.zip``), the ``VecNormalize`` statistics (``vecnormalize.pkl``), the resolved configuration
+(``config.yaml``: options, hyperparameters, training wall time, hardware), ``evaluations.csv``,
+``training_curve.png``, ``checkpoints/``, ``monitor/`` and TensorBoard logs (``tb/``). During
+training an evaluation callback scores the agent on fixed evaluation seeds and compares it with the
+reference policy (``baselines.ReferencePolicy``) on the same seeds.
+
+SB3 model files are pickles: only ``--resume`` from checkpoints you trust.
+"""
+from __future__ import annotations
+
+import dataclasses
+import datetime as _dt
+import json
+import os
+import platform
+import sys
+import time
+import warnings
+from dataclasses import dataclass, field
+
+import numpy as np
+
+
+@dataclass
+class TrainConfig:
+    """Train a Stable-Baselines3 agent on TetherLibration-v0; see the module docstring of train.py."""
+
+    algo: str = field(default="ppo", metadata={"help": "algorithm: ppo, sac, td3, a2c, ddpg (tqc with sb3-contrib)"})
+    env_id: str = field(default="TetherLibration-v0", metadata={"help": "Gymnasium env id (hyperparameter key)"})
+    env_kwargs: list = field(default_factory=list, metadata={
+        "kind": "kv", "help": "env kwargs over the hyperparameter file's env_kwargs: a JSON object "
+                              "('{\"scenario\": \"retrieval\"}') and/or key=value pairs (control_dt=5)"})
+    total_timesteps: int | None = field(default=None, metadata={
+        "help": "environment steps to train (default: n_timesteps of the hyperparameter entry)"})
+    n_envs: int | None = field(default=None, metadata={
+        "help": "parallel environments, SubprocVecEnv when > 1 (default: the hyperparameter entry's n_envs)"})
+    seed: int = field(default=0, metadata={"help": "seed of the model and of the training envs (env i: seed + i)"})
+    out: str | None = field(default=None, metadata={"help": "run directory (default runs/<algo>-<date-time>)"})
+    resume: str | None = field(default=None, metadata={
+        "help": "checkpoint .zip to continue from (VecNormalize stats next to it are loaded too); trusted files only"})
+    hyperparams: str | None = field(default=None, metadata={
+        "help": "hyperparameter YAML (rl-zoo3 format, keyed by env id with a 'default' key); "
+                "default agents/hyperparams.yml"})
+    hp: list = field(default_factory=list, metadata={
+        "kind": "kv", "help": "hyperparameter overrides, key=value or JSON (e.g. learning_rate=1e-4 gamma=0.995)"})
+    residual: bool | None = field(default=None, metadata={
+        "help": "residual mode: action = clip(reference + scale * agent) around baselines.ReferencePolicy "
+                "(default: the hyperparameter entry's 'residual')"})
+    residual_scale: float | None = field(default=None, metadata={
+        "help": "scale of the agent's action in residual mode (default: the entry's residual_scale or 0.3)"})
+    normalize: bool | None = field(default=None, metadata={
+        "help": "VecNormalize observations and rewards (default: the entry's 'normalize')"})
+    eval_freq: int = field(default=20000, metadata={"help": "environment steps between evaluations (0: none)"})
+    eval_episodes: int = field(default=3, metadata={"help": "episodes per evaluation (fixed evaluation seeds)"})
+    checkpoint_freq: int = field(default=50000, metadata={"help": "environment steps between checkpoints (0: none)"})
+    final_episodes: int = field(default=5, metadata={"help": "episodes of the final comparison with the reference"})
+    torch_threads: int = field(default=1, metadata={"help": "torch CPU threads (the envs use the other cores)"})
+    device: str = field(default="cpu", metadata={"help": "torch device"})
+    tensorboard: bool = field(default=True, metadata={"help": "TensorBoard logs in <out>/tb (if installed)"})
+    progress_bar: bool = field(default=True, metadata={"help": "show a progress bar"})
+    verbose: int = field(default=0, metadata={"help": "SB3 verbosity (0, 1, 2)"})
+
+
+DEFAULT_RESIDUAL_SCALE = 0.3
+
+
+def hardware() -> dict:
+    import torch
+
+    cpu = platform.processor() or platform.machine()
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    cpu = line.split(":", 1)[1].strip()
+                    break
+    except OSError:
+        pass
+    try:
+        n_avail = len(os.sched_getaffinity(0))
+    except AttributeError:
+        n_avail = os.cpu_count()
+    return {"cpu": cpu, "cpu_count": os.cpu_count(), "cpus_available": n_avail, "platform": platform.platform(),
+            "python": platform.python_version(), "torch": torch.__version__, "torch_threads": torch.get_num_threads(),
+            "device": "cpu"}
+
+
+def versions() -> dict:
+    import gymnasium
+    import stable_baselines3
+
+    import tether_env
+
+    return {"stable_baselines3": stable_baselines3.__version__, "gymnasium": gymnasium.__version__,
+            "tether_env": tether_env.__version__, "numpy": np.__version__}
+
+
+# -------------------------------------------------------------------------------------------------
+# callbacks
+# -------------------------------------------------------------------------------------------------
+def make_callbacks(cfg, run, eval_env_factory, reference_scores, n_envs):
+    from stable_baselines3.common.callbacks import BaseCallback, CheckpointCallback
+
+    from agents.evaluate import EVAL_SEED0, run_episodes, summarize
+
+    class ProgressBar(BaseCallback):
+        def __init__(self, total):
+            super().__init__()
+            self.total = total
+            self.bar = None
+
+        def _on_training_start(self):
+            from tqdm.auto import tqdm
+
+            self.bar = tqdm(total=self.total, unit="step", dynamic_ncols=True, file=sys.stderr)
+
+        def _on_step(self):
+            self.bar.update(self.training_env.num_envs)
+            return True
+
+        def _on_training_end(self):
+            self.bar.close()
+
+    class EvalVsReference(BaseCallback):
+        """Scores the agent on fixed seeds every ``eval_freq`` steps, next to the reference's score."""
+
+        def __init__(self):
+            super().__init__()
+            self.seeds = [EVAL_SEED0 + k for k in range(cfg.eval_episodes)]
+            self.rows = []
+            self.best = -np.inf
+            self.venv = None
+            self.last = 0
+
+        def evaluate(self):
+            from stable_baselines3.common.vec_env import VecNormalize, sync_envs_normalization
+
+            if self.venv is None:
+                self.venv = eval_env_factory()
+            if isinstance(self.model.get_env(), VecNormalize):
+                sync_envs_normalization(self.model.get_env(), self.venv)
+            s = summarize(run_episodes(self.model, self.venv, self.seeds))
+            row = {"timesteps": int(self.num_timesteps), "wall_s": time.time() - run["t0"],
+                   **{k: s[k] for k in ("return", "J_theta", "J_phi", "J_phi_theta", "J_I", "max_deflection_m")},
+                   "failures": s["failures"]}
+            self.rows.append(row)
+            for k in ("return", "J_phi_theta", "J_I", "failures"):
+                self.logger.record(f"eval/{k}", row[k])
+                if reference_scores and k in reference_scores:
+                    self.logger.record(f"eval/reference_{k}", reference_scores[k])
+            ref = (f" | reference: return {reference_scores['return']:.4g}, J_th+J_ph "
+                   f"{reference_scores['J_phi_theta']:.4g}, J_I {reference_scores['J_I']:.4g}") if reference_scores else ""
+            print(f"\n[eval {row['timesteps']:>8d} steps, {row['wall_s']:6.0f} s] return {row['return']:.4g}, "
+                  f"J_th+J_ph {row['J_phi_theta']:.4g}, J_I {row['J_I']:.4g}, failures {row['failures']}{ref}",
+                  file=sys.stderr, flush=True)
+            if row["return"] > self.best and row["failures"] == 0:
+                self.best = row["return"]
+                self.model.save(os.path.join(run["out"], "best_model.zip"))
+                env = self.model.get_env()
+                if isinstance(env, VecNormalize):
+                    env.save(os.path.join(run["out"], "best_vecnormalize.pkl"))
+
+        def _on_step(self):
+            if cfg.eval_freq > 0 and self.num_timesteps - self.last >= cfg.eval_freq:
+                self.last = self.num_timesteps
+                self.evaluate()
+            return True
+
+        def _on_training_end(self):
+            if cfg.eval_freq > 0 and (not self.rows or self.rows[-1]["timesteps"] != self.num_timesteps):
+                self.evaluate()
+            if self.venv is not None:
+                self.venv.close()
+
+    cbs = []
+    if cfg.checkpoint_freq > 0:
+        cbs.append(CheckpointCallback(save_freq=max(cfg.checkpoint_freq // n_envs, 1),
+                                      save_path=os.path.join(run["out"], "checkpoints"), save_vecnormalize=True))
+    ev = EvalVsReference()
+    cbs.append(ev)
+    if cfg.progress_bar:
+        cbs.append(ProgressBar(run["total"]))
+    return cbs, ev
+
+
+# -------------------------------------------------------------------------------------------------
+# plots
+# -------------------------------------------------------------------------------------------------
+def read_monitor(monitor_dir: str):
+    """(cumulative timesteps, episode return) of the training episodes, in wall-time order."""
+    import csv
+
+    rows = []
+    if not os.path.isdir(monitor_dir):
+        return np.zeros(0), np.zeros(0)
+    for name in os.listdir(monitor_dir):
+        if not name.endswith(".monitor.csv"):
+            continue
+        with open(os.path.join(monitor_dir, name)) as f:
+            f.readline()  # JSON header
+            for r in csv.DictReader(f):
+                rows.append((float(r["t"]), float(r["r"]), int(r["l"])))
+    rows.sort()
+    if not rows:
+        return np.zeros(0), np.zeros(0)
+    t = np.cumsum([r[2] for r in rows])
+    return t, np.array([r[1] for r in rows])
+
+
+def plot_training_curve(out: str, eval_rows, reference_scores, title: str):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    ts, ret = read_monitor(os.path.join(out, "monitor"))
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4))
+    ax = axes[0]
+    if len(ts):
+        ax.plot(ts, ret, ".", ms=2, alpha=0.4, label="training episodes")
+    if eval_rows:
+        ax.plot([r["timesteps"] for r in eval_rows], [r["return"] for r in eval_rows], "o-", label="evaluation")
+    if reference_scores:
+        ax.axhline(reference_scores["return"], color="k", ls="--", label="reference policy")
+    ax.set_xlabel("environment steps")
+    ax.set_ylabel("episode return")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    ax = axes[1]
+    if eval_rows:
+        x = [r["timesteps"] for r in eval_rows]
+        ax.plot(x, [r["J_phi_theta"] for r in eval_rows], "o-", label="agent J_theta+J_phi")
+        ax.plot(x, [r["J_I"] for r in eval_rows], "s-", label="agent J_I")
+    if reference_scores:
+        ax.axhline(reference_scores["J_phi_theta"], color="C0", ls="--", label="reference J_theta+J_phi")
+        ax.axhline(reference_scores["J_I"], color="C1", ls="--", label="reference J_I")
+    ax.set_xlabel("environment steps")
+    ax.set_ylabel("cost (evaluation seeds)")
+    ax.set_yscale("log")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.suptitle(title, fontsize=9)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "training_curve.png"), dpi=80)
+    plt.close(fig)
+
+
+# -------------------------------------------------------------------------------------------------
+# main
+# -------------------------------------------------------------------------------------------------
+def resolve(cfg: TrainConfig) -> dict:
+    """The resolved configuration: hyperparameter entry + explicit options."""
+    from agents.algos import ALGOS, HYPERPARAMS_PATH, load_hyperparams, split_hyperparams
+    from agents.cli import parse_env_kwargs
+
+    algo = cfg.algo.lower()
+    if algo not in ALGOS:
+        raise SystemExit(f"--algo must be one of {sorted(ALGOS)}, got {cfg.algo!r}")
+    hp_path = cfg.hyperparams or HYPERPARAMS_PATH
+    hp = load_hyperparams(algo, cfg.env_id, hp_path)
+    hp.update(parse_env_kwargs(cfg.hp))
+    meta, kwargs = split_hyperparams(hp)
+    env_kwargs = dict(meta.get("env_kwargs") or {})
+    env_kwargs.update(parse_env_kwargs(cfg.env_kwargs))
+    residual = cfg.residual if cfg.residual is not None else bool(meta.get("residual", False))
+    scale = cfg.residual_scale if cfg.residual_scale is not None else float(meta.get("residual_scale",
+                                                                                     DEFAULT_RESIDUAL_SCALE))
+    normalize = cfg.normalize if cfg.normalize is not None else meta.get("normalize", False)
+    n_envs = cfg.n_envs if cfg.n_envs is not None else int(meta.get("n_envs", 1))
+    total = cfg.total_timesteps if cfg.total_timesteps is not None else int(float(meta.get("n_timesteps", 100000)))
+    out = cfg.out or os.path.join("runs", f"{algo}-{_dt.datetime.now().strftime('%Y%m%d-%H%M%S')}")
+    hp_resolved = dict(kwargs)
+    for k in ("policy", "noise_type", "noise_std"):
+        if k in meta:
+            hp_resolved[k] = meta[k]
+    return {"algo": algo, "env_id": cfg.env_id, "env_kwargs": env_kwargs, "total_timesteps": total, "n_envs": n_envs,
+            "seed": cfg.seed, "out": out, "resume": cfg.resume, "hyperparams_file": os.path.relpath(hp_path),
+            "hyperparams": hp_resolved, "residual": residual,
+            "residual_kwargs": {"scale": scale} if residual else None, "normalize": normalize,
+            "options": dataclasses.asdict(cfg)}
+
+
+def main(argv=None):
+    from agents.cli import parser_from_dataclass
+
+    parser = parser_from_dataclass(TrainConfig, prog="train.py", description=__doc__)
+    cfg = TrainConfig(**vars(parser.parse_args(argv)))
+    r = resolve(cfg)
+    out = r["out"]
+    os.makedirs(out, exist_ok=True)
+
+    import torch
+    import yaml
+
+    torch.set_num_threads(max(1, cfg.torch_threads))
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    from agents.algos import ALGOS, make_model
+    from agents.envs import make_vec_env
+    from agents.evaluate import EVAL_SEED0, evaluate_reference, run_episodes, summarize
+    from agents.io import CONFIG_FILE, MODEL_FILE, VECNORM_FILE, PICKLE_WARNING
+    from agents.residual import reference_available
+
+    if r["residual"] and not reference_available():
+        raise SystemExit("--residual needs baselines.ReferencePolicy, which is not importable")
+    t_start = time.time()
+    print(f"train.py: {r['algo']} on {r['env_id']} {json.dumps(r['env_kwargs'])}, residual={r['residual']}, "
+          f"{r['total_timesteps']} steps, {r['n_envs']} envs, out={out}", file=sys.stderr)
+    venv = make_vec_env(r["env_id"], r["n_envs"], r["env_kwargs"], r["residual_kwargs"], seed=cfg.seed,
+                        monitor_dir=os.path.join(out, "monitor"))
+    gamma = float(r["hyperparams"].get("gamma", 0.99))
+    norm = r["normalize"]
+    if norm:
+        nkw = dict(norm) if isinstance(norm, dict) else {}
+        nkw.setdefault("gamma", gamma)
+        stats = None
+        if cfg.resume:
+            base = os.path.splitext(cfg.resume)[0]
+            for cand in (base.replace("rl_model_", "rl_model_vecnormalize_") + ".pkl",
+                         os.path.join(os.path.dirname(cfg.resume), VECNORM_FILE)):
+                if os.path.exists(cand):
+                    stats = cand
+                    break
+        if stats:
+            warnings.warn(PICKLE_WARNING.format(path=stats))
+            venv = VecNormalize.load(stats, venv)
+            venv.training = True
+        else:
+            venv = VecNormalize(venv, **nkw)
+    tb = None
+    if cfg.tensorboard:
+        try:
+            import tensorboard  # noqa: F401
+
+            tb = os.path.join(out, "tb")
+        except ImportError:
+            print("note: tensorboard is not installed: no TensorBoard logs (pip install tensorboard)",
+                  file=sys.stderr)
+    if cfg.resume:
+        warnings.warn(PICKLE_WARNING.format(path=cfg.resume))
+        model = ALGOS[r["algo"]].load(cfg.resume, env=venv, device=cfg.device, tensorboard_log=tb)
+    else:
+        hp = dict(r["hyperparams"])
+        hp["device"] = cfg.device
+        model = make_model(r["algo"], venv, hp, seed=cfg.seed, tensorboard_log=tb, verbose=cfg.verbose)
+
+    reference_scores = None
+    eval_seeds = [EVAL_SEED0 + k for k in range(cfg.eval_episodes)]
+    if reference_available() and cfg.eval_episodes > 0:
+        reference_scores = summarize(evaluate_reference(r["env_id"], r["env_kwargs"], eval_seeds))
+        print(f"reference policy on the evaluation seeds: return {reference_scores['return']:.4g}, "
+              f"J_theta+J_phi {reference_scores['J_phi_theta']:.4g}, J_I {reference_scores['J_I']:.4g}, "
+              f"failures {reference_scores['failures']}", file=sys.stderr)
+    else:
+        print("note: baselines.ReferencePolicy not importable: no reference scores", file=sys.stderr)
+
+    def eval_env_factory():
+        e = make_vec_env(r["env_id"], 1, r["env_kwargs"], r["residual_kwargs"], subprocess=False)
+        if isinstance(venv, VecNormalize):
+            e = VecNormalize(e, training=False, norm_reward=False, gamma=gamma)
+        return e
+
+    run = {"out": out, "t0": t_start, "total": r["total_timesteps"]}
+    callbacks, ev = make_callbacks(cfg, run, eval_env_factory, reference_scores, r["n_envs"])
+    t_learn = time.time()
+    model.learn(total_timesteps=r["total_timesteps"], callback=callbacks, reset_num_timesteps=not cfg.resume,
+                tb_log_name=r["algo"])
+    learn_s = time.time() - t_learn
+    model.save(os.path.join(out, MODEL_FILE))
+    if isinstance(venv, VecNormalize):
+        venv.save(os.path.join(out, VECNORM_FILE))
+    venv.close()
+
+    # final comparison on the evaluation seeds (more episodes)
+    final = {}
+    if cfg.final_episodes > 0:
+        seeds = [EVAL_SEED0 + k for k in range(cfg.final_episodes)]
+        e = make_vec_env(r["env_id"], 1, r["env_kwargs"], r["residual_kwargs"], subprocess=False)
+        if os.path.exists(os.path.join(out, VECNORM_FILE)):
+            e = VecNormalize.load(os.path.join(out, VECNORM_FILE), e)
+            e.training = False
+            e.norm_reward = False
+        final["agent"] = summarize(run_episodes(model, e, seeds))
+        e.close()
+        if reference_available():
+            final["reference"] = summarize(evaluate_reference(r["env_id"], r["env_kwargs"], seeds))
+    wall = time.time() - t_start
+    config = dict(r)
+    config.update({"name": os.path.basename(os.path.normpath(out)), "training_wall_time_s": round(wall, 1),
+                   "learn_wall_time_s": round(learn_s, 1), "timesteps_done": int(model.num_timesteps),
+                   "steps_per_s": round(r["total_timesteps"] / max(learn_s, 1e-9), 1), "hardware": hardware(),
+                   "versions": versions(), "date": _dt.datetime.now().isoformat(timespec="seconds"),
+                   "evaluations": ev.rows, "reference_eval": reference_scores and
+                   {k: reference_scores[k] for k in ("return", "J_theta", "J_phi", "J_phi_theta", "J_I", "failures")},
+                   "final_comparison": {k: {m: v[m] for m in ("return", "J_theta", "J_phi", "J_phi_theta", "J_I",
+                                                                "max_deflection_m", "failures", "episodes")}
+                                        for k, v in final.items()}})
+    with open(os.path.join(out, CONFIG_FILE), "w") as f:
+        yaml.safe_dump(json.loads(json.dumps(config, default=str)), f, sort_keys=False)
+    if ev.rows:
+        import csv
+
+        with open(os.path.join(out, "evaluations.csv"), "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=list(ev.rows[0]))
+            w.writeheader()
+            w.writerows(ev.rows)
+    try:
+        plot_training_curve(out, ev.rows, reference_scores,
+                            f"{r['algo']} residual={r['residual']} {json.dumps(r['env_kwargs'])}")
+    except Exception as exc:  # noqa: BLE001 - a plot must not lose the run
+        print(f"warning: training curve not plotted: {exc}", file=sys.stderr)
+
+    print(f"\ntrained {model.num_timesteps} steps in {learn_s:.0f} s ({config['steps_per_s']:.0f} steps/s), "
+          f"total {wall:.0f} s; saved to {out}")
+    if final:
+        print(f"final comparison on {cfg.final_episodes} evaluation seeds:")
+        print(f"| policy | return | J_theta | J_phi | J_theta+J_phi | J_I | failures |")
+        print("|---|---|---|---|---|---|---|")
+        for k, v in final.items():
+            print(f"| {k} | {v['return']:.5g} | {v['J_theta']:.4g} | {v['J_phi']:.4g} | {v['J_phi_theta']:.4g} | "
+                  f"{v['J_I']:.4g} | {v['failures']}/{v['episodes']} |")
+        if "reference" in final:
+            a, b = final["agent"], final["reference"]
+            print(f"agent vs reference: J_theta+J_phi {100 * (a['J_phi_theta'] / b['J_phi_theta'] - 1):+.1f} %, "
+                  f"J_I {100 * (a['J_I'] / b['J_I'] - 1):+.1f} %")
+    return config
+
+
+if __name__ == "__main__":
+    main()
