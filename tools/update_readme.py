@@ -1,0 +1,52 @@
+"""Refresh the generated parts of README.md between ``<!-- NAME:start -->`` / ``<!-- NAME:end -->``.
+
+    python tools/update_readme.py            # verification table, benchmark, environment reference
+    python tools/update_readme.py --no-run   # only from files already in docs/ (no measurements)
+
+The verification table and the benchmark are measured on the spot (``python -m tether_env.verify``,
+``python -m tether_env.benchmark``) unless ``--no-run``; the environment reference is the class
+docstring of ``TetherLibrationEnv``.
+"""
+import argparse
+import pathlib
+import re
+import subprocess
+import sys
+import textwrap
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+
+
+def env_reference() -> str:
+    from tether_env.env import TetherLibrationEnv
+
+    first, rest = TetherLibrationEnv.__doc__.split("\n", 1)
+    return first + "\n" + textwrap.dedent(rest).replace("## ", "#### ").strip()
+
+
+def replace(text: str, name: str, body: str) -> str:
+    pattern = re.compile(rf"(<!-- {name}:start -->\n).*?(\n<!-- {name}:end -->)", re.S)
+    if not pattern.search(text):
+        raise SystemExit(f"README.md has no {name} markers")
+    return pattern.sub(lambda m: m.group(1) + body.strip() + m.group(2), text)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--no-run", action="store_true", help="do not re-measure; use docs/verification.md, docs/benchmark.txt")
+    args = ap.parse_args()
+    if not args.no_run:
+        subprocess.run([sys.executable, "-m", "tether_env.verify", "--markdown", str(ROOT / "docs/verification.md")], check=True)
+        out = subprocess.run([sys.executable, "-m", "tether_env.benchmark", "--json", str(ROOT / "docs/benchmark.json")],
+                             check=True, capture_output=True, text=True).stdout
+        (ROOT / "docs/benchmark.txt").write_text(out)
+    readme = (ROOT / "README.md").read_text()
+    readme = replace(readme, "verification", (ROOT / "docs/verification.md").read_text())
+    readme = replace(readme, "benchmark", "```\n" + (ROOT / "docs/benchmark.txt").read_text().strip() + "\n```")
+    readme = replace(readme, "envdoc", env_reference())
+    (ROOT / "README.md").write_text(readme)
+    print("README.md updated")
+
+
+if __name__ == "__main__":
+    main()
