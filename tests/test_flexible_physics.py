@@ -80,12 +80,7 @@ def test_equilibrium_tension_and_axial_mode():
     and the tension oscillates at sqrt(EA/(L (m2 + mt/3)) + 3 w^2) = 0.098 rad/s.
     """
     sim = FlexibleSimulator(initial=InitialConditions())
-    pos = sim.node_positions()
-    # half the static stretch: the tether rings about equilibrium without going slack
-    unstretched = np.cumsum(sim.natural[: sim.n_deployed + 1])
-    pos[:, 0] = unstretched + 0.5 * (pos[:, 0] - unstretched)
-    pos[:, 1:] = 0.0
-    sim.set_nodes(pos, np.zeros_like(pos))
+    sim.scale_stretch(0.5)  # half the static stretch: it rings about equilibrium without going slack
     h = sim.run(4000.0, control_dt=1.0)
     settled = slice(200, None)
     assert equilibrium_tension(L) == pytest.approx(17.47, rel=2e-3)
@@ -100,10 +95,7 @@ def test_equilibrium_tension_and_axial_mode():
 def test_first_transverse_mode(component):
     """Notes 2.5: a half-sine transverse shape rings at the first string mode, 0.0210 rad/s."""
     sim = FlexibleSimulator(initial=InitialConditions())
-    pos = sim.node_positions()
-    s = np.concatenate([[0.0], np.cumsum(sim.natural[1: sim.n_deployed + 1])])
-    pos[:, component] += 50.0 * np.sin(np.pi * s / s[-1])
-    sim.set_nodes(pos, sim.node_velocities())
+    sim.add_transverse_shape(50.0, component)
     h = sim.run(6000.0, control_dt=2.0)
     # independent value: kL tan(kL) = mt/m2 on its second root, omega = k c with c = sqrt(T/rho)
     expected = analysis.transverse_mode_frequency(TETHER)
@@ -284,10 +276,7 @@ def test_axial_material_damping_rate_and_budget():
     eta = 2.0e4
     tether = TETHER.replace(axial_damping=eta)
     sim = FlexibleSimulator(tether=tether, initial=InitialConditions())
-    pos = sim.node_positions()
-    unstretched = np.cumsum(sim.natural[: sim.n_deployed + 1])
-    pos[:, 0] = unstretched + 0.5 * (pos[:, 0] - unstretched)
-    sim.set_nodes(pos, np.zeros_like(pos))
+    sim.scale_stretch(0.5)
     h = sim.run(1500.0, control_dt=0.5)
     x = h["chord_length"] - L
     x = x - x[-400:].mean()

@@ -19,7 +19,8 @@ from .flexible import (
     M_TENSION, M_THETA, M_THETA_RATE, M_TIME, MEASURE_SIZE, FlexibleSimulator, advance_flexible,
     measure_kernel,
 )
-from .params import InitialConditions, TetherParams, default_time_step, preset
+from . import analysis
+from .params import InitialConditions, TetherParams, check_real, default_time_step, preset
 from .simulation import STATUS_MESSAGES, STATUS_NONFINITE, STATUS_TUMBLING, Controls, RunStatus
 
 ENV_ID = "TetherLibration-v0"
@@ -55,8 +56,7 @@ CTRL_SIZE = 4
 
 def equilibrium_tension(length: float, tether: TetherParams) -> float:
     """``T_eq(l) = 3 w^2 l (m2 + rho l / 2)`` [N], the tension at the deployer of a vertical tether."""
-    w = tether.orbit_rate
-    return 3.0 * w * w * length * (tether.subsatellite_mass + 0.5 * tether.linear_density * length)
+    return analysis.equilibrium_tension(tether, length)
 
 
 def episode_steps(duration: float = DEFAULT_DURATION, control_dt: float = DEFAULT_CONTROL_DT,
@@ -175,25 +175,7 @@ def _measurements_to_array(m, out):
     out[M_CHORD] = m.chord_length
 
 
-def _check_real(name, value, low=None, high=None, low_open=False, high_open=False):
-    """Return ``float(value)``; ``ValueError`` naming ``name`` and the allowed range otherwise."""
-    lb = "(" if (low_open or low is None) else "["
-    hb = ")" if (high_open or high is None) else "]"
-    rng = f"{lb}{'-inf' if low is None else f'{low:g}'}, {'+inf' if high is None else f'{high:g}'}{hb}"
-    if isinstance(value, bool):
-        raise ValueError(f"{name} must be a real number in {rng}, got {value!r}")
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a real number in {rng}, got {value!r}") from None
-    ok = math.isfinite(v)
-    if ok and low is not None:
-        ok = v > low if low_open else v >= low
-    if ok and high is not None:
-        ok = v < high if high_open else v <= high
-    if not ok:
-        raise ValueError(f"{name} must be in {rng}, got {value!r}")
-    return v
+_check_real = check_real
 
 
 class TetherLibrationEnv(gym.Env):

@@ -798,6 +798,31 @@ class FlexibleSimulator(Simulator):
         self.vel[: n + 1] = velocities
         self.energy0 = self.energy()
 
+    def scale_stretch(self, fraction: float):
+        """Scale every node's axial stretch along x by ``fraction`` (0: unstretched), at rest.
+
+        Starting from the straight static state this rings the longitudinal modes about the
+        equilibrium; ``fraction = 0.5`` keeps the tether taut throughout.
+        """
+        pos = self.node_positions()
+        unstretched = np.cumsum(self.natural[: self.n_deployed + 1])
+        pos[:, 0] = unstretched + fraction * (pos[:, 0] - unstretched)
+        pos[:, 1:] = 0.0
+        self.set_nodes(pos, np.zeros_like(pos))
+
+    def add_transverse_shape(self, amplitude: float, component: int, half_waves: int = 1):
+        """Add ``amplitude sin(half_waves pi s / l)`` [m] to the y (``component=1``) or z (2) coordinate.
+
+        ``s`` is the natural arc length from the attachment; the half sine is nearly the first
+        string mode of a tether with a heavy subsatellite (notes 2.5).
+        """
+        if component not in (1, 2):
+            raise ValueError(f"component must be 1 (y, in-plane) or 2 (z, out-of-plane), got {component!r}")
+        pos = self.node_positions()
+        s = np.concatenate([[0.0], np.cumsum(self.natural[1: self.n_deployed + 1])])
+        pos[:, component] += amplitude * np.sin(half_waves * np.pi * s / s[-1])
+        self.set_nodes(pos, self.node_velocities())
+
     def energy(self) -> float:
         """Jacobi integral [J] (physics notes 2.3)."""
         return float(jacobi_integral(self.pos, self.vel, self.natural, self.n_deployed, self.kp, self._mass))

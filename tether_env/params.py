@@ -18,23 +18,30 @@ MU_EARTH = 3.986004418e14  # m^3/s^2
 EARTH_ROTATION_RATE = 7.2921159e-5  # rad/s
 
 
-def _check_range(name: str, value, low=None, high=None, low_open=False, high_open=False):
-    """Raise ``ValueError`` naming ``name`` and the allowed range if ``value`` is outside it."""
+def check_real(name: str, value, low=None, high=None, low_open=False, high_open=False) -> float:
+    """Return ``float(value)``, or raise ``ValueError`` naming ``name`` and the allowed range.
+
+    Non-numbers, booleans, NaN and infinities are rejected; ``low``/``high`` are inclusive unless
+    ``low_open``/``high_open``.
+    """
+    lb = "(" if (low_open or low is None) else "["
+    hb = ")" if (high_open or high is None) else "]"
+    allowed = f"{lb}{'-inf' if low is None else f'{low:g}'}, {'+inf' if high is None else f'{high:g}'}{hb}"
+    if isinstance(value, bool):
+        raise ValueError(f"{name} must be a real number in {allowed}, got {value!r}")
     try:
         v = float(value)
     except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a real number, got {value!r}") from None
+        raise ValueError(f"{name} must be a real number in {allowed}, got {value!r}") from None
     ok = math.isfinite(v)
     if ok and low is not None:
         ok = v > low if low_open else v >= low
     if ok and high is not None:
         ok = v < high if high_open else v <= high
     if not ok:
-        lo = "-inf" if low is None else f"{low:g}"
-        hi = "+inf" if high is None else f"{high:g}"
-        lb = "(" if (low_open or low is None) else "["
-        hb = ")" if (high_open or high is None) else "]"
-        raise ValueError(f"{name} must be in {lb}{lo}, {hi}{hb}, got {value!r}")
+        raise ValueError(f"{name} must be in {allowed}, got {value!r}")
+    return v
+
 
 
 @dataclass(frozen=True)
@@ -88,27 +95,27 @@ class TetherParams:
     reel_speed_limit: float = 20.0
 
     def __post_init__(self):
-        _check_range("full_length", self.full_length, 100.0, 1.0e6)
-        _check_range("subsatellite_mass", self.subsatellite_mass, 0.0, 1.0e6, low_open=True)
-        _check_range("linear_density", self.linear_density, 0.0, 10.0, low_open=True)
-        _check_range("axial_stiffness", self.axial_stiffness, 1.0, 1.0e10)
-        _check_range("axial_damping", self.axial_damping, 0.0, 1.0e9)
-        _check_range("orbit_radius", self.orbit_radius, 6.4e6, 1.0e8)
-        _check_range("mu_earth", self.mu_earth, 0.0, None, low_open=True)
-        _check_range("inclination_deg", self.inclination_deg, 0.0, 180.0)
-        _check_range("node_deg", self.node_deg, -360.0, 360.0)
-        _check_range("initial_latitude_argument_deg", self.initial_latitude_argument_deg, -360.0, 360.0)
+        check_real("full_length", self.full_length, 100.0, 1.0e6)
+        check_real("subsatellite_mass", self.subsatellite_mass, 0.0, 1.0e6, low_open=True)
+        check_real("linear_density", self.linear_density, 0.0, 10.0, low_open=True)
+        check_real("axial_stiffness", self.axial_stiffness, 1.0, 1.0e10)
+        check_real("axial_damping", self.axial_damping, 0.0, 1.0e9)
+        check_real("orbit_radius", self.orbit_radius, 6.4e6, 1.0e8)
+        check_real("mu_earth", self.mu_earth, 0.0, None, low_open=True)
+        check_real("inclination_deg", self.inclination_deg, 0.0, 180.0)
+        check_real("node_deg", self.node_deg, -360.0, 360.0)
+        check_real("initial_latitude_argument_deg", self.initial_latitude_argument_deg, -360.0, 360.0)
         if self.dipole not in ("nontilted", "tilted"):
             raise ValueError(f"dipole must be one of 'nontilted', 'tilted', got {self.dipole!r}")
-        _check_range("dipole_strength", self.dipole_strength, 0.0, 1.0e18)
-        _check_range("dipole_tilt_deg", self.dipole_tilt_deg, 0.0, 90.0)
-        _check_range("dipole_right_ascension_deg", self.dipole_right_ascension_deg, -360.0, 360.0)
-        _check_range("earth_rotation_rate", self.earth_rotation_rate, 0.0, 1.0e-3)
-        _check_range("current_limit", self.current_limit, 0.0, 100.0)
-        _check_range("offset_limit", self.offset_limit, 0.0, 1000.0)
-        _check_range("attachment_speed_limit", self.attachment_speed_limit, 0.0, 1000.0)
-        _check_range("tension_limit", self.tension_limit, 0.0, 1.0e6)
-        _check_range("reel_speed_limit", self.reel_speed_limit, 0.0, 1000.0)
+        check_real("dipole_strength", self.dipole_strength, 0.0, 1.0e18)
+        check_real("dipole_tilt_deg", self.dipole_tilt_deg, 0.0, 90.0)
+        check_real("dipole_right_ascension_deg", self.dipole_right_ascension_deg, -360.0, 360.0)
+        check_real("earth_rotation_rate", self.earth_rotation_rate, 0.0, 1.0e-3)
+        check_real("current_limit", self.current_limit, 0.0, 100.0)
+        check_real("offset_limit", self.offset_limit, 0.0, 1000.0)
+        check_real("attachment_speed_limit", self.attachment_speed_limit, 0.0, 1000.0)
+        check_real("tension_limit", self.tension_limit, 0.0, 1.0e6)
+        check_real("reel_speed_limit", self.reel_speed_limit, 0.0, 1000.0)
 
     # Derived quantities -------------------------------------------------------------------
     @property
@@ -161,10 +168,10 @@ class NumericsParams:
         if isinstance(self.n_elements, bool) or not isinstance(self.n_elements, int) or not 2 <= self.n_elements <= 2000:
             raise ValueError(f"n_elements must be an integer in [2, 2000], got {self.n_elements!r}")
         if self.time_step is not None:
-            _check_range("time_step", self.time_step, 0.0, 10.0, low_open=True)
-        _check_range("insert_ratio", self.insert_ratio, 1.1, 3.0)
-        _check_range("remove_ratio", self.remove_ratio, 0.1, 0.9)
-        _check_range("tumble_angle_deg", self.tumble_angle_deg, 10.0, 180.0)
+            check_real("time_step", self.time_step, 0.0, 10.0, low_open=True)
+        check_real("insert_ratio", self.insert_ratio, 1.1, 3.0)
+        check_real("remove_ratio", self.remove_ratio, 0.1, 0.9)
+        check_real("tumble_angle_deg", self.tumble_angle_deg, 10.0, 180.0)
         if self.insert_ratio - 1.0 < self.remove_ratio - 1e-12:
             raise ValueError(
                 f"insert_ratio - 1 must be >= remove_ratio so that a split element is not removed at once, "
@@ -300,12 +307,12 @@ class InitialConditions:
     length_ratio_rate: float = 0.0
 
     def __post_init__(self):
-        _check_range("theta", self.theta, -math.pi / 2, math.pi / 2)
-        _check_range("phi", self.phi, -math.pi / 2, math.pi / 2)
-        _check_range("theta_rate", self.theta_rate, -10.0, 10.0)
-        _check_range("phi_rate", self.phi_rate, -10.0, 10.0)
-        _check_range("length_ratio", self.length_ratio, 0.0, 1.0, low_open=True)
-        _check_range("length_ratio_rate", self.length_ratio_rate, -10.0, 10.0)
+        check_real("theta", self.theta, -math.pi / 2, math.pi / 2)
+        check_real("phi", self.phi, -math.pi / 2, math.pi / 2)
+        check_real("theta_rate", self.theta_rate, -10.0, 10.0)
+        check_real("phi_rate", self.phi_rate, -10.0, 10.0)
+        check_real("length_ratio", self.length_ratio, 0.0, 1.0, low_open=True)
+        check_real("length_ratio_rate", self.length_ratio_rate, -10.0, 10.0)
 
     @classmethod
     def from_degrees(cls, theta_deg=0.0, theta_rate=0.0, phi_deg=0.0, phi_rate=0.0, length_ratio=1.0, length_ratio_rate=0.0):

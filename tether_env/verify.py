@@ -73,12 +73,7 @@ def rows() -> list[dict]:
         rel < 1e-3)
 
     sim = FlexibleSimulator(initial=InitialConditions())
-    pos = sim.node_positions()
-    # half the static stretch: the tether rings about equilibrium without going slack
-    unstretched = np.cumsum(sim.natural[: sim.n_deployed + 1])
-    pos[:, 0] = unstretched + 0.5 * (pos[:, 0] - unstretched)
-    pos[:, 1:] = 0.0
-    sim.set_nodes(pos, np.zeros_like(pos))
+    sim.scale_stretch(0.5)  # half the static stretch: it rings about equilibrium without going slack
     h = sim.run(4000.0, control_dt=1.0)
     t_eq = analysis.equilibrium_tension(tp)
     t_mean = float(h["tension"][200:].mean())
@@ -88,10 +83,7 @@ def rows() -> list[dict]:
     add("flexible: longitudinal mode [rad/s]", axial, peak, "5%", abs(peak / axial - 1) < 0.05)
 
     sim = FlexibleSimulator(initial=InitialConditions())
-    pos = sim.node_positions()
-    s = np.concatenate([[0.0], np.cumsum(sim.natural[1: sim.n_deployed + 1])])
-    pos[:, 2] += 50.0 * np.sin(np.pi * s / s[-1])
-    sim.set_nodes(pos, sim.node_velocities())
+    sim.add_transverse_shape(50.0, 2)
     h = sim.run(6000.0, control_dt=2.0)
     expected = analysis.transverse_mode_frequency(tp)
     peak = analysis.spectral_peak(h["deflection"][:, 1], 2.0, low=0.01)
