@@ -104,13 +104,7 @@ def test_first_transverse_mode(component):
     assert peak == pytest.approx(expected, rel=0.05)
 
 
-def _history(sim, current=0.3, duration=ORBIT, samples=100):
-    out = []
-    for _ in range(samples):
-        sim.advance(duration / samples, current=current)
-        m = sim.measure()
-        out.append((m.theta, m.phi))
-    return np.array(out)
+_history = analysis.libration_history
 
 
 def test_time_step_convergence_second_order():

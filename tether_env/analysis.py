@@ -87,3 +87,15 @@ def libration_costs(history: dict, omega: float) -> dict:
     j_theta = 0.5 * float(trap(np.asarray(history["theta"]) ** 2, tau))
     j_current = 0.5 * float(trap(np.asarray(history["current"]) ** 2, tau))
     return {"J_theta": j_theta, "J_phi": j_phi, "J_phi_theta": j_phi + j_theta, "J_I": j_current}
+
+
+def libration_history(sim, current: float = 0.3, duration: float | None = None, samples: int = 100) -> np.ndarray:
+    """Advance ``sim`` for ``duration`` [s] (default one orbit) at constant ``current`` [A]; return
+    ``(samples, 2)`` of ``(theta, phi)`` [rad] at equal intervals (for convergence studies)."""
+    duration = duration or sim.tether.orbit_period
+    out = np.empty((samples, 2))
+    for k in range(samples):
+        sim.advance(duration / samples, current=current)
+        m = sim.measure()
+        out[k] = m.theta, m.phi
+    return out

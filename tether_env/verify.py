@@ -18,16 +18,6 @@ from .params import InitialConditions, NumericsParams, TetherParams
 from .rigid import RigidSimulator
 
 
-def _history(sim, current=0.3, duration=None, samples=100):
-    duration = duration or sim.tether.orbit_period
-    out = []
-    for _ in range(samples):
-        sim.advance(duration / samples, current=current)
-        m = sim.measure()
-        out.append((m.theta, m.phi))
-    return np.array(out)
-
-
 def rows() -> list[dict]:
     """Run every check; returns rows with ``check, expected, measured, tolerance, ok``."""
     tp = TetherParams()
@@ -90,17 +80,17 @@ def rows() -> list[dict]:
     add("flexible: first transverse mode [rad/s]", expected, peak, "5%", abs(peak / expected - 1) < 0.05)
 
     ic = InitialConditions.from_degrees(theta_deg=5.0, phi_deg=5.0)
-    runs = [_history(FlexibleSimulator(numerics=NumericsParams(time_step=(1 / 33) / 2**k), initial=ic)) for k in range(3)]
+    runs = [analysis.libration_history(FlexibleSimulator(numerics=NumericsParams(time_step=(1 / 33) / 2**k), initial=ic)) for k in range(3)]
     ratio = np.abs(runs[0] - runs[1]).max() / np.abs(runs[1] - runs[2]).max()
     add("flexible: convergence ratio when halving dt (2nd order: 4)", 4.0, float(ratio), "15%", abs(ratio / 4 - 1) < 0.15)
-    runs = [_history(FlexibleSimulator(numerics=NumericsParams(n_elements=n, time_step=1 / 88), initial=ic)) for n in (15, 30, 60)]
+    runs = [analysis.libration_history(FlexibleSimulator(numerics=NumericsParams(n_elements=n, time_step=1 / 88), initial=ic)) for n in (15, 30, 60)]
     ratio = np.abs(runs[0] - runs[1]).max() / np.abs(runs[1] - runs[2]).max()
     add("flexible: convergence ratio when doubling N (2nd order: 4)", 4.0, float(ratio), "3 to 5.5", 3.0 < ratio < 5.5)
 
     ic = InitialConditions.from_degrees(theta_deg=10.0, phi_deg=10.0)
     for current in (0.0, 1.0):
-        f = _history(FlexibleSimulator(tether=tp.replace(axial_stiffness=100 * tp.axial_stiffness), initial=ic), current)
-        r = _history(RigidSimulator(initial=ic), current)
+        f = analysis.libration_history(FlexibleSimulator(tether=tp.replace(axial_stiffness=100 * tp.axial_stiffness), initial=ic), current)
+        r = analysis.libration_history(RigidSimulator(initial=ic), current)
         diff = float(np.degrees(np.abs(f - r).max()))
         add(f"EA x 100 flexible vs rigid, max angle difference over an orbit at {current:g} A [deg]", 0.0, diff,
             "0.2 deg", diff < 0.2)
