@@ -57,9 +57,13 @@ class TrainConfig:
                 "(default: the hyperparameter entry's 'residual')"})
     residual_scale: float | None = field(default=None, metadata={
         "help": "scale of the agent's action in residual mode (default: the entry's residual_scale or 0.3)"})
+    residual_channels: list = field(default_factory=list, metadata={
+        "kind": "list", "help": "action channels the residual agent corrects (e.g. tension attach_vy attach_vz); "
+                                "the others follow the reference (default: the entry's residual_channels, else all)"})
     normalize: bool | None = field(default=None, metadata={
         "help": "VecNormalize observations and rewards (default: the entry's 'normalize')"})
-    eval_freq: int = field(default=20000, metadata={"help": "environment steps between evaluations (0: none)"})
+    eval_freq: int | None = field(default=None, metadata={
+        "help": "environment steps between evaluations, 0: none (default: the entry's eval_freq, else 20000)"})
     eval_episodes: int = field(default=3, metadata={"help": "episodes per evaluation (fixed evaluation seeds)"})
     checkpoint_freq: int = field(default=50000, metadata={"help": "environment steps between checkpoints (0: none)"})
     final_episodes: int = field(default=5, metadata={"help": "episodes of the final comparison with the reference"})
@@ -274,6 +278,7 @@ def resolve(cfg: TrainConfig) -> dict:
     residual = cfg.residual if cfg.residual is not None else bool(meta.get("residual", False))
     scale = cfg.residual_scale if cfg.residual_scale is not None else float(meta.get("residual_scale",
                                                                                      DEFAULT_RESIDUAL_SCALE))
+    channels = list(cfg.residual_channels) or meta.get("residual_channels")
     normalize = cfg.normalize if cfg.normalize is not None else meta.get("normalize", False)
     n_envs = cfg.n_envs if cfg.n_envs is not None else int(meta.get("n_envs", 1))
     total = cfg.total_timesteps if cfg.total_timesteps is not None else int(float(meta.get("n_timesteps", 100000)))
@@ -285,7 +290,9 @@ def resolve(cfg: TrainConfig) -> dict:
     return {"algo": algo, "env_id": cfg.env_id, "env_kwargs": env_kwargs, "total_timesteps": total, "n_envs": n_envs,
             "seed": cfg.seed, "out": out, "resume": cfg.resume, "hyperparams_file": os.path.relpath(hp_path),
             "hyperparams": hp_resolved, "residual": residual,
-            "residual_kwargs": {"scale": scale} if residual else None, "normalize": normalize,
+            "residual_kwargs": ({"scale": scale, "channels": channels} if channels else {"scale": scale})
+            if residual else None, "normalize": normalize,
+            "eval_freq": cfg.eval_freq if cfg.eval_freq is not None else int(meta.get("eval_freq", 20000)),
             "options": dataclasses.asdict(cfg)}
 
 
@@ -295,6 +302,7 @@ def main(argv=None):
     parser = parser_from_dataclass(TrainConfig, prog="train.py", description=__doc__)
     cfg = TrainConfig(**vars(parser.parse_args(argv)))
     r = resolve(cfg)
+    cfg = dataclasses.replace(cfg, eval_freq=r["eval_freq"])
     out = r["out"]
     os.makedirs(out, exist_ok=True)
 

@@ -61,7 +61,9 @@ def parser_from_dataclass(cls, prog: str | None = None, description: str | None 
         args = typing.get_args(t)
         base = next((a for a in args if a is not type(None)), t) if args else t
         kind = f.metadata.get("kind")
-        if kind == "kv":
+        if kind == "list":
+            p.add_argument(name, nargs="*", default=default, help=h)
+        elif kind == "kv":
             p.add_argument(name, nargs="*", default=default, metavar="JSON|KEY=VALUE", help=h)
         elif base is bool:
             p.add_argument(name, action=argparse.BooleanOptionalAction, default=default, help=h)

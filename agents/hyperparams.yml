@@ -16,10 +16,21 @@ ppo:
     ent_coef: 0.0
     clip_range: 0.2
     policy_kwargs: {net_arch: [64, 64], activation_fn: tanh}
+  # The default agent (`python train.py`): residual PPO around the reference policy, correcting only
+  # the attachment-point velocities (current and tension follow the reference law), 10 s control
+  # steps over the full 20 rad episode (1699 steps), phi reset range widened to +-5 deg.
+  # Evidence (pilot runs of 40-80k steps, 2 eval seeds, see agents/README section in the report):
+  # correcting all channels at scale 0.3 got worse than the reference (tension noise drives the
+  # length, J_theta+J_phi +50 %, a failure); a current weight of 0.3 made the agent cut the current
+  # and lose J_theta+J_phi (+40 %); offset-only correction beat the reference after 20k steps.
   TetherLibration-v0:
-    env_kwargs: {control_dt: 5.0, duration: 6.0}
+    n_timesteps: 600000
+    env_kwargs: {control_dt: 10.0, duration: 20.0, phi_range_deg: 5.0}
     residual: true
-    residual_scale: 0.3
+    residual_scale: 0.5
+    residual_channels: [attach_vy, attach_vz]
+    gamma: 0.995
+    eval_freq: 50000
     policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, log_std_init: -1.0}
 sac:
   default:
@@ -36,10 +47,12 @@ sac:
     train_freq: 1
     gradient_steps: 1
     policy_kwargs: {net_arch: [256, 256]}
-  TetherLibration-v0:
-    env_kwargs: {control_dt: 5.0, duration: 6.0}
+  TetherLibration-v0:   # same environment and residual set-up as ppo (not tuned)
+    env_kwargs: {control_dt: 10.0, duration: 20.0, phi_range_deg: 5.0}
     residual: true
-    residual_scale: 0.3
+    residual_scale: 0.5
+    residual_channels: [attach_vy, attach_vz]
+    gamma: 0.995
 td3:
   default:
     policy: MlpPolicy
@@ -56,10 +69,12 @@ td3:
     noise_type: normal
     noise_std: 0.1
     policy_kwargs: {net_arch: [256, 256]}
-  TetherLibration-v0:
-    env_kwargs: {control_dt: 5.0, duration: 6.0}
+  TetherLibration-v0:   # same environment and residual set-up as ppo (not tuned)
+    env_kwargs: {control_dt: 10.0, duration: 20.0, phi_range_deg: 5.0}
     residual: true
-    residual_scale: 0.3
+    residual_scale: 0.5
+    residual_channels: [attach_vy, attach_vz]
+    gamma: 0.995
 a2c:
   default:
     policy: MlpPolicy
@@ -67,4 +82,4 @@ a2c:
     n_envs: 2
     normalize: true
   TetherLibration-v0:
-    env_kwargs: {control_dt: 5.0, duration: 6.0}
+    env_kwargs: {control_dt: 10.0, duration: 20.0, phi_range_deg: 5.0}

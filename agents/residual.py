@@ -16,8 +16,11 @@ def reference_policy_class():
     """``baselines.ReferencePolicy``, imported lazily; ``ImportError`` with a clear reason otherwise."""
     try:
         from baselines import ReferencePolicy  # type: ignore[attr-defined]
-    except ImportError as e:  # not written yet, or broken
-        raise ImportError("baselines.ReferencePolicy is not importable (the reference controller of issue 4 "
+    except ImportError:
+        try:  # defined in baselines/policy.py before the package exports it
+            from baselines.policy import ReferencePolicy  # type: ignore[attr-defined]
+        except ImportError as e:  # not written yet, or broken
+            raise ImportError("baselines.ReferencePolicy is not importable (the reference controller of issue 4 "
                           f"is needed for the residual mode and the benchmark): {e}") from e
     return ReferencePolicy
 
@@ -45,12 +48,15 @@ class ResidualWrapper(gym.Wrapper):
         include_reference: append the reference action to the observation (the agent sees
             what it corrects); the observation space grows by the action size.
         reference_kwargs: gain overrides passed to ``ReferencePolicy``.
+        channels: names of the action channels the agent corrects (``env.unwrapped.action_names``,
+            e.g. ``["tension", "attach_vy", "attach_vz"]``); the others follow the reference exactly.
+            Default: all. The agent's action space has one entry per corrected channel.
 
     ``info["reference_action"]`` and ``info["applied_action"]`` hold the two actions of the step.
     """
 
     def __init__(self, env: gym.Env, scale: float = 0.3, wave_absorbing: bool = True,
-                 include_reference: bool = False, reference_kwargs: dict | None = None):
+                 include_reference: bool = False, reference_kwargs: dict | None = None, channels=None):
         super().__init__(env)
         if not np.isfinite(scale) or scale <= 0:
             raise ValueError(f"scale must be > 0, got {scale!r}")
@@ -60,7 +66,16 @@ class ResidualWrapper(gym.Wrapper):
         self._low = env.action_space.low.astype(np.float64)
         self._high = env.action_space.high.astype(np.float64)
         n = env.action_space.shape[0]
-        self.action_space = spaces.Box(-1.0, 1.0, (n,), dtype=np.float32)
+        names = tuple(getattr(env.unwrapped, "action_names", [str(i) for i in range(n)]))
+        if channels is None:
+            self.channels = np.arange(n)
+        else:
+            bad = [c for c in channels if c not in names]
+            if bad or not channels:
+                raise ValueError(f"channels must be a non-empty subset of {names}, got {channels!r}")
+            self.channels = np.array([names.index(c) for c in channels])
+        self.channel_names = tuple(names[i] for i in self.channels)
+        self.action_space = spaces.Box(-1.0, 1.0, (len(self.channels),), dtype=np.float32)
         if self.include_reference:
             ob = env.observation_space
             low = np.concatenate([ob.low, -np.ones(n, dtype=ob.dtype)])
@@ -92,8 +107,10 @@ class ResidualWrapper(gym.Wrapper):
         return self._augment(obs), info
 
     def step(self, action):
-        a = np.clip(np.asarray(action, dtype=np.float64).reshape(self._ref.shape), -1.0, 1.0)
-        applied = np.clip(self._ref + self.scale * a, self._low, self._high)
+        a = np.clip(np.asarray(action, dtype=np.float64).reshape(self.action_space.shape), -1.0, 1.0)
+        applied = self._ref.copy()
+        applied[self.channels] += self.scale * a
+        applied = np.clip(applied, self._low, self._high)
         obs, reward, terminated, truncated, info = self.env.step(applied.astype(np.float32))
         info["reference_action"] = self._ref
         info["applied_action"] = applied

@@ -1,0 +1,190 @@
+"""train.py, agents/ and the benchmark command (issue 5). Fast: tiny budgets, short episodes."""
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+import warnings
+
+import numpy as np
+import pytest
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SHORT = {"control_dt": 10.0, "duration": 0.25}  # 25 steps an episode
+
+
+def _reference_ok():
+    from agents.residual import reference_available
+
+    return reference_available()
+
+
+needs_reference = pytest.mark.skipif(not _reference_ok(), reason="baselines.ReferencePolicy is not importable yet "
+                                                                    "(issue 4); the residual mode and reference scores need it")
+
+
+def _train(tmp_path, *args, name="run"):
+    out = tmp_path / name
+    cmd = [sys.executable, "train.py", "--out", str(out), "--env-kwargs", json.dumps(SHORT), "--eval-episodes", "1",
+           "--final-episodes", "1", "--no-progress-bar", "--no-tensorboard", *args]
+    env = dict(os.environ, PYTHONWARNINGS="ignore")
+    res = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=240, env=env)
+    assert res.returncode == 0, res.stdout[-3000:] + res.stderr[-3000:]
+    return out, res
+
+
+def _evaluate_loaded(out):
+    from agents.evaluate import run_episodes, summarize
+    from agents.io import UntrustedPickleWarning, load_agent
+
+    with pytest.warns(UntrustedPickleWarning):
+        agent = load_agent(str(out))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        venv = agent.make_env()
+    s = summarize(run_episodes(agent.model, venv, [123]))
+    venv.close()
+    assert s["episodes"] == 1 and np.isfinite(s["J_phi_theta"]) and np.isfinite(s["return"])
+    return agent, s
+
+
+@pytest.mark.parametrize("algo,extra", [
+    ("ppo", ["--hp", "n_steps=32", "batch_size=32", "n_epochs=1"]),
+    ("sac", ["--hp", "learning_starts=20", "batch_size=16"]),
+    ("td3", ["--hp", "learning_starts=20", "batch_size=16"]),
+])
+def test_smoke_train_save_load_evaluate(tmp_path, algo, extra):
+    n_envs = "2" if algo == "ppo" else "1"  # PPO through SubprocVecEnv
+    out, res = _train(tmp_path, "--algo", algo, "--no-residual", "--total-timesteps", "64", "--n-envs", n_envs,
+                      "--eval-freq", "32", "--checkpoint-freq", "32", *extra)
+    for f in ("model.zip", "vecnormalize.pkl", "config.yaml", "training_curve.png", "evaluations.csv"):
+        assert (out / f).exists(), f
+    assert list((out / "checkpoints").glob("*.zip"))
+    import yaml
+
+    cfg = yaml.safe_load((out / "config.yaml").read_text())
+    assert cfg["algo"] == algo and SHORT.items() <= cfg["env_kwargs"].items() and cfg["training_wall_time_s"] > 0
+    assert "cpu" in cfg["hardware"] and cfg["n_envs"] == int(n_envs)
+    agent, _ = _evaluate_loaded(out)
+    assert agent.config["algo"] == algo
+
+
+def test_help_lists_options():
+    res = subprocess.run([sys.executable, "train.py", "--help"], cwd=ROOT, capture_output=True, text=True, timeout=60)
+    assert res.returncode == 0
+    for opt in ("--algo", "--env-id", "--env-kwargs", "--total-timesteps", "--n-envs", "--seed", "--out", "--resume",
+                "--hyperparams", "--residual"):
+        assert opt in res.stdout
+
+
+def _first_actions(out, n=8):
+    from agents.io import load_agent
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        agent = load_agent(str(out))
+        venv = agent.make_env()
+    venv.seed(7)
+    obs = venv.reset()
+    acts = []
+    for _ in range(n):
+        a, _ = agent.model.predict(obs, deterministic=True)
+        acts.append(a.copy())
+        obs, *_ = venv.step(a)
+    venv.close()
+    return np.array(acts)
+
+
+def test_same_seed_same_first_actions(tmp_path):
+    args = ["--algo", "ppo", "--no-residual", "--total-timesteps", "64", "--n-envs", "1", "--eval-freq", "0",
+            "--checkpoint-freq", "0", "--final-episodes", "0", "--hp", "n_steps=32", "batch_size=32", "n_epochs=2",
+            "--seed", "3"]
+    a, _ = _train(tmp_path, *args, name="a")
+    b, _ = _train(tmp_path, *args, name="b")
+    np.testing.assert_array_equal(_first_actions(a), _first_actions(b))
+
+
+def test_resume(tmp_path):
+    out, _ = _train(tmp_path, "--algo", "ppo", "--no-residual", "--total-timesteps", "64", "--n-envs", "1",
+                    "--eval-freq", "0", "--checkpoint-freq", "32", "--hp", "n_steps=32", "batch_size=32", name="first")
+    ckpt = sorted((out / "checkpoints").glob("rl_model_*_steps.zip"))[-1]
+    out2, _ = _train(tmp_path, "--algo", "ppo", "--no-residual", "--total-timesteps", "32", "--n-envs", "1",
+                     "--eval-freq", "0", "--checkpoint-freq", "0", "--resume", str(ckpt), name="second")
+    import yaml
+
+    cfg = yaml.safe_load((out2 / "config.yaml").read_text())
+    assert cfg["timesteps_done"] > 64
+
+
+@needs_reference
+def test_residual_wrapper_zero_action_is_reference():
+    import gymnasium as gym
+
+    import tether_env  # noqa: F401
+    from agents.residual import ResidualWrapper, make_reference
+
+    env = gym.make("TetherLibration-v0", **SHORT)
+    ref = make_reference(env)
+    wrapped = ResidualWrapper(gym.make("TetherLibration-v0", **SHORT), scale=0.5)
+    o1, _ = env.reset(seed=5)
+    o2, _ = wrapped.reset(seed=5)
+    for _ in range(5):
+        a, _ = ref.predict(o1, deterministic=True)
+        o1, r1, *_ = env.step(a)
+        o2, r2, _, _, info = wrapped.step(np.zeros(wrapped.action_space.shape))
+        np.testing.assert_allclose(o1, o2)
+        assert r1 == r2
+    _, _, _, _, info = wrapped.step(np.ones(wrapped.action_space.shape))
+    np.testing.assert_allclose(info["applied_action"], np.clip(info["reference_action"] + 0.5, -1, 1))
+    part = ResidualWrapper(gym.make("TetherLibration-v0", **SHORT), scale=0.5, channels=["attach_vy", "attach_vz"])
+    assert part.action_space.shape == (2,)
+
+
+@needs_reference
+def test_residual_training_smoke(tmp_path):
+    out, res = _train(tmp_path, "--algo", "ppo", "--residual", "--total-timesteps", "64", "--n-envs", "1",
+                      "--eval-freq", "32", "--checkpoint-freq", "0", "--hp", "n_steps=32", "batch_size=32")
+    assert "reference" in res.stdout
+    _evaluate_loaded(out)
+
+
+def test_benchmark_command(tmp_path):
+    out, _ = _train(tmp_path, "--algo", "ppo", "--no-residual", "--total-timesteps", "32", "--n-envs", "1",
+                    "--eval-freq", "0", "--checkpoint-freq", "0", "--final-episodes", "0", "--hp", "n_steps=32",
+                    "batch_size=32", name="bench")
+    js = tmp_path / "bench.json"
+    md = tmp_path / "bench.md"
+    res = subprocess.run([sys.executable, "-m", "agents.evaluate", "--agent", str(out), "--episodes", "1",
+                          "--env-kwargs", "duration=0.1", "--json", str(js), "--markdown", str(md)],
+                         cwd=ROOT, capture_output=True, text=True, timeout=240)
+    assert res.returncode == 0, res.stderr[-3000:]
+    assert "| policy |" in res.stdout and "| bench |" in res.stdout
+    data = json.loads(js.read_text())
+    names = {"bench", "zero"} | ({"reference", "reference_no_wave_absorption"} if _reference_ok() else set())
+    assert names <= set(data)
+    for n in names:
+        for k in ("J_theta", "J_phi", "J_I", "failures", "J_theta_std", "J_phi_std", "J_I_std", "max_deflection_m",
+                  "offset_rms_m", "return"):
+            assert k in data[n], (n, k)
+        assert data[n]["episodes"] == 1
+    assert md.read_text().count("|") > 10
+    assert (tmp_path / "bench.png").exists()
+
+
+def test_hyperparams_format(tmp_path):
+    from agents.algos import load_hyperparams
+
+    hp = load_hyperparams("ppo", "TetherLibration-v0")
+    assert hp["policy"] == "MlpPolicy" and "env_kwargs" in hp
+    flat = tmp_path / "ppo.yml"
+    flat.write_text("default: {n_steps: 64, gamma: 0.9}\nCartPole-v1: {gamma: 0.98}\n")
+    assert load_hyperparams("ppo", "CartPole-v1", str(flat)) == {"n_steps": 64, "gamma": 0.98}
+    assert load_hyperparams("ppo", "Other-v0", str(flat)) == {"n_steps": 64, "gamma": 0.9}
+
+
+def test_env_kwargs_parsing():
+    from agents.cli import parse_env_kwargs
+
+    assert parse_env_kwargs(['{"scenario": "retrieval"}', "control_dt=5", "model=rigid", "x=true"]) == {
+        "scenario": "retrieval", "control_dt": 5, "model": "rigid", "x": True}
