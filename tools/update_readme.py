@@ -1,6 +1,6 @@
 """Refresh the generated parts of README.md between ``<!-- NAME:start -->`` / ``<!-- NAME:end -->``.
 
-    python tools/update_readme.py            # verification table, benchmark, environment reference
+    python tools/update_readme.py            # verification table, benchmark, environment reference, claims
     python tools/update_readme.py --no-run   # only from files already in docs/ (no measurements)
 
 The verification table and the benchmark are measured on the spot (``python -m tether_env.verify``,
@@ -44,6 +44,8 @@ def main():
     readme = replace(readme, "verification", (ROOT / "docs/verification.md").read_text())
     readme = replace(readme, "benchmark", "```\n" + (ROOT / "docs/benchmark.txt").read_text().strip() + "\n```")
     readme = replace(readme, "envdoc", env_reference())
+    claims = (ROOT / "docs/reproduction/claims.md").read_text().split("\n", 1)[1]  # without its title
+    readme = replace(readme, "claims", claims)
     (ROOT / "README.md").write_text(readme)
     print("README.md updated")
 
