@@ -91,6 +91,51 @@ def test_equilibrium_tension_and_axial_mode():
     assert spectral_peak(h["tension"][settled], 1.0, low=0.02) == pytest.approx(axial, rel=0.05)
 
 
+def test_static_tension_profile_and_stretch():
+    """Notes 2.4: T(s) = 3 w^2 [m2 L + rho (L^2 - s^2)/2]: 17.47 N at the deployer, 16.64 N at the
+    tip, strain 4.4e-4 at the deployer and about 8.7 m of stretch; the straight start holds it."""
+    sim = FlexibleSimulator(initial=InitialConditions())
+    tip, deployer = [], []
+    for _ in range(600):
+        sim.advance(1.0)
+        deployer.append(sim._tension[1])
+        tip.append(sim._tension[sim.n_deployed])
+    assert 3 * W * W * M2 * L == pytest.approx(16.64, rel=2e-3)
+    assert np.mean(tip) == pytest.approx(16.64, rel=0.01)
+    assert np.mean(deployer) == pytest.approx(17.47, rel=0.01)
+    assert np.ptp(deployer) < 0.05  # the discrete static state is an equilibrium: it barely rings
+    assert equilibrium_tension(L) / EA == pytest.approx(4.4e-4, rel=0.01)
+    assert sim.measure().chord_length - L == pytest.approx(8.7, abs=0.2)
+
+
+def test_offset_limit_stops_only_outward_motion():
+    """Erratum of Eq. 38: at the limit outward motion stops, inward motion is free at once."""
+    sim = FlexibleSimulator(initial=InitialConditions())
+    sim.advance(20.0, attachment_velocity=(1.0, -1.0))
+    assert sim.measure().offset == pytest.approx([10.0, -10.0], abs=1e-12)
+    sim.advance(5.0, attachment_velocity=(2.0, -2.0))  # pushing further: stays at the limit
+    assert sim.measure().offset == pytest.approx([10.0, -10.0], abs=1e-12)
+    assert sim.measure().offset_rate == pytest.approx([0.0, 0.0], abs=1e-12)
+    sim.advance(1.0, attachment_velocity=(-1.0, 1.0))  # inward: leaves the limit immediately
+    assert sim.measure().offset == pytest.approx([9.0, -9.0], abs=1e-9)
+    assert sim.measure().offset_rate == pytest.approx([-1.0, 1.0], abs=1e-12)
+
+
+def test_second_transverse_mode():
+    """Notes 2.5: the second string mode (third root of kL tan kL = mt/m2) near 0.0417 rad/s."""
+    expected = analysis.transverse_mode_frequency(TETHER, mode=2)
+    assert expected == pytest.approx(0.0417, rel=0.03)
+    # the midpoint is a node of this mode: follow the node at a quarter of the length
+    sim2 = FlexibleSimulator(initial=InitialConditions())
+    sim2.add_transverse_shape(50.0, 2, half_waves=2)
+    quarter = sim2.n_deployed // 4
+    z = []
+    for _ in range(2000):
+        sim2.advance(2.0)
+        z.append(sim2.pos[quarter, 2])
+    assert spectral_peak(np.array(z), 2.0, low=0.01) == pytest.approx(expected, rel=0.05)
+
+
 @pytest.mark.parametrize("component", [1, 2], ids=["in-plane", "out-of-plane"])
 def test_first_transverse_mode(component):
     """Notes 2.5: a half-sine transverse shape rings at the first string mode, 0.0210 rad/s."""

@@ -99,3 +99,13 @@ def libration_history(sim, current: float = 0.3, duration: float | None = None, 
         m = sim.measure()
         out[k] = m.theta, m.phi
     return out
+
+
+def short_circuit_current(inclination_deg: float, conductivity: float = 3.5e7, diameter: float = 0.7e-3,
+                          motional_field_equator: float = 0.215) -> float:
+    """Ideal bare-tether current ``I_max = E_m sigma A`` [A] (Eq. 30), ``E_m = 0.215 cos i`` V/m.
+
+    Aluminium (3.5e7 S/m), 0.7 mm diameter: 1.81 A at 51.2 deg (the paper caps it at 1.75 A).
+    """
+    area = math.pi * diameter**2 / 4.0
+    return motional_field_equator * math.cos(math.radians(inclination_deg)) * conductivity * area
