@@ -64,6 +64,9 @@ class TrainConfig:
         "help": "VecNormalize observations and rewards (default: the entry's 'normalize')"})
     eval_freq: int | None = field(default=None, metadata={
         "help": "environment steps between evaluations, 0: none (default: the entry's eval_freq, else 20000)"})
+    failure_penalty: float | None = field(default=None, metadata={
+        "help": "training-only reward penalty on an early termination (the env's rewards are costs, so without "
+                "it failing early raises the return); default: the entry's failure_penalty, else 0"})
     eval_episodes: int = field(default=3, metadata={"help": "episodes per evaluation (fixed evaluation seeds)"})
     checkpoint_freq: int = field(default=50000, metadata={"help": "environment steps between checkpoints (0: none)"})
     final_episodes: int = field(default=5, metadata={"help": "episodes of the final comparison with the reference"})
@@ -292,6 +295,8 @@ def resolve(cfg: TrainConfig) -> dict:
             "hyperparams": hp_resolved, "residual": residual,
             "residual_kwargs": ({"scale": scale, "channels": channels} if channels else {"scale": scale})
             if residual else None, "normalize": normalize,
+            "failure_penalty": cfg.failure_penalty if cfg.failure_penalty is not None
+            else float(meta.get("failure_penalty", 0.0)),
             "eval_freq": cfg.eval_freq if cfg.eval_freq is not None else int(meta.get("eval_freq", 20000)),
             "options": dataclasses.asdict(cfg)}
 
@@ -324,7 +329,7 @@ def main(argv=None):
     print(f"train.py: {r['algo']} on {r['env_id']} {json.dumps(r['env_kwargs'])}, residual={r['residual']}, "
           f"{r['total_timesteps']} steps, {r['n_envs']} envs, out={out}", file=sys.stderr)
     venv = make_vec_env(r["env_id"], r["n_envs"], r["env_kwargs"], r["residual_kwargs"], seed=cfg.seed,
-                        monitor_dir=os.path.join(out, "monitor"))
+                        monitor_dir=os.path.join(out, "monitor"), failure_penalty=r["failure_penalty"])
     gamma = float(r["hyperparams"].get("gamma", 0.99))
     norm = r["normalize"]
     if norm:

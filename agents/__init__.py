@@ -1,1 +1,14 @@
-"""Stable-Baselines3 agents: algorithm factory, hyperparameters, residual wrapper (issue 5)."""
+"""Stable-Baselines3 agents for ``TetherLibration-v0`` (issue 5).
+
+* :mod:`agents.algos` -- algorithm factory (``ppo``, ``sac``, ``td3``, ``a2c``, ``ddpg``; ``tqc`` with
+  sb3-contrib) and rl-zoo3-style hyperparameters (``agents/hyperparams.yml``).
+* :mod:`agents.residual` -- :class:`~agents.residual.ResidualWrapper`,
+  ``action_env = clip(ref_action + scale * agent_action)`` around ``baselines.ReferencePolicy``.
+* :mod:`agents.envs` -- Monitor-wrapped (Subproc/Dummy) vector envs built with
+  ``gym.make("tether_env:TetherLibration-v0", ...)``.
+* :mod:`agents.io` -- :func:`~agents.io.load_agent` (warns: SB3 zip files and VecNormalize
+  statistics are pickles; load only agents from a trusted source), shipped agents in ``agents/trained/``.
+* :mod:`agents.evaluate` -- the benchmark, ``python -m agents.evaluate [--agent PATH ...] --episodes N --json FILE``.
+
+Training: ``python train.py --help`` (repository root).
+"""

@@ -24,11 +24,12 @@ ppo:
   # length, J_theta+J_phi +50 %, a failure); a current weight of 0.3 made the agent cut the current
   # and lose J_theta+J_phi (+40 %); offset-only correction beat the reference after 20k steps.
   TetherLibration-v0:
-    n_timesteps: 600000
+    n_timesteps: 300000   # run 1 (600k, no failure penalty): best evaluation at 50k, then degrading
     env_kwargs: {control_dt: 10.0, duration: 20.0, phi_range_deg: 5.0}
     residual: true
     residual_scale: 0.5
     residual_channels: [attach_vy, attach_vz]
+    failure_penalty: 2.0   # without it the first run learned to end episodes by a deflection failure
     gamma: 0.995
     eval_freq: 50000
     policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, log_std_init: -1.0}
