@@ -40,6 +40,6 @@ FINDINGS: dict[str, str] = {
         "(params.default_time_step docstring); the run is not converged in its late phase."),
     "_general": (
         "Length rate used by the mission-function law in the flexible runs: the range rate of the "
-        "subsatellite (chord length differenced over the 1 s control interval); rigid runs use the "
+        "subsatellite (Measurements.range_rate, the rate of its distance from the attachment point); rigid runs use the "
         "model's lam'. T0 of Eq. 39: the tension command when the tension is controlled, else Eq. 40."),
 }

@@ -15,9 +15,9 @@ and responds at once to the tension command; feeding it back with the deployment
 ``k3/k4 = 8`` closes a loop through the axial dynamics that goes unstable (measured: the Case 3
 deployment goes slack-snap within 150 s and tumbles; differencing the natural length over the
 control interval fails the same way). The controller therefore uses, by default, the range rate
-of the subsatellite (the chord length differenced over the control interval), which is what the
-rigid model's ``lam'`` is; with it the deployment reaches 20 km. The rigid simulator's
-``length_rate`` is exact and is used as it is (``length_rate_source="reel"``).
+of the subsatellite (``Measurements.range_rate``, the rate of the distance from the attachment
+point to the subsatellite; observation entry 21 of the environment), which is what the rigid
+model's ``lam'`` is; with it the deployment reaches 20 km.
 """
 from __future__ import annotations
 
@@ -47,12 +47,11 @@ class ReferenceController:
         tension_source: ``T0`` for Eq. 39: ``"auto"`` (the tension command when the tension is
             controlled, else Eq. 40), ``"eq40"``, ``"command"`` or ``"measured"``.
         current_limit, tension_limit, speed_limit: saturations; default the tether's.
-        length_rate_source: ``lam'`` for the law: ``"range"`` (default; the chord length
-            differenced between calls, the measured ``length_rate`` at the first call) or
-            ``"reel"`` (``Measurements.length_rate``; exact for the rigid simulator).
+        length_rate_source: ``lam'`` for the law: ``"range"`` (default; the subsatellite's
+            range rate ``Measurements.range_rate``) or ``"reel"`` (``Measurements.length_rate``,
+            the deployer's reel rate; the same thing for the rigid simulator).
 
-    The controller keeps the previous chord length and time for the range rate; call
-    :meth:`reset` (or build a new one) for a new run.
+    The controller is stateless: the action depends on the present measurements only.
     """
 
     def __init__(self, tether: TetherParams, gains: MissionGains, current=True, tension: bool | None = None,
@@ -63,7 +62,6 @@ class ReferenceController:
         if length_rate_source not in ("range", "reel"):
             raise ValueError(f"length_rate_source must be 'range' or 'reel', got {length_rate_source!r}")
         self.length_rate_source = length_rate_source
-        self._prev = None
         if tension_source not in ("auto", "eq40", "command", "measured"):
             raise ValueError(f"tension_source must be 'auto', 'eq40', 'command' or 'measured', got {tension_source!r}")
         self.tether = tether
@@ -92,18 +90,13 @@ class ReferenceController:
         return eq40_tension(m.theta, m.theta_rate / w, m.phi, m.phi_rate / w, m.length, self.tether)
 
     def reset(self):
-        """Forget the previous chord length (start of a new run)."""
-        self._prev = None
+        """Nothing to forget (kept for callers that reset controllers between runs)."""
 
     def length_rate(self, m) -> float:
         """``dl/dt`` [m/s] used by the law (see ``length_rate_source``)."""
         if self.length_rate_source == "reel":
             return float(m.length_rate)
-        prev = self._prev
-        self._prev = (float(m.time_s), float(m.chord_length))
-        if prev is None or not m.time_s > prev[0]:
-            return float(m.length_rate)
-        return (float(m.chord_length) - prev[1]) / (float(m.time_s) - prev[0])
+        return float(m.range_rate)
 
     def __call__(self, m) -> Controls:
         current, tension = self.mission.command(m.theta, m.theta_rate, m.phi, m.phi_rate, m.length,
@@ -151,10 +144,10 @@ class ReferencePolicy:
     the action channels (``I = a I_max``, ``T = T_eq(l) (1 + a)``, ``v = a v_att``) and clipped
     to [-1, 1].
 
-    Limits of the environment's interface (see the module docstring of :mod:`baselines.policy`):
-    the observation carries the reel rate, not the subsatellite's range rate, so ``lam'`` is the
-    reel rate here; the tension channel spans ``[0, 2 T_eq(l)]``; with ``k4 = 0`` and the tension
-    channel enabled the policy asks for ``T_eq(l)`` (the env cannot lock the reel through an action).
+    ``lam'`` is the subsatellite's range rate (observation entry 21). The tension channel maps
+    ``[-1, 0, 1]`` to ``[0, T_eq(l), tension_max]`` piecewise linearly; commands beyond are clipped.
+    With ``k4 = 0`` and the tension channel enabled the policy asks for ``T_eq(l)`` (an action
+    cannot lock the reel).
     """
 
     def __init__(self, env, wave_absorbing: bool = True, **gain_overrides):
@@ -168,6 +161,7 @@ class ReferencePolicy:
         self.tether: TetherParams = _env_attr(env, "tether")
         self.attachment_speed = float(_env_attr(env, "attachment_speed"))
         self.target_length = float(_env_attr(env, "target_length"))
+        self.tension_max = float(_env_attr(env, "tension_max"))
         self.observation_space = _env_attr(env, "observation_space")
         self.action_space = _env_attr(env, "action_space")
         wave_opts = {k: gain_overrides.pop(k) for k in ("wave_gain", "bow_correction", "tension_source")
@@ -180,7 +174,7 @@ class ReferencePolicy:
             wave_absorbing=wave_absorbing and "offset" in self.actuators and self.model == "flexible",
             wave_gain=wave_opts.get("wave_gain", "schedule"), bow_correction=wave_opts.get("bow_correction", True),
             tension_source=wave_opts.get("tension_source", "auto"), speed_limit=self.attachment_speed,
-            length_rate_source="reel")
+            length_rate_source="range")
         self._index = {name: i for i, name in enumerate(self.action_names)}
 
     # -- observation decoding -------------------------------------------------------------
@@ -206,6 +200,8 @@ class ReferencePolicy:
             "phi_rate": g["phi_rate"] * te.ANGLE_SCALE * w,
             "field": np.array([g["field_x"], g["field_y"], g["field_z"]]) * t.field_scale,
             "target_length": g["target_length"] * t.full_length,
+            "chord_length": g["range"] * t.full_length,
+            "range_rate": g["range_rate"] * te.LENGTH_RATE_SCALE,
         }
 
     def physical_controls(self, obs) -> Controls:
@@ -224,7 +220,10 @@ class ReferencePolicy:
                 a[idx["tension"]] = 0.0
             else:
                 teq = self._tenv.equilibrium_tension(max(length, 1e-9), self.tether)
-                a[idx["tension"]] = c.tension / teq - 1.0
+                if c.tension <= teq:  # inverse of the environment's piecewise-linear map
+                    a[idx["tension"]] = c.tension / teq - 1.0
+                else:
+                    a[idx["tension"]] = (c.tension - teq) / max(self.tension_max - teq, 1e-12)
         if "attach_vy" in idx:
             a[idx["attach_vy"]] = c.attachment_velocity[0] / self.attachment_speed
             a[idx["attach_vz"]] = c.attachment_velocity[1] / self.attachment_speed
@@ -249,11 +248,12 @@ class _ObsMeasurements:
     """The decoded observation with the attribute names of :class:`tether_env.Measurements`."""
 
     __slots__ = ("theta", "phi", "theta_rate", "phi_rate", "length", "length_rate", "tension", "field",
-                 "attachment_angle", "time_s", "chord_length")
+                 "attachment_angle", "time_s", "chord_length", "range_rate")
 
     def __init__(self, d):
         for k in ("theta", "phi", "theta_rate", "phi_rate", "length", "length_rate", "tension", "field",
                   "attachment_angle"):
             setattr(self, k, d[k])
         self.time_s = 0.0
-        self.chord_length = d["length"]
+        self.chord_length = d["chord_length"]
+        self.range_rate = d["range_rate"]

@@ -302,20 +302,29 @@ def _direct_costs(model, scenario, n_steps, inclination=51.2, wave=True):
     return s["J_theta"], s["J_phi"], s["J_I"]
 
 
+@pytest.mark.parametrize("scenario,actuators,wave", [
+    ("stationkeeping", ("current", "offset"), True),
+    ("deployment", ("current", "tension", "offset"), True),
+    ("retrieval", ("current", "tension", "offset"), True),
+])
 @pytest.mark.parametrize("model", ["rigid", "flexible"])
-def test_reference_policy_matches_direct_reproduction(model):
+def test_reference_policy_matches_direct_reproduction(model, scenario, actuators, wave):
+    """The policy sees only the observation; the direct run the simulator's measurements."""
     import gymnasium as gym
 
     from baselines.policy import ReferencePolicy
 
     n = 3000
-    env = gym.make("TetherLibration-v0", model=model, scenario="stationkeeping", actuators=("current", "offset"))
+    env = gym.make("TetherLibration-v0", model=model, scenario=scenario, actuators=actuators)
     pol = ReferencePolicy(env)
-    p = preset("case2")
-    initial = {"theta_deg": 0.0, "theta_rate": 0.0, "phi_deg": math.degrees(p.initial.phi), "phi_rate": 0.0,
-               "length_m": 20000.0, "length_rate_mps": 0.0}
+    p = preset({"stationkeeping": "case2"}.get(scenario, scenario))
+    ic = p.initial
+    w = p.tether.orbit_rate
+    initial = {"theta_deg": math.degrees(ic.theta), "theta_rate": 0.0, "phi_deg": math.degrees(ic.phi),
+               "phi_rate": 0.0, "length_m": ic.length_ratio * p.tether.full_length,
+               "length_rate_mps": ic.length_ratio_rate * p.tether.full_length * w}
     got = _env_costs(env, pol, initial, n)
-    ref = _direct_costs(model, "stationkeeping", n)
+    ref = _direct_costs(model, scenario, n, wave=wave)
     np.testing.assert_allclose(got, ref, rtol=0.05)
 
 

@@ -13,6 +13,7 @@ import pytest
 matplotlib.use("Agg")
 
 import tether_env  # noqa: E402,F401  (registers the environment)
+from tether_env.flexible import M_LENGTH  # noqa: E402
 from tether_env.env import (  # noqa: E402
     COST_NAMES, ENV_ID, OBS_NAMES, TetherLibrationEnv, benchmark_env, episode_steps, equilibrium_tension,
 )
@@ -355,3 +356,33 @@ def test_benchmark_env_runs():
                 "steps_per_s_gym_make"):
         assert out[key] > 0
     assert 0.0 < out["overhead_share"] < 1.0
+
+
+def test_range_and_range_rate_observation():
+    """Entries 20-21: the range rate is the time derivative of the range (central differences)."""
+    env = TetherLibrationEnv(scenario="deployment", actuators=("tension",), control_dt=1.0)
+    obs, _ = env.reset(seed=3)
+    rng_, rate = [obs[20] * env.tether.full_length], [obs[21] * 10.0]
+    for _ in range(60):
+        obs, *_ = env.step(np.zeros(1, dtype=np.float32))
+        rng_.append(obs[20] * env.tether.full_length)
+        rate.append(obs[21] * 10.0)
+    rng_, rate = np.array(rng_, dtype=float), np.array(rate, dtype=float)
+    central = (rng_[2:] - rng_[:-2]) / 2.0
+    assert rate[1:-1] == pytest.approx(central, abs=0.02 * np.abs(rate).max())
+    assert rng_[0] == pytest.approx(400.0, rel=1e-3)
+
+
+def test_tension_channel_reaches_tension_max_at_any_length():
+    env = TetherLibrationEnv(scenario="deployment", actuators=("tension",), control_dt=1.0)
+    env.reset(seed=0)
+    length = env._meas[M_LENGTH]
+    teq = equilibrium_tension(length, env.tether)
+    env.step(np.array([0.5], dtype=np.float32))
+    assert env._ctrl[1] == pytest.approx(teq + 0.5 * (env.tension_max - teq))
+    assert env.tension_max == pytest.approx(2.0 * equilibrium_tension(env.tether.full_length, env.tether))
+    length = env._meas[M_LENGTH]  # T_eq is taken at the length measured before the step
+    env.step(np.array([-0.5], dtype=np.float32))
+    assert env._ctrl[1] == pytest.approx(0.5 * equilibrium_tension(length, env.tether))
+    with pytest.raises(ValueError, match="tension_max"):
+        TetherLibrationEnv(tension_max=1e6)

@@ -16,7 +16,7 @@ from numba import njit
 from .flexible import (
     M_ANGLE_IN, M_ANGLE_OUT, M_BX, M_BY, M_BZ, M_CHORD, M_DEFL_IN, M_DEFL_OUT, M_ENERGY, M_LENGTH,
     M_LENGTH_RATE, M_N, M_OFFSET_RATE_Y, M_OFFSET_RATE_Z, M_OFFSET_Y, M_OFFSET_Z, M_PHI, M_PHI_RATE,
-    M_TENSION, M_THETA, M_THETA_RATE, M_TIME, MEASURE_SIZE, FlexibleSimulator, advance_flexible,
+    M_RANGE_RATE, M_TENSION, M_THETA, M_THETA_RATE, M_TIME, MEASURE_SIZE, FlexibleSimulator, advance_flexible,
     measure_kernel,
 )
 from . import analysis
@@ -39,7 +39,7 @@ LENGTH_RATE_SCALE = 10.0  # m/s
 OBS_NAMES = (
     "length", "length_rate", "tension", "current", "attach_angle_in", "attach_angle_out",
     "offset_y", "offset_z", "offset_rate_y", "offset_rate_z", "theta", "phi", "theta_rate", "phi_rate",
-    "field_x", "field_y", "field_z", "sin_phase", "cos_phase", "target_length",
+    "field_x", "field_y", "field_z", "sin_phase", "cos_phase", "target_length", "range", "range_rate",
 )
 OBS_SIZE = len(OBS_NAMES)
 OBS_BOUND = 1000.0  # observation entries are clipped to +-OBS_BOUND (finite Box bounds)
@@ -48,8 +48,8 @@ DEFLECTION_SCALE = 1000.0  # m
 
 # cfg vector layout (plain floats for the compiled step)
 (C_I_CUR, C_I_TEN, C_I_VY, C_I_VZ, C_IMAX, C_TLIM, C_VATT, C_W, C_M2, C_RHO, C_LF, C_TARGET, C_DTAU,
- C_BSCALE, C_TEQ_FULL, C_OFFLIM) = range(16)
-CFG_SIZE = 16
+ C_BSCALE, C_TEQ_FULL, C_OFFLIM, C_TMAX) = range(17)
+CFG_SIZE = 17
 # control vector: current [A], tension [N] (-1 = reel locked), v_y, v_z [m/s]
 CTRL_SIZE = 4
 
@@ -84,7 +84,9 @@ def _map_action(action, length, cfg, ctrl):
         a = min(max(action[i], -1.0), 1.0)
         w = cfg[C_W]
         teq = 3.0 * w * w * length * (cfg[C_M2] + 0.5 * cfg[C_RHO] * length)
-        ctrl[1] = min(teq * (1.0 + a), cfg[C_TLIM])
+        top = max(cfg[C_TMAX], teq)
+        # piecewise linear: -1 -> 0, 0 -> T_eq(l), +1 -> tension_max (never below T_eq(l))
+        ctrl[1] = min(teq * (1.0 + a) if a <= 0.0 else teq + a * (top - teq), cfg[C_TLIM])
     i = int(cfg[C_I_VY])
     ctrl[2] = 0.0 if i < 0 else min(max(action[i], -1.0), 1.0) * cfg[C_VATT]
     i = int(cfg[C_I_VZ])
@@ -118,6 +120,8 @@ def _observe(meas, current, cfg, obs, terms):
     obs[17] = math.sin(phase)
     obs[18] = math.cos(phase)
     obs[19] = cfg[C_TARGET] / lf
+    obs[20] = meas[M_CHORD] / lf
+    obs[21] = meas[M_RANGE_RATE] / LENGTH_RATE_SCALE
     for k in range(obs.shape[0]):
         v = obs[k]
         if v > OBS_BOUND:
@@ -173,6 +177,7 @@ def _measurements_to_array(m, out):
     out[M_BX:M_BZ + 1] = m.field
     out[M_N] = m.n_deployed
     out[M_CHORD] = m.chord_length
+    out[M_RANGE_RATE] = m.range_rate
 
 
 _check_real = check_real
@@ -213,20 +218,23 @@ class TetherLibrationEnv(gym.Env):
     | channel | actuator | physical control | mapping |
     |---|---|---|---|
     | ``current`` | ``"current"`` | tether current ``I`` [A] | ``I = a * 1.75 A`` (``tether.current_limit``) |
-    | ``tension`` | ``"tension"`` | deployer tension [N] | ``T = T_eq(l) (1 + a)``, clipped to ``tether.tension_limit`` (200 N) |
+    | ``tension`` | ``"tension"`` | deployer tension [N] | ``T = T_eq(l) (1 + a)`` for ``a <= 0``, ``T_eq(l) + a (tension_max - T_eq(l))`` for ``a > 0`` |
     | ``attach_vy`` | ``"offset"`` | attachment velocity ``v_y`` [m/s] | ``v_y = a * attachment_speed`` |
     | ``attach_vz`` | ``"offset"`` | attachment velocity ``v_z`` [m/s] | ``v_z = a * attachment_speed`` |
 
     ``T_eq(l) = 3 w^2 l (m2 + rho l / 2)`` is the equilibrium tension at the deployed length ``l``
-    at the start of the step (17.47 N at 20 km), so ``a = 0`` is neutral, ``a = -1`` zero tension
-    and ``a = +1`` twice the equilibrium; the deployer is a tension servo (reel speed up to
-    20 m/s). The attachment offset is kept within +-10 m by the simulator, which stops only the
+    at the start of the step (17.47 N at 20 km), so ``a = 0`` is neutral and ``a = -1`` zero
+    tension; ``a = +1`` is ``tension_max`` (default ``2 T_eq(L_f)`` = 34.9 N, so at full length the
+    map is ``T_eq (1 + a)`` throughout, while a short tether can still be braked hard, as the
+    deployment law needs: about 18 N at 0.4 km where ``T_eq`` is 0.67 N). The deployer is a tension
+    servo (reel speed up to 20 m/s). Early termination carries no penalty in the reward (all
+    terms are costs); for training add one (``train.py --failure-penalty``). The attachment offset is kept within +-10 m by the simulator, which stops only the
     outward motion at the limit. A disabled actuator is passive: current 0, reel locked (fixed
     natural length), attachment fixed. The rigid model ignores the attachment velocity.
 
     ## Observation Space
 
-    ``Box(-1000, 1000, (20,), float32)``, sensor quantities only (no node states), each divided by
+    ``Box(-1000, 1000, (22,), float32)``, sensor quantities only (no node states), each divided by
     the scale below (``w`` = orbit rate 1.1775e-3 rad/s, ``L_f`` = 20 km) and clipped to +-1000
     (reached only far outside normal operation). Optional Gaussian noise of standard deviation
     ``obs_noise_scale`` is added to every scaled entry.
@@ -250,6 +258,8 @@ class TetherLibrationEnv(gym.Env):
     | 14-16 | magnetic field ``B_x, B_y, B_z`` at the mother satellite (orbital frame) | T | ``mu_m / R^3`` (``tether.field_scale``) |
     | 17, 18 | orbit phase ``sin(w t)``, ``cos(w t)`` | - | 1 |
     | 19 | target length of the scenario | m | ``L_f`` |
+    | 20 | range: distance from the attachment point to the subsatellite | m | ``L_f`` |
+    | 21 | range rate (subsatellite relative velocity along the chord) | m/s | 10 m/s |
 
     For the rigid model entries 4-9 are zero.
 
@@ -329,6 +339,7 @@ class TetherLibrationEnv(gym.Env):
     | ``attachment_speed`` | 5.0 | (0, 10] m/s | attachment velocity at ``a = 1`` |
     | ``max_deflection`` | 2000.0 | (0, 1e5] m | termination limit |
     | ``max_slack_s`` | 60.0 | [0, 1e5] s | termination after this long slack |
+    | ``tension_max`` | ``2 T_eq(L_f)`` | (0, ``tension_limit``] N | deployer tension at ``a = +1`` |
     | ``axial_damping`` | 0.0 | [0, 1e5] N s | Kelvin-Voigt material damping of the tether (``TetherParams.axial_damping``); a little (1000 N s: 0.06 % of critical on the 64 s axial mode, 35 % on the grid-scale modes) keeps violent exploration (bang-bang tension, attachment jerks) numerically well resolved |
     | ``render_mode`` | ``None`` | ``None``, ``"human"``, ``"rgb_array"`` | rendering |
     | ``render_exaggeration`` | 20.0 | (0, 1e4] | factor on the drawn deflection from the chord |
@@ -368,7 +379,8 @@ class TetherLibrationEnv(gym.Env):
 
     ## Version History
 
-    * v0: initial version.
+    * v0: initial version (observation of 22 entries: range and range rate of the subsatellite
+  included; tension channel up to ``tension_max``).
     """
 
     metadata = {"render_modes": ["human", "rgb_array"], "render_fps": 30}
@@ -381,7 +393,7 @@ class TetherLibrationEnv(gym.Env):
                  theta_range_deg: float = 2.0, phi_range_deg: float = 2.0, rate_range: float = 1e-5,
                  length_range_m: float = 0.0, obs_noise_scale: float = 0.0, attachment_speed: float = 5.0,
                  max_deflection: float = 2000.0, max_slack_s: float = 60.0, render_mode: str | None = None,
-                 render_exaggeration: float = 20.0, axial_damping: float = 0.0):
+                 render_exaggeration: float = 20.0, axial_damping: float = 0.0, tension_max: float | None = None):
         super().__init__()
         if model not in MODELS:
             raise ValueError(f"model must be one of {MODELS}, got {model!r}")
@@ -437,6 +449,9 @@ class TetherLibrationEnv(gym.Env):
         self.n_substeps = max(1, int(math.ceil(self.control_dt / dt0 - 1e-9)))
         self.numerics = numerics.replace(time_step=self.control_dt / self.n_substeps)
         self.target_length = pre.target_length_ratio * self.tether.full_length
+        teq_full = equilibrium_tension(self.tether.full_length, self.tether)
+        self.tension_max = (2.0 * teq_full if tension_max is None else
+                            _check_real("tension_max", tension_max, 0.0, self.tether.tension_limit, low_open=True))
         self.max_steps = episode_steps(self.duration, self.control_dt, self.tether)
 
         names = []
@@ -471,6 +486,7 @@ class TetherLibrationEnv(gym.Env):
         cfg[C_BSCALE] = t.field_scale
         cfg[C_TEQ_FULL] = equilibrium_tension(t.full_length, t)
         cfg[C_OFFLIM] = t.offset_limit
+        cfg[C_TMAX] = self.tension_max
         self._cfg = cfg
         self._ctrl = np.zeros(CTRL_SIZE)
         self._meas = np.zeros(MEASURE_SIZE)

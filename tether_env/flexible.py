@@ -83,8 +83,8 @@ M_TIME, M_THETA, M_PHI, M_THETA_RATE, M_PHI_RATE = 0, 1, 2, 3, 4
 M_LENGTH, M_LENGTH_RATE, M_TENSION = 5, 6, 7
 M_OFFSET_Y, M_OFFSET_Z, M_OFFSET_RATE_Y, M_OFFSET_RATE_Z = 8, 9, 10, 11
 M_ANGLE_IN, M_ANGLE_OUT, M_DEFL_IN, M_DEFL_OUT = 12, 13, 14, 15
-M_ENERGY, M_BX, M_BY, M_BZ, M_N, M_CHORD = 16, 17, 18, 19, 20, 21
-MEASURE_SIZE = 22
+M_ENERGY, M_BX, M_BY, M_BZ, M_N, M_CHORD, M_RANGE_RATE = 16, 17, 18, 19, 20, 21, 22
+MEASURE_SIZE = 23
 
 
 @njit(cache=True)
@@ -649,6 +649,7 @@ def measure_kernel(pos, vel, natural, n, aux, current, kp, mass, out):
     out[M_BZ] = bz
     out[M_N] = n
     out[M_CHORD] = chord
+    out[M_RANGE_RATE] = (dx * vx + dy * vy + dz * vz) / chord
 
 
 # ---------------------------------------------------------------------------------------------
@@ -878,5 +879,5 @@ class FlexibleSimulator(Simulator):
             offset=m[M_OFFSET_Y:M_OFFSET_Z + 1].copy(), offset_rate=m[M_OFFSET_RATE_Y:M_OFFSET_RATE_Z + 1].copy(),
             attachment_angle=m[M_ANGLE_IN:M_ANGLE_OUT + 1].copy(), deflection=m[M_DEFL_IN:M_DEFL_OUT + 1].copy(),
             energy=float(m[M_ENERGY]), field=m[M_BX:M_BZ + 1].copy(), n_deployed=int(m[M_N]),
-            chord_length=float(m[M_CHORD]),
+            chord_length=float(m[M_CHORD]), range_rate=float(m[M_RANGE_RATE]),
         )

@@ -344,4 +344,5 @@ class RigidSimulator(Simulator):
             field=np.array(field_at_time(float(self.time_s), self.kp)),
             n_deployed=1,
             chord_length=length,
+            range_rate=float(s[I_LAMBDA_RATE] * lf * w),
         )

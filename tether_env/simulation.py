@@ -65,6 +65,7 @@ class Measurements:
         field: magnetic field at the mother satellite ``[B_x, B_y, B_z]`` [T].
         n_deployed: number of deployed elements (1 for the rigid model).
         chord_length: distance from the attachment point to the subsatellite [m].
+        range_rate: its rate, the subsatellite's radial velocity relative to the attachment [m/s].
     """
 
     time_s: float
@@ -84,6 +85,7 @@ class Measurements:
     field: np.ndarray
     n_deployed: int
     chord_length: float
+    range_rate: float
 
     def as_dict(self) -> dict:
         return {f.name: getattr(self, f.name) for f in fields(self)}
