@@ -221,18 +221,24 @@ def markdown_table(results: dict[str, dict]) -> str:
 
 
 def verdict(results: dict[str, dict], agent_names) -> list[str]:
-    """One line per agent: does it beat the reference (J_theta+J_phi lower, J_I not higher, no failure)?"""
-    ref = results.get("reference")
+    """Per agent and reference row: does it beat it (J_theta+J_phi lower, J_I not higher, no failure)?"""
     lines = []
-    if ref is None:
-        return lines
+    for ref_name in ("reference", "reference_control_dt_1s"):
+        if ref_name in results:
+            lines += _verdict_against(results, agent_names, ref_name)
+    return lines
+
+
+def _verdict_against(results, agent_names, ref_name):
+    ref = results[ref_name]
+    lines = []
     for n in agent_names:
         r = results[n]
         better = r["J_phi_theta"] < ref["J_phi_theta"]
         cheaper = r["J_I"] <= ref["J_I"]
         ok = r["failures"] == 0
         goal = better and cheaper and ok
-        lines.append(f"{n}: J_theta+J_phi {r['J_phi_theta']:.5g} vs reference {ref['J_phi_theta']:.5g} "
+        lines.append(f"{n}: J_theta+J_phi {r['J_phi_theta']:.5g} vs {ref_name} {ref['J_phi_theta']:.5g} "
                      f"({100 * (r['J_phi_theta'] / ref['J_phi_theta'] - 1):+.1f} %), J_I {r['J_I']:.5g} vs "
                      f"{ref['J_I']:.5g} ({100 * (r['J_I'] / ref['J_I'] - 1):+.1f} %), failures {r['failures']}"
                      f" -> goal {'MET' if goal else 'NOT met'}")
@@ -311,7 +317,7 @@ def main(argv=None) -> dict:
     for a in agents:  # unique names
         n = a.name
         k = 2
-        while n in names or n in ("reference", "reference_no_wave_absorption", "zero"):
+        while n in names or n in ("reference", "reference_no_wave_absorption", "reference_control_dt_1s", "zero"):
             n = f"{a.name}_{k}"
             k += 1
         a.name = n
@@ -344,6 +350,11 @@ def main(argv=None) -> dict:
                 add("reference", evaluate_reference(env_id, env_kwargs, seeds, True, keep_history=True))
                 add("reference_no_wave_absorption",
                     evaluate_reference(env_id, env_kwargs, seeds, False, keep_history=True))
+                if float(env_kwargs.get("control_dt", 1.0)) != 1.0:
+                    # the reference at its own design step too: a coarse step hurts its wave absorption
+                    fine = {**env_kwargs, "control_dt": 1.0}
+                    add("reference_control_dt_1s", evaluate_reference(env_id, fine, seeds, True, keep_history=True))
+                    results["reference_control_dt_1s"]["env_kwargs"] = fine
             else:
                 print("warning: baselines.ReferencePolicy is not importable: reference policies skipped",
                       file=sys.stderr)

@@ -46,6 +46,7 @@ def main():
     readme = replace(readme, "envdoc", env_reference())
     claims = (ROOT / "docs/reproduction/claims.md").read_text().split("\n", 1)[1]  # without its title
     readme = replace(readme, "claims", claims)
+    readme = replace(readme, "agents", (ROOT / "docs/agents_benchmark.md").read_text())
     (ROOT / "README.md").write_text(readme)
     print("README.md updated")
 
