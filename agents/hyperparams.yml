@@ -17,21 +17,31 @@ ppo:
     clip_range: 0.2
     policy_kwargs: {net_arch: [64, 64], activation_fn: tanh}
   # The default agent (`python train.py`): residual PPO around the reference policy, correcting only
-  # the attachment-point velocities (current and tension follow the reference law), 10 s control
-  # steps over the full 20 rad episode (1699 steps), phi reset range widened to +-5 deg.
-  # Evidence (pilot runs of 40-80k steps, 2 eval seeds, see agents/README section in the report):
-  # correcting all channels at scale 0.3 got worse than the reference (tension noise drives the
-  # length, J_theta+J_phi +50 %, a failure); a current weight of 0.3 made the agent cut the current
-  # and lose J_theta+J_phi (+40 %); offset-only correction beat the reference after 20k steps.
+  # the attachment-point velocities (current and tension follow the reference law) at scale 0.1,
+  # 2 s control steps over the full 20 rad episode (8493 steps), phi reset range widened to +-5 deg.
+  # Evidence (pilot runs of 40-80k steps, then full runs; eval on 3 training-eval seeds, benchmark on
+  # the 10 held-out seeds):
+  # - correcting all channels at scale 0.3 got worse than the reference (tension noise drives the
+  #   length, J_theta+J_phi +50 %, a failure); a current weight of 0.3 made the agent cut the current
+  #   and lose J_theta+J_phi (+40 %); so only the attachment channels are corrected.
+  # - at 10 s steps (scale 0.5, 300k): J_theta+J_phi -10 % against the reference at 10 s, but 2/10
+  #   held-out failures, and the reference at its own 1 s step is better (J_I -6 %, no failure):
+  #   a 10 s step cripples the reference's wave absorption, which is what the agent won back.
+  # - at 2 s steps with scale 0.5 the corrections broke the wave absorption (3/3 eval failures).
+  # - at 2 s steps with scale 0.1 and failure penalty 10: best evaluation at 100k steps (J_theta+J_phi
+  #   -1.1 %, J_I -4 % on the eval seeds), degrading afterwards (1 failure at 300k); so 100k steps.
+  # - with all three actuators the tension channel (at the reference's T_eq(l)) leaves the reel
+  #   free, and the in-plane libration grows to 25 deg in 20 rad (J_theta 0.015 against 0.002 with
+  #   the reel locked): the default uses Case 2's actuators, current and attachment (reel locked).
   TetherLibration-v0:
-    n_timesteps: 300000   # run 1 (600k, no failure penalty): best evaluation at 50k, then degrading
-    env_kwargs: {control_dt: 10.0, duration: 20.0, phi_range_deg: 5.0}
+    n_timesteps: 100000
+    env_kwargs: {control_dt: 2.0, duration: 20.0, phi_range_deg: 5.0, actuators: [current, offset]}
     residual: true
-    residual_scale: 0.5
+    residual_scale: 0.1
     residual_channels: [attach_vy, attach_vz]
-    failure_penalty: 2.0   # without it the first run learned to end episodes by a deflection failure
+    failure_penalty: 10.0   # without a penalty an agent learns to end episodes by a deflection failure
     gamma: 0.995
-    eval_freq: 50000
+    eval_freq: 25000
     policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, log_std_init: -1.0}
 sac:
   default:
@@ -49,9 +59,9 @@ sac:
     gradient_steps: 1
     policy_kwargs: {net_arch: [256, 256]}
   TetherLibration-v0:   # same environment and residual set-up as ppo (not tuned)
-    env_kwargs: {control_dt: 10.0, duration: 20.0, phi_range_deg: 5.0}
+    env_kwargs: {control_dt: 2.0, duration: 20.0, phi_range_deg: 5.0, actuators: [current, offset]}
     residual: true
-    residual_scale: 0.5
+    residual_scale: 0.1
     residual_channels: [attach_vy, attach_vz]
     gamma: 0.995
 td3:
@@ -71,9 +81,9 @@ td3:
     noise_std: 0.1
     policy_kwargs: {net_arch: [256, 256]}
   TetherLibration-v0:   # same environment and residual set-up as ppo (not tuned)
-    env_kwargs: {control_dt: 10.0, duration: 20.0, phi_range_deg: 5.0}
+    env_kwargs: {control_dt: 2.0, duration: 20.0, phi_range_deg: 5.0, actuators: [current, offset]}
     residual: true
-    residual_scale: 0.5
+    residual_scale: 0.1
     residual_channels: [attach_vy, attach_vz]
     gamma: 0.995
 a2c:
@@ -83,4 +93,4 @@ a2c:
     n_envs: 2
     normalize: true
   TetherLibration-v0:
-    env_kwargs: {control_dt: 10.0, duration: 20.0, phi_range_deg: 5.0}
+    env_kwargs: {control_dt: 2.0, duration: 20.0, phi_range_deg: 5.0, actuators: [current, offset]}

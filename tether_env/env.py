@@ -273,11 +273,16 @@ class TetherLibrationEnv(gym.Env):
     |---|---|---|
     | ``cost_theta`` | ``1/2 theta^2 w dt`` | 1.0 (``theta_cost_weight``) |
     | ``cost_phi`` | ``1/2 phi^2 w dt`` | 1.0 (``phi_cost_weight``) |
-    | ``cost_current`` | ``1/2 (I / 1.75 A)^2 w dt`` | 0.05 (``current_cost_weight``) |
+    | ``cost_current`` | ``1/2 (I / 1.75 A)^2 w dt`` | 0.005 (``current_cost_weight``) |
     | ``cost_length`` | ``1/2 ((l - l_target) / L_f)^2 w dt`` | 1.0 (``length_cost_weight``) |
     | ``cost_deflection`` | ``1/2 ((d_in^2 + d_out^2) / (1 km)^2) w dt`` | 0.1 (``deflection_cost_weight``) |
 
-    ``dt = control_dt``; ``d_in, d_out`` are the midpoint's distances from the chord. The reward is
+    ``dt = control_dt``; ``d_in, d_out`` are the midpoint's distances from the chord. The current
+    weight is chosen so that the paper's controller scores better than doing nothing: measured on
+    10 stationkeeping episodes (current + attachment, 2 s steps), the reference policy's
+    ``J_theta + J_phi`` is 0.045 against 0.164 with zero action, for ``J_I`` = 12.8 A^2 rad; with
+    a weight of 0.05 the current term (0.21) made the zero action's return the best (-0.16 against
+    -0.31), with 0.005 the reference's is (about -0.12). The reward is
     computed in Python from the ``info`` terms in the order above, so it equals the negative
     weighted sum exactly. It is a Python ``float``.
 
@@ -328,7 +333,7 @@ class TetherLibrationEnv(gym.Env):
     | ``actuators`` | ``("current", "tension", "offset")`` | non-empty subset | enabled actuators |
     | ``theta_cost_weight`` | 1.0 | [0, 1e6] | reward weight |
     | ``phi_cost_weight`` | 1.0 | [0, 1e6] | reward weight |
-    | ``current_cost_weight`` | 0.05 | [0, 1e6] | reward weight |
+    | ``current_cost_weight`` | 0.005 | [0, 1e6] | reward weight |
     | ``length_cost_weight`` | 1.0 | [0, 1e6] | reward weight |
     | ``deflection_cost_weight`` | 0.1 | [0, 1e6] | reward weight |
     | ``theta_range_deg`` | 2.0 | [0, 45] deg | reset noise on ``theta`` |
@@ -388,7 +393,7 @@ class TetherLibrationEnv(gym.Env):
     def __init__(self, model: str = "flexible", scenario: str = "stationkeeping", inclination_deg: float = 51.2,
                  dipole: str = "nontilted", n_elements: int = 45, control_dt: float = DEFAULT_CONTROL_DT,
                  duration: float = DEFAULT_DURATION, actuators=ACTUATORS,
-                 theta_cost_weight: float = 1.0, phi_cost_weight: float = 1.0, current_cost_weight: float = 0.05,
+                 theta_cost_weight: float = 1.0, phi_cost_weight: float = 1.0, current_cost_weight: float = 0.005,
                  length_cost_weight: float = 1.0, deflection_cost_weight: float = 0.1,
                  theta_range_deg: float = 2.0, phi_range_deg: float = 2.0, rate_range: float = 1e-5,
                  length_range_m: float = 0.0, obs_noise_scale: float = 0.0, attachment_speed: float = 5.0,

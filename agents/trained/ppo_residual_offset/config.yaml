@@ -1,13 +1,16 @@
 algo: ppo
 env_id: TetherLibration-v0
 env_kwargs:
-  control_dt: 10.0
+  control_dt: 2.0
   duration: 20.0
   phi_range_deg: 5.0
-total_timesteps: 300000
+  actuators:
+  - current
+  - offset
+total_timesteps: 100000
 n_envs: 2
 seed: 0
-out: runs/default
+out: runs/default_final3
 resume: null
 hyperparams_file: agents/hyperparams.yml
 hyperparams:
@@ -28,13 +31,13 @@ hyperparams:
   policy: MlpPolicy
 residual: true
 residual_kwargs:
-  scale: 0.5
+  scale: 0.1
   channels:
   - attach_vy
   - attach_vz
 normalize: true
-failure_penalty: 2.0
-eval_freq: 50000
+failure_penalty: 10.0
+eval_freq: 25000
 options:
   algo: ppo
   env_id: TetherLibration-v0
@@ -42,7 +45,7 @@ options:
   total_timesteps: null
   n_envs: null
   seed: 0
-  out: runs/default
+  out: runs/default_final3
   resume: null
   hyperparams: null
   hp: []
@@ -61,10 +64,10 @@ options:
   progress_bar: true
   verbose: 0
 name: ppo_residual_offset
-training_wall_time_s: 423.5
-learn_wall_time_s: 398.9
-timesteps_done: 301056
-steps_per_s: 752.1
+training_wall_time_s: 282.7
+learn_wall_time_s: 228.0
+timesteps_done: 100352
+steps_per_s: 438.5
 hardware:
   cpu: AMD EPYC
   cpu_count: 2
@@ -79,94 +82,76 @@ versions:
   gymnasium: 1.4.0
   tether_env: 0.1.0
   numpy: 2.4.6
-date: '2026-12-13T17:31:35'
+date: '2026-12-13T18:27:21'
 evaluations:
+- timesteps: 25000
+  wall_s: 50.89489817619324
+  return: -0.06374333333333333
+  J_theta: 0.0021732038603765815
+  J_phi: 0.03413017843415724
+  J_phi_theta: 0.03630338229453382
+  J_I: 12.472938145258658
+  max_deflection_m: 261.80148600731394
+  failures: 0
 - timesteps: 50000
-  wall_s: 88.00347709655762
-  return: -0.441713
-  J_theta: 0.0020529765964881277
-  J_phi: 0.04104774019685081
-  J_phi_theta: 0.04310071679333894
-  J_I: 13.688791534712974
-  max_deflection_m: 995.3540084886504
+  wall_s: 107.86670112609863
+  return: -0.15832933333333332
+  J_theta: 0.0021696213718768484
+  J_phi: 0.033994465054363036
+  J_phi_theta: 0.03616408642623988
+  J_I: 12.474906597360649
+  max_deflection_m: 1070.0846814988324
+  failures: 0
+- timesteps: 75000
+  wall_s: 166.69870138168335
+  return: -0.17147066666666666
+  J_theta: 0.0021898784536433145
+  J_phi: 0.03394268518287129
+  J_phi_theta: 0.036132563636514604
+  J_I: 12.459335112883482
+  max_deflection_m: 1286.9295521771683
   failures: 0
 - timesteps: 100000
-  wall_s: 171.64902019500732
-  return: -0.36812
-  J_theta: 0.0020959845754103773
-  J_phi: 0.04069107791188538
-  J_phi_theta: 0.04278706248729575
-  J_I: 13.045055062738712
-  max_deflection_m: 313.78547846299165
+  wall_s: 222.68001174926758
+  return: -0.21028866666666668
+  J_theta: 0.002195471970319161
+  J_phi: 0.03391187461998716
+  J_phi_theta: 0.03610734659030632
+  J_I: 12.611868410915639
+  max_deflection_m: 1371.592394797568
   failures: 0
-- timesteps: 150000
-  wall_s: 237.44888734817505
-  return: -0.552947
-  J_theta: 0.0022793284064081105
-  J_phi: 0.0414474406386126
-  J_phi_theta: 0.04372676904502071
-  J_I: 13.866747363258733
-  max_deflection_m: 1360.3054636466782
-  failures: 0
-- timesteps: 200000
-  wall_s: 286.7336211204529
-  return: -0.42086700000000005
-  J_theta: 0.002002562517916641
-  J_phi: 0.04106775759460885
-  J_phi_theta: 0.043070320112525484
-  J_I: 13.353392081768645
-  max_deflection_m: 695.3480545656822
-  failures: 0
-- timesteps: 250000
-  wall_s: 341.142541885376
-  return: -0.4003663333333334
-  J_theta: 0.0018995358344958224
-  J_phi: 0.0406466760569422
-  J_phi_theta: 0.04254621189143803
-  J_I: 13.272146747981886
-  max_deflection_m: 604.8091020928222
-  failures: 0
-- timesteps: 300000
-  wall_s: 403.62021827697754
-  return: -0.4329483333333333
-  J_theta: 0.002210628790703721
-  J_phi: 0.040857600765186866
-  J_phi_theta: 0.04306822955589059
-  J_I: 13.631514973172145
-  max_deflection_m: 841.2478163883708
-  failures: 0
-- timesteps: 301056
-  wall_s: 409.91544485092163
-  return: -0.44601
-  J_theta: 0.0019656820802013337
-  J_phi: 0.04064722107215046
-  J_phi_theta: 0.0426129031523518
-  J_I: 13.562637440615037
-  max_deflection_m: 999.2983221802989
+- timesteps: 100352
+  wall_s: 241.09314465522766
+  return: -0.14882033333333333
+  J_theta: 0.0021963275668571065
+  J_phi: 0.033903512059813484
+  J_phi_theta: 0.03609983962667059
+  J_I: 12.222921877082063
+  max_deflection_m: 1001.9557231143104
   failures: 0
 reference_eval:
-  return: -0.525531
-  J_theta: 0.002141714095563375
-  J_phi: 0.0419965188537945
-  J_phi_theta: 0.044138232949357877
-  J_I: 13.946990781183294
+  return: -0.063419
+  J_theta: 0.0022088931947868407
+  J_phi: 0.0342971184140666
+  J_phi_theta: 0.036506011608853445
+  J_I: 12.311343748875066
   failures: 0
 final_comparison:
   agent:
-    return: -0.5740634
-    J_theta: 0.0027241881914226787
-    J_phi: 0.06267194510303885
-    J_phi_theta: 0.06539613329446152
-    J_I: 14.781924521467712
-    max_deflection_m: 734.1541994321116
+    return: -0.14783020000000002
+    J_theta: 0.0028830761592620524
+    J_phi: 0.0480797917519682
+    J_phi_theta: 0.050962867911230246
+    J_I: 13.493866475938953
+    max_deflection_m: 884.1844386040655
     failures: 0
     episodes: 5
   reference:
-    return: -0.6439807999999999
-    J_theta: 0.003156023628929496
-    J_phi: 0.0650335263676174
-    J_phi_theta: 0.0681895499965469
-    J_I: 15.192929669678879
-    max_deflection_m: 890.3778058326882
+    return: -0.10544780000000001
+    J_theta: 0.002872940803995986
+    J_phi: 0.04853452840236487
+    J_phi_theta: 0.051407469206360856
+    J_I: 13.664488548676673
+    max_deflection_m: 448.6812401877267
     failures: 0
     episodes: 5
