@@ -124,8 +124,6 @@ def write_figures(results: dict, out_dir: str) -> list[str]:
                 continue
             r = results[n]
             t = _arr(r, "time_s")
-            e = _arr(r, "energy")
-            e_eq = r["summary"].get("energy_equilibrium_J", e[-1] if "Kc" in n else None)
             ax[0].plot(t, np.hypot(_arr(r, "defl_in"), _arr(r, "defl_out")), lw=0.8, label=n)
             ax[1].plot(t, np.hypot(_arr(r, "off_y"), _arr(r, "off_z")), lw=0.8, label=n)
         ax[0].set_ylabel("midpoint deflection (m)")
