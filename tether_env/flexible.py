@@ -325,6 +325,21 @@ def _kick(vel, acc, n, half):
 
 
 @njit(cache=True)
+def _kick_and_lorentz_power(vel, acc, lorentz, n, half):
+    """Half kick, then the power of the Lorentz forces at the new velocities [W] (one pass)."""
+    p = 0.0
+    for j in range(1, n + 1):
+        vx = vel[j, 0] + half * acc[j, 0]
+        vy = vel[j, 1] + half * acc[j, 1]
+        vz = vel[j, 2] + half * acc[j, 2]
+        vel[j, 0] = vx
+        vel[j, 1] = vy
+        vel[j, 2] = vz
+        p += lorentz[j, 0] * vx + lorentz[j, 1] * vy + lorentz[j, 2] * vz
+    return p
+
+
+@njit(cache=True)
 def _move_attachment(pos, vel, vy, vz, dt, lim):
     """Move the attachment point for ``dt``; only outward motion stops at the offset limit.
 
@@ -526,8 +541,7 @@ def advance_flexible(pos, vel, natural, n_arr, aux, n_steps, dt, current, tensio
         bx, by, bz = field_at_time(t, kp)
         total = compute_accelerations(pos, vel, natural, n, current, bx, by, bz, reel_rate, kp, acc, mass, tension,
                                       lorentz)
-        _kick(vel, acc, n, half)
-        p_lor = _lorentz_power(lorentz, vel, n)
+        p_lor = _kick_and_lorentz_power(vel, acc, lorentz, n, half)
         aux[AUX_W_LORENTZ] += half * (p_lor + p_lor_old)
         p_lor_old = p_lor
         p_reel = _flux_power(pos, vel, reel_rate, rho)
