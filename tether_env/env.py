@@ -21,7 +21,7 @@ from .flexible import (
 )
 from . import analysis
 from .params import InitialConditions, TetherParams, check_real, default_time_step, preset
-from .simulation import STATUS_MESSAGES, STATUS_NONFINITE, STATUS_TUMBLING, Controls, RunStatus
+from .simulation import STATUS_MESSAGES, Controls, RunStatus
 
 ENV_ID = "TetherLibration-v0"
 SCENARIOS = {"stationkeeping": "case2", "deployment": "deployment", "retrieval": "retrieval"}
@@ -154,7 +154,7 @@ def _flexible_env_step(pos, vel, natural, n_arr, aux, acc, mass, tension, lorent
         return -1, aux[0]
     status, t = advance_flexible(pos, vel, natural, n_arr, aux, n_sub, dt, ctrl[0], ctrl[1], ctrl[2], ctrl[3], kp,
                                  acc, mass, tension, lorentz, bpos, bvel, bnat)
-    measure_kernel(pos, vel, natural, n_arr[0], aux, ctrl[0], kp, mass, meas)
+    measure_kernel(pos, vel, natural, n_arr[0], aux, kp, mass, meas)
     _observe(meas, ctrl[0], cfg, obs, terms)
     return status, t
 
@@ -625,14 +625,13 @@ class TetherLibrationEnv(gym.Env):
             sim = self.sim
             sim.time_s = sim.aux[0]
             if code != 0:
-                sim.status = RunStatus(False, STATUS_MESSAGES.get(code, f"kernel status {code}"), float(t_stop))
+                sim.status = RunStatus(False, STATUS_MESSAGES.get(code, f"kernel status {code}"), float(t_stop), code)
         else:
             if _map_action(a, self._meas[M_LENGTH], self._cfg, self._ctrl) < 0:
                 raise ValueError(f"action must be finite, got {action!r}")
             c = self._ctrl
             self.sim.advance(self.control_dt, c[0], None if c[1] < 0.0 else c[1], (c[2], c[3]))
-            code = 0 if self.sim.status.ok else (STATUS_TUMBLING if "tumbling" in (self.sim.status.reason or "")
-                                                 else STATUS_NONFINITE)
+            code = self.sim.status.code
             self._measure_rigid()
             _observe(self._meas, c[0], self._cfg, self._obs, self._terms)
         self._steps += 1

@@ -583,7 +583,7 @@ def advance_flexible(pos, vel, natural, n_arr, aux, n_steps, dt, current, tensio
 
 
 @njit(cache=True)
-def measure_kernel(pos, vel, natural, n, aux, current, kp, mass, out):
+def measure_kernel(pos, vel, natural, n, aux, kp, mass, out):
     """Sensor measurements into ``out`` (length ``MEASURE_SIZE``, SI units; modified in place).
 
     Libration angles from the chord ``d = r_n - s0`` (Eq. 9 convention): ``theta =
@@ -879,7 +879,7 @@ class FlexibleSimulator(Simulator):
 
     def measure_array(self) -> np.ndarray:
         """The raw measurement vector (layout ``M_*``); a view, overwritten by the next call."""
-        measure_kernel(self.pos, self.vel, self.natural, self.n_deployed, self.aux, self.controls.current,
+        measure_kernel(self.pos, self.vel, self.natural, self.n_deployed, self.aux,
                        self.kp, self._mass, self._meas)
         return self._meas
 

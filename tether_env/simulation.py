@@ -13,12 +13,11 @@ constant (zero-order-hold) controls, and measured. Everything here is in SI unit
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field, fields
 
 import numpy as np
 
-from .params import InitialConditions, NumericsParams, TetherParams
+from .params import InitialConditions, NumericsParams, TetherParams, check_real
 
 
 class SimulationError(RuntimeError):
@@ -98,6 +97,7 @@ class RunStatus:
     ok: bool = True
     reason: str | None = None
     time_s: float | None = None
+    code: int = 0  # the kernel's STATUS_* code
 
 
 # Status codes returned by the kernels.
@@ -130,20 +130,15 @@ class Simulator:
 
     # -- controls ------------------------------------------------------------------------
     def _check_controls(self, current, tension, attachment_velocity) -> Controls:
-        for name, v in (("current", current),):
-            if not math.isfinite(float(v)):
-                raise ValueError(f"{name} must be finite, got {v!r}")
+        current = check_real("current", current)
         if tension is not None:
-            tension = float(tension)
-            if not math.isfinite(tension) or tension < 0.0:
-                raise ValueError(f"tension must be a finite value >= 0 N (or None for a locked reel), got {tension!r}")
-            tension = min(tension, self.tether.tension_limit)
+            tension = min(check_real("tension", tension, 0.0), self.tether.tension_limit)
         vel = np.asarray(attachment_velocity, dtype=float).reshape(-1)
         if vel.shape != (2,) or not np.all(np.isfinite(vel)):
             raise ValueError(f"attachment_velocity must be two finite numbers (v_y, v_z) in m/s, got {attachment_velocity!r}")
         lim = self.tether.attachment_speed_limit
         vel = np.clip(vel, -lim, lim)
-        cur = float(np.clip(float(current), -self.tether.current_limit, self.tether.current_limit))
+        cur = float(np.clip(current, -self.tether.current_limit, self.tether.current_limit))
         return Controls(cur, tension, (float(vel[0]), float(vel[1])))
 
     def advance(self, duration_s: float, current: float = 0.0, tension: float | None = None,
@@ -155,15 +150,13 @@ class Simulator:
         """
         if not self.status.ok:
             raise SimulationError(f"simulation stopped at t = {self.status.time_s:.3f} s: {self.status.reason}")
-        duration_s = float(duration_s)
-        if not math.isfinite(duration_s) or duration_s < 0.0:
-            raise ValueError(f"duration_s must be a finite value >= 0 s, got {duration_s!r}")
+        duration_s = check_real("duration_s", duration_s, 0.0)
         self.controls = self._check_controls(current, tension, attachment_velocity)
         if duration_s == 0.0:
             return self.status
         code, t_stop = self._advance(duration_s, self.controls)
         if code != STATUS_OK:
-            self.status = RunStatus(False, STATUS_MESSAGES.get(code, f"kernel status {code}"), t_stop)
+            self.status = RunStatus(False, STATUS_MESSAGES.get(code, f"kernel status {code}"), t_stop, code)
         return self.status
 
     def _advance(self, duration_s: float, controls: Controls):  # pragma: no cover - abstract
