@@ -302,14 +302,17 @@ def main(argv=None) -> dict:
 
     import tether_env  # noqa: F401
 
-    from .io import load_agent, shipped_agents
+    from .io import AgentLoadError, UntrustedPickleWarning, load_agent, shipped_agents
     from .residual import reference_available
 
     paths = args.agent if args.agent else shipped_agents()
     over = parse_kv(args.env_kwargs)
     with warnings.catch_warnings():
-        warnings.simplefilter("ignore")  # the trust warning is printed once below
-        agents = [load_agent(pth) for pth in paths]
+        warnings.simplefilter("ignore", UntrustedPickleWarning)  # printed once below
+        try:
+            agents = [load_agent(pth) for pth in paths]
+        except (AgentLoadError, FileNotFoundError) as e:
+            p.error(f"cannot load agent: {e}")
     if agents:
         print("note: loading SB3 agents unpickles their files; only load agents from a trusted source",
               file=sys.stderr)

@@ -10,11 +10,21 @@ A run directory (``train.py --out DIR``, or an agent shipped in ``agents/trained
 
 **Security:** SB3 ``.zip`` files and ``vecnormalize.pkl`` contain Python pickles; loading one can
 execute arbitrary code. Only load agents from a trusted source (e.g. the ones in this repository).
+
+A damaged run directory makes :func:`load_agent` raise :class:`AgentLoadError`, whose message
+names the file and what is wrong with it.
 """
 from __future__ import annotations
 
+import base64
+import errno
+import json
 import os
+import pickle
+import pickletools
 import warnings
+import zipfile
+import zlib
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -34,6 +44,15 @@ class UntrustedPickleWarning(UserWarning):
     """Emitted whenever a pickled agent file is loaded."""
 
 
+class AgentLoadError(ValueError):
+    """A file of a saved agent is damaged or inconsistent; the message is ``"<path>: <problem>"``."""
+
+    def __init__(self, path: str, problem: str):
+        super().__init__(f"{path}: {problem}")
+        self.path = path
+        self.problem = problem
+
+
 def _resolve(path: str) -> tuple[str, str]:
     """``(run_dir, model_path)`` from a run directory or a model ``.zip``."""
     if os.path.isdir(path):
@@ -41,20 +60,130 @@ def _resolve(path: str) -> tuple[str, str]:
             p = os.path.join(path, name)
             if os.path.exists(p):
                 return path, p
-        raise FileNotFoundError(f"no {MODEL_FILE} in {path}")
+        raise FileNotFoundError(errno.ENOENT, f"no {MODEL_FILE} in the run directory", path)
     if os.path.exists(path):
         return os.path.dirname(os.path.abspath(path)), path
     if os.path.exists(path + ".zip"):
         return os.path.dirname(os.path.abspath(path)), path + ".zip"
-    raise FileNotFoundError(path)
+    raise FileNotFoundError(errno.ENOENT, "no agent run directory or model zip", path)
 
 
 def read_config(run_dir: str) -> dict[str, Any]:
+    """The mapping in ``run_dir/config.yaml``; ``{}`` if there is no such file or it is empty.
+
+    Raises :class:`AgentLoadError` if the file is not valid YAML or does not hold a mapping.
+    """
     p = os.path.join(run_dir, CONFIG_FILE)
     if not os.path.exists(p):
         return {}
-    with open(p) as f:
-        return yaml.safe_load(f) or {}
+    try:
+        with open(p) as f:
+            config = yaml.safe_load(f)
+    except (yaml.YAMLError, UnicodeDecodeError) as e:
+        raise AgentLoadError(p, f"not valid YAML ({e})") from e
+    if config is None:
+        return {}
+    if not isinstance(config, dict):
+        raise AgentLoadError(p, f"invalid config: expected a mapping, found a {type(config).__name__}")
+    return config
+
+
+def _read_model_data(model_path: str) -> dict[str, Any]:
+    """The ``data`` JSON object of an SB3 model zip, after checking every member's CRC (nothing is unpickled)."""
+    try:
+        with zipfile.ZipFile(model_path) as archive:
+            bad = archive.testzip()
+            if bad is not None:
+                raise AgentLoadError(model_path, f"corrupted zip archive: member {bad!r} fails its CRC check")
+            if "data" not in archive.namelist():
+                # a truncated SB3 zip can still open as the torch archive embedded in it
+                raise AgentLoadError(model_path, "not a complete Stable-Baselines3 model: no 'data' entry in the "
+                                                 "zip archive (the file is truncated or is not an SB3 model)")
+            raw = archive.read("data")
+    except (zipfile.BadZipFile, zlib.error, EOFError, OSError) as e:
+        raise AgentLoadError(model_path, f"corrupted or truncated zip archive ({e})") from e
+    try:
+        data = json.loads(raw.decode())
+    except (UnicodeDecodeError, json.JSONDecodeError) as e:
+        raise AgentLoadError(model_path, f"corrupted model: the 'data' entry is not valid JSON ({e})") from e
+    if not isinstance(data, dict):
+        raise AgentLoadError(model_path, "corrupted model: the 'data' entry is not a JSON object")
+    return data
+
+
+def _policy_class_name(data: dict[str, Any]) -> tuple[str, str] | None:
+    """``(module, qualname)`` of the policy class recorded in an SB3 ``data`` object, or None.
+
+    SB3 stores the class as a base64 cloudpickle under ``policy_class[":serialized:"]``; a class
+    importable by name pickles as a global reference, which is read from the opcodes without
+    unpickling anything.
+    """
+    entry = data.get("policy_class")
+    if not isinstance(entry, dict) or not isinstance(entry.get(":serialized:"), str):
+        return None
+    try:
+        strings: list[str] = []
+        for op, arg, _ in pickletools.genops(base64.b64decode(entry[":serialized:"])):
+            if op.name == "GLOBAL":
+                module, _, qualname = str(arg).partition(" ")
+                return module, qualname
+            if op.name == "STACK_GLOBAL":
+                return (strings[-2], strings[-1]) if len(strings) >= 2 else None
+            if isinstance(arg, str):
+                strings.append(arg)
+    except ValueError:  # bad base64 or a malformed pickle
+        return None
+    return None
+
+
+# Algorithms that share a policy class, told apart by what their ``data`` object holds: PPO extends
+# A2C's attributes with the clipping ones, and DDPG is TD3 with one-step policy delay and no target noise.
+_TELL_APART = {
+    "ppo": lambda d: "clip_range" in d,
+    "a2c": lambda d: "clip_range" not in d,
+    "ddpg": lambda d: d.get("policy_delay") == 1 and not d.get("target_noise_clip"),
+    "td3": lambda d: not (d.get("policy_delay") == 1 and not d.get("target_noise_clip")),
+}
+
+
+def _algos_for_policy(policy: tuple[str, str] | None) -> list[str]:
+    """Names in :data:`ALGOS` whose policy aliases (``MlpPolicy``, ...) include the class ``policy``."""
+    if policy is None:
+        return []
+    return [name for name, cls in ALGOS.items()
+            if any((c.__module__, c.__qualname__) == policy for c in getattr(cls, "policy_aliases", {}).values())]
+
+
+def detect_algo(data: dict[str, Any]) -> str | None:
+    """The :data:`ALGOS` name of the algorithm that saved an SB3 ``data`` object, or None if unknown.
+
+    Read from the recorded policy class (e.g. ``ActorCriticPolicy`` -> PPO or A2C) and, where
+    algorithms share it, from the attributes only one of them saves.
+    """
+    names = _algos_for_policy(_policy_class_name(data))
+    if len(names) > 1:
+        names = [n for n in names if n in _TELL_APART and _TELL_APART[n](data)]
+    return names[0] if len(names) == 1 else None
+
+
+def _load_vecnormalize(path: str, observation_space: Any) -> None:
+    """Unpickle ``vecnormalize.pkl`` and check it holds ``VecNormalize`` statistics for ``observation_space``."""
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    try:
+        with open(path, "rb") as f:
+            vn = pickle.load(f)
+    except Exception as e:  # noqa: BLE001 - unpickling garbage can raise almost anything
+        raise AgentLoadError(path, f"corrupted file: cannot be unpickled ({type(e).__name__}: {e})") from e
+    if not isinstance(vn, VecNormalize) or not hasattr(vn, "obs_rms"):
+        raise AgentLoadError(path, f"invalid contents: holds a {type(vn).__module__}.{type(vn).__qualname__}, "
+                                   "not VecNormalize statistics")
+    shape = getattr(vn.obs_rms, "mean", None)
+    shape = getattr(shape, "shape", None)
+    model_shape = getattr(observation_space, "shape", None)
+    if shape is not None and model_shape is not None and tuple(shape) != tuple(model_shape):
+        raise AgentLoadError(path, f"mismatched statistics: they are for observations of shape {tuple(shape)}, "
+                                   f"the model takes shape {tuple(model_shape)}")
 
 
 @dataclass
@@ -101,28 +230,71 @@ class LoadedAgent:
 
 
 def load_agent(path: str, name: str | None = None, device: str = "cpu") -> LoadedAgent:
-    """Load a run directory or model zip (warns: SB3 files are pickles, load only trusted ones)."""
+    """The agent saved in a run directory or model zip, with every file of it checked.
+
+    ``path`` is a run directory (its ``model.zip``, else ``best_model.zip``) or a model zip; the
+    ``config.yaml`` and ``vecnormalize.pkl`` next to the model are used if present.
+
+    * The algorithm is ``algo`` in ``config.yaml``; without it (or without the file) it is read
+      from the policy class recorded in the zip, and only for an unrecognised policy class is
+      each algorithm tried in turn.
+    * A missing ``config.yaml`` is not an error: the model loads, with a ``UserWarning`` that the
+      environment configuration is unknown, so :meth:`LoadedAgent.make_env` builds the default
+      env (``TetherLibration-v0``, default kwargs, no residual wrapper).
+    * ``vecnormalize.pkl`` is unpickled here, so a damaged one fails now rather than in ``make_env``.
+
+    Warns with :class:`UntrustedPickleWarning` for each pickle loaded (SB3 zips and
+    ``vecnormalize.pkl`` are pickles: load only trusted agents). Raises ``FileNotFoundError`` if
+    there is no model at ``path`` and :class:`AgentLoadError` (naming the file and the problem) if
+    a file is damaged or the files disagree.
+    """
     run_dir, model_path = _resolve(path)
+    config_path = os.path.join(run_dir, CONFIG_FILE)
     config = read_config(run_dir)
-    algo = str(config.get("algo", "")).lower()
+    if not os.path.exists(config_path):
+        warnings.warn(f"{config_path} not found: the environment configuration of {model_path} is unknown; "
+                      "make_env() will use the defaults (TetherLibration-v0, default env kwargs, no residual "
+                      "wrapper)", UserWarning, stacklevel=2)
+    data = _read_model_data(model_path)
+    algo = str(config.get("algo") or "").lower()
+    if algo:
+        if algo not in ALGOS:
+            raise AgentLoadError(config_path, f"unknown algo {config['algo']!r} (available: {', '.join(ALGOS)})")
+        policy = _policy_class_name(data)
+        names = _algos_for_policy(policy)
+        if names and algo not in names:
+            raise AgentLoadError(model_path, f"mismatched algorithm: {CONFIG_FILE} says {algo!r}, but the model's "
+                                             f"policy class {policy[1]} is that of {' or '.join(names)}")
+    else:
+        algo = detect_algo(data) or ""
     warnings.warn(PICKLE_WARNING.format(path=model_path), UntrustedPickleWarning, stacklevel=2)
-    if algo in ALGOS:
-        cls = ALGOS[algo]
-    else:  # guess from the zip contents
-        cls = None
-        for c in ALGOS.values():
+    if algo:
+        try:
+            model = ALGOS[algo].load(model_path, device=device)
+        except Exception as e:  # noqa: BLE001 - any failure here means the file is damaged
+            raise AgentLoadError(model_path, f"cannot load as {algo.upper()} ({type(e).__name__}: {e})") from e
+    else:  # unrecognised policy class: try each algorithm, and report every failure
+        errors = {}
+        for n, c in ALGOS.items():
             try:
                 model = c.load(model_path, device=device)
-                cls = c
+                algo = n
                 break
-            except Exception:  # noqa: BLE001 - try the next class
-                continue
-        if cls is None:
-            raise ValueError(f"cannot tell the algorithm of {model_path}; add 'algo' to {CONFIG_FILE}")
-    model = cls.load(model_path, device=device)
-    vn = os.path.join(run_dir, VECNORM_FILE)
+            except Exception as e:  # noqa: BLE001 - try the next class
+                errors[n] = e
+        else:
+            detail = "; ".join(f"{n.upper()}: {type(e).__name__}: {e}" for n, e in errors.items())
+            raise AgentLoadError(model_path, f"cannot tell the algorithm (add 'algo' to {CONFIG_FILE}); "
+                                             f"loading failed with every one: {detail}") from errors[next(iter(errors))]
+    vn: str | None = os.path.join(run_dir, VECNORM_FILE)
+    if os.path.exists(vn):
+        warnings.warn(PICKLE_WARNING.format(path=vn), UntrustedPickleWarning, stacklevel=2)
+        _load_vecnormalize(vn, model.observation_space)
+    else:
+        vn = None
+    config = {**config, "algo": algo}  # the detected one if the config did not say
     return LoadedAgent(name or config.get("name") or os.path.basename(os.path.normpath(run_dir)), model, config,
-                       run_dir, vn if os.path.exists(vn) else None)
+                       run_dir, vn)
 
 
 def shipped_agents() -> list[str]:

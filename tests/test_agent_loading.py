@@ -1,0 +1,195 @@
+"""load_agent on damaged copies of the shipped agent: one AgentLoadError naming the file and the problem."""
+from __future__ import annotations
+
+import os
+import pickle
+import shutil
+import warnings
+import zipfile
+
+import numpy as np
+import pytest
+
+from agents.io import CONFIG_FILE, MODEL_FILE, VECNORM_FILE, AgentLoadError, UntrustedPickleWarning, load_agent
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SHIPPED = os.path.join(ROOT, "agents", "trained", "ppo_residual_offset")
+
+
+@pytest.fixture
+def run(tmp_path):
+    """A fresh copy of the shipped agent's run directory."""
+    d = tmp_path / "agent"
+    shutil.copytree(SHIPPED, d)
+    return d
+
+
+def _load(path):
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        return load_agent(str(path))
+
+
+def _raises(path, file_name, *words):
+    """Assert that loading ``path`` raises AgentLoadError naming ``file_name`` and one of ``words``."""
+    with pytest.raises(AgentLoadError) as info:
+        _load(path)
+    msg = str(info.value)
+    assert file_name in msg and file_name in info.value.path, msg
+    assert any(w in msg.lower() for w in words), msg
+    return info.value
+
+
+def test_valid_copy_loads(run):
+    from stable_baselines3 import PPO
+
+    with pytest.warns(UntrustedPickleWarning):
+        agent = load_agent(str(run))
+    assert isinstance(agent.model, PPO) and agent.config["algo"] == "ppo" and agent.residual
+    assert agent.vecnormalize_path == str(run / VECNORM_FILE)
+
+
+def test_truncated_zip(run):
+    p = run / MODEL_FILE
+    b = p.read_bytes()
+    p.write_bytes(b[: len(b) // 2])
+    _raises(run, MODEL_FILE, "truncated")
+
+
+def test_truncated_zip_without_config(run):
+    p = run / MODEL_FILE
+    b = p.read_bytes()
+    p.write_bytes(b[: len(b) // 2])
+    (run / CONFIG_FILE).unlink()
+    _raises(run, MODEL_FILE, "truncated")
+
+
+def test_not_a_zip(run):
+    (run / MODEL_FILE).write_bytes(b"this is not a zip archive at all")
+    _raises(run, MODEL_FILE, "corrupted")
+
+
+def _rewrite_zip(path, replace):
+    """Rewrite the zip at ``path`` with members replaced by ``replace`` (name -> bytes)."""
+    with zipfile.ZipFile(path) as z:
+        members = {i.filename: z.read(i.filename) for i in z.infolist()}
+    members.update(replace)
+    with zipfile.ZipFile(path, "w", zipfile.ZIP_DEFLATED) as z:
+        for n, b in members.items():
+            z.writestr(n, b)
+
+
+def test_corrupted_data_json(run):
+    p = run / MODEL_FILE
+    with zipfile.ZipFile(p) as z:
+        data = z.read("data")
+    _rewrite_zip(p, {"data": data[: len(data) // 2] + b"\x00garbage"})
+    e = _raises(run, MODEL_FILE, "json")
+    assert "corrupted" in str(e) and "'data'" in str(e)
+    assert e.__cause__ is not None
+
+
+def test_corrupted_weights(run):
+    _rewrite_zip(run / MODEL_FILE, {"policy.pth": b"not a torch file"})
+    e = _raises(run, MODEL_FILE, "cannot load")
+    assert "PPO" in str(e) and e.__cause__ is not None
+
+
+def test_unrecognised_policy_without_algo_reports_every_failure(run):
+    import json
+
+    from agents.algos import ALGOS
+
+    p = run / MODEL_FILE
+    with zipfile.ZipFile(p) as z:
+        data = json.loads(z.read("data"))
+    data["policy_class"] = {":type:": "<class 'abc.ABCMeta'>"}  # no class recorded
+    _rewrite_zip(p, {"data": json.dumps(data).encode()})
+    (run / CONFIG_FILE).unlink()
+    e = _raises(run, MODEL_FILE, "cannot tell the algorithm")
+    assert all(n.upper() + ":" in str(e) for n in ALGOS), str(e)
+
+
+def test_missing_config_loads_with_warning(run):
+    from stable_baselines3 import PPO
+
+    (run / CONFIG_FILE).unlink()
+    with warnings.catch_warnings(record=True) as rec:
+        warnings.simplefilter("always")
+        agent = load_agent(str(run))
+    assert any(issubclass(w.category, UntrustedPickleWarning) for w in rec)
+    assert any(CONFIG_FILE in str(w.message) and "unknown" in str(w.message) for w in rec)
+    assert isinstance(agent.model, PPO) and agent.config["algo"] == "ppo"
+    assert agent.env_id == "TetherLibration-v0" and agent.residual is None and agent.vecnormalize_path
+    obs = np.zeros(agent.model.observation_space.shape, dtype=np.float32)
+    assert agent.predict(obs)[0].shape == agent.model.action_space.shape
+
+
+def test_config_without_algo_detects_it(run):
+    from stable_baselines3 import PPO
+
+    text = (run / CONFIG_FILE).read_text().replace("algo: ppo\n", "", 1)
+    (run / CONFIG_FILE).write_text(text)
+    agent = _load(run)
+    assert isinstance(agent.model, PPO) and agent.config["algo"] == "ppo" and agent.residual
+
+
+def test_config_algo_disagrees_with_model(run):
+    text = (run / CONFIG_FILE).read_text().replace("algo: ppo\n", "algo: sac\n", 1)
+    (run / CONFIG_FILE).write_text(text)
+    e = _raises(run, MODEL_FILE, "mismatched")
+    assert "'sac'" in str(e) and "ppo" in str(e)
+
+
+def test_config_unknown_algo(run):
+    text = (run / CONFIG_FILE).read_text().replace("algo: ppo\n", "algo: nosuchalgo\n", 1)
+    (run / CONFIG_FILE).write_text(text)
+    _raises(run, CONFIG_FILE, "unknown algo")
+
+
+def test_config_invalid_yaml(run):
+    (run / CONFIG_FILE).write_text("algo: ppo\nenv_kwargs: {control_dt: [1, 2\n  : :\n")
+    e = _raises(run, CONFIG_FILE, "not valid yaml")
+    assert e.__cause__ is not None
+
+
+def test_config_not_a_mapping(run):
+    (run / CONFIG_FILE).write_text("- ppo\n- TetherLibration-v0\n")
+    _raises(run, CONFIG_FILE, "mapping")
+
+
+def test_garbage_vecnormalize(run):
+    (run / VECNORM_FILE).write_bytes(np.random.default_rng(0).bytes(256))
+    e = _raises(run, VECNORM_FILE, "corrupted", "unpickled")
+    assert e.__cause__ is not None
+
+
+def test_vecnormalize_wrong_type(run):
+    (run / VECNORM_FILE).write_bytes(pickle.dumps({"obs_rms": None}))
+    e = _raises(run, VECNORM_FILE, "not vecnormalize")
+    assert "dict" in str(e)
+
+
+def test_vecnormalize_for_other_observations(run):
+    import gymnasium as gym
+    from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+
+    venv = VecNormalize(DummyVecEnv([lambda: gym.make("Pendulum-v1")]))
+    venv.save(str(run / VECNORM_FILE))
+    venv.close()
+    e = _raises(run, VECNORM_FILE, "mismatched")
+    assert "(3,)" in str(e) and "(22,)" in str(e)
+
+
+def test_nonexistent_path(tmp_path):
+    missing = tmp_path / "no_such_agent"
+    with pytest.raises(FileNotFoundError) as info:
+        _load(missing)
+    assert str(missing) in str(info.value)
+
+
+def test_run_dir_without_model(run):
+    (run / MODEL_FILE).unlink()
+    with pytest.raises(FileNotFoundError) as info:
+        _load(run)
+    assert MODEL_FILE in str(info.value) and str(run) in str(info.value)
