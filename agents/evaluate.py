@@ -31,6 +31,8 @@ from typing import Any
 
 import numpy as np
 
+from tether_env.params import DEFAULT_CONTROL_DT
+
 HELDOUT_SEED0 = 1_000_000
 EVAL_SEED0 = 10_000
 METRICS = ("J_theta", "J_phi", "J_phi_theta", "J_I", "max_deflection_m", "offset_rms_m", "offset_max_m",
@@ -116,8 +118,8 @@ def run_episodes(policy, venv, seeds, deterministic: bool = True, keep_history: 
 
     base = _base_venv(venv)
     raw = base.envs[0].unwrapped
-    omega = raw.tether.orbit_rate
-    offset_limit = raw.tether.offset_limit
+    omega = raw.config.tether.orbit_rate
+    offset_limit = raw.config.tether.offset_limit
     episodes = []
     for seed in seeds:
         hist: dict[str, list] = {}
@@ -353,9 +355,9 @@ def main(argv=None) -> dict:
                 add("reference", evaluate_reference(env_id, env_kwargs, seeds, True, keep_history=True))
                 add("reference_no_wave_absorption",
                     evaluate_reference(env_id, env_kwargs, seeds, False, keep_history=True))
-                if float(env_kwargs.get("control_dt", 1.0)) != 1.0:
+                if float(env_kwargs.get("control_dt", DEFAULT_CONTROL_DT)) != DEFAULT_CONTROL_DT:
                     # the reference at its own design step too: a coarse step hurts its wave absorption
-                    fine = {**env_kwargs, "control_dt": 1.0}
+                    fine = {**env_kwargs, "control_dt": DEFAULT_CONTROL_DT}
                     add("reference_control_dt_1s", evaluate_reference(env_id, fine, seeds, True, keep_history=True))
                     results["reference_control_dt_1s"]["env_kwargs"] = fine
             else:

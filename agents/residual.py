@@ -48,7 +48,7 @@ class ResidualWrapper(gym.Wrapper):
         include_reference: append the reference action to the observation (the agent sees
             what it corrects); the observation space grows by the action size.
         reference_kwargs: gain overrides passed to ``ReferencePolicy``.
-        channels: names of the action channels the agent corrects (``env.unwrapped.action_names``,
+        channels: names of the action channels the agent corrects (``env.unwrapped.config.action_names``,
             e.g. ``["tension", "attach_vy", "attach_vz"]``); the others follow the reference exactly.
             Default: all. The agent's action space has one entry per corrected channel.
 
@@ -66,7 +66,7 @@ class ResidualWrapper(gym.Wrapper):
         self._low = env.action_space.low.astype(np.float64)
         self._high = env.action_space.high.astype(np.float64)
         n = env.action_space.shape[0]
-        names = tuple(getattr(env.unwrapped, "action_names", [str(i) for i in range(n)]))
+        names = tuple(env.unwrapped.config.action_names)
         if channels is None:
             self.channels = np.arange(n)
         else:

@@ -36,58 +36,19 @@ length and its rate, and the field measured at the mother satellite.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
-
 import numpy as np
 
-from tether_env.params import PRESETS, TetherParams
+from tether_env.params import TetherParams
 from tether_env.simulation import Controls
+from tether_env.tasks import MissionGains, task
 
 
-@dataclass(frozen=True)
-class MissionGains:
-    """Gains ``k1..k5`` of Eq. 24/27 and the target length ratio ``lam_c`` (Table 1)."""
+def gains_for(task_name: str, **overrides) -> MissionGains:
+    """The Table 1 gains of a task (``case1``, ``stationkeeping``/``case2``, ``deployment``, ``retrieval``).
 
-    k1: float
-    k2: float
-    k3: float
-    k4: float
-    k5: float
-    target_length_ratio: float = 1.0
-
-    def __post_init__(self):
-        for name in ("k1", "k2", "k3", "k4", "k5"):
-            v = float(getattr(self, name))
-            if not math.isfinite(v) or v < 0.0:
-                raise ValueError(f"{name} must be a finite value >= 0, got {v!r}")
-        if not 0.0 < float(self.target_length_ratio) <= 1.0:
-            raise ValueError(f"target_length_ratio must be in (0, 1], got {self.target_length_ratio!r}")
-
-    @property
-    def tension_control(self) -> bool:
-        """Whether the law commands the tension (``k4 > 0``); otherwise the reel is locked."""
-        return self.k4 > 0.0
-
-    def replace(self, **changes) -> "MissionGains":
-        return replace(self, **changes)
-
-
-# Table 1. "stationkeeping" is the environment's name for Case 2.
-GAINS: dict[str, MissionGains] = {
-    "case1": MissionGains(0.0, 0.0, 0.0, 0.0, 2e9, PRESETS["case1"].target_length_ratio),
-    "case2": MissionGains(0.0, 0.0, 0.0, 0.0, 2e9, PRESETS["case2"].target_length_ratio),
-    "stationkeeping": MissionGains(0.0, 0.0, 0.0, 0.0, 2e9, PRESETS["case2"].target_length_ratio),
-    "deployment": MissionGains(1.0, 0.0, 4.0, 0.5, 2e9, PRESETS["deployment"].target_length_ratio),
-    "retrieval": MissionGains(0.95, 1.5, 3.0, 2.5, 2e9, PRESETS["retrieval"].target_length_ratio),
-}
-
-
-def gains_for(scenario: str, **overrides) -> MissionGains:
-    """Table 1 gains of ``scenario`` (``case1``, ``case2``/``stationkeeping``, ``deployment``, ``retrieval``)."""
-    try:
-        g = GAINS[scenario]
-    except KeyError:
-        raise ValueError(f"scenario must be one of {sorted(GAINS)}, got {scenario!r}") from None
+    They live with the task in :mod:`tether_env.tasks` (``task(name).reference_gains``).
+    """
+    g = task(task_name).reference_gains
     return g.replace(**overrides) if overrides else g
 
 

@@ -130,10 +130,9 @@ class ReferencePolicy:
 
     Args:
         env: a ``TetherLibration-v0`` environment (``gym.make``'d, unwrapped, or an SB3 VecEnv of
-            them); its scenario, model, enabled actuators, limits and observation scales are read
-            once here.
+            them); its configuration (task, model, enabled actuators, limits, codec) is read once here.
         wave_absorbing: drive the attachment point with Eq. 39 (when the ``offset`` actuator is on).
-        **gain_overrides: ``k1..k5``, ``target_length_ratio`` (default: Table 1 of the scenario),
+        **gain_overrides: ``k1..k5``, ``target_length_ratio`` (default: Table 1 of the task),
             ``wave_gain`` (``"schedule"``, ``"c"`` or m/s), ``bow_correction``, ``tension_source``.
 
     :meth:`predict` computes the action from the observation alone (no simulator access, no
@@ -151,83 +150,48 @@ class ReferencePolicy:
     """
 
     def __init__(self, env, wave_absorbing: bool = True, **gain_overrides):
-        from tether_env import env as tenv
-
-        self._tenv = tenv
-        self.scenario = _env_attr(env, "scenario")
-        self.model = _env_attr(env, "model")
-        self.actuators = tuple(_env_attr(env, "actuators"))
-        self.action_names = tuple(_env_attr(env, "action_names"))
-        self.tether: TetherParams = _env_attr(env, "tether")
-        self.attachment_speed = float(_env_attr(env, "attachment_speed"))
-        self.target_length = float(_env_attr(env, "target_length"))
-        self.tension_max = float(_env_attr(env, "tension_max"))
+        config = _env_attr(env, "config")
+        self.config = config
+        self.codec = config.codec
+        self.task = config.task
+        self.model = config.model
+        self.actuators = config.actuators
+        self.action_names = config.action_names
+        self.tether: TetherParams = config.tether
         self.observation_space = _env_attr(env, "observation_space")
         self.action_space = _env_attr(env, "action_space")
         wave_opts = {k: gain_overrides.pop(k) for k in ("wave_gain", "bow_correction", "tension_source")
                      if k in gain_overrides}
-        gain_overrides.setdefault("target_length_ratio", self.target_length / self.tether.full_length)
-        self.gains = gains_for(self.scenario, **gain_overrides)
+        gain_overrides.setdefault("target_length_ratio", config.target_length / self.tether.full_length)
+        self.gains = gains_for(self.task, **gain_overrides)
         tension_on = "tension" in self.actuators and self.gains.tension_control
         self.controller = ReferenceController(
             self.tether, self.gains, current="current" in self.actuators, tension=tension_on,
             wave_absorbing=wave_absorbing and "offset" in self.actuators and self.model == "flexible",
             wave_gain=wave_opts.get("wave_gain", "schedule"), bow_correction=wave_opts.get("bow_correction", True),
-            tension_source=wave_opts.get("tension_source", "auto"), speed_limit=self.attachment_speed,
+            tension_source=wave_opts.get("tension_source", "auto"), speed_limit=config.attachment_speed,
             length_rate_source="range")
-        self._index = {name: i for i, name in enumerate(self.action_names)}
 
     # -- observation decoding -------------------------------------------------------------
     def decode(self, obs) -> dict:
-        """SI sensor values from one observation vector (the environment's layout and scales)."""
-        te = self._tenv
-        t = self.tether
-        w = t.orbit_rate
-        o = np.asarray(obs, dtype=float)
-        names = te.OBS_NAMES
-        g = {n: o[i] for i, n in enumerate(names)}
-        teq_full = te.equilibrium_tension(t.full_length, t)
+        """SI sensor values from one observation vector (the environment's codec)."""
+        g = self.codec.decode(obs)
         return {
-            "length": g["length"] * t.full_length,
-            "length_rate": g["length_rate"] * te.LENGTH_RATE_SCALE,
-            "tension": g["tension"] * teq_full,
-            "current": g["current"] * t.current_limit,
-            "attachment_angle": np.array([g["attach_angle_in"], g["attach_angle_out"]]) * te.ATTACH_ANGLE_SCALE,
-            "offset": np.array([g["offset_y"], g["offset_z"]]) * t.offset_limit,
-            "theta": g["theta"] * te.ANGLE_SCALE,
-            "phi": g["phi"] * te.ANGLE_SCALE,
-            "theta_rate": g["theta_rate"] * te.ANGLE_SCALE * w,
-            "phi_rate": g["phi_rate"] * te.ANGLE_SCALE * w,
-            "field": np.array([g["field_x"], g["field_y"], g["field_z"]]) * t.field_scale,
-            "target_length": g["target_length"] * t.full_length,
-            "chord_length": g["range"] * t.full_length,
-            "range_rate": g["range_rate"] * te.LENGTH_RATE_SCALE,
+            "length": g["length"], "length_rate": g["length_rate"], "tension": g["tension"], "current": g["current"],
+            "attachment_angle": np.array([g["attach_angle_in"], g["attach_angle_out"]]),
+            "offset": np.array([g["offset_y"], g["offset_z"]]),
+            "theta": g["theta"], "phi": g["phi"], "theta_rate": g["theta_rate"], "phi_rate": g["phi_rate"],
+            "field": np.array([g["field_x"], g["field_y"], g["field_z"]]),
+            "target_length": g["target_length"], "chord_length": g["range"], "range_rate": g["range_rate"],
         }
 
     def physical_controls(self, obs) -> Controls:
         """The controls [A, N, m/s] the laws ask for at this observation."""
-        d = self.decode(obs)
-        m = _ObsMeasurements(d)
-        return self.controller(m)
+        return self.controller(_ObsMeasurements(self.decode(obs)))
 
     def action_from_controls(self, c: Controls, length: float) -> np.ndarray:
-        a = np.zeros(len(self.action_names), dtype=np.float32)
-        idx = self._index
-        if "current" in idx:
-            a[idx["current"]] = c.current / self.tether.current_limit
-        if "tension" in idx:
-            if c.tension is None:
-                a[idx["tension"]] = 0.0
-            else:
-                teq = self._tenv.equilibrium_tension(max(length, 1e-9), self.tether)
-                if c.tension <= teq:  # inverse of the environment's piecewise-linear map
-                    a[idx["tension"]] = c.tension / teq - 1.0
-                else:
-                    a[idx["tension"]] = (c.tension - teq) / max(self.tension_max - teq, 1e-12)
-        if "attach_vy" in idx:
-            a[idx["attach_vy"]] = c.attachment_velocity[0] / self.attachment_speed
-            a[idx["attach_vz"]] = c.attachment_velocity[1] / self.attachment_speed
-        return np.clip(a, -1.0, 1.0)
+        """The action asking for the controls ``c`` at deployed length ``length`` [m] (the codec's inverse)."""
+        return self.codec.action_from_controls(c.current, c.tension, c.attachment_velocity, length)
 
     def predict(self, observation, state=None, episode_start=None, deterministic: bool = True):
         """SB3 interface: ``(action, state)``; ``observation`` of shape ``(obs_dim,)`` or ``(n, obs_dim)``."""

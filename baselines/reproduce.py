@@ -35,7 +35,7 @@ from concurrent.futures import ProcessPoolExecutor, as_completed
 import numpy as np
 
 CASES = ("case1", "waves", "constant-current", "case2", "deployment", "retrieval")
-CONTROL_DT = 1.0  # s
+from tether_env.params import DEFAULT_CONTROL_DT as CONTROL_DT  # noqa: E402  (s, the laws' sampling interval)
 FLEX_DT = 1.0 / 66.0  # s
 UNSTABLE_DEFLECTION = 500.0  # m
 INCLINATIONS = tuple(float(i) for i in range(0, 91, 5)) + (51.2,)
@@ -59,31 +59,31 @@ def specs_for(case: str, quick: bool = False) -> list[dict]:
         incs = (0.0, 51.2, 90.0) if quick else INCLINATIONS
         for dipole in ("nontilted", "tilted"):
             for inc in incs:
-                out.append(dict(case=case, name=f"case1_{dipole}_i{inc:g}", model="rigid", preset="case1",
+                out.append(dict(case=case, name=f"case1_{dipole}_i{inc:g}", model="rigid", task="case1",
                                 gains="case1", dipole=dipole, inclination=inc, duration=20.0 * q, wave=False))
     elif case == "waves":
         for plane in ("in", "out"):
             for gain in ("c", 0.0):
                 tag = "Kc" if gain == "c" else "K0"
-                out.append(dict(case=case, name=f"waves_{plane}_{tag}", model="flexible", preset="case2",
+                out.append(dict(case=case, name=f"waves_{plane}_{tag}", model="flexible", task="case2",
                                 gains="case2", current=0.0, wave=gain != 0.0, wave_gain=gain, duration_s=1200.0 * q,
                                 initial=dict(theta=0.0, phi=0.0), mode_wave=(plane, 50.0), snapshot_s=8.0))
     elif case == "constant-current":
         for wa in (False, True):
             out.append(dict(case=case, name=f"constant-current_{'wa' if wa else 'nowa'}", model="flexible",
-                            preset="case2", gains="case2", current=0.5, wave=wa, wave_gain=50.0,
+                            task="case2", gains="case2", current=0.5, wave=wa, wave_gain=50.0,
                             duration_s=3 * 5336.0 * q, initial=dict(theta=0.0, phi=0.0), snapshot_s=200.0))
     elif case in ("case2", "deployment", "retrieval"):
         window = {"case2": (17.6, 23.6), "deployment": (14.1, 24.7), "retrieval": (10.0, 25.0)}[case]
         for wa in (False, True):
-            out.append(dict(case=case, name=f"{case}_{'wa' if wa else 'nowa'}", model="flexible", preset=case,
+            out.append(dict(case=case, name=f"{case}_{'wa' if wa else 'nowa'}", model="flexible", task=case,
                             gains=case, wave=wa, duration=25.0 * q, snapshot_tau=0.12, window=window))
         if case in ("case2", "retrieval"):  # convergence check at half the integrator step
             wa = case == "retrieval"
             out.append(dict(case=case, name=f"{case}_{'wa' if wa else 'nowa'}_halfstep", model="flexible",
-                            preset=case, gains=case, wave=wa, duration=25.0 * q, time_step=FLEX_DT / 2))
+                            task=case, gains=case, wave=wa, duration=25.0 * q, time_step=FLEX_DT / 2))
         if case in ("deployment", "retrieval"):  # the rigid paths of Fig. 12
-            out.append(dict(case=case, name=f"{case}_rigid", model="rigid", preset=case, gains=case, wave=False,
+            out.append(dict(case=case, name=f"{case}_rigid", model="rigid", task=case, gains=case, wave=False,
                             duration=25.0 * q))
     else:
         raise ValueError(f"case must be one of {CASES}, got {case!r}")
@@ -97,7 +97,7 @@ def _first_mode_nodes(sim, plane: str, amplitude: float):
     """Nodes with a first-mode half-sine ``amplitude sin(pi s / L)`` added in y (in) or z (out), at rest."""
     pos = sim.node_positions()
     vel = sim.node_velocities()
-    s = np.concatenate([[0.0], np.cumsum(sim.natural[1: sim.n_deployed + 1])])
+    s = sim.arc_lengths()
     shape = amplitude * np.sin(math.pi * s / s[-1])
     pos[:, 1 if plane == "in" else 2] += shape
     return pos, vel
@@ -118,7 +118,8 @@ def _shape(sim):
 
 
 def run_spec(spec: dict) -> dict:
-    from tether_env.params import InitialConditions, preset
+    from tether_env.params import InitialConditions
+    from tether_env.tasks import task
     from tether_env.flexible import FlexibleSimulator
     from tether_env.rigid import RigidSimulator
 
@@ -126,7 +127,7 @@ def run_spec(spec: dict) -> dict:
     from .policy import ReferenceController
 
     t_wall = time.perf_counter()
-    pre = preset(spec["preset"])
+    pre = task(spec["task"])
     tether = pre.tether.replace(inclination_deg=spec.get("inclination", pre.tether.inclination_deg),
                                 dipole=spec.get("dipole", pre.tether.dipole))
     w = tether.orbit_rate

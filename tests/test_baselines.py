@@ -7,12 +7,13 @@ import numpy as np
 import pytest
 
 from baselines.mission_function import (
-    GAINS, MissionFunctionLaw, control_law_nd, gains_for, mission_function, mission_rate, tension_scale,
+    MissionFunctionLaw, control_law_nd, gains_for, mission_function, mission_rate, tension_scale,
 )
 from baselines.policy import ReferenceController
 from baselines.wave_absorbing import eq40_tension, static_bow_angles, transverse_lorentz_force
 from tether_env.flexible import FlexibleSimulator
-from tether_env.params import InitialConditions, TetherParams, kernel_params, preset
+from tether_env.params import InitialConditions, TetherParams, kernel_params
+from tether_env.tasks import task
 from tether_env.rigid import RigidSimulator, rigid_rhs
 
 TETHER = TetherParams()
@@ -119,7 +120,7 @@ def test_current_saturation_keeps_m_dot_negative():
 
 @pytest.mark.parametrize("scenario", ["deployment", "retrieval"])
 def test_mission_function_non_increasing_along_rigid_runs(scenario):
-    p = preset(scenario)
+    p = task(scenario)
     g = gains_for(scenario)
     sim = RigidSimulator(p.tether, p.numerics, p.initial)
     ctl = ReferenceController(p.tether, g, wave_absorbing=False, length_rate_source="reel")
@@ -140,12 +141,12 @@ def test_mission_function_non_increasing_along_rigid_runs(scenario):
 
 def test_fixed_length_cases_lock_the_reel():
     for sc in ("case1", "case2", "stationkeeping"):
-        assert not GAINS[sc].tension_control
-        law = MissionFunctionLaw(TETHER, GAINS[sc])
+        assert not gains_for(sc).tension_control
+        law = MissionFunctionLaw(TETHER, gains_for(sc))
         cur, ten = law.command(0.1, 1e-4, 0.1, 1e-4, 20_000.0, 3.0, (1e-5, 2e-5, 1e-5))
         assert ten is None
     with pytest.raises(ValueError):
-        MissionFunctionLaw(TETHER, GAINS["case2"], tension_enabled=True)
+        MissionFunctionLaw(TETHER, gains_for("case2"), tension_enabled=True)
 
 
 def test_tension_clipped_at_zero_and_limit():
@@ -191,7 +192,7 @@ def _pulse_sim(amplitude=3.0, width=4000.0, centre=10000.0):
     sim = FlexibleSimulator(TETHER, initial=InitialConditions())
     pos = sim.node_positions()
     vel = sim.node_velocities()
-    s = np.concatenate([[0.0], np.cumsum(sim.natural[1: sim.n_deployed + 1])])
+    s = sim.arc_lengths()
     x = (s - centre) / width
     shape = np.where(np.abs(x) < 0.5, amplitude * np.cos(math.pi * x) ** 2, 0.0)
     dshape = np.where(np.abs(x) < 0.5, -amplitude * math.pi / width * np.sin(2 * math.pi * x), 0.0)
@@ -254,13 +255,14 @@ def test_force_directions_match_the_simulator():
     """F_w of the law equals the simulator's resultant Lorentz force projected on e_th, e_ph."""
     sim = FlexibleSimulator(TETHER, initial=InitialConditions.from_degrees(12.0, 0.0, -7.0, 0.0))
     sim.advance(0.0, 1.0)
-    from tether_env.flexible import compute_accelerations
+    from tether_env.core.continuum import compute_accelerations
 
     b = np.array([1.1e-5, -2.3e-5, 1.7e-5])
     n = sim.n_deployed
-    acc = np.zeros_like(sim._acc)
-    lor = np.zeros_like(sim._lorentz)
-    compute_accelerations(sim.pos, sim.vel, sim.natural, n, 1.0, *b, 0.0, sim.kp, acc, sim._mass.copy(), sim._tension.copy(), lor)
+    acc = np.zeros_like(sim.work.acc)
+    lor = np.zeros_like(sim.work.lorentz)
+    s = sim.state
+    compute_accelerations(s.pos, s.vel, s.natural, n, 1.0, *b, 0.0, sim.kp, acc, sim.work.mass.copy(), sim.work.tension.copy(), lor)
     total = lor[1: n + 1].sum(axis=0)
     m = sim.measure()
     th, ph = m.theta, m.phi
@@ -275,7 +277,7 @@ def test_force_directions_match_the_simulator():
 def _env_costs(env, policy, initial, n_steps):
     obs, _ = env.reset(seed=0, options={"initial": initial})
     th, ph, cur = [0.0], [0.0], [0.0]
-    i = env.unwrapped.sim.measure() if env.unwrapped.model == "flexible" else None
+    i = env.unwrapped.sim.measure() if env.unwrapped.config.model == "flexible" else None
     del i
     th[0] = initial["theta_deg"] * math.pi / 180
     ph[0] = initial["phi_deg"] * math.pi / 180
@@ -287,7 +289,7 @@ def _env_costs(env, policy, initial, n_steps):
         cur.append(info["current"])
         if term or trunc:
             break
-    tau = np.arange(len(th)) * W * env.unwrapped.control_dt
+    tau = np.arange(len(th)) * W * env.unwrapped.config.control_dt
     j = lambda y: float(0.5 * np.sum(0.5 * (np.asarray(y[1:]) ** 2 + np.asarray(y[:-1]) ** 2) * np.diff(tau)))
     cur[0] = cur[1]
     return j(th), j(ph), j(cur)
@@ -296,7 +298,7 @@ def _env_costs(env, policy, initial, n_steps):
 def _direct_costs(model, scenario, n_steps, inclination=51.2, wave=True):
     from baselines.reproduce import run_spec
 
-    spec = dict(case="test", name="t", model=model, preset={"stationkeeping": "case2"}.get(scenario, scenario),
+    spec = dict(case="test", name="t", model=model, task=scenario,
                 gains=scenario, wave=wave, duration_s=float(n_steps), inclination=inclination)
     s = run_spec(spec)["summary"]
     return s["J_theta"], s["J_phi"], s["J_I"]
@@ -315,9 +317,9 @@ def test_reference_policy_matches_direct_reproduction(model, scenario, actuators
     from baselines.policy import ReferencePolicy
 
     n = 3000
-    env = gym.make("TetherLibration-v0", model=model, scenario=scenario, actuators=actuators)
+    env = gym.make("TetherLibration-v0", model=model, task=scenario, actuators=actuators)
     pol = ReferencePolicy(env)
-    p = preset({"stationkeeping": "case2"}.get(scenario, scenario))
+    p = task(scenario)
     ic = p.initial
     w = p.tether.orbit_rate
     initial = {"theta_deg": math.degrees(ic.theta), "theta_rate": 0.0, "phi_deg": math.degrees(ic.phi),
@@ -348,7 +350,7 @@ def test_reference_policy_predict_shapes_and_evaluate_policy():
     assert math.isfinite(mean)
     for acts in (("current",), ("offset",), ("tension",), ("current", "tension", "offset")):
         for sc in ("stationkeeping", "deployment", "retrieval"):
-            e = gym.make("TetherLibration-v0", model="flexible", scenario=sc, actuators=acts, duration=0.05)
+            e = gym.make("TetherLibration-v0", model="flexible", task=sc, actuators=acts, duration=0.05)
             p = ReferencePolicy(e)
             o, _ = e.reset(seed=0)
             for _ in range(3):

@@ -13,11 +13,14 @@ import pytest
 matplotlib.use("Agg")
 
 import tether_env  # noqa: E402,F401  (registers the environment)
-from tether_env.flexible import M_LENGTH  # noqa: E402
-from tether_env.env import (  # noqa: E402
-    COST_NAMES, ENV_ID, OBS_NAMES, TetherLibrationEnv, benchmark_env, episode_steps, equilibrium_tension,
-)
+from tether_env import ENV_ID  # noqa: E402
+from tether_env.analysis import equilibrium_tension  # noqa: E402
+from tether_env.config import EnvConfig  # noqa: E402
+from tether_env.core.envstep import COST_NAMES  # noqa: E402
+from tether_env.core.sensors import M_LENGTH  # noqa: E402
+from tether_env.env import TetherLibrationEnv  # noqa: E402
 from tether_env.params import TetherParams  # noqa: E402
+from tether_env.spaces import OBS_NAMES  # noqa: E402
 
 W = TetherParams().orbit_rate
 SHORT = 0.03  # rad of orbit: ~25 steps of 1 s
@@ -45,7 +48,8 @@ def _same(a, b):
 # --- registration and checkers -------------------------------------------------------------------
 def test_registration():
     spec = gym.spec(ENV_ID)
-    assert spec.max_episode_steps == episode_steps() == math.ceil(20.0 / W)
+    assert spec.max_episode_steps is None  # the environment truncates itself at `duration`
+    assert EnvConfig().max_steps == math.ceil(20.0 / W)
     env = gym.make(ENV_ID)
     assert isinstance(env.unwrapped, TetherLibrationEnv)
     assert env.action_space.shape == (4,) and env.action_space.dtype == np.float32
@@ -61,10 +65,10 @@ def test_checkers(model, scenario):
 
     with warnings.catch_warnings():
         warnings.simplefilter("error")
-        env = gym.make(ENV_ID, model=model, scenario=scenario, duration=SHORT, render_mode="rgb_array").unwrapped
+        env = gym.make(ENV_ID, model=model, task=scenario, duration=SHORT, render_mode="rgb_array").unwrapped
         gym_check(env, skip_render_check=False)
         env.close()
-        env = TetherLibrationEnv(model=model, scenario=scenario, duration=SHORT)
+        env = TetherLibrationEnv(model=model, task=scenario, duration=SHORT)
         sb3_check(env, warn=True)
         env.close()
 
@@ -118,7 +122,7 @@ def test_reward_is_weighted_sum_of_terms():
         assert type(reward) is float and type(term) is bool and type(trunc) is bool
         terms = [info[f"cost_{n}"] for n in COST_NAMES]
         assert reward == -(w[0] * terms[0] + w[1] * terms[1] + w[2] * terms[2] + w[3] * terms[3] + w[4] * terms[4])
-        dtau = W * env.control_dt
+        dtau = W * env.config.control_dt
         assert info["cost_theta"] == pytest.approx(0.5 * info["theta"] ** 2 * dtau, rel=1e-12)
         assert info["cost_phi"] == pytest.approx(0.5 * info["phi"] ** 2 * dtau, rel=1e-12)
         assert info["cost_current"] == pytest.approx(0.5 * (info["current"] / 1.75) ** 2 * dtau, rel=1e-12)
@@ -144,24 +148,24 @@ def test_info_and_observation_contents():
     assert o["theta"] == pytest.approx(math.radians(3.0) / 0.2, rel=1e-5)
     assert o["phi"] == pytest.approx(math.radians(-4.0) / 0.2, rel=1e-5)
     assert o["length"] == pytest.approx(1.0) and o["target_length"] == 1.0
-    assert o["tension"] == pytest.approx(info["tension"] / equilibrium_tension(20000.0, env.tether), rel=1e-5)
+    assert o["tension"] == pytest.approx(info["tension"] / equilibrium_tension(env.config.tether, 20000.0), rel=1e-5)
     assert o["cos_phase"] == 1.0 and o["sin_phase"] == 0.0
     b = np.array([o["field_x"], o["field_y"], o["field_z"]])
     assert np.allclose(b, [0.0, math.sin(math.radians(51.2)), math.cos(math.radians(51.2))], atol=1e-6)
     # action mapping: current, tension, attachment velocity
     obs, r, term, trunc, info = env.step(np.array([0.5, 0.0, 0.2, -0.4], dtype=np.float32))
     assert info["current"] == pytest.approx(0.5 * 1.75)
-    assert env._ctrl[1] == pytest.approx(equilibrium_tension(20000.0, env.tether))
-    assert np.allclose(env._ctrl[2:], [1.0, -2.0])
+    assert env._buf.ctrl[1] == pytest.approx(equilibrium_tension(env.config.tether, 20000.0))
+    assert np.allclose(env._buf.ctrl[2:], [1.0, -2.0])
     assert np.allclose(info["offset"], [1.0, -2.0], atol=1e-9)  # 1 s at (1, -2) m/s
     # out-of-range actions are clipped
     e1, e2 = TetherLibrationEnv(), TetherLibrationEnv()
     e1.reset(seed=0)
     e2.reset(seed=0)
     assert _same(e1.step(np.array([5, -3, 2, -9], np.float32)), e2.step(np.array([1, -1, 1, -1], np.float32)))
-    # scenario targets
-    assert TetherLibrationEnv(scenario="retrieval").reset(seed=0)[1]["target_length"] == pytest.approx(400.0)
-    info = TetherLibrationEnv(scenario="deployment", **QUIET).reset(seed=0)[1]
+    # task targets
+    assert TetherLibrationEnv(task="retrieval").reset(seed=0)[1]["target_length"] == pytest.approx(400.0)
+    info = TetherLibrationEnv(task="deployment", **QUIET).reset(seed=0)[1]
     assert info["length"] == pytest.approx(400.0) and info["phi"] == pytest.approx(math.radians(30.0), abs=1e-6)
     assert info["length_rate"] == pytest.approx(15.0)
 
@@ -180,8 +184,8 @@ def test_disabled_actuators_are_passive():
 # --- episode end --------------------------------------------------------------------------------------
 def test_truncation_at_duration():
     env = TetherLibrationEnv(duration=0.01, control_dt=2.0)
-    n = episode_steps(0.01, 2.0)
-    assert env.max_steps == n == math.ceil(0.01 / (2.0 * W))
+    n = env.config.max_steps
+    assert n == math.ceil(0.01 / (2.0 * W))
     env.reset(seed=0)
     for k in range(n):
         _, _, term, trunc, _ = env.step(np.zeros(4, np.float32))
@@ -244,10 +248,10 @@ def test_unknown_kwarg_is_type_error():
 
 
 BAD_VALUES = [
-    ("model", "elastic", "flexible"), ("scenario", "docking", "stationkeeping"), ("dipole", "quadrupole", "nontilted"),
+    ("model", "elastic", "flexible"), ("task", "docking", "stationkeeping"), ("dipole", "quadrupole", "nontilted"),
     ("inclination_deg", 200.0, "[0, 180]"), ("inclination_deg", float("nan"), "[0, 180]"),
-    ("inclination_deg", "abc", "[0, 180]"), ("n_elements", 1, "[2, 400]"), ("n_elements", 4.5, "[2, 400]"),
-    ("n_elements", True, "[2, 400]"), ("control_dt", 0.0, "[0.05, 600]"), ("control_dt", 1000.0, "[0.05, 600]"),
+    ("inclination_deg", "abc", "[0, 180]"), ("n_elements", 1, "[2, 2000]"), ("n_elements", 4.5, "[2, 2000]"),
+    ("n_elements", True, "[2, 2000]"), ("control_dt", 0.0, "[0.05, 600]"), ("control_dt", 1000.0, "[0.05, 600]"),
     ("duration", 0.0, "(0, 1000]"), ("duration", -1.0, "(0, 1000]"), ("actuators", (), "subset"),
     ("actuators", ("thrusters",), "subset"), ("actuators", ("current", "current"), "subset"),
     ("actuators", 3, "subset"), ("theta_cost_weight", -1.0, "[0, 1e+06]"), ("phi_cost_weight", math.inf, "[0, 1e+06]"),
@@ -255,7 +259,7 @@ BAD_VALUES = [
     ("deflection_cost_weight", -2.0, "[0, 1e+06]"), ("theta_range_deg", 50.0, "[0, 45]"),
     ("phi_range_deg", -1.0, "[0, 45]"), ("rate_range", 1.0, "[0, 0.01]"), ("length_range_m", -5.0, "[0, 5000]"),
     ("obs_noise_scale", -0.1, "[0, 10]"), ("attachment_speed", 0.0, "(0, 10]"), ("attachment_speed", 11.0, "(0, 10]"),
-    ("max_deflection", 0.0, "(0, 100000]"), ("max_slack_s", -1.0, "[0, 100000]"), ("axial_damping", -5.0, "[0, 100000]"), ("render_mode", "ascii", "rgb_array"),
+    ("max_deflection", 0.0, "(0, 100000]"), ("max_slack_s", -1.0, "[0, 100000]"), ("axial_damping", -5.0, "[0, 1e+09]"), ("render_mode", "ascii", "rgb_array"),
     ("render_exaggeration", 0.0, "(0, 10000]"),
 ]
 
@@ -274,13 +278,13 @@ def test_bad_actions_and_options():
     twin.reset(seed=0)
     env.step(np.full(4, 0.3, np.float32))
     twin.step(np.full(4, 0.3, np.float32))
-    before = (env.sim.pos.copy(), env.sim.vel.copy(), env._meas.copy(), env._steps)
+    before = (env.sim.state.pos.copy(), env.sim.state.vel.copy(), env._buf.meas.copy(), env._steps)
     for bad in (np.array([np.nan, 0, 0, 0], np.float32), np.array([0, np.inf, 0, 0]), [0.0, 0.0, -np.inf, 0.0]):
         with pytest.raises(ValueError, match="finite"):
             env.step(bad)
     with pytest.raises(ValueError, match="shape"):
         env.step(np.zeros(3, np.float32))
-    after = (env.sim.pos, env.sim.vel, env._meas, env._steps)
+    after = (env.sim.state.pos, env.sim.state.vel, env._buf.meas, env._steps)
     assert all(np.array_equal(x, y) for x, y in zip(before[:3], after[:3])) and before[3] == after[3]
     a = np.full(4, -0.2, np.float32)
     assert _same(env.step(a), twin.step(a))  # the state was left untouched
@@ -350,22 +354,14 @@ def test_sb3_subproc_vec_env():
     venv.close()
 
 
-def test_benchmark_env_runs():
-    out = benchmark_env(n_steps=300)
-    for key in ("steps_per_s", "us_per_step", "kernel_us_per_step", "physics_us_per_step", "overhead_share",
-                "steps_per_s_gym_make"):
-        assert out[key] > 0
-    assert 0.0 < out["overhead_share"] < 1.0
-
-
 def test_range_and_range_rate_observation():
     """Entries 20-21: the range rate is the time derivative of the range (central differences)."""
-    env = TetherLibrationEnv(scenario="deployment", actuators=("tension",), control_dt=1.0)
+    env = TetherLibrationEnv(task="deployment", actuators=("tension",), control_dt=1.0)
     obs, _ = env.reset(seed=3)
-    rng_, rate = [obs[20] * env.tether.full_length], [obs[21] * 10.0]
+    rng_, rate = [obs[20] * env.config.tether.full_length], [obs[21] * 10.0]
     for _ in range(60):
         obs, *_ = env.step(np.zeros(1, dtype=np.float32))
-        rng_.append(obs[20] * env.tether.full_length)
+        rng_.append(obs[20] * env.config.tether.full_length)
         rate.append(obs[21] * 10.0)
     rng_, rate = np.array(rng_, dtype=float), np.array(rate, dtype=float)
     central = (rng_[2:] - rng_[:-2]) / 2.0
@@ -374,15 +370,51 @@ def test_range_and_range_rate_observation():
 
 
 def test_tension_channel_reaches_tension_max_at_any_length():
-    env = TetherLibrationEnv(scenario="deployment", actuators=("tension",), control_dt=1.0)
+    env = TetherLibrationEnv(task="deployment", actuators=("tension",), control_dt=1.0)
     env.reset(seed=0)
-    length = env._meas[M_LENGTH]
-    teq = equilibrium_tension(length, env.tether)
+    tether = env.config.tether
+    top = env.config.full_action_tension
+    length = env._buf.meas[M_LENGTH]
+    teq = equilibrium_tension(tether, length)
     env.step(np.array([0.5], dtype=np.float32))
-    assert env._ctrl[1] == pytest.approx(teq + 0.5 * (env.tension_max - teq))
-    assert env.tension_max == pytest.approx(2.0 * equilibrium_tension(env.tether.full_length, env.tether))
-    length = env._meas[M_LENGTH]  # T_eq is taken at the length measured before the step
+    assert env._buf.ctrl[1] == pytest.approx(teq + 0.5 * (top - teq))
+    assert top == pytest.approx(2.0 * equilibrium_tension(tether, tether.full_length))
+    length = env._buf.meas[M_LENGTH]  # T_eq is taken at the length measured before the step
     env.step(np.array([-0.5], dtype=np.float32))
-    assert env._ctrl[1] == pytest.approx(0.5 * equilibrium_tension(length, env.tether))
+    assert env._buf.ctrl[1] == pytest.approx(0.5 * equilibrium_tension(tether, length))
     with pytest.raises(ValueError, match="tension_max"):
         TetherLibrationEnv(tension_max=1e6)
+
+
+@pytest.mark.parametrize("duration,control_dt", [(25.0, 1.0), (5.0, 0.5), (40.0, 10.0)])
+def test_gym_make_honours_any_duration(duration, control_dt):
+    """An episode lasts ``duration`` rad of orbit whatever ``control_dt`` (no registered step limit cuts it)."""
+    env = gym.make(ENV_ID, duration=duration, control_dt=control_dt, actuators=("current",), **QUIET)
+    env.reset(seed=0)
+    steps, trunc, info = 0, False, {}
+    while not trunc:
+        _, _, term, trunc, info = env.step(np.zeros(1, np.float32))
+        assert not term
+        steps += 1
+    assert steps == math.ceil(duration / (W * control_dt) - 1e-9)
+    assert info["time_s"] * W >= duration - 1e-9 and (info["time_s"] - control_dt) * W < duration
+    env.close()
+
+
+def test_scenario_is_the_former_name_of_task():
+    with pytest.warns(DeprecationWarning, match="task"):
+        env = TetherLibrationEnv(scenario="retrieval")
+    assert env.config.task == "retrieval"
+    assert TetherLibrationEnv(task="case2").config.task == "stationkeeping"  # the paper's name
+    with pytest.raises(TypeError, match="not both"):
+        TetherLibrationEnv(task="retrieval", scenario="retrieval")
+
+
+def test_system_kwargs_reach_the_simulator():
+    """Any TetherParams / NumericsParams / InitialSpread field is a kwarg, validated where it is declared."""
+    env = TetherLibrationEnv(subsatellite_mass=300.0, inclination_deg=30.0, n_elements=20, theta_range_deg=0.0)
+    assert env.config.tether.subsatellite_mass == 300.0 and env.sim.kp.m2 == 300.0
+    assert env.sim.kp.inclination == pytest.approx(math.radians(30.0)) and env.sim.kp.n_total == 20
+    assert env.config.spread.theta_range_deg == 0.0
+    with pytest.raises(ValueError, match="subsatellite_mass"):
+        TetherLibrationEnv(subsatellite_mass=-1.0)

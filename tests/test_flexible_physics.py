@@ -10,7 +10,8 @@ import pytest
 
 from tether_env import InitialConditions, NumericsParams, TetherParams, analysis
 from tether_env.analysis import crossing_period, spectral_peak
-from tether_env.flexible import AUX_W_EVENTS, FlexibleSimulator
+from tether_env.core.state import AUX_W_EVENTS
+from tether_env.flexible import FlexibleSimulator
 from tether_env.rigid import RigidSimulator
 
 TETHER = TetherParams()
@@ -98,8 +99,8 @@ def test_static_tension_profile_and_stretch():
     tip, deployer = [], []
     for _ in range(600):
         sim.advance(1.0)
-        deployer.append(sim._tension[1])
-        tip.append(sim._tension[sim.n_deployed])
+        deployer.append(sim.work.tension[1])
+        tip.append(sim.work.tension[sim.n_deployed])
     assert 3 * W * W * M2 * L == pytest.approx(16.64, rel=2e-3)
     assert np.mean(tip) == pytest.approx(16.64, rel=0.01)
     assert np.mean(deployer) == pytest.approx(17.47, rel=0.01)
@@ -132,7 +133,7 @@ def test_second_transverse_mode():
     z = []
     for _ in range(2000):
         sim2.advance(2.0)
-        z.append(sim2.pos[quarter, 2])
+        z.append(sim2.state.pos[quarter, 2])
     assert spectral_peak(np.array(z), 2.0, low=0.01) == pytest.approx(expected, rel=0.05)
 
 
@@ -238,15 +239,15 @@ def test_insertion_and_removal_conserve_mass_and_length_without_energy_kick():
         tension = equilibrium_tension(sim.measure().length) * (0.7 if k < 200 else 1.3)
         for _ in range(steps_per_interval):  # step by step, to look at each event alone
             n_before = sim.n_deployed
-            length_before = sim.natural[1: n_before + 1].sum()
+            length_before = sim.state.natural[1: n_before + 1].sum()
             mass_before = sim.total_mass()
-            jump_before = sim.aux[AUX_W_EVENTS]
+            jump_before = sim.state.aux[AUX_W_EVENTS]
             sim.advance(sim.dt, tension=tension)
             if sim.n_deployed != n_before:
                 events += 1
-                assert abs(sim.aux[AUX_W_EVENTS] - jump_before) < bound
+                assert abs(sim.state.aux[AUX_W_EVENTS] - jump_before) < bound
                 # natural length and mass change only by this step's reel travel
-                travel = sim.natural[1: sim.n_deployed + 1].sum() - length_before
+                travel = sim.state.natural[1: sim.n_deployed + 1].sum() - length_before
                 assert abs(travel) <= TETHER.reel_speed_limit * sim.dt + 1e-9
                 assert sim.total_mass() - mass_before == pytest.approx(RHO * travel, abs=1e-12)
         assert sim.total_mass() == pytest.approx(M2 + RHO * sim.measure().length, rel=1e-14)

@@ -13,6 +13,7 @@ sys.path.insert(0, os.path.dirname(__file__))
 from naive import naive_jacobi, naive_rhs, naive_step  # noqa: E402
 
 from tether_env import flexible  # noqa: E402
+from tether_env.core import continuum  # noqa: E402
 from tether_env.params import InitialConditions, NumericsParams, TetherParams, kernel_params  # noqa: E402
 
 RTOL_RHS = 1e-12
@@ -60,7 +61,7 @@ def kernel_rhs(pos, vel, natural, n, current, time_s, reel_rate, kp, N):
     mass = np.zeros(N + 1)
     tension = np.zeros(N + 1)
     lorentz = np.zeros((N + 1, 3))
-    flexible.flexible_rhs(pos, vel, natural, n, current, time_s, reel_rate, kp, dpos, dvel, acc, mass, tension, lorentz)
+    continuum.flexible_rhs(pos, vel, natural, n, current, time_s, reel_rate, kp, dpos, dvel, acc, mass, tension, lorentz)
     return dpos[: n + 1], dvel[: n + 1], tension[1: n + 1]
 
 
@@ -142,13 +143,13 @@ def test_jacobi_matches_naive(N):
     for n in sorted({1, 2, N // 2, N}):
         for _ in range(3):
             pos, vel, natural, n, _ = random_state(rng, tether, numerics, n)
-            j_kernel = flexible.jacobi_integral(pos, vel, natural, n, kp, mass)
+            j_kernel = continuum.jacobi_integral(pos, vel, natural, n, kp, mass)
             j_ref = naive_jacobi(pos, vel, natural, n, tether, numerics)
             e = abs(j_kernel - j_ref) / abs(j_ref)
             MAX_SEEN["jacobi"] = max(MAX_SEEN["jacobi"], e)
             assert e <= RTOL_RHS, (n, j_kernel, j_ref)
             # kernel node masses sum to the whole deployed tether plus m2
-            flexible.node_masses(natural, n, kp, mass)
+            continuum.node_masses(natural, n, kp, mass)
             assert math.isclose(mass[1:n + 1].sum(), tether.subsatellite_mass + tether.linear_density
                                 * natural[1:n + 1].sum(), rel_tol=1e-14)
 
@@ -162,7 +163,7 @@ def _trajectory_errors(tether, pos_noise, vel_noise, n_steps, seed=11):
     pos[1:] += rng.normal(0.0, pos_noise, (n, 3))
     vel[1:] += rng.normal(0.0, vel_noise, (n, 3))
     sim.set_nodes(pos, vel)
-    natural = sim.natural.copy()
+    natural = sim.state.natural.copy()
     dt = sim.dt
     st = sim.advance(n_steps * dt, current=1.0)
     assert st.ok and sim.n_deployed == n
@@ -186,14 +187,14 @@ def test_trajectory_matches_naive(dipole):
     alone separates the two codes; that case is checked over a few steps only, below.)
     """
     e_pos, e_vel, sim = _trajectory_errors(TetherParams(dipole=dipole), 0.05, 0.05, 200)
-    assert np.all(sim._tension[1:sim.n_deployed + 1] > 0.0)
+    assert np.all(sim.work.tension[1:sim.n_deployed + 1] > 0.0)
     assert e_pos <= RTOL_TRAJ
     assert e_vel <= RTOL_TRAJ
 
 
 def test_trajectory_with_slack_elements_short():
     e_pos, e_vel, sim = _trajectory_errors(TetherParams(), 0.5, 0.3, 40)
-    assert np.any(sim._tension[1:sim.n_deployed + 1] == 0.0)
+    assert np.any(sim.work.tension[1:sim.n_deployed + 1] == 0.0)
     assert e_pos <= RTOL_TRAJ
     assert e_vel <= RTOL_TRAJ
 

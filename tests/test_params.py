@@ -3,7 +3,7 @@ import math
 
 import pytest
 
-from tether_env import PRESETS, InitialConditions, NumericsParams, TetherParams, analysis, preset
+from tether_env import TASKS, InitialConditions, NumericsParams, TetherParams, analysis, task
 from tether_env.params import default_time_step, stable_time_step_limit
 
 
@@ -15,24 +15,30 @@ def test_seed_parameters_and_orbit():
     assert (t.current_limit, t.offset_limit, t.inclination_deg) == (1.75, 10.0, 51.2)
 
 
-def test_table1_presets():
+def test_table1_tasks():
     w = TetherParams().orbit_rate
     expected = {
         "case1": ((10, 0, 10, 0, 1.0, 0.0), 1.0),
-        "case2": ((0, 0, 10, 0, 1.0, 0.0), 1.0),
+        "stationkeeping": ((0, 0, 10, 0, 1.0, 0.0), 1.0),
         "deployment": ((0, 0, 30, 0, 0.02, 15.0 / (20e3 * w)), 1.0),
         "retrieval": ((0, 0, 15, 0, 1.0, 0.0), 0.02),  # 20 km -> 0.4 km
     }
-    assert set(PRESETS) == set(expected)
+    assert set(TASKS) == set(expected)
     for name, ((th, thr, ph, phr, lam, lamr), target) in expected.items():
-        p = preset(name)
+        p = task(name)
         ic = p.initial
         assert (math.degrees(ic.theta), ic.theta_rate, math.degrees(ic.phi), ic.phi_rate) == pytest.approx((th, thr, ph, phr))
         assert (ic.length_ratio, ic.length_ratio_rate) == pytest.approx((lam, lamr))
         assert p.target_length_ratio == target
         assert p.numerics.n_elements == 45 and p.tether.axial_stiffness == 40e3
-    with pytest.raises(ValueError, match="preset"):
-        preset("case4")
+        assert p.reference_gains.target_length_ratio == target and p.duration == 20.0
+    # Table 1 gains k1..k5
+    assert [tuple(getattr(task(n).reference_gains, k) for k in ("k1", "k2", "k3", "k4", "k5"))
+            for n in ("case1", "stationkeeping", "deployment", "retrieval")] == [
+        (0, 0, 0, 0, 2e9), (0, 0, 0, 0, 2e9), (1, 0, 4, 0.5, 2e9), (0.95, 1.5, 3, 2.5, 2e9)]
+    assert task("case2") is task("stationkeeping")  # the paper's name
+    with pytest.raises(ValueError, match="task must be one of"):
+        task("case4")
 
 
 def test_current_limit_from_bare_tether_short_circuit():

@@ -6,36 +6,35 @@ Simulators (rigid rod, Eqs. 1-5; flexible continuum, Eqs. 15-19) share one API::
     sim = make_simulator("flexible", initial=InitialConditions.from_degrees(phi_deg=10.0))
     sim.advance(600.0, current=0.5)
     print(sim.measure().phi)
+
+The Gymnasium environment is ``gym.make("TetherLibration-v0", **kwargs)``
+(:class:`tether_env.env.TetherLibrationEnv`); its tasks are in :mod:`tether_env.tasks`.
 """
 from __future__ import annotations
 
+import gymnasium as _gym
+
 from .params import (
-    PRESETS,
+    DEFAULT_CONTROL_DT,
     InitialConditions,
     KernelParams,
     NumericsParams,
-    Preset,
     TetherParams,
     default_time_step,
     kernel_params,
-    preset,
     stable_time_step_limit,
 )
-from .simulation import Controls, Measurements, RunStatus, SimulationError, Simulator
+from .simulation import MODELS, Controls, Measurements, RunStatus, SimulationError, Simulator
+from .tasks import TASKS, MissionGains, Task, task, task_names
 
 __version__ = "0.1.0"
 
-# Gymnasium registration (the environment module is imported lazily by gymnasium.make).
-import math as _math
-
-import gymnasium as _gym
-
-if "TetherLibration-v0" not in _gym.registry:
-    # 20 rad of orbit (w t) at the default control_dt = 1 s; equals tether_env.env.episode_steps().
-    _gym.register(id="TetherLibration-v0", entry_point="tether_env.env:TetherLibrationEnv",
-                  max_episode_steps=int(_math.ceil(20.0 / (TetherParams().orbit_rate * 1.0) - 1e-9)))
-
-MODELS = ("flexible", "rigid")
+ENV_ID = "TetherLibration-v0"
+if ENV_ID not in _gym.registry:
+    # No max_episode_steps: the environment truncates itself after ``duration`` rad of orbit,
+    # whatever the duration and control_dt passed to gym.make (a step limit fixed here would
+    # cut a longer episode short without saying so).
+    _gym.register(id=ENV_ID, entry_point="tether_env.env:TetherLibrationEnv")
 
 
 def make_simulator(model: str = "flexible", tether: TetherParams | None = None,
@@ -53,7 +52,8 @@ def make_simulator(model: str = "flexible", tether: TetherParams | None = None,
 
 
 __all__ = [
-    "PRESETS", "InitialConditions", "KernelParams", "NumericsParams", "Preset", "TetherParams",
-    "default_time_step", "kernel_params", "preset", "stable_time_step_limit", "Controls", "Measurements",
-    "RunStatus", "SimulationError", "Simulator", "make_simulator", "MODELS",
+    "DEFAULT_CONTROL_DT", "ENV_ID", "InitialConditions", "KernelParams", "NumericsParams", "TetherParams",
+    "default_time_step", "kernel_params", "stable_time_step_limit", "Controls", "Measurements", "RunStatus",
+    "SimulationError", "Simulator", "make_simulator", "MODELS", "TASKS", "MissionGains", "Task", "task",
+    "task_names",
 ]

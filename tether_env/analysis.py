@@ -1,6 +1,6 @@
 """Small analysis helpers: analytic reference values and signal measurements.
 
-The analytic values are those of ``shared/physics-notes.md`` section 2, written from the
+The analytic values are those of the physics notes' section 2, written from the
 parameters (not from the simulators), so that tests and the verification table compare the
 simulators with something independent of them.
 """
@@ -10,6 +10,7 @@ import math
 
 import numpy as np
 
+from .core.continuum import equilibrium_tension as equilibrium_tension_kernel
 from .params import TetherParams
 
 
@@ -19,8 +20,7 @@ def equilibrium_tension(tether: TetherParams, length: float | None = None) -> fl
     ``T(0) = 3 w^2 l (m2 + rho l / 2)``; 17.47 N for Table 1.
     """
     length = tether.full_length if length is None else length
-    w = tether.orbit_rate
-    return 3.0 * w * w * length * (tether.subsatellite_mass + tether.linear_density * length / 2.0)
+    return float(equilibrium_tension_kernel(length, tether.orbit_rate, tether.subsatellite_mass, tether.linear_density))
 
 
 def libration_frequencies(tether: TetherParams) -> tuple[float, float]:

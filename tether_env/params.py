@@ -1,21 +1,29 @@
-"""Physical and numerical parameters, in SI units, with the presets of the paper's Table 1.
+"""Physical and numerical parameters, in SI units (defaults: the paper's Table 1).
 
-Every default lives here, once. The dataclasses are frozen and validated on construction:
-a value out of range raises ``ValueError`` naming the parameter and its allowed range.
+Every default and every allowed range lives here, once, declared with its field (:func:`param`).
+The dataclasses are frozen and validated on construction: a value out of range raises
+``ValueError`` naming the parameter and its allowed range. The paper's cases (initial states,
+targets, gains) are the tasks of :mod:`tether_env.tasks`.
 Numba kernels never see these classes; they receive :class:`KernelParams`, a
 ``typing.NamedTuple`` of plain floats and ints (which numba caches and pickles well).
 
 Reference: "Libration Control of Flexible Tethers Using Electromagnetic Forces and Movable
-Attachment" (the paper), Table 1, and ``shared/physics-notes.md``.
+Attachment" (the paper), Table 1, and the physics notes.
 """
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field, fields, replace
 from typing import NamedTuple
+
+import numpy as np
 
 MU_EARTH = 3.986004418e14  # m^3/s^2
 EARTH_ROTATION_RATE = 7.2921159e-5  # rad/s
+# Seconds between controller decisions (zero-order hold) unless a caller says otherwise: the
+# reference laws' sampling interval and the environment's default ``control_dt`` (the evidence
+# for 1 s is in the environment's documentation, "Choice of control_dt").
+DEFAULT_CONTROL_DT = 1.0
 
 
 def check_real(name: str, value, low=None, high=None, low_open=False, high_open=False) -> float:
@@ -45,77 +53,115 @@ def check_real(name: str, value, low=None, high=None, low_open=False, high_open=
 
 
 @dataclass(frozen=True)
+class Allowed:
+    """The allowed values of one parameter: a real range (or integers in it), or a set of choices.
+
+    It both checks a value (:meth:`check`, raising ``ValueError`` that names the parameter and this
+    range) and describes itself (:meth:`describe`, for documentation tables), so that a range is
+    written once, next to its parameter.
+    """
+
+    low: float | None = None
+    high: float | None = None
+    low_open: bool = False
+    high_open: bool = False
+    integer: bool = False
+    choices: tuple | None = None
+    optional: bool = False  # None is allowed too (meaning a documented default)
+
+    def check(self, name: str, value):
+        """``value`` unchanged if allowed, else ``ValueError`` naming ``name`` and the range."""
+        if value is None and self.optional:
+            return value
+        if self.choices is not None:
+            if isinstance(value, str) and value in self.choices:
+                return value
+            raise ValueError(f"{name} must be one of {', '.join(repr(c) for c in self.choices)}, got {value!r}")
+        if self.integer:
+            if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or not (
+                    (self.low is None or value >= self.low) and (self.high is None or value <= self.high)):
+                raise ValueError(f"{name} must be an integer in {self._interval()}, got {value!r}")
+            return value
+        check_real(name, value, self.low, self.high, self.low_open, self.high_open)
+        return value
+
+    def _interval(self) -> str:
+        lb = "(" if (self.low_open or self.low is None) else "["
+        hb = ")" if (self.high_open or self.high is None) else "]"
+        return f"{lb}{'-inf' if self.low is None else f'{self.low:g}'}, {'+inf' if self.high is None else f'{self.high:g}'}{hb}"
+
+    def describe(self, unit: str = "") -> str:
+        """``"[0, 180] deg"``, ``"integer [2, 2000]"`` or ``"'a', 'b'"`` (for documentation tables)."""
+        if self.choices is not None:
+            text = ", ".join(f"``{c!r}``" for c in self.choices)
+        else:
+            text = ("integer " if self.integer else "") + self._interval() + (f" {unit}" if unit else "")
+        return text + (" or ``None``" if self.optional else "")
+
+
+def param(default, doc: str, low=None, high=None, *, low_open=False, high_open=False, integer=False, choices=None,
+          optional=False, unit: str = ""):
+    """A dataclass field carrying its allowed values and its documentation (see :func:`validate_fields`)."""
+    allowed = Allowed(low, high, low_open, high_open, integer, tuple(choices) if choices else None, optional)
+    return field(default=default, metadata={"allowed": allowed, "doc": doc, "unit": unit})
+
+
+def validate_fields(obj) -> None:
+    """Check every field of the dataclass ``obj`` that was declared with :func:`param`."""
+    for f in fields(obj):
+        allowed = f.metadata.get("allowed")
+        if allowed is not None:
+            allowed.check(f.name, getattr(obj, f.name))
+
+
+def fields_table(cls, names=None) -> str:
+    """A Markdown table (name, default, allowed, meaning) of the :func:`param` fields of ``cls``."""
+    rows = ["| name | default | allowed | meaning |", "|---|---|---|---|"]
+    for f in fields(cls):
+        if "allowed" not in f.metadata or (names is not None and f.name not in names):
+            continue
+        allowed = f.metadata["allowed"].describe(f.metadata.get("unit", ""))
+        rows.append(f"| ``{f.name}`` | {f.default!r} | {allowed} | {f.metadata['doc']} |")
+    return "\n".join(rows)
+
+
+@dataclass(frozen=True)
 class TetherParams:
     """The physical system: tether, subsatellite, orbit, geomagnetic field, actuator limits.
 
-    Attributes (SI units):
-        full_length: fully deployed natural tether length ``L_f`` [m] (Table 1: 20 km).
-        subsatellite_mass: ``m2`` [kg] (200 kg).
-        linear_density: ``rho`` [kg/m] (1 kg/km = 1e-3 kg/m).
-        axial_stiffness: ``EA`` [N] (40 kN).
-        axial_damping: Kelvin-Voigt material damping ``eta`` of the flexible model [N s]: the
-            tension is ``EA eps + eta d(eps)/dt`` while taut (0: none, as in the paper).
-        orbit_radius: radius of the mother satellite's circular orbit ``R`` [m] (6600 km).
-        mu_earth: Earth's gravitational parameter [m^3/s^2].
-        inclination_deg: orbit inclination ``i`` [deg] (51.2 deg).
-        node_deg: right ascension of the ascending node ``Omega`` [deg] (0).
-        initial_latitude_argument_deg: argument of latitude ``u`` at t = 0 [deg] (0).
-        dipole: ``"nontilted"`` (Eqs. 21-23) or ``"tilted"`` (Eq. 20 with Earth rotation).
-        dipole_strength: ``mu_m`` [T m^3] (8e15 for the non-tilted model).
-        dipole_tilt_deg: angle ``b`` between the dipole axis (boreal pole) and Earth's axis [deg].
-        dipole_right_ascension_deg: right ascension ``a_m0`` of the boreal pole at t = 0 [deg];
-            the default 209 deg is 12:00 UT, 1 Jan 2003 (sidereal angle 280.7 deg, pole at 71.7 W).
-        earth_rotation_rate: ``w_E`` [rad/s].
-        current_limit: ``|I| <= current_limit`` [A] (1.75 A).
-        offset_limit: ``|s_y|, |s_z| <= offset_limit`` for the attachment point [m] (10 m).
-        attachment_speed_limit: bound on each attachment-velocity component [m/s].
-        tension_limit: largest tension the deployer can command [N].
-        reel_speed_limit: largest pay-out / reel-in speed of the deployer [m/s].
+    Every field is in SI units (angles in degrees where the name says ``_deg``); its allowed
+    range and meaning are declared with the field (``params.fields_table(TetherParams)`` prints
+    them). Defaults are Table 1 of the paper.
     """
 
-    full_length: float = 20_000.0
-    subsatellite_mass: float = 200.0
-    linear_density: float = 1.0e-3
-    axial_stiffness: float = 40_000.0
-    axial_damping: float = 0.0
-    orbit_radius: float = 6_600_000.0
-    mu_earth: float = MU_EARTH
-    inclination_deg: float = 51.2
-    node_deg: float = 0.0
-    initial_latitude_argument_deg: float = 0.0
-    dipole: str = "nontilted"
-    dipole_strength: float = 8.0e15
-    dipole_tilt_deg: float = 10.3
-    dipole_right_ascension_deg: float = 209.0
-    earth_rotation_rate: float = EARTH_ROTATION_RATE
-    current_limit: float = 1.75
-    offset_limit: float = 10.0
-    attachment_speed_limit: float = 10.0
-    tension_limit: float = 200.0
-    reel_speed_limit: float = 20.0
+    full_length: float = param(20_000.0, "fully deployed natural tether length ``L_f`` (Table 1: 20 km)", 100.0, 1.0e6, unit="m")
+    subsatellite_mass: float = param(200.0, "subsatellite mass ``m2``", 0.0, 1.0e6, low_open=True, unit="kg")
+    linear_density: float = param(1.0e-3, "tether linear density ``rho`` (1 kg/km)", 0.0, 10.0, low_open=True, unit="kg/m")
+    axial_stiffness: float = param(40_000.0, "axial stiffness ``EA``", 1.0, 1.0e10, unit="N")
+    axial_damping: float = param(0.0, "Kelvin-Voigt material damping ``eta`` of the flexible model: the tension is "
+                                 "``EA eps + eta d(eps)/dt`` while taut (0: none, as in the paper)", 0.0, 1.0e9, unit="N s")
+    orbit_radius: float = param(6_600_000.0, "radius ``R`` of the mother satellite's circular orbit", 6.4e6, 1.0e8, unit="m")
+    mu_earth: float = param(MU_EARTH, "Earth's gravitational parameter", 0.0, None, low_open=True, unit="m^3/s^2")
+    inclination_deg: float = param(51.2, "orbit inclination ``i``", 0.0, 180.0, unit="deg")
+    node_deg: float = param(0.0, "right ascension of the ascending node ``Omega``", -360.0, 360.0, unit="deg")
+    initial_latitude_argument_deg: float = param(0.0, "argument of latitude ``u`` at t = 0", -360.0, 360.0, unit="deg")
+    dipole: str = param("nontilted", "geomagnetic field: non-tilted dipole (Eqs. 21-23) or tilted with Earth "
+                        "rotation (Eq. 20)", choices=("nontilted", "tilted"))
+    dipole_strength: float = param(8.0e15, "dipole strength ``mu_m``", 0.0, 1.0e18, unit="T m^3")
+    dipole_tilt_deg: float = param(10.3, "angle ``b`` between the dipole axis (boreal pole) and Earth's axis", 0.0, 90.0,
+                                   unit="deg")
+    dipole_right_ascension_deg: float = param(209.0, "right ascension ``a_m0`` of the boreal pole at t = 0 (209 deg: "
+                                              "12:00 UT, 1 Jan 2003, sidereal angle 280.7 deg, pole at 71.7 W)",
+                                              -360.0, 360.0, unit="deg")
+    earth_rotation_rate: float = param(EARTH_ROTATION_RATE, "Earth's rotation rate ``w_E``", 0.0, 1.0e-3, unit="rad/s")
+    current_limit: float = param(1.75, "``|I| <= current_limit``", 0.0, 100.0, unit="A")
+    offset_limit: float = param(10.0, "``|s_y|, |s_z| <= offset_limit`` for the attachment point", 0.0, 1000.0, unit="m")
+    attachment_speed_limit: float = param(10.0, "bound on each attachment-velocity component", 0.0, 1000.0, unit="m/s")
+    tension_limit: float = param(200.0, "largest tension the deployer can command", 0.0, 1.0e6, unit="N")
+    reel_speed_limit: float = param(20.0, "largest pay-out / reel-in speed of the deployer", 0.0, 1000.0, unit="m/s")
 
     def __post_init__(self):
-        check_real("full_length", self.full_length, 100.0, 1.0e6)
-        check_real("subsatellite_mass", self.subsatellite_mass, 0.0, 1.0e6, low_open=True)
-        check_real("linear_density", self.linear_density, 0.0, 10.0, low_open=True)
-        check_real("axial_stiffness", self.axial_stiffness, 1.0, 1.0e10)
-        check_real("axial_damping", self.axial_damping, 0.0, 1.0e9)
-        check_real("orbit_radius", self.orbit_radius, 6.4e6, 1.0e8)
-        check_real("mu_earth", self.mu_earth, 0.0, None, low_open=True)
-        check_real("inclination_deg", self.inclination_deg, 0.0, 180.0)
-        check_real("node_deg", self.node_deg, -360.0, 360.0)
-        check_real("initial_latitude_argument_deg", self.initial_latitude_argument_deg, -360.0, 360.0)
-        if self.dipole not in ("nontilted", "tilted"):
-            raise ValueError(f"dipole must be one of 'nontilted', 'tilted', got {self.dipole!r}")
-        check_real("dipole_strength", self.dipole_strength, 0.0, 1.0e18)
-        check_real("dipole_tilt_deg", self.dipole_tilt_deg, 0.0, 90.0)
-        check_real("dipole_right_ascension_deg", self.dipole_right_ascension_deg, -360.0, 360.0)
-        check_real("earth_rotation_rate", self.earth_rotation_rate, 0.0, 1.0e-3)
-        check_real("current_limit", self.current_limit, 0.0, 100.0)
-        check_real("offset_limit", self.offset_limit, 0.0, 1000.0)
-        check_real("attachment_speed_limit", self.attachment_speed_limit, 0.0, 1000.0)
-        check_real("tension_limit", self.tension_limit, 0.0, 1.0e6)
-        check_real("reel_speed_limit", self.reel_speed_limit, 0.0, 1000.0)
+        validate_fields(self)
 
     # Derived quantities -------------------------------------------------------------------
     @property
@@ -145,33 +191,21 @@ class TetherParams:
 
 @dataclass(frozen=True)
 class NumericsParams:
-    """Discretization and integration of the continuum model.
+    """Discretization and integration of the continuum model (ranges declared with the fields)."""
 
-    Attributes:
-        n_elements: total number of elements ``N`` of the fully deployed tether, including those
-            still inside the deployer (Section II.B; Table 1: 45).
-        time_step: integrator step [s]; ``None`` picks :func:`default_time_step`.
-        insert_ratio: an element is inserted when the deployer element's natural length exceeds
-            ``insert_ratio * L_f / N`` (the paper's ``h*``).
-        remove_ratio: an element is removed when it falls below ``remove_ratio * L_f / N`` (``h**``).
-        tumble_angle_deg: the run stops ("tumbling") when the chord from the attachment point to
-            the subsatellite is farther than this from the local vertical [deg].
-    """
-
-    n_elements: int = 45
-    time_step: float | None = None
-    insert_ratio: float = 1.5
-    remove_ratio: float = 0.5
-    tumble_angle_deg: float = 90.0
+    n_elements: int = param(45, "total number of elements ``N`` of the fully deployed tether, including those still "
+                            "inside the deployer (Section II.B; Table 1: 45)", 2, 2000, integer=True)
+    time_step: float | None = param(None, "integrator step; ``None`` picks :func:`default_time_step`", 0.0, 10.0,
+                                    low_open=True, optional=True, unit="s")
+    insert_ratio: float = param(1.5, "an element is inserted when the deployer element's natural length exceeds "
+                                "``insert_ratio * L_f / N`` (the paper's ``h*``)", 1.1, 3.0)
+    remove_ratio: float = param(0.5, "an element is removed when it falls below ``remove_ratio * L_f / N`` (``h**``)",
+                                0.1, 0.9)
+    tumble_angle_deg: float = param(90.0, "the run stops (\"tumbling\") when the chord from the attachment point to the "
+                                    "subsatellite is farther than this from the local vertical", 10.0, 180.0, unit="deg")
 
     def __post_init__(self):
-        if isinstance(self.n_elements, bool) or not isinstance(self.n_elements, int) or not 2 <= self.n_elements <= 2000:
-            raise ValueError(f"n_elements must be an integer in [2, 2000], got {self.n_elements!r}")
-        if self.time_step is not None:
-            check_real("time_step", self.time_step, 0.0, 10.0, low_open=True)
-        check_real("insert_ratio", self.insert_ratio, 1.1, 3.0)
-        check_real("remove_ratio", self.remove_ratio, 0.1, 0.9)
-        check_real("tumble_angle_deg", self.tumble_angle_deg, 10.0, 180.0)
+        validate_fields(self)
         if self.insert_ratio - 1.0 < self.remove_ratio - 1e-12:
             raise ValueError(
                 f"insert_ratio - 1 must be >= remove_ratio so that a split element is not removed at once, "
@@ -259,33 +293,33 @@ class KernelParams(NamedTuple):
 
 
 def kernel_params(tether: TetherParams, numerics: NumericsParams | None = None) -> KernelParams:
-    """Pack the dataclasses into the NamedTuple the kernels take."""
+    """Pack the dataclasses into the NamedTuple the kernels take (floats as ``float``: one compiled signature)."""
     numerics = numerics or NumericsParams()
     h = tether.full_length / numerics.n_elements
     return KernelParams(
-        omega=tether.orbit_rate,
-        rho=tether.linear_density,
-        ea=tether.axial_stiffness,
-        axial_damping=tether.axial_damping,
-        m2=tether.subsatellite_mass,
-        full_length=tether.full_length,
-        element_length=h,
+        omega=float(tether.orbit_rate),
+        rho=float(tether.linear_density),
+        ea=float(tether.axial_stiffness),
+        axial_damping=float(tether.axial_damping),
+        m2=float(tether.subsatellite_mass),
+        full_length=float(tether.full_length),
+        element_length=float(h),
         n_total=int(numerics.n_elements),
-        insert_length=numerics.insert_ratio * h,
-        remove_length=numerics.remove_ratio * h,
-        field_scale=tether.field_scale,
+        insert_length=float(numerics.insert_ratio * h),
+        remove_length=float(numerics.remove_ratio * h),
+        field_scale=float(tether.field_scale),
         inclination=math.radians(tether.inclination_deg),
         node=math.radians(tether.node_deg),
         latitude_argument0=math.radians(tether.initial_latitude_argument_deg),
         tilted=1 if tether.dipole == "tilted" else 0,
         dipole_tilt=math.radians(tether.dipole_tilt_deg),
         dipole_ra0=math.radians(tether.dipole_right_ascension_deg),
-        earth_rate=tether.earth_rotation_rate,
-        current_limit=tether.current_limit,
-        offset_limit=tether.offset_limit,
-        attachment_speed_limit=tether.attachment_speed_limit,
-        tension_limit=tether.tension_limit,
-        reel_speed_limit=tether.reel_speed_limit,
+        earth_rate=float(tether.earth_rotation_rate),
+        current_limit=float(tether.current_limit),
+        offset_limit=float(tether.offset_limit),
+        attachment_speed_limit=float(tether.attachment_speed_limit),
+        tension_limit=float(tether.tension_limit),
+        reel_speed_limit=float(tether.reel_speed_limit),
         cos_tumble=math.cos(math.radians(numerics.tumble_angle_deg)),
     )
 
@@ -327,47 +361,3 @@ class InitialConditions:
         length_m = tether.full_length if length_m is None else length_m
         return cls(math.radians(theta_deg), theta_rate / w, math.radians(phi_deg), phi_rate / w,
                    length_m / tether.full_length, length_rate_mps / (tether.full_length * w))
-
-
-@dataclass(frozen=True)
-class Preset:
-    """A Table 1 case: the system, the numerics, the initial state and the target length."""
-
-    name: str
-    tether: TetherParams
-    numerics: NumericsParams
-    initial: InitialConditions
-    target_length_ratio: float
-    duration: float  # nondimensional time w t [rad]
-    description: str = ""
-
-
-def _deg(theta=0.0, theta_rate=0.0, phi=0.0, phi_rate=0.0, lam=1.0, lam_rate=0.0):
-    return InitialConditions.from_degrees(theta, theta_rate, phi, phi_rate, lam, lam_rate)
-
-
-def _presets() -> dict[str, Preset]:
-    base = TetherParams()
-    num = NumericsParams()
-    dep_rate = 15.0 / (base.full_length * base.orbit_rate)  # 15 m/s as lambda'
-    return {
-        "case1": Preset("case1", base, num, _deg(10.0, 0.0, 10.0, 0.0, 1.0, 0.0), 1.0, 20.0,
-                        "Current control of librations, rigid model, inclination sweep (Figs. 3-4)"),
-        "case2": Preset("case2", base, num, _deg(0.0, 0.0, 10.0, 0.0, 1.0, 0.0), 1.0, 20.0,
-                        "Stationkeeping with current and wave-absorbing control (Figs. 8-11)"),
-        "deployment": Preset("deployment", base, num, _deg(0.0, 0.0, 30.0, 0.0, 0.02, dep_rate), 1.0, 20.0,
-                             "Deployment 0.4 km -> 20 km with tension, current and wave absorption (Figs. 12-15)"),
-        "retrieval": Preset("retrieval", base, num, _deg(0.0, 0.0, 15.0, 0.0, 1.0, 0.0), 0.02, 20.0,
-                            "Retrieval 20 km -> 0.4 km with tension, current and wave absorption (Figs. 16-18)"),
-    }
-
-
-PRESETS: dict[str, Preset] = _presets()
-
-
-def preset(name: str) -> Preset:
-    """Return a Table 1 preset: ``"case1"``, ``"case2"``, ``"deployment"`` or ``"retrieval"``."""
-    try:
-        return PRESETS[name]
-    except KeyError:
-        raise ValueError(f"preset must be one of {sorted(PRESETS)}, got {name!r}") from None

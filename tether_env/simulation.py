@@ -4,7 +4,7 @@ A simulator is built from parameters and initial conditions, advanced for a dura
 constant (zero-order-hold) controls, and measured. Everything here is in SI units.
 
     >>> from tether_env import make_simulator, InitialConditions
-    >>> sim = make_simulator("flexible", initial=InitialConditions.from_degrees(phi=10.0))
+    >>> sim = make_simulator("flexible", initial=InitialConditions.from_degrees(phi_deg=10.0))
     >>> sim.advance(100.0, current=0.5)           # 100 s at 0.5 A, reel locked
     >>> sim.measure().phi                          # rad
     >>> history = sim.run(5336.0, controller=None, record_every=10.0)
@@ -17,7 +17,10 @@ from dataclasses import dataclass, field, fields
 
 import numpy as np
 
-from .params import InitialConditions, NumericsParams, TetherParams, check_real
+from .core.status import STATUS_MESSAGES, STATUS_NONFINITE, STATUS_OK, STATUS_TUMBLING  # noqa: F401  (re-exported)
+from .params import DEFAULT_CONTROL_DT, InitialConditions, NumericsParams, TetherParams, check_real
+
+MODELS = ("flexible", "rigid")  # the simulators: continuum (default) and rigid rod
 
 
 class SimulationError(RuntimeError):
@@ -100,16 +103,6 @@ class RunStatus:
     code: int = 0  # the kernel's STATUS_* code
 
 
-# Status codes returned by the kernels.
-STATUS_OK = 0
-STATUS_NONFINITE = 1
-STATUS_TUMBLING = 2
-STATUS_MESSAGES = {
-    STATUS_NONFINITE: "state became non-finite (numerical divergence)",
-    STATUS_TUMBLING: "tether tumbling: chord beyond the tumble angle from the local vertical",
-}
-
-
 class Simulator:
     """Base class: holds the parameters, time, failure state and the recording loop.
 
@@ -166,7 +159,7 @@ class Simulator:
         raise NotImplementedError
 
     # -- recording -----------------------------------------------------------------------
-    def run(self, duration_s: float, controller=None, control_dt: float = 1.0, record_every: float | None = None,
+    def run(self, duration_s: float, controller=None, control_dt: float = DEFAULT_CONTROL_DT, record_every: float | None = None,
             controls: Controls | None = None, progress: bool = False) -> dict:
         """Advance for ``duration_s`` with a controller called every ``control_dt`` seconds.
 

@@ -3,8 +3,8 @@
     python tools/update_readme.py            # verification table, benchmark, environment reference, claims
     python tools/update_readme.py --no-run   # only from files already in docs/ (no measurements)
 
-The verification table and the benchmark are measured on the spot (``python -m tether_env.verify``,
-``python -m tether_env.benchmark``) unless ``--no-run``; the environment reference is the class
+The verification table and the benchmark are measured on the spot (``python tools/verify.py``,
+``python tools/benchmark.py``) unless ``--no-run``; the environment reference is the class
 docstring of ``TetherLibrationEnv``.
 """
 import argparse
@@ -36,8 +36,9 @@ def main():
     ap.add_argument("--no-run", action="store_true", help="do not re-measure; use docs/verification.md, docs/benchmark.txt")
     args = ap.parse_args()
     if not args.no_run:
-        subprocess.run([sys.executable, "-m", "tether_env.verify", "--markdown", str(ROOT / "docs/verification.md")], check=True)
-        out = subprocess.run([sys.executable, "-m", "tether_env.benchmark", "--json", str(ROOT / "docs/benchmark.json")],
+        subprocess.run([sys.executable, str(ROOT / "tools/verify.py"), "--markdown", str(ROOT / "docs/verification.md")],
+                       check=True)
+        out = subprocess.run([sys.executable, str(ROOT / "tools/benchmark.py"), "--json", str(ROOT / "docs/benchmark.json")],
                              check=True, capture_output=True, text=True).stdout
         (ROOT / "docs/benchmark.txt").write_text(out)
     readme = (ROOT / "README.md").read_text()

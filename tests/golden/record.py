@@ -39,13 +39,29 @@ INFO_FLOATS = ("time_s", "theta", "phi", "theta_rate", "phi_rate", "length", "le
 INFO_ARRAYS = ("offset", "attachment_angle", "deflection")
 
 
+def _layout_kwargs(kwargs: dict) -> dict:
+    """The task kwarg under the name this layout knows (``scenario`` before the task registry)."""
+    import tether_env
+
+    if "scenario" in kwargs and hasattr(tether_env, "task"):
+        kwargs = dict(kwargs)
+        kwargs["task"] = kwargs.pop("scenario")
+    return kwargs
+
+
+def _preset(name: str):
+    import tether_env
+
+    return tether_env.task(name) if hasattr(tether_env, "task") else tether_env.preset(name)
+
+
 def run_env_case(kwargs: dict, seed: int, source: str, steps: int) -> dict:
     """Observations, rewards, flags and info values of ``steps`` steps (resetting at episode ends)."""
     import gymnasium as gym
 
     import tether_env  # noqa: F401  (registers the id)
 
-    env = gym.make("TetherLibration-v0", **kwargs)
+    env = gym.make("TetherLibration-v0", **_layout_kwargs(kwargs))
     rng = np.random.default_rng(seed)
     obs, info = env.reset(seed=seed)
     policy = None
@@ -77,9 +93,9 @@ def run_env_case(kwargs: dict, seed: int, source: str, steps: int) -> dict:
 
 def run_simulator_case(model: str, preset_name: str) -> dict:
     """The simulator API: a preset advanced under piecewise-constant controls, measured each interval."""
-    from tether_env import make_simulator, preset
+    from tether_env import make_simulator
 
-    p = preset(preset_name)
+    p = _preset(preset_name)
     sim = make_simulator(model, tether=p.tether, numerics=p.numerics, initial=p.initial)
     rng = np.random.default_rng(11)
     out = {k: [] for k in ("theta", "phi", "length", "tension", "energy", "deflection", "chord_length", "range_rate")}

@@ -1,4 +1,4 @@
-"""Verification table: the simulators against independent physics (``python -m tether_env.verify``).
+"""Verification table: the simulators against independent physics (``python tools/verify.py``).
 
 Each row runs the simulator, measures one quantity and compares it with an analytic value,
 a conservation law, the other model or a convergence rate. The README's table is this
@@ -12,10 +12,10 @@ import time
 
 import numpy as np
 
-from . import analysis
-from .flexible import FlexibleSimulator
-from .params import InitialConditions, NumericsParams, TetherParams
-from .rigid import RigidSimulator
+from tether_env import analysis
+from tether_env.flexible import FlexibleSimulator
+from tether_env.params import InitialConditions, NumericsParams, TetherParams
+from tether_env.rigid import RigidSimulator
 
 
 def rows() -> list[dict]:

@@ -1,4 +1,4 @@
-"""Speed benchmark of the simulators: ``python -m tether_env.benchmark [--quick] [--json FILE]``.
+"""Speed benchmark of the simulators and the environment: ``python tools/benchmark.py [--quick] [--json FILE]``.
 
 Everything is measured in the same run, with ``time.perf_counter``, best of 3 repeats, after a
 warm-up call (the warm-up, which loads the numba cache or compiles, is reported separately).
@@ -11,12 +11,16 @@ later "environment steps per second" section):
 * ``warmup``: wall time of the first simulator construction + ``advance`` in this process.
 * ``flexible45``: the Table 1 flexible model (45 elements) at its default step: simulated
   seconds per wall second, wall time for one orbit (5336 s), microseconds per step and per
-  force evaluation (``flexible.compute_accelerations``; the scheme does one per step).
+  force evaluation (``core.continuum.compute_accelerations``; the scheme does one per step).
 * ``scaling``: per-step and per-force-evaluation cost for N = 15, 45, 90, 180, and per element.
 * ``naive``: speed ratio against the plain-NumPy reference ``tests/naive.py`` (same scheme, step).
 * ``rigid``: wall time for 20 rad of orbit of the rigid model.
 * ``fresh_process``: import + build + ``advance(1 s)`` in a new Python process (second of two
   runs, so the numba cache is warm).
+* ``env``: environment steps per second (default kwargs, random actions), directly, through
+  ``gym.make``, and the share of wall time outside the compiled step call.
+
+The script lives outside the installed package: it needs the source checkout (``tests/naive.py``).
 """
 from __future__ import annotations
 
@@ -32,8 +36,11 @@ import time
 import numpy as np
 from numba import njit
 
-from .flexible import FlexibleSimulator, compute_accelerations
-from .params import InitialConditions, NumericsParams, TetherParams
+from tether_env.core.continuum import compute_accelerations
+from tether_env.flexible import FlexibleSimulator
+from tether_env.params import InitialConditions, NumericsParams, TetherParams
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 ORBIT_S = 5336.0  # one orbit of Table 1 [s] (2 pi / w = 5336.0 s)
 REPEATS = 3
@@ -87,7 +94,8 @@ def measure_flexible(n_elements, n_steps, quick=False):
     bx, by, bz = 1e-5, 2e-5, 3e-5
     n = sim.n_deployed
     n_calls = n_steps
-    args = (sim.pos, sim.vel, sim.natural, n, 0.5, bx, by, bz, 0.0, sim.kp, sim._acc, sim._mass, sim._tension, sim._lorentz)
+    st, wk = sim.state, sim.work
+    args = (st.pos, st.vel, st.natural, n, 0.5, bx, by, bz, 0.0, sim.kp, wk.acc, wk.mass, wk.tension, wk.lorentz)
     _force_loop(*args, 10)
     t_rhs = best_of(lambda: _force_loop(*args, n_calls))
     us_step = 1e6 * t_steps / n_steps
@@ -129,11 +137,12 @@ def section_warmup(results, quick):
     t_flex = time.perf_counter() - t0
     t0 = time.perf_counter()
     sim = _flexible(45)
-    _force_loop(sim.pos, sim.vel, sim.natural, sim.n_deployed, 0.5, 1e-5, 2e-5, 3e-5, 0.0, sim.kp, sim._acc, sim._mass,
-                sim._tension, sim._lorentz, 1)
+    st, wk = sim.state, sim.work
+    _force_loop(st.pos, st.vel, st.natural, sim.n_deployed, 0.5, 1e-5, 2e-5, 3e-5, 0.0, sim.kp, wk.acc, wk.mass,
+                wk.tension, wk.lorentz, 1)
     t_loop = time.perf_counter() - t0
     t0 = time.perf_counter()
-    from .rigid import RigidSimulator
+    from tether_env.rigid import RigidSimulator
 
     rs = RigidSimulator(initial=_case_initial())
     rs.advance(1.0, current=0.5)
@@ -180,8 +189,7 @@ def section_scaling(results, quick):
 
 
 def _load_naive():
-    here = os.path.dirname(os.path.abspath(__file__))
-    tests_dir = os.path.join(os.path.dirname(here), "tests")
+    tests_dir = os.path.join(ROOT, "tests")
     if not os.path.isfile(os.path.join(tests_dir, "naive.py")):
         return None
     if tests_dir not in sys.path:
@@ -204,7 +212,7 @@ def section_naive(results, quick):
     dt = sim.dt
     pos0 = sim.node_positions()
     vel0 = sim.node_velocities()
-    natural = sim.natural.copy()
+    natural = sim.state.natural.copy()
 
     def run_naive():
         p, v = pos0, vel0
@@ -226,7 +234,7 @@ def section_naive(results, quick):
 
 
 def section_rigid(results, quick):
-    from .rigid import RigidSimulator
+    from tether_env.rigid import RigidSimulator
 
     tether = TetherParams()
     duration = 20.0 / tether.orbit_rate
@@ -256,10 +264,76 @@ def section_fresh_process(results, quick):
                                 "recompiles": times[1] > 2.0}
 
 
+def benchmark_env(n_steps: int = 10000, control_dt: float = 1.0, seed: int = 0, **kwargs) -> dict:
+    """Steps per second of ``TetherLibration-v0`` and the share of wall time outside compiled code.
+
+    ``n_steps`` pre-drawn random actions, resetting at episode ends: through the raw environment
+    (the rate), through ``gym.make`` (wrappers included), and the same steps as bare calls of the
+    compiled step and of the integrator alone (replaying the recorded controls), so that the
+    share of the wall time spent outside each is known.
+    """
+    import gymnasium as gym
+
+    from tether_env.core.envstep import flexible_env_step
+    from tether_env.core.explicit import advance_explicit
+    from tether_env.env import TetherLibrationEnv
+
+    env = TetherLibrationEnv(control_dt=control_dt, **kwargs)
+    rng = np.random.default_rng(seed)
+    actions = rng.uniform(-1.0, 1.0, size=(n_steps, env.action_space.shape[0])).astype(np.float32)
+
+    def run(e, record=None):
+        e.reset(seed=seed)
+        t0 = time.perf_counter()
+        for k in range(n_steps):
+            _, _, term, trunc, _ = e.step(actions[k])
+            if record is not None:
+                record.append((e.unwrapped._buf.ctrl.copy(), term or trunc))
+            if term or trunc:
+                e.reset()
+        return time.perf_counter() - t0
+
+    run(env)  # warm-up (cache load / compilation)
+    wall = run(env)
+    out = {"model": env.config.model, "task": env.config.task, "control_dt": control_dt, "n_steps": n_steps,
+           "steps_per_s": n_steps / wall, "us_per_step": 1e6 * wall / n_steps}
+    if env.config.model == "flexible":
+        record = []
+        run(env, record)
+        cfg = env.config
+        kernel = physics = 0.0
+        env.reset(seed=seed)
+        for k in range(n_steps):  # the compiled step alone, the same actions from the same states
+            sim = env.sim
+            a = actions[k].astype(np.float64)
+            t0 = time.perf_counter()
+            flexible_env_step(sim.state, sim.work, sim.kp, env._kernel_cfg, env._buf, cfg.n_substeps, cfg.time_step, a)
+            kernel += time.perf_counter() - t0
+            if record[k][1]:
+                env.reset()
+        env.reset(seed=seed)
+        for k in range(n_steps):  # the integrator alone, replaying the recorded controls
+            sim = env.sim
+            c = record[k][0]
+            t0 = time.perf_counter()
+            advance_explicit(sim.state, sim.work, sim.kp, cfg.n_substeps, cfg.time_step, c[0], c[1], c[2], c[3])
+            physics += time.perf_counter() - t0
+            if record[k][1]:
+                env.reset()
+        out["kernel_us_per_step"] = 1e6 * kernel / n_steps
+        out["physics_us_per_step"] = 1e6 * physics / n_steps
+        out["overhead_share"] = max(0.0, 1.0 - kernel / wall)
+        out["overhead_share_vs_physics"] = max(0.0, 1.0 - physics / wall)
+    made = gym.make("TetherLibration-v0", control_dt=control_dt, **kwargs)
+    run(made)
+    out["steps_per_s_gym_make"] = n_steps / run(made)
+    made.close()
+    env.close()
+    return out
+
+
 def section_env(results, quick):
     """Environment steps per second (default configuration, random actions) and overhead share."""
-    from .env import benchmark_env
-
     r = benchmark_env(n_steps=2000 if quick else 10000, control_dt=1.0)
     results["env"] = {k: r[k] for k in ("steps_per_s", "us_per_step", "kernel_us_per_step", "physics_us_per_step",
                                          "overhead_share", "overhead_share_vs_physics", "steps_per_s_gym_make") if k in r}
@@ -303,7 +377,7 @@ def run_benchmark(quick=False, sections=None) -> dict:
 def format_report(r: dict) -> str:
     lines = []
     m = r.get("machine", {})
-    lines.append("tether_env benchmark" + (" (quick)" if r.get("quick") else ""))
+    lines.append("tether_env benchmark (python tools/benchmark.py)" + (" (quick)" if r.get("quick") else ""))
     lines.append(f"machine: {m.get('processor')} ({m.get('machine')}), {m.get('cores')} cores; "
                  f"python {m.get('python')}, numpy {m.get('numpy')}, numba {m.get('numba')}")
     lines.append(f"timing: time.perf_counter, best of {REPEATS}, after a warm-up call")

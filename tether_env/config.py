@@ -1,0 +1,227 @@
+"""The configuration of ``TetherLibration-v0``: every kwarg validated once, every derived number here.
+
+``EnvConfig.from_kwargs(**kwargs)`` takes what ``gym.make`` passes on. Three kinds of kwargs:
+
+* the environment's own (the fields of :class:`EnvConfig`: model, task, control interval,
+  actuators, reward weights, limits);
+* any field of :class:`~tether_env.params.TetherParams` (``inclination_deg``, ``dipole``,
+  ``axial_damping``, ``subsatellite_mass``, ...) or :class:`~tether_env.params.NumericsParams`
+  (``n_elements``, ``time_step``): they change the task's system, and are validated there;
+* any field of :class:`~tether_env.tasks.InitialSpread` (``theta_range_deg``, ...): they change
+  the task's reset noise.
+
+The derived quantities (integrator step and substeps, episode steps, target length, the tension
+at full action, the action layout, the observation scales, the compiled step's configuration)
+are properties computed from the fields, nowhere else.
+"""
+from __future__ import annotations
+
+import math
+import warnings
+from dataclasses import dataclass, field, fields, replace
+from functools import cached_property
+
+from .core.continuum import equilibrium_tension
+from .core.envstep import EnvKernelConfig
+from .params import (
+    DEFAULT_CONTROL_DT, NumericsParams, TetherParams, check_real, default_time_step, param, validate_fields,
+)
+from .rewards import DEFAULT_WEIGHTS, REWARD_TERMS
+from .simulation import MODELS
+from .spaces import ACTUATORS, ANGLE_SCALE, ATTACH_ANGLE_SCALE, LENGTH_RATE_SCALE, Codec, action_channels
+from .tasks import ALIASES, TASKS, InitialSpread, Task, task
+
+_TETHER_FIELDS = frozenset(f.name for f in fields(TetherParams))
+_NUMERICS_FIELDS = frozenset(f.name for f in fields(NumericsParams))
+_SPREAD_FIELDS = frozenset(f.name for f in fields(InitialSpread))
+
+
+@dataclass(frozen=True)
+class EnvConfig:
+    """The environment's own settings (ranges and meanings declared with each field)."""
+
+    model: str = param("flexible", "simulator: the continuum model or the rigid rod", choices=MODELS)
+    task: str = param("stationkeeping", "the task (:mod:`tether_env.tasks`): system, initial state, target, "
+                      "reference gains", choices=(*TASKS, *ALIASES))
+    control_dt: float = param(DEFAULT_CONTROL_DT, "time between actions (zero-order hold)", 0.05, 600.0, unit="s")
+    duration: float | None = param(None, "episode length in ``w t``; ``None``: the task's (20 rad)", 0.0, 1000.0,
+                                   low_open=True, optional=True, unit="rad")
+    actuators: tuple = field(default=ACTUATORS, metadata={
+        "doc": "enabled actuators; a disabled one is passive (current 0, reel locked, attachment fixed)",
+        "text": f"non-empty subset of {', '.join(repr(a) for a in ACTUATORS)}"})
+    theta_cost_weight: float = param(DEFAULT_WEIGHTS["theta_cost_weight"], "reward weight of ``cost_theta``", 0.0, 1e6)
+    phi_cost_weight: float = param(DEFAULT_WEIGHTS["phi_cost_weight"], "reward weight of ``cost_phi``", 0.0, 1e6)
+    current_cost_weight: float = param(DEFAULT_WEIGHTS["current_cost_weight"], "reward weight of ``cost_current``",
+                                       0.0, 1e6)
+    length_cost_weight: float = param(DEFAULT_WEIGHTS["length_cost_weight"], "reward weight of ``cost_length``",
+                                      0.0, 1e6)
+    deflection_cost_weight: float = param(DEFAULT_WEIGHTS["deflection_cost_weight"],
+                                          "reward weight of ``cost_deflection``", 0.0, 1e6)
+    obs_noise_scale: float = param(0.0, "std of Gaussian noise added to every scaled observation entry", 0.0, 10.0)
+    attachment_speed: float = param(5.0, "attachment velocity at ``a = 1``; at most ``attachment_speed_limit`` "
+                                    "(10 m/s)", 0.0, None, low_open=True, unit="m/s")
+    max_deflection: float = param(2000.0, "termination limit on the midpoint's distance from the chord", 0.0, 1e5,
+                                  low_open=True, unit="m")
+    max_slack_s: float = param(60.0, "termination after this long with zero tension at the deployer", 0.0, 1e5,
+                               unit="s")
+    tension_max: float | None = param(None, "deployer tension at ``a = +1`` (at most ``tension_limit``); ``None``: "
+                                      "``2 T_eq(L_f)`` = 34.9 N", 0.0, None, low_open=True, optional=True, unit="N")
+    render_exaggeration: float = param(20.0, "factor on the drawn deflection from the chord", 0.0, 1e4,
+                                       low_open=True)
+    tether: TetherParams | None = field(default=None, metadata={"internal": True})  # None: the task's
+    numerics: NumericsParams | None = field(default=None, metadata={"internal": True})
+    spread: InitialSpread | None = field(default=None, metadata={"internal": True})
+
+    def __post_init__(self):
+        spec = task(self.task)  # a clear error for an unknown task before anything depends on it
+        for name, value, cls in (("tether", self.tether, TetherParams), ("numerics", self.numerics, NumericsParams),
+                                 ("spread", self.spread, InitialSpread)):
+            if value is None:
+                object.__setattr__(self, name, getattr(spec, name))
+            elif not isinstance(value, cls):
+                raise ValueError(f"{name} must be a {cls.__name__} or None, got {value!r}")
+        # ranges that depend on the system: checked first, so the message gives the actual bound
+        check_real("attachment_speed", self.attachment_speed, 0.0, self.tether.attachment_speed_limit, low_open=True)
+        if self.tension_max is not None:
+            check_real("tension_max", self.tension_max, 0.0, self.tether.tension_limit, low_open=True)
+        validate_fields(self)
+        acts = self.actuators
+        if isinstance(acts, str):
+            acts = (acts,)
+        try:
+            acts = tuple(acts)
+        except TypeError:
+            raise ValueError(f"actuators must be a non-empty subset of {ACTUATORS}, got {self.actuators!r}") from None
+        if not acts or any(a not in ACTUATORS for a in acts) or len(set(acts)) != len(acts):
+            raise ValueError(f"actuators must be a non-empty subset of {ACTUATORS} without repeats, "
+                             f"got {self.actuators!r}")
+        object.__setattr__(self, "task", spec.name)
+        object.__setattr__(self, "actuators", tuple(a for a in ACTUATORS if a in acts))
+
+    @classmethod
+    def from_kwargs(cls, **kwargs) -> "EnvConfig":
+        """Route ``gym.make`` kwargs to the environment, the task's system and its reset noise.
+
+        An unknown name raises ``TypeError``; a bad value ``ValueError`` naming the allowed range.
+        """
+        if "scenario" in kwargs:  # the name this kwarg had before tasks were a registry
+            if "task" in kwargs:
+                raise TypeError("pass either task or its former name scenario, not both")
+            warnings.warn("the kwarg 'scenario' is now called 'task'", DeprecationWarning, stacklevel=3)
+            kwargs["task"] = kwargs.pop("scenario")
+        own = {f.name for f in fields(cls) if not f.metadata.get("internal")}
+        env_kw, tether_kw, numerics_kw, spread_kw = {}, {}, {}, {}
+        for name, value in kwargs.items():
+            if name in own:
+                env_kw[name] = value
+            elif name in _TETHER_FIELDS:
+                tether_kw[name] = value
+            elif name in _NUMERICS_FIELDS:
+                numerics_kw[name] = value
+            elif name in _SPREAD_FIELDS:
+                spread_kw[name] = value
+            else:
+                raise TypeError(f"TetherLibration-v0 got an unexpected keyword argument {name!r}; it takes the "
+                                f"fields of EnvConfig, TetherParams, NumericsParams and InitialSpread")
+        spec = task(env_kw.get("task", cls.task))
+        return cls(**env_kw, tether=spec.tether.replace(**tether_kw), numerics=spec.numerics.replace(**numerics_kw),
+                   spread=replace(spec.spread, **spread_kw))
+
+    # -- derived quantities -------------------------------------------------------------
+    @cached_property
+    def task_spec(self) -> Task:
+        """The registered task (its system replaced by this configuration's)."""
+        return task(self.task).replace(tether=self.tether, numerics=self.numerics, spread=self.spread)
+
+    @property
+    def episode_duration(self) -> float:
+        """Episode length in ``w t`` [rad]: ``duration`` or the task's."""
+        return task(self.task).duration if self.duration is None else float(self.duration)
+
+    @cached_property
+    def n_substeps(self) -> int:
+        """Integrator steps per control interval: equal steps no longer than the model's step."""
+        dt0 = self.numerics.time_step or default_time_step(self.tether, self.numerics)
+        return max(1, int(math.ceil(self.control_dt / dt0 - 1e-9)))
+
+    @property
+    def time_step(self) -> float:
+        """The flexible model's integrator step [s], ``control_dt / n_substeps``."""
+        return self.control_dt / self.n_substeps
+
+    @cached_property
+    def simulator_numerics(self) -> NumericsParams:
+        """The numerics the simulator is built with (its step fixed to :attr:`time_step`)."""
+        return self.numerics.replace(time_step=self.time_step)
+
+    @property
+    def max_steps(self) -> int:
+        """Steps of an episode: ``ceil(duration / (w control_dt))``; truncation comes after the last."""
+        return int(math.ceil(self.episode_duration / (self.tether.orbit_rate * self.control_dt) - 1e-9))
+
+    @property
+    def target_length(self) -> float:
+        """The task's target length [m]."""
+        return task(self.task).target_length_ratio * self.tether.full_length
+
+    @cached_property
+    def full_length_tension(self) -> float:
+        """``T_eq(L_f)`` [N], the tension at the deployer of the fully deployed vertical tether."""
+        t = self.tether
+        return float(equilibrium_tension(t.full_length, t.orbit_rate, t.subsatellite_mass, t.linear_density))
+
+    @property
+    def full_action_tension(self) -> float:
+        """Deployer tension at ``a = +1`` [N]: ``tension_max`` or ``2 T_eq(L_f)``."""
+        return 2.0 * self.full_length_tension if self.tension_max is None else float(self.tension_max)
+
+    @property
+    def action_names(self) -> tuple[str, ...]:
+        """The action channels of the enabled actuators."""
+        return action_channels(self.actuators)
+
+    @property
+    def weights(self) -> tuple[float, ...]:
+        """Reward weights in the order of :data:`tether_env.rewards.REWARD_TERMS`."""
+        return tuple(float(getattr(self, t.weight_kwarg)) for t in REWARD_TERMS)
+
+    @cached_property
+    def codec(self) -> Codec:
+        """The observation and action codec of this configuration."""
+        t = self.tether
+        scales = {
+            "full_length": t.full_length, "length_rate": LENGTH_RATE_SCALE, "tension": self.full_length_tension,
+            "current": t.current_limit, "attach_angle": ATTACH_ANGLE_SCALE, "offset": t.offset_limit,
+            "attachment_speed": self.attachment_speed, "angle": ANGLE_SCALE, "orbit_rate": t.orbit_rate,
+            "field": t.field_scale, "one": 1.0,
+        }
+        return Codec(scales, self.action_names, t, self.attachment_speed, self.full_action_tension)
+
+    def kernel_config(self) -> EnvKernelConfig:
+        """The plain-float configuration of the compiled step."""
+        idx = self.codec.index
+        t = self.tether
+        return EnvKernelConfig(
+            current_channel=idx.get("current", -1), tension_channel=idx.get("tension", -1),
+            vy_channel=idx.get("attach_vy", -1), vz_channel=idx.get("attach_vz", -1),
+            current_limit=float(t.current_limit), tension_limit=float(t.tension_limit),
+            tension_max=self.full_action_tension, attachment_speed=float(self.attachment_speed),
+            omega=t.orbit_rate, m2=float(t.subsatellite_mass), rho=float(t.linear_density),
+            full_length=float(t.full_length), target_length=float(self.target_length),
+            dtau=t.orbit_rate * float(self.control_dt),
+        )
+
+
+def arguments_table() -> str:
+    """The Markdown table of the environment's own kwargs (for its documentation)."""
+    rows = ["| kwarg | default | allowed | meaning |", "|---|---|---|---|"]
+    for f in fields(EnvConfig):
+        if f.metadata.get("internal"):
+            continue
+        if "allowed" in f.metadata:
+            allowed = f.metadata["allowed"].describe(f.metadata.get("unit", ""))
+        else:
+            allowed = f.metadata["text"]
+        rows.append(f"| ``{f.name}`` | ``{f.default!r}`` | {allowed} | {f.metadata['doc']} |")
+    return "\n".join(rows)
+

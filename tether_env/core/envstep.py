@@ -1,0 +1,178 @@
+"""One environment step in one compiled call: action map, integration, observation, costs.
+
+The environment's measurement vector is the simulator's (:mod:`.sensors`, ``M_*``) followed by
+four entries the environment knows (``E_*``: the current it commanded, the task's target length
+and the orbit phase), so that every observation entry is one measurement divided by its scale
+(the table in :mod:`tether_env.spaces`).
+"""
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+import numpy as np
+from numba import njit
+
+from .continuum import equilibrium_tension
+from .explicit import advance_explicit
+from .sensors import M_DEFL_IN, M_DEFL_OUT, M_LENGTH, M_PHI, M_THETA, M_TIME, MEASURE_SIZE, measure
+
+# Entries appended to the measurement vector by the environment.
+E_CURRENT = MEASURE_SIZE  # commanded current [A]
+E_TARGET = MEASURE_SIZE + 1  # target length [m]
+E_SIN_PHASE = MEASURE_SIZE + 2  # sin(w t)
+E_COS_PHASE = MEASURE_SIZE + 3  # cos(w t)
+ENV_MEASURE_SIZE = MEASURE_SIZE + 4
+
+# Cost terms, in the order of ``tether_env.rewards.REWARD_TERMS``.
+COST_NAMES = ("theta", "phi", "current", "length", "deflection")
+DEFLECTION_SCALE = 1000.0  # m: the deflection cost is in km^2
+OBS_BOUND = 1000.0  # observation entries are clipped to +-OBS_BOUND (finite Box bounds)
+
+# Physical control vector: current [A], tension [N] (negative: reel locked), v_y, v_z [m/s].
+CTRL_CURRENT, CTRL_TENSION, CTRL_VY, CTRL_VZ = 0, 1, 2, 3
+CTRL_SIZE = 4
+
+
+class EnvKernelConfig(NamedTuple):
+    """Plain-float configuration of the compiled environment step (built by ``EnvConfig``)."""
+
+    current_channel: int  # action channel of the current, -1 if that actuator is off
+    tension_channel: int  # action channel of the tension, -1: reel locked
+    vy_channel: int  # action channel of the attachment velocity v_y, -1: fixed
+    vz_channel: int  # action channel of v_z, -1: fixed
+    current_limit: float  # [A], current at a = +-1
+    tension_limit: float  # [N], the deployer's largest tension
+    tension_max: float  # [N], tension at a = +1 (never below T_eq(l))
+    attachment_speed: float  # [m/s], attachment velocity at a = +-1
+    omega: float  # orbit rate [rad/s]
+    m2: float  # subsatellite mass [kg]
+    rho: float  # linear density [kg/m]
+    full_length: float  # L_f [m]
+    target_length: float  # [m]
+    dtau: float  # control interval in w t [rad]
+
+
+class EnvBuffers(NamedTuple):
+    """The environment's arrays, modified in place by the compiled step.
+
+    Attributes:
+        ctrl: physical controls of the last step (``CTRL_*`` layout).
+        meas: measurement vector (``M_*`` then ``E_*``), SI units.
+        obs: the scaled observation (float32).
+        terms: the cost terms (``COST_NAMES`` order).
+        obs_source: index into ``meas`` of each observation entry (int64).
+        obs_scale: the scale each entry is divided by.
+    """
+
+    ctrl: np.ndarray
+    meas: np.ndarray
+    obs: np.ndarray
+    terms: np.ndarray
+    obs_source: np.ndarray
+    obs_scale: np.ndarray
+
+
+@njit(cache=True)
+def tension_from_action(a, teq, tension_max, tension_limit):
+    """Deployer tension [N] of the tension channel's action ``a`` in [-1, 1].
+
+    Piecewise linear: ``-1 -> 0``, ``0 -> T_eq(l)``, ``+1 -> max(tension_max, T_eq(l))``, never
+    above ``tension_limit``.
+    """
+    top = max(tension_max, teq)
+    return min(teq * (1.0 + a) if a <= 0.0 else teq + a * (top - teq), tension_limit)
+
+
+@njit(cache=True)
+def action_from_tension(tension, teq, tension_max):
+    """The inverse of :func:`tension_from_action` (unclipped; commands above the top map beyond 1)."""
+    if tension <= teq:
+        return tension / teq - 1.0
+    return (tension - teq) / max(tension_max - teq, 1e-12)
+
+
+@njit(cache=True)
+def _clipped(action, channel):
+    return min(max(action[channel], -1.0), 1.0)
+
+
+@njit(cache=True)
+def map_action(action, length, cfg, ctrl):
+    """Clip the action to [-1, 1] and map it to physical controls in ``ctrl``; -1 if non-finite.
+
+    ``length`` [m] is the deployed length the tension map's ``T_eq(l)`` refers to.
+    """
+    for k in range(action.shape[0]):
+        if not math.isfinite(action[k]):
+            return -1
+    ctrl[CTRL_CURRENT] = 0.0 if cfg.current_channel < 0 else _clipped(action, cfg.current_channel) * cfg.current_limit
+    if cfg.tension_channel < 0:
+        ctrl[CTRL_TENSION] = -1.0
+    else:
+        teq = equilibrium_tension(length, cfg.omega, cfg.m2, cfg.rho)
+        ctrl[CTRL_TENSION] = tension_from_action(_clipped(action, cfg.tension_channel), teq, cfg.tension_max,
+                                                 cfg.tension_limit)
+    ctrl[CTRL_VY] = 0.0 if cfg.vy_channel < 0 else _clipped(action, cfg.vy_channel) * cfg.attachment_speed
+    ctrl[CTRL_VZ] = 0.0 if cfg.vz_channel < 0 else _clipped(action, cfg.vz_channel) * cfg.attachment_speed
+    return 0
+
+
+@njit(cache=True)
+def cost_terms(meas, cfg, terms):
+    """The per-step costs (``COST_NAMES``) into ``terms``: ``1/2 x^2 w dt`` for each scaled ``x``."""
+    half_dtau = 0.5 * cfg.dtau
+    th = meas[M_THETA]
+    ph = meas[M_PHI]
+    ir = meas[E_CURRENT] / cfg.current_limit
+    le = (meas[M_LENGTH] - cfg.target_length) / cfg.full_length
+    di = meas[M_DEFL_IN] / DEFLECTION_SCALE
+    do = meas[M_DEFL_OUT] / DEFLECTION_SCALE
+    terms[0] = half_dtau * th * th
+    terms[1] = half_dtau * ph * ph
+    terms[2] = half_dtau * ir * ir
+    terms[3] = half_dtau * le * le
+    terms[4] = half_dtau * (di * di + do * do)
+
+
+@njit(cache=True)
+def observe(cfg, buf):
+    """Complete the measurement vector (``E_*``), encode the observation, evaluate the costs.
+
+    ``buf.meas[:MEASURE_SIZE]`` holds the simulator's measurement and ``buf.ctrl`` the controls
+    of the step; everything is written in place.
+    """
+    meas = buf.meas
+    meas[E_CURRENT] = buf.ctrl[CTRL_CURRENT]
+    meas[E_TARGET] = cfg.target_length
+    phase = cfg.omega * meas[M_TIME]
+    meas[E_SIN_PHASE] = math.sin(phase)
+    meas[E_COS_PHASE] = math.cos(phase)
+    obs = buf.obs
+    for k in range(obs.shape[0]):
+        obs[k] = meas[buf.obs_source[k]] / buf.obs_scale[k]
+    for k in range(obs.shape[0]):
+        v = obs[k]
+        if v > OBS_BOUND:
+            obs[k] = OBS_BOUND
+        elif v < -OBS_BOUND:
+            obs[k] = -OBS_BOUND
+    cost_terms(meas, cfg, buf.terms)
+
+
+@njit(cache=True)
+def flexible_env_step(state, work, kp, cfg, buf, n_sub, dt, action):
+    """One environment step of the flexible model: map, integrate ``n_sub`` steps, measure, observe.
+
+    Returns ``(code, time_s)``: -1 for a non-finite action (nothing touched), else the
+    integrator's status code. ``buf.meas`` holds the previous measurement on entry (its length
+    sets ``T_eq``).
+    """
+    if map_action(action, buf.meas[M_LENGTH], cfg, buf.ctrl) < 0:
+        return -1, state.aux[0]
+    ctrl = buf.ctrl
+    status, t = advance_explicit(state, work, kp, n_sub, dt, ctrl[CTRL_CURRENT], ctrl[CTRL_TENSION], ctrl[CTRL_VY],
+                                 ctrl[CTRL_VZ])
+    measure(state, kp, work.mass, buf.meas)
+    observe(cfg, buf)
+    return status, t
