@@ -1,7 +1,7 @@
 """Train a Stable-Baselines3 agent on TetherLibration-v0 (or another env id).
 
     python train.py                       # the default agent (see agents/hyperparams.yml), < 30 min on 2 cores
-    python train.py --algo sac --total-timesteps 200000 --env-kwargs '{"scenario": "retrieval"}'
+    python train.py --algo sac --total-timesteps 200000 --env-kwargs '{"task": "retrieval"}'
     python train.py --residual --residual-scale 0.3 --n-envs 2 --out runs/mine
     python train.py --resume runs/mine/checkpoints/rl_model_100000_steps.zip --total-timesteps 100000
 
@@ -38,7 +38,7 @@ class TrainConfig:
     env_id: str = field(default="TetherLibration-v0", metadata={"help": "Gymnasium env id (hyperparameter key)"})
     env_kwargs: list = field(default_factory=list, metadata={
         "kind": "kv", "help": "env kwargs over the hyperparameter file's env_kwargs: a JSON object "
-                              "('{\"scenario\": \"retrieval\"}') and/or key=value pairs (control_dt=5)"})
+                              "('{\"task\": \"retrieval\"}') and/or key=value pairs (control_dt=5)"})
     total_timesteps: int | None = field(default=None, metadata={
         "help": "environment steps to train (default: n_timesteps of the hyperparameter entry)"})
     n_envs: int | None = field(default=None, metadata={
@@ -321,10 +321,6 @@ def main(argv=None):
     from agents.envs import make_vec_env
     from agents.evaluate import EVAL_SEED0, evaluate_reference, run_episodes, summarize
     from agents.io import CONFIG_FILE, MODEL_FILE, VECNORM_FILE, PICKLE_WARNING
-    from agents.residual import reference_available
-
-    if r["residual"] and not reference_available():
-        raise SystemExit("--residual needs baselines.ReferencePolicy, which is not importable")
     t_start = time.time()
     print(f"train.py: {r['algo']} on {r['env_id']} {json.dumps(r['env_kwargs'])}, residual={r['residual']}, "
           f"{r['total_timesteps']} steps, {r['n_envs']} envs, out={out}", file=sys.stderr)
@@ -368,7 +364,7 @@ def main(argv=None):
 
     reference_scores = None
     eval_seeds = [EVAL_SEED0 + k for k in range(cfg.eval_episodes)]
-    if reference_available() and cfg.eval_episodes > 0:
+    if cfg.eval_episodes > 0:
         reference_scores = summarize(evaluate_reference(r["env_id"], r["env_kwargs"], eval_seeds))
         print(f"reference policy on the evaluation seeds: return {reference_scores['return']:.4g}, "
               f"J_theta+J_phi {reference_scores['J_phi_theta']:.4g}, J_I {reference_scores['J_I']:.4g}, "
@@ -404,8 +400,7 @@ def main(argv=None):
             e.norm_reward = False
         final["agent"] = summarize(run_episodes(model, e, seeds))
         e.close()
-        if reference_available():
-            final["reference"] = summarize(evaluate_reference(r["env_id"], r["env_kwargs"], seeds))
+        final["reference"] = summarize(evaluate_reference(r["env_id"], r["env_kwargs"], seeds))
     wall = time.time() - t_start
     config = dict(r)
     config.update({"name": os.path.basename(os.path.normpath(out)), "training_wall_time_s": round(wall, 1),

@@ -1,4 +1,4 @@
-"""Stable-Baselines3 agents for ``TetherLibration-v0`` (issue 5).
+"""Stable-Baselines3 agents for ``TetherLibration-v0``.
 
 * :mod:`agents.algos` -- algorithm factory (``ppo``, ``sac``, ``td3``, ``a2c``, ``ddpg``; ``tqc`` with
   sb3-contrib) and rl-zoo3-style hyperparameters (``agents/hyperparams.yml``).

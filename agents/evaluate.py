@@ -305,7 +305,6 @@ def main(argv=None) -> dict:
     import tether_env  # noqa: F401
 
     from .io import AgentLoadError, UntrustedPickleWarning, load_agent, shipped_agents
-    from .residual import reference_available
 
     paths = args.agent if args.agent else shipped_agents()
     over = parse_kv(args.env_kwargs)
@@ -351,18 +350,14 @@ def main(argv=None) -> dict:
             add(a.name, evaluate_agent(a, seeds, over, keep_history=True))
             results[a.name]["env_kwargs"] = {**a.env_kwargs, **over}
         if not args.no_reference:
-            if reference_available():
-                add("reference", evaluate_reference(env_id, env_kwargs, seeds, True, keep_history=True))
-                add("reference_no_wave_absorption",
-                    evaluate_reference(env_id, env_kwargs, seeds, False, keep_history=True))
-                if float(env_kwargs.get("control_dt", DEFAULT_CONTROL_DT)) != DEFAULT_CONTROL_DT:
-                    # the reference at its own design step too: a coarse step hurts its wave absorption
-                    fine = {**env_kwargs, "control_dt": DEFAULT_CONTROL_DT}
-                    add("reference_control_dt_1s", evaluate_reference(env_id, fine, seeds, True, keep_history=True))
-                    results["reference_control_dt_1s"]["env_kwargs"] = fine
-            else:
-                print("warning: baselines.ReferencePolicy is not importable: reference policies skipped",
-                      file=sys.stderr)
+            add("reference", evaluate_reference(env_id, env_kwargs, seeds, True, keep_history=True))
+            add("reference_no_wave_absorption",
+                evaluate_reference(env_id, env_kwargs, seeds, False, keep_history=True))
+            if float(env_kwargs.get("control_dt", DEFAULT_CONTROL_DT)) != DEFAULT_CONTROL_DT:
+                # the reference at its own design step too: a coarse step hurts its wave absorption
+                fine = {**env_kwargs, "control_dt": DEFAULT_CONTROL_DT}
+                add("reference_control_dt_1s", evaluate_reference(env_id, fine, seeds, True, keep_history=True))
+                results["reference_control_dt_1s"]["env_kwargs"] = fine
         add("zero", evaluate_zero(env_id, env_kwargs, seeds, keep_history=True))
 
     table = markdown_table(results)

@@ -12,30 +12,11 @@ import numpy as np
 from gymnasium import spaces
 
 
-def reference_policy_class():
-    """``baselines.ReferencePolicy``, imported lazily; ``ImportError`` with a clear reason otherwise."""
-    try:
-        from baselines import ReferencePolicy  # type: ignore[attr-defined]
-    except ImportError:
-        try:  # defined in baselines/policy.py before the package exports it
-            from baselines.policy import ReferencePolicy  # type: ignore[attr-defined]
-        except ImportError as e:  # not written yet, or broken
-            raise ImportError("baselines.ReferencePolicy is not importable (the reference controller of issue 4 "
-                          f"is needed for the residual mode and the benchmark): {e}") from e
-    return ReferencePolicy
-
-
-def reference_available() -> bool:
-    try:
-        reference_policy_class()
-    except ImportError:
-        return False
-    return True
-
-
 def make_reference(env, wave_absorbing: bool = True, **gain_overrides):
     """``baselines.ReferencePolicy(env, wave_absorbing=..., **gain_overrides)``."""
-    return reference_policy_class()(env, wave_absorbing=wave_absorbing, **gain_overrides)
+    from baselines.policy import ReferencePolicy
+
+    return ReferencePolicy(env, wave_absorbing=wave_absorbing, **gain_overrides)
 
 
 class ResidualWrapper(gym.Wrapper):

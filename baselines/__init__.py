@@ -1,4 +1,4 @@
-"""Reference controllers: the paper's mission-function and wave-absorbing laws (issue 4).
+"""Reference controllers: the paper's mission-function and wave-absorbing laws.
 
 ``from baselines import ReferencePolicy, ReferenceController``; the laws are in
 :mod:`baselines.mission_function` and :mod:`baselines.wave_absorbing`, the reproduction in

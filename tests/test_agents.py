@@ -1,4 +1,4 @@
-"""train.py, agents/ and the benchmark command (issue 5). Fast: tiny budgets, short episodes."""
+"""train.py, agents/ and the benchmark command. Fast: tiny budgets, short episodes."""
 from __future__ import annotations
 
 import json
@@ -14,14 +14,6 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SHORT = {"control_dt": 10.0, "duration": 0.25}  # 25 steps an episode
 
 
-def _reference_ok():
-    from agents.residual import reference_available
-
-    return reference_available()
-
-
-needs_reference = pytest.mark.skipif(not _reference_ok(), reason="baselines.ReferencePolicy is not importable yet "
-                                                                    "(issue 4); the residual mode and reference scores need it")
 
 
 def _train(tmp_path, *args, name="run"):
@@ -117,7 +109,6 @@ def test_resume(tmp_path):
     assert cfg["timesteps_done"] > 64
 
 
-@needs_reference
 def test_residual_wrapper_zero_action_is_reference():
     import gymnasium as gym
 
@@ -141,7 +132,6 @@ def test_residual_wrapper_zero_action_is_reference():
     assert part.action_space.shape == (2,)
 
 
-@needs_reference
 def test_residual_training_smoke(tmp_path):
     out, res = _train(tmp_path, "--algo", "ppo", "--residual", "--total-timesteps", "64", "--n-envs", "1",
                       "--eval-freq", "32", "--checkpoint-freq", "0", "--hp", "n_steps=32", "batch_size=32")
@@ -161,7 +151,7 @@ def test_benchmark_command(tmp_path):
     assert res.returncode == 0, res.stderr[-3000:]
     assert "| policy |" in res.stdout and "| bench |" in res.stdout
     data = json.loads(js.read_text())
-    names = {"bench", "zero"} | ({"reference", "reference_no_wave_absorption"} if _reference_ok() else set())
+    names = {"bench", "zero", "reference", "reference_no_wave_absorption"}
     assert names <= set(data)
     for n in names:
         for k in ("J_theta", "J_phi", "J_I", "failures", "J_theta_std", "J_phi_std", "J_I_std", "max_deflection_m",

@@ -1,4 +1,4 @@
-"""Reference controllers (issue 4): Lyapunov identity, wave absorption, bow correction, policy."""
+"""Reference controllers: Lyapunov identity, wave absorption, bow correction, policy."""
 from __future__ import annotations
 
 import math
