@@ -23,6 +23,52 @@ Table 1). Evidence (``tests/test_rigid.py``): from Case 1's initial state {10 de
 2.8e-12 (0.003) and 1.0e-14 (0.001, round-off level): fourth order, as expected. The test demands
 1e-8, so 1e-3 leaves a margin of six orders while costing ~10 ms per 20 rad; it also resolves
 the zero-order-hold current and tension histories of a controller (typically 1 s = 1.2e-3 rad).
+
+Resolved steps: ``DTAU_MAX`` is a resolved step only while the state's own time scales are long.
+Before every RK4 step the kernel evaluates :func:`inverse_time_scale` ``s`` [1/rad], the largest
+of ``|theta'|``, ``|phi'|``, ``|lambda'|/lambda``, ``sqrt|theta''|``, ``sqrt|phi''|`` and
+``sqrt(|lambda''|/lambda)`` (from the first RK4 stage: no extra evaluation of Eqs. 1-3). If
+``dtau s <= RESOLUTION = 0.1`` the step is taken as before; otherwise the rest of the step is
+split evenly into substeps of at most ``RESOLUTION / s``, ``s`` being evaluated again before each,
+so that the step still ends at its own time. Measured evidence:
+
+* Normal runs are untouched. Over the four Table 1 cases for 20 rad (zero current, constant
+  currents with 1 s and 7 s holds, constant tension for deployment and retrieval, the paper's
+  mission-function law) and the environment with random actions at ``control_dt`` = 1 s (three
+  scenarios, ten seeds, up to 3000 steps), the largest ``dtau s`` of the fixed step was 0.019
+  (deployment, law) and 0.037 (deployment, random actions, which tumbles after ~700 s): no
+  substep is taken, and every state was bit-identical to the fixed-step kernel. Random actions
+  held 0.5-10 s give the same; held 20 s, a deployment reels in to 160 m and spins up in its
+  last two intervals before it tumbles, where the fixed step reached ``dtau s`` = 0.17 and 0.19:
+  those states differ (by 3e-5 relative at the first).
+* What the fixed step misses. A 1 mm tether paid out at 20 m/s has ``|lambda'|/lambda`` = 1.7e7
+  per rad: ``dtau s`` = 1.7e4. Over a 600 s interval the fixed-step state reached 1e294 (length
+  rate) and 1e110 rad (angles, so that ``cos theta cos phi`` no longer detected the tumble), and
+  the Jacobi integral overflowed. A reel-in drives ``lambda -> 0`` and, by the conservation of
+  angular momentum, ``theta' + 1 ~ 1/lambda^2``: the same blow-up at any ``control_dt``.
+* Accuracy of the substeps. A free flyby of the subsatellite (massless tether, no tension, no
+  current: Hill's equations, whose Jacobi constant is conserved) falling from 1 km at 23.5 m/s
+  and passing the deployer at ~20 m with ``theta'`` ~ 1e3: relative drift of the Jacobi constant
+  6.6e-2 with the fixed step; 3.6e-3, 1.2e-4, 4.2e-6, 1.2e-7, 5.1e-9 with ``RESOLUTION`` = 0.4,
+  0.2, 0.1, 0.05, 0.025 (30 times less for each halving). At fixed length, a spin ``theta'`` =
+  1000, ``phi'`` = 300 drifts the invariant ``E`` by 8.2e-3 over 1 rad with the fixed step and by
+  9.3e-6 with ``RESOLUTION`` = 0.1. So 0.1 gives errors of order 1e-6 on such extreme runs while
+  staying 2.7 times above the normal runs; 0.05 would leave a margin of only 1.3.
+* The criterion costs little: 20 rad of Case 1 take 11-13 ms against 11-12 ms before.
+
+``tests/test_rigid_resolution.py`` checks the flyby, the bit-identity with fixed-step RK4 on
+Table 1 runs, and the values of a fuzz of edge starts.
+
+Limit: a state whose shortest time scale is below ``DTAU_MIN / RESOLUTION`` = 1e-5 rad (8.5 ms
+for Table 1) stops the run with ``STATUS_NONFINITE`` and the reason :data:`UNRESOLVED_REASON`; the
+state is left as it is (finite, ``lambda > 0``, the values of the last resolved step). Such time
+scales are outside what a point subsatellite on a rod from the system's centre of mass describes:
+for Table 1, the subsatellite within 17 cm of the deployer at 20 m/s, or spinning faster than 118
+rad/s. A reel-in to zero length ends there; so does a start at 1 mm paying out at 20 m/s, at
+once, while one at 1 m integrates (it spins up on the way back in and tumbles at 232 s). The
+limit bounds the work, at most ``2 DTAU_MAX / DTAU_MIN + 1`` = 2001 substeps per step; measured,
+a 20 m tether reeled in at 20 m/s under 200 N stops after 49 substeps (0.97 s), and a tumble
+is caught within ``RESOLUTION`` rad of the tumble angle.
 """
 from __future__ import annotations
 
@@ -39,10 +85,17 @@ from .simulation import (
     STATUS_TUMBLING,
     Controls,
     Measurements,
+    RunStatus,
     Simulator,
 )
 
 DTAU_MAX = 1.0e-3  # largest RK4 step in nondimensional time w t [rad]; see the module docstring
+RESOLUTION = 0.1  # largest h * inverse_time_scale of an RK4 step [-]; see the module docstring
+DTAU_MIN = 1.0e-6  # smallest substep [rad of w t]; a state that needs a shorter one stops the run
+UNRESOLVED_REASON = (
+    "state beyond the resolution of the rigid model (numerical divergence): a time scale shorter than "
+    f"{DTAU_MIN / RESOLUTION:g} rad of orbit (length near zero or rates without bound)"
+)
 
 N_STATE = 6
 I_THETA, I_THETA_RATE, I_PHI, I_PHI_RATE, I_LAMBDA, I_LAMBDA_RATE = range(N_STATE)
@@ -170,14 +223,67 @@ def _state_status(state, kp):
 
 
 @njit(cache=True)
-def advance_rigid(state, time_s, n_steps, dtau, current, tension, fixed_length, kp):
-    """Advance ``state`` by ``n_steps`` classical RK4 steps of ``dtau`` (nondimensional time).
+def inverse_time_scale(state, deriv):
+    """Largest inverse time scale of the motion at ``state`` [1/rad of ``w t``].
 
-    ``state`` is **modified in place**. The field is evaluated at each RK4 stage time
-    ``time_s + c dtau / w`` (``c`` = 0, 1/2, 1/2, 1). After every step the run stops with
-    ``STATUS_NONFINITE`` if a state entry is non-finite (or ``lambda <= 0``) -- the last valid
-    state is then restored, so no NaN is left in ``state`` -- or with ``STATUS_TUMBLING`` if
-    ``cos(theta) cos(phi) < kp.cos_tumble`` (the tumbling state, which is finite, is kept).
+    ``deriv`` is ``d state / d tau`` at ``state`` (:func:`rigid_rhs`). Returns the largest of
+
+    * ``|theta'|``, ``|phi'|`` -- rotation rates;
+    * ``|lambda'| / lambda`` -- relative length rate (it sets the Coriolis-like coefficients
+      ``2 Gamma_1 lambda'/lambda`` of Eqs. 1-2, ``Gamma_1 <= 3/2``, and ``Gamma_2 lambda'/lambda``
+      of Eq. 3);
+    * ``sqrt|theta''|``, ``sqrt|phi''|`` -- inverse time to turn 1 rad under the angular
+      accelerations of Eqs. 1-2;
+    * ``sqrt(|lambda''| / lambda)`` -- inverse time for the length to change by itself under the
+      acceleration of Eq. 3 (a reel-in that starts from rest).
+
+    ``lambda > 0`` is assumed (:func:`_state_status`). A non-finite ``deriv`` gives ``inf``.
+    """
+    for k in range(N_STATE):
+        if not math.isfinite(deriv[k]):
+            return math.inf
+    lam = state[4]
+    r = abs(state[1])
+    a = abs(state[3])
+    if a > r:
+        r = a
+    a = abs(state[5]) / lam
+    if a > r:
+        r = a
+    a = math.sqrt(abs(deriv[1]))
+    if a > r:
+        r = a
+    a = math.sqrt(abs(deriv[3]))
+    if a > r:
+        r = a
+    a = math.sqrt(abs(deriv[5]) / lam)
+    if a > r:
+        r = a
+    return r
+
+
+@njit(cache=True)
+def advance_rigid(state, time_s, n_steps, dtau, current, tension, fixed_length, kp):
+    """Advance ``state`` over ``n_steps`` steps of ``dtau`` (nondimensional time) with classical RK4.
+
+    ``state`` is **modified in place**. A step whose ``dtau`` resolves the state
+    (``dtau * inverse_time_scale <= RESOLUTION``, see the module docstring) is one RK4 step, as
+    it always was. Otherwise it is split into substeps ``h <= RESOLUTION / inverse_time_scale``,
+    the scale being evaluated again before each substep and the remaining part of the step
+    divided evenly, so that the step still ends exactly at ``time_s + (n + 1) dtau / w``. The field
+    is evaluated at each RK4 stage time ``t + c h / w`` (``c`` = 0, 1/2, 1/2, 1).
+
+    The run stops with
+
+    * ``STATUS_NONFINITE`` when a substep would have to be shorter than ``DTAU_MIN`` (the state
+      approaches a singularity of Eqs. 1-3: the length going to zero, or rates without bound);
+      the state is left as it is, finite, with ``lambda > 0``;
+    * ``STATUS_NONFINITE`` when a state entry becomes non-finite or ``lambda <= 0`` (not expected
+      once the steps are resolved); the state before that (sub)step is restored;
+    * ``STATUS_TUMBLING`` if ``cos(theta) cos(phi) < kp.cos_tumble`` (the tumbling state, which is
+      finite, is kept).
+
+    At most ``2 dtau / DTAU_MIN + 1`` substeps are taken per step.
 
     Args:
         state: ``[theta, theta', phi, phi', lambda, lambda']``, modified in place.
@@ -188,7 +294,7 @@ def advance_rigid(state, time_s, n_steps, dtau, current, tension, fixed_length, 
 
     Returns:
         ``(status_code, time_s)``: a status code of :mod:`tether_env.simulation` and the time [s]
-        reached (the time of the failing step on failure).
+        of the state left in ``state``.
     """
     k1 = np.empty(N_STATE)
     k2 = np.empty(N_STATE)
@@ -196,32 +302,58 @@ def advance_rigid(state, time_s, n_steps, dtau, current, tension, fixed_length, 
     k4 = np.empty(N_STATE)
     tmp = np.empty(N_STATE)
     saved = np.empty(N_STATE)
-    dt_s = dtau / kp.omega
+    w = kp.omega
+    dt_s = dtau / w
     t0 = time_s
     t = time_s
     for n in range(n_steps):
         t = t0 + n * dt_s
-        for k in range(N_STATE):
-            saved[k] = state[k]
+        t_step = t
+        done = 0.0  # part of this step already taken [rad]
         rigid_rhs(state, k1, current, tension, fixed_length, t, kp)
-        for k in range(N_STATE):
-            tmp[k] = state[k] + 0.5 * dtau * k1[k]
-        rigid_rhs(tmp, k2, current, tension, fixed_length, t + 0.5 * dt_s, kp)
-        for k in range(N_STATE):
-            tmp[k] = state[k] + 0.5 * dtau * k2[k]
-        rigid_rhs(tmp, k3, current, tension, fixed_length, t + 0.5 * dt_s, kp)
-        for k in range(N_STATE):
-            tmp[k] = state[k] + dtau * k3[k]
-        rigid_rhs(tmp, k4, current, tension, fixed_length, t + dt_s, kp)
-        for k in range(N_STATE):
-            state[k] = state[k] + dtau / 6.0 * (k1[k] + 2.0 * k2[k] + 2.0 * k3[k] + k4[k])
-        t = t0 + (n + 1) * dt_s
-        code = _state_status(state, kp)
-        if code != STATUS_OK:
-            if code == STATUS_NONFINITE:
-                for k in range(N_STATE):
-                    state[k] = saved[k]
-            return code, t
+        while True:
+            rate = inverse_time_scale(state, k1)
+            remaining = dtau - done
+            if remaining * rate <= RESOLUTION:  # resolved: the rest of the step at once
+                h = remaining
+                last = True
+            else:
+                h_max = RESOLUTION / rate
+                if not h_max >= DTAU_MIN:  # unresolvable (or a non-finite rate): stop here
+                    return STATUS_NONFINITE, t
+                m = math.ceil(remaining / h_max)
+                last = m <= 1
+                h = remaining / m
+            dt_h = h / w
+            for k in range(N_STATE):
+                saved[k] = state[k]
+            for k in range(N_STATE):
+                tmp[k] = state[k] + 0.5 * h * k1[k]
+            rigid_rhs(tmp, k2, current, tension, fixed_length, t + 0.5 * dt_h, kp)
+            for k in range(N_STATE):
+                tmp[k] = state[k] + 0.5 * h * k2[k]
+            rigid_rhs(tmp, k3, current, tension, fixed_length, t + 0.5 * dt_h, kp)
+            for k in range(N_STATE):
+                tmp[k] = state[k] + h * k3[k]
+            rigid_rhs(tmp, k4, current, tension, fixed_length, t + dt_h, kp)
+            for k in range(N_STATE):
+                state[k] = state[k] + h / 6.0 * (k1[k] + 2.0 * k2[k] + 2.0 * k3[k] + k4[k])
+            if last:
+                t_new = t0 + (n + 1) * dt_s
+            else:
+                done = done + h
+                t_new = t_step + done / w
+            code = _state_status(state, kp)
+            if code != STATUS_OK:
+                if code == STATUS_NONFINITE:
+                    for k in range(N_STATE):
+                        state[k] = saved[k]
+                    return code, t
+                return code, t_new
+            t = t_new
+            if last:
+                break
+            rigid_rhs(state, k1, current, tension, fixed_length, t, kp)
     return STATUS_OK, t
 
 
@@ -259,6 +391,9 @@ class RigidSimulator(Simulator):
     * ``controls.attachment_velocity`` is ignored: the rod is attached at the centre of mass;
       offsets, attachment angles and deflections are measured as zeros.
     * ``controls.current`` is the uniform current ``I = I*``.
+    * Each interval is integrated with RK4 steps that resolve the state's time scales (module
+      docstring); a state beyond them (the length near zero, rates without bound) stops the run
+      with ``STATUS_NONFINITE`` and :data:`UNRESOLVED_REASON`, leaving a finite state behind.
 
     Attributes:
         state: the nondimensional state ``[theta, theta', phi, phi', lambda, lambda']`` (a NumPy
@@ -272,6 +407,7 @@ class RigidSimulator(Simulator):
                  initial: InitialConditions | None = None):
         super().__init__(tether, numerics, initial)
         self.kp = kernel_params(self.tether, self.numerics)
+        self._unresolved = False  # the last stop was at a state too fast to resolve
         ic = self.initial
         self.state = np.array([ic.theta, ic.theta_rate, ic.phi, ic.phi_rate, ic.length_ratio, ic.length_ratio_rate],
                               dtype=float)
@@ -300,6 +436,18 @@ class RigidSimulator(Simulator):
                 raise ValueError(f"time_s must be finite, got {time_s!r}")
             self.time_s = time_s
 
+    def advance(self, *args, **kwargs) -> RunStatus:
+        """:meth:`Simulator.advance`; a stop at a state too fast to resolve says so in ``reason``.
+
+        The code is then ``STATUS_NONFINITE`` and the reason :data:`UNRESOLVED_REASON` (see the
+        module docstring); the state left behind is finite.
+        """
+        self._unresolved = False
+        status = super().advance(*args, **kwargs)
+        if self._unresolved and not status.ok:
+            status.reason = UNRESOLVED_REASON
+        return status
+
     def _advance(self, duration_s: float, controls: Controls):
         w = self.kp.omega
         n_steps = max(1, int(math.ceil(duration_s * w / DTAU_MAX - 1e-9)))
@@ -308,8 +456,13 @@ class RigidSimulator(Simulator):
         if fixed:
             self.state[I_LAMBDA_RATE] = 0.0
         tension = 0.0 if fixed else float(controls.tension)
-        code, t = advance_rigid(self.state, self.time_s, n_steps, dtau, float(controls.current), tension, fixed,
-                                self.kp)
+        current = float(controls.current)
+        code, t = advance_rigid(self.state, self.time_s, n_steps, dtau, current, tension, fixed, self.kp)
+        if code == STATUS_NONFINITE:  # stopped at a state too fast to resolve, or after a bad step?
+            deriv = np.empty(N_STATE)
+            rigid_rhs(self.state, deriv, current, tension, fixed, float(t), self.kp)
+            rate = inverse_time_scale(self.state, deriv)
+            self._unresolved = rate > 0.0 and not RESOLUTION / rate >= DTAU_MIN  # the kernel's test
         if code == STATUS_OK:
             self.time_s = self.time_s + duration_s  # exact, no accumulated round-off from the steps
         else:
