@@ -21,8 +21,6 @@ model's ``lam'`` is; with it the deployment reaches 20 km.
 """
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from tether_env.params import TetherParams

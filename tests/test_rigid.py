@@ -9,7 +9,7 @@ from scipy.integrate import quad
 
 from tether_env.params import InitialConditions, NumericsParams, TetherParams, kernel_params
 from tether_env.rigid import RigidSimulator, advance_rigid, generalized_forces, rigid_rhs
-from tether_env.simulation import STATUS_NONFINITE, SimulationError
+from tether_env.simulation import STATUS_UNRESOLVED, SimulationError
 
 TETHER = TetherParams()
 W = TETHER.orbit_rate
@@ -195,6 +195,6 @@ def test_nonfinite_state_is_restored():
     kp = kernel_params(TETHER)._replace(cos_tumble=-2.0)  # no tumble check
     state = np.array([0.0, 0.0, 0.0, 0.0, 1e-3, -1.0])  # reeling in fast through zero length
     code, t = advance_rigid(state, 0.0, 10_000, 1e-3, 0.0, 0.0, False, kp)
-    assert code == STATUS_NONFINITE
+    assert code == STATUS_UNRESOLVED  # the resolved steps stop before the length reaches zero
     assert np.all(np.isfinite(state)) and state[4] > 0.0
     assert 0.0 < t < 10_000 * 1e-3 / kp.omega

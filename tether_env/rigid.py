@@ -60,7 +60,7 @@ so that the step still ends at its own time. Measured evidence:
 Table 1 runs, and the values of a fuzz of edge starts.
 
 Limit: a state whose shortest time scale is below ``DTAU_MIN / RESOLUTION`` = 1e-5 rad (8.5 ms
-for Table 1) stops the run with ``STATUS_NONFINITE`` and the reason :data:`UNRESOLVED_REASON`; the
+for Table 1) stops the run with ``STATUS_UNRESOLVED`` (reason :data:`UNRESOLVED_REASON`); the
 state is left as it is (finite, ``lambda > 0``, the values of the last resolved step). Such time
 scales are outside what a point subsatellite on a rod from the system's centre of mass describes:
 for Table 1, the subsatellite within 17 cm of the deployer at 20 m/s, or spinning faster than 118
@@ -82,20 +82,18 @@ from .params import InitialConditions, NumericsParams, TetherParams, kernel_para
 from .simulation import (
     STATUS_NONFINITE,
     STATUS_OK,
+    STATUS_MESSAGES,
     STATUS_TUMBLING,
+    STATUS_UNRESOLVED,
     Controls,
     Measurements,
-    RunStatus,
     Simulator,
 )
 
 DTAU_MAX = 1.0e-3  # largest RK4 step in nondimensional time w t [rad]; see the module docstring
 RESOLUTION = 0.1  # largest h * inverse_time_scale of an RK4 step [-]; see the module docstring
 DTAU_MIN = 1.0e-6  # smallest substep [rad of w t]; a state that needs a shorter one stops the run
-UNRESOLVED_REASON = (
-    "state beyond the resolution of the rigid model (numerical divergence): a time scale shorter than "
-    f"{DTAU_MIN / RESOLUTION:g} rad of orbit (length near zero or rates without bound)"
-)
+UNRESOLVED_REASON = STATUS_MESSAGES[STATUS_UNRESOLVED]
 
 N_STATE = 6
 I_THETA, I_THETA_RATE, I_PHI, I_PHI_RATE, I_LAMBDA, I_LAMBDA_RATE = range(N_STATE)
@@ -275,7 +273,7 @@ def advance_rigid(state, time_s, n_steps, dtau, current, tension, fixed_length, 
 
     The run stops with
 
-    * ``STATUS_NONFINITE`` when a substep would have to be shorter than ``DTAU_MIN`` (the state
+    * ``STATUS_UNRESOLVED`` when a substep would have to be shorter than ``DTAU_MIN`` (the state
       approaches a singularity of Eqs. 1-3: the length going to zero, or rates without bound);
       the state is left as it is, finite, with ``lambda > 0``;
     * ``STATUS_NONFINITE`` when a state entry becomes non-finite or ``lambda <= 0`` (not expected
@@ -320,7 +318,7 @@ def advance_rigid(state, time_s, n_steps, dtau, current, tension, fixed_length, 
             else:
                 h_max = RESOLUTION / rate
                 if not h_max >= DTAU_MIN:  # unresolvable (or a non-finite rate): stop here
-                    return STATUS_NONFINITE, t
+                    return STATUS_UNRESOLVED, t
                 m = math.ceil(remaining / h_max)
                 last = m <= 1
                 h = remaining / m
@@ -393,7 +391,7 @@ class RigidSimulator(Simulator):
     * ``controls.current`` is the uniform current ``I = I*``.
     * Each interval is integrated with RK4 steps that resolve the state's time scales (module
       docstring); a state beyond them (the length near zero, rates without bound) stops the run
-      with ``STATUS_NONFINITE`` and :data:`UNRESOLVED_REASON`, leaving a finite state behind.
+      with ``STATUS_UNRESOLVED`` (:data:`UNRESOLVED_REASON`), leaving a finite state behind.
 
     Attributes:
         state: the nondimensional state ``[theta, theta', phi, phi', lambda, lambda']`` (a NumPy
@@ -407,7 +405,6 @@ class RigidSimulator(Simulator):
                  initial: InitialConditions | None = None):
         super().__init__(tether, numerics, initial)
         self.kp = kernel_params(self.tether, self.numerics)
-        self._unresolved = False  # the last stop was at a state too fast to resolve
         ic = self.initial
         self.state = np.array([ic.theta, ic.theta_rate, ic.phi, ic.phi_rate, ic.length_ratio, ic.length_ratio_rate],
                               dtype=float)
@@ -436,18 +433,6 @@ class RigidSimulator(Simulator):
                 raise ValueError(f"time_s must be finite, got {time_s!r}")
             self.time_s = time_s
 
-    def advance(self, *args, **kwargs) -> RunStatus:
-        """:meth:`Simulator.advance`; a stop at a state too fast to resolve says so in ``reason``.
-
-        The code is then ``STATUS_NONFINITE`` and the reason :data:`UNRESOLVED_REASON` (see the
-        module docstring); the state left behind is finite.
-        """
-        self._unresolved = False
-        status = super().advance(*args, **kwargs)
-        if self._unresolved and not status.ok:
-            status.reason = UNRESOLVED_REASON
-        return status
-
     def _advance(self, duration_s: float, controls: Controls):
         w = self.kp.omega
         n_steps = max(1, int(math.ceil(duration_s * w / DTAU_MAX - 1e-9)))
@@ -458,11 +443,6 @@ class RigidSimulator(Simulator):
         tension = 0.0 if fixed else float(controls.tension)
         current = float(controls.current)
         code, t = advance_rigid(self.state, self.time_s, n_steps, dtau, current, tension, fixed, self.kp)
-        if code == STATUS_NONFINITE:  # stopped at a state too fast to resolve, or after a bad step?
-            deriv = np.empty(N_STATE)
-            rigid_rhs(self.state, deriv, current, tension, fixed, float(t), self.kp)
-            rate = inverse_time_scale(self.state, deriv)
-            self._unresolved = rate > 0.0 and not RESOLUTION / rate >= DTAU_MIN  # the kernel's test
         if code == STATUS_OK:
             self.time_s = self.time_s + duration_s  # exact, no accumulated round-off from the steps
         else:

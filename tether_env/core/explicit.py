@@ -99,10 +99,6 @@ def advance_explicit(state, work, kp, n_steps, dt, current, tension_cmd, att_vy,
     sw = math.sin(big_w * dt)
     s_over = sw / big_w
     c_over = (1.0 - cw) / big_w
-    cw2 = math.cos(big_w * half)
-    sw2 = math.sin(big_w * half)
-    s_over2 = sw2 / big_w
-    c_over2 = (1.0 - cw2) / big_w
     ea = kp.ea
     rho = kp.rho
     lim = kp.offset_limit
