@@ -29,7 +29,7 @@ def derive():
     bx, by, bz = sp.symbols("B_x B_y B_z", real=True)
     m2, rho, lf, w = sp.symbols("m2 rho L_f omega", positive=True)
 
-    # Eqs. 4-5 as in rigid.mass_parameters
+    # Eqs. 4-5 (tether_env.rigid.mass_parameters)
     mt = rho * lam * lf
     g1 = (m2 + mt / 2) / (m2 + mt / 3)
     g2 = mt / (2 * (m2 + mt))

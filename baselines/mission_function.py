@@ -39,6 +39,7 @@ import math
 import numpy as np
 
 from tether_env.params import TetherParams
+from tether_env.rigid import mass_parameters
 from tether_env.simulation import Controls
 from tether_env.tasks import MissionGains, task
 
@@ -55,13 +56,6 @@ def gains_for(task_name: str, **overrides) -> MissionGains:
 # ------------------------------------------------------------------------------------------------
 # pieces of the law (plain floats)
 # ------------------------------------------------------------------------------------------------
-def mass_terms(lam: float, tether: TetherParams):
-    """``(m_t, G1, G2, G3)`` of Eqs. 4-5 at ``lam`` (as in ``tether_env.rigid.mass_parameters``)."""
-    mt = tether.linear_density * lam * tether.full_length
-    m2 = tether.subsatellite_mass
-    return mt, (m2 + 0.5 * mt) / (m2 + mt / 3.0), mt / (2.0 * (m2 + mt)), (m2 + 0.5 * mt) / (m2 + mt)
-
-
 def mission_function(state, gains: MissionGains) -> float:
     """``M`` of Eq. 24 at the nondimensional state ``[theta, theta', phi, phi', lam, lam']``."""
     th, thd, ph, phd, lam, lamd = (float(x) for x in state)
@@ -84,7 +78,7 @@ def varphi(state, field, gains: MissionGains) -> float:
 def length_bracket_a(state, gains: MissionGains, tether: TetherParams) -> float:
     """``A``, the coefficient of ``lam'`` in ``M'`` without the ``-k4 u`` term (corrected Eq. 25)."""
     th, thd, ph, phd, lam, lamd = (float(x) for x in state)
-    _, g1, g2, g3 = mass_terms(lam, tether)
+    _, g1, g2, g3 = mass_parameters(lam, tether.linear_density, tether.full_length, tether.subsatellite_mass)
     cp2 = math.cos(ph) ** 2
     bk = phd * phd + (thd + 1.0) ** 2 * cp2 + 3.0 * math.cos(th) ** 2 * cp2 - 1.0
     p = phd * phd + (thd * thd + thd) * cp2

@@ -34,7 +34,15 @@ if ENV_ID not in _gym.registry:
     # No max_episode_steps: the environment truncates itself after ``duration`` rad of orbit,
     # whatever the duration and control_dt passed to gym.make (a step limit fixed here would
     # cut a longer episode short without saying so).
-    _gym.register(id=ENV_ID, entry_point="tether_env.env:TetherLibrationEnv")
+    _gym.register(id=ENV_ID, entry_point="tether_env.env:TetherLibrationEnv",
+                  vector_entry_point="tether_env.vector:TetherLibrationVectorEnv")
+
+
+def make_sb3_vec(num_envs: int, **kwargs):
+    """A Stable-Baselines3 ``VecEnv`` of ``num_envs`` batched copies (:func:`tether_env.vector.make_sb3_vec`)."""
+    from .vector import make_sb3_vec as _make
+
+    return _make(num_envs, **kwargs)
 
 
 def make_simulator(model: str = "flexible", tether: TetherParams | None = None,
@@ -54,6 +62,6 @@ def make_simulator(model: str = "flexible", tether: TetherParams | None = None,
 __all__ = [
     "DEFAULT_CONTROL_DT", "ENV_ID", "InitialConditions", "KernelParams", "NumericsParams", "TetherParams",
     "default_time_step", "kernel_params", "stable_time_step_limit", "Controls", "Measurements", "RunStatus",
-    "SimulationError", "Simulator", "make_simulator", "MODELS", "TASKS", "MissionGains", "Task", "task",
+    "SimulationError", "Simulator", "make_simulator", "make_sb3_vec", "MODELS", "TASKS", "MissionGains", "Task", "task",
     "task_names",
 ]

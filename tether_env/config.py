@@ -208,7 +208,8 @@ class EnvConfig:
             tension_max=self.full_action_tension, attachment_speed=float(self.attachment_speed),
             omega=t.orbit_rate, m2=float(t.subsatellite_mass), rho=float(t.linear_density),
             full_length=float(t.full_length), target_length=float(self.target_length),
-            dtau=t.orbit_rate * float(self.control_dt),
+            dtau=t.orbit_rate * float(self.control_dt), control_dt=float(self.control_dt),
+            max_slack_s=float(self.max_slack_s), max_deflection=float(self.max_deflection),
         )
 
 

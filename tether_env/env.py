@@ -15,7 +15,10 @@ import numpy as np
 from gymnasium import spaces
 
 from .config import EnvConfig, arguments_table
-from .core.envstep import CTRL_SIZE, ENV_MEASURE_SIZE, OBS_BOUND, EnvBuffers, flexible_env_step, map_action, observe
+from .core.envstep import (
+    CTRL_SIZE, END_DEFLECTION, END_NONE, END_SIMULATOR, END_SLACK, ENV_MEASURE_SIZE, OBS_BOUND, EnvBuffers,
+    episode_end, flexible_env_step, map_action, observe,
+)
 from .core.sensors import (
     M_ANGLE_IN, M_ANGLE_OUT, M_BX, M_BZ, M_CHORD, M_DEFL_IN, M_DEFL_OUT, M_ENERGY, M_LENGTH, M_LENGTH_RATE, M_N,
     M_OFFSET_RATE_Y, M_OFFSET_RATE_Z, M_OFFSET_Y, M_OFFSET_Z, M_PHI, M_PHI_RATE, M_RANGE_RATE, M_TENSION, M_THETA,
@@ -206,6 +209,20 @@ _DOC = string.Template(r"""Libration and transverse-wave control of a 20 km elec
     """)
 
 
+def end_reason(end: int, simulator_reason: str | None, slack_s: float, deflection: float, config) -> str | None:
+    """The ``termination_reason`` text of an ``END_*`` code (``None`` for ``END_NONE``)."""
+    if end == END_NONE:
+        return None
+    if end == END_SIMULATOR:
+        return simulator_reason
+    if end == END_SLACK:
+        return (f"persistent slack: zero tension at the deployer for {slack_s:g} s > "
+                f"max_slack_s = {config.max_slack_s:g} s")
+    if end == END_DEFLECTION:
+        return f"transverse deflection {deflection:.1f} m beyond max_deflection = {config.max_deflection:g} m"
+    raise ValueError(f"unknown episode-end code {end!r}")
+
+
 def _indent(table: str) -> str:
     return table.replace("\n", "\n    ")
 
@@ -327,21 +344,8 @@ class TetherLibrationEnv(gym.Env):
 
     def _termination_reason(self, code: int) -> str | None:
         """Why the episode ends at this step, or ``None``; tracks the slack time."""
-        cfg = self.config
-        if code != 0:
-            return self.sim.status.reason
-        m = self._buf.meas
-        if m[M_TENSION] <= 0.0:
-            self._slack_s += cfg.control_dt
-            if self._slack_s > cfg.max_slack_s:
-                return (f"persistent slack: zero tension at the deployer for {self._slack_s:g} s > "
-                        f"max_slack_s = {cfg.max_slack_s:g} s")
-        else:
-            self._slack_s = 0.0
-        d = math.hypot(m[M_DEFL_IN], m[M_DEFL_OUT])
-        if d > cfg.max_deflection:
-            return f"transverse deflection {d:.1f} m beyond max_deflection = {cfg.max_deflection:g} m"
-        return None
+        end, self._slack_s, deflection = episode_end(code, self._buf.meas, self._slack_s, self._kernel_cfg)
+        return end_reason(end, self.sim.status.reason, self._slack_s, deflection, self.config)
 
     # -- gymnasium API ---------------------------------------------------------------------
     def reset(self, *, seed: int | None = None, options: dict | None = None):

@@ -83,6 +83,8 @@ class FlexibleSimulator(Simulator):
         tether: physical parameters (``params.TetherParams``).
         numerics: element count, time step, element management (``params.NumericsParams``).
         initial: ``{theta, theta', phi, phi', lambda, lambda'}`` (``params.InitialConditions``).
+        state, work: arrays to use instead of new ones (``core.state.FlexibleState`` /
+            ``FlexibleWork`` sized for ``numerics.n_elements``), e.g. one copy's views into a batch.
 
     The time step is ``numerics.time_step`` or ``params.default_time_step`` (half the stability
     limit of the axial waves). ``advance`` splits each call into equal steps no longer than that.
@@ -98,12 +100,13 @@ class FlexibleSimulator(Simulator):
 
     model_name = "flexible"
 
-    def __init__(self, tether=None, numerics=None, initial=None):
+    def __init__(self, tether=None, numerics=None, initial=None, state=None, work=None):
         super().__init__(tether, numerics, initial)
         self.kp = kernel_params(self.tether, self.numerics)
         self.dt = float(self.numerics.time_step or default_time_step(self.tether, self.numerics))
-        self.state = new_state(self.numerics.n_elements)
-        self.work = new_work(self.numerics.n_elements)
+        # ``state`` and ``work`` may be given (views into a batch of copies, see tether_env.vector)
+        self.state = new_state(self.numerics.n_elements) if state is None else state
+        self.work = new_work(self.numerics.n_elements) if work is None else work
         self._meas = np.zeros(MEASURE_SIZE)
         self.reset(self.initial)
 

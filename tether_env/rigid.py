@@ -126,13 +126,13 @@ def generalized_forces(theta, phi, length, current, bx, by, bz):
 
 
 @njit(cache=True)
-def mass_parameters(length_ratio, kp):
+def mass_parameters(length_ratio, rho, full_length, m2):
     """``(m_t, Gamma_1, Gamma_2, Gamma_3)`` at ``lambda = length_ratio``: Eq. (5) and Eq. (4).
 
-    ``m_t = rho lambda L_f`` [kg]; the Gammas are dimensionless.
+    ``m_t = rho lambda L_f`` [kg] for the density ``rho`` [kg/m], ``L_f`` [m] and the subsatellite
+    mass ``m2`` [kg]; the Gammas are dimensionless.
     """
-    mt = kp.rho * length_ratio * kp.full_length
-    m2 = kp.m2
+    mt = rho * length_ratio * full_length
     g1 = (m2 + 0.5 * mt) / (m2 + mt / 3.0)
     g2 = mt / (2.0 * (m2 + mt))
     g3 = (m2 + 0.5 * mt) / (m2 + mt)
@@ -155,7 +155,7 @@ def constraint_tension(state, kp):
     """
     lam = state[I_LAMBDA]
     lam_rate = state[I_LAMBDA_RATE]
-    mt, g1, g2, g3 = mass_parameters(lam, kp)
+    mt, g1, g2, g3 = mass_parameters(lam, kp.rho, kp.full_length, kp.m2)
     u = g3 * lam * length_bracket(state[I_THETA], state[I_THETA_RATE], state[I_PHI], state[I_PHI_RATE]) \
         - g2 * lam_rate * lam_rate / lam
     return u * (kp.m2 + mt) * kp.full_length * kp.omega * kp.omega
@@ -184,7 +184,7 @@ def rigid_rhs(state, out, current, tension, fixed_length, time_s, kp):
     phd = state[3]
     lam = state[4]
     lamd = state[5]
-    mt, g1, g2, g3 = mass_parameters(lam, kp)
+    mt, g1, g2, g3 = mass_parameters(lam, kp.rho, kp.full_length, kp.m2)
     length = lam * kp.full_length
     w2 = kp.omega * kp.omega
     bx, by, bz = field_at_time(time_s, kp)

@@ -11,11 +11,12 @@ import math
 from typing import NamedTuple
 
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
 from .continuum import equilibrium_tension
 from .explicit import advance_explicit
-from .sensors import M_DEFL_IN, M_DEFL_OUT, M_LENGTH, M_PHI, M_THETA, M_TIME, MEASURE_SIZE, measure
+from .state import FlexibleState, FlexibleWork
+from .sensors import M_DEFL_IN, M_DEFL_OUT, M_LENGTH, M_PHI, M_TENSION, M_THETA, M_TIME, MEASURE_SIZE, measure
 
 # Entries appended to the measurement vector by the environment.
 E_CURRENT = MEASURE_SIZE  # commanded current [A]
@@ -28,6 +29,9 @@ ENV_MEASURE_SIZE = MEASURE_SIZE + 4
 COST_NAMES = ("theta", "phi", "current", "length", "deflection")
 DEFLECTION_SCALE = 1000.0  # m: the deflection cost is in km^2
 OBS_BOUND = 1000.0  # observation entries are clipped to +-OBS_BOUND (finite Box bounds)
+
+# Why an episode ends (``episode_end``): nothing, the simulator stopped, persistent slack, deflection.
+END_NONE, END_SIMULATOR, END_SLACK, END_DEFLECTION = 0, 1, 2, 3
 
 # Physical control vector: current [A], tension [N] (negative: reel locked), v_y, v_z [m/s].
 CTRL_CURRENT, CTRL_TENSION, CTRL_VY, CTRL_VZ = 0, 1, 2, 3
@@ -51,6 +55,9 @@ class EnvKernelConfig(NamedTuple):
     full_length: float  # L_f [m]
     target_length: float  # [m]
     dtau: float  # control interval in w t [rad]
+    control_dt: float  # control interval [s]
+    max_slack_s: float  # [s], termination after this long with zero tension at the deployer
+    max_deflection: float  # [m], termination beyond this midpoint distance from the chord
 
 
 class EnvBuffers(NamedTuple):
@@ -176,3 +183,50 @@ def flexible_env_step(state, work, kp, cfg, buf, n_sub, dt, action):
     measure(state, kp, work.mass, buf.meas)
     observe(cfg, buf)
     return status, t
+
+
+@njit(cache=True)
+def episode_end(status, meas, slack_s, cfg):
+    """Whether the step just taken ends the episode: ``(END_* code, slack time [s], deflection [m])``.
+
+    ``status`` is the integrator's code of the step; ``slack_s`` the time the tension at the
+    deployer has been zero before it. The order of the checks is the order of the codes.
+    """
+    if status != 0:
+        return END_SIMULATOR, slack_s, 0.0
+    if meas[M_TENSION] <= 0.0:
+        slack_s += cfg.control_dt
+        if slack_s > cfg.max_slack_s:
+            return END_SLACK, slack_s, 0.0
+    else:
+        slack_s = 0.0
+    d = math.hypot(meas[M_DEFL_IN], meas[M_DEFL_OUT])
+    if d > cfg.max_deflection:
+        return END_DEFLECTION, slack_s, d
+    return END_NONE, slack_s, d
+
+
+@njit(cache=True, parallel=True)
+def batched_env_step(state, work, kp, cfg, buf, n_sub, dt, actions, active, codes, ends, slack, deflection):
+    """:func:`flexible_env_step` and :func:`episode_end` for every active copy of a batch, in parallel.
+
+    ``state``, ``work`` and ``buf`` hold the copies' arrays stacked on a leading axis (``buf``'s
+    ``obs_source`` and ``obs_scale`` are shared); copy ``i`` is advanced exactly as a single
+    environment would be. ``actions`` is ``(B, n_actions)``; ``active`` a boolean mask of the copies
+    to step. Written in place: ``codes`` (integrator status, -1 for a non-finite action),
+    ``ends`` (``END_*``), ``slack`` (slack time so far [s]) and ``deflection`` [m].
+    """
+    for i in prange(actions.shape[0]):
+        if not active[i]:
+            continue
+        s = FlexibleState(state.pos[i], state.vel[i], state.natural[i], state.n_deployed[i], state.aux[i])
+        w = FlexibleWork(work.acc[i], work.mass[i], work.tension[i], work.lorentz[i], work.backup_pos[i],
+                         work.backup_vel[i], work.backup_nat[i])
+        b = EnvBuffers(buf.ctrl[i], buf.meas[i], buf.obs[i], buf.terms[i], buf.obs_source, buf.obs_scale)
+        code, _ = flexible_env_step(s, w, kp, cfg, b, n_sub, dt, actions[i])
+        codes[i] = code
+        if code < 0:
+            ends[i] = END_NONE
+            continue
+        end, slack[i], deflection[i] = episode_end(code, b.meas, slack[i], cfg)
+        ends[i] = end
