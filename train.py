@@ -42,7 +42,10 @@ class TrainConfig:
     total_timesteps: int | None = field(default=None, metadata={
         "help": "environment steps to train (default: n_timesteps of the hyperparameter entry)"})
     n_envs: int | None = field(default=None, metadata={
-        "help": "parallel environments, SubprocVecEnv when > 1 (default: the hyperparameter entry's n_envs)"})
+        "help": "parallel environments (default: the hyperparameter entry's n_envs)"})
+    vec: str = field(default="auto", metadata={
+        "help": "vector env: batched (all copies in one compiled call, tether_env.make_sb3_vec), subproc "
+                "(SubprocVecEnv), dummy (DummyVecEnv) or auto (SubprocVecEnv when n_envs > 1)"})
     seed: int = field(default=0, metadata={"help": "seed of the model and of the training envs (env i: seed + i)"})
     out: str | None = field(default=None, metadata={"help": "run directory (default runs/<algo>-<date-time>)"})
     resume: str | None = field(default=None, metadata={
@@ -291,6 +294,7 @@ def resolve(cfg: TrainConfig) -> dict:
         if k in meta:
             hp_resolved[k] = meta[k]
     return {"algo": algo, "env_id": cfg.env_id, "env_kwargs": env_kwargs, "total_timesteps": total, "n_envs": n_envs,
+            "vec": cfg.vec,
             "seed": cfg.seed, "out": out, "resume": cfg.resume, "hyperparams_file": os.path.relpath(hp_path),
             "hyperparams": hp_resolved, "residual": residual,
             "residual_kwargs": ({"scale": scale, "channels": channels} if channels else {"scale": scale})
@@ -325,7 +329,7 @@ def main(argv=None):
     print(f"train.py: {r['algo']} on {r['env_id']} {json.dumps(r['env_kwargs'])}, residual={r['residual']}, "
           f"{r['total_timesteps']} steps, {r['n_envs']} envs, out={out}", file=sys.stderr)
     venv = make_vec_env(r["env_id"], r["n_envs"], r["env_kwargs"], r["residual_kwargs"], seed=cfg.seed,
-                        monitor_dir=os.path.join(out, "monitor"), failure_penalty=r["failure_penalty"])
+                        monitor_dir=os.path.join(out, "monitor"), failure_penalty=r["failure_penalty"], vec=r["vec"])
     gamma = float(r["hyperparams"].get("gamma", 0.99))
     norm = r["normalize"]
     if norm:

@@ -19,6 +19,27 @@ def make_reference(env, wave_absorbing: bool = True, **gain_overrides):
     return ReferencePolicy(env, wave_absorbing=wave_absorbing, **gain_overrides)
 
 
+def compose_action(reference, agent, channels, scale, low, high):
+    """``clip(reference + scale * clip(agent, -1, 1) on channels, low, high)`` (float64).
+
+    ``reference`` is ``(n,)`` or ``(B, n)``; ``agent`` has one entry per corrected channel.
+    """
+    a = np.clip(agent, -1.0, 1.0)
+    applied = np.array(reference, dtype=np.float64, copy=True)
+    applied[..., channels] += scale * a
+    return np.clip(applied, low, high)
+
+
+def _channels(names, channels):
+    """Indices of the corrected ``channels`` among the action ``names`` (all when ``None``)."""
+    if channels is None:
+        return np.arange(len(names))
+    bad = [c for c in channels if c not in names]
+    if bad or not channels:
+        raise ValueError(f"channels must be a non-empty subset of {names}, got {channels!r}")
+    return np.array([names.index(c) for c in channels])
+
+
 class ResidualWrapper(gym.Wrapper):
     """``action_env = clip(ref_action + scale * agent_action, -1, 1)`` around the reference policy.
 
@@ -48,13 +69,7 @@ class ResidualWrapper(gym.Wrapper):
         self._high = env.action_space.high.astype(np.float64)
         n = env.action_space.shape[0]
         names = tuple(env.unwrapped.config.action_names)
-        if channels is None:
-            self.channels = np.arange(n)
-        else:
-            bad = [c for c in channels if c not in names]
-            if bad or not channels:
-                raise ValueError(f"channels must be a non-empty subset of {names}, got {channels!r}")
-            self.channels = np.array([names.index(c) for c in channels])
+        self.channels = _channels(names, channels)
         self.channel_names = tuple(names[i] for i in self.channels)
         self.action_space = spaces.Box(-1.0, 1.0, (len(self.channels),), dtype=np.float32)
         if self.include_reference:
@@ -88,10 +103,8 @@ class ResidualWrapper(gym.Wrapper):
         return self._augment(obs), info
 
     def step(self, action):
-        a = np.clip(np.asarray(action, dtype=np.float64).reshape(self.action_space.shape), -1.0, 1.0)
-        applied = self._ref.copy()
-        applied[self.channels] += self.scale * a
-        applied = np.clip(applied, self._low, self._high)
+        a = np.asarray(action, dtype=np.float64).reshape(self.action_space.shape)
+        applied = compose_action(self._ref, a, self.channels, self.scale, self._low, self._high)
         obs, reward, terminated, truncated, info = self.env.step(applied.astype(np.float32))
         info["reference_action"] = self._ref
         info["applied_action"] = applied
@@ -99,3 +112,63 @@ class ResidualWrapper(gym.Wrapper):
         if not (terminated or truncated):
             self._ref = self._reference_action(obs)
         return self._augment(obs), reward, terminated, truncated, info
+
+
+def vec_residual(venv, scale: float = 0.3, wave_absorbing: bool = True, include_reference: bool = False,
+                 reference_kwargs: dict | None = None, channels=None):
+    """:class:`ResidualWrapper` for a whole Stable-Baselines3 ``VecEnv`` (e.g. ``tether_env.make_sb3_vec``).
+
+    The same composition (:func:`compose_action`) and reference, applied to every copy; with
+    SB3's same-step reset the reference of a finished copy is computed on its reset observation.
+    """
+    from stable_baselines3.common.vec_env import VecEnvWrapper
+
+    class VecResidual(VecEnvWrapper):
+        def __init__(self):
+            if not np.isfinite(scale) or scale <= 0:
+                raise ValueError(f"scale must be > 0, got {scale!r}")
+            self.scale = float(scale)
+            self.include_reference = bool(include_reference)
+            self.reference = make_reference(venv, wave_absorbing=wave_absorbing, **(reference_kwargs or {}))
+            names = tuple(venv.get_attr("config", [0])[0].action_names)
+            self.channels = _channels(names, channels)
+            self.channel_names = tuple(names[i] for i in self.channels)
+            self._low = venv.action_space.low.astype(np.float64)
+            self._high = venv.action_space.high.astype(np.float64)
+            ob = venv.observation_space
+            if self.include_reference:
+                n = len(names)
+                ob = spaces.Box(np.concatenate([ob.low, -np.ones(n, dtype=ob.dtype)]),
+                                np.concatenate([ob.high, np.ones(n, dtype=ob.dtype)]), dtype=ob.dtype)
+            super().__init__(venv, observation_space=ob,
+                             action_space=spaces.Box(-1.0, 1.0, (len(self.channels),), dtype=np.float32))
+            self._ref = None
+
+        def _reference(self, obs):
+            act, _ = self.reference.predict(obs, deterministic=True)
+            return np.clip(np.asarray(act, dtype=np.float64).reshape(obs.shape[0], -1), self._low, self._high)
+
+        def _augment(self, obs, ref):
+            return np.concatenate([obs, ref.astype(obs.dtype)], axis=-1) if self.include_reference else obs
+
+        def reset(self):
+            obs = self.venv.reset()
+            self._ref = self._reference(obs)
+            return self._augment(obs, self._ref)
+
+        def step_async(self, actions):
+            a = np.asarray(actions, dtype=np.float64).reshape(self.num_envs, -1)
+            self._applied = compose_action(self._ref, a, self.channels, self.scale, self._low, self._high)
+            self.venv.step_async(self._applied.astype(np.float32))
+
+        def step_wait(self):
+            obs, rewards, dones, infos = self.venv.step_wait()
+            for i, info in enumerate(infos):
+                info["reference_action"] = self._ref[i]
+                info["applied_action"] = self._applied[i]
+                if "terminal_observation" in info:
+                    info["terminal_observation"] = self._augment(info["terminal_observation"][None], self._ref[i:i + 1])[0]
+            self._ref = self._reference(obs)
+            return self._augment(obs, self._ref), rewards, dones, infos
+
+    return VecResidual()

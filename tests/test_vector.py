@@ -118,3 +118,31 @@ def test_sb3_vec_env_matches_dummy_vec_env_and_works_with_wrappers():
     scored = VecMonitor(tether_env.make_sb3_vec(2, **SHORT))
     mean, _ = evaluate_policy(ReferencePolicy(scored), scored, n_eval_episodes=2, warn=False)
     assert np.isfinite(mean) and mean < 0.0
+
+
+def test_batched_training_stack_matches_the_per_env_one():
+    """agents.envs.make_vec_env(vec='batched'): residual and failure penalty on the batch equal the
+    per-environment wrappers in a DummyVecEnv, step for step."""
+    from agents.envs import make_vec_env
+
+    kw = dict(SHORT, actuators=["current", "offset"], max_deflection=50.0)
+    residual = {"scale": 0.2, "channels": ["attach_vy", "attach_vz"]}
+    batched = make_vec_env("TetherLibration-v0", 3, kw, residual, seed=5, vec="batched", failure_penalty=7.0)
+    dummy = make_vec_env("TetherLibration-v0", 3, kw, residual, seed=5, vec="dummy", failure_penalty=7.0)
+    assert batched.action_space.shape == dummy.action_space.shape == (2,)
+    assert np.array_equal(batched.reset(), dummy.reset())
+    rng = np.random.default_rng(2)
+    penalised = 0
+    for _ in range(20):
+        a = rng.uniform(-1.0, 1.0, (3, 2)).astype(np.float32)
+        ob, rb, db, ib = batched.step(a)
+        od, rd, dd, idd = dummy.step(a)
+        assert np.array_equal(ob, od) and np.array_equal(rb, rd) and np.array_equal(db, dd)
+        for x, y, done in zip(ib, idd, db):
+            assert np.array_equal(x["applied_action"], y["applied_action"])
+            penalised += bool(done and not x["TimeLimit.truncated"])
+    assert penalised > 0  # the failure penalty was exercised
+    with pytest.raises(ValueError, match="vec must be one of"):
+        make_vec_env("TetherLibration-v0", 2, kw, vec="ray")
+    with pytest.raises(ValueError, match="n_envs"):
+        make_vec_env("TetherLibration-v0", 0, kw, vec="batched")

@@ -133,7 +133,8 @@ class Codec:
         self.tether = tether
         self.attachment_speed = float(attachment_speed)
         self.tension_max = float(tension_max)
-        self._factors = [tuple(self.scale_values[f] for f in e.scale) for e in OBSERVATION]
+        self._factors = [tuple(float(self.scale_values[f]) for f in e.scale) for e in OBSERVATION]
+        self._names = OBS_NAMES
         self.index = {name: i for i, name in enumerate(self.action_names)}
 
     # -- observation ----------------------------------------------------------------------
@@ -154,13 +155,11 @@ class Codec:
 
     def decode(self, obs) -> dict:
         """SI values of one observation vector, keyed by entry name (each factor multiplied in turn)."""
-        o = np.asarray(obs, dtype=float)
         out = {}
-        for k, e in enumerate(OBSERVATION):
-            value = o[k]
+        for k, value in enumerate(np.asarray(obs, dtype=float).tolist()):  # Python floats: fast, same IEEE products
             for f in self._factors[k]:
                 value = value * f
-            out[e.name] = value
+            out[self._names[k]] = value
         return out
 
     # -- action ---------------------------------------------------------------------------
