@@ -19,11 +19,12 @@ from __future__ import annotations
 from typing import Any
 
 import gymnasium as gym
+import numba
 import numpy as np
 from gymnasium.vector import AutoresetMode
 from gymnasium.vector.utils import batch_space
 
-from .core.envstep import END_NONE, EnvBuffers, batched_env_step
+from .core.envstep import END_NONE, EnvBuffers, batched_env_step, batched_env_step_serial
 from .core.sensors import (
     M_ANGLE_IN, M_ANGLE_OUT, M_DEFL_IN, M_DEFL_OUT, M_ENERGY, M_LENGTH, M_LENGTH_RATE, M_OFFSET_Y, M_OFFSET_Z,
     M_PHI, M_PHI_RATE, M_TENSION, M_THETA, M_THETA_RATE, M_TIME,
@@ -102,9 +103,10 @@ class _Batch:
         bad = active & ~np.isfinite(a).all(axis=1)
         if bad.any():
             raise ValueError(f"actions must be finite, got non-finite values for copies {np.flatnonzero(bad).tolist()}")
-        batched_env_step(self.state, self.work, self.envs[0].sim.kp, self._kernel_cfg, self.buf, cfg.n_substeps,
-                         cfg.time_step, np.ascontiguousarray(a), active, self.codes, self.ends, self.slack,
-                         self.deflection)
+        # one copy or one thread: skip the parallel dispatch, which only adds latency then
+        kernel = batched_env_step if self.num_envs > 1 and numba.get_num_threads() > 1 else batched_env_step_serial
+        kernel(self.state, self.work, self.envs[0].sim.kp, self._kernel_cfg, self.buf, cfg.n_substeps, cfg.time_step,
+               np.ascontiguousarray(a), active, self.codes, self.ends, self.slack, self.deflection)
         self.steps[active] += 1
         for i in np.flatnonzero(active & (self.codes != 0)):  # failures are rare: the simulator's status
             sim = self.envs[i].sim
@@ -240,7 +242,8 @@ class TetherLibrationVectorEnv(gym.vector.VectorEnv):
         return obs, rewards, terminated, truncated, infos
 
     def close_extras(self, **kwargs):
-        for env in self._batch.envs:
+        batch = getattr(self, "_batch", None)  # absent when the constructor raised
+        for env in batch.envs if batch is not None else ():
             env.close()
 
 

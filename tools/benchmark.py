@@ -339,6 +339,69 @@ def section_env(results, quick):
                                          "overhead_share", "overhead_share_vs_physics", "steps_per_s_gym_make") if k in r}
 
 
+def benchmark_vector(sizes=(1, 8, 64, 256), subproc_sizes=(2, 8), n_steps: int = 20000, control_dt: float = 1.0,
+                     seed: int = 0) -> dict:
+    """Environment steps per second: single env, the batched env at each size (all threads and one),
+    and ``SubprocVecEnv`` of single envs, with random actions (about ``n_steps`` env steps each)."""
+    import numba
+    from stable_baselines3.common.vec_env import SubprocVecEnv
+
+    import tether_env
+    from tether_env.env import TetherLibrationEnv
+
+    rng = np.random.default_rng(seed)
+    kw = {"control_dt": control_dt}
+
+    def rate(step, n_copies, actions):
+        step(actions[0])  # warm (cache load, parallel pool start)
+        t0 = time.perf_counter()
+        for a in actions[1:]:
+            step(a)
+        return n_copies * (len(actions) - 1) / (time.perf_counter() - t0)
+
+    out = {"control_dt": control_dt, "threads": numba.get_num_threads()}
+    env = TetherLibrationEnv(**kw)
+    env.reset(seed=seed)
+
+    def single(a):
+        _, _, te, tr, _ = env.step(a)
+        if te or tr:
+            env.reset()
+
+    out["single"] = rate(single, 1, rng.uniform(-1, 1, (n_steps, 4)).astype(np.float32))
+    rows = []
+    for n in sizes:
+        venv = tether_env.make_sb3_vec(n, **kw)
+        venv.reset()
+        actions = rng.uniform(-1, 1, (max(3, n_steps // n), n, 4)).astype(np.float32)
+        row = {"n_envs": n, "batched": rate(lambda a: venv.step(a), n, actions)}
+        threads = numba.get_num_threads()
+        numba.set_num_threads(1)
+        row["batched_1_thread"] = rate(lambda a: venv.step(a), n, actions)
+        numba.set_num_threads(threads)
+        venv.close()
+        rows.append(row)
+    for n in subproc_sizes:
+        venv = SubprocVecEnv([lambda: TetherLibrationEnv(**kw) for _ in range(n)])
+        venv.reset()
+        actions = rng.uniform(-1, 1, (max(3, n_steps // n // 4), n, 4)).astype(np.float32)
+        r = rate(lambda a: venv.step(a), n, actions)
+        venv.close()
+        row = next((x for x in rows if x["n_envs"] == n), None)
+        if row is None:
+            row = {"n_envs": n}
+            rows.append(row)
+        row["subproc"] = r
+    out["rows"] = sorted(rows, key=lambda x: x["n_envs"])
+    return out
+
+
+def section_vector(results, quick):
+    """Batched environment against the single one and SubprocVecEnv."""
+    results["vector"] = benchmark_vector(sizes=(1, 8, 64) if quick else (1, 8, 64, 256),
+                                         n_steps=4000 if quick else 20000)
+
+
 SECTIONS = [
     ("machine", section_machine),
     ("warmup", section_warmup),
@@ -348,6 +411,7 @@ SECTIONS = [
     ("rigid", section_rigid),
     ("fresh_process", section_fresh_process),
     ("env", section_env),
+    ("vector", section_vector),
 ]
 
 
@@ -436,8 +500,21 @@ def format_report(r: dict) -> str:
                      f"of which integration {e['physics_us_per_step']:.1f} us")
         lines.append(f"  wall time outside the compiled step call {100 * e['overhead_share']:.0f} %, outside the integrator "
                      f"{100 * e['overhead_share_vs_physics']:.0f} % (target <= 30 %)")
+    if "vector" in r:
+        v = r["vector"]
+        lines.append("")
+        lines.append(f"Batched environment (tether_env.make_sb3_vec, control_dt = {v['control_dt']:g} s, random actions; "
+                     f"single environment {v['single']:.0f} steps/s)")
+        lines.append(f"  {'N':>5} {'batched':>10} {'x single':>9} {'1 thread':>10} {'x single':>9} {'Subproc':>10} {'x single':>9}")
+        for row in v["rows"]:
+            def cell(key):
+                if key not in row:
+                    return f"{'-':>10} {'':>9}"
+                return f"{row[key]:>10.0f} {row[key] / v['single']:>8.2f}x"
+            lines.append(f"  {row['n_envs']:>5} {cell('batched')} {cell('batched_1_thread')} {cell('subproc')}")
+        lines.append(f"  (steps/s summed over the copies; {v['threads']} numba threads unless '1 thread')")
     # sections registered later and not known to this report: print raw
-    known = {"quick", "machine", "warmup", "flexible45", "scaling", "naive", "rigid", "fresh_process", "env"}
+    known = {"quick", "machine", "warmup", "flexible45", "scaling", "naive", "rigid", "fresh_process", "env", "vector"}
     for key, val in r.items():
         if key not in known:
             lines.append("")

@@ -206,6 +206,22 @@ def episode_end(status, meas, slack_s, cfg):
     return END_NONE, slack_s, d
 
 
+@njit(cache=True)
+def _step_copy(i, state, work, kp, cfg, buf, n_sub, dt, actions, codes, ends, slack, deflection):
+    """Copy ``i`` of a batch: :func:`flexible_env_step` then :func:`episode_end` (see :func:`batched_env_step`)."""
+    s = FlexibleState(state.pos[i], state.vel[i], state.natural[i], state.n_deployed[i], state.aux[i])
+    w = FlexibleWork(work.acc[i], work.mass[i], work.tension[i], work.lorentz[i], work.backup_pos[i],
+                     work.backup_vel[i], work.backup_nat[i])
+    b = EnvBuffers(buf.ctrl[i], buf.meas[i], buf.obs[i], buf.terms[i], buf.obs_source, buf.obs_scale)
+    code, _ = flexible_env_step(s, w, kp, cfg, b, n_sub, dt, actions[i])
+    codes[i] = code
+    if code < 0:
+        ends[i] = END_NONE
+        return
+    end, slack[i], deflection[i] = episode_end(code, b.meas, slack[i], cfg)
+    ends[i] = end
+
+
 @njit(cache=True, parallel=True)
 def batched_env_step(state, work, kp, cfg, buf, n_sub, dt, actions, active, codes, ends, slack, deflection):
     """:func:`flexible_env_step` and :func:`episode_end` for every active copy of a batch, in parallel.
@@ -217,16 +233,13 @@ def batched_env_step(state, work, kp, cfg, buf, n_sub, dt, actions, active, code
     ``ends`` (``END_*``), ``slack`` (slack time so far [s]) and ``deflection`` [m].
     """
     for i in prange(actions.shape[0]):
-        if not active[i]:
-            continue
-        s = FlexibleState(state.pos[i], state.vel[i], state.natural[i], state.n_deployed[i], state.aux[i])
-        w = FlexibleWork(work.acc[i], work.mass[i], work.tension[i], work.lorentz[i], work.backup_pos[i],
-                         work.backup_vel[i], work.backup_nat[i])
-        b = EnvBuffers(buf.ctrl[i], buf.meas[i], buf.obs[i], buf.terms[i], buf.obs_source, buf.obs_scale)
-        code, _ = flexible_env_step(s, w, kp, cfg, b, n_sub, dt, actions[i])
-        codes[i] = code
-        if code < 0:
-            ends[i] = END_NONE
-            continue
-        end, slack[i], deflection[i] = episode_end(code, b.meas, slack[i], cfg)
-        ends[i] = end
+        if active[i]:
+            _step_copy(i, state, work, kp, cfg, buf, n_sub, dt, actions, codes, ends, slack, deflection)
+
+
+@njit(cache=True)
+def batched_env_step_serial(state, work, kp, cfg, buf, n_sub, dt, actions, active, codes, ends, slack, deflection):
+    """:func:`batched_env_step` on one thread (no parallel dispatch: for one copy or one thread)."""
+    for i in range(actions.shape[0]):
+        if active[i]:
+            _step_copy(i, state, work, kp, cfg, buf, n_sub, dt, actions, codes, ends, slack, deflection)
