@@ -1,0 +1,240 @@
+"""Optimal-control bound (baselines/optimal.py): model, bound <= reference, replay, budget, inputs.
+
+Short horizons (2 rad, 120 s segments) keep the file fast; the full 20 rad study is
+``python -m baselines.optimal`` (and the ``slow`` test at the end).
+"""
+from __future__ import annotations
+
+import math
+
+import casadi as ca
+import numpy as np
+import pytest
+
+from baselines.optimal import (
+    REPLAY_RTOL, ShootingProblem, case2_initial_states, field_expr, reference_run, replay_rigid, retrieval_bound,
+    rigid_rhs_expr, segment_average, segment_function, segment_times, stationkeeping_bound,
+)
+from tether_env.core.field import field_at_time
+from tether_env.params import InitialConditions, TetherParams, kernel_params
+from tether_env.rigid import RigidSimulator, rigid_rhs
+from tether_env.tasks import task
+
+TETHER = TetherParams()
+W = TETHER.orbit_rate
+DURATION = 2.0  # rad
+SEGMENT = 120.0  # s
+HORIZON_S = round(DURATION / W)
+
+
+# --- the CasADi model against the project's numba model ---------------------------------------------
+@pytest.mark.parametrize("dipole", ["nontilted", "tilted"])
+@pytest.mark.parametrize("locked", [True, False])
+def test_casadi_rhs_matches_numba_rhs(dipole, locked):
+    """Eqs. 1-3 written again in CasADi agree with tether_env.rigid.rigid_rhs at random states."""
+    tether = TETHER.replace(dipole=dipole, initial_latitude_argument_deg=30.0, node_deg=20.0)
+    kp = kernel_params(tether)
+    x = ca.SX.sym("x", 6)
+    cur, ten, tau = ca.SX.sym("I"), ca.SX.sym("T"), ca.SX.sym("tau")
+    f = ca.Function("f", [x, cur, ten, tau], [rigid_rhs_expr(ca, x, cur, ten, tau, tether, locked)])
+    b = ca.Function("b", [tau], [ca.vertcat(*field_expr(ca, tau, tether))])
+    rng = np.random.default_rng(3)
+    for _ in range(20):
+        s = np.array([rng.uniform(-1, 1), rng.uniform(-0.5, 0.5), rng.uniform(-1, 1), rng.uniform(-0.5, 0.5),
+                      rng.uniform(0.05, 1.0), 0.0 if locked else rng.uniform(-0.5, 0.5)])
+        i, t, ts = rng.uniform(-1.75, 1.75), rng.uniform(0.0, 200.0), rng.uniform(0.0, 20000.0)
+        out = np.empty(6)
+        rigid_rhs(s, out, i, t, locked, ts, kp)
+        np.testing.assert_allclose(np.asarray(f(s, i, t, ts * W)).ravel(), out, rtol=1e-12, atol=1e-12)
+        np.testing.assert_allclose(np.asarray(b(ts * W)).ravel(), field_at_time(ts, kp), rtol=1e-12, atol=1e-20)
+
+
+def test_segment_matches_rigid_simulator():
+    """One 120 s segment of CasADi's RK4 lands where RigidSimulator.advance lands, tension driven."""
+    ic = InitialConditions.from_degrees(5.0, 0.1, 10.0, -0.05, 0.8, -0.1)
+    fseg = segment_function(TETHER, locked=False, substeps=15)
+    x1, _, _ = fseg(np.array([ic.theta, ic.theta_rate, ic.phi, ic.phi_rate, ic.length_ratio, ic.length_ratio_rate]),
+                    [0.7, 25.0], 300.0 * W, 120.0 * W)
+    sim = RigidSimulator(TETHER, initial=ic)
+    sim.set_state(sim.state, time_s=300.0)
+    sim.advance(120.0, 0.7, 25.0)
+    np.testing.assert_allclose(np.asarray(x1).ravel(), sim.state, rtol=1e-7, atol=1e-9)  # RK4 at 8 s vs 0.85 s
+
+
+def test_segment_helpers():
+    t = segment_times(1000.0, 300.0)
+    np.testing.assert_allclose(t, [0.0, 300.0, 600.0, 900.0, 1000.0])
+    np.testing.assert_allclose(segment_times(900.0, 300.0), [0.0, 300.0, 600.0, 900.0])
+    vals = np.array([1.0, 2.0, 3.0, 4.0])  # zero-order hold, 1 s each
+    np.testing.assert_allclose(segment_average(vals, 1.0, [0.0, 1.5, 4.0]), [(1.0 + 0.5 * 2.0) / 1.5, (1.0 + 3 + 4) / 2.5])
+
+
+# --- the bound ------------------------------------------------------------------------------------
+STATES = {k: v for k, v in case2_initial_states().items() if k in ("nominal", "phi8", "theta2")}
+
+
+@pytest.fixture(scope="module")
+def references():
+    return {k: reference_run("stationkeeping", ic, TETHER, HORIZON_S) for k, ic in STATES.items()}
+
+
+@pytest.fixture(scope="module")
+def bounds(references):
+    return {k: stationkeeping_bound(ic, TETHER, duration_rad=DURATION, segment_s=SEGMENT, reference=references[k])
+            for k, ic in STATES.items()}
+
+
+@pytest.mark.parametrize("name", list(STATES))
+def test_bound_below_reference(name, bounds, references):
+    """The bound beats the reference at 1 s and its own piecewise-constant version, within its J_I."""
+    r = bounds[name]
+    ref = references[name]["costs"]
+    assert r.status.startswith("Solve_Succeeded"), r.status
+    assert r.current_budget == pytest.approx(ref["J_I"], rel=1e-15)
+    assert r.J_I <= r.current_budget * (1.0 + 1e-12)
+    assert r.J_phi_theta <= r.warm_start_costs["J_phi_theta"]
+    assert r.J_phi_theta < ref["J_phi_theta"]
+    assert np.all(np.abs(r.controls) <= TETHER.current_limit)
+
+
+@pytest.mark.parametrize("name", list(STATES))
+def test_replay_agrees(name, bounds):
+    """The optimal controls replayed on RigidSimulator give CasADi's costs back."""
+    r = bounds[name]
+    assert r.replay_error < REPLAY_RTOL
+    assert r.replay_costs["J_phi_theta"] == pytest.approx(r.J_phi_theta, rel=1e-5)
+    assert r.replay_costs["J_I_exact"] == pytest.approx(r.J_I, rel=1e-12)
+
+
+def test_replay_of_constant_current_matches_simulator_run():
+    """replay_rigid with one control history equals RigidSimulator.run under the same hold."""
+    ic = STATES["nominal"]
+    times = segment_times(600.0, 120.0)
+    rep = replay_rigid(np.full(len(times) - 1, 0.5), times, ic, TETHER)
+    sim = RigidSimulator(TETHER, initial=ic)
+    from tether_env.simulation import Controls
+
+    hist = sim.run(600.0, controls=Controls(current=0.5), control_dt=1.0)
+    np.testing.assert_allclose(rep["history"]["phi"][-1], hist["phi"][-1], rtol=1e-12)
+    np.testing.assert_allclose(rep["costs"]["J_I_exact"], 0.5 * 0.25 * 600.0 * W, rtol=1e-12)
+
+
+def test_budget_is_respected_and_binds(references):
+    """A smaller budget is met exactly and costs more libration; zero budget is the free motion."""
+    ic = STATES["nominal"]
+    ref = references["nominal"]
+    full = stationkeeping_bound(ic, TETHER, duration_rad=DURATION, segment_s=SEGMENT, reference=ref, replay=False)
+    half = stationkeeping_bound(ic, TETHER, duration_rad=DURATION, segment_s=SEGMENT, reference=ref, replay=False,
+                                current_budget=0.5 * ref["costs"]["J_I"])
+    assert half.J_I <= 0.5 * ref["costs"]["J_I"] * (1.0 + 1e-12)
+    assert half.J_phi_theta > full.J_phi_theta
+    zero = stationkeeping_bound(ic, TETHER, duration_rad=DURATION, segment_s=SEGMENT, current_budget=0.0,
+                                warm_start="zero", replay=False)
+    assert zero.J_I == pytest.approx(0.0, abs=1e-12)
+    free = replay_rigid(np.zeros(len(zero.times) - 1), zero.times, ic, TETHER)["costs"]
+    assert zero.J_phi_theta == pytest.approx(free["J_phi_theta"], rel=1e-5)
+
+
+def test_starts_agree(references):
+    """Zero current and the noisy reference reach the optimum the reference's history reaches."""
+    ic = STATES["nominal"]
+    ref = references["nominal"]
+    kw = dict(duration_rad=DURATION, segment_s=SEGMENT, reference=ref, replay=False)
+    vals = [stationkeeping_bound(ic, TETHER, warm_start=w, **kw).J_phi_theta for w in ("reference", "zero",
+                                                                                        "reference+noise")]
+    assert max(vals) - min(vals) <= 1e-6 * min(vals)
+
+
+@pytest.mark.parametrize("kwargs, words", [
+    (dict(duration_rad=-1.0), ["duration_rad", "(0, 100]"]),
+    (dict(duration_rad=float("nan")), ["duration_rad", "(0, 100]"]),
+    (dict(segment_s=0.5), ["segment_s", "[1,"]),
+    (dict(segment_s=1e6), ["segment_s", "[1,"]),
+    (dict(current_budget=-1.0), ["current_budget", "[0, +inf)"]),
+    (dict(warm_start="best"), ["warm_start", "'reference', 'zero', 'reference+noise'"]),
+    (dict(warm_start=np.zeros(3)), ["warm_start", "15"]),
+    (dict(substeps=0), ["substeps", "[1, 1000]"]),
+    (dict(noise_a=-0.1), ["noise_a", "[0, 10]"]),
+    (dict(initial=(0, 0, 0.17, 0, 1, 0)), ["initial", "InitialConditions"]),
+])
+def test_bad_input_names_parameter_and_range(kwargs, words):
+    args = dict(initial=STATES["nominal"], tether=TETHER, duration_rad=DURATION, segment_s=SEGMENT,
+                current_budget=1.0)
+    args.update(kwargs)
+    with pytest.raises(ValueError) as err:
+        stationkeeping_bound(**args)
+    for w in words:
+        assert w in str(err.value), str(err.value)
+
+
+def test_shooting_problem_rollout_consistent():
+    """The node-state rollout and the mapped defects agree: zero defects on a rollout."""
+    times = segment_times(600.0, 120.0)
+    p = ShootingProblem(TETHER, STATES["nominal"], times, locked=True)
+    u = np.array([[0.3, -0.5, 1.0, 0.0, -1.75]])
+    xs, jth, jph = p.rollout(u)
+    d = ca.Function("d", [p.X, p.U], [p.defects, p.J_theta, p.J_phi])
+    defects, a, b = d(xs, u)
+    assert float(ca.mmax(ca.fabs(defects))) < 1e-13
+    assert float(a) == pytest.approx(jth, rel=1e-12) and float(b) == pytest.approx(jph, rel=1e-12)
+    assert p.current_cost(u) == pytest.approx(0.5 * np.sum(u[0] ** 2) * 120.0 * W, rel=1e-12)
+
+
+# --- retrieval -------------------------------------------------------------------------------------
+@pytest.fixture(scope="module")
+def retrieval_reference():
+    return reference_run("retrieval", task("retrieval").initial, TETHER, HORIZON_S)
+
+
+def test_retrieval_deepest_within_limits(retrieval_reference):
+    """Over 2 rad the bound retrieves far deeper than the law, with every limit held and replayed."""
+    r = retrieval_bound(duration_rad=DURATION, segment_s=SEGMENT, objective="final_length",
+                        reference=retrieval_reference)
+    assert r.status == "Solve_Succeeded", r.status
+    assert r.extra["final_length_m"] < 0.5 * r.reference["final_length_m"]
+    lim = math.radians(60.0)
+    assert np.all(np.abs(r.states[[0, 2]]) <= lim * (1 + 1e-6))
+    assert np.all(np.abs(r.states[5]) * TETHER.full_length * W <= TETHER.reel_speed_limit * (1 + 1e-6))
+    assert np.all((r.controls[1] >= 0.0) & (r.controls[1] <= TETHER.tension_limit))
+    assert np.all(np.abs(r.controls[0]) <= TETHER.current_limit)
+    assert r.replay_error < REPLAY_RTOL
+    assert r.extra["replay_final_length_m"] == pytest.approx(r.extra["final_length_m"], abs=0.1)
+    assert r.extra["replay_max_theta_deg"] < 60.01 and r.extra["replay_max_phi_deg"] < 60.01
+
+
+def test_retrieval_minimum_time_respects_reel_speed(retrieval_reference):
+    """Half the length in the least time: reached, and no faster than the reel-speed limit allows."""
+    r = retrieval_bound(duration_rad=DURATION, segment_s=SEGMENT, objective="time", target_length_ratio=0.5,
+                        reference=retrieval_reference)
+    assert "stage 2: Solve_Succeeded" in r.status, r.status
+    assert r.extra["reached_target"]
+    t = r.extra["time_to_target_s"]
+    assert t == pytest.approx(r.times[-1], rel=1e-12)
+    assert 0.5 * TETHER.full_length / TETHER.reel_speed_limit <= t < HORIZON_S
+    assert r.reference["time_to_target_s"] is None  # the law is still above 10 km after 2 rad
+    assert r.extra["replay_final_length_m"] == pytest.approx(0.5 * TETHER.full_length, abs=0.1)
+
+
+@pytest.mark.parametrize("kwargs, words", [
+    (dict(objective="fast"), ["objective", "'time', 'final_length'"]),
+    (dict(angle_limit_deg=0.0), ["angle_limit_deg", "(0, 90]"]),
+    (dict(target_length_ratio=1.5), ["target_length_ratio", "(0, 1)"]),
+    (dict(reel_speed_limit=-1.0), ["reel_speed_limit", "(0, +inf)"]),
+    (dict(current_budget=-2.0), ["current_budget", "[0, +inf)"]),
+])
+def test_retrieval_bad_input(kwargs, words):
+    with pytest.raises(ValueError) as err:
+        retrieval_bound(duration_rad=DURATION, segment_s=SEGMENT, **kwargs)
+    for w in words:
+        assert w in str(err.value), str(err.value)
+
+
+@pytest.mark.slow
+def test_full_case2_bound_below_reference():
+    """Case 2 nominal over 20 rad with 60 s segments (about 30 s): bound < reference, replay agrees."""
+    ic = STATES["nominal"]
+    r = stationkeeping_bound(ic, TETHER)
+    assert r.J_phi_theta < r.reference["J_phi_theta"]
+    assert r.J_I <= r.current_budget * (1.0 + 1e-12)
+    assert r.replay_error < REPLAY_RTOL
+    assert math.isfinite(r.solve_s)
