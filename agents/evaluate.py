@@ -27,6 +27,7 @@ import math
 import os
 import sys
 import warnings
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -200,6 +201,51 @@ def evaluate_agent(agent, seeds, env_kwargs: dict | None = None, keep_history=Fa
         venv.close()
 
 
+@dataclass(frozen=True)
+class EpisodeJob:
+    """One seeded episode of one policy: the unit of work a backend runs (picklable).
+
+    ``kind`` is ``"agent"`` (``payload``: run directory or model zip), ``"reference"``
+    (``payload``: wave absorption on or off) or ``"zero"``.
+    """
+
+    name: str
+    kind: str
+    payload: Any
+    env_id: str
+    env_kwargs: dict
+    seed: int
+    keep_history: bool = False
+
+
+_LOADED: dict[str, Any] = {}  # agents already loaded in this worker process, by path
+
+
+def run_job(job: EpisodeJob) -> dict:
+    """The metrics of one :class:`EpisodeJob` (in whatever process runs it)."""
+    import warnings as _w
+
+    import tether_env  # noqa: F401  (registers the id in a fresh worker)
+
+    with _w.catch_warnings():
+        _w.simplefilter("ignore")
+        if job.kind == "agent":
+            from .io import load_agent
+
+            agent = _LOADED.get(job.payload)
+            if agent is None:
+                agent = _LOADED[job.payload] = load_agent(job.payload)
+            eps = evaluate_agent(agent, [job.seed], job.env_kwargs, keep_history=job.keep_history)
+        elif job.kind == "reference":
+            eps = evaluate_reference(job.env_id, job.env_kwargs, [job.seed], bool(job.payload),
+                                     keep_history=job.keep_history)
+        elif job.kind == "zero":
+            eps = evaluate_zero(job.env_id, job.env_kwargs, [job.seed], keep_history=job.keep_history)
+        else:
+            raise ValueError(f"job kind must be 'agent', 'reference' or 'zero', got {job.kind!r}")
+    return eps[0]
+
+
 # -------------------------------------------------------------------------------------------------
 # outputs
 # -------------------------------------------------------------------------------------------------
@@ -300,7 +346,14 @@ def main(argv=None) -> dict:
     p.add_argument("--markdown", default=None, help="write the Markdown table to this file")
     p.add_argument("--plot", default=None, help="PNG of one episode's time histories (default: next to --json)")
     p.add_argument("--no-reference", action="store_true", help="skip the reference policies")
+    p.add_argument("--backend", default="local", choices=("local", "ray"),
+                   help="run the episodes as local processes or as Ray tasks (pip install -e '.[ray]')")
+    p.add_argument("--address", default=None,
+                   help="Ray cluster to use (e.g. ray://head:10001 or auto); default: a local Ray instance")
+    p.add_argument("--workers", type=int, default=None, help="local worker processes (default: every core)")
     args = p.parse_args(argv)
+    if args.address is not None and args.backend != "ray":
+        p.error("--address needs --backend ray")
 
     import tether_env  # noqa: F401
 
@@ -334,31 +387,35 @@ def main(argv=None) -> dict:
         if kw != env_kwargs:
             print(f"warning: agent {a.name} uses env kwargs {kw}, the reference runs on {env_kwargs}", file=sys.stderr)
     seeds = [args.seed0 + k for k in range(args.episodes)]
+    policies = []  # (name, kind, payload, env kwargs)
+    for a, path in zip(agents, paths):
+        policies.append((a.name, "agent", path, {**a.env_kwargs, **over}))
+    if not args.no_reference:
+        policies.append(("reference", "reference", True, env_kwargs))
+        policies.append(("reference_no_wave_absorption", "reference", False, env_kwargs))
+        if float(env_kwargs.get("control_dt", DEFAULT_CONTROL_DT)) != DEFAULT_CONTROL_DT:
+            # the reference at its own design step too: a coarse step hurts its wave absorption
+            policies.append(("reference_control_dt_1s", "reference", True,
+                             {**env_kwargs, "control_dt": DEFAULT_CONTROL_DT}))
+    policies.append(("zero", "zero", None, env_kwargs))
+    jobs = [EpisodeJob(name, kind, payload, env_id, kw, seed, keep_history=(k == 0))
+            for name, kind, payload, kw in policies for k, seed in enumerate(seeds)]
+    from tether_env.parallel import run_cases
+
+    try:
+        episodes = run_cases(run_job, jobs, backend=args.backend, workers=args.workers, address=args.address,
+                             desc="episodes")
+    except (ConnectionError, ImportError) as e:
+        p.error(str(e))
     results: dict[str, dict] = {}
     histories: dict[str, dict] = {}
-
-    def add(name, eps):
+    for name, _, _, kw in policies:
+        eps = [e for j, e in zip(jobs, episodes) if j.name == name]
         results[name] = summarize(eps)
-        results[name]["env_kwargs"] = env_kwargs
+        results[name]["env_kwargs"] = kw
         histories[name] = eps[0]["history"]
         print(f"  {name}: J_theta+J_phi {results[name]['J_phi_theta']:.5g}, J_I {results[name]['J_I']:.5g}, "
               f"failures {results[name]['failures']}", file=sys.stderr)
-
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        for a in agents:
-            add(a.name, evaluate_agent(a, seeds, over, keep_history=True))
-            results[a.name]["env_kwargs"] = {**a.env_kwargs, **over}
-        if not args.no_reference:
-            add("reference", evaluate_reference(env_id, env_kwargs, seeds, True, keep_history=True))
-            add("reference_no_wave_absorption",
-                evaluate_reference(env_id, env_kwargs, seeds, False, keep_history=True))
-            if float(env_kwargs.get("control_dt", DEFAULT_CONTROL_DT)) != DEFAULT_CONTROL_DT:
-                # the reference at its own design step too: a coarse step hurts its wave absorption
-                fine = {**env_kwargs, "control_dt": DEFAULT_CONTROL_DT}
-                add("reference_control_dt_1s", evaluate_reference(env_id, fine, seeds, True, keep_history=True))
-                results["reference_control_dt_1s"]["env_kwargs"] = fine
-        add("zero", evaluate_zero(env_id, env_kwargs, seeds, keep_history=True))
 
     table = markdown_table(results)
     header = (f"Benchmark on `{env_id}` with env kwargs `{json.dumps(env_kwargs)}`, {args.episodes} held-out "

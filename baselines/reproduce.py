@@ -30,7 +30,6 @@ import json
 import math
 import os
 import time
-from concurrent.futures import ProcessPoolExecutor, as_completed
 
 import numpy as np
 
@@ -219,27 +218,27 @@ def run_spec(spec: dict) -> dict:
 # ------------------------------------------------------------------------------------------------
 # the command
 # ------------------------------------------------------------------------------------------------
-def run_all(cases, out_dir: str, workers: int | None = None, quick: bool = False, progress: bool = True) -> dict:
-    from tqdm.auto import tqdm
+def run_all(cases, out_dir: str, workers: int | None = None, quick: bool = False, progress: bool = True,
+            backend: str = "local", address: str | None = None) -> dict:
+    """Run the cases' specs on ``backend`` (``tether_env.parallel.run_cases``), write figures and summaries."""
+    from tether_env.parallel import check_backend, run_cases
 
+    check_backend(backend, address)
     os.makedirs(out_dir, exist_ok=True)
     specs = [s for c in cases for s in specs_for(c, quick)]
     t0 = time.perf_counter()
-    results = {}
-    workers = workers or os.cpu_count() or 1
-    # longest first, so that the two cores finish together
+    # longest first, so that the cores finish together
     order = sorted(specs, key=lambda s: 0 if s["model"] == "rigid" else -s.get("duration", s.get("duration_s", 0) / 850))
-    with ProcessPoolExecutor(max_workers=workers) as pool:
-        futs = {pool.submit(run_spec, s): s["name"] for s in order}
-        for f in tqdm(as_completed(futs), total=len(futs), desc="reproduction runs", disable=not progress):
-            r = f.result()
-            results[r["spec"]["name"]] = r
+    runs = run_cases(run_spec, order, backend=backend, workers=workers, address=address, progress=progress,
+                     desc="reproduction runs")
+    results = {r["spec"]["name"]: r for r in runs}
     wall = time.perf_counter() - t0
+    workers = workers or os.cpu_count() or 1
     from . import reproduce_report as rep
 
     rep.write_figures(results, out_dir)
     summary = {name: {**r["summary"], "case": r["spec"]["case"]} for name, r in sorted(results.items())}
-    meta = {"wall_time_s": wall, "workers": workers, "quick": quick, "cases": list(cases),
+    meta = {"wall_time_s": wall, "workers": workers, "backend": backend, "quick": quick, "cases": list(cases),
             "control_dt_s": CONTROL_DT, "flexible_time_step_s": FLEX_DT,
             "unstable_deflection_m": UNSTABLE_DEFLECTION, "cost_time": "w t (rad)"}
     with open(os.path.join(out_dir, "summary.json"), "w") as fh:
@@ -256,12 +255,21 @@ def main(argv=None) -> int:
     ap.add_argument("--out", default=os.path.join("docs", "reproduction"), help="output directory")
     ap.add_argument("--workers", type=int, default=None, help="worker processes (default: all cores)")
     ap.add_argument("--quick", action="store_true", help="short runs (smoke test)")
+    ap.add_argument("--backend", default="local", choices=("local", "ray"),
+                    help="local processes, or Ray tasks (pip install -e '.[ray]')")
+    ap.add_argument("--address", default=None,
+                    help="Ray cluster to use (e.g. ray://head:10001 or auto); default: a local Ray instance")
     args = ap.parse_args(argv)
+    if args.address is not None and args.backend != "ray":
+        ap.error("--address needs --backend ray")
     bad = [c for c in args.cases if c not in CASES]
     if bad:
         ap.error(f"unknown case(s) {bad}; choose from {', '.join(CASES)}")
     cases = tuple(args.cases) or CASES
-    res = run_all(cases, args.out, args.workers, args.quick)
+    try:
+        res = run_all(cases, args.out, args.workers, args.quick, backend=args.backend, address=args.address)
+    except (ConnectionError, ImportError) as e:
+        ap.error(str(e))
     print(f"{len(res['runs'])} runs in {res['meta']['wall_time_s']:.1f} s -> {args.out}")
     return 0
 

@@ -1,0 +1,137 @@
+"""Independent runs on every core, or on a Ray cluster: one function for every command that fans out.
+
+``run_cases(fn, items, backend="local")`` returns ``[fn(item) for item in items]``, computed in
+worker processes: ``"local"`` uses a ``ProcessPoolExecutor`` on this machine, ``"ray"`` runs
+each item as a Ray task (``pip install -e ".[ray]"``), on a local Ray instance started for the
+call or on an existing cluster (``address="ray://host:10001"`` or ``"auto"``). The results, and
+so every figure computed from them, do not depend on the backend: each item is a complete,
+seeded run, and the results come back in the order of ``items``.
+
+Before any worker starts, the numba cache is built in this process (:func:`prebuild_cache`), so
+workers started together only read it: concurrent writers of one cache directory can collide
+(numba issue 7952, temporary file names derived from the process id, which repeat across the
+machines of a cluster).
+"""
+from __future__ import annotations
+
+import multiprocessing
+import os
+from collections.abc import Callable, Sequence
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from typing import Any
+
+BACKENDS = ("local", "ray")
+
+
+def prebuild_cache() -> None:
+    """Compile (or load) every kernel of the package once, so that workers find them in the cache."""
+    import numpy as np
+
+    from .env import TetherLibrationEnv
+    from .rigid import RigidSimulator
+    from .vector import TetherLibrationVectorEnv
+
+    for model in ("flexible", "rigid"):
+        env = TetherLibrationEnv(model=model, control_dt=1.0, duration=0.01)
+        env.reset(seed=0)
+        env.step(np.zeros(env.action_space.shape, dtype=np.float32))
+    RigidSimulator().advance(1.0)
+    venv = TetherLibrationVectorEnv(num_envs=2, control_dt=1.0, duration=0.01)
+    venv.reset(seed=0)
+    venv.step(np.zeros(venv.action_space.shape, dtype=np.float32))
+
+
+def check_backend(backend: str, address: str | None = None) -> None:
+    """``ValueError`` for an unknown backend, or an address given to the local backend."""
+    if backend not in BACKENDS:
+        raise ValueError(f"backend must be one of {', '.join(repr(b) for b in BACKENDS)}, got {backend!r}")
+    if address is not None and backend != "ray":
+        raise ValueError(f"address is only for backend='ray' (got backend={backend!r}, address={address!r})")
+
+
+def _check_reachable(address: str) -> None:
+    """Fail fast (5 s) when ``host:port`` or ``ray://host:port`` does not accept connections."""
+    import socket
+
+    target = address.split("://", 1)[-1]
+    if address == "auto" or ":" not in target:
+        return
+    host, port = target.rsplit(":", 1)
+    try:
+        port = int(port)
+    except ValueError:
+        raise ValueError(f"address must be 'auto', 'host:port' or 'ray://host:port', got {address!r}") from None
+    try:
+        socket.create_connection((host, port), timeout=5.0).close()
+    except OSError as e:
+        raise ConnectionError(f"cannot reach the Ray cluster at address {address!r}: {e}") from None
+
+
+def _connect_ray(address: str | None):
+    try:
+        import ray
+    except ImportError as e:
+        raise ImportError("backend='ray' needs Ray: pip install -e \".[ray]\"") from e
+    if ray.is_initialized():
+        return ray
+    if address is not None:
+        _check_reachable(address)
+    kwargs: dict[str, Any] = {"ignore_reinit_error": True, "log_to_driver": False, "include_dashboard": False}
+    if address is None:
+        kwargs["num_cpus"] = os.cpu_count() or 1
+    else:
+        kwargs["address"] = address
+    try:
+        ray.init(**kwargs)
+    except Exception as e:  # noqa: BLE001 - Ray raises several types for an unreachable cluster
+        where = "a local Ray instance" if address is None else f"the Ray cluster at address {address!r}"
+        raise ConnectionError(f"cannot start or reach {where}: {type(e).__name__}: {e}") from e
+    return ray
+
+
+def run_cases(fn: Callable[[Any], Any], items: Sequence[Any], backend: str = "local", workers: int | None = None,
+              address: str | None = None, progress: bool = True, desc: str = "runs") -> list:
+    """``[fn(item) for item in items]`` in worker processes (see the module docstring).
+
+    Args:
+        fn: a module-level (picklable) function of one item.
+        items: picklable items; each should be a complete, seeded run.
+        backend: ``"local"`` (processes on this machine) or ``"ray"``.
+        workers: local processes (default: every core); for Ray, the cluster's CPUs decide.
+        address: Ray cluster address (``None``: start a local instance; ``"auto"``: the running one).
+        progress: show a progress bar.
+        desc: its label.
+    """
+    from tqdm.auto import tqdm
+
+    check_backend(backend, address)
+    if workers is not None and (isinstance(workers, bool) or not isinstance(workers, int) or workers < 1):
+        raise ValueError(f"workers must be an integer >= 1 or None, got {workers!r}")
+    items = list(items)
+    results: list = [None] * len(items)
+    if not items:
+        return results
+    prebuild_cache()
+    bar = tqdm(total=len(items), desc=desc, disable=not progress)
+    try:
+        if backend == "local":
+            # forkserver: this process has numba (and maybe torch) threads running, which fork does not copy
+            context = multiprocessing.get_context("forkserver")
+            with ProcessPoolExecutor(max_workers=workers or os.cpu_count() or 1, mp_context=context) as pool:
+                futures = {pool.submit(fn, item): k for k, item in enumerate(items)}
+                for f in as_completed(futures):
+                    results[futures[f]] = f.result()
+                    bar.update(1)
+        else:
+            ray = _connect_ray(address)
+            remote = ray.remote(num_cpus=1)(fn)
+            refs = {remote.remote(item): k for k, item in enumerate(items)}
+            pending = list(refs)
+            while pending:
+                done, pending = ray.wait(pending, num_returns=1)
+                for ref in done:
+                    results[refs[ref]] = ray.get(ref)
+                    bar.update(1)
+    finally:
+        bar.close()
+    return results
