@@ -99,8 +99,9 @@ def test_static_tension_profile_and_stretch():
     tip, deployer = [], []
     for _ in range(600):
         sim.advance(1.0)
-        deployer.append(sim.work.tension[1])
-        tip.append(sim.work.tension[sim.n_deployed])
+        tensions = sim.element_tensions()
+        deployer.append(tensions[0])
+        tip.append(tensions[-1])
     assert 3 * W * W * M2 * L == pytest.approx(16.64, rel=2e-3)
     assert np.mean(tip) == pytest.approx(16.64, rel=0.01)
     assert np.mean(deployer) == pytest.approx(17.47, rel=0.01)
@@ -153,21 +154,24 @@ def test_first_transverse_mode(component):
 _history = analysis.libration_history
 
 
-def test_time_step_convergence_second_order():
-    """Halving dt shrinks the change of a one-orbit libration history by 4 (Strang splitting)."""
+@pytest.mark.parametrize("integrator,base", [("explicit", 1.0 / 33.0), ("implicit", 1.0)])
+def test_time_step_convergence_second_order(integrator, base):
+    """Halving dt shrinks the change of a one-orbit libration history by 4 (both schemes are second
+    order: Strang splitting, implicit midpoint)."""
     ic = InitialConditions.from_degrees(theta_deg=5.0, phi_deg=5.0)
-    base = 1.0 / 33.0
-    runs = [_history(FlexibleSimulator(numerics=NumericsParams(time_step=base / 2**k), initial=ic)) for k in range(3)]
+    runs = [_history(FlexibleSimulator(numerics=NumericsParams(integrator=integrator, time_step=base / 2**k),
+                                       initial=ic)) for k in range(3)]
     e1 = np.abs(runs[0] - runs[1]).max()
     e2 = np.abs(runs[1] - runs[2]).max()
     assert e1 / e2 == pytest.approx(4.0, rel=0.15)
 
 
-def test_element_count_convergence_second_order():
+@pytest.mark.parametrize("integrator,dt", [("explicit", 1 / 88), ("implicit", 0.25)])
+def test_element_count_convergence_second_order(integrator, dt):
     """Doubling N shrinks the change of a one-orbit history by about 4 (central differences)."""
     ic = InitialConditions.from_degrees(theta_deg=5.0, phi_deg=5.0)
-    runs = [_history(FlexibleSimulator(numerics=NumericsParams(n_elements=n, time_step=1 / 88), initial=ic))
-            for n in (15, 30, 60)]
+    runs = [_history(FlexibleSimulator(numerics=NumericsParams(n_elements=n, time_step=dt, integrator=integrator),
+                                       initial=ic)) for n in (15, 30, 60)]
     e1 = np.abs(runs[0] - runs[1]).max()
     e2 = np.abs(runs[1] - runs[2]).max()
     assert 3.0 < e1 / e2 < 5.5
@@ -182,14 +186,18 @@ def test_stiff_flexible_follows_rigid(current):
     assert np.degrees(np.abs(flexible - rigid).max()) < 0.2
 
 
-def test_deployment_length_follows_rigid_model():
+@pytest.mark.parametrize("numerics", [NumericsParams(integrator="explicit"), NumericsParams(time_step=0.1)],
+                         ids=["explicit", "implicit"])
+def test_deployment_length_follows_rigid_model(numerics):
     """Same tension history (a feedback law on the rigid model's state) applied to both models.
 
     From 0.4 km at 15 m/s: the stiff flexible model's natural length follows the rigid model's
-    within 0.5 % over 3000 s (8 elements inserted and more), and the angles within 0.2 deg.
+    within 0.5 % over 3000 s (8 elements inserted and more), and the angles within 0.2 deg. (EA x 100
+    puts the axial mode at a 6.4 s period: the implicit step resolves it at 0.1 s; at its default
+    1 s step, chosen for the real tether's 64 s mode, the lengths differ by 1.8 %.)
     """
     ic = InitialConditions.from_degrees(phi_deg=5.0, length_ratio=0.02, length_ratio_rate=15.0 / (L * W))
-    flexible = FlexibleSimulator(tether=TETHER.replace(axial_stiffness=100 * EA), initial=ic)
+    flexible = FlexibleSimulator(tether=TETHER.replace(axial_stiffness=100 * EA), numerics=numerics, initial=ic)
     rigid = RigidSimulator(initial=ic)
     rows = []
     for _ in range(300):
@@ -204,7 +212,8 @@ def test_deployment_length_follows_rigid_model():
     assert rows[-1, 1] > 10_000.0 and flexible.n_deployed > 20
     assert np.max(np.abs(rows[:, 0] - rows[:, 1]) / rows[:, 1]) < 5e-3
     assert np.degrees(np.abs(rows[:, 2:4]).max()) < 0.2
-    assert np.abs(rows[:, 4]).max() < 1e-9  # the deployer holds the commanded tension
+    # the deployer holds the commanded tension (the implicit step's mean, to its Newton tolerance)
+    assert np.abs(rows[:, 4]).max() < (1e-9 if numerics.integrator == "explicit" else 1e-6)
 
 
 def test_equatorial_orbit_keeps_phi_zero():
@@ -258,8 +267,9 @@ def test_insertion_and_removal_conserve_mass_and_length_without_energy_kick():
 
 
 def test_divergence_stops_with_reason_and_no_nan():
-    """A step far above the stability limit blows up: the run stops, the state stays finite."""
-    sim = FlexibleSimulator(numerics=NumericsParams(time_step=0.5), initial=InitialConditions.from_degrees(theta_deg=5))
+    """An explicit step far above its stability limit blows up: the run stops, the state stays finite."""
+    sim = FlexibleSimulator(numerics=NumericsParams(time_step=0.5, integrator="explicit"),
+                            initial=InitialConditions.from_degrees(theta_deg=5))
     status = None
     for _ in range(200):
         status = sim.advance(10.0)

@@ -1,4 +1,5 @@
-"""The numba flexible kernels against the independent plain-NumPy reference ``tests/naive.py``."""
+"""The numba continuum kernels and the explicit integrator against the plain-NumPy reference ``tests/naive.py``
+(the implicit integrator's step is checked in ``tests/test_implicit.py``)."""
 from __future__ import annotations
 
 import math
@@ -155,7 +156,8 @@ def test_jacobi_matches_naive(N):
 
 
 def _trajectory_errors(tether, pos_noise, vel_noise, n_steps, seed=11):
-    sim = flexible.FlexibleSimulator(tether=tether, initial=InitialConditions.from_degrees(theta_deg=5.0, phi_deg=8.0))
+    sim = flexible.FlexibleSimulator(tether=tether, numerics=NumericsParams(integrator="explicit"),
+                                     initial=InitialConditions.from_degrees(theta_deg=5.0, phi_deg=8.0))
     n = sim.n_deployed
     rng = np.random.default_rng(seed)
     pos = sim.node_positions()
@@ -187,14 +189,14 @@ def test_trajectory_matches_naive(dipole):
     alone separates the two codes; that case is checked over a few steps only, below.)
     """
     e_pos, e_vel, sim = _trajectory_errors(TetherParams(dipole=dipole), 0.05, 0.05, 200)
-    assert np.all(sim.work.tension[1:sim.n_deployed + 1] > 0.0)
+    assert np.all(sim.element_tensions() > 0.0)
     assert e_pos <= RTOL_TRAJ
     assert e_vel <= RTOL_TRAJ
 
 
 def test_trajectory_with_slack_elements_short():
     e_pos, e_vel, sim = _trajectory_errors(TetherParams(), 0.5, 0.3, 40)
-    assert np.any(sim.work.tension[1:sim.n_deployed + 1] == 0.0)
+    assert np.any(sim.element_tensions() == 0.0)
     assert e_pos <= RTOL_TRAJ
     assert e_vel <= RTOL_TRAJ
 

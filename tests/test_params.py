@@ -50,7 +50,7 @@ def test_current_limit_from_bare_tether_short_circuit():
 def test_wave_speeds_and_stability_limit():
     """Notes 2.5 and 2.7: c = sqrt(T/rho) about 132 m/s, transit 151 s; axial 6325 m/s gives a step
     of order 0.07-0.1 s for 444 m elements; the default step sits below the limit."""
-    t, n = TetherParams(), NumericsParams()
+    t, n = TetherParams(), NumericsParams(integrator="explicit")
     c = math.sqrt(analysis.equilibrium_tension(t) / t.linear_density)
     assert c == pytest.approx(132.0, rel=0.01)
     assert t.full_length / c == pytest.approx(151.0, rel=0.01)
@@ -60,6 +60,7 @@ def test_wave_speeds_and_stability_limit():
     assert 2.0 / (2.0 * c_axial / h) == pytest.approx(0.0703, rel=0.01)  # uniform chain
     assert 0.05 < stable_time_step_limit(t, n) <= 0.0703
     assert default_time_step(t, n) < stable_time_step_limit(t, n)
+    assert default_time_step(t, NumericsParams()) == 1.0  # the implicit integrator: chosen by accuracy
 
 
 def test_tilted_dipole_epoch():

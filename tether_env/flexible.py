@@ -11,14 +11,14 @@ import math
 import numpy as np
 
 from .core.continuum import jacobi_integral, node_masses
-from .core.explicit import advance_explicit
+from .core.integrate import advance
 from .core.sensors import (
     M_ANGLE_IN, M_ANGLE_OUT, M_BX, M_BZ, M_CHORD, M_DEFL_IN, M_DEFL_OUT, M_ENERGY, M_LENGTH, M_LENGTH_RATE, M_N,
     M_OFFSET_RATE_Y, M_OFFSET_RATE_Z, M_OFFSET_Y, M_OFFSET_Z, M_PHI, M_PHI_RATE, M_RANGE_RATE, M_TENSION, M_THETA,
     M_THETA_RATE, M_TIME, MEASURE_SIZE, measure,
 )
 from .core.state import (
-    AUX_N_EVENTS, AUX_REEL_RATE, AUX_TIME, AUX_W_ATTACH, AUX_W_DAMPING, AUX_W_EVENTS, AUX_W_LORENTZ, AUX_W_REEL,
+    AUX_N_EVENTS, AUX_REEL_RATE, AUX_TENSION_VALID, AUX_TIME, AUX_W_ATTACH, AUX_W_DAMPING, AUX_W_EVENTS, AUX_W_LORENTZ, AUX_W_REEL,
     new_state, new_work,
 )
 from .params import InitialConditions, NumericsParams, TetherParams, default_time_step, kernel_params
@@ -86,8 +86,10 @@ class FlexibleSimulator(Simulator):
         state, work: arrays to use instead of new ones (``core.state.FlexibleState`` /
             ``FlexibleWork`` sized for ``numerics.n_elements``), e.g. one copy's views into a batch.
 
-    The time step is ``numerics.time_step`` or ``params.default_time_step`` (half the stability
-    limit of the axial waves). ``advance`` splits each call into equal steps no longer than that.
+    The integrator is ``numerics.integrator`` (implicit by default, :mod:`tether_env.core.implicit`;
+    or explicit, :mod:`tether_env.core.explicit`); the time step is ``numerics.time_step`` or
+    ``params.default_time_step`` (1 s implicit, half the axial stability limit explicit).
+    ``advance`` splits each call into equal steps no longer than that.
 
     Attributes:
         state: the :class:`~tether_env.core.state.FlexibleState` (node positions and velocities,
@@ -158,6 +160,7 @@ class FlexibleSimulator(Simulator):
             raise ValueError("positions and velocities must be finite")
         self.state.pos[: n + 1] = positions
         self.state.vel[: n + 1] = velocities
+        self.state.aux[AUX_TENSION_VALID] = 0.0  # the last step's mean tension no longer applies
         self.energy0 = self.energy()
 
     def scale_stretch(self, fraction: float):
@@ -184,6 +187,12 @@ class FlexibleSimulator(Simulator):
         s = self.arc_lengths()
         pos[:, component] += amplitude * np.sin(half_waves * np.pi * s / s[-1])
         self.set_nodes(pos, self.node_velocities())
+
+    def element_tensions(self) -> np.ndarray:
+        """Tensions of elements ``1..n`` now [N]: Hooke's law ``EA max(|d_j|/h_j - 1, 0)`` (no damping term)."""
+        n = self.n_deployed
+        d = np.linalg.norm(np.diff(self.state.pos[: n + 1], axis=0), axis=1)
+        return self.tether.axial_stiffness * np.maximum(d / self.state.natural[1: n + 1] - 1.0, 0.0)
 
     def energy(self) -> float:
         """Jacobi integral [J] (physics notes 2.3)."""
@@ -222,9 +231,8 @@ class FlexibleSimulator(Simulator):
     def _advance(self, duration_s, controls):
         n_steps = self.substeps(duration_s)
         tension = -1.0 if controls.tension is None else float(controls.tension)
-        status, t = advance_explicit(self.state, self.work, self.kp, n_steps, duration_s / n_steps,
-                                     float(controls.current), tension, float(controls.attachment_velocity[0]),
-                                     float(controls.attachment_velocity[1]))
+        status, t = advance(self.state, self.work, self.kp, n_steps, duration_s / n_steps, float(controls.current),
+                            tension, float(controls.attachment_velocity[0]), float(controls.attachment_velocity[1]))
         self.time_s = float(self.state.aux[AUX_TIME])
         return status, float(t)
 

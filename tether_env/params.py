@@ -203,6 +203,13 @@ class NumericsParams:
                                 0.1, 0.9)
     tumble_angle_deg: float = param(90.0, "the run stops (\"tumbling\") when the chord from the attachment point to the "
                                     "subsatellite is farther than this from the local vertical", 10.0, 180.0, unit="deg")
+    integrator: str = param("implicit", "time integration of the continuum model: energy-consistent implicit midpoint "
+                            "(default step 1 s) or the explicit Strang splitting (step limited by the axial waves)",
+                            choices=("implicit", "explicit"))
+    newton_tolerance: float = param(1e-8, "implicit integrator: Newton stops when the position update is below this",
+                                    1e-11, 1e-3, unit="m")
+    newton_max_iterations: int = param(25, "implicit integrator: Newton iterations before a step is halved", 2, 200,
+                                       integer=True)
 
     def __post_init__(self):
         validate_fields(self)
@@ -242,8 +249,16 @@ def stable_time_step_limit(tether: TetherParams, numerics: NumericsParams) -> fl
     return 2.0 * (math.sqrt(1.0 + zeta * zeta) - zeta) / omega_max
 
 
+IMPLICIT_TIME_STEP = 1.0  # s, the implicit integrator's default step (the README's "Integrator" section)
+
+
 def default_time_step(tether: TetherParams, numerics: NumericsParams, safety: float = 0.5) -> float:
-    """Default integrator step: ``safety`` times the stability limit, rounded down to 1/n s.
+    """Default integrator step [s]: 1 s for the implicit integrator; for the explicit one ``safety``
+    times its stability limit, rounded down to 1/n s.
+
+    The implicit step is chosen by accuracy: it resolves the axial mode (64 steps a period), the
+    transverse modes and every control interval of 1 s or more, and is the cheapest per simulated
+    second even in violent runs (evidence in the README, "Integrator").
 
     Rounding to an integer fraction of a second makes every control interval that is a whole
     number of seconds an exact number of steps. For Table 1 (N = 45, EA = 40 kN) this gives
@@ -257,6 +272,8 @@ def default_time_step(tether: TetherParams, numerics: NumericsParams, safety: fl
     0.6 J at 1/33 s. With +-5 m/s it still grows (405 J at 1/33 s, 71 J at 1/42 s, 1.9 J at
     1/84 s): such motion needs a smaller ``time_step``; the simulators report the residual.
     """
+    if numerics.integrator == "implicit":
+        return IMPLICIT_TIME_STEP
     limit = safety * stable_time_step_limit(tether, numerics)
     if limit >= 1.0:
         return float(math.floor(limit))
@@ -290,6 +307,9 @@ class KernelParams(NamedTuple):
     tension_limit: float  # [N]
     reel_speed_limit: float  # [m/s]
     cos_tumble: float  # cosine of the tumble angle
+    integrator: int  # 0 explicit, 1 implicit (core.integrate)
+    newton_tolerance: float  # [m]
+    newton_max_iterations: int
 
 
 def kernel_params(tether: TetherParams, numerics: NumericsParams | None = None) -> KernelParams:
@@ -321,6 +341,9 @@ def kernel_params(tether: TetherParams, numerics: NumericsParams | None = None) 
         tension_limit=float(tether.tension_limit),
         reel_speed_limit=float(tether.reel_speed_limit),
         cos_tumble=math.cos(math.radians(numerics.tumble_angle_deg)),
+        integrator=1 if numerics.integrator == "implicit" else 0,
+        newton_tolerance=float(numerics.newton_tolerance),
+        newton_max_iterations=int(numerics.newton_max_iterations),
     )
 
 

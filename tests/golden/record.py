@@ -39,13 +39,24 @@ INFO_FLOATS = ("time_s", "theta", "phi", "theta_rate", "phi_rate", "length", "le
 INFO_ARRAYS = ("offset", "attachment_angle", "deflection")
 
 
+def _has_integrator_option() -> bool:
+    from dataclasses import fields
+
+    from tether_env.params import NumericsParams
+
+    return "integrator" in {f.name for f in fields(NumericsParams)}
+
+
 def _layout_kwargs(kwargs: dict) -> dict:
-    """The task kwarg under the name this layout knows (``scenario`` before the task registry)."""
+    """The kwargs in this layout's names: ``task`` (``scenario`` before the task registry), and the
+    explicit integrator the recording was made with (the only one before the option existed)."""
     import tether_env
 
+    kwargs = dict(kwargs)
     if "scenario" in kwargs and hasattr(tether_env, "task"):
-        kwargs = dict(kwargs)
         kwargs["task"] = kwargs.pop("scenario")
+    if kwargs.get("model", "flexible") == "flexible" and _has_integrator_option():
+        kwargs["integrator"] = "explicit"
     return kwargs
 
 
@@ -96,7 +107,8 @@ def run_simulator_case(model: str, preset_name: str) -> dict:
     from tether_env import make_simulator
 
     p = _preset(preset_name)
-    sim = make_simulator(model, tether=p.tether, numerics=p.numerics, initial=p.initial)
+    numerics = p.numerics.replace(integrator="explicit") if _has_integrator_option() else p.numerics
+    sim = make_simulator(model, tether=p.tether, numerics=numerics, initial=p.initial)
     rng = np.random.default_rng(11)
     out = {k: [] for k in ("theta", "phi", "length", "tension", "energy", "deflection", "chord_length", "range_rate")}
     for _ in range(80):

@@ -14,7 +14,7 @@ import numpy as np
 from numba import njit, prange
 
 from .continuum import equilibrium_tension
-from .explicit import advance_explicit
+from .integrate import advance
 from .state import FlexibleState, FlexibleWork
 from .sensors import M_DEFL_IN, M_DEFL_OUT, M_LENGTH, M_PHI, M_TENSION, M_THETA, M_TIME, MEASURE_SIZE, measure
 
@@ -178,8 +178,8 @@ def flexible_env_step(state, work, kp, cfg, buf, n_sub, dt, action):
     if map_action(action, buf.meas[M_LENGTH], cfg, buf.ctrl) < 0:
         return -1, state.aux[0]
     ctrl = buf.ctrl
-    status, t = advance_explicit(state, work, kp, n_sub, dt, ctrl[CTRL_CURRENT], ctrl[CTRL_TENSION], ctrl[CTRL_VY],
-                                 ctrl[CTRL_VZ])
+    status, t = advance(state, work, kp, n_sub, dt, ctrl[CTRL_CURRENT], ctrl[CTRL_TENSION], ctrl[CTRL_VY],
+                        ctrl[CTRL_VZ])
     measure(state, kp, work.mass, buf.meas)
     observe(cfg, buf)
     return status, t
@@ -211,7 +211,7 @@ def _step_copy(i, state, work, kp, cfg, buf, n_sub, dt, actions, codes, ends, sl
     """Copy ``i`` of a batch: :func:`flexible_env_step` then :func:`episode_end` (see :func:`batched_env_step`)."""
     s = FlexibleState(state.pos[i], state.vel[i], state.natural[i], state.n_deployed[i], state.aux[i])
     w = FlexibleWork(work.acc[i], work.mass[i], work.tension[i], work.lorentz[i], work.backup_pos[i],
-                     work.backup_vel[i], work.backup_nat[i])
+                     work.backup_vel[i], work.backup_nat[i], work.newton[i], work.solver[i])
     b = EnvBuffers(buf.ctrl[i], buf.meas[i], buf.obs[i], buf.terms[i], buf.obs_source, buf.obs_scale)
     code, _ = flexible_env_step(s, w, kp, cfg, b, n_sub, dt, actions[i])
     codes[i] = code

@@ -81,7 +81,8 @@ def advance_explicit(state, work, kp, n_steps, dt, current, tension_cmd, att_vy,
         ``(status, time_s)``: a :mod:`.status` code and the time it refers to.
     """
     pos, vel, natural, n_arr, aux = state
-    acc, mass, tension, lorentz, backup_pos, backup_vel, backup_nat = work
+    acc, mass, tension, lorentz = work.acc, work.mass, work.tension, work.lorentz
+    backup_pos, backup_vel, backup_nat = work.backup_pos, work.backup_vel, work.backup_nat
     n = n_arr[0]
     n_total = kp.n_total
     for j in range(n + 1):

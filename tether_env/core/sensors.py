@@ -11,7 +11,7 @@ from numba import njit
 
 from .continuum import jacobi_integral
 from .field import field_at_time
-from .state import AUX_REEL_RATE, AUX_TIME
+from .state import AUX_REEL_RATE, AUX_TENSION_MEAN, AUX_TENSION_VALID, AUX_TIME
 
 # Layout of the measurement vector.
 M_TIME, M_THETA, M_PHI, M_THETA_RATE, M_PHI_RATE = 0, 1, 2, 3, 4
@@ -30,8 +30,10 @@ def measure(state, kp, mass, out):
     atan2(d_y, d_x)``, ``phi = atan2(d_z, sqrt(d_x^2 + d_y^2))``. Transverse directions of the chord:
     in-plane ``e_th = (-sin th, cos th, 0)``, out-of-plane ``e_ph = (-sin ph cos th, -sin ph sin th,
     cos ph)``. The attachment angle is the angle of element 1 from the chord in those directions;
-    the deflection is the midpoint (half the deployed natural length) projected on them.
-    ``mass`` is a work array (modified in place); ``out`` may be longer than ``MEASURE_SIZE``.
+    the deflection is the midpoint (half the deployed natural length) projected on them. The
+    tension at the deployer is the last implicit step's mean when there is one
+    (``AUX_TENSION_VALID``), else Hooke's law on element 1 now. ``mass`` is a work array
+    (modified in place); ``out`` may be longer than ``MEASURE_SIZE``.
     """
     pos, vel, natural, n_arr, aux = state
     n = n_arr[0]
@@ -61,8 +63,11 @@ def measure(state, kp, mass, out):
     ey = pos[1, 1] - pos[0, 1]
     ez = pos[1, 2] - pos[0, 2]
     d1 = math.sqrt(ex * ex + ey * ey + ez * ez)
-    t1 = kp.ea * (d1 / natural[1] - 1.0)
-    out[M_TENSION] = t1 if t1 > 0.0 else 0.0
+    if aux[AUX_TENSION_VALID] > 0.0:  # the implicit step's mean load (see core.implicit)
+        out[M_TENSION] = aux[AUX_TENSION_MEAN]
+    else:
+        t1 = kp.ea * (d1 / natural[1] - 1.0)
+        out[M_TENSION] = t1 if t1 > 0.0 else 0.0
     out[M_OFFSET_Y] = pos[0, 1]
     out[M_OFFSET_Z] = pos[0, 2]
     out[M_OFFSET_RATE_Y] = vel[0, 1]

@@ -21,7 +21,17 @@ AUX_W_REEL = 4  # accumulated reel work (pay-out against tension, mass flux) [J]
 AUX_W_EVENTS = 5  # accumulated jumps of J at element insertion/removal [J]
 AUX_N_EVENTS = 6  # number of insertions + removals
 AUX_W_DAMPING = 7  # accumulated work of the axial material damping [J] (<= 0)
-AUX_SIZE = 8
+AUX_TENSION_MEAN = 8  # tension at the deployer averaged over the last implicit step [N]
+AUX_TENSION_VALID = 9  # 1 when AUX_TENSION_MEAN holds the last step's mean (the implicit integrator sets it)
+AUX_SIZE = 10
+
+# Layout of a row of ``FlexibleWork.newton`` (node j): the Newton iterate x1, element j's start
+# vector d0 and length l0, the block-Thomas factors W_j (3x3) and y_j, the Newton update dx_j.
+K_X1, K_D0, K_L0, K_W, K_Y, K_DX = 0, 3, 6, 7, 16, 19
+NEWTON_SIZE = 22
+# Layout of ``FlexibleWork.solver``: statistics of the implicit integrator's Newton solves.
+SV_ITERS, SV_STEPS, SV_HALVINGS, SV_MAX_SEEN, SV_BACKTRACKS, SV_FAILS = range(6)
+SOLVER_SIZE = 6
 
 
 class FlexibleState(NamedTuple):
@@ -53,6 +63,8 @@ class FlexibleWork(NamedTuple):
         lorentz: node Lorentz forces ``(N+2, 3)`` [N].
         backup_pos, backup_vel, backup_nat: the state at the start of an advance, restored on
             failure so that no non-finite value is ever left behind.
+        newton: the implicit integrator's per-node Newton rows ``(N+2, NEWTON_SIZE)``.
+        solver: its statistics (``SV_*``; they accumulate until reset).
     """
 
     acc: np.ndarray
@@ -62,6 +74,8 @@ class FlexibleWork(NamedTuple):
     backup_pos: np.ndarray
     backup_vel: np.ndarray
     backup_nat: np.ndarray
+    newton: np.ndarray
+    solver: np.ndarray
 
 
 def new_state(n_elements: int) -> FlexibleState:
@@ -75,4 +89,5 @@ def new_work(n_elements: int) -> FlexibleWork:
     """Scratch arrays for a state of ``n_elements`` elements."""
     rows = n_elements + 2
     return FlexibleWork(np.zeros((rows, 3)), np.zeros(rows), np.zeros(rows), np.zeros((rows, 3)),
-                        np.zeros((rows, 3)), np.zeros((rows, 3)), np.zeros(rows))
+                        np.zeros((rows, 3)), np.zeros((rows, 3)), np.zeros(rows), np.zeros((rows, NEWTON_SIZE)),
+                        np.zeros(SOLVER_SIZE))
