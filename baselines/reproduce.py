@@ -35,7 +35,11 @@ import numpy as np
 
 CASES = ("case1", "waves", "constant-current", "case2", "deployment", "retrieval")
 from tether_env.params import DEFAULT_CONTROL_DT as CONTROL_DT  # noqa: E402  (s, the laws' sampling interval)
-FLEX_DT = 1.0 / 66.0  # s
+from tether_env.params import NumericsParams, TetherParams, default_time_step  # noqa: E402
+# the flexible model's integrator and step: the default ones (implicit, 1 s); each flexible case with
+# a "_halfstep" twin is re-run at half the step to show convergence
+INTEGRATOR = NumericsParams().integrator
+FLEX_DT = default_time_step(TetherParams(), NumericsParams())  # s
 UNSTABLE_DEFLECTION = 500.0  # m
 INCLINATIONS = tuple(float(i) for i in range(0, 91, 5)) + (51.2,)
 
@@ -239,7 +243,7 @@ def run_all(cases, out_dir: str, workers: int | None = None, quick: bool = False
     rep.write_figures(results, out_dir)
     summary = {name: {**r["summary"], "case": r["spec"]["case"]} for name, r in sorted(results.items())}
     meta = {"wall_time_s": wall, "workers": workers, "backend": backend, "quick": quick, "cases": list(cases),
-            "control_dt_s": CONTROL_DT, "flexible_time_step_s": FLEX_DT,
+            "control_dt_s": CONTROL_DT, "flexible_time_step_s": FLEX_DT, "flexible_integrator": INTEGRATOR,
             "unstable_deflection_m": UNSTABLE_DEFLECTION, "cost_time": "w t (rad)"}
     with open(os.path.join(out_dir, "summary.json"), "w") as fh:
         json.dump({"meta": meta, "runs": summary}, fh, indent=1)

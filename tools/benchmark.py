@@ -44,7 +44,8 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 ORBIT_S = 5336.0  # one orbit of Table 1 [s] (2 pi / w = 5336.0 s)
 REPEATS = 3
-ORBIT_TARGET_S = 0.2  # target wall time for one orbit of the 45-element model [s]
+ORBIT_TARGET_S = 0.1  # target wall time for one orbit of the 45-element model [s], default integrator
+ORBIT_STRETCH_S = 0.05
 
 
 def best_of(fn, repeats=REPEATS, setup=None):
@@ -72,13 +73,14 @@ def _case_initial():
     return InitialConditions.from_degrees(theta_deg=5.0, phi_deg=10.0)
 
 
-def _flexible(n_elements):
-    return FlexibleSimulator(TetherParams(), NumericsParams(n_elements=n_elements), _case_initial())
+def _flexible(n_elements, integrator="implicit"):
+    return FlexibleSimulator(TetherParams(), NumericsParams(n_elements=n_elements, integrator=integrator),
+                             _case_initial())
 
 
-def measure_flexible(n_elements, n_steps, quick=False):
-    """Per-step and per-force-evaluation cost of the flexible model with ``n_elements`` elements."""
-    sim = _flexible(n_elements)
+def measure_flexible(n_elements, n_steps, quick=False, integrator="implicit"):
+    """Per-step cost of the flexible model with ``n_elements`` elements (and, explicit, per force evaluation)."""
+    sim = _flexible(n_elements, integrator)
     dt = sim.dt
     sim.advance(10 * dt, current=0.5)  # warm (already compiled by the warm-up section)
 
@@ -89,6 +91,16 @@ def measure_flexible(n_elements, n_steps, quick=False):
         sim.reset()
 
     t_steps = best_of(run, setup=reset)
+    us_step = 1e6 * t_steps / n_steps
+    row = {"n_elements": n_elements, "integrator": integrator, "dt_s": dt, "steps_timed": n_steps,
+           "us_per_step": us_step, "ns_per_step_per_element": 1e3 * us_step / n_elements,
+           "sim_s_per_wall_s": dt / (us_step * 1e-6)}
+    if integrator != "explicit":
+        sim.reset()
+        sim.advance(n_steps * dt, current=0.5)
+        stats = sim.work.solver
+        row["newton_iterations_per_step"] = float(stats[0] / max(stats[1], 1.0))
+        return row
     # force evaluations alone, in a numba loop
     sim.reset()
     bx, by, bz = 1e-5, 2e-5, 3e-5
@@ -98,18 +110,9 @@ def measure_flexible(n_elements, n_steps, quick=False):
     args = (st.pos, st.vel, st.natural, n, 0.5, bx, by, bz, 0.0, sim.kp, wk.acc, wk.mass, wk.tension, wk.lorentz)
     _force_loop(*args, 10)
     t_rhs = best_of(lambda: _force_loop(*args, n_calls))
-    us_step = 1e6 * t_steps / n_steps
     us_rhs = 1e6 * t_rhs / n_calls
-    return {
-        "n_elements": n_elements,
-        "dt_s": dt,
-        "steps_timed": n_steps,
-        "us_per_step": us_step,
-        "us_per_rhs": us_rhs,
-        "ns_per_step_per_element": 1e3 * us_step / n_elements,
-        "ns_per_rhs_per_element": 1e3 * us_rhs / n_elements,
-        "sim_s_per_wall_s": dt / (us_step * 1e-6),
-    }
+    row.update({"us_per_rhs": us_rhs, "ns_per_rhs_per_element": 1e3 * us_rhs / n_elements})
+    return row
 
 
 # ---------------------------------------------------------------------------------------------
@@ -131,9 +134,10 @@ def section_machine(results, quick):
 
 def section_warmup(results, quick):
     t0 = time.perf_counter()
-    sim = _flexible(45)
-    sim.advance(1.0, current=0.5)
-    sim.measure()
+    for integrator in ("implicit", "explicit"):
+        sim = _flexible(45, integrator)
+        sim.advance(1.0, current=0.5)
+        sim.measure()
     t_flex = time.perf_counter() - t0
     t0 = time.perf_counter()
     sim = _flexible(45)
@@ -152,39 +156,70 @@ def section_warmup(results, quick):
                          "rigid_first_call_s": t_rigid}
 
 
+def section_yardstick(results, quick):
+    """Simulated seconds per wall second: the default (implicit) and the explicit integrator against a
+    minimal 45-element RK4 kernel at its stability edge (0.099 s), one orbit at 0.5 A each."""
+    sys.path.insert(0, os.path.join(ROOT, "tools"))
+    from rk4_yardstick import advance_rk4
+
+    from tether_env.core.continuum import node_masses
+
+    duration = ORBIT_S / 5.0 if quick else ORBIT_S
+    out = {}
+    for name, numerics in (("implicit", NumericsParams()), ("explicit", NumericsParams(integrator="explicit"))):
+        sim = FlexibleSimulator(TetherParams(), numerics, _case_initial())
+        sim.advance(10.0, current=0.5)
+        out[name] = duration / best_of(lambda: sim.advance(duration, current=0.5), setup=sim.reset)
+        out[name + "_dt_s"] = sim.dt
+    rk = _flexible(45)
+    rk_dt = 0.099
+    n_steps = int(round(duration / rk_dt))
+    work = np.zeros((10,) + rk.state.pos.shape)
+    mass = np.zeros(rk.state.natural.shape)
+    node_masses(rk.state.natural, rk.n_deployed, rk.kp, mass)
+
+    def run_rk4():
+        p, v = rk.state.pos.copy(), rk.state.vel.copy()
+        advance_rk4(p, v, rk.state.natural, mass, rk.n_deployed, n_steps, rk_dt, 0.0, 0.5, rk.kp, work)
+
+    run_rk4()
+    out["rk4"] = duration / best_of(run_rk4)
+    out["rk4_dt_s"] = rk_dt
+    results["yardstick"] = out
+
+
 def section_flexible45(results, quick):
-    sim = _flexible(45)
-    dt = sim.dt
-    duration = ORBIT_S / 10.0 if quick else ORBIT_S
+    """One orbit of the Table 1 model (45 elements) at 0.5 A with each integrator at its default step."""
+    out = {}
+    for integrator in ("implicit", "explicit"):
+        sim = _flexible(45, integrator)
+        dt = sim.dt
+        duration = ORBIT_S / 10.0 if quick else ORBIT_S
 
-    def run():
-        st = sim.advance(duration, current=0.5)
-        assert st.ok, st
+        def run():
+            st = sim.advance(duration, current=0.5)
+            assert st.ok, st
 
-    wall = best_of(run, setup=sim.reset)
-    n_steps = int(math.floor(duration / dt + 1e-9))
-    per = measure_flexible(45, 20_000 if quick else 100_000)
-    orbit_wall = wall * ORBIT_S / duration
-    results["flexible45"] = {
-        "dt_s": dt,
-        "simulated_s": duration,
-        "wall_s": wall,
-        "sim_s_per_wall_s": duration / wall,
-        "orbit_wall_s": orbit_wall,
-        "orbit_target_s": ORBIT_TARGET_S,
-        "orbit_target_met": orbit_wall <= ORBIT_TARGET_S,
-        "us_per_step": 1e6 * wall / n_steps,
-        "us_per_step_fixed_block": per["us_per_step"],
-        "us_per_rhs": per["us_per_rhs"],
-        "rhs_fraction_of_step": per["us_per_rhs"] / per["us_per_step"],
-    }
+        wall = best_of(run, setup=sim.reset)
+        n_steps = int(math.floor(duration / dt + 1e-9))
+        orbit_wall = wall * ORBIT_S / duration
+        per = measure_flexible(45, (2_000 if quick else 10_000) if integrator == "implicit" else
+                               (20_000 if quick else 100_000), quick, integrator)
+        out[integrator] = {"dt_s": dt, "simulated_s": duration, "wall_s": wall, "sim_s_per_wall_s": duration / wall,
+                           "orbit_wall_s": orbit_wall, "us_per_step": 1e6 * wall / n_steps, **{
+                               k: per[k] for k in ("us_per_rhs", "newton_iterations_per_step") if k in per}}
+    out["orbit_target_s"] = ORBIT_TARGET_S
+    out["orbit_stretch_s"] = ORBIT_STRETCH_S
+    out["orbit_target_met"] = out["implicit"]["orbit_wall_s"] <= ORBIT_TARGET_S
+    results["flexible45"] = out
 
 
 def section_scaling(results, quick):
     rows = []
-    for n_el in (15, 45, 90, 180):
-        n_steps = max(2_000, (200_000 if not quick else 40_000) * 15 // n_el)
-        rows.append(measure_flexible(n_el, n_steps, quick))
+    for integrator in ("implicit", "explicit"):
+        for n_el in (15, 45, 90, 180):
+            budget = (20_000 if not quick else 4_000) if integrator == "implicit" else (200_000 if not quick else 40_000)
+            rows.append(measure_flexible(n_el, max(500, budget * 15 // n_el), quick, integrator))
     results["scaling"] = rows
 
 
@@ -207,7 +242,7 @@ def section_naive(results, quick):
         results["naive"] = {"skipped": "tests/naive.py not found (install from a source checkout)"}
         return
     n_steps = 100 if quick else 500
-    sim = _flexible(45)
+    sim = _flexible(45, "explicit")
     n = sim.n_deployed
     dt = sim.dt
     pos0 = sim.node_positions()
@@ -406,6 +441,7 @@ SECTIONS = [
     ("machine", section_machine),
     ("warmup", section_warmup),
     ("flexible45", section_flexible45),
+    ("yardstick", section_yardstick),
     ("scaling", section_scaling),
     ("naive", section_naive),
     ("rigid", section_rigid),
@@ -452,28 +488,41 @@ def format_report(r: dict) -> str:
     if "flexible45" in r:
         f = r["flexible45"]
         lines.append("")
-        lines.append(f"Flexible model, N = 45, dt = {f['dt_s']:.5f} s (one force evaluation per step)")
-        lines.append(f"  simulated s per wall s   {f['sim_s_per_wall_s']:12.0f}")
+        lines.append("Flexible model, N = 45, one orbit (5336 s) at 0.5 A, each integrator at its default step")
+        for k in ("implicit", "explicit"):
+            g = f[k]
+            extra = (f"; {g['newton_iterations_per_step']:.2f} Newton iterations a step" if "newton_iterations_per_step" in g
+                     else f"; force evaluation {g['us_per_rhs']:.3f} us")
+            lines.append(f"  {k:9s} dt = {g['dt_s']:.5f} s: one orbit {g['orbit_wall_s']:.4f} s, "
+                         f"{g['sim_s_per_wall_s']:.0f} simulated s per wall s, {g['us_per_step']:.3f} us a step{extra}")
         ok = "met" if f["orbit_target_met"] else "NOT met"
-        lines.append(f"  wall time for one orbit  {f['orbit_wall_s']:12.4f} s   (target <= {f['orbit_target_s']} s: {ok})")
-        lines.append(f"  per step                 {f['us_per_step']:12.3f} us")
-        lines.append(f"  per force evaluation     {f['us_per_rhs']:12.3f} us   ({100 * f['rhs_fraction_of_step']:.0f} % of a step)")
+        stretch = "met" if f["implicit"]["orbit_wall_s"] <= f["orbit_stretch_s"] else "not met"
+        lines.append(f"  default (implicit): target one orbit <= {f['orbit_target_s']} s: {ok}; "
+                     f"stretch <= {f['orbit_stretch_s']} s: {stretch}")
+    if "yardstick" in r:
+        y = r["yardstick"]
+        lines.append("")
+        lines.append("Simulated seconds per wall second, one orbit at 0.5 A, N = 45, same process")
+        for k in ("implicit", "explicit", "rk4"):
+            label = {"implicit": "implicit (default)", "explicit": "explicit", "rk4": "minimal RK4 (stability edge)"}[k]
+            lines.append(f"  {label:30s} dt = {y[k + '_dt_s']:.4g} s  {y[k]:10.0f}   {y[k] / y['rk4']:6.2f}x RK4   "
+                         f"one orbit {ORBIT_S / y[k]:.4f} s")
     if "scaling" in r:
         lines.append("")
-        lines.append("Scaling with the element count (default step for each N)")
-        lines.append(f"  {'N':>5} {'dt [s]':>9} {'us/step':>9} {'us/RHS':>9} {'ns/step/N':>10} {'ns/RHS/N':>9} {'orbit [s]':>10}")
+        lines.append("Scaling with the element count (each integrator at its default step for that N)")
+        lines.append(f"  {'integrator':>10} {'N':>5} {'dt [s]':>9} {'us/step':>9} {'ns/step/N':>10} {'orbit [s]':>10}")
         for row in r["scaling"]:
             orbit = ORBIT_S / row["sim_s_per_wall_s"]
-            lines.append(f"  {row['n_elements']:>5} {row['dt_s']:>9.5f} {row['us_per_step']:>9.3f} {row['us_per_rhs']:>9.3f} "
-                         f"{row['ns_per_step_per_element']:>10.2f} {row['ns_per_rhs_per_element']:>9.2f} {orbit:>10.3f}")
-        lines.append("  (orbit wall time also grows with N through the step, dt ~ 1/N: total cost ~ N^2)")
+            lines.append(f"  {row['integrator']:>10} {row['n_elements']:>5} {row['dt_s']:>9.5f} {row['us_per_step']:>9.3f} "
+                         f"{row['ns_per_step_per_element']:>10.2f} {orbit:>10.3f}")
+        lines.append("  (implicit: a fixed 1 s step, cost per simulated second ~ N; explicit: dt ~ 1/N, cost ~ N^2)")
     if "naive" in r:
         nv = r["naive"]
         lines.append("")
         if "skipped" in nv:
             lines.append(f"Plain-NumPy reference: speed ratio skipped ({nv['skipped']})")
         else:
-            lines.append(f"Plain-NumPy reference (tests/naive.py, same scheme and step, N = 45, {nv['steps']} steps)")
+            lines.append(f"Plain-NumPy reference (tests/naive.py, explicit scheme, same step, N = 45, {nv['steps']} steps)")
             lines.append(f"  numpy {nv['naive_us_per_step']:.1f} us/step, numba {nv['numba_us_per_step']:.3f} us/step: "
                          f"speed ratio {nv['speed_ratio']:.0f}x")
     if "rigid" in r:
@@ -514,7 +563,8 @@ def format_report(r: dict) -> str:
             lines.append(f"  {row['n_envs']:>5} {cell('batched')} {cell('batched_1_thread')} {cell('subproc')}")
         lines.append(f"  (steps/s summed over the copies; {v['threads']} numba threads unless '1 thread')")
     # sections registered later and not known to this report: print raw
-    known = {"quick", "machine", "warmup", "flexible45", "scaling", "naive", "rigid", "fresh_process", "env", "vector"}
+    known = {"quick", "machine", "warmup", "flexible45", "yardstick", "scaling", "naive", "rigid", "fresh_process", "env",
+             "vector"}
     for key, val in r.items():
         if key not in known:
             lines.append("")

@@ -1,7 +1,8 @@
 """Verification table: the simulators against independent physics (``python tools/verify.py``).
 
 Each row runs the simulator, measures one quantity and compares it with an analytic value,
-a conservation law, the other model or a convergence rate. The README's table is this
+a conservation law, the other model or a convergence rate. The flexible model runs with its default
+(implicit) integrator unless a row names the explicit one. The README's table is this
 command's Markdown output (``--markdown``). The same facts are asserted by the test-suite.
 """
 from __future__ import annotations
@@ -16,6 +17,97 @@ from tether_env import analysis
 from tether_env.flexible import FlexibleSimulator
 from tether_env.params import InitialConditions, NumericsParams, TetherParams
 from tether_env.rigid import RigidSimulator
+
+
+def random_action_budget(actuators, duration_rad: float = 20.0, seed: int = 0, integrator: str = "implicit") -> dict:
+    """Energy budget of an episode of uniform random actions every 1 s (default kwargs otherwise).
+
+    ``relative`` is ``|J(t) - J(0) - sum of works| / gross work``, the gross work being the sum over
+    the steps of the absolute increments of every work (Lorentz, attachment, reel, element events,
+    damping). The episode runs ``duration_rad`` of orbit or until it ends (``end`` says how).
+    """
+    from tether_env.core.state import AUX_W_ATTACH, AUX_W_DAMPING, AUX_W_EVENTS, AUX_W_LORENTZ, AUX_W_REEL
+    from tether_env.env import TetherLibrationEnv
+
+    slots = [AUX_W_LORENTZ, AUX_W_ATTACH, AUX_W_REEL, AUX_W_EVENTS, AUX_W_DAMPING]
+    env = TetherLibrationEnv(actuators=actuators, duration=duration_rad, integrator=integrator)
+    env.reset(seed=seed)
+    rng = np.random.default_rng(seed)
+    sim = env.sim
+    gross = 0.0
+    last = sim.state.aux[slots].copy()
+    end = "the full duration"
+    while True:
+        _, _, term, trunc, info = env.step(rng.uniform(-1.0, 1.0, env.action_space.shape).astype(np.float32))
+        now = sim.state.aux[slots].copy()
+        gross += float(np.abs(now - last).sum())
+        last = now
+        if term or trunc:
+            if term:
+                end = "ended: " + info["termination_reason"].split(":")[0]
+            break
+    b = sim.energy_budget()
+    return {"relative": abs(b["residual"]) / gross, "residual": b["residual"], "gross": gross,
+            "time_s": sim.time_s, "end": end}
+
+
+def smooth_control_budget(duration_rad: float = 20.0) -> dict:
+    """Energy budget under smooth controls: ``I = 0.5 sin(w t)`` A, attachment ``0.1 cos(t/300 s)`` m/s."""
+    from tether_env.core.state import AUX_W_ATTACH, AUX_W_LORENTZ
+
+    sim = FlexibleSimulator(initial=InitialConditions.from_degrees(theta_deg=3.0, phi_deg=5.0))
+    w = sim.tether.orbit_rate
+    gross = 0.0
+    last = sim.state.aux[[AUX_W_LORENTZ, AUX_W_ATTACH]].copy()
+    for k in range(int(duration_rad / w)):
+        t = float(k)
+        sim.advance(1.0, current=0.5 * math.sin(w * t), attachment_velocity=(0.1 * math.cos(t / 300.0),
+                                                                             0.1 * math.sin(t / 300.0)))
+        now = sim.state.aux[[AUX_W_LORENTZ, AUX_W_ATTACH]].copy()
+        gross += float(np.abs(now - last).sum())
+        last = now
+    return {"relative": abs(sim.energy_budget()["residual"]) / gross}
+
+
+def _retrieval(dt: float, dphi_deg: float = 0.0, duration: float = 25.0):
+    """Table 1 retrieval with the reference law and wave absorption: ``(w t, |deflection| [m], length [m])``."""
+    from baselines.reproduce import run_spec
+
+    spec = dict(case="verify", name="retrieval", model="flexible", task="retrieval", gains="retrieval", wave=True,
+                duration=duration, time_step=dt)
+    if dphi_deg:
+        spec["initial"] = dict(phi=math.radians(15.0 + dphi_deg))
+    rec = run_spec(spec)["record"]
+    tau = np.asarray(rec["time_s"]) * TetherParams().orbit_rate
+    return tau, np.hypot(rec["defl_in"], rec["defl_out"]), np.asarray(rec["length"])
+
+
+def retrieval_convergence(cut_rad: float = 17.5) -> dict:
+    """The retrieval at the default step, at half of it, and at the default step from starts 1e-6 deg
+    apart; largest midpoint deflection and length, up to ``cut_rad`` and over the whole 25 rad.
+
+    Returns the relative step differences up to ``cut_rad`` (the run is deterministic there), and
+    over 25 rad the step differences next to the spread of the perturbed starts: after about 20 rad
+    the tether's motion amplifies a 1e-6 deg change of the start to tens of percent, so the step
+    can only be asked not to matter more than that.
+    """
+    from baselines.reproduce import FLEX_DT
+
+    runs = {"default": _retrieval(FLEX_DT), "half": _retrieval(FLEX_DT / 2),
+            "plus": _retrieval(FLEX_DT, 1e-6), "minus": _retrieval(FLEX_DT, -1e-6)}
+
+    def at(name, cut):
+        tau, d, length = runs[name]
+        m = tau <= cut
+        return float(d[m].max()), float(length[m][-1])
+
+    (d0, l0), (d1, l1) = at("default", cut_rad), at("half", cut_rad)
+    full = {k: at(k, 1e9) for k in runs}
+    spread_d = max(full[k][0] for k in ("default", "plus", "minus")) - min(full[k][0] for k in ("default", "plus", "minus"))
+    spread_l = max(full[k][1] for k in ("default", "plus", "minus")) - min(full[k][1] for k in ("default", "plus", "minus"))
+    return {"cut_rad": cut_rad, "deflection": abs(d0 / d1 - 1.0), "length": abs(l0 / l1 - 1.0),
+            "full_step_deflection_m": abs(full["default"][0] - full["half"][0]), "full_spread_deflection_m": spread_d,
+            "full_step_length_m": abs(full["default"][1] - full["half"][1]), "full_spread_length_m": spread_l}
 
 
 def rows() -> list[dict]:
@@ -80,12 +172,17 @@ def rows() -> list[dict]:
     add("flexible: first transverse mode [rad/s]", expected, peak, "5%", abs(peak / expected - 1) < 0.05)
 
     ic = InitialConditions.from_degrees(theta_deg=5.0, phi_deg=5.0)
-    runs = [analysis.libration_history(FlexibleSimulator(numerics=NumericsParams(time_step=(1 / 33) / 2**k), initial=ic)) for k in range(3)]
-    ratio = np.abs(runs[0] - runs[1]).max() / np.abs(runs[1] - runs[2]).max()
-    add("flexible: convergence ratio when halving dt (2nd order: 4)", 4.0, float(ratio), "15%", abs(ratio / 4 - 1) < 0.15)
-    runs = [analysis.libration_history(FlexibleSimulator(numerics=NumericsParams(n_elements=n, time_step=1 / 88), initial=ic)) for n in (15, 30, 60)]
-    ratio = np.abs(runs[0] - runs[1]).max() / np.abs(runs[1] - runs[2]).max()
-    add("flexible: convergence ratio when doubling N (2nd order: 4)", 4.0, float(ratio), "3 to 5.5", 3.0 < ratio < 5.5)
+    for integrator, base, n_dt in (("implicit", 1.0, 0.25), ("explicit", 1 / 33, 1 / 88)):
+        runs = [analysis.libration_history(FlexibleSimulator(
+            numerics=NumericsParams(time_step=base / 2**k, integrator=integrator), initial=ic)) for k in range(3)]
+        ratio = np.abs(runs[0] - runs[1]).max() / np.abs(runs[1] - runs[2]).max()
+        add(f"flexible ({integrator}): convergence ratio when halving dt from {base:.3g} s (2nd order: 4)", 4.0,
+            float(ratio), "15%", abs(ratio / 4 - 1) < 0.15)
+        runs = [analysis.libration_history(FlexibleSimulator(
+            numerics=NumericsParams(n_elements=n, time_step=n_dt, integrator=integrator), initial=ic)) for n in (15, 30, 60)]
+        ratio = np.abs(runs[0] - runs[1]).max() / np.abs(runs[1] - runs[2]).max()
+        add(f"flexible ({integrator}): convergence ratio when doubling N from 15 (2nd order: 4)", 4.0, float(ratio),
+            "3 to 5.5", 3.0 < ratio < 5.5)
 
     ic = InitialConditions.from_degrees(theta_deg=10.0, phi_deg=10.0)
     for current in (0.0, 1.0):
@@ -94,6 +191,25 @@ def rows() -> list[dict]:
         diff = float(np.degrees(np.abs(f - r).max()))
         add(f"EA x 100 flexible vs rigid, max angle difference over an orbit at {current:g} A [deg]", 0.0, diff,
             "0.2 deg", diff < 0.2)
+
+    for actuators, label in ((("current", "offset"), "current + attachment, reel locked"),
+                             (("current", "tension", "offset"), "all actuators")):
+        r = random_action_budget(actuators)
+        add(f"flexible: energy budget residual / gross work, uniform random actions every 1 s, {label} "
+            f"({r['time_s'] * w:.1f} rad, {r['end']})", 0.0, r["relative"], "1e-2", r["relative"] <= 1e-2)
+    r = smooth_control_budget()
+    add("flexible: energy budget residual / gross work, smooth current and attachment motion (20 rad)", 0.0,
+        r["relative"], "1e-3", r["relative"] <= 1e-3)
+    rc = retrieval_convergence()
+    add(f"flexible: retrieval (reference law, wave absorption), default vs half step, to {rc['cut_rad']:g} rad: "
+        "max deflection difference", 0.0, rc["deflection"], "5%", rc["deflection"] <= 0.05)
+    add(f"flexible: same, to {rc['cut_rad']:g} rad: length difference", 0.0, rc["length"], "2%", rc["length"] <= 0.02)
+    add("flexible: same over 25 rad: max deflection, step difference [m] vs spread of starts 1e-6 deg apart [m]",
+        rc["full_spread_deflection_m"], rc["full_step_deflection_m"], "<= spread",
+        rc["full_step_deflection_m"] <= rc["full_spread_deflection_m"])
+    add("flexible: same over 25 rad: final length, step difference [m] vs spread of starts 1e-6 deg apart [m]",
+        rc["full_spread_length_m"], rc["full_step_length_m"], "<= spread",
+        rc["full_step_length_m"] <= rc["full_spread_length_m"])
 
     sim = FlexibleSimulator(tether=tp.replace(inclination_deg=0.0), initial=InitialConditions.from_degrees(theta_deg=5.0))
     worst = 0.0
@@ -116,6 +232,8 @@ def markdown(table: list[dict]) -> str:
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--markdown", metavar="FILE", help="also write the table as Markdown to FILE")
+    parser.add_argument("--explicit-contrast", action="store_true",
+                        help="also print the random-action energy budget of the explicit integrator (not a check)")
     args = parser.parse_args(argv)
     t0 = time.perf_counter()
     table = rows()
@@ -125,6 +243,12 @@ def main(argv=None):
     if args.markdown:
         with open(args.markdown, "w") as fh:
             fh.write(text + "\n")
+    if args.explicit_contrast:
+        for actuators in (("current", "offset"), ("current", "tension", "offset")):
+            r = random_action_budget(actuators, integrator="explicit")
+            print(f"explicit integrator, random actions on {'+'.join(actuators)}: residual {r['residual']:.4g} J of "
+                  f"{r['gross']:.4g} J gross work ({100 * r['relative']:.2f} %), {r['time_s'] * TetherParams().orbit_rate:.1f} "
+                  f"rad, {r['end']}")
     return 0 if all(r["ok"] for r in table) else 1
 
 
