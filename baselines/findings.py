@@ -17,8 +17,8 @@ FINDINGS: dict[str, str] = {
     "case2_unstable": (
         "Qualitatively reproduced: the run without wave absorption goes unstable (skip-rope, slack-snap) "
         "and reaches 2.5-3 km. Onset at the same w t with half the integrator step, so it is physical in "
-        "this model, not an integrator artefact (the late amplitudes do depend on the step once the "
-        "tether goes slack). The onset time depends on the 500 m threshold; the paper gives no definition."),
+        "this model, not an integrator artefact (the late amplitudes, in slack-snap motion, are sensitive "
+        "to every detail). The onset time depends on the 500 m threshold; the paper gives no definition."),
     "case2_wa": (
         "The offset also saturates at times with small current (the wave law keeps absorbing the "
         "residual waves), but far less often than with large current."),
@@ -33,11 +33,14 @@ FINDINGS: dict[str, str] = {
     "ret_wa": (
         "Wave absorption delays but does not prevent the transverse growth late in the retrieval "
         "(short tether, offset bang-bang at +-10 m: the 10 m stroke is not enough to absorb the waves "
-        "the 1.75 A current excites). The half-step rerun grows earlier, so this is not an integrator "
-        "artefact of the default step; the energy residual shows the late phase is not converged."),
+        "the 1.75 A current excites). The half-step rerun grows too (earlier), so this is not an "
+        "artefact of the default step; the energy budget closes to 1e-5 J in both."),
     "ret_numerics": (
-        "Slack-snap events with the attachment moving at up to 10 m/s heat the explicit scheme "
-        "(params.default_time_step docstring); the run is not converged in its late phase."),
+        "Up to about 18 rad the two steps agree to 0.4 % in maximum deflection and 0.07 % in length "
+        "(verification table). Later the motion is chaotic: starts 1e-6 deg apart at the same step end "
+        "about 160 m apart in maximum deflection and 200 m in final length, more than the two steps "
+        "differ. The late phase is sensitive, not under-resolved; the 5 % criterion over the whole run "
+        "cannot be met by any step."),
     "_general": (
         "Length rate used by the mission-function law in the flexible runs: the range rate of the "
         "subsatellite (Measurements.range_rate, the rate of its distance from the attachment point); rigid runs use the "

@@ -36,31 +36,29 @@ import math
 
 from tether_env.params import TetherParams
 
-SCHEDULE_GAIN = 50.0  # m/s (Table 1)
-SCHEDULE_CURRENT = 1.0  # A (Table 1)
+from tether_env.core.wavelaw import SCHEDULE_CURRENT, SCHEDULE_GAIN  # noqa: F401  (Table 1)
+from tether_env.core.wavelaw import attachment_velocity, schedule_gain
+from tether_env.core.wavelaw import bow_angles as _bow_angles
+from tether_env.core.wavelaw import transverse_lorentz_force as _force
+from tether_env.core.wavelaw import eq40_tension as _eq40
 
 
 def transverse_lorentz_force(current: float, length: float, theta: float, phi: float, field):
     """``(F_in, F_out)`` [N]: ``I l (t x B)`` projected on ``e_th`` and ``e_ph``."""
     bx, by, bz = (float(b) for b in field)
-    st, ct, sp, cp = math.sin(theta), math.cos(theta), math.sin(phi), math.cos(phi)
-    il = current * length
-    return il * (sp * (bx * ct + by * st) - bz * cp), il * (by * ct - bx * st)
+    return _force(float(current), float(length), float(theta), float(phi), bx, by, bz)
 
 
 def eq40_tension(theta, theta_rate_nd, phi, phi_rate_nd, length, tether: TetherParams) -> float:
     """Eq. 40 [N]: ``(m2 + m_t/2) w^2 l Bk`` with rates nondimensional; 0 if negative."""
-    mt = tether.linear_density * length
-    cp2 = math.cos(phi) ** 2
-    bk = phi_rate_nd ** 2 + (theta_rate_nd + 1.0) ** 2 * cp2 + 3.0 * math.cos(theta) ** 2 * cp2 - 1.0
-    return max((tether.subsatellite_mass + 0.5 * mt) * tether.orbit_rate ** 2 * length * bk, 0.0)
+    return float(_eq40(float(theta), float(theta_rate_nd), float(phi), float(phi_rate_nd), float(length),
+                       float(tether.subsatellite_mass), float(tether.linear_density), tether.orbit_rate))
 
 
 def wave_gain(mode, current: float, t0: float, tether: TetherParams) -> float:
     """Gain ``K`` [m/s]: ``"schedule"`` (Table 1), ``"c"`` (``sqrt(T0/rho)``) or a number."""
     if mode == "schedule":
-        a = abs(current)
-        return SCHEDULE_GAIN if a < SCHEDULE_CURRENT else SCHEDULE_GAIN / a
+        return float(schedule_gain(float(current)))
     if mode == "c":
         return math.sqrt(max(t0, 0.0) / tether.linear_density)
     k = float(mode)
@@ -71,22 +69,8 @@ def wave_gain(mode, current: float, t0: float, tether: TetherParams) -> float:
 
 def static_bow_angles(current, length, theta, phi, field, t0):
     """``asin(F_e / 2 T0)`` for the two directions [rad] (argument clipped to [-1, 1])."""
-    f_in, f_out = transverse_lorentz_force(current, length, theta, phi, field)
-    if t0 <= 0.0:
-        return 0.0, 0.0
-
-    def a(f):
-        return math.asin(min(max(f / (2.0 * t0), -1.0), 1.0))
-
-    return a(f_in), a(f_out)
-
-
-def transverse_to_attachment_velocity(v_in: float, v_out: float, theta: float, phi: float):
-    """``(v_y, v_z)`` whose projections on ``e_th`` and ``e_ph`` are ``v_in`` and ``v_out``."""
-    st, ct, sp, cp = math.sin(theta), math.cos(theta), math.sin(phi), math.cos(phi)
-    vy = v_in / ct
-    vz = (v_out + vy * sp * st) / cp
-    return vy, vz
+    bx, by, bz = (float(b) for b in field)
+    return _bow_angles(float(current), float(length), float(theta), float(phi), bx, by, bz, float(t0))
 
 
 class WaveAbsorbingLaw:
@@ -113,10 +97,7 @@ class WaveAbsorbingLaw:
     def velocity(self, attachment_angle, current, theta, phi, length, field, t0):
         k = wave_gain(self.gain, current, t0, self.tether)
         self.last_gain = k
-        b_in, b_out = (static_bow_angles(current, length, theta, phi, field, t0) if self.bow_correction
-                       else (0.0, 0.0))
-        v_in = k * (float(attachment_angle[0]) - b_in)
-        v_out = k * (float(attachment_angle[1]) - b_out)
-        vy, vz = transverse_to_attachment_velocity(v_in, v_out, theta, phi)
-        lim = self.speed_limit
-        return min(max(vy, -lim), lim), min(max(vz, -lim), lim)
+        bx, by, bz = (float(b) for b in field)
+        return attachment_velocity(float(attachment_angle[0]), float(attachment_angle[1]), float(current),
+                                   float(theta), float(phi), float(length), bx, by, bz, float(t0), k,
+                                   self.bow_correction, self.speed_limit)
