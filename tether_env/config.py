@@ -68,6 +68,23 @@ class EnvConfig:
                                       "``2 T_eq(L_f)`` = 34.9 N", 0.0, None, low_open=True, optional=True, unit="N")
     render_exaggeration: float = param(20.0, "factor on the drawn deflection from the chord", 0.0, 1e4,
                                        low_open=True)
+    mission_current: float = param(0.0, "current that always flows (an electrodynamic tether's mission current, "
+                                   "e.g. for deorbit); the control current adds to it, the total within "
+                                   "``+-current_limit``", None, None, unit="A")
+    attachment_law: str = param("agent", "who moves the attachment point: the agent (the ``offset`` channels) or "
+                                "the wave-absorbing law (Eq. 39, Table 1 gain) inside the step, every "
+                                "``inner_dt``; then the ``offset`` actuator is not an action",
+                                choices=("agent", "wave_absorbing"))
+    inner_dt: float = param(1.0, "period of the inner loop: the wave-absorbing law and the actuator lag are "
+                            "updated this often within a control interval", 0.0, 2.0, low_open=True, unit="s")
+    actuator_lag_s: float = param(0.0, "time constant of a first-order lag between the commanded and the applied "
+                                  "current and tension (0: none)", 0.0, 600.0, unit="s")
+    randomize: dict | None = field(default=None, metadata={
+        "doc": "domain randomization, drawn at every reset: ``{name: half-width}`` with names "
+               "``axial_stiffness``, ``subsatellite_mass``, ``linear_density`` (relative, in [0, 0.9]: "
+               "``x (1 + U(-r, r))``) and ``dipole_tilt_deg``, ``dipole_right_ascension_deg``, ``node_deg`` "
+               "(absolute, in [0, 180] deg); the agent's action and observation scales keep the nominal values",
+        "text": "``None`` or a dict"})
     tether: TetherParams | None = field(default=None, metadata={"internal": True})  # None: the task's
     numerics: NumericsParams | None = field(default=None, metadata={"internal": True})
     spread: InitialSpread | None = field(default=None, metadata={"internal": True})
@@ -95,8 +112,15 @@ class EnvConfig:
         if not acts or any(a not in ACTUATORS for a in acts) or len(set(acts)) != len(acts):
             raise ValueError(f"actuators must be a non-empty subset of {ACTUATORS} without repeats, "
                              f"got {self.actuators!r}")
+        if self.attachment_law == "wave_absorbing":
+            acts = tuple(a for a in acts if a != "offset")  # the law moves the attachment
+            if not acts:
+                raise ValueError("actuators must keep 'current' or 'tension' when attachment_law='wave_absorbing' "
+                                 "(the law drives the attachment point)")
         object.__setattr__(self, "task", spec.name)
         object.__setattr__(self, "actuators", tuple(a for a in ACTUATORS if a in acts))
+        check_real("mission_current", self.mission_current, -self.tether.current_limit, self.tether.current_limit)
+        object.__setattr__(self, "randomize", _check_randomize(self.randomize))
 
     @classmethod
     def from_kwargs(cls, **kwargs) -> "EnvConfig":
@@ -138,16 +162,38 @@ class EnvConfig:
         """Episode length in ``w t`` [rad]: ``duration`` or the task's."""
         return task(self.task).duration if self.duration is None else float(self.duration)
 
+    @property
+    def plain(self) -> bool:
+        """No mission current, wave-absorbing law or actuator lag: a step is one integrator call."""
+        return self.mission_current == 0.0 and self.attachment_law == "agent" and self.actuator_lag_s == 0.0
+
+    @property
+    def n_inner(self) -> int:
+        """Inner intervals per control interval (1 when :attr:`plain`): none longer than ``inner_dt``."""
+        return 1 if self.plain else max(1, int(math.ceil(self.control_dt / self.inner_dt - 1e-9)))
+
     @cached_property
-    def n_substeps(self) -> int:
-        """Integrator steps per control interval: equal steps no longer than the model's step."""
+    def inner_substeps(self) -> int:
+        """Integrator steps per inner interval: equal steps no longer than the model's step."""
         dt0 = self.numerics.time_step or default_time_step(self.tether, self.numerics)
-        return max(1, int(math.ceil(self.control_dt / dt0 - 1e-9)))
+        return max(1, int(math.ceil(self.control_dt / self.n_inner / dt0 - 1e-9)))
+
+    @property
+    def n_substeps(self) -> int:
+        """Integrator steps per control interval."""
+        return self.n_inner * self.inner_substeps
 
     @property
     def time_step(self) -> float:
         """The flexible model's integrator step [s], ``control_dt / n_substeps``."""
         return self.control_dt / self.n_substeps
+
+    @property
+    def lag_factor(self) -> float:
+        """``1 - exp(-inner interval / actuator_lag_s)`` (1: no lag)."""
+        if self.actuator_lag_s == 0.0:
+            return 1.0
+        return 1.0 - math.exp(-(self.control_dt / self.n_inner) / self.actuator_lag_s)
 
     @cached_property
     def simulator_numerics(self) -> NumericsParams:
@@ -210,7 +256,50 @@ class EnvConfig:
             full_length=float(t.full_length), target_length=float(self.target_length),
             dtau=t.orbit_rate * float(self.control_dt), control_dt=float(self.control_dt),
             max_slack_s=float(self.max_slack_s), max_deflection=float(self.max_deflection),
+            mission_current=float(self.mission_current), wave_law=int(self.attachment_law == "wave_absorbing"),
+            lag_factor=self.lag_factor, n_inner=self.n_inner, inner_substeps=self.inner_substeps,
+            plain=int(self.plain),
         )
+
+
+RELATIVE_RANDOMIZATION = ("axial_stiffness", "subsatellite_mass", "linear_density")
+ANGLE_RANDOMIZATION = ("dipole_tilt_deg", "dipole_right_ascension_deg", "node_deg")
+
+
+def _check_randomize(spec):
+    """``None`` or a dict of half-widths (see ``EnvConfig.randomize``), validated; a new dict."""
+    if spec is None:
+        return None
+    if not isinstance(spec, dict):
+        raise ValueError(f"randomize must be None or a dict of half-widths, got {spec!r}")
+    out = {}
+    for name, value in spec.items():
+        if name in RELATIVE_RANDOMIZATION:
+            out[name] = check_real(f"randomize[{name!r}]", value, 0.0, 0.9)
+        elif name in ANGLE_RANDOMIZATION:
+            out[name] = check_real(f"randomize[{name!r}]", value, 0.0, 180.0)
+        else:
+            allowed = ", ".join(repr(n) for n in RELATIVE_RANDOMIZATION + ANGLE_RANDOMIZATION)
+            raise ValueError(f"randomize keys must be from {allowed}, got {name!r}")
+    return out
+
+
+def randomized_tether(tether: TetherParams, spec: dict | None, rng) -> TetherParams:
+    """``tether`` with the randomized fields drawn from ``rng`` (no draw at all when ``spec`` is empty)."""
+    if not spec:
+        return tether
+    changes = {}
+    for name in RELATIVE_RANDOMIZATION + ANGLE_RANDOMIZATION:  # a fixed order: reproducible draws
+        if name in spec:
+            u = float(rng.uniform(-1.0, 1.0))
+            base = getattr(tether, name)
+            changes[name] = base * (1.0 + spec[name] * u) if name in RELATIVE_RANDOMIZATION else base + spec[name] * u
+    if "dipole_tilt_deg" in changes:
+        changes["dipole_tilt_deg"] = min(max(changes["dipole_tilt_deg"], 0.0), 90.0)
+    for name in ("dipole_right_ascension_deg", "node_deg"):
+        if name in changes:
+            changes[name] = (changes[name] + 360.0) % 720.0 - 360.0  # within the allowed [-360, 360]
+    return tether.replace(**changes)
 
 
 def arguments_table() -> str:

@@ -14,10 +14,11 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from .config import EnvConfig, arguments_table
+from .config import EnvConfig, arguments_table, randomized_tether
 from .core.envstep import (
     CTRL_SIZE, END_DEFLECTION, END_NONE, END_SIMULATOR, END_SLACK, ENV_MEASURE_SIZE, OBS_BOUND, EnvBuffers,
-    episode_end, flexible_env_step, map_action, observe,
+    E_CONTROL_CURRENT, E_CURRENT, E_IMPULSE_X, E_IMPULSE_Y, E_IMPULSE_Z, episode_end, flexible_env_step, lag_controls,
+    map_action, observe,
 )
 from .core.sensors import (
     M_ANGLE_IN, M_ANGLE_OUT, M_BX, M_BZ, M_CHORD, M_DEFL_IN, M_DEFL_OUT, M_ENERGY, M_LENGTH, M_LENGTH_RATE, M_N,
@@ -242,7 +243,9 @@ class TetherLibrationEnv(gym.Env):
         self._weights = cfg.weights
         codec = cfg.codec
         self._buf = EnvBuffers(np.zeros(CTRL_SIZE), np.zeros(ENV_MEASURE_SIZE), np.zeros(OBS_SIZE, dtype=np.float32),
-                               np.zeros(len(REWARD_TERMS)), codec.observation_sources(), codec.observation_scales())
+                               np.zeros(len(REWARD_TERMS)), np.zeros(CTRL_SIZE), codec.observation_sources(),
+                               codec.observation_scales())
+        self._rigid_impulse = np.zeros(3)
         self.sim = None
         if cfg.model == "flexible":
             self.sim = FlexibleSimulator(cfg.tether, cfg.simulator_numerics, cfg.task_spec.initial)
@@ -317,17 +320,44 @@ class TetherLibrationEnv(gym.Env):
         out[M_N] = m.n_deployed
         out[M_CHORD] = m.chord_length
         out[M_RANGE_RATE] = m.range_rate
+        out[E_IMPULSE_X:E_IMPULSE_Z + 1] = self._rigid_impulse
+
+    def _advance_rigid(self):
+        """The control interval of the rigid model: as the compiled flexible step, in Python."""
+        cfg = self.config
+        c, applied = self._buf.ctrl, self._buf.applied
+        intervals = [(cfg.control_dt, None)] if cfg.plain else [(cfg.control_dt / cfg.n_inner, k)
+                                                                 for k in range(cfg.n_inner)]
+        for duration, inner in intervals:
+            if inner is None:
+                applied[:] = c
+                current = c[0]
+            else:
+                current = lag_controls(c, applied, self._kernel_cfg)
+            before = self._rigid_force(current)
+            self.sim.advance(duration, current, None if applied[1] < 0.0 else applied[1], (applied[2], applied[3]))
+            self._rigid_impulse += 0.5 * duration * (before + self._rigid_force(current))
+            if not self.sim.status.ok:
+                break
+
+    def _rigid_force(self, current: float) -> np.ndarray:
+        """Lorentz resultant ``I l (t x B)`` on the rigid rod now [N]."""
+        m = self.sim.measure()
+        th, ph = m.theta, m.phi
+        chord = m.length * np.array([math.cos(th) * math.cos(ph), math.sin(th) * math.cos(ph), math.sin(ph)])
+        return current * np.cross(chord, m.field)
 
     def _info(self, with_costs: bool) -> dict:
         m = self._buf.meas.tolist()
         info = {
             "time_s": m[M_TIME], "theta": m[M_THETA], "phi": m[M_PHI], "theta_rate": m[M_THETA_RATE],
             "phi_rate": m[M_PHI_RATE], "length": m[M_LENGTH], "length_rate": m[M_LENGTH_RATE],
-            "current": float(self._buf.ctrl[0]), "tension": m[M_TENSION],
+            "current": m[E_CURRENT], "control_current": m[E_CONTROL_CURRENT], "tension": m[M_TENSION],
             "offset": np.array((m[M_OFFSET_Y], m[M_OFFSET_Z])),
             "attachment_angle": np.array((m[M_ANGLE_IN], m[M_ANGLE_OUT])),
             "deflection": np.array((m[M_DEFL_IN], m[M_DEFL_OUT])),
             "energy": m[M_ENERGY], "target_length": self.config.target_length,
+            "impulse": np.array((m[E_IMPULSE_X], m[E_IMPULSE_Y], m[E_IMPULSE_Z])),
         }
         if with_costs:
             for term, value in zip(REWARD_TERMS, self._buf.terms.tolist()):
@@ -352,7 +382,10 @@ class TetherLibrationEnv(gym.Env):
         super().reset(seed=seed)
         initial = self._initial_conditions(options)
         cfg = self.config
+        tether = randomized_tether(cfg.tether, cfg.randomize, self.np_random)
         if cfg.model == "flexible":
+            if cfg.randomize:
+                self.sim.set_tether(tether)
             self.sim.reset(initial)
             self.sim.controls = Controls()
             m = self.sim.measure_array()
@@ -360,9 +393,13 @@ class TetherLibrationEnv(gym.Env):
         else:
             from .rigid import RigidSimulator
 
-            self.sim = RigidSimulator(cfg.tether, cfg.simulator_numerics, initial)
+            self.sim = RigidSimulator(tether, cfg.simulator_numerics, initial)
+            self._rigid_impulse[:] = 0.0
             self._measure_rigid()
         self._buf.ctrl[:] = (0.0, -1.0, 0.0, 0.0)
+        # before the first command: no control current; a controlled tension starts at equilibrium
+        teq = cfg.codec.equilibrium_tension(self._buf.meas[M_LENGTH])
+        self._buf.applied[:] = (0.0, teq if "tension" in cfg.actuators else -1.0, 0.0, 0.0)
         observe(self._kernel_cfg, self._buf)
         self._steps = 0
         self._slack_s = 0.0
@@ -386,7 +423,7 @@ class TetherLibrationEnv(gym.Env):
         buf = self._buf
         sim = self.sim
         if cfg.model == "flexible":
-            code, t_stop = flexible_env_step(sim.state, sim.work, sim.kp, self._kernel_cfg, buf, cfg.n_substeps,
+            code, t_stop = flexible_env_step(sim.state, sim.work, sim.kp, self._kernel_cfg, buf, cfg.inner_substeps,
                                              cfg.time_step, a)
             if code < 0:
                 raise ValueError(f"action must be finite, got {action!r}")
@@ -396,8 +433,7 @@ class TetherLibrationEnv(gym.Env):
         else:
             if map_action(a, buf.meas[M_LENGTH], self._kernel_cfg, buf.ctrl) < 0:
                 raise ValueError(f"action must be finite, got {action!r}")
-            c = buf.ctrl
-            sim.advance(cfg.control_dt, c[0], None if c[1] < 0.0 else c[1], (c[2], c[3]))
+            self._advance_rigid()
             code = sim.status.code
             self._measure_rigid()
             observe(self._kernel_cfg, buf)

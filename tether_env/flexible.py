@@ -112,6 +112,11 @@ class FlexibleSimulator(Simulator):
         self._meas = np.zeros(MEASURE_SIZE)
         self.reset(self.initial)
 
+    def set_tether(self, tether: TetherParams):
+        """Change the physical parameters (e.g. a randomized system for the next episode); reset next."""
+        self.tether = tether
+        self.kp = kernel_params(tether, self.numerics)
+
     def reset(self, initial: InitialConditions | None = None):
         """Put the tether straight along the chord of ``initial`` (see :func:`straight_tether_state`)."""
         self.initial = initial or self.initial

@@ -24,7 +24,10 @@ import numpy as np
 from gymnasium.vector import AutoresetMode
 from gymnasium.vector.utils import batch_space
 
-from .core.envstep import END_NONE, EnvBuffers, batched_env_step, batched_env_step_serial
+from .core.envstep import (
+    END_NONE, SYSTEM_FIELDS, EnvBuffers, batched_env_step, batched_env_step_serial, system_row,
+)
+from .core.envstep import E_CONTROL_CURRENT, E_CURRENT, E_IMPULSE_X, E_IMPULSE_Z
 from .core.sensors import (
     M_ANGLE_IN, M_ANGLE_OUT, M_DEFL_IN, M_DEFL_OUT, M_ENERGY, M_LENGTH, M_LENGTH_RATE, M_OFFSET_Y, M_OFFSET_Z,
     M_PHI, M_PHI_RATE, M_TENSION, M_THETA, M_THETA_RATE, M_TIME,
@@ -67,13 +70,15 @@ class _Batch:
         self.state = _stack(first.sim.state, self.num_envs)
         self.work = _stack(first.sim.work, self.num_envs)
         b = first._buf
-        self.buf = EnvBuffers(*(np.zeros((self.num_envs,) + a.shape, dtype=a.dtype) for a in b[:4]),
+        self.buf = EnvBuffers(*(np.zeros((self.num_envs,) + a.shape, dtype=a.dtype) for a in b[:5]),
                               b.obs_source, b.obs_scale)
+        self.systems = np.zeros((self.num_envs, len(SYSTEM_FIELDS)))
         for i, env in enumerate(self.envs):  # each copy works on its rows of the batch
             env.sim.state = FlexibleState(*(a[i] for a in self.state))
             env.sim.work = FlexibleWork(*(a[i] for a in self.work))
-            env._buf = EnvBuffers(*(a[i] for a in self.buf[:4]), b.obs_source, b.obs_scale)
+            env._buf = EnvBuffers(*(a[i] for a in self.buf[:5]), b.obs_source, b.obs_scale)
             env.sim.reset()
+            self.systems[i] = system_row(env.sim.kp)
         self.codes = np.zeros(self.num_envs, dtype=np.int64)
         self.ends = np.zeros(self.num_envs, dtype=np.int64)
         self.slack = np.zeros(self.num_envs)
@@ -86,6 +91,7 @@ class _Batch:
     # -- pieces ------------------------------------------------------------------------------
     def reset_copy(self, i: int, seed=None, options=None):
         obs, info = self.envs[i].reset(seed=seed, options=options)
+        self.systems[i] = system_row(self.envs[i].sim.kp)  # randomized systems differ per episode
         self.slack[i] = 0.0
         self.steps[i] = 0
         return obs, info
@@ -105,8 +111,8 @@ class _Batch:
             raise ValueError(f"actions must be finite, got non-finite values for copies {np.flatnonzero(bad).tolist()}")
         # one copy or one thread: skip the parallel dispatch, which only adds latency then
         kernel = batched_env_step if self.num_envs > 1 and numba.get_num_threads() > 1 else batched_env_step_serial
-        kernel(self.state, self.work, self.envs[0].sim.kp, self._kernel_cfg, self.buf, cfg.n_substeps, cfg.time_step,
-               np.ascontiguousarray(a), active, self.codes, self.ends, self.slack, self.deflection)
+        kernel(self.state, self.work, self.envs[0].sim.kp, self.systems, self._kernel_cfg, self.buf, cfg.inner_substeps,
+               cfg.time_step, np.ascontiguousarray(a), active, self.codes, self.ends, self.slack, self.deflection)
         self.steps[active] += 1
         for i in np.flatnonzero(active & (self.codes != 0)):  # failures are rare: the simulator's status
             sim = self.envs[i].sim
@@ -137,7 +143,9 @@ class _Batch:
         """The single environment's step info, as arrays over the copies."""
         meas = self.buf.meas
         out = {key: meas[:, idx].copy() for key, idx in _INFO_SCALARS}
-        out["current"] = self.buf.ctrl[:, 0].copy()
+        out["current"] = meas[:, E_CURRENT].copy()
+        out["control_current"] = meas[:, E_CONTROL_CURRENT].copy()
+        out["impulse"] = meas[:, E_IMPULSE_X:E_IMPULSE_Z + 1].copy()
         for key, a, b in _INFO_PAIRS:
             out[key] = meas[:, [a, b]].copy()
         out["target_length"] = np.full(self.num_envs, self.config.target_length)

@@ -399,3 +399,12 @@ def equilibrium_tension(length, omega, m2, rho):
     subsatellite mass ``m2`` [kg] and density ``rho`` [kg/m]; 17.47 N for Table 1.
     """
     return 3.0 * omega * omega * length * (m2 + 0.5 * rho * length)
+
+
+@njit(cache=True)
+def lorentz_resultant(pos, n, current, bx, by, bz):
+    """Resultant Lorentz force on the tether [N]: ``I (r_n - s0) x B`` (the element forces sum to it)."""
+    dx = pos[n, 0] - pos[0, 0]
+    dy = pos[n, 1] - pos[0, 1]
+    dz = pos[n, 2] - pos[0, 2]
+    return current * (dy * bz - dz * by), current * (dz * bx - dx * bz), current * (dx * by - dy * bx)

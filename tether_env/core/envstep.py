@@ -14,16 +14,23 @@ import numpy as np
 from numba import njit, prange
 
 from .continuum import equilibrium_tension
+from ..params import KernelParams
 from .integrate import advance
-from .state import FlexibleState, FlexibleWork
-from .sensors import M_DEFL_IN, M_DEFL_OUT, M_LENGTH, M_PHI, M_TENSION, M_THETA, M_TIME, MEASURE_SIZE, measure
+from .state import AUX_IMPULSE_X, AUX_IMPULSE_Y, AUX_IMPULSE_Z, FlexibleState, FlexibleWork
+from .sensors import (
+    M_ANGLE_IN, M_ANGLE_OUT, M_BX, M_BY, M_BZ, M_DEFL_IN, M_DEFL_OUT, M_LENGTH, M_PHI, M_PHI_RATE, M_TENSION,
+    M_THETA, M_THETA_RATE, M_TIME, MEASURE_SIZE, measure,
+)
+from .wavelaw import attachment_velocity, eq40_tension, schedule_gain
 
 # Entries appended to the measurement vector by the environment.
-E_CURRENT = MEASURE_SIZE  # commanded current [A]
+E_CURRENT = MEASURE_SIZE  # current flowing in the tether at the end of the step (mission + control) [A]
 E_TARGET = MEASURE_SIZE + 1  # target length [m]
 E_SIN_PHASE = MEASURE_SIZE + 2  # sin(w t)
 E_COS_PHASE = MEASURE_SIZE + 3  # cos(w t)
-ENV_MEASURE_SIZE = MEASURE_SIZE + 4
+E_CONTROL_CURRENT = MEASURE_SIZE + 4  # the control part of the current (after the actuator lag) [A]
+E_IMPULSE_X, E_IMPULSE_Y, E_IMPULSE_Z = MEASURE_SIZE + 5, MEASURE_SIZE + 6, MEASURE_SIZE + 7  # Lorentz impulse [N s]
+ENV_MEASURE_SIZE = MEASURE_SIZE + 8
 
 # Cost terms, in the order of ``tether_env.rewards.REWARD_TERMS``.
 COST_NAMES = ("theta", "phi", "current", "length", "deflection")
@@ -58,6 +65,12 @@ class EnvKernelConfig(NamedTuple):
     control_dt: float  # control interval [s]
     max_slack_s: float  # [s], termination after this long with zero tension at the deployer
     max_deflection: float  # [m], termination beyond this midpoint distance from the chord
+    mission_current: float  # [A], flows always; the control current adds to it (total within +-current_limit)
+    wave_law: int  # 1: the wave-absorbing law drives the attachment inside the step (no offset channels)
+    lag_factor: float  # first-order actuator lag per inner interval, 1 - exp(-inner_dt / lag time); 1: none
+    n_inner: int  # inner intervals per control interval (law and lag updated at the start of each)
+    inner_substeps: int  # integrator steps per inner interval
+    plain: int  # 1: no mission current, law or lag: the step is one integrator call
 
 
 class EnvBuffers(NamedTuple):
@@ -68,6 +81,8 @@ class EnvBuffers(NamedTuple):
         meas: measurement vector (``M_*`` then ``E_*``), SI units.
         obs: the scaled observation (float32).
         terms: the cost terms (``COST_NAMES`` order).
+        applied: the controls acting now, after the actuator lag (``CTRL_*`` layout; the current
+            entry is the control part, without the mission current).
         obs_source: index into ``meas`` of each observation entry (int64).
         obs_scale: the scale each entry is divided by.
     """
@@ -76,6 +91,7 @@ class EnvBuffers(NamedTuple):
     meas: np.ndarray
     obs: np.ndarray
     terms: np.ndarray
+    applied: np.ndarray
     obs_source: np.ndarray
     obs_scale: np.ndarray
 
@@ -150,7 +166,8 @@ def observe(cfg, buf):
     of the step; everything is written in place.
     """
     meas = buf.meas
-    meas[E_CURRENT] = buf.ctrl[CTRL_CURRENT]
+    meas[E_CONTROL_CURRENT] = buf.applied[CTRL_CURRENT]
+    meas[E_CURRENT] = total_current(buf.applied[CTRL_CURRENT], cfg)
     meas[E_TARGET] = cfg.target_length
     phase = cfg.omega * meas[M_TIME]
     meas[E_SIN_PHASE] = math.sin(phase)
@@ -168,8 +185,56 @@ def observe(cfg, buf):
 
 
 @njit(cache=True)
+def total_current(control, cfg):
+    """The current flowing [A]: the mission current plus the control current, within the limit."""
+    if cfg.mission_current == 0.0:
+        return control
+    return min(max(cfg.mission_current + control, -cfg.current_limit), cfg.current_limit)
+
+
+@njit(cache=True)
+def lag_controls(ctrl, applied, cfg):
+    """Move the applied current and tension towards the commands by ``cfg.lag_factor`` (a first-order
+    lag sampled at the inner interval; ``applied`` modified in place); returns the current flowing [A].
+
+    A locked reel (negative tension) acts at once; a tension starts lagging from its first command.
+    """
+    f = cfg.lag_factor
+    if f >= 1.0:  # no lag: the commands act at once (exactly)
+        applied[CTRL_CURRENT] = ctrl[CTRL_CURRENT]
+        applied[CTRL_TENSION] = ctrl[CTRL_TENSION]
+        return total_current(applied[CTRL_CURRENT], cfg)
+    applied[CTRL_CURRENT] += f * (ctrl[CTRL_CURRENT] - applied[CTRL_CURRENT])
+    if ctrl[CTRL_TENSION] >= 0.0 and applied[CTRL_TENSION] >= 0.0:
+        applied[CTRL_TENSION] += f * (ctrl[CTRL_TENSION] - applied[CTRL_TENSION])
+    else:
+        applied[CTRL_TENSION] = ctrl[CTRL_TENSION]
+    return total_current(applied[CTRL_CURRENT], cfg)
+
+
+@njit(cache=True)
+def _law_velocity(meas, current, tension, kp, cfg):
+    """Attachment velocity of the wave-absorbing law (Eq. 39, Table 1 gain) from the measurement vector."""
+    w = kp.omega
+    if tension >= 0.0:
+        t0 = tension
+    else:
+        t0 = eq40_tension(meas[M_THETA], meas[M_THETA_RATE] / w, meas[M_PHI], meas[M_PHI_RATE] / w, meas[M_LENGTH],
+                          kp.m2, kp.rho, w)
+    return attachment_velocity(meas[M_ANGLE_IN], meas[M_ANGLE_OUT], current, meas[M_THETA], meas[M_PHI],
+                               meas[M_LENGTH], meas[M_BX], meas[M_BY], meas[M_BZ], t0, schedule_gain(current), True,
+                               cfg.attachment_speed)
+
+
+@njit(cache=True)
 def flexible_env_step(state, work, kp, cfg, buf, n_sub, dt, action):
-    """One environment step of the flexible model: map, integrate ``n_sub`` steps, measure, observe.
+    """One environment step of the flexible model: map, integrate, measure, observe.
+
+    ``plain`` configurations integrate ``n_sub`` steps of ``dt`` in one call. Otherwise the
+    control interval is ``n_inner`` inner intervals of ``inner_substeps`` steps of ``dt``: at the
+    start of each the lagged controls move towards the commands (``lag_factor``), the current
+    adds to the mission current, and, with ``wave_law``, the attachment velocity is the
+    wave-absorbing law's at the measurement then.
 
     Returns ``(code, time_s)``: -1 for a non-finite action (nothing touched), else the
     integrator's status code. ``buf.meas`` holds the previous measurement on entry (its length
@@ -178,9 +243,32 @@ def flexible_env_step(state, work, kp, cfg, buf, n_sub, dt, action):
     if map_action(action, buf.meas[M_LENGTH], cfg, buf.ctrl) < 0:
         return -1, state.aux[0]
     ctrl = buf.ctrl
-    status, t = advance(state, work, kp, n_sub, dt, ctrl[CTRL_CURRENT], ctrl[CTRL_TENSION], ctrl[CTRL_VY],
-                        ctrl[CTRL_VZ])
+    applied = buf.applied
+    if cfg.plain == 1:
+        for k in range(CTRL_SIZE):
+            applied[k] = ctrl[k]
+        status, t = advance(state, work, kp, n_sub, dt, ctrl[CTRL_CURRENT], ctrl[CTRL_TENSION], ctrl[CTRL_VY],
+                            ctrl[CTRL_VZ])
+    else:
+        status = 0
+        t = state.aux[0]
+        for _ in range(cfg.n_inner):
+            current = lag_controls(ctrl, applied, cfg)
+            if cfg.wave_law == 1:
+                measure(state, kp, work.mass, buf.meas)
+                applied[CTRL_VY], applied[CTRL_VZ] = _law_velocity(buf.meas, current, applied[CTRL_TENSION], kp, cfg)
+            else:
+                applied[CTRL_VY] = ctrl[CTRL_VY]
+                applied[CTRL_VZ] = ctrl[CTRL_VZ]
+            status, t = advance(state, work, kp, n_sub, dt, current, applied[CTRL_TENSION], applied[CTRL_VY],
+                                applied[CTRL_VZ])
+            if status != 0:
+                break
     measure(state, kp, work.mass, buf.meas)
+    aux = state.aux
+    buf.meas[E_IMPULSE_X] = aux[AUX_IMPULSE_X]
+    buf.meas[E_IMPULSE_Y] = aux[AUX_IMPULSE_Y]
+    buf.meas[E_IMPULSE_Z] = aux[AUX_IMPULSE_Z]
     observe(cfg, buf)
     return status, t
 
@@ -206,14 +294,33 @@ def episode_end(status, meas, slack_s, cfg):
     return END_NONE, slack_s, d
 
 
+# fields of KernelParams that domain randomization changes per episode (one row per batch copy)
+SYSTEM_FIELDS = ("rho", "ea", "m2", "dipole_tilt", "dipole_ra0", "node")
+
+
 @njit(cache=True)
-def _step_copy(i, state, work, kp, cfg, buf, n_sub, dt, actions, codes, ends, slack, deflection):
+def with_system(kp, row):
+    """``kp`` with the ``SYSTEM_FIELDS`` taken from ``row``."""
+    return KernelParams(kp.omega, row[0], row[1], kp.axial_damping, row[2], kp.full_length, kp.element_length,
+                        kp.n_total, kp.insert_length, kp.remove_length, kp.field_scale, kp.inclination, row[5],
+                        kp.latitude_argument0, kp.tilted, row[3], row[4], kp.earth_rate, kp.current_limit,
+                        kp.offset_limit, kp.attachment_speed_limit, kp.tension_limit, kp.reel_speed_limit,
+                        kp.cos_tumble, kp.integrator, kp.newton_tolerance, kp.newton_max_iterations)
+
+
+def system_row(kp) -> np.ndarray:
+    """The ``SYSTEM_FIELDS`` of ``kp`` as a row (the inverse of :func:`with_system`)."""
+    return np.array([getattr(kp, f) for f in SYSTEM_FIELDS], dtype=np.float64)
+
+
+@njit(cache=True)
+def _step_copy(i, state, work, kp, systems, cfg, buf, n_sub, dt, actions, codes, ends, slack, deflection):
     """Copy ``i`` of a batch: :func:`flexible_env_step` then :func:`episode_end` (see :func:`batched_env_step`)."""
     s = FlexibleState(state.pos[i], state.vel[i], state.natural[i], state.n_deployed[i], state.aux[i])
     w = FlexibleWork(work.acc[i], work.mass[i], work.tension[i], work.lorentz[i], work.backup_pos[i],
                      work.backup_vel[i], work.backup_nat[i], work.newton[i], work.solver[i])
-    b = EnvBuffers(buf.ctrl[i], buf.meas[i], buf.obs[i], buf.terms[i], buf.obs_source, buf.obs_scale)
-    code, _ = flexible_env_step(s, w, kp, cfg, b, n_sub, dt, actions[i])
+    b = EnvBuffers(buf.ctrl[i], buf.meas[i], buf.obs[i], buf.terms[i], buf.applied[i], buf.obs_source, buf.obs_scale)
+    code, _ = flexible_env_step(s, w, with_system(kp, systems[i]), cfg, b, n_sub, dt, actions[i])
     codes[i] = code
     if code < 0:
         ends[i] = END_NONE
@@ -223,23 +330,25 @@ def _step_copy(i, state, work, kp, cfg, buf, n_sub, dt, actions, codes, ends, sl
 
 
 @njit(cache=True, parallel=True)
-def batched_env_step(state, work, kp, cfg, buf, n_sub, dt, actions, active, codes, ends, slack, deflection):
+def batched_env_step(state, work, kp, systems, cfg, buf, n_sub, dt, actions, active, codes, ends, slack, deflection):
     """:func:`flexible_env_step` and :func:`episode_end` for every active copy of a batch, in parallel.
 
     ``state``, ``work`` and ``buf`` hold the copies' arrays stacked on a leading axis (``buf``'s
-    ``obs_source`` and ``obs_scale`` are shared); copy ``i`` is advanced exactly as a single
-    environment would be. ``actions`` is ``(B, n_actions)``; ``active`` a boolean mask of the copies
+    ``obs_source`` and ``obs_scale`` are shared); ``systems[i]`` holds copy ``i``'s system
+    parameters (``SYSTEM_FIELDS`` of ``kp``, which differ between copies under domain
+    randomization); copy ``i`` is advanced exactly as a single environment would be. ``actions`` is ``(B, n_actions)``; ``active`` a boolean mask of the copies
     to step. Written in place: ``codes`` (integrator status, -1 for a non-finite action),
     ``ends`` (``END_*``), ``slack`` (slack time so far [s]) and ``deflection`` [m].
     """
     for i in prange(actions.shape[0]):
         if active[i]:
-            _step_copy(i, state, work, kp, cfg, buf, n_sub, dt, actions, codes, ends, slack, deflection)
+            _step_copy(i, state, work, kp, systems, cfg, buf, n_sub, dt, actions, codes, ends, slack, deflection)
 
 
 @njit(cache=True)
-def batched_env_step_serial(state, work, kp, cfg, buf, n_sub, dt, actions, active, codes, ends, slack, deflection):
+def batched_env_step_serial(state, work, kp, systems, cfg, buf, n_sub, dt, actions, active, codes, ends, slack,
+                            deflection):
     """:func:`batched_env_step` on one thread (no parallel dispatch: for one copy or one thread)."""
     for i in range(actions.shape[0]):
         if active[i]:
-            _step_copy(i, state, work, kp, cfg, buf, n_sub, dt, actions, codes, ends, slack, deflection)
+            _step_copy(i, state, work, kp, systems, cfg, buf, n_sub, dt, actions, codes, ends, slack, deflection)

@@ -14,10 +14,13 @@ from numba import njit
 
 from .continuum import (
     attachment_work, flux_power, insert_element, lorentz_power, move_attachment, reel_servo, remove_element,
-    compute_accelerations, jacobi_integral,
+    compute_accelerations, jacobi_integral, lorentz_resultant,
 )
 from .field import field_at_time
-from .state import AUX_N_EVENTS, AUX_REEL_RATE, AUX_TIME, AUX_W_ATTACH, AUX_W_DAMPING, AUX_W_EVENTS, AUX_W_LORENTZ, AUX_W_REEL
+from .state import (
+    AUX_IMPULSE_X, AUX_IMPULSE_Y, AUX_IMPULSE_Z, AUX_N_EVENTS, AUX_REEL_RATE, AUX_TIME, AUX_W_ATTACH, AUX_W_DAMPING,
+    AUX_W_EVENTS, AUX_W_LORENTZ, AUX_W_REEL,
+)
 from .status import STATUS_NONFINITE, STATUS_OK, STATUS_TUMBLING
 
 
@@ -112,6 +115,7 @@ def advance_explicit(state, work, kp, n_steps, dt, current, tension_cmd, att_vy,
     bx, by, bz = field_at_time(t, kp)
     compute_accelerations(pos, vel, natural, n, current, bx, by, bz, reel_rate, kp, acc, mass, tension, lorentz)
     p_lor_old = lorentz_power(lorentz, vel, n)
+    f_old_x, f_old_y, f_old_z = lorentz_resultant(pos, n, current, bx, by, bz)
     p_damp_old = tension[0]
     p_reel_old = flux_power(pos, vel, reel_rate, rho)
     status = STATUS_OK
@@ -146,6 +150,11 @@ def advance_explicit(state, work, kp, n_steps, dt, current, tension_cmd, att_vy,
         p_lor = _kick_and_lorentz_power(vel, acc, lorentz, n, half)
         aux[AUX_W_LORENTZ] += half * (p_lor + p_lor_old)
         p_lor_old = p_lor
+        f_x, f_y, f_z = lorentz_resultant(pos, n, current, bx, by, bz)
+        aux[AUX_IMPULSE_X] += half * (f_x + f_old_x)
+        aux[AUX_IMPULSE_Y] += half * (f_y + f_old_y)
+        aux[AUX_IMPULSE_Z] += half * (f_z + f_old_z)
+        f_old_x, f_old_y, f_old_z = f_x, f_y, f_z
         p_reel = flux_power(pos, vel, reel_rate, rho)
         if kp.axial_damping > 0.0:
             aux[AUX_W_DAMPING] += half * (tension[0] + p_damp_old)

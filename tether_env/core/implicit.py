@@ -64,7 +64,7 @@ from numba import njit
 from .continuum import insert_element, jacobi_integral, move_attachment, node_masses, remove_element
 from .field import field_at_time
 from .state import (
-    AUX_N_EVENTS, AUX_REEL_RATE, AUX_TENSION_MEAN, AUX_TENSION_VALID, AUX_TIME, AUX_W_ATTACH, AUX_W_DAMPING,
+    AUX_IMPULSE_X, AUX_IMPULSE_Y, AUX_IMPULSE_Z, AUX_N_EVENTS, AUX_REEL_RATE, AUX_TENSION_MEAN, AUX_TENSION_VALID, AUX_TIME, AUX_W_ATTACH, AUX_W_DAMPING,
     AUX_W_EVENTS, AUX_W_LORENTZ, AUX_W_REEL, K_D0, K_DX, K_L0, K_W, K_X1, K_Y, SV_BACKTRACKS, SV_FAILS, SV_HALVINGS,
     SV_ITERS, SV_MAX_SEEN, SV_STEPS,
 )
@@ -609,6 +609,12 @@ def implicit_step(pos, vel, natural, n, dt, t0, s1y, s1z, current, tension_cmd, 
                 q, _a, _b = dq_length(l0, l1, h, ea)
             w_damp -= (s - q) * (l1 - l0)
     # ---- commit ----
+    x_00 = pos[0, 0]  # chord at the start of the step (for the impulse)
+    y_00 = pos[0, 1]
+    z_00 = pos[0, 2]
+    x_n0 = pos[n, 0]
+    y_n0 = pos[n, 1]
+    z_n0 = pos[n, 2]
     w2 = kp.omega * kp.omega
     two_over = 2.0 / dt
     v0sq = vel[1, 0] ** 2 + vel[1, 1] ** 2 + vel[1, 2] ** 2
@@ -628,6 +634,13 @@ def implicit_step(pos, vel, natural, n, dt, t0, s1y, s1z, current, tension_cmd, 
         natural[1] = h1e
     aux[AUX_TENSION_MEAN] = s1
     aux[AUX_TENSION_VALID] = 1.0
+    # impulse of the Lorentz force: its resultant I (chord at mid-step) x B(t_mid) over the step
+    cx = 0.5 * (pos[n, 0] - pos[0, 0] + x_n0 - x_00)
+    cy = 0.5 * (pos[n, 1] - s1y + y_n0 - y_00)
+    cz = 0.5 * (pos[n, 2] - s1z + z_n0 - z_00)
+    aux[AUX_IMPULSE_X] += dt * current * (cy * bz - cz * by)
+    aux[AUX_IMPULSE_Y] += dt * current * (cz * bx - cx * bz)
+    aux[AUX_IMPULSE_Z] += dt * current * (cx * by - cy * bx)
     aux[AUX_W_LORENTZ] += w_l
     aux[AUX_W_ATTACH] += w_att
     aux[AUX_W_REEL] += w_reel

@@ -23,7 +23,8 @@ AUX_N_EVENTS = 6  # number of insertions + removals
 AUX_W_DAMPING = 7  # accumulated work of the axial material damping [J] (<= 0)
 AUX_TENSION_MEAN = 8  # tension at the deployer averaged over the last implicit step [N]
 AUX_TENSION_VALID = 9  # 1 when AUX_TENSION_MEAN holds the last step's mean (the implicit integrator sets it)
-AUX_SIZE = 10
+AUX_IMPULSE_X, AUX_IMPULSE_Y, AUX_IMPULSE_Z = 10, 11, 12  # accumulated impulse of the Lorentz force [N s]
+AUX_SIZE = 13
 
 # Layout of a row of ``FlexibleWork.newton`` (node j): the Newton iterate x1, element j's start
 # vector d0 and length l0, the block-Thomas factors W_j (3x3) and y_j, the Newton update dx_j.
