@@ -112,16 +112,18 @@ def test_determinism_and_pickle(model):
 # --- reward, info, observation ---------------------------------------------------------------------
 def test_reward_is_weighted_sum_of_terms():
     weights = dict(theta_cost_weight=0.7, phi_cost_weight=1.3, current_cost_weight=0.2, length_cost_weight=3.0,
-                   deflection_cost_weight=0.5)
+                   deflection_cost_weight=0.5, thrust_cost_weight=2.0)
     env = TetherLibrationEnv(duration=0.05, **weights)
     env.reset(seed=3)
     w = [weights[f"{n}_cost_weight"] for n in COST_NAMES]
     rng = np.random.default_rng(0)
+    previous_impulse = 0.0
     for _ in range(30):
         obs, reward, term, trunc, info = env.step(rng.uniform(-1, 1, 4).astype(np.float32))
         assert type(reward) is float and type(term) is bool and type(trunc) is bool
         terms = [info[f"cost_{n}"] for n in COST_NAMES]
-        assert reward == -(w[0] * terms[0] + w[1] * terms[1] + w[2] * terms[2] + w[3] * terms[3] + w[4] * terms[4])
+        assert reward == -(w[0] * terms[0] + w[1] * terms[1] + w[2] * terms[2] + w[3] * terms[3] + w[4] * terms[4]
+                           + w[5] * terms[5])
         dtau = W * env.config.control_dt
         assert info["cost_theta"] == pytest.approx(0.5 * info["theta"] ** 2 * dtau, rel=1e-12)
         assert info["cost_phi"] == pytest.approx(0.5 * info["phi"] ** 2 * dtau, rel=1e-12)
@@ -130,6 +132,11 @@ def test_reward_is_weighted_sum_of_terms():
                                                     rel=1e-12, abs=1e-300)
         d = info["deflection"] / 1000.0
         assert info["cost_deflection"] == pytest.approx(0.5 * (d[0] ** 2 + d[1] ** 2) * dtau, rel=1e-12, abs=1e-300)
+        t = env.config.tether
+        step_impulse = info["impulse"][1] - previous_impulse
+        previous_impulse = info["impulse"][1]
+        assert info["cost_thrust"] == pytest.approx(
+            W * step_impulse / (t.current_limit * t.full_length * t.field_scale), rel=1e-12, abs=1e-300)
         if term or trunc:
             break
 

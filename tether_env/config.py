@@ -57,6 +57,8 @@ class EnvConfig:
                                       0.0, 1e6)
     deflection_cost_weight: float = param(DEFAULT_WEIGHTS["deflection_cost_weight"],
                                           "reward weight of ``cost_deflection``", 0.0, 1e6)
+    thrust_cost_weight: float = param(DEFAULT_WEIGHTS["thrust_cost_weight"], "reward weight of ``cost_thrust`` "
+                                      "(positive: the reward grows with the along-track drag)", 0.0, 1e6)
     obs_noise_scale: float = param(0.0, "std of Gaussian noise added to every scaled observation entry", 0.0, 10.0)
     attachment_speed: float = param(5.0, "attachment velocity at ``a = 1``; at most ``attachment_speed_limit`` "
                                     "(10 m/s)", 0.0, None, low_open=True, unit="m/s")
@@ -259,6 +261,8 @@ class EnvConfig:
             mission_current=float(self.mission_current), wave_law=int(self.attachment_law == "wave_absorbing"),
             lag_factor=self.lag_factor, n_inner=self.n_inner, inner_substeps=self.inner_substeps,
             plain=int(self.plain),
+            thrust_scale=t.orbit_rate / (float(t.current_limit) * float(t.full_length) * t.field_scale)
+            if t.current_limit > 0.0 and t.field_scale > 0.0 else 0.0,
         )
 
 

@@ -17,7 +17,7 @@ from gymnasium import spaces
 from .config import EnvConfig, arguments_table, randomized_tether
 from .core.envstep import (
     CTRL_SIZE, END_DEFLECTION, END_NONE, END_SIMULATOR, END_SLACK, ENV_MEASURE_SIZE, OBS_BOUND, EnvBuffers,
-    E_CONTROL_CURRENT, E_CURRENT, E_IMPULSE_X, E_IMPULSE_Y, E_IMPULSE_Z, episode_end, flexible_env_step, lag_controls,
+    E_CONTROL_CURRENT, E_CURRENT, E_IMPULSE_PREVIOUS, E_IMPULSE_X, E_IMPULSE_Y, E_IMPULSE_Z, episode_end, flexible_env_step, lag_controls,
     map_action, observe,
 )
 from .core.sensors import (
@@ -396,6 +396,7 @@ class TetherLibrationEnv(gym.Env):
             self.sim = RigidSimulator(tether, cfg.simulator_numerics, initial)
             self._rigid_impulse[:] = 0.0
             self._measure_rigid()
+        self._buf.meas[E_IMPULSE_X:] = 0.0  # no impulse yet (E_* entries before E_IMPULSE_X: set by observe)
         self._buf.ctrl[:] = (0.0, -1.0, 0.0, 0.0)
         # before the first command: no control current; a controlled tension starts at equilibrium
         teq = cfg.codec.equilibrium_tension(self._buf.meas[M_LENGTH])
@@ -435,6 +436,7 @@ class TetherLibrationEnv(gym.Env):
                 raise ValueError(f"action must be finite, got {action!r}")
             self._advance_rigid()
             code = sim.status.code
+            buf.meas[E_IMPULSE_PREVIOUS] = buf.meas[E_IMPULSE_Y]
             self._measure_rigid()
             observe(self._kernel_cfg, buf)
         self._steps += 1

@@ -37,6 +37,9 @@ REWARD_TERMS = (
     RewardTerm("current", 0.005, "``1/2 (I / current_limit)^2 w dt``"),
     RewardTerm("length", 1.0, "``1/2 ((l - l_target) / L_f)^2 w dt``"),
     RewardTerm("deflection", 0.1, "``1/2 ((d_in^2 + d_out^2) / (1 km)^2) w dt``"),
+    # the along-track impulse of the Lorentz force over the step, in units of the full current on the
+    # vertical tether: negative (a reward) when it drags the orbit down
+    RewardTerm("thrust", 0.0, "``w int F_y dt / (current_limit L_f mu_m/R^3)``"),
 )
 if tuple(t.name for t in REWARD_TERMS) != COST_NAMES:  # the kernel writes the terms in this order
     raise ImportError("REWARD_TERMS must follow tether_env.core.envstep.COST_NAMES")

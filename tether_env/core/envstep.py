@@ -30,10 +30,11 @@ E_SIN_PHASE = MEASURE_SIZE + 2  # sin(w t)
 E_COS_PHASE = MEASURE_SIZE + 3  # cos(w t)
 E_CONTROL_CURRENT = MEASURE_SIZE + 4  # the control part of the current (after the actuator lag) [A]
 E_IMPULSE_X, E_IMPULSE_Y, E_IMPULSE_Z = MEASURE_SIZE + 5, MEASURE_SIZE + 6, MEASURE_SIZE + 7  # Lorentz impulse [N s]
-ENV_MEASURE_SIZE = MEASURE_SIZE + 8
+E_IMPULSE_PREVIOUS = MEASURE_SIZE + 8  # E_IMPULSE_Y at the end of the previous step [N s]
+ENV_MEASURE_SIZE = MEASURE_SIZE + 9
 
 # Cost terms, in the order of ``tether_env.rewards.REWARD_TERMS``.
-COST_NAMES = ("theta", "phi", "current", "length", "deflection")
+COST_NAMES = ("theta", "phi", "current", "length", "deflection", "thrust")
 DEFLECTION_SCALE = 1000.0  # m: the deflection cost is in km^2
 OBS_BOUND = 1000.0  # observation entries are clipped to +-OBS_BOUND (finite Box bounds)
 
@@ -71,6 +72,7 @@ class EnvKernelConfig(NamedTuple):
     n_inner: int  # inner intervals per control interval (law and lag updated at the start of each)
     inner_substeps: int  # integrator steps per inner interval
     plain: int  # 1: no mission current, law or lag: the step is one integrator call
+    thrust_scale: float  # w / (current_limit L_f mu_m / R^3) [1/(N s)], the thrust cost per unit impulse
 
 
 class EnvBuffers(NamedTuple):
@@ -156,6 +158,8 @@ def cost_terms(meas, cfg, terms):
     terms[2] = half_dtau * ir * ir
     terms[3] = half_dtau * le * le
     terms[4] = half_dtau * (di * di + do * do)
+    impulse = meas[E_IMPULSE_Y] - meas[E_IMPULSE_PREVIOUS]  # over this step [N s]
+    terms[5] = impulse * cfg.thrust_scale
 
 
 @njit(cache=True)
@@ -264,6 +268,7 @@ def flexible_env_step(state, work, kp, cfg, buf, n_sub, dt, action):
                                 applied[CTRL_VZ])
             if status != 0:
                 break
+    buf.meas[E_IMPULSE_PREVIOUS] = buf.meas[E_IMPULSE_Y]
     measure(state, kp, work.mass, buf.meas)
     aux = state.aux
     buf.meas[E_IMPULSE_X] = aux[AUX_IMPULSE_X]
