@@ -72,7 +72,7 @@ class EnvConfig:
                                        low_open=True)
     mission_current: float = param(0.0, "current that always flows (an electrodynamic tether's mission current, "
                                    "e.g. for deorbit); the control current adds to it, the total within "
-                                   "``+-current_limit``", None, None, unit="A")
+                                   "``+-current_limit`` (and so must this)", -100.0, 100.0, unit="A")
     attachment_law: str = param("agent", "who moves the attachment point: the agent (the ``offset`` channels) or "
                                 "the wave-absorbing law (Eq. 39, Table 1 gain) inside the step, every "
                                 "``inner_dt``; then the ``offset`` actuator is not an action",
