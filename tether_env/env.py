@@ -17,7 +17,8 @@ from gymnasium import spaces
 from .config import EnvConfig, arguments_table, randomized_tether
 from .core.envstep import (
     CTRL_SIZE, END_DEFLECTION, END_NONE, END_SIMULATOR, END_SLACK, ENV_MEASURE_SIZE, OBS_BOUND, EnvBuffers,
-    E_CONTROL_CURRENT, E_CURRENT, E_IMPULSE_PREVIOUS, E_IMPULSE_X, E_IMPULSE_Y, E_IMPULSE_Z, episode_end, flexible_env_step, lag_controls,
+    E_CONTROL_CURRENT, E_CURRENT, E_IMPULSE_PREVIOUS, E_IMPULSE_X, E_IMPULSE_Y, E_IMPULSE_Z, EP_DEFLECTION, EP_END,
+    EP_SLACK, EPISODE_SIZE, record_episode_end, flexible_env_step, lag_controls,
     map_action, observe,
 )
 from .core.sensors import (
@@ -25,10 +26,11 @@ from .core.sensors import (
     M_OFFSET_RATE_Y, M_OFFSET_RATE_Z, M_OFFSET_Y, M_OFFSET_Z, M_PHI, M_PHI_RATE, M_RANGE_RATE, M_TENSION, M_THETA,
     M_THETA_RATE, M_TIME,
 )
+from .core import entry_point
 from .core.state import AUX_TIME
 from .flexible import FlexibleSimulator
 from .params import InitialConditions, NumericsParams, check_real, fields_table
-from .rewards import REWARD_TERMS, reward, reward_table
+from .rewards import COST_INFO_KEYS, REWARD_TERMS, reward, reward_table
 from .simulation import STATUS_MESSAGES, Controls, RunStatus
 from .spaces import OBS_SIZE, Codec
 from .tasks import TASKS, InitialSpread
@@ -243,14 +245,16 @@ class TetherLibrationEnv(gym.Env):
         self._weights = cfg.weights
         codec = cfg.codec
         self._buf = EnvBuffers(np.zeros(CTRL_SIZE), np.zeros(ENV_MEASURE_SIZE), np.zeros(OBS_SIZE, dtype=np.float32),
-                               np.zeros(len(REWARD_TERMS)), np.zeros(CTRL_SIZE), codec.observation_sources(),
-                               codec.observation_scales())
+                               np.zeros(len(REWARD_TERMS)), np.zeros(CTRL_SIZE), np.zeros(EPISODE_SIZE),
+                               codec.observation_sources(), codec.observation_scales())
         self._rigid_impulse = np.zeros(3)
+        self._step_kernel = None
+        self._target_length = cfg.target_length
+        self._max_steps = cfg.max_steps
         self.sim = None
         if cfg.model == "flexible":
             self.sim = FlexibleSimulator(cfg.tether, cfg.simulator_numerics, cfg.task_spec.initial)
         self._steps = 0
-        self._slack_s = 0.0
         self._done = True
         self._renderer = None
 
@@ -348,20 +352,18 @@ class TetherLibrationEnv(gym.Env):
         return current * np.cross(chord, m.field)
 
     def _info(self, with_costs: bool) -> dict:
-        m = self._buf.meas.tolist()
+        meas = self._buf.meas.copy()  # the array entries below are views of this copy
+        m = meas.tolist()
         info = {
             "time_s": m[M_TIME], "theta": m[M_THETA], "phi": m[M_PHI], "theta_rate": m[M_THETA_RATE],
             "phi_rate": m[M_PHI_RATE], "length": m[M_LENGTH], "length_rate": m[M_LENGTH_RATE],
             "current": m[E_CURRENT], "control_current": m[E_CONTROL_CURRENT], "tension": m[M_TENSION],
-            "offset": np.array((m[M_OFFSET_Y], m[M_OFFSET_Z])),
-            "attachment_angle": np.array((m[M_ANGLE_IN], m[M_ANGLE_OUT])),
-            "deflection": np.array((m[M_DEFL_IN], m[M_DEFL_OUT])),
-            "energy": m[M_ENERGY], "target_length": self.config.target_length,
-            "impulse": np.array((m[E_IMPULSE_X], m[E_IMPULSE_Y], m[E_IMPULSE_Z])),
+            "offset": meas[M_OFFSET_Y:M_OFFSET_Z + 1], "attachment_angle": meas[M_ANGLE_IN:M_ANGLE_OUT + 1],
+            "deflection": meas[M_DEFL_IN:M_DEFL_OUT + 1], "energy": m[M_ENERGY],
+            "target_length": self._target_length, "impulse": meas[E_IMPULSE_X:E_IMPULSE_Z + 1],
         }
         if with_costs:
-            for term, value in zip(REWARD_TERMS, self._buf.terms.tolist()):
-                info[term.info_key] = value
+            info.update(zip(COST_INFO_KEYS, self._buf.terms.tolist()))
         return info
 
     def _observation(self) -> np.ndarray:
@@ -372,10 +374,13 @@ class TetherLibrationEnv(gym.Env):
             np.clip(obs, -OBS_BOUND, OBS_BOUND, out=obs)
         return obs
 
-    def _termination_reason(self, code: int) -> str | None:
-        """Why the episode ends at this step, or ``None``; tracks the slack time."""
-        end, self._slack_s, deflection = episode_end(code, self._buf.meas, self._slack_s, self._kernel_cfg)
-        return end_reason(end, self.sim.status.reason, self._slack_s, deflection, self.config)
+    def _termination_reason(self) -> str | None:
+        """Why the episode ends at this step, or ``None`` (``buf.episode``, set by the step)."""
+        ep = self._buf.episode
+        end = int(ep[EP_END])
+        if end == END_NONE:
+            return None
+        return end_reason(end, self.sim.status.reason, float(ep[EP_SLACK]), float(ep[EP_DEFLECTION]), self.config)
 
     # -- gymnasium API ---------------------------------------------------------------------
     def reset(self, *, seed: int | None = None, options: dict | None = None):
@@ -402,8 +407,8 @@ class TetherLibrationEnv(gym.Env):
         teq = cfg.codec.equilibrium_tension(self._buf.meas[M_LENGTH])
         self._buf.applied[:] = (0.0, teq if "tension" in cfg.actuators else -1.0, 0.0, 0.0)
         observe(self._kernel_cfg, self._buf)
+        self._buf.episode[:] = 0.0
         self._steps = 0
-        self._slack_s = 0.0
         self._done = False
         if self.render_mode == "human":
             self.render()
@@ -424,8 +429,10 @@ class TetherLibrationEnv(gym.Env):
         buf = self._buf
         sim = self.sim
         if cfg.model == "flexible":
-            code, t_stop = flexible_env_step(sim.state, sim.work, sim.kp, self._kernel_cfg, buf, cfg.inner_substeps,
-                                             cfg.time_step, a)
+            args = (sim.state, sim.work, sim.kp, self._kernel_cfg, buf, cfg.inner_substeps, cfg.time_step, a)
+            if self._step_kernel is None:  # resolved once: numba's per-call dispatch would cost more than a step
+                self._step_kernel = entry_point(flexible_env_step, *args)
+            code, t_stop = self._step_kernel(*args)
             if code < 0:
                 raise ValueError(f"action must be finite, got {action!r}")
             sim.time_s = sim.state.aux[AUX_TIME]
@@ -439,14 +446,15 @@ class TetherLibrationEnv(gym.Env):
             buf.meas[E_IMPULSE_PREVIOUS] = buf.meas[E_IMPULSE_Y]
             self._measure_rigid()
             observe(self._kernel_cfg, buf)
+            record_episode_end(code, self._kernel_cfg, buf)
         self._steps += 1
         r = reward(self._weights, buf.terms)
         info = self._info(True)
-        reason = self._termination_reason(code)
+        reason = self._termination_reason()
         terminated = reason is not None
         if terminated:
             info["termination_reason"] = reason
-        truncated = (not terminated) and self._steps >= cfg.max_steps
+        truncated = (not terminated) and self._steps >= self._max_steps
         self._done = terminated or truncated
         if self.render_mode == "human":
             self.render()
@@ -483,6 +491,7 @@ class TetherLibrationEnv(gym.Env):
     def __getstate__(self):
         state = self.__dict__.copy()
         state["_renderer"] = None
+        state["_step_kernel"] = None  # compiled entry points do not pickle; resolved again on the next step
         return state
 
 

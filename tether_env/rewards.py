@@ -44,14 +44,16 @@ REWARD_TERMS = (
 if tuple(t.name for t in REWARD_TERMS) != COST_NAMES:  # the kernel writes the terms in this order
     raise ImportError("REWARD_TERMS must follow tether_env.core.envstep.COST_NAMES")
 DEFAULT_WEIGHTS = {t.weight_kwarg: t.default_weight for t in REWARD_TERMS}
+COST_INFO_KEYS = tuple(t.info_key for t in REWARD_TERMS)
 
 
 def reward(weights, terms) -> float:
-    """``-(w_0 c_0 + w_1 c_1 + ...)``, summed in the order of :data:`REWARD_TERMS`."""
-    total = weights[0] * terms[0]
-    for k in range(1, len(REWARD_TERMS)):
-        total = total + weights[k] * terms[k]
-    return float(-total)
+    """``-(w_0 c_0 + w_1 c_1 + ...)``, summed in the order of :data:`REWARD_TERMS` (Python floats)."""
+    c = terms.tolist() if hasattr(terms, "tolist") else list(terms)
+    total = weights[0] * c[0]
+    for k in range(1, len(c)):
+        total = total + weights[k] * c[k]
+    return -total
 
 
 def reward_table() -> str:

@@ -24,8 +24,9 @@ import numpy as np
 from gymnasium.vector import AutoresetMode
 from gymnasium.vector.utils import batch_space
 
+from .core import entry_point
 from .core.envstep import (
-    END_NONE, SYSTEM_FIELDS, EnvBuffers, batched_env_step, batched_env_step_serial, system_row,
+    END_NONE, EP_DEFLECTION, EP_END, EP_SLACK, SYSTEM_FIELDS, EnvBuffers, batched_env_step, batched_env_step_serial, system_row,
 )
 from .core.envstep import E_CONTROL_CURRENT, E_CURRENT, E_IMPULSE_X, E_IMPULSE_Z
 from .core.sensors import (
@@ -70,34 +71,36 @@ class _Batch:
         self.state = _stack(first.sim.state, self.num_envs)
         self.work = _stack(first.sim.work, self.num_envs)
         b = first._buf
-        self.buf = EnvBuffers(*(np.zeros((self.num_envs,) + a.shape, dtype=a.dtype) for a in b[:5]),
+        self.buf = EnvBuffers(*(np.zeros((self.num_envs,) + a.shape, dtype=a.dtype) for a in b[:6]),
                               b.obs_source, b.obs_scale)
         self.systems = np.zeros((self.num_envs, len(SYSTEM_FIELDS)))
         for i, env in enumerate(self.envs):  # each copy works on its rows of the batch
             env.sim.state = FlexibleState(*(a[i] for a in self.state))
             env.sim.work = FlexibleWork(*(a[i] for a in self.work))
-            env._buf = EnvBuffers(*(a[i] for a in self.buf[:5]), b.obs_source, b.obs_scale)
+            env._buf = EnvBuffers(*(a[i] for a in self.buf[:6]), b.obs_source, b.obs_scale)
             env.sim.reset()
             self.systems[i] = system_row(env.sim.kp)
         self.codes = np.zeros(self.num_envs, dtype=np.int64)
-        self.ends = np.zeros(self.num_envs, dtype=np.int64)
-        self.slack = np.zeros(self.num_envs)
-        self.deflection = np.zeros(self.num_envs)
         self.steps = np.zeros(self.num_envs, dtype=np.int64)
         self._weights = first._weights
         self._kernel_cfg = first._kernel_cfg
         self._noise = self.config.obs_noise_scale > 0.0
+        self._kernels = {}
+
+    @property
+    def ends(self) -> np.ndarray:
+        """Each copy's ``END_*`` code of its last step."""
+        return self.buf.episode[:, EP_END].astype(np.int64)
 
     # -- pieces ------------------------------------------------------------------------------
     def reset_copy(self, i: int, seed=None, options=None):
         obs, info = self.envs[i].reset(seed=seed, options=options)
         self.systems[i] = system_row(self.envs[i].sim.kp)  # randomized systems differ per episode
-        self.slack[i] = 0.0
         self.steps[i] = 0
         return obs, info
 
     def advance(self, actions, active) -> None:
-        """One compiled call: step the ``active`` copies; codes, ends, slack updated in place."""
+        """One compiled call: step the ``active`` copies (codes and the copies' buffers updated in place)."""
         cfg = self.config
         a = np.asarray(actions, dtype=np.float64)
         shape = (self.num_envs,) + self.envs[0].action_space.shape
@@ -110,9 +113,14 @@ class _Batch:
         if bad.any():
             raise ValueError(f"actions must be finite, got non-finite values for copies {np.flatnonzero(bad).tolist()}")
         # one copy or one thread: skip the parallel dispatch, which only adds latency then
-        kernel = batched_env_step if self.num_envs > 1 and numba.get_num_threads() > 1 else batched_env_step_serial
-        kernel(self.state, self.work, self.envs[0].sim.kp, self.systems, self._kernel_cfg, self.buf, cfg.inner_substeps,
-               cfg.time_step, np.ascontiguousarray(a), active, self.codes, self.ends, self.slack, self.deflection)
+        parallel = self.num_envs > 1 and numba.get_num_threads() > 1
+        args = (self.state, self.work, self.envs[0].sim.kp, self.systems, self._kernel_cfg, self.buf,
+                cfg.inner_substeps, cfg.time_step, np.ascontiguousarray(a), active, self.codes)
+        kernel = self._kernels.get(parallel)
+        if kernel is None:  # resolved once: numba's per-call type dispatch costs more than a short step
+            kernel = self._kernels[parallel] = entry_point(batched_env_step if parallel else batched_env_step_serial,
+                                                           *args)
+        kernel(*args)
         self.steps[active] += 1
         for i in np.flatnonzero(active & (self.codes != 0)):  # failures are rare: the simulator's status
             sim = self.envs[i].sim
@@ -136,8 +144,9 @@ class _Batch:
         return self.buf.obs[rows].copy()
 
     def reasons(self, i: int) -> str | None:
-        return end_reason(int(self.ends[i]), self.envs[i].sim.status.reason, float(self.slack[i]),
-                          float(self.deflection[i]), self.config)
+        ep = self.buf.episode[i]
+        return end_reason(int(ep[EP_END]), self.envs[i].sim.status.reason, float(ep[EP_SLACK]),
+                          float(ep[EP_DEFLECTION]), self.config)
 
     def step_infos(self) -> dict[str, np.ndarray]:
         """The single environment's step info, as arrays over the copies."""

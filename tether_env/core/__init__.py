@@ -14,3 +14,17 @@ scratch arrays as :class:`state.FlexibleWork` (both modified in place).
 * :mod:`.envstep` -- one environment step in one compiled call: action map, integration,
   measurement, observation encoding and cost terms.
 """
+
+
+def entry_point(dispatcher, *args):
+    """The compiled entry point of the numba ``dispatcher`` for the types of ``args``.
+
+    Calling it skips numba's per-call type dispatch, which for NamedTuple arguments costs several
+    times the work of a short step. The arguments of every later call must have exactly these
+    types (same NamedTuple classes, array dtypes, dimensions and layouts, scalar kinds).
+    """
+    from numba import typeof
+
+    signature = tuple(typeof(a) for a in args)
+    dispatcher.compile(signature)
+    return dispatcher.overloads[signature].entry_point

@@ -40,6 +40,9 @@ OBS_BOUND = 1000.0  # observation entries are clipped to +-OBS_BOUND (finite Box
 
 # Why an episode ends (``episode_end``): nothing, the simulator stopped, persistent slack, deflection.
 END_NONE, END_SIMULATOR, END_SLACK, END_DEFLECTION = 0, 1, 2, 3
+# Layout of ``EnvBuffers.episode``.
+EP_SLACK, EP_DEFLECTION, EP_END = 0, 1, 2
+EPISODE_SIZE = 3
 
 # Physical control vector: current [A], tension [N] (negative: reel locked), v_y, v_z [m/s].
 CTRL_CURRENT, CTRL_TENSION, CTRL_VY, CTRL_VZ = 0, 1, 2, 3
@@ -85,6 +88,8 @@ class EnvBuffers(NamedTuple):
         terms: the cost terms (``COST_NAMES`` order).
         applied: the controls acting now, after the actuator lag (``CTRL_*`` layout; the current
             entry is the control part, without the mission current).
+        episode: the episode's bookkeeping (``EP_*``): slack time so far [s], the last midpoint
+            deflection [m] and the ``END_*`` code of the last step.
         obs_source: index into ``meas`` of each observation entry (int64).
         obs_scale: the scale each entry is divided by.
     """
@@ -94,6 +99,7 @@ class EnvBuffers(NamedTuple):
     obs: np.ndarray
     terms: np.ndarray
     applied: np.ndarray
+    episode: np.ndarray
     obs_source: np.ndarray
     obs_scale: np.ndarray
 
@@ -275,7 +281,16 @@ def flexible_env_step(state, work, kp, cfg, buf, n_sub, dt, action):
     buf.meas[E_IMPULSE_Y] = aux[AUX_IMPULSE_Y]
     buf.meas[E_IMPULSE_Z] = aux[AUX_IMPULSE_Z]
     observe(cfg, buf)
+    record_episode_end(status, cfg, buf)
     return status, t
+
+
+@njit(cache=True)
+def record_episode_end(status, cfg, buf):
+    """:func:`episode_end` of the step just taken, into ``buf.episode``."""
+    ep = buf.episode
+    end, ep[EP_SLACK], ep[EP_DEFLECTION] = episode_end(status, buf.meas, ep[EP_SLACK], cfg)
+    ep[EP_END] = end
 
 
 @njit(cache=True)
@@ -319,41 +334,36 @@ def system_row(kp) -> np.ndarray:
 
 
 @njit(cache=True)
-def _step_copy(i, state, work, kp, systems, cfg, buf, n_sub, dt, actions, codes, ends, slack, deflection):
-    """Copy ``i`` of a batch: :func:`flexible_env_step` then :func:`episode_end` (see :func:`batched_env_step`)."""
+def _step_copy(i, state, work, kp, systems, cfg, buf, n_sub, dt, actions, codes):
+    """Copy ``i`` of a batch: :func:`flexible_env_step` (see :func:`batched_env_step`)."""
     s = FlexibleState(state.pos[i], state.vel[i], state.natural[i], state.n_deployed[i], state.aux[i])
     w = FlexibleWork(work.acc[i], work.mass[i], work.tension[i], work.lorentz[i], work.backup_pos[i],
                      work.backup_vel[i], work.backup_nat[i], work.newton[i], work.solver[i])
-    b = EnvBuffers(buf.ctrl[i], buf.meas[i], buf.obs[i], buf.terms[i], buf.applied[i], buf.obs_source, buf.obs_scale)
+    b = EnvBuffers(buf.ctrl[i], buf.meas[i], buf.obs[i], buf.terms[i], buf.applied[i], buf.episode[i],
+                   buf.obs_source, buf.obs_scale)
     code, _ = flexible_env_step(s, w, with_system(kp, systems[i]), cfg, b, n_sub, dt, actions[i])
     codes[i] = code
-    if code < 0:
-        ends[i] = END_NONE
-        return
-    end, slack[i], deflection[i] = episode_end(code, b.meas, slack[i], cfg)
-    ends[i] = end
 
 
 @njit(cache=True, parallel=True)
-def batched_env_step(state, work, kp, systems, cfg, buf, n_sub, dt, actions, active, codes, ends, slack, deflection):
-    """:func:`flexible_env_step` and :func:`episode_end` for every active copy of a batch, in parallel.
+def batched_env_step(state, work, kp, systems, cfg, buf, n_sub, dt, actions, active, codes):
+    """:func:`flexible_env_step` for every active copy of a batch, in parallel.
 
     ``state``, ``work`` and ``buf`` hold the copies' arrays stacked on a leading axis (``buf``'s
     ``obs_source`` and ``obs_scale`` are shared); ``systems[i]`` holds copy ``i``'s system
     parameters (``SYSTEM_FIELDS`` of ``kp``, which differ between copies under domain
     randomization); copy ``i`` is advanced exactly as a single environment would be. ``actions`` is ``(B, n_actions)``; ``active`` a boolean mask of the copies
-    to step. Written in place: ``codes`` (integrator status, -1 for a non-finite action),
-    ``ends`` (``END_*``), ``slack`` (slack time so far [s]) and ``deflection`` [m].
+    to step. Written in place: ``codes`` (integrator status, -1 for a non-finite action) and the
+    copies' buffers (``buf.episode`` holds each one's ``END_*`` code, slack time and deflection).
     """
     for i in prange(actions.shape[0]):
         if active[i]:
-            _step_copy(i, state, work, kp, systems, cfg, buf, n_sub, dt, actions, codes, ends, slack, deflection)
+            _step_copy(i, state, work, kp, systems, cfg, buf, n_sub, dt, actions, codes)
 
 
 @njit(cache=True)
-def batched_env_step_serial(state, work, kp, systems, cfg, buf, n_sub, dt, actions, active, codes, ends, slack,
-                            deflection):
+def batched_env_step_serial(state, work, kp, systems, cfg, buf, n_sub, dt, actions, active, codes):
     """:func:`batched_env_step` on one thread (no parallel dispatch: for one copy or one thread)."""
     for i in range(actions.shape[0]):
         if active[i]:
-            _step_copy(i, state, work, kp, systems, cfg, buf, n_sub, dt, actions, codes, ends, slack, deflection)
+            _step_copy(i, state, work, kp, systems, cfg, buf, n_sub, dt, actions, codes)
