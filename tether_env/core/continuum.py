@@ -58,7 +58,8 @@ import math
 from numba import njit
 
 from .field import field_at_time
-from .state import AUX_W_REEL
+from .state import AUX_N_EVENTS, AUX_W_EVENTS, AUX_W_REEL
+from .status import STATUS_NONFINITE, STATUS_OK, STATUS_TUMBLING
 
 
 @njit(cache=True)
@@ -408,3 +409,63 @@ def lorentz_resultant(pos, n, current, bx, by, bz):
     dy = pos[n, 1] - pos[0, 1]
     dz = pos[n, 2] - pos[0, 2]
     return current * (dy * bz - dz * by), current * (dz * bx - dx * bz), current * (dx * by - dy * bx)
+
+
+@njit(cache=True)
+def manage_elements(pos, vel, natural, n, kp, mass, aux):
+    """Insert or remove the deployer element when its natural length crosses ``h*`` or ``h**``.
+
+    The jump of the Jacobi integral is booked in ``aux`` (``AUX_W_EVENTS``, ``AUX_N_EVENTS``).
+    Returns the new number of deployed elements. ``mass`` is a work array.
+    """
+    if natural[1] > kp.insert_length and n < kp.n_total:
+        j_before = jacobi_integral(pos, vel, natural, n, kp, mass)
+        n = insert_element(pos, vel, natural, n, kp)
+        aux[AUX_W_EVENTS] += jacobi_integral(pos, vel, natural, n, kp, mass) - j_before
+        aux[AUX_N_EVENTS] += 1.0
+    elif natural[1] < kp.remove_length and n > 1:
+        j_before = jacobi_integral(pos, vel, natural, n, kp, mass)
+        n = remove_element(pos, vel, natural, n, kp, mass)
+        aux[AUX_W_EVENTS] += jacobi_integral(pos, vel, natural, n, kp, mass) - j_before
+        aux[AUX_N_EVENTS] += 1.0
+    return n
+
+
+@njit(cache=True)
+def step_status(pos, vel, n, kp, total):
+    """``STATUS_NONFINITE`` if the chord, the tip velocity or ``total`` is not finite,
+    ``STATUS_TUMBLING`` if the chord is beyond the tumble angle from the local vertical, else OK."""
+    cx = pos[n, 0] - pos[0, 0]
+    cy = pos[n, 1] - pos[0, 1]
+    cz = pos[n, 2] - pos[0, 2]
+    chord = math.sqrt(cx * cx + cy * cy + cz * cz)
+    if not (math.isfinite(total) and math.isfinite(chord) and math.isfinite(vel[n, 0] + vel[n, 1] + vel[n, 2])):
+        return STATUS_NONFINITE
+    if cx < kp.cos_tumble * chord:
+        return STATUS_TUMBLING
+    return STATUS_OK
+
+
+@njit(cache=True)
+def backup_state(pos, vel, natural, n, backup_pos, backup_vel, backup_nat):
+    """Copy rows ``0..n`` of the state into the backup arrays (see :func:`restore_state`)."""
+    for j in range(n + 1):
+        backup_nat[j] = natural[j]
+        for c in range(3):
+            backup_pos[j, c] = pos[j, c]
+            backup_vel[j, c] = vel[j, c]
+
+
+@njit(cache=True)
+def restore_state(pos, vel, natural, n_total, backup_n, backup_pos, backup_vel, backup_nat):
+    """Put back the state saved by :func:`backup_state` (``backup_n`` deployed elements), zero above."""
+    for j in range(n_total + 1):
+        natural[j] = 0.0
+        for c in range(3):
+            pos[j, c] = 0.0
+            vel[j, c] = 0.0
+    for j in range(backup_n + 1):
+        natural[j] = backup_nat[j]
+        for c in range(3):
+            pos[j, c] = backup_pos[j, c]
+            vel[j, c] = backup_vel[j, c]

@@ -13,15 +13,15 @@ import math
 from numba import njit
 
 from .continuum import (
-    attachment_work, flux_power, insert_element, lorentz_power, move_attachment, reel_servo, remove_element,
-    compute_accelerations, jacobi_integral, lorentz_resultant,
+    attachment_work, backup_state, compute_accelerations, flux_power, lorentz_power, lorentz_resultant,
+    manage_elements, move_attachment, reel_servo, restore_state, step_status,
 )
 from .field import field_at_time
 from .state import (
-    AUX_IMPULSE_X, AUX_IMPULSE_Y, AUX_IMPULSE_Z, AUX_N_EVENTS, AUX_REEL_RATE, AUX_TIME, AUX_W_ATTACH, AUX_W_DAMPING,
-    AUX_W_EVENTS, AUX_W_LORENTZ, AUX_W_REEL,
+    AUX_IMPULSE_X, AUX_IMPULSE_Y, AUX_IMPULSE_Z, AUX_REEL_RATE, AUX_TIME, AUX_W_ATTACH, AUX_W_DAMPING,
+    AUX_W_LORENTZ, AUX_W_REEL,
 )
-from .status import STATUS_NONFINITE, STATUS_OK, STATUS_TUMBLING
+from .status import STATUS_NONFINITE, STATUS_OK
 
 
 @njit(cache=True)
@@ -88,11 +88,7 @@ def advance_explicit(state, work, kp, n_steps, dt, current, tension_cmd, att_vy,
     backup_pos, backup_vel, backup_nat = work.backup_pos, work.backup_vel, work.backup_nat
     n = n_arr[0]
     n_total = kp.n_total
-    for j in range(n + 1):
-        backup_nat[j] = natural[j]
-        for c in range(3):
-            backup_pos[j, c] = pos[j, c]
-            backup_vel[j, c] = vel[j, c]
+    backup_state(pos, vel, natural, n, backup_pos, backup_vel, backup_nat)
     backup_n = n
     backup_time = aux[AUX_TIME]
     backup_rate = aux[AUX_REEL_RATE]
@@ -133,16 +129,7 @@ def advance_explicit(state, work, kp, n_steps, dt, current, tension_cmd, att_vy,
         if not reel_locked:
             reel_rate = reel_servo(pos, vel, natural, n, dt, tension_cmd, kp, aux) / dt
             # element management (rare): insertion / removal, with the jump of J recorded
-            if natural[1] > kp.insert_length and n < n_total:
-                j_before = jacobi_integral(pos, vel, natural, n, kp, mass)
-                n = insert_element(pos, vel, natural, n, kp)
-                aux[AUX_W_EVENTS] += jacobi_integral(pos, vel, natural, n, kp, mass) - j_before
-                aux[AUX_N_EVENTS] += 1.0
-            elif natural[1] < kp.remove_length and n > 1:
-                j_before = jacobi_integral(pos, vel, natural, n, kp, mass)
-                n = remove_element(pos, vel, natural, n, kp, mass)
-                aux[AUX_W_EVENTS] += jacobi_integral(pos, vel, natural, n, kp, mass) - j_before
-                aux[AUX_N_EVENTS] += 1.0
+            n = manage_elements(pos, vel, natural, n, kp, mass, aux)
         t += dt
         bx, by, bz = field_at_time(t, kp)
         total = compute_accelerations(pos, vel, natural, n, current, bx, by, bz, reel_rate, kp, acc, mass, tension,
@@ -162,27 +149,11 @@ def advance_explicit(state, work, kp, n_steps, dt, current, tension_cmd, att_vy,
         aux[AUX_W_REEL] += half * (p_reel + p_reel_old)
         p_reel_old = p_reel
         # failure checks: non-finite state, tumbling chord
-        cx = pos[n, 0] - pos[0, 0]
-        cy = pos[n, 1] - pos[0, 1]
-        cz = pos[n, 2] - pos[0, 2]
-        chord = math.sqrt(cx * cx + cy * cy + cz * cz)
-        if not (math.isfinite(total) and math.isfinite(chord) and math.isfinite(vel[n, 0] + vel[n, 1] + vel[n, 2])):
-            status = STATUS_NONFINITE
-            break
-        if cx < kp.cos_tumble * chord:
-            status = STATUS_TUMBLING
+        status = step_status(pos, vel, n, kp, total)
+        if status != STATUS_OK:
             break
     if status == STATUS_NONFINITE:
-        for j in range(n_total + 1):
-            natural[j] = 0.0
-            for c in range(3):
-                pos[j, c] = 0.0
-                vel[j, c] = 0.0
-        for j in range(backup_n + 1):
-            natural[j] = backup_nat[j]
-            for c in range(3):
-                pos[j, c] = backup_pos[j, c]
-                vel[j, c] = backup_vel[j, c]
+        restore_state(pos, vel, natural, n_total, backup_n, backup_pos, backup_vel, backup_nat)
         n_arr[0] = backup_n
         aux[AUX_REEL_RATE] = backup_rate
         aux[AUX_TIME] = backup_time

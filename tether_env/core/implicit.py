@@ -61,14 +61,16 @@ import math
 
 from numba import njit
 
-from .continuum import insert_element, jacobi_integral, move_attachment, node_masses, remove_element
+from .continuum import (
+    backup_state, manage_elements, move_attachment, node_masses, restore_state, step_status,
+)
 from .field import field_at_time
 from .state import (
-    AUX_IMPULSE_X, AUX_IMPULSE_Y, AUX_IMPULSE_Z, AUX_N_EVENTS, AUX_REEL_RATE, AUX_TENSION_MEAN, AUX_TENSION_VALID, AUX_TIME, AUX_W_ATTACH, AUX_W_DAMPING,
-    AUX_W_EVENTS, AUX_W_LORENTZ, AUX_W_REEL, K_D0, K_DX, K_L0, K_W, K_X1, K_Y, SV_BACKTRACKS, SV_FAILS, SV_HALVINGS,
+    AUX_IMPULSE_X, AUX_IMPULSE_Y, AUX_IMPULSE_Z, AUX_REEL_RATE, AUX_TENSION_MEAN, AUX_TENSION_VALID, AUX_TIME, AUX_W_ATTACH, AUX_W_DAMPING,
+    AUX_W_LORENTZ, AUX_W_REEL, K_D0, K_DX, K_L0, K_W, K_X1, K_Y, SV_BACKTRACKS, SV_FAILS, SV_HALVINGS,
     SV_ITERS, SV_MAX_SEEN, SV_STEPS,
 )
-from .status import STATUS_NONFINITE, STATUS_OK, STATUS_TUMBLING
+from .status import STATUS_NONFINITE, STATUS_OK
 
 MAX_HALVINGS = 6  # a failed step is redone in halves, down to dt / 2**MAX_HALVINGS
 
@@ -663,11 +665,7 @@ def advance_implicit(state, work, kp, n_steps, dt, current, tension_cmd, att_vy,
                                                             work.backup_nat, work.solver)
     n = n_arr[0]
     n_total = kp.n_total
-    for j in range(n + 1):
-        backup_nat[j] = natural[j]
-        for c in range(3):
-            backup_pos[j, c] = pos[j, c]
-            backup_vel[j, c] = vel[j, c]
+    backup_state(pos, vel, natural, n, backup_pos, backup_vel, backup_nat)
     backup_n = n
     backup_time = aux[AUX_TIME]
     backup_rate = aux[AUX_REEL_RATE]
@@ -717,38 +715,13 @@ def advance_implicit(state, work, kp, n_steps, dt, current, tension_cmd, att_vy,
             break
         if not reel_locked:
             reel_rate = moved / dt
-            if natural[1] > kp.insert_length and n < n_total:
-                j_before = jacobi_integral(pos, vel, natural, n, kp, mass)
-                n = insert_element(pos, vel, natural, n, kp)
-                aux[AUX_W_EVENTS] += jacobi_integral(pos, vel, natural, n, kp, mass) - j_before
-                aux[AUX_N_EVENTS] += 1.0
-            elif natural[1] < kp.remove_length and n > 1:
-                j_before = jacobi_integral(pos, vel, natural, n, kp, mass)
-                n = remove_element(pos, vel, natural, n, kp, mass)
-                aux[AUX_W_EVENTS] += jacobi_integral(pos, vel, natural, n, kp, mass) - j_before
-                aux[AUX_N_EVENTS] += 1.0
+            n = manage_elements(pos, vel, natural, n, kp, mass, aux)
         t += dt
-        cx = pos[n, 0] - pos[0, 0]
-        cy = pos[n, 1] - pos[0, 1]
-        cz = pos[n, 2] - pos[0, 2]
-        chord = math.sqrt(cx * cx + cy * cy + cz * cz)
-        if not (math.isfinite(chord) and math.isfinite(vel[n, 0] + vel[n, 1] + vel[n, 2])):
-            status = STATUS_NONFINITE
-            break
-        if cx < kp.cos_tumble * chord:
-            status = STATUS_TUMBLING
+        status = step_status(pos, vel, n, kp, 0.0)
+        if status != STATUS_OK:
             break
     if status == STATUS_NONFINITE:
-        for j in range(n_total + 1):
-            natural[j] = 0.0
-            for c in range(3):
-                pos[j, c] = 0.0
-                vel[j, c] = 0.0
-        for j in range(backup_n + 1):
-            natural[j] = backup_nat[j]
-            for c in range(3):
-                pos[j, c] = backup_pos[j, c]
-                vel[j, c] = backup_vel[j, c]
+        restore_state(pos, vel, natural, n_total, backup_n, backup_pos, backup_vel, backup_nat)
         n_arr[0] = backup_n
         aux[AUX_REEL_RATE] = backup_rate
         aux[AUX_TIME] = backup_time
