@@ -306,10 +306,20 @@ def resolve(cfg: TrainConfig) -> dict:
 
 
 def main(argv=None):
+    """The command: parse the options into a :class:`TrainConfig` and :func:`train`."""
     from agents.cli import parser_from_dataclass
 
     parser = parser_from_dataclass(TrainConfig, prog="train.py", description=__doc__)
-    cfg = TrainConfig(**vars(parser.parse_args(argv)))
+    return train(TrainConfig(**vars(parser.parse_args(argv))))
+
+
+def train(cfg: TrainConfig) -> dict:
+    """One training run as the command does it (outputs in the run directory); the saved configuration.
+
+    The returned dict is what ``config.yaml`` holds: the resolved options, ``evaluations`` (the
+    rows of ``evaluations.csv``) and ``final_comparison`` (agent and reference on the evaluation
+    seeds ``agents.evaluate.EVAL_SEED0 + k``, ``k < final_episodes``).
+    """
     r = resolve(cfg)
     cfg = dataclasses.replace(cfg, eval_freq=r["eval_freq"])
     out = r["out"]
