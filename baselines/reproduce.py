@@ -228,7 +228,6 @@ def run_all(cases, out_dir: str, workers: int | None = None, quick: bool = False
     from tether_env.parallel import check_backend, run_cases
 
     check_backend(backend, address)
-    os.makedirs(out_dir, exist_ok=True)
     specs = [s for c in cases for s in specs_for(c, quick)]
     t0 = time.perf_counter()
     # longest first, so that the cores finish together
@@ -237,6 +236,7 @@ def run_all(cases, out_dir: str, workers: int | None = None, quick: bool = False
                      desc="reproduction runs")
     results = {r["spec"]["name"]: r for r in runs}
     wall = time.perf_counter() - t0
+    os.makedirs(out_dir, exist_ok=True)
     workers = workers or os.cpu_count() or 1
     from . import reproduce_report as rep
 

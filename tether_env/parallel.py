@@ -8,9 +8,10 @@ so every figure computed from them, do not depend on the backend: each item is a
 seeded run, and the results come back in the order of ``items``.
 
 Before any worker starts, the numba cache is built in this process (:func:`prebuild_cache`), so
-workers started together only read it: concurrent writers of one cache directory can collide
-(numba issue 7952, temporary file names derived from the process id, which repeat across the
-machines of a cluster).
+workers started together only read it instead of compiling the same kernels at once (numba issue
+7952 reported colliding temporary names of concurrent cache writers; numba 0.56 and later name
+them with uuid4, and ``tests/test_ray.py`` starts 8 cold writers with the same process id
+together to show that they do not fail).
 """
 from __future__ import annotations
 
@@ -73,7 +74,7 @@ def _connect_ray(address: str | None):
     except ImportError as e:
         raise ImportError("backend='ray' needs Ray: pip install -e \".[ray]\"") from e
     if ray.is_initialized():
-        return ray
+        return ray  # the caller's running instance (its address wins over ``address``)
     if address is not None:
         _check_reachable(address)
     kwargs: dict[str, Any] = {"ignore_reinit_error": True, "log_to_driver": False, "include_dashboard": False}
@@ -111,6 +112,7 @@ def run_cases(fn: Callable[[Any], Any], items: Sequence[Any], backend: str = "lo
     results: list = [None] * len(items)
     if not items:
         return results
+    ray = _connect_ray(address) if backend == "ray" else None  # an unreachable cluster fails before any work
     prebuild_cache()
     bar = tqdm(total=len(items), desc=desc, disable=not progress)
     try:
@@ -123,7 +125,6 @@ def run_cases(fn: Callable[[Any], Any], items: Sequence[Any], backend: str = "lo
                     results[futures[f]] = f.result()
                     bar.update(1)
         else:
-            ray = _connect_ray(address)
             remote = ray.remote(num_cpus=1)(fn)
             refs = {remote.remote(item): k for k, item in enumerate(items)}
             pending = list(refs)
