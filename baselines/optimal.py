@@ -64,6 +64,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import time
 from dataclasses import dataclass, field
 
@@ -144,12 +145,15 @@ def rigid_rhs_expr(ca, x, current, tension, tau, tether: TetherParams, locked: b
     return ca.vertcat(thd, thdd, phd, phdd, lamd, lamdd)
 
 
-def segment_function(tether: TetherParams, locked: bool, substeps: int):
-    """CasADi ``F(x0, u, tau0, h) -> (x1, J_theta, J_phi)`` over one segment of ``h`` rad.
+def segment_function(tether: TetherParams, locked: bool, substeps: int, impulse: bool = False):
+    """CasADi ``F(x0, u, tau0, h) -> (x1, J_theta, J_phi[, impulse_y])`` over one segment of ``h`` rad.
 
     ``u = [I]`` (locked reel) or ``[I, T]`` [A, N], held constant; ``substeps`` RK4 steps of
     ``h / substeps``; the field is evaluated at each stage time. ``J_theta``, ``J_phi`` are the
-    segment's ``1/2 int theta^2 d tau`` and ``1/2 int phi^2 d tau`` (RK4 quadratures).
+    segment's ``1/2 int theta^2 d tau`` and ``1/2 int phi^2 d tau`` (RK4 quadratures). With
+    ``impulse``, also ``impulse_y = int F_y dt`` [N s], the along-track component of the Lorentz
+    resultant ``F = I l (t x B)`` on the rod (``t = (cos theta cos phi, sin theta cos phi, sin phi)``,
+    ``l = lambda L_f``) over the segment, by the same quadrature; ``-impulse_y`` is the drag impulse.
     """
     ca = _casadi()
     nu = 1 if locked else 2
@@ -159,13 +163,19 @@ def segment_function(tether: TetherParams, locked: bool, substeps: int):
     h = ca.SX.sym("h")
     current = u[0]
     tension = 0.0 if locked else u[1]
+    lf_over_w = tether.full_length / tether.orbit_rate
 
     def f(xa, tau):
         x = xa[:N_STATE]
         dx = rigid_rhs_expr(ca, x, current, tension, tau, tether, locked)
-        return ca.vertcat(dx, 0.5 * x[0] ** 2, 0.5 * x[2] ** 2)
+        if not impulse:
+            return ca.vertcat(dx, 0.5 * x[0] ** 2, 0.5 * x[2] ** 2)
+        bx, _, bz = field_expr(ca, tau, tether)
+        fy = current * x[4] * (ca.sin(x[2]) * bx - ca.cos(x[0]) * ca.cos(x[2]) * bz)  # per L_f; dt = d tau / w
+        return ca.vertcat(dx, 0.5 * x[0] ** 2, 0.5 * x[2] ** 2, lf_over_w * fy)
 
-    xa = ca.vertcat(x0, 0.0, 0.0)
+    nq = 3 if impulse else 2
+    xa = ca.vertcat(x0, ca.DM.zeros(nq))
     dt = h / substeps
     for k in range(substeps):
         t = tau0 + k * dt
@@ -174,8 +184,12 @@ def segment_function(tether: TetherParams, locked: bool, substeps: int):
         k3 = f(xa + 0.5 * dt * k2, t + 0.5 * dt)
         k4 = f(xa + dt * k3, t + dt)
         xa = xa + dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
-    return ca.Function("segment", [x0, u, tau0, h], [xa[:N_STATE], xa[N_STATE], xa[N_STATE + 1]],
-                       ["x0", "u", "tau0", "h"], ["x1", "J_theta", "J_phi"])
+    outs = [xa[:N_STATE], xa[N_STATE], xa[N_STATE + 1]]
+    names = ["x1", "J_theta", "J_phi"]
+    if impulse:
+        outs.append(xa[N_STATE + 2])
+        names.append("impulse_y")
+    return ca.Function("segment", [x0, u, tau0, h], outs, ["x0", "u", "tau0", "h"], names)
 
 
 def segment_times(horizon_s: float, segment_s: float) -> np.ndarray:
@@ -206,21 +220,34 @@ class ShootingProblem:
         times: segment boundaries [s], increasing from 0 (:func:`segment_times`). With
             ``free_time`` they fix the number of segments and their relative lengths only.
         locked: reel locked (``lambda' = 0``, controls ``[I]``) or tension-driven (``[I, T]``).
-        substeps: RK4 steps per segment; default ``ceil(longest segment in rad / 0.01)`` (with
-            ``free_time``, the longest segment that ``max_duration_rad`` allows).
+        substeps: RK4 steps per segment, one number or one per segment; default
+            ``ceil(longest segment in rad / 0.01)`` (with ``free_time``, the longest segment that
+            ``max_duration_rad`` allows).
         free_time: the horizon is a decision variable ``T`` [rad of ``w t``], within
             ``(0, max_duration_rad]``; segment ``k`` lasts ``T (t_{k+1} - t_k) / t_N``.
         max_duration_rad: upper bound on ``T`` (``free_time`` only; default the horizon of ``times``).
+        control_index: for each of the ``N`` segments, the control column acting on it
+            (non-decreasing integers from 0, every column used): several consecutive shooting
+            segments can share one held control (nodes every ``control_dt``, controls held for a
+            multiple of it). Default: one column per segment.
+        mission_current: current [A] that ``J_I`` does not count: ``J_I`` is that of ``I - mission_current``
+            (row 0 of ``U`` is the total current flowing).
+        current_weights: the ``d tau`` [rad] weighting each column's ``(I - mission_current)^2`` in
+            ``J_I = 1/2 sum_c w_c (I_c - mission_current)^2``; default the column's duration (exact for
+            the zero-order hold).
 
-    After construction: ``X`` (6 x (N+1) node states), ``U`` (nu x N controls) and, with
-    ``free_time``, ``T`` are CasADi MX symbols; ``J_theta``, ``J_phi``, ``J_I`` the cost
-    expressions (rad^2 rad, A^2 rad). Bounds on nodes and controls are the arrays ``lbx_X``,
-    ``ubx_X`` (6 x (N+1)), ``lbx_U``, ``ubx_U`` (nu x N), ``T_bounds``; add general constraints
-    with :meth:`add_constraint` and solve with :meth:`solve`.
+    After construction: ``X`` (6 x (N+1) node states), ``U`` (nu x C controls, ``C`` columns) and,
+    with ``free_time``, ``T`` are CasADi MX symbols; ``J_theta``, ``J_phi`` (RK4 quadratures),
+    ``J_theta_nodes``, ``J_phi_nodes`` (trapezoid on the nodes, as the environment's metrics are
+    computed from its samples), ``J_I`` the cost expressions (rad^2 rad, A^2 rad) and
+    ``impulse_y`` the along-track Lorentz impulse ``int F_y dt`` [N s]. Bounds on nodes and
+    controls are the arrays ``lbx_X``, ``ubx_X`` (6 x (N+1)), ``lbx_U``, ``ubx_U`` (nu x C),
+    ``T_bounds``; add general constraints with :meth:`add_constraint` and solve with :meth:`solve`.
     """
 
     def __init__(self, tether: TetherParams, initial: InitialConditions, times, locked: bool,
-                 substeps: int | None = None, free_time: bool = False, max_duration_rad: float | None = None):
+                 substeps: int | None = None, free_time: bool = False, max_duration_rad: float | None = None,
+                 control_index=None, mission_current: float = 0.0, current_weights=None):
         ca = _casadi()
         self.ca = ca
         self.tether = tether
@@ -233,6 +260,16 @@ class ShootingProblem:
         self.h = np.diff(self.tau)
         self.n = len(self.h)
         self.nu = 1 if self.locked else 2
+        if control_index is None:
+            control_index = np.arange(self.n)
+        control_index = np.asarray(control_index, dtype=int)
+        if (control_index.shape != (self.n,) or control_index[0] != 0 or np.any(np.diff(control_index) < 0)
+                or np.any(np.diff(control_index) > 1)):
+            raise ValueError(f"control_index must hold {self.n} non-decreasing column numbers from 0 without gaps")
+        self.control_index = control_index
+        self.nc = int(control_index[-1]) + 1
+        self.identity_controls = bool(self.nc == self.n)
+        self.mission_current = float(mission_current)
         self.fractions = self.h / self.tau[-1]
         if max_duration_rad is None:
             max_duration_rad = float(self.tau[-1])
@@ -240,10 +277,16 @@ class ShootingProblem:
         longest = float(np.max(self.fractions)) * max_duration_rad if self.free_time else float(np.max(self.h))
         if substeps is None:
             substeps = max(1, int(math.ceil(longest / DEFAULT_SUBSTEP_RAD - 1e-9)))
-        self.substeps = int(substeps)
-        self.segment = segment_function(tether, self.locked, self.substeps)
+        per_segment = np.broadcast_to(np.asarray(substeps, dtype=int), (self.n,)).copy()
+        if np.any(per_segment < 1):
+            raise ValueError("substeps must be >= 1 (an integer, or one per segment)")
+        self.substeps_per_segment = per_segment
+        self.substeps = int(per_segment.max())
+        self._segments = {int(k): segment_function(tether, self.locked, int(k), impulse=True)
+                          for k in np.unique(per_segment)}
+        self.segment = self._segments[self.substeps]
         self.X = ca.MX.sym("X", N_STATE, self.n + 1)
-        self.U = ca.MX.sym("U", self.nu, self.n)
+        self.U = ca.MX.sym("U", self.nu, self.nc)
         if self.free_time:
             self.T = ca.MX.sym("T")
             h_row = self.T * ca.DM(self.fractions).T
@@ -252,12 +295,35 @@ class ShootingProblem:
             self.T = None
             h_row = ca.DM(self.h).T
             tau_row = ca.DM(self.tau[:-1]).T
-        fmap = self.segment.map(self.n)
-        x1, jth, jph = fmap(self.X[:, :-1], self.U, tau_row, h_row)
+        u_seg = self.U if self.identity_controls else self.U[:, [int(c) for c in control_index]]
+        # one mapped segment function per run of segments with the same number of RK4 substeps
+        runs = np.flatnonzero(np.r_[True, np.diff(per_segment) != 0, True])
+        pieces = []
+        for a, b in zip(runs[:-1], runs[1:]):
+            fmap = self._segments[int(per_segment[a])].map(int(b - a))
+            cols = slice(int(a), int(b))
+            pieces.append(fmap(self.X[:, cols], u_seg[:, cols], tau_row[:, cols], h_row[:, cols]))
+        x1, jth, jph, imp = (ca.horzcat(*[pc[i] for pc in pieces]) for i in range(4))
         self.defects = x1 - self.X[:, 1:]
         self.J_theta = ca.sum2(jth)
         self.J_phi = ca.sum2(jph)
-        self.J_I = 0.5 * ca.sum2(self.U[0, :] ** 2 * h_row)
+        self.impulse_y = ca.sum2(imp)
+        th2 = self.X[0, :] ** 2
+        ph2 = self.X[2, :] ** 2
+        self.J_theta_nodes = 0.25 * ca.sum2((th2[:-1] + th2[1:]) * h_row)
+        self.J_phi_nodes = 0.25 * ca.sum2((ph2[:-1] + ph2[1:]) * h_row)
+        if current_weights is None:
+            col = np.zeros((self.n, self.nc))
+            col[np.arange(self.n), control_index] = 1.0
+            w_row = h_row @ ca.DM(col)
+        else:
+            cw = np.asarray(current_weights, dtype=float)
+            if cw.shape != (self.nc,) or self.free_time:
+                raise ValueError(f"current_weights must hold {self.nc} weights [rad] (fixed horizon only)")
+            w_row = ca.DM(cw).T
+        self.J_I = 0.5 * ca.sum2((self.U[0, :] - self.mission_current) ** 2 * w_row)
+        self._current_weights = None if current_weights is None else np.asarray(current_weights, dtype=float)
+        self._evaluate = None
         self._g = []
         self._lbg = []
         self._ubg = []
@@ -273,8 +339,8 @@ class ShootingProblem:
             self.lbx_X[4, :] = self.ubx_X[4, :] = self.x0[4]
             self.lbx_X[5, :] = self.ubx_X[5, :] = 0.0
         ilim = tether.current_limit
-        self.lbx_U = np.full((self.nu, self.n), -ilim)
-        self.ubx_U = np.full((self.nu, self.n), ilim)
+        self.lbx_U = np.full((self.nu, self.nc), -ilim)
+        self.ubx_U = np.full((self.nu, self.nc), ilim)
         if not self.locked:
             self.lbx_U[1, :] = 0.0
             self.ubx_U[1, :] = tether.tension_limit
@@ -296,40 +362,83 @@ class ShootingProblem:
         return np.concatenate([[0.0], np.cumsum(h)[:-1]]), h
 
     def rollout(self, controls, horizon_rad: float | None = None) -> tuple[np.ndarray, float, float]:
-        """Node states (6 x (N+1)), ``J_theta``, ``J_phi`` of a control history (nu x N) with CasADi's RK4."""
-        controls = np.asarray(controls, dtype=float).reshape(self.nu, self.n)
+        """Node states (6 x (N+1)), ``J_theta``, ``J_phi`` of a control history (nu x C) with CasADi's RK4."""
+        r = self.rollout_full(controls, horizon_rad)
+        return r["states"], r["J_theta"], r["J_phi"]
+
+    def rollout_full(self, controls, horizon_rad: float | None = None) -> dict:
+        """Single shooting of a control history (nu x C) with CasADi's RK4: a dict of ``states``
+        (6 x (N+1)), ``J_theta``, ``J_phi`` (quadratures), ``J_theta_nodes``, ``J_phi_nodes``
+        (trapezoid on the nodes), ``impulse_y`` [N s] and ``J_I``; costs are ``inf`` (and the last
+        sound state is held) when the run diverges."""
+        controls = np.asarray(controls, dtype=float).reshape(self.nu, self.nc)
         tau0, h = self.grid(horizon_rad)
         xs = np.empty((N_STATE, self.n + 1))
         xs[:, 0] = self.x0
-        jth = jph = 0.0
+        jth = jph = imp = 0.0
         for k in range(self.n):
-            x1, a, b = self.segment(xs[:, k], controls[:, k], tau0[k], h[k])
+            seg = self._segments[int(self.substeps_per_segment[k])]
+            x1, a, b, c = seg(xs[:, k], controls[:, self.control_index[k]], tau0[k], h[k])
             xs[:, k + 1] = np.asarray(x1).ravel()
             jth += float(a)
             jph += float(b)
+            imp += float(c)
             if not np.all(np.isfinite(xs[:, k + 1])) or xs[4, k + 1] <= 0.0:
                 xs[:, k + 1:] = xs[:, [k]]  # a diverging guess: hold the last sound state
-                jth = jph = math.inf
+                jth = jph = imp = math.inf
                 break
-        return xs, jth, jph
+        th2, ph2 = xs[0] ** 2, xs[2] ** 2
+        out = {"states": xs, "J_theta": jth, "J_phi": jph, "impulse_y": imp,
+               "J_theta_nodes": 0.25 * float(np.sum((th2[:-1] + th2[1:]) * h)),
+               "J_phi_nodes": 0.25 * float(np.sum((ph2[:-1] + ph2[1:]) * h)),
+               "J_I": self.current_cost(controls, horizon_rad)}
+        if not math.isfinite(jth):
+            out["J_theta_nodes"] = out["J_phi_nodes"] = math.inf
+        return out
+
+    def evaluate(self, controls, states) -> dict:
+        """The costs of a multiple-shooting point (controls nu x C, node states 6 x (N+1)) and its defects.
+
+        Returns ``J_theta_nodes``, ``J_phi_nodes`` (trapezoid on the nodes), ``J_theta``, ``J_phi``,
+        ``impulse_y`` (quadratures from each node), ``J_I`` and ``max_defect`` (largest
+        ``|F(X_k, U_k) - X_{k+1}|`` over the segments, nondimensional state units). Fixed horizon only.
+        """
+        ca = self.ca
+        if self._evaluate is None:
+            self._evaluate = ca.Function("evaluate", [self.X, self.U], [
+                ca.mmax(ca.fabs(self.defects)) if self.n else ca.DM(0.0), self.J_theta_nodes, self.J_phi_nodes,
+                self.J_theta, self.J_phi, self.impulse_y, self.J_I])
+        vals = [float(v) for v in self._evaluate(np.asarray(states, dtype=float).reshape(N_STATE, self.n + 1),
+                                                 np.asarray(controls, dtype=float).reshape(self.nu, self.nc))]
+        keys = ("max_defect", "J_theta_nodes", "J_phi_nodes", "J_theta", "J_phi", "impulse_y", "J_I")
+        out = dict(zip(keys, vals))
+        out["states"] = np.asarray(states, dtype=float).reshape(N_STATE, self.n + 1)
+        return out
+
+    def column_weights(self, horizon_rad: float | None = None) -> np.ndarray:
+        """The ``d tau`` [rad] each control column's squared control current is weighted with in ``J_I``."""
+        if self._current_weights is not None:
+            return self._current_weights
+        return np.bincount(self.control_index, weights=self.grid(horizon_rad)[1], minlength=self.nc)
 
     def current_cost(self, controls, horizon_rad: float | None = None) -> float:
-        """Exact ``J_I = 1/2 sum I_k^2 h_k`` [A^2 rad] of a control history."""
-        controls = np.asarray(controls, dtype=float).reshape(self.nu, self.n)
-        return 0.5 * float(np.sum(controls[0] ** 2 * self.grid(horizon_rad)[1]))
+        """``J_I = 1/2 sum_c w_c (I_c - mission_current)^2`` [A^2 rad] of a control history (exact
+        for the zero-order hold with the default weights)."""
+        controls = np.asarray(controls, dtype=float).reshape(self.nu, self.nc)
+        return 0.5 * float(np.sum((controls[0] - self.mission_current) ** 2 * self.column_weights(horizon_rad)))
 
     # -- solve ---------------------------------------------------------------------------------
     def solve(self, objective, guess_controls, ipopt_options: dict | None = None, guess_states=None,
               guess_horizon_rad: float | None = None):
-        """Minimise ``objective`` from a guess (controls nu x N; node states by rollout unless given).
+        """Minimise ``objective`` from a guess (controls nu x C; node states by rollout unless given).
 
-        Returns a dict: ``controls`` (nu x N), ``states`` (6 x (N+1)), ``horizon_rad``,
-        ``objective``, ``J_theta``, ``J_phi``, ``J_I``, ``status`` (IPOPT's return status),
+        Returns a dict: ``controls`` (nu x C), ``states`` (6 x (N+1)), ``horizon_rad``,
+        ``objective``, ``J_theta``, ``J_phi``, ``J_I``, ``impulse_y``, ``status`` (IPOPT's return status),
         ``success``, ``iterations``, ``solve_s`` (wall-clock time of the NLP solve [s]),
         ``max_defect``.
         """
         ca = self.ca
-        guess = np.clip(np.asarray(guess_controls, dtype=float).reshape(self.nu, self.n), self.lbx_U, self.ubx_U)
+        guess = np.clip(np.asarray(guess_controls, dtype=float).reshape(self.nu, self.nc), self.lbx_U, self.ubx_U)
         if guess_horizon_rad is None:
             guess_horizon_rad = float(self.tau[-1])
         if guess_states is None:
@@ -354,7 +463,7 @@ class ShootingProblem:
                 "ipopt.tol": 1e-10, "ipopt.acceptable_tol": 1e-8, "ipopt.mu_strategy": "adaptive"}
         opts.update({f"ipopt.{k}" if not k.startswith(("ipopt.", "print_time")) else k: v
                      for k, v in (ipopt_options or {}).items()})
-        outputs = ca.Function("outputs", [w], [objective, self.J_theta, self.J_phi, self.J_I])
+        outputs = ca.Function("outputs", [w], [objective, self.J_theta, self.J_phi, self.J_I, self.impulse_y])
         solver = ca.nlpsol("shooting", "ipopt", {"x": w, "f": objective, "g": g}, opts)
         t0 = time.perf_counter()
         sol = solver(x0=w0, lbx=lbx, ubx=ubx, lbg=lbg, ubg=ubg)
@@ -363,12 +472,12 @@ class ShootingProblem:
         wopt = np.asarray(sol["x"]).ravel()
         nx = N_STATE * (self.n + 1)
         states = wopt[:nx].reshape((N_STATE, self.n + 1), order="F")
-        controls = wopt[nx:nx + self.nu * self.n].reshape((self.nu, self.n), order="F")
+        controls = wopt[nx:nx + self.nu * self.nc].reshape((self.nu, self.nc), order="F")
         horizon = float(wopt[-1]) if self.free_time else float(self.tau[-1])
-        obj, jth, jph, ji = (float(v) for v in outputs(wopt))
+        obj, jth, jph, ji, imp = (float(v) for v in outputs(wopt))
         gval = np.asarray(sol["g"]).ravel()
         return {"controls": controls, "states": states, "horizon_rad": horizon, "objective": obj, "J_theta": jth,
-                "J_phi": jph, "J_I": ji, "status": str(stats.get("return_status")),
+                "J_phi": jph, "J_I": ji, "impulse_y": imp, "status": str(stats.get("return_status")),
                 "success": bool(stats.get("success")), "iterations": int(stats.get("iter_count", -1)),
                 "solve_s": solve_s, "max_defect": float(np.max(np.abs(gval[:N_STATE * self.n]))) if self.n else 0.0}
 
@@ -594,22 +703,22 @@ def _guess(name_or_array, problem: ShootingProblem, ref_controls, noise_a: float
     """Initial control guess ``(nu, N)`` and its name."""
     if not isinstance(name_or_array, str):
         arr = np.asarray(name_or_array, dtype=float)
-        if arr.size != problem.nu * problem.n or not np.all(np.isfinite(arr)):
-            raise ValueError(f"warm_start as an array must hold {problem.nu * problem.n} finite numbers "
+        if arr.size != problem.nu * problem.nc or not np.all(np.isfinite(arr)):
+            raise ValueError(f"warm_start as an array must hold {problem.nu * problem.nc} finite numbers "
                              f"(controls per segment), got shape {arr.shape}")
-        return arr.reshape(problem.nu, problem.n), "array"
+        return arr.reshape(problem.nu, problem.nc), "array"
     if name_or_array not in WARM_STARTS:
         raise ValueError(f"warm_start must be one of {', '.join(repr(w) for w in WARM_STARTS)} or an array, "
                          f"got {name_or_array!r}")
     if name_or_array == "zero":
-        g = np.zeros((problem.nu, problem.n))
+        g = np.zeros((problem.nu, problem.nc))
         if not problem.locked:
             g[1] = ref_controls[1] if ref_controls is not None else 0.0
         return g, "zero"
     g = np.array(ref_controls, dtype=float, copy=True)
     if name_or_array == "reference+noise":
         rng = np.random.default_rng(seed)
-        g[0] = g[0] + noise_a * rng.standard_normal(problem.n)
+        g[0] = g[0] + noise_a * rng.standard_normal(problem.nc)
     return g, name_or_array
 
 
@@ -729,9 +838,11 @@ def reference_nodes(reference: dict, times, tether: TetherParams) -> np.ndarray:
 
 
 def _retrieval_problem(tether, initial, times, angle_limit, target, vmax_nd, current_budget, substeps,
-                       free_time=False, max_duration_rad=None):
+                       free_time=False, max_duration_rad=None, tension_max=None):
     prob = ShootingProblem(tether, initial, times, locked=False, substeps=substeps, free_time=free_time,
                            max_duration_rad=max_duration_rad)
+    if tension_max is not None:
+        prob.ubx_U[1, :] = tension_max
     for row in (0, 2):  # |theta|, |phi| <= angle_limit at every node after the first
         prob.lbx_X[row, 1:] = -angle_limit
         prob.ubx_X[row, 1:] = angle_limit
@@ -749,12 +860,12 @@ def retrieval_bound(initial: InitialConditions | None = None, tether: TetherPara
                     reel_speed_limit: float | None = None, current_budget: float = math.inf,
                     warm_start="reference", substeps: int | None = None, numerics: NumericsParams | None = None,
                     control_dt: float = DEFAULT_CONTROL_DT, reference: dict | None = None, replay: bool = True,
-                    ipopt_options: dict | None = None) -> BoundResult:
+                    ipopt_options: dict | None = None, tension_max: float | None = None) -> BoundResult:
     """Fastest or deepest retrieval the rigid model allows under libration limits (Case 3).
 
     Controls per segment: current ``|I| <= tether.current_limit`` [A] and deployer tension
-    ``T`` in ``[0, tether.tension_limit]`` [N] (Eq. 3, ``u = T / ((m2 + m_t) L_f w^2)``). At every
-    segment boundary: ``|theta|, |phi| <= angle_limit_deg``, ``lambda >= target_length_ratio`` and
+    ``T`` in ``[0, tension_max]`` [N] (default ``tether.tension_limit``; Eq. 3,
+    ``u = T / ((m2 + m_t) L_f w^2)``). At every segment boundary: ``|theta|, |phi| <= angle_limit_deg``, ``lambda >= target_length_ratio`` and
     ``|dl/dt| <= reel_speed_limit``; optionally ``J_I <= current_budget`` (Eq. 46).
 
     Objectives:
@@ -785,6 +896,8 @@ def retrieval_bound(initial: InitialConditions | None = None, tether: TetherPara
             ``"reference+noise"``.
         substeps, numerics, control_dt, reference, replay, ipopt_options: as in
             :func:`stationkeeping_bound` (the reference is the ``retrieval`` task's law).
+        tension_max: the largest deployer tension [N], in (0, ``tether.tension_limit``]; default
+            ``tether.tension_limit`` (the benchmark passes its tension channel's top, 34.9 N).
 
     Returns a :class:`BoundResult` whose ``extra`` holds ``final_length_m``,
     ``time_to_target_s`` (first boundary at the target, ``None`` if not reached),
@@ -815,6 +928,8 @@ def retrieval_bound(initial: InitialConditions | None = None, tether: TetherPara
     if not isinstance(warm_start, str):
         raise ValueError("warm_start must be one of 'reference', 'zero', 'reference+noise' for a retrieval")
     control_dt = check_real("control_dt", control_dt, 0.0, 600.0, low_open=True)
+    tension_max = tether.tension_limit if tension_max is None else check_real(
+        "tension_max", tension_max, 0.0, tether.tension_limit, low_open=True)
     w = tether.orbit_rate
     lf = tether.full_length
     vmax_nd = reel_speed_limit / (lf * w)
@@ -827,7 +942,8 @@ def retrieval_bound(initial: InitialConditions | None = None, tether: TetherPara
     hit = np.nonzero(ref_len <= target * lf)[0]
     ref_costs["time_to_target_s"] = float(reference["history"]["time_s"][hit[0]]) if len(hit) else None
     times = segment_times(horizon_s, segment_s)
-    prob = _retrieval_problem(tether, initial, times, angle_limit, target, vmax_nd, current_budget, substeps)
+    prob = _retrieval_problem(tether, initial, times, angle_limit, target, vmax_nd, current_budget, substeps,
+                              tension_max=tension_max)
     tensions = np.array([np.nan if t is None else t for t in reference["applied_tension"]], dtype=float)
     ref_controls = np.vstack([segment_average(reference["applied_current"], reference["control_dt"], times),
                               segment_average(np.nan_to_num(tensions), reference["control_dt"], times)])
@@ -851,7 +967,8 @@ def retrieval_bound(initial: InitialConditions | None = None, tether: TetherPara
             t_guess = float(prob.tau[n2])
             t2 = segment_times(float(times[n2]), float(times[n2]) / n2)  # n2 equal segments
             prob2 = _retrieval_problem(tether, initial, t2, angle_limit, target, vmax_nd, current_budget, substeps,
-                                       free_time=True, max_duration_rad=min(duration_rad, 1.25 * t_guess))
+                                       free_time=True, max_duration_rad=min(duration_rad, 1.25 * t_guess),
+                                       tension_max=tension_max)
             prob2.lbx_X[4, -1] = prob2.ubx_X[4, -1] = target
             sol2 = prob2.solve(prob2.T, sol["controls"][:, :n2], ipopt_options, guess_states=sol["states"][:, :n2 + 1],
                                guess_horizon_rad=t_guess)
@@ -867,7 +984,7 @@ def retrieval_bound(initial: InitialConditions | None = None, tether: TetherPara
                 final_times = times[:n2 + 1]
     controls = np.array(final_sol["controls"], dtype=float, copy=True)
     controls[0] = np.clip(controls[0], -tether.current_limit, tether.current_limit)
-    controls[1] = np.clip(controls[1], 0.0, tether.tension_limit)
+    controls[1] = np.clip(controls[1], 0.0, tension_max)
     states = final_sol["states"]
     at_target = np.nonzero(states[4] <= target * (1.0 + 1e-6))[0]
     extra = {"objective_name": objective, "target_length_ratio": target, "angle_limit_deg": float(angle_limit_deg),
@@ -890,6 +1007,835 @@ def retrieval_bound(initial: InitialConditions | None = None, tether: TetherPara
                        current_budget=current_budget, reference=ref_costs, warm_start=guess_name,
                        objective=final_sol["objective"], states=states, iterations=iterations,
                        substeps=final_prob.substeps, extra=extra)
+
+
+# ------------------------------------------------------------------------------------------------
+# the benchmark's bounds: one per task and held-out seed
+# ------------------------------------------------------------------------------------------------
+BENCHMARK_SEGMENT_S = 60.0  # control hold of the bounds [s]: the current-only tasks' control_dt, 6 of the reel tasks'
+BOUND_NAME = "optimal_rigid"  # the bound's row in agents.evaluate
+DATA_DIR = os.path.join(os.path.dirname(os.path.abspath(__file__)), "data")
+ANGLE_MARGIN = 1e-6  # rad: node constraints are imposed this far inside the success criterion's angle limits
+LENGTH_MARGIN = 1e-3  # m: and this far inside its length tolerance
+FEASIBILITY_TOL = 1e-7  # rad (angles) and relative (length, J_I): what a rollout may exceed a limit by
+HISTORY_KEYS = ("time_s", "theta", "phi", "theta_rate", "phi_rate", "length", "length_rate", "current",
+                "control_current", "tension", "deflection", "impulse")
+BOUND_METRICS = ("J_theta", "J_phi", "J_phi_theta", "J_I", "max_angle_deg", "final_angle_deg", "final_length_m",
+                 "time_to_target_rad", "drag_impulse_Ns")
+
+
+def bound_data_path(task_name: str) -> str:
+    """Where the shipped bounds of ``task_name`` live: ``baselines/data/bounds_<task>.json``."""
+    return os.path.join(DATA_DIR, f"bounds_{task_name}.json")
+
+
+@dataclass(frozen=True)
+class SeedCase:
+    """One held-out episode as the benchmark environment starts it, and the controls a policy has there.
+
+    Attributes:
+        task: the task name; ``seed``: the reset seed.
+        env_kwargs: the environment kwargs (``task(name).env_kwargs(**overrides)``).
+        overrides: the kwargs given on top of the task's benchmark kwargs.
+        initial: the initial state read from ``make_env(task, **overrides).reset(seed=seed)``'s info
+            (``theta``, ``phi`` [rad]; their rates / ``w``; length / ``L_f``, clipped to 1; length rate / ``(L_f w)``).
+        tether: the episode's system, ``env.unwrapped.sim.tether`` after that reset (drawn anew by the
+            reset when the task randomizes it).
+        control_dt: the environment's decision interval [s]; ``n_steps``: decisions of an episode.
+        mission_current: the current that always flows [A]; ``current_range``: the total current the
+            current channel can reach, ``[mission - I_max, mission + I_max]`` within ``+-I_max`` [A].
+        locked: the reel is locked (no tension actuator); ``tension_max``: the tension channel's top [N].
+        actuator_lag_s: the task's actuator lag [s] (the bounds treat the actuators as ideal).
+    """
+
+    task: str
+    seed: int
+    env_kwargs: dict
+    overrides: dict
+    initial: InitialConditions
+    tether: TetherParams
+    control_dt: float
+    n_steps: int
+    mission_current: float
+    current_range: tuple
+    locked: bool
+    tension_max: float
+    actuator_lag_s: float
+
+    @property
+    def horizon_s(self) -> float:
+        """Episode length [s]: ``n_steps control_dt``."""
+        return self.n_steps * self.control_dt
+
+    def replay_overrides(self) -> dict:
+        """Kwargs for replaying a bound's controls: the task's, with the actuators ideal (no lag) as the bound has them."""
+        return {**self.overrides, **({"actuator_lag_s": 0.0} if self.actuator_lag_s else {})}
+
+
+def seed_case(task_name: str, seed: int, overrides: dict | None = None) -> SeedCase:
+    """The :class:`SeedCase` of held-out ``seed`` in the benchmark environment of ``task_name``."""
+    from tether_env.tasks import make_env
+    from tether_env.tasks import task as get_task
+
+    overrides = dict(overrides or {})
+    spec = get_task(task_name)
+    kwargs = spec.env_kwargs(**overrides)
+    env = make_env(spec.name, **overrides)
+    try:
+        _, info = env.reset(seed=int(seed))
+        raw = env.unwrapped
+        tether = raw.sim.tether
+        cfg = raw.config
+    finally:
+        env.close()
+    w, lf = tether.orbit_rate, tether.full_length
+    initial = InitialConditions(float(info["theta"]), float(info["theta_rate"]) / w, float(info["phi"]),
+                                float(info["phi_rate"]) / w, min(float(info["length"]) / lf, 1.0),
+                                float(info["length_rate"]) / (lf * w))
+    ilim = tether.current_limit
+    m = float(cfg.mission_current)
+    return SeedCase(task=spec.name, seed=int(seed), env_kwargs=kwargs, overrides=overrides, initial=initial,
+                    tether=tether, control_dt=float(cfg.control_dt), n_steps=int(cfg.max_steps), mission_current=m,
+                    current_range=(max(-ilim, m - ilim), min(ilim, m + ilim)), locked="tension" not in cfg.actuators,
+                    tension_max=float(min(cfg.full_action_tension, tether.tension_limit)),
+                    actuator_lag_s=float(cfg.actuator_lag_s))
+
+
+def run_env_episode(env, seed: int, policy, max_steps: int | None = None) -> dict:
+    """One episode of a ``TetherLibration-v0`` env from ``reset(seed=seed)``, recorded.
+
+    ``policy(observation, info, k) -> action`` (``info``: the latest one, whose ``length`` the
+    tension channel refers to). Stops at the episode's end or after ``max_steps`` steps.
+
+    Returns ``{"history"`` (arrays of :data:`HISTORY_KEYS`, reset sample first), ``"commands"``
+    (``(n, 2)``: the control current [A] and the tension [N, -1 when locked] each action asked
+    for, by the environment's own action map), ``"terminated"``, ``"reason"``, ``"return"``,
+    ``"metrics"`` (:func:`tether_env.tasks.episode_metrics`)``}``.
+    """
+    from tether_env.core.envstep import map_action
+    from tether_env.tasks import episode_metrics
+
+    obs, info = env.reset(seed=int(seed))
+    cfg = env.unwrapped.config
+    kcfg = cfg.kernel_config()
+    hist = {k: [np.copy(info[k])] for k in HISTORY_KEYS}
+    commands = []
+    ctrl = np.zeros(4)
+    terminated = truncated = False
+    total = 0.0
+    reason = None
+    k = 0
+    while not (terminated or truncated) and (max_steps is None or k < max_steps):
+        a = np.asarray(policy(obs, info, k), dtype=np.float32)
+        map_action(a.astype(np.float64), float(info["length"]), kcfg, ctrl)
+        commands.append((float(ctrl[0]), float(ctrl[1])))
+        obs, r, terminated, truncated, info = env.step(a)
+        total += float(r)
+        for key in HISTORY_KEYS:
+            hist[key].append(np.copy(info[key]))
+        k += 1
+        if terminated:
+            reason = info.get("termination_reason")
+    history = {key: np.asarray(v, dtype=float) for key, v in hist.items()}
+    return {"history": history, "commands": np.asarray(commands, dtype=float).reshape(-1, 2),
+            "terminated": bool(terminated), "reason": reason, "return": total,
+            "metrics": episode_metrics(history, cfg.task_spec, bool(terminated))}
+
+
+def reference_episode(task_name: str, seed: int, overrides: dict | None = None, model: str = "flexible") -> dict:
+    """:class:`baselines.policy.ReferencePolicy` on one episode of the benchmark env (:func:`run_env_episode`)."""
+    from tether_env.tasks import make_env
+
+    from .policy import ReferencePolicy
+
+    over = dict(overrides or {})
+    if model != "flexible":
+        over["model"] = model
+    env = make_env(task_name, **over)
+    try:
+        pol = ReferencePolicy(env)
+        return run_env_episode(env, seed, lambda obs, info, k: pol.predict(obs)[0])
+    finally:
+        env.close()
+
+
+TRACKING_BANDWIDTH = 5.0  # closed-loop length bandwidth of the tracking replay, in units of the orbit rate
+TRACKING_DAMPING = 0.7
+
+
+def default_segment_s(task_name: str) -> float:
+    """The bound's control hold for a task [s]: its ``control_dt`` (60 s current only, 10 s with
+    the reel), so that the bound optimises over the controls the policies have; for the
+    minimum-time retrieval :data:`BENCHMARK_SEGMENT_S` (60 s: the free-horizon problem has equal
+    segments, which cannot be whole control steps; refining them is one of the trust checks)."""
+    from tether_env.tasks import task as get_task
+
+    spec = get_task(task_name)
+    if spec.primary_metric == "time_to_target_rad":
+        return BENCHMARK_SEGMENT_S
+    return float(spec.env_kwargs()["control_dt"])
+
+
+def controls_policy(case: SeedCase, controls, times, codec, track=None):
+    """``policy(obs, info, k)`` applying piecewise-constant physical controls.
+
+    ``controls`` ``(nu, C)``: total current [A] (row 0) and tension [N] (row 1 unless locked) on
+    the intervals ``times`` (``C + 1`` boundaries [s]); step ``k`` gets the controls' average over
+    ``[k dt, (k+1) dt]`` (exact when the boundaries are steps), after the last boundary the last
+    ones. The action asks for ``I - mission_current`` and the tension at the length of the step's start.
+
+    ``track``: ``(lambda, lambda')`` of a planned trajectory at the start of every step (arrays of
+    ``n_steps``): the tension then also feeds back the length error, ``T = T_plan + (m2 + m_t) L_f
+    w^2 (k_p (lambda - lambda_plan) + k_d (lambda' - lambda'_plan))`` with ``k_p = 3 + b^2``,
+    ``k_d = 2 zeta b`` (``b`` = :data:`TRACKING_BANDWIDTH`, ``zeta`` = :data:`TRACKING_DAMPING`;
+    the ``3`` cancels the gravity-gradient growth of the length, Eq. 3), ``lambda'`` from the
+    subsatellite's range rate (observation entry 21, as the reference policy uses). The length's
+    open-loop dynamics grow like ``exp(sqrt(3) w t)``: over 20 rad a replay without feedback
+    amplifies round-off by ~1e15. The current stays open loop. ``policy.corrections`` collects the
+    tension corrections [N].
+    """
+    controls = np.asarray(controls, dtype=float)
+    controls = controls.reshape(-1, len(times) - 1)
+    dt = case.control_dt
+    horizon = float(times[-1])
+    steps = int(math.ceil(horizon / dt - 1e-9))
+    edges = np.minimum(np.arange(steps + 1) * dt, horizon)
+    per_step = np.empty((controls.shape[0], steps))
+    for r in range(controls.shape[0]):
+        cum = np.concatenate([[0.0], np.cumsum(controls[r] * np.diff(times))])
+        c = np.interp(edges, times, cum)
+        per_step[r] = np.diff(c) / np.maximum(np.diff(edges), 1e-300)
+    t = case.tether
+    w, lf = t.orbit_rate, t.full_length
+    kp, kd = 3.0 + TRACKING_BANDWIDTH ** 2, 2.0 * TRACKING_DAMPING * TRACKING_BANDWIDTH
+    corrections = []
+
+    def policy(obs, info, k):
+        j = min(k, steps - 1)
+        tension = None
+        if not case.locked:
+            tension = float(per_step[1, j])
+            if track is not None and k < len(track[0]):
+                lam = float(info["length"]) / lf
+                lam_rate = float(codec.decode(obs)["range_rate"]) / (lf * w)
+                mt = t.linear_density * lam * lf
+                dtn = (t.subsatellite_mass + mt) * lf * w * w * (kp * (lam - track[0][k]) + kd * (lam_rate - track[1][k]))
+                corrections.append(dtn)
+                tension = min(max(tension + dtn, MIN_TENSION_N), case.tension_max)
+        return codec.action_from_controls(float(per_step[0, j]) - case.mission_current, tension, (0.0, 0.0),
+                                          float(info["length"]))
+
+    policy.corrections = corrections
+    return policy
+
+
+def replay_in_env(case: SeedCase, controls, times, model: str, max_steps: int | None = None, track=None) -> dict:
+    """:func:`run_env_episode` of the bound's controls in the task's environment, ``model``
+    ``"rigid"`` (the project's :class:`tether_env.rigid.RigidSimulator` behind the env: the replay
+    check) or ``"flexible"`` (what the controls give on the continuum model); the actuators ideal
+    (:meth:`SeedCase.replay_overrides`); ``track``: see :func:`controls_policy`. The result has
+    ``max_tracking_correction_N`` (0 without tracking)."""
+    from tether_env.tasks import make_env
+
+    over = case.replay_overrides()
+    if model != "flexible":
+        over["model"] = model
+    env = make_env(case.task, **over)
+    try:
+        pol = controls_policy(case, controls, times, env.unwrapped.config.codec, track=track)
+        out = run_env_episode(env, case.seed, pol, max_steps=max_steps)
+    finally:
+        env.close()
+    out["max_tracking_correction_N"] = float(np.max(np.abs(pol.corrections))) if pol.corrections else 0.0
+    return out
+
+
+def _task_grid(case: SeedCase, segment_s: float, node_dt: float | None):
+    """Node times [s] (every ``node_dt``, default ``control_dt``), each shooting segment's control
+    column (controls held ``segment_s``), and ``J_I``'s column weights [rad] (the environment's
+    trapezoid on its samples when the nodes are its steps, else the exact hold)."""
+    node_dt = case.control_dt if node_dt is None else float(node_dt)
+    ratio = segment_s / node_dt
+    if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
+        raise ValueError(f"segment_s must be a whole multiple of the node interval {node_dt:g} s, got {segment_s!r}")
+    horizon = case.horizon_s
+    n = int(round(horizon / node_dt))
+    if abs(n * node_dt - horizon) > 1e-6:
+        raise ValueError(f"the node interval {node_dt:g} s must divide the episode ({horizon:g} s)")
+    times = np.arange(n + 1) * node_dt
+    index = np.floor(times[:-1] / segment_s + 1e-9).astype(int)
+    weights = None
+    if node_dt == case.control_dt:
+        h = np.full(n, node_dt * case.tether.orbit_rate)
+        h[-1] *= 0.5  # the env's trapezoid: the reset sample carries no control current, the last sample half
+        weights = np.bincount(index, weights=h, minlength=index[-1] + 1)
+    return times, index, weights
+
+
+SUCCESS_CONDITIONS = ("max_angle", "final_angle", "final_length")
+
+
+def imposed_conditions(task_name: str, reference_metrics: dict) -> tuple[str, ...]:
+    """The success conditions of the task (``max_angle``, ``final_angle``, ``final_length``) that the
+    reference met on this episode: the bound is held to those (so that the reference's own controls
+    stay a feasible point, and a horizon too short for the task still has a bound). Deflection
+    limits do not apply to the rigid model; a reach-by length condition is the retrieval's objective."""
+    from tether_env.tasks import task as get_task
+
+    spec = get_task(task_name)
+    succ = spec.success
+    m = reference_metrics
+    out = []
+    if succ.max_angle_deg is not None and m["max_angle_deg"] <= succ.max_angle_deg:
+        out.append("max_angle")
+    if succ.final_angle_deg is not None and m["final_angle_deg"] <= succ.final_angle_deg:
+        out.append("final_angle")
+    if (succ.length_tolerance_m is not None and succ.reach_by_rad is None
+            and abs(m["final_length_m"] - spec.target_length) <= succ.length_tolerance_m):
+        out.append("final_length")
+    return tuple(out)
+
+
+def _constraint_violation(case: SeedCase, roll: dict, budget: float, imposed=SUCCESS_CONDITIONS) -> float:
+    """Largest excess of a rollout over the task's limits (rad for angles, relative for length and ``J_I``);
+    ``imposed``: the success conditions checked (:func:`imposed_conditions`)."""
+    from tether_env.tasks import task as get_task
+
+    succ = get_task(case.task).success
+    xs = roll["states"]
+    if not np.all(np.isfinite(xs)) or not math.isfinite(roll["J_theta"]):
+        return math.inf
+    ang = np.maximum(np.abs(xs[0]), np.abs(xs[2]))
+    v = [0.0]
+    if succ.max_angle_deg is not None and "max_angle" in imposed:
+        v.append(float(np.max(ang[1:])) - math.radians(succ.max_angle_deg))
+    if succ.final_angle_deg is not None and "final_angle" in imposed:
+        v.append(float(ang[-1]) - math.radians(succ.final_angle_deg))
+    lf = case.tether.full_length
+    if succ.length_tolerance_m is not None and succ.reach_by_rad is None and "final_length" in imposed:
+        target = get_task(case.task).target_length_ratio * lf
+        v.append((abs(xs[4, -1] * lf - target) - succ.length_tolerance_m) / succ.length_tolerance_m)
+    if not case.locked:
+        vmax = case.tether.reel_speed_limit / (lf * case.tether.orbit_rate)
+        v.append(float(np.max(np.abs(xs[5, 1:])) - vmax) / vmax)
+        v.append(float(np.max(xs[4]) - 1.0))
+    if budget < math.inf:
+        v.append((roll["J_I"] - budget) / max(budget, 1e-12))
+    return float(max(v))
+
+
+def _objective_value(primary: str, roll: dict) -> float:
+    """The minimised value of a rollout: ``J_theta + J_phi`` on the nodes, or the along-track impulse (minus the drag)."""
+    if primary == "drag_impulse_Ns":
+        return roll["impulse_y"]
+    return roll["J_theta_nodes"] + roll["J_phi_nodes"]
+
+
+def task_bound(task_name: str, seed: int, segment_s: float | None = None, overrides: dict | None = None,
+               warm_start="reference", noise_a: float = 0.3, noise_seed: int = 0, node_dt: float | None = None,
+               reference: dict | None = None, replay: bool = True, flexible_replay: bool = True,
+               ipopt_options: dict | None = None, keep_controls: bool = True) -> dict:
+    """The bound of one benchmark episode: the best open-loop controls of the rigid model from the
+    episode's initial state, in the episode's system, with the policies' actuator ranges.
+
+    What is optimised depends on the task's primary metric (:mod:`tether_env.tasks`):
+
+    * ``J_phi_theta`` (stationkeeping, robust_stationkeeping, deployment): minimise ``J_theta + J_phi``
+      (the environment's trapezoid on its samples) with ``J_I`` at most what the reference policy
+      spends on this seed in the benchmark environment, and the success criterion's angle limits
+      (throughout, at the node times, and at the end) and, for the deployment, the final length
+      within its tolerance of the target, ``lambda <= 1`` and the reel-speed limit;
+    * ``drag_impulse_Ns`` (electrodynamic): maximise ``-int F_y dt`` with the total current (mission
+      current plus control) in the range the current channel reaches, the angle limits of the
+      success criterion (``|theta|, |phi| <= 30 deg`` throughout, ``<= 2 deg`` at the end);
+    * ``time_to_target_rad`` (retrieval): the least time to come within the tolerance of the target
+      length (0.4 km + 40 m) with ``|theta|, |phi| <= 60 deg`` (:func:`retrieval_bound`).
+
+    The nodes are the environment's samples (every ``node_dt``, default ``control_dt``) and the
+    controls are held ``segment_s`` (a multiple of it); the actuators are ideal (no lag) and the
+    state is known. The solve is warm-started from the reference policy's own commands on this seed
+    (averaged over each hold) or from ``warm_start`` (``"zero"``, ``"reference+noise"``); the result is
+    never worse than the warm start when the warm start is feasible: that start is returned if the
+    optimiser ends above it (``status`` says so).
+
+    Returns a JSON-friendly dict: ``metrics`` (the controls replayed in the task's environment on
+    the rigid model: :func:`tether_env.tasks.episode_metrics`), ``nlp`` (the optimiser's values),
+    ``replay_error`` (largest relative difference between the two), ``flexible_open_loop`` (the
+    controls replayed open loop on the flexible model), ``reference`` (the reference policy's
+    metrics in the benchmark environment), ``warm_start_value``, ``status``, ``solve_s``,
+    ``wall_s``, ``initial``, ``system``, ``controls`` (rounded to 9 digits) and ``times``.
+    """
+    from tether_env.tasks import task as get_task
+
+    t_wall = time.perf_counter()
+    spec = get_task(task_name)
+    segment_s = default_segment_s(spec.name) if segment_s is None else float(segment_s)
+    case = seed_case(spec.name, seed, overrides)
+    if reference is None:
+        reference = reference_episode(spec.name, seed, overrides)
+    ref_metrics = reference["metrics"]
+    if spec.primary_metric == "time_to_target_rad":
+        out = _retrieval_task_bound(case, reference, segment_s, warm_start, replay, flexible_replay, ipopt_options)
+    else:
+        out = _fixed_horizon_task_bound(case, reference, segment_s, warm_start, noise_a, noise_seed, node_dt, replay,
+                                        flexible_replay, ipopt_options)
+    out.update({"task": spec.name, "seed": int(seed), "segment_s": float(segment_s),
+                "primary_metric": spec.primary_metric, "maximize": spec.maximize,
+                "reference": _plain(ref_metrics), "initial": initial_state_array(case.initial).tolist(),
+                "system": _system_summary(case.tether), "wall_s": time.perf_counter() - t_wall,
+                "actuator_lag_ignored_s": case.actuator_lag_s})
+    if not keep_controls:
+        out.pop("controls", None)
+        out.pop("times", None)
+    return out
+
+
+def _plain(d: dict) -> dict:
+    return {k: (bool(v) if isinstance(v, (bool, np.bool_)) else float(v) if isinstance(v, (int, float, np.floating))
+                else v) for k, v in d.items() if isinstance(v, (bool, int, float, str, np.floating, np.bool_))}
+
+
+def _system_summary(t: TetherParams) -> dict:
+    keys = ("subsatellite_mass", "linear_density", "axial_stiffness", "dipole", "dipole_tilt_deg",
+            "dipole_right_ascension_deg", "node_deg", "inclination_deg")
+    return {k: getattr(t, k) for k in keys}
+
+
+def _round_list(a, digits: int = 9):
+    return [[float(f"{x:.{digits}g}") for x in row] for row in np.atleast_2d(np.asarray(a, dtype=float))]
+
+
+DEFECT_TOL = 1e-6  # largest shooting defect (nondimensional state) of a point counted as a trajectory of the model
+
+
+def _node_states(history: dict, times, tether: TetherParams) -> np.ndarray:
+    """A recorded episode's state ``(6, N + 1)`` at the node times [s] (Table 1 notation; linear
+    interpolation of the samples, the last one held after an early end)."""
+    w, lf = tether.orbit_rate, tether.full_length
+    cols = (history["theta"], history["theta_rate"] / w, history["phi"], history["phi_rate"] / w,
+            history["length"] / lf, history["length_rate"] / (lf * w))
+    return np.array([np.interp(times, history["time_s"], c) for c in cols])
+
+
+def _column_average(values, control_dt: float, edges) -> np.ndarray:
+    return segment_average(values, control_dt, edges)
+
+
+NLP_RESOLUTION = 0.05  # largest h * inverse_time_scale of the bound's RK4 substeps (RigidSimulator uses 0.1)
+MIN_TENSION_N = 0.01  # the bound's smallest deployer tension: the env ends an episode after 60 s at zero tension
+
+
+def resolved_substeps(tether: TetherParams, times, states, controls_per_segment, locked: bool,
+                      resolution: float = NLP_RESOLUTION) -> np.ndarray:
+    """RK4 substeps per segment so that ``h s <= resolution`` at both ends of every segment.
+
+    ``s`` is :func:`tether_env.rigid.inverse_time_scale` of the node state (rates, relative length
+    rate, accelerations) under the segment's controls ``(nu, N)``; never fewer than the default
+    ``ceil(h / 0.01 rad)``. A deployment from 0.4 km at 15 m/s has ``s`` ~ 32 /rad at the start
+    (8 substeps of a 10 s segment) and ~1 after a few minutes (2 substeps).
+    """
+    from tether_env.params import kernel_params
+    from tether_env.rigid import inverse_time_scale, rigid_rhs
+
+    kp = kernel_params(tether)
+    w = tether.orbit_rate
+    times = np.asarray(times, dtype=float)
+    h = np.diff(times) * w
+    u = np.asarray(controls_per_segment, dtype=float).reshape(-1, len(h))
+    out = np.empty(len(h), dtype=int)
+    d = np.empty(N_STATE)
+    for k in range(len(h)):
+        scale = 0.0
+        for j in (k, k + 1):
+            x = np.array(states[:, j], dtype=float)
+            x[4] = max(x[4], 1e-6)
+            rigid_rhs(x, d, float(u[0, k]), 0.0 if locked else float(u[1, k]), bool(locked), float(times[j]), kp)
+            scale = max(scale, inverse_time_scale(x, d))
+        n_default = int(math.ceil(h[k] / DEFAULT_SUBSTEP_RAD - 1e-9))
+        n_res = int(math.ceil(h[k] * scale / resolution - 1e-9)) if math.isfinite(scale) else 1000
+        out[k] = max(1, n_default, min(n_res, 1000))
+    return out
+
+
+def _fixed_horizon_task_bound(case, reference, segment_s, warm_start, noise_a, noise_seed, node_dt, replay,
+                              flexible_replay, ipopt_options) -> dict:
+    from tether_env.tasks import task as get_task
+
+    spec = get_task(case.task)
+    succ = spec.success
+    primary = spec.primary_metric
+    times, index, weights = _task_grid(case, segment_s, node_dt)
+    lf = case.tether.full_length
+    budget = math.inf if primary == "drag_impulse_Ns" else float(reference["metrics"]["J_I"])
+    imposed = imposed_conditions(case.task, reference["metrics"])
+
+    def build(substeps):
+        prob = ShootingProblem(case.tether, case.initial, times, locked=case.locked, control_index=index,
+                               mission_current=case.mission_current, current_weights=weights, substeps=substeps)
+        prob.lbx_U[0, :], prob.ubx_U[0, :] = case.current_range
+        if not case.locked:
+            prob.lbx_U[1, :] = MIN_TENSION_N
+            prob.ubx_U[1, :] = case.tension_max
+        if "max_angle" in imposed:
+            lim = math.radians(succ.max_angle_deg) - ANGLE_MARGIN
+            for row in (0, 2):
+                prob.lbx_X[row, 1:] = np.maximum(prob.lbx_X[row, 1:], -lim)
+                prob.ubx_X[row, 1:] = np.minimum(prob.ubx_X[row, 1:], lim)
+        if "final_angle" in imposed:
+            lim = math.radians(succ.final_angle_deg) - ANGLE_MARGIN
+            for row in (0, 2):
+                prob.lbx_X[row, -1] = max(prob.lbx_X[row, -1], -lim)
+                prob.ubx_X[row, -1] = min(prob.ubx_X[row, -1], lim)
+        if not case.locked:
+            vmax = case.tether.reel_speed_limit / (lf * case.tether.orbit_rate)
+            prob.lbx_X[5, 1:] = -vmax * (1.0 - 1e-9)
+            prob.ubx_X[5, 1:] = vmax * (1.0 - 1e-9)
+            prob.ubx_X[4, 1:] = 1.0  # the deployer holds L_f
+            if "final_length" in imposed:
+                tol = succ.length_tolerance_m - LENGTH_MARGIN
+                prob.lbx_X[4, -1] = (spec.target_length - tol) / lf
+                prob.ubx_X[4, -1] = min(1.0, (spec.target_length + tol) / lf)
+        if primary == "drag_impulse_Ns":
+            objective = prob.impulse_y / max(abs(reference["metrics"]["drag_impulse_Ns"]), 1.0)
+        else:
+            prob.add_constraint(prob.J_I, -np.inf, budget)
+            objective = prob.J_theta_nodes + prob.J_phi_nodes
+        return prob, objective
+
+    col_edges = np.concatenate([[0.0], times[1:][np.r_[np.diff(index) > 0, True]]])
+
+    def commands_on_columns(run):
+        cmd = run["commands"]
+        total = np.clip(case.mission_current + cmd[:, 0], -case.tether.current_limit, case.tether.current_limit)
+        rows = [_column_average(total, case.control_dt, col_edges)]
+        if not case.locked:
+            rows.append(_column_average(np.maximum(cmd[:, 1], 0.0), case.control_dt, col_edges))
+        return np.vstack(rows)
+
+    # The warm start. With the reel locked the model is stable and the reference's own commands in
+    # the benchmark environment, rolled out on the rigid model, are a trajectory of it. With the
+    # reel the length grows like exp(sqrt(3) w t) open loop, so a 20 rad rollout of recorded
+    # commands goes anywhere; the reference policy is then run closed loop on the rigid model
+    # (the task's env with model="rigid") and its commands and states are the warm start.
+    if case.locked:
+        ws_run = None
+        ref_controls = commands_on_columns(reference)
+        ref_states = None
+    else:
+        ws_run = reference_episode(case.task, case.seed, case.replay_overrides(), model="rigid")
+        ref_controls = commands_on_columns(ws_run)
+        ref_states = _node_states(ws_run["history"], times, case.tether)
+    substeps = None  # the default: steps of at most 0.01 rad (8.5 s), enough at fixed length
+    if not case.locked:  # resolve the fast start of a short tether (see resolved_substeps)
+        substeps = resolved_substeps(case.tether, times, ref_states, ref_controls[:, index], case.locked)
+    prob, objective = build(substeps)
+    guess, guess_name = _guess(warm_start, prob, ref_controls, noise_a, noise_seed)
+    if warm_start == "zero":
+        guess[0] = np.clip(case.mission_current, *case.current_range)
+    sol = prob.solve(objective, guess, ipopt_options, guess_states=ref_states)
+    solve_s, iterations, passes = sol["solve_s"], sol["iterations"], 1
+    while not case.locked and passes < 3:  # the optimum may move faster than the warm start did
+        need = resolved_substeps(case.tether, times, sol["states"], sol["controls"][:, index], case.locked)
+        if np.all(need <= prob.substeps_per_segment):
+            break
+        prob, objective = build(np.maximum(need, prob.substeps_per_segment))
+        sol = prob.solve(objective, sol["controls"], ipopt_options, guess_states=sol["states"])
+        solve_s += sol["solve_s"]
+        iterations += sol["iterations"]
+        passes += 1
+    def admissible(u):
+        u = np.clip(u, prob.lbx_U, prob.ubx_U)
+        if budget < math.inf and prob.current_cost(u) > budget:
+            u = u.copy()
+            u[0] = case.mission_current + (u[0] - case.mission_current) * math.sqrt(
+                budget / prob.current_cost(u)) * (1.0 - 1e-12)
+        return u
+
+    def assess(u, x):
+        """Costs of a candidate: its rollout (reel locked) or its multiple-shooting point (reel)."""
+        if case.locked or x is None:
+            x = prob.rollout_full(u)["states"]
+        ev = prob.evaluate(u, x)
+        viol = _constraint_violation(case, ev, budget, imposed)
+        if ev["max_defect"] > DEFECT_TOL:
+            viol = max(viol, math.inf if not math.isfinite(ev["max_defect"]) else ev["max_defect"])
+        return ev, viol
+
+    cand = admissible(sol["controls"])
+    ev, viol = assess(cand, sol["states"])
+    ws = admissible(ref_controls if guess_name != "zero" else guess)
+    ws_ev, ws_viol = assess(ws, ref_states if guess_name != "zero" else None)
+    status = sol["status"]
+    value, ws_value = _objective_value(primary, ev), _objective_value(primary, ws_ev)
+    if ws_viol <= FEASIBILITY_TOL and (viol > FEASIBILITY_TOL or value > ws_value):
+        cand, ev, viol, value = ws, ws_ev, ws_viol, ws_value
+        status += "; warm start kept"
+    if ws_viol <= FEASIBILITY_TOL:
+        assert value <= ws_value, "the bound must never be worse than its feasible warm start"
+    xs = ev["states"]
+    nlp = {"J_theta": ev["J_theta_nodes"], "J_phi": ev["J_phi_nodes"],
+           "J_phi_theta": ev["J_theta_nodes"] + ev["J_phi_nodes"], "J_I": ev["J_I"],
+           "J_theta_integral": ev["J_theta"], "J_phi_integral": ev["J_phi"], "drag_impulse_Ns": -ev["impulse_y"],
+           "max_angle_deg": math.degrees(float(np.max(np.maximum(np.abs(xs[0]), np.abs(xs[2]))))),
+           "final_angle_deg": math.degrees(max(abs(xs[0, -1]), abs(xs[2, -1]))),
+           "final_length_m": float(xs[4, -1] * lf), "objective": value, "max_defect": ev["max_defect"]}
+    out = {"status": status, "ipopt_success": sol["success"], "iterations": iterations, "solve_passes": passes,
+           "solve_s": solve_s, "max_defect": ev["max_defect"], "constraint_violation": viol,
+           "feasible": bool(viol <= FEASIBILITY_TOL), "current_budget": budget if budget < math.inf else None,
+           "imposed_conditions": list(imposed), "warm_start": guess_name, "warm_start_source": "reference commands in the benchmark env" if case.locked
+           else "reference policy closed loop on the rigid model",
+           "warm_start_value": ws_value, "warm_start_feasible": bool(ws_viol <= FEASIBILITY_TOL),
+           "warm_start_nlp": {"J_phi_theta": ws_ev["J_theta_nodes"] + ws_ev["J_phi_nodes"], "J_I": ws_ev["J_I"],
+                              "drag_impulse_Ns": -ws_ev["impulse_y"], "max_defect": ws_ev["max_defect"]},
+           "nlp": nlp, "segments": int(prob.nc), "nodes": int(prob.n), "substeps": prob.substeps,
+           "rk4_steps": int(prob.substeps_per_segment.sum()),
+           "controls": _round_list(cand), "times": [float(t) for t in col_edges]}
+    if ws_run is not None:
+        out["reference_rigid"] = _plain(ws_run["metrics"])
+    track = None
+    if not case.locked:  # the planned length at the start of every step (the nodes are the steps)
+        step_t = np.arange(case.n_steps) * case.control_dt
+        track = (np.interp(step_t, times, xs[4]), np.interp(step_t, times, xs[5]))
+        out["replay_tracking"] = {"bandwidth_per_orbit_rate": TRACKING_BANDWIDTH, "damping": TRACKING_DAMPING}
+    if replay:
+        rep = replay_in_env(case, cand, col_edges, "rigid", track=track)
+        m = rep["metrics"]
+        out["metrics"] = _plain(m)
+        tot = max(abs(nlp["J_phi_theta"]), 1e-12)
+        errs = {"J_phi_theta": abs(m["J_phi_theta"] - nlp["J_phi_theta"]) / tot,
+                "J_theta": abs(m["J_theta"] - nlp["J_theta"]) / tot, "J_phi": abs(m["J_phi"] - nlp["J_phi"]) / tot,
+                "J_I": abs(m["J_I"] - nlp["J_I"]) / max(abs(nlp["J_I"]), 1e-12),
+                "drag_impulse_Ns": abs(m["drag_impulse_Ns"] - nlp["drag_impulse_Ns"])
+                / max(abs(nlp["drag_impulse_Ns"]), 1.0)}
+        out["replay_errors"] = errs
+        out["replay_error"] = float(max(errs.values()))
+        out["replay_terminated"] = rep["terminated"]
+        out["replay_max_tracking_correction_N"] = rep["max_tracking_correction_N"]
+    else:
+        out["metrics"] = {k: nlp[k] for k in BOUND_METRICS if k in nlp}
+    if flexible_replay:
+        fl = replay_in_env(case, cand, col_edges, "flexible", track=track)
+        out["flexible_open_loop"] = _plain(fl["metrics"])
+        out["flexible_open_loop"]["max_tracking_correction_N"] = fl["max_tracking_correction_N"]
+    return out
+
+
+def _retrieval_task_bound(case, reference, segment_s, warm_start, replay, flexible_replay, ipopt_options) -> dict:
+    from tether_env.tasks import task as get_task
+
+    spec = get_task(case.task)
+    succ = spec.success
+    lf = case.tether.full_length
+    w = case.tether.orbit_rate
+    target = (spec.target_length + succ.length_tolerance_m - LENGTH_MARGIN) / lf
+    h = reference["history"]
+    cmd = reference["commands"]
+    ref = {"history": {k: h[k] for k in ("time_s", "theta", "theta_rate", "phi", "phi_rate", "length", "length_rate")},
+           "applied_current": cmd[:, 0], "applied_tension": [None if t < 0 else float(t) for t in cmd[:, 1]],
+           "control_dt": case.control_dt, "costs": {k: v for k, v in reference["metrics"].items()
+                                                    if k in ("J_theta", "J_phi", "J_phi_theta", "J_I")}}
+    duration = succ.reach_by_rad if succ.reach_by_rad is not None else case.horizon_s * w
+    r = retrieval_bound(case.initial, case.tether, duration_rad=duration, segment_s=segment_s, objective="time",
+                        target_length_ratio=target, angle_limit_deg=succ.max_angle_deg - math.degrees(ANGLE_MARGIN),
+                        warm_start=warm_start, control_dt=case.control_dt, reference=ref, replay=replay,
+                        ipopt_options=ipopt_options, tension_max=case.tension_max)
+    e = r.extra
+    t_s = e["time_to_target_s"]
+    nlp = {"time_to_target_rad": None if t_s is None else t_s * w, "J_I": r.J_I, "final_length_m": e["final_length_m"],
+           "max_angle_deg": math.degrees(float(np.max(np.abs(r.states[[0, 2]])))),
+           "J_theta_integral": r.J_theta, "J_phi_integral": r.J_phi}
+    out = {"status": r.status, "ipopt_success": "Solve_Succeeded" in r.status.split("stage 2:")[-1],
+           "iterations": r.iterations, "solve_s": r.solve_s, "max_defect": e["max_defect"],
+           "reached_target": e["reached_target"], "warm_start": r.warm_start, "nlp": nlp,
+           "segments": int(r.controls.shape[1]), "substeps": r.substeps,
+           "controls": _round_list(r.controls), "times": [float(t) for t in r.times]}
+    metrics = {"time_to_target_rad": nlp["time_to_target_rad"] if e["reached_target"] else None, "J_I": r.J_I}
+    if replay:
+        out["replay_error"] = r.replay_error
+        max_angle = max(e["replay_max_theta_deg"], e["replay_max_phi_deg"])
+        end_len = e["replay_final_length_m"]
+        ok = (e["reached_target"] and max_angle <= succ.max_angle_deg
+              and abs(end_len - spec.target_length) <= succ.length_tolerance_m)
+        metrics.update({"max_angle_deg": max_angle, "final_length_m": end_len, "success": bool(ok)})
+        out["replay_errors"] = {"J_phi_theta": r.replay_error,
+                                "final_length_m": abs(end_len - e["final_length_m"]) / succ.length_tolerance_m}
+        out["replay_error"] = float(max(out["replay_errors"].values()))
+    out["metrics"] = metrics
+    out["feasible"] = bool(e["reached_target"])
+    out["warm_start_value"] = reference["metrics"]["time_to_target_rad"]
+    if flexible_replay and e["reached_target"]:
+        steps = int(math.ceil(r.times[-1] / case.control_dt - 1e-9))
+        step_t = np.arange(steps) * case.control_dt
+        track = (np.interp(step_t, r.times, r.states[4]), np.interp(step_t, r.times, r.states[5]))
+        fl = replay_in_env(case, r.controls, r.times, "flexible", max_steps=steps, track=track)
+        fh = fl["history"]
+        lens = fh["length"]
+        close = np.abs(lens - spec.target_length) <= succ.length_tolerance_m
+        out["flexible_open_loop"] = {
+            "steps": steps, "terminated": fl["terminated"], "length_at_bound_time_m": float(lens[-1]),
+            "min_length_m": float(np.min(lens)),
+            "time_to_target_rad": float(fh["time_s"][np.argmax(close)] * w) if close.any() else None,
+            "max_angle_deg": float(np.degrees(max(np.abs(fh["theta"]).max(), np.abs(fh["phi"]).max()))),
+            "max_deflection_m": float(np.hypot(fh["deflection"][:, 0], fh["deflection"][:, 1]).max()),
+            "max_tracking_correction_N": fl["max_tracking_correction_N"], "reason": fl["reason"]}
+    return out
+
+
+def _bound_job(item) -> dict:
+    """:func:`task_bound` of one ``(task, seed, kwargs)`` item (for :func:`tether_env.parallel.run_cases`)."""
+    import warnings
+
+    task_name, seed, kwargs = item
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        try:
+            return task_bound(task_name, seed, **kwargs)
+        except Exception as exc:  # noqa: BLE001 - one failed seed is reported, not fatal for the others
+            return {"task": task_name, "seed": int(seed), "status": f"error: {type(exc).__name__}: {exc}",
+                    "feasible": False}
+
+
+CONTROLS_KEPT_MAX = 1000  # control histories longer than this many numbers are kept for the first seeds only
+CONTROLS_KEPT_SEEDS = 5
+
+
+def compute_task_bounds(task_name: str, seeds, segment_s: float | None = None, overrides: dict | None = None,
+                        backend: str = "local", workers: int | None = None, address: str | None = None,
+                        progress: bool = True, **kwargs) -> dict:
+    """:func:`task_bound` for every seed (one job each, through :func:`tether_env.parallel.run_cases`).
+
+    Returns ``{"task", "env_kwargs", "segment_s", "seeds": {str(seed): record}, "compute": {...}}``.
+    """
+    from tether_env.parallel import run_cases
+    from tether_env.tasks import task as get_task
+
+    spec = get_task(task_name)
+    segment_s = default_segment_s(spec.name) if segment_s is None else float(segment_s)
+    seeds = [int(s) for s in seeds]
+    kw = {"segment_s": segment_s, "overrides": dict(overrides or {}), **kwargs}
+    t0 = time.perf_counter()
+    recs = run_cases(_bound_job, [(spec.name, s, kw) for s in seeds], backend=backend, workers=workers,
+                     address=address, progress=progress, desc=f"bounds {spec.name}")
+    wall = time.perf_counter() - t0
+    for k, r in enumerate(recs):
+        if spec.primary_metric != "time_to_target_rad":
+            r.pop("times", None)  # the columns are k * segment_s, the last one ending at the episode's end
+        if "controls" in r and np.asarray(r["controls"]).size > CONTROLS_KEPT_MAX and k >= CONTROLS_KEPT_SEEDS:
+            r.pop("controls")
+    return {"task": spec.name, "env_kwargs": _jsonable(spec.env_kwargs(**(overrides or {}))), "segment_s": segment_s,
+            "bound_name": BOUND_NAME, "seeds": {str(r["seed"]): r for r in recs},
+            "compute": {"wall_s": wall, "backend": backend, "workers": workers or os.cpu_count(),
+                        "solve_s_total": float(sum(r.get("solve_s", 0.0) for r in recs)),
+                        "job_s_total": float(sum(r.get("wall_s", 0.0) for r in recs))}}
+
+
+def _jsonable(obj):
+    """``obj`` as JSON gives it back (tuples as lists)."""
+    return json.loads(json.dumps(obj))
+
+
+def trust_checks(task_name: str, seeds, segment_s: float | None = None, refine_s: float | None = None,
+                 overrides: dict | None = None, progress: bool = True) -> dict:
+    """How far the bound is from the true optimum, on a few seeds: other warm starts and a finer hold.
+
+    For each seed: the bound from the reference's commands (as shipped), from zero control current
+    and from the commands plus noise (``noise_a`` 0.3 A); and from the reference's commands with
+    the controls held ``refine_s`` (default half of ``segment_s``; 0: no refinement; below the
+    task's ``control_dt`` the nodes go to ``refine_s`` too, and the refined value is compared as
+    the exact integral, not the trapezoid on the environment's samples). Values are the objective (``J_theta + J_phi``, the drag impulse, the time to target).
+    ``start_spread``: (worst - best) / best over the starts; ``refinement_change``: (refined - bound) / bound.
+    """
+    from tether_env.tasks import task as get_task
+
+    spec = get_task(task_name)
+    segment_s = default_segment_s(spec.name) if segment_s is None else float(segment_s)
+    refine_s = segment_s / 2.0 if refine_s is None else refine_s
+    out = {"segment_s": segment_s, "refine_s": refine_s, "seeds": {}}
+    key = spec.primary_metric
+
+    def value(rec, integral=False):
+        n = rec.get("nlp", {})
+        if key == "J_phi_theta" and integral:
+            return n["J_theta_integral"] + n["J_phi_integral"]
+        return n.get(key)
+
+    for seed in seeds:
+        ref = reference_episode(spec.name, seed, overrides)
+        starts = ("reference", "zero", "reference+noise") if key != "time_to_target_rad" else ("reference", "zero")
+        runs = {s: task_bound(spec.name, seed, segment_s, overrides, warm_start=s, reference=ref,
+                              flexible_replay=False, keep_controls=False) for s in starts}
+        case = seed_case(spec.name, seed, overrides)
+        node_dt = None
+        if refine_s and refine_s < case.control_dt:
+            node_dt = refine_s
+        if refine_s:
+            runs["refined"] = task_bound(spec.name, seed, refine_s, overrides, reference=ref, node_dt=node_dt,
+                                         replay=node_dt is None, flexible_replay=False, keep_controls=False)
+        vals = {s: value(r) for s, r in runs.items() if s != "refined" and value(r) is not None}
+        sign = -1.0 if spec.maximize else 1.0
+        best = min(vals.values(), key=lambda v: sign * v)
+        worst = max(vals.values(), key=lambda v: sign * v)
+        coarse_int = value(runs["reference"], integral=True)
+        fine = value(runs["refined"], integral=node_dt is not None) if refine_s else None
+        base = coarse_int if node_dt is not None else value(runs["reference"])
+        entry = {"values": vals, "best_start": min(vals, key=lambda s: sign * vals[s]),
+                 "start_spread": abs(worst - best) / abs(best) if best else None,
+                 "refined_value": fine, "refinement_change": (fine - base) / abs(base) if (fine is not None and base) else None,
+                 "refined_compared_with": "exact integral of the 60 s bound" if node_dt is not None else "bound",
+                 "solve_s": {s: r.get("solve_s") for s, r in runs.items()},
+                 "status": {s: r.get("status") for s, r in runs.items()}}
+        out["seeds"][str(seed)] = entry
+        if progress:
+            print(f"{spec.name} seed {seed}: starts {vals}, spread {entry['start_spread']}, refined {fine} "
+                  f"({entry['refinement_change']})", flush=True)
+    return out
+
+
+def write_bounds(data: dict, path: str, command: str) -> None:
+    """Write the bounds of one task as JSON (``command``: how to recompute them)."""
+    data = dict(data)
+    data["command"] = command
+    data["code_commit"] = _git_head()
+    data["definition"] = (f"{BOUND_NAME}: per held-out seed, the best open-loop controls of the rigid model "
+                          f"(baselines.optimal.task_bound) from the seed's initial state in the seed's system, "
+                          f"controls held {data['segment_s']:g} s, actuators ideal; 'metrics' are the controls "
+                          f"replayed in the task's environment on the rigid model")
+    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+    with open(path, "w") as fh:
+        json.dump(data, fh, indent=1, default=_json_default)
+        fh.write("\n")
+
+
+def _git_head() -> str | None:
+    """The repository's HEAD commit (``None`` outside a git checkout)."""
+    import subprocess
+
+    try:
+        return subprocess.run(["git", "rev-parse", "HEAD"], cwd=os.path.dirname(DATA_DIR), capture_output=True,
+                              text=True, timeout=10, check=True).stdout.strip() or None
+    except (OSError, subprocess.SubprocessError):
+        return None
+
+
+def _json_default(o):
+    if isinstance(o, np.integer):
+        return int(o)
+    if isinstance(o, np.floating):
+        return float(o)
+    if isinstance(o, np.ndarray):
+        return o.tolist()
+    if isinstance(o, np.bool_):
+        return bool(o)
+    raise TypeError(f"not JSON serializable: {type(o).__name__}")
+
+
+def load_bounds(task_name: str, path: str | None = None) -> dict | None:
+    """The shipped bounds of ``task_name`` (``None`` if there are none)."""
+    path = path or bound_data_path(task_name)
+    if not os.path.exists(path):
+        return None
+    with open(path) as fh:
+        return json.load(fh)
 
 
 # ------------------------------------------------------------------------------------------------
@@ -1022,12 +1968,138 @@ def retrieval_study(tether: TetherParams | None = None, duration_rad: float = 20
     return out
 
 
+def _check_job(item) -> dict:
+    """:func:`trust_checks` of one ``(task, seed, kwargs)`` item (for :func:`tether_env.parallel.run_cases`)."""
+    import warnings
+
+    task_name, seed, kwargs = item
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        return trust_checks(task_name, [seed], progress=False, **kwargs)["seeds"][str(seed)]
+
+
+def bounds_main(args) -> dict:
+    """``python -m baselines.optimal --task NAME ...``: the bounds of held-out seeds, written as JSON."""
+    from agents.cli import parse_env_kwargs
+    from agents.evaluate import HELDOUT_SEED0
+    from tether_env.parallel import run_cases
+    from tether_env.tasks import task as get_task
+
+    spec = get_task(args.task)
+    overrides = parse_env_kwargs(args.env_kwargs)
+    seed0 = HELDOUT_SEED0 if args.seed0 is None else args.seed0
+    seeds = [seed0 + k for k in range(args.seeds)]
+    out = args.out or bound_data_path(spec.name)
+    segment_s = default_segment_s(spec.name) if args.segment_s is None else args.segment_s
+    old = load_bounds(spec.name, out) if args.resume else None
+    if old is not None and (old.get("env_kwargs") != _jsonable(spec.env_kwargs(**overrides))
+                            or old.get("segment_s") != segment_s):
+        raise SystemExit(f"{out} holds bounds for other env kwargs or segments; not resuming")
+    todo = [s for s in seeds if old is None or str(s) not in old["seeds"]
+            or str(old["seeds"][str(s)].get("status", "")).startswith("error")]
+    t0 = time.perf_counter()
+    data = compute_task_bounds(spec.name, todo, segment_s, overrides, backend=args.backend, workers=args.workers,
+                               address=args.address, flexible_replay=not args.no_flexible)
+    if old is not None:
+        merged = dict(old["seeds"])
+        merged.update(data["seeds"])
+        data["seeds"] = {str(s): merged[str(s)] for s in sorted(int(k) for k in merged)}
+        c = old.get("compute", {})
+        data["compute"]["wall_s"] += c.get("wall_s", 0.0)
+        data["compute"]["solve_s_total"] += c.get("solve_s_total", 0.0)
+        data["compute"]["job_s_total"] += c.get("job_s_total", 0.0)
+        if "checks" in old and not args.checks:
+            data["checks"] = old["checks"]
+    if args.checks:
+        kw = {"segment_s": segment_s, "overrides": overrides}
+        if args.refine_s is not None:
+            kw["refine_s"] = args.refine_s
+        check_seeds = seeds[: args.checks]
+        t1 = time.perf_counter()
+        res = run_cases(_check_job, [(spec.name, s, kw) for s in check_seeds], backend=args.backend,
+                        workers=args.workers, address=args.address, desc=f"checks {spec.name}")
+        data["checks"] = {"segment_s": segment_s, "refine_s": kw.get("refine_s", segment_s / 2.0),
+                          "seeds": {str(s): r for s, r in zip(check_seeds, res)}, "wall_s": time.perf_counter() - t1}
+    data["compute"]["this_run_wall_s"] = time.perf_counter() - t0
+    parts = [f"python -m baselines.optimal --task {spec.name} --seeds {args.seeds}"]
+    if seed0 != HELDOUT_SEED0:
+        parts.append(f"--seed0 {seed0}")
+    if args.segment_s is not None:
+        parts.append(f"--segment-s {args.segment_s:g}")
+    if args.checks:
+        parts.append(f"--checks {args.checks}")
+    if args.refine_s is not None:
+        parts.append(f"--refine-s {args.refine_s:g}")
+    if args.env_kwargs:
+        parts.append("--env-kwargs " + " ".join(args.env_kwargs))
+    parts.append(f"--out {os.path.relpath(out) if not os.path.isabs(args.out or '') else out}")
+    write_bounds(data, out, " ".join(parts))
+    summary = bounds_summary(data)
+    print(summary)
+    return data
+
+
+def bounds_summary(data: dict) -> str:
+    """A few lines on a bounds file: seeds, bound against the reference, replay agreement, compute time."""
+    from tether_env.tasks import task as get_task
+
+    spec = get_task(data["task"])
+    key = spec.primary_metric
+    recs = [r for r in data["seeds"].values() if "metrics" in r and r["metrics"].get(key) is not None]
+    lines = [f"{data['task']}: bounds on {len(recs)} of {len(data['seeds'])} seeds ({key}, "
+             f"{'larger' if spec.maximize else 'smaller'} is better)"]
+    if recs:
+        b = np.array([r["metrics"][key] for r in recs])
+        ref = np.array([r["reference"][key] for r in recs])
+        worse = int(np.sum(b < ref) if spec.maximize else np.sum(b > ref))
+        rep = max(r.get("replay_error", 0.0) for r in recs)
+        lines.append(f"  bound mean {b.mean():.6g} (std {b.std():.3g}), reference mean {ref.mean():.6g}, "
+                     f"ratio of means {b.mean() / ref.mean():.4f}; seeds where the bound is worse than the "
+                     f"reference: {worse}; largest replay error {rep:.2e}")
+        fl = [r["flexible_open_loop"].get(key) for r in recs if "flexible_open_loop" in r]
+        fl = [v for v in fl if v is not None]
+        if fl:
+            lines.append(f"  the controls on the flexible model: mean {np.mean(fl):.6g}, success "
+                         f"{sum(bool(r['flexible_open_loop'].get('success')) for r in recs)}/{len(recs)}")
+    c = data.get("compute", {})
+    lines.append(f"  compute: {c.get('wall_s', 0.0):.0f} s wall ({c.get('workers')} workers), solves "
+                 f"{c.get('solve_s_total', 0.0):.0f} s, jobs {c.get('job_s_total', 0.0):.0f} s")
+    if "checks" in data:
+        for sd, e in data["checks"]["seeds"].items():
+            lines.append(f"  check seed {sd}: start spread {e.get('start_spread')}, refinement change "
+                         f"{e.get('refinement_change')} ({e.get('refined_compared_with')})")
+    return "\n".join(lines)
+
+
 def main(argv=None) -> dict:
-    parser = argparse.ArgumentParser(description="Optimal-control bound for Case 2 stationkeeping vs the reference law")
+    parser = argparse.ArgumentParser(
+        prog="python -m baselines.optimal",
+        description="Optimal-control bounds on the rigid model: the benchmark's per-seed bounds (--task), or the "
+                    "Case 2 study against the reference law (no --task)")
+    parser.add_argument("--task", default=None, help="benchmark task: compute its bounds for held-out seeds")
+    parser.add_argument("--seeds", type=int, default=50, help="with --task: how many held-out seeds")
+    parser.add_argument("--seed0", type=int, default=None, help="with --task: first seed (default the held-out 1000000)")
+    parser.add_argument("--segment-s", type=float, default=None,
+                        help="with --task: control hold [s] (default the task's control_dt; 60 s for retrieval)")
+    parser.add_argument("--checks", type=int, default=0,
+                        help="with --task: trust checks (other warm starts, finer hold) on the first K seeds")
+    parser.add_argument("--refine-s", type=float, default=None, help="with --checks: the finer hold [s]")
+    parser.add_argument("--env-kwargs", nargs="*", default=None, help="with --task: overrides, key=value")
+    parser.add_argument("--resume", action="store_true", help="with --task: keep the seeds already in --out")
+    parser.add_argument("--no-flexible", action="store_true", help="with --task: skip the replay on the flexible model")
+    parser.add_argument("--backend", default="local", choices=("local", "ray"))
+    parser.add_argument("--address", default=None, help="Ray cluster address (--backend ray)")
+    parser.add_argument("--workers", type=int, default=None, help="local worker processes (default: every core)")
     parser.add_argument("--quick", action="store_true", help="2 rad with 120 s segments (a smoke test, not the numbers)")
     parser.add_argument("--retrieval", action="store_true", help="also the minimum-time retrieval to 0.4 km")
-    parser.add_argument("--out", default=None, help="write the study as JSON here")
+    parser.add_argument("--out", default=None, help="write the JSON here (with --task: default "
+                        "baselines/data/bounds_<task>.json)")
     args = parser.parse_args(argv)
+    if args.task is not None:
+        try:
+            return bounds_main(args)
+        except ValueError as e:
+            parser.error(str(e))
     kw = dict(duration_rad=2.0, segment_s=120.0, refine_s=60.0) if args.quick else {}
     t0 = time.perf_counter()
     study = stationkeeping_study(**kw)
