@@ -1390,6 +1390,18 @@ def task_bound(task_name: str, seed: int, segment_s: float | None = None, overri
     return out
 
 
+def _history_summary(h: dict, digits: int = 7) -> dict:
+    """The time histories a plot of the bound needs (``time_s``, ``theta``, ``phi`` [rad], ``current`` (total,
+    [A]), ``length`` [m]; ``deflection`` when recorded), rounded, as lists."""
+    out = {}
+    for k in ("time_s", "theta", "phi", "current", "length", "deflection"):
+        if k in h:
+            out[k] = [float(f"{x:.{digits}g}") for x in np.asarray(h[k], dtype=float).ravel()]
+    if "deflection" in out:
+        out["deflection"] = np.asarray(out["deflection"]).reshape(-1, 2).tolist()
+    return out
+
+
 def _plain(d: dict) -> dict:
     return {k: (bool(v) if isinstance(v, (bool, np.bool_)) else float(v) if isinstance(v, (int, float, np.floating))
                 else v) for k, v in d.items() if isinstance(v, (bool, int, float, str, np.floating, np.bool_))}
@@ -1611,8 +1623,12 @@ def _fixed_horizon_task_bound(case, reference, segment_s, warm_start, noise_a, n
         out["replay_error"] = float(max(errs.values()))
         out["replay_terminated"] = rep["terminated"]
         out["replay_max_tracking_correction_N"] = rep["max_tracking_correction_N"]
+        out["history"] = _history_summary(rep["history"])
     else:
         out["metrics"] = {k: nlp[k] for k in BOUND_METRICS if k in nlp}
+        cur = np.concatenate([[case.mission_current], cand[0, index]])
+        out["history"] = _history_summary({"time_s": times, "theta": xs[0], "phi": xs[2], "length": xs[4] * lf,
+                                           "current": cur})
     if flexible_replay:
         fl = replay_in_env(case, cand, col_edges, "flexible", track=track)
         out["flexible_open_loop"] = _plain(fl["metrics"])
@@ -1661,6 +1677,9 @@ def _retrieval_task_bound(case, reference, segment_s, warm_start, replay, flexib
                                 "final_length_m": abs(end_len - e["final_length_m"]) / succ.length_tolerance_m}
         out["replay_error"] = float(max(out["replay_errors"].values()))
     out["metrics"] = metrics
+    cur = np.concatenate([[case.mission_current], r.controls[0]])
+    out["history"] = _history_summary({"time_s": r.times, "theta": r.states[0], "phi": r.states[2],
+                                       "length": r.states[4] * lf, "current": cur})
     out["feasible"] = bool(e["reached_target"])
     out["warm_start_value"] = reference["metrics"]["time_to_target_rad"]
     if flexible_replay and e["reached_target"]:
@@ -1722,6 +1741,8 @@ def compute_task_bounds(task_name: str, seeds, segment_s: float | None = None, o
             r.pop("times", None)  # the columns are k * segment_s, the last one ending at the episode's end
         if "controls" in r and np.asarray(r["controls"]).size > CONTROLS_KEPT_MAX and k >= CONTROLS_KEPT_SEEDS:
             r.pop("controls")
+        if k > 0:
+            r.pop("history", None)  # the first seed's, for the benchmark's figure
     return {"task": spec.name, "env_kwargs": _jsonable(spec.env_kwargs(**(overrides or {}))), "segment_s": segment_s,
             "bound_name": BOUND_NAME, "seeds": {str(r["seed"]): r for r in recs},
             "compute": {"wall_s": wall, "backend": backend, "workers": workers or os.cpu_count(),
@@ -2018,7 +2039,8 @@ def bounds_main(args) -> dict:
         t1 = time.perf_counter()
         res = run_cases(_check_job, [(spec.name, s, kw) for s in check_seeds], backend=args.backend,
                         workers=args.workers, address=args.address, desc=f"checks {spec.name}")
-        data["checks"] = {"segment_s": segment_s, "refine_s": kw.get("refine_s", segment_s / 2.0),
+        opts = f"--checks {args.checks}" + (f" --refine-s {args.refine_s:g}" if args.refine_s is not None else "")
+        data["checks"] = {"segment_s": segment_s, "refine_s": kw.get("refine_s", segment_s / 2.0), "options": opts,
                           "seeds": {str(s): r for s, r in zip(check_seeds, res)}, "wall_s": time.perf_counter() - t1}
     data["compute"]["this_run_wall_s"] = time.perf_counter() - t0
     parts = [f"python -m baselines.optimal --task {spec.name} --seeds {args.seeds}"]
@@ -2026,10 +2048,8 @@ def bounds_main(args) -> dict:
         parts.append(f"--seed0 {seed0}")
     if args.segment_s is not None:
         parts.append(f"--segment-s {args.segment_s:g}")
-    if args.checks:
-        parts.append(f"--checks {args.checks}")
-    if args.refine_s is not None:
-        parts.append(f"--refine-s {args.refine_s:g}")
+    if "checks" in data and data["checks"].get("options"):
+        parts.append(data["checks"]["options"])
     if args.env_kwargs:
         parts.append("--env-kwargs " + " ".join(args.env_kwargs))
     parts.append(f"--out {os.path.relpath(out) if not os.path.isabs(args.out or '') else out}")
