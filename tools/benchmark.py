@@ -118,6 +118,26 @@ def measure_flexible(n_elements, n_steps, quick=False, integrator="implicit"):
 # ---------------------------------------------------------------------------------------------
 # sections
 # ---------------------------------------------------------------------------------------------
+_SPIN = ("import time\nfrom numba import njit\n@njit\ndef work(n):\n    s = 0.0\n"
+         "    for i in range(n):\n        s += (i % 7) * 1e-9\n    return s\nwork(10)\nt = time.perf_counter()\n"
+         "work(200_000_000)\nprint(time.perf_counter() - t)")
+
+
+def parallel_capacity() -> float:
+    """Cores' worth of CPU two concurrent CPU-bound processes get here (2.0: two free cores).
+
+    A shared or oversubscribed machine gives less; the batched environment's parallel speed-up
+    can never exceed it.
+    """
+    def run(k):
+        procs = [subprocess.Popen([sys.executable, "-c", _SPIN], stdout=subprocess.PIPE, text=True) for _ in range(k)]
+        return [float(p.communicate()[0].strip().splitlines()[-1]) for p in procs]
+
+    alone = run(1)[0]
+    together = run(2)
+    return 2.0 * alone / max(together)
+
+
 def section_machine(results, quick):
     import numba
 
@@ -129,6 +149,7 @@ def section_machine(results, quick):
         "numpy": np.__version__,
         "numba": numba.__version__,
         "platform": platform.platform(),
+        "parallel_capacity_cores": parallel_capacity(),
     }
 
 
@@ -310,7 +331,7 @@ def benchmark_env(n_steps: int = 10000, control_dt: float = 1.0, seed: int = 0, 
     import gymnasium as gym
 
     from tether_env.core.envstep import flexible_env_step
-    from tether_env.core.explicit import advance_explicit
+    from tether_env.core.integrate import advance
     from tether_env.env import TetherLibrationEnv
 
     env = TetherLibrationEnv(control_dt=control_dt, **kwargs)
@@ -351,7 +372,7 @@ def benchmark_env(n_steps: int = 10000, control_dt: float = 1.0, seed: int = 0, 
             sim = env.sim
             c = record[k][0]
             t0 = time.perf_counter()
-            advance_explicit(sim.state, sim.work, sim.kp, cfg.n_substeps, cfg.time_step, c[0], c[1], c[2], c[3])
+            advance(sim.state, sim.work, sim.kp, cfg.n_substeps, cfg.time_step, c[0], c[1], c[2], c[3])
             physics += time.perf_counter() - t0
             if record[k][1]:
                 env.reset()
@@ -481,6 +502,9 @@ def format_report(r: dict) -> str:
     lines.append(f"machine: {m.get('processor')} ({m.get('machine')}), {m.get('cores')} cores; "
                  f"python {m.get('python')}, numpy {m.get('numpy')}, numba {m.get('numba')}")
     lines.append(f"timing: time.perf_counter, best of {REPEATS}, after a warm-up call")
+    if "parallel_capacity_cores" in m:
+        lines.append(f"parallel capacity: two concurrent CPU-bound processes got {m['parallel_capacity_cores']:.2f} cores' "
+                     f"worth of CPU (2.00 on two free cores)")
     if "warmup" in r:
         w = r["warmup"]
         lines.append(f"warm-up (cache load / compile, excluded below): flexible {w['flexible_first_call_s']:.3f} s, "
