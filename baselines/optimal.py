@@ -1650,7 +1650,9 @@ def _retrieval_task_bound(case, reference, segment_s, warm_start, replay, flexib
            "applied_current": cmd[:, 0], "applied_tension": [None if t < 0 else float(t) for t in cmd[:, 1]],
            "control_dt": case.control_dt, "costs": {k: v for k, v in reference["metrics"].items()
                                                     if k in ("J_theta", "J_phi", "J_phi_theta", "J_I")}}
-    duration = succ.reach_by_rad if succ.reach_by_rad is not None else case.horizon_s * w
+    duration = case.horizon_s * w  # the episode; at most the success criterion's reach-by time
+    if succ.reach_by_rad is not None:
+        duration = min(duration, succ.reach_by_rad)
     r = retrieval_bound(case.initial, case.tether, duration_rad=duration, segment_s=segment_s, objective="time",
                         target_length_ratio=target, angle_limit_deg=succ.max_angle_deg - math.degrees(ANGLE_MARGIN),
                         warm_start=warm_start, control_dt=case.control_dt, reference=ref, replay=replay,

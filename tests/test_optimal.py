@@ -1,10 +1,13 @@
-"""Optimal-control bound (baselines/optimal.py): model, bound <= reference, replay, budget, inputs.
+"""Optimal-control bound (baselines/optimal.py): model, bound <= reference, replay, budget, inputs;
+the benchmark's per-seed bounds (task_bound) and the shipped ones (baselines/data).
 
-Short horizons (2 rad, 120 s segments) keep the file fast; the full 20 rad study is
-``python -m baselines.optimal`` (and the ``slow`` test at the end).
+Short horizons (2 rad, 120 s segments; a few decisions of the benchmark tasks) keep the file
+fast; the full 20 rad study is ``python -m baselines.optimal`` (and the ``slow`` tests), the
+shipped bounds ``python -m baselines.optimal --task NAME --seeds 50``.
 """
 from __future__ import annotations
 
+import json
 import math
 
 import casadi as ca
@@ -12,13 +15,14 @@ import numpy as np
 import pytest
 
 from baselines.optimal import (
-    REPLAY_RTOL, ShootingProblem, case2_initial_states, field_expr, reference_run, replay_rigid, retrieval_bound,
-    rigid_rhs_expr, segment_average, segment_function, segment_times, stationkeeping_bound,
+    BOUND_NAME, REPLAY_RTOL, ShootingProblem, case2_initial_states, field_expr, initial_state_array, load_bounds,
+    reference_run, replay_rigid, retrieval_bound, rigid_rhs_expr, seed_case, segment_average, segment_function,
+    segment_times, stationkeeping_bound, task_bound,
 )
 from tether_env.core.field import field_at_time
 from tether_env.params import InitialConditions, TetherParams, kernel_params
 from tether_env.rigid import RigidSimulator, rigid_rhs
-from tether_env.tasks import task
+from tether_env.tasks import benchmark_tasks, make_env, task
 
 TETHER = TetherParams()
 W = TETHER.orbit_rate
@@ -238,3 +242,126 @@ def test_full_case2_bound_below_reference():
     assert r.J_I <= r.current_budget * (1.0 + 1e-12)
     assert r.replay_error < REPLAY_RTOL
     assert math.isfinite(r.solve_s)
+
+
+# --- the benchmark's bounds (baselines.optimal.task_bound, baselines/data) ---------------------------
+SEED0 = 1_000_000  # agents.evaluate.HELDOUT_SEED0
+
+
+@pytest.mark.parametrize("name", benchmark_tasks())
+def test_bound_initial_state_is_the_envs(name):
+    """The bound starts where make_env(name).reset(seed) starts, in the system that reset drew."""
+    systems = []
+    for seed in (SEED0, SEED0 + 7):
+        case = seed_case(name, seed)
+        env = make_env(name)
+        _, info = env.reset(seed=seed)
+        tether = env.unwrapped.sim.tether
+        w, lf = tether.orbit_rate, tether.full_length
+        want = [info["theta"], info["theta_rate"] / w, info["phi"], info["phi_rate"] / w, info["length"] / lf,
+                info["length_rate"] / (lf * w)]
+        np.testing.assert_allclose(initial_state_array(case.initial), want, rtol=1e-12, atol=1e-15)
+        assert case.tether == tether
+        renv = make_env(name, model="rigid")  # the replay's environment starts there too
+        _, rinfo = renv.reset(seed=seed)
+        assert renv.unwrapped.sim.tether == tether
+        for k in ("theta", "phi", "theta_rate", "phi_rate", "length", "length_rate"):
+            assert rinfo[k] == pytest.approx(info[k], rel=1e-12, abs=1e-15)
+        p = ShootingProblem(case.tether, case.initial, [0.0, 60.0], locked=case.locked)
+        np.testing.assert_allclose(p.x0[:4], want[:4], rtol=1e-12, atol=1e-15)
+        systems.append(case.tether)
+    if name == "robust_stationkeeping":
+        assert systems[0].subsatellite_mass != systems[1].subsatellite_mass  # drawn per episode
+
+
+def test_held_controls_and_node_costs():
+    """Controls held over several nodes: rollout, multiple-shooting evaluation and costs agree."""
+    times = np.arange(0.0, 601.0, 60.0)
+    index = np.arange(10) // 3  # 180 s holds, the last one 60 s
+    p = ShootingProblem(TETHER, STATES["nominal"], times, locked=True, control_index=index, mission_current=0.5)
+    assert p.nc == 4
+    u = np.array([[0.3, -0.5, 1.0, -1.75]])
+    r = p.rollout_full(u)
+    ev = p.evaluate(u, r["states"])
+    assert ev["max_defect"] < 1e-13
+    th2 = r["states"][0] ** 2
+    assert ev["J_theta_nodes"] == pytest.approx(0.25 * np.sum((th2[1:] + th2[:-1]) * 60.0 * W), rel=1e-12)
+    assert ev["J_theta"] == pytest.approx(r["J_theta"], rel=1e-12)
+    assert ev["J_phi_nodes"] == pytest.approx(ev["J_phi"], rel=1e-3)  # trapezoid at 60 s vs the integral
+    want = 0.5 * np.sum((u[0] - 0.5) ** 2 * np.array([180.0, 180.0, 180.0, 60.0]) * W)
+    assert p.current_cost(u) == pytest.approx(want, rel=1e-12) and ev["J_I"] == pytest.approx(want, rel=1e-12)
+    same = p.rollout_full(np.repeat(u, [3, 3, 3, 1], axis=1)[:, :4])  # a different history: different states
+    assert not np.allclose(same["states"], r["states"])
+
+
+TINY_TASKS = {"stationkeeping": 0.3, "robust_stationkeeping": 0.3, "electrodynamic": 0.3, "deployment": 0.15}
+
+
+@pytest.mark.parametrize("name", list(TINY_TASKS))
+def test_tiny_task_bound(name):
+    """A few decisions of each fixed-horizon task: solved, replayed, never worse than the reference."""
+    spec = task(name)
+    r = task_bound(name, SEED0, overrides={"duration": TINY_TASKS[name]})
+    assert r["feasible"] and r["ipopt_success"], r["status"]
+    assert r["replay_error"] < REPLAY_RTOL
+    key = spec.primary_metric
+    sign = -1.0 if spec.maximize else 1.0
+    assert sign * (r["metrics"][key] - r["reference"][key]) <= 0.0
+    if r["current_budget"] is not None:  # exactly in the model; the env's float32 actions round the current
+        assert r["nlp"]["J_I"] <= r["current_budget"] * (1 + 1e-12)
+        assert r["metrics"]["J_I"] <= r["current_budget"] * (1 + 1e-6)
+    assert r["segment_s"] == spec.env_kwargs()["control_dt"]
+    assert "flexible_open_loop" in r and "history" in r
+
+
+def test_tiny_retrieval_not_reached():
+    """An episode shorter than the fastest retrieval has no bound (not reached), and says so."""
+    r = task_bound("retrieval", SEED0, overrides={"duration": 0.5}, flexible_replay=False)
+    assert not r["feasible"] and "not reached" in r["status"]
+
+
+SHIPPED = [n for n in benchmark_tasks() if load_bounds(n) is not None]
+
+
+@pytest.mark.parametrize("name", SHIPPED)
+def test_shipped_bounds_consistent(name):
+    """Every shipped bound: this task's kwargs, at least 10 seeds, feasible, replayed, never worse than the reference."""
+    data = load_bounds(name)
+    spec = task(name)
+    assert data["env_kwargs"] == json.loads(json.dumps(spec.env_kwargs()))
+    assert data["bound_name"] == BOUND_NAME and "python -m baselines.optimal --task " + name in data["command"]
+    seeds = sorted(int(s) for s in data["seeds"])
+    assert len(seeds) >= 10 and seeds[:10] == list(range(SEED0, SEED0 + 10))
+    key = spec.primary_metric
+    sign = -1.0 if spec.maximize else 1.0
+    for s, r in data["seeds"].items():
+        assert r["feasible"], (s, r["status"])
+        assert r["replay_error"] < REPLAY_RTOL, s
+        assert sign * (r["metrics"][key] - r["reference"][key]) <= 0.0, s
+        assert r["solve_s"] > 0.0
+    case = seed_case(name, seeds[1])
+    np.testing.assert_allclose(data["seeds"][str(seeds[1])]["initial"], initial_state_array(case.initial),
+                               rtol=1e-12, atol=1e-15)
+
+
+@pytest.mark.skipif("stationkeeping" not in SHIPPED, reason="no shipped stationkeeping bounds")
+def test_shipped_stationkeeping_bounds_recomputed():
+    """Two seeds solved again give the shipped values (about 30 s)."""
+    data = load_bounds("stationkeeping")
+    for seed in (SEED0, SEED0 + 1):
+        old = data["seeds"][str(seed)]
+        new = task_bound("stationkeeping", seed, flexible_replay=False)
+        for k in ("J_theta", "J_phi", "J_phi_theta", "J_I", "final_angle_deg", "drag_impulse_Ns"):
+            assert new["metrics"][k] == pytest.approx(old["metrics"][k], rel=1e-7, abs=1e-12), k
+        assert new["reference"]["J_phi_theta"] == old["reference"]["J_phi_theta"]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", [n for n in SHIPPED if n != "stationkeeping"])
+def test_shipped_bounds_recomputed_slow(name):
+    """The first seed of the other tasks solved again (30 s to 5 min each)."""
+    data = load_bounds(name)
+    old = data["seeds"][str(SEED0)]
+    new = task_bound(name, SEED0, flexible_replay=False)
+    key = task(name).primary_metric
+    assert new["metrics"][key] == pytest.approx(old["metrics"][key], rel=1e-6)

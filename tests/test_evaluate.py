@@ -1,0 +1,146 @@
+"""The task benchmark harness (``python -m agents.evaluate --task NAME``): tasks, rows, JSON, bound, backends.
+
+Tiny episodes (0.3 rad of orbit: 5 decisions of the current-only tasks) keep the file fast; the
+bound is then solved on the spot (the shipped bounds are for the full episodes), and for the
+full episodes the shipped bounds are read and checked against this run's reference.
+"""
+from __future__ import annotations
+
+import json
+import math
+
+import pytest
+
+from agents.evaluate import HELDOUT_SEED0, main, task_benchmark
+from baselines.optimal import BOUND_NAME, load_bounds
+from tether_env.tasks import benchmark_tasks, task
+
+TINY = ["--env-kwargs", "duration=0.3"]
+EPISODE_KEYS = ("J_theta", "J_phi", "J_phi_theta", "J_I", "max_angle_deg", "final_angle_deg", "max_deflection_m",
+                "final_length_m", "time_to_target_rad", "drag_impulse_Ns")
+
+
+def test_list_tasks(capsys):
+    main(["--list-tasks"])
+    assert capsys.readouterr().out.split() == list(benchmark_tasks())
+
+
+@pytest.mark.parametrize("name", ["nope", "case1"])
+def test_bad_task_lists_the_tasks(name, capsys):
+    with pytest.raises(SystemExit) as err:
+        main(["--task", name, "--episodes", "1"])
+    assert err.value.code == 2
+    msg = capsys.readouterr().err
+    assert repr(name) in msg
+    for t in benchmark_tasks():
+        assert t in msg
+
+
+@pytest.fixture(scope="module")
+def tiny(tmp_path_factory):
+    d = tmp_path_factory.mktemp("bench")
+    out = main(["--task", "stationkeeping", "--episodes", "2", *TINY, "--json", str(d / "b.json"),
+                "--markdown", str(d / "b.md"), "--plot", str(d / "b.png"), "--workers", "2"])
+    return d, out
+
+
+def test_tiny_run_writes_json_markdown_plot(tiny):
+    d, out = tiny
+    data = json.loads((d / "b.json").read_text())
+    assert data == json.loads(json.dumps(out))
+    meta = data.pop("_benchmark")
+    assert meta["task"] == "stationkeeping" and meta["seeds"] == [HELDOUT_SEED0, HELDOUT_SEED0 + 1]
+    assert meta["env_kwargs"] == json.loads(json.dumps(task("stationkeeping").env_kwargs(duration=0.3)))
+    assert {"reference", "zero", BOUND_NAME} <= set(data)
+    for name, row in data.items():
+        keys = EPISODE_KEYS if not name.startswith(("optimal", "open_loop")) else ("J_theta", "J_phi", "J_I")
+        for k in keys:
+            assert isinstance(row[k], float) and isinstance(row[k + "_std"], float), (name, k)
+        for k in ("failures", "success", "episodes"):
+            assert isinstance(row[k], int), (name, k)
+        assert isinstance(row["env_kwargs"], dict)
+    assert data["reference"]["episodes"] == 2
+    assert data["reference"]["env_kwargs"]["control_dt"] == 60.0
+    md = (d / "b.md").read_text()
+    assert "| policy |" in md and BOUND_NAME in md and "/ bound" in md
+    assert (d / "b.png").stat().st_size > 10_000
+
+
+def test_tiny_run_bound_below_reference(tiny):
+    _, out = tiny
+    ref, bound = out["reference"], out[BOUND_NAME]
+    assert bound["episodes"] == 2
+    assert bound["J_phi_theta"] <= ref["J_phi_theta"]
+    for s, v in bound["per_seed"].items():
+        assert v <= ref["per_seed"][s]
+    assert bound["J_I"] <= ref["J_I"] * (1 + 1e-6)  # within the reference's budget (float32 actions in the replay)
+    assert ref["ratio_to_bound"] >= 1.0 and bound["ratio_to_bound"] == 1.0
+
+
+def test_agents_scored_in_their_own_env(tiny):
+    """The shipped stationkeeping agent keeps its kwargs (2 s, current and offset) and gets a reference there."""
+    _, out = tiny
+    agents = [k for k in out if k not in ("_benchmark", "reference", "zero", BOUND_NAME, "open_loop_optimal_flexible")
+              and not k.startswith("reference_")]
+    if not agents:
+        pytest.skip("no shipped agent for stationkeeping")
+    a = agents[0]
+    assert out[a]["env_kwargs"]["control_dt"] == 2.0 and out[a]["env_kwargs"]["duration"] == 0.3
+    assert f"reference_in_{a}_env" in out
+    assert out[a]["ratio_to_bound"] is None
+    assert any(a in n and "own" in n for n in out["_benchmark"]["notes"])
+
+
+def test_local_and_ray_agree():
+    pytest.importorskip("ray")
+    kw = dict(name="electrodynamic", episodes=1, overrides={"duration": 0.3}, agent_paths=[], bounds="compute",
+              progress=False)
+    local = task_benchmark(backend="local", workers=2, **kw)
+    ray_ = task_benchmark(backend="ray", **kw)
+    import ray
+
+    ray.shutdown()
+    assert set(local["policies"]) == set(ray_["policies"]) and BOUND_NAME in local["policies"]
+    assert json.dumps(local["policies"], sort_keys=True) == json.dumps(ray_["policies"], sort_keys=True)
+
+
+def test_shipped_bounds_are_read_and_match_the_reference():
+    """Full episodes: the bound comes from baselines/data, its reference equals this run's, bound <= reference."""
+    names = [n for n in benchmark_tasks() if load_bounds(n) is not None and n in ("stationkeeping", "electrodynamic")]
+    if not names:
+        pytest.skip("no shipped bounds")
+    for name in names:
+        res = task_benchmark(name, 2, agent_paths=[], bounds="shipped", workers=2, progress=False)
+        rows = res["policies"]
+        assert rows[BOUND_NAME]["source"] == "shipped"
+        assert not any(n.startswith("WARNING") for n in res["notes"]), res["notes"]
+        primary = task(name).primary_metric
+        sign = -1.0 if task(name).maximize else 1.0
+        for s, v in rows[BOUND_NAME]["per_seed"].items():
+            assert sign * (v - rows["reference"]["per_seed"][s]) <= 0.0
+        assert math.isfinite(rows["reference"]["ratio_to_bound"])
+        assert primary in rows[BOUND_NAME]
+
+
+@pytest.mark.filterwarnings("ignore::UserWarning")  # loading the shipped agent warns that it unpickles
+def test_direct_loop_equals_evaluate_policy():
+    """The task benchmark's direct episode loop gives evaluate_policy's numbers (the return unrounded)."""
+    from agents.evaluate import _LOADED, EpisodeJob, evaluate_agent, evaluate_reference, evaluate_zero, run_job
+    from agents.io import shipped_agents
+
+    cases = [("reference", True, task("deployment").env_kwargs(duration=0.2)),
+             ("zero", None, task("electrodynamic").env_kwargs(duration=0.3))]
+    agents = shipped_agents()
+    if agents:
+        cases.append(("agent", agents[0], {"control_dt": 2.0, "duration": 0.2, "actuators": ["current", "offset"]}))
+    for kind, payload, kw in cases:
+        a = run_job(EpisodeJob("x", kind, payload, "TetherLibration-v0", kw, HELDOUT_SEED0 + 3, task_metrics=True))
+        if kind == "agent":
+            b = evaluate_agent(_LOADED[payload], [HELDOUT_SEED0 + 3], kw, task_metrics=True)[0]
+        elif kind == "reference":
+            b = evaluate_reference("TetherLibration-v0", kw, [HELDOUT_SEED0 + 3], True, task_metrics=True)[0]
+        else:
+            b = evaluate_zero("TetherLibration-v0", kw, [HELDOUT_SEED0 + 3], task_metrics=True)[0]
+        assert a["return"] == pytest.approx(b["return"], abs=1e-6)  # Monitor rounds it to 6 decimals
+        a.pop("return"), b.pop("return")
+        assert a == b, kind
