@@ -36,6 +36,9 @@ class TrainConfig:
 
     algo: str = field(default="ppo", metadata={"help": "algorithm: ppo, sac, td3, a2c, ddpg (tqc with sb3-contrib)"})
     env_id: str = field(default="TetherLibration-v0", metadata={"help": "Gymnasium env id (hyperparameter key)"})
+    task: str | None = field(default=None, metadata={
+        "help": "a benchmark task (tether_env.tasks): its benchmark env kwargs and its hyperparameter entry "
+                "'<env id>/<task>' (agents/hyperparams.yml) apply; --env-kwargs and --hp still override"})
     env_kwargs: list = field(default_factory=list, metadata={
         "kind": "kv", "help": "env kwargs over the hyperparameter file's env_kwargs: a JSON object "
                               "('{\"task\": \"retrieval\"}') and/or key=value pairs (control_dt=5)"})
@@ -276,10 +279,17 @@ def resolve(cfg: TrainConfig) -> dict:
     if algo not in ALGOS:
         raise SystemExit(f"--algo must be one of {sorted(ALGOS)}, got {cfg.algo!r}")
     hp_path = cfg.hyperparams or HYPERPARAMS_PATH
-    hp = load_hyperparams(algo, cfg.env_id, hp_path)
+    task_env_kwargs = {}
+    if cfg.task is not None:
+        from tether_env.tasks import benchmark_tasks, task
+
+        if cfg.task not in benchmark_tasks():
+            raise SystemExit(f"--task must be one of {', '.join(benchmark_tasks())}, got {cfg.task!r}")
+        task_env_kwargs = task(cfg.task).env_kwargs()
+    hp = load_hyperparams(algo, cfg.env_id, hp_path, task=cfg.task)
     hp.update(parse_env_kwargs(cfg.hp))
     meta, kwargs = split_hyperparams(hp)
-    env_kwargs = dict(meta.get("env_kwargs") or {})
+    env_kwargs = {**task_env_kwargs, **dict(meta.get("env_kwargs") or {})}
     env_kwargs.update(parse_env_kwargs(cfg.env_kwargs))
     residual = cfg.residual if cfg.residual is not None else bool(meta.get("residual", False))
     scale = cfg.residual_scale if cfg.residual_scale is not None else float(meta.get("residual_scale",
@@ -293,8 +303,8 @@ def resolve(cfg: TrainConfig) -> dict:
     for k in ("policy", "noise_type", "noise_std"):
         if k in meta:
             hp_resolved[k] = meta[k]
-    return {"algo": algo, "env_id": cfg.env_id, "env_kwargs": env_kwargs, "total_timesteps": total, "n_envs": n_envs,
-            "vec": cfg.vec,
+    return {"algo": algo, "env_id": cfg.env_id, "task": cfg.task, "env_kwargs": env_kwargs, "total_timesteps": total,
+            "n_envs": n_envs, "vec": cfg.vec,
             "seed": cfg.seed, "out": out, "resume": cfg.resume, "hyperparams_file": os.path.relpath(hp_path),
             "hyperparams": hp_resolved, "residual": residual,
             "residual_kwargs": ({"scale": scale, "channels": channels} if channels else {"scale": scale})

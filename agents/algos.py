@@ -50,8 +50,9 @@ def short_env_id(env_id: str) -> str:
     return env_id.split(":", 1)[1] if ":" in env_id else env_id
 
 
-def load_hyperparams(algo: str, env_id: str, path: str | None = None) -> dict[str, Any]:
-    """The hyperparameters of ``algo`` for ``env_id``: the ``default`` entry updated by the env id's.
+def load_hyperparams(algo: str, env_id: str, path: str | None = None, task: str | None = None) -> dict[str, Any]:
+    """The hyperparameters of ``algo`` for ``env_id``: the ``default`` entry updated by the env id's,
+    then (with ``task``) by the ``"<env id>/<task>"`` entry.
 
     ``path`` defaults to ``agents/hyperparams.yml``. Returns a new dict (empty if nothing matches).
     """
@@ -64,7 +65,10 @@ def load_hyperparams(algo: str, env_id: str, path: str | None = None) -> dict[st
     if section is None:
         section = {}
     out: dict[str, Any] = {}
-    for key in ("default", short_env_id(env_id), env_id):
+    keys = ["default", short_env_id(env_id), env_id]
+    if task is not None:
+        keys.append(f"{short_env_id(env_id)}/{task}")
+    for key in keys:
         entry = section.get(key)
         if entry:
             out.update(copy.deepcopy(entry))

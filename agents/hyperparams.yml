@@ -43,6 +43,30 @@ ppo:
     gamma: 0.995
     eval_freq: 25000
     policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, log_std_init: -1.0}
+  # The benchmark tasks (train.py --task NAME): the task's benchmark env kwargs (tether_env.tasks) apply;
+  # these entries undo the stationkeeping agent's residual setup and set the discount from the task's time
+  # scales: 60 s decisions, a 3081 s libration period (51 decisions), so gamma = 0.99 (a 100-step horizon,
+  # two periods). Starting points, not tuned values.
+  TetherLibration-v0/stationkeeping: &slow_task
+    env_kwargs: {}
+    residual: false
+    failure_penalty: 10.0
+    gamma: 0.99
+    n_steps: 512
+    batch_size: 128
+    n_timesteps: 200000
+  TetherLibration-v0/robust_stationkeeping: *slow_task
+  TetherLibration-v0/electrodynamic: *slow_task
+  # 10 s decisions: gamma = 0.998 keeps a horizon of 500 steps (5000 s, one and a half periods)
+  TetherLibration-v0/deployment: &reel_task
+    env_kwargs: {}
+    residual: false
+    failure_penalty: 10.0
+    gamma: 0.998
+    n_steps: 1024
+    batch_size: 256
+    n_timesteps: 300000
+  TetherLibration-v0/retrieval: *reel_task
 sac:
   default:
     policy: MlpPolicy

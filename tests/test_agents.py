@@ -178,3 +178,19 @@ def test_env_kwargs_parsing():
 
     assert parse_env_kwargs(['{"scenario": "retrieval"}', "control_dt=5", "model=rigid", "x=true"]) == {
         "scenario": "retrieval", "control_dt": 5, "model": "rigid", "x": True}
+
+
+def test_train_on_a_benchmark_task(tmp_path):
+    """--task applies the task's benchmark env kwargs and its hyperparameter entry; bad names are refused."""
+    import yaml
+
+    out, res = _train(tmp_path, "--task", "electrodynamic", "--algo", "ppo", "--total-timesteps", "64",
+                      "--n-envs", "1", "--eval-freq", "0", "--checkpoint-freq", "0", "--hp", "n_steps=32",
+                      "batch_size=32", "n_epochs=1")
+    cfg = yaml.safe_load((out / "config.yaml").read_text())
+    assert cfg["task"] == "electrodynamic" and cfg["env_kwargs"]["mission_current"] == 1.0
+    assert cfg["env_kwargs"]["attachment_law"] == "wave_absorbing" and cfg["residual"] is False
+    assert cfg["hyperparams"]["gamma"] == 0.99
+    bad = subprocess.run([sys.executable, "train.py", "--task", "docking", "--out", str(tmp_path / "x")], cwd=ROOT,
+                         capture_output=True, text=True, timeout=120)
+    assert bad.returncode != 0 and "--task must be one of" in bad.stderr
