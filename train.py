@@ -17,6 +17,7 @@ SB3 model files are pickles: only ``--resume`` from checkpoints you trust.
 """
 from __future__ import annotations
 
+import copy
 import dataclasses
 import datetime as _dt
 import json
@@ -155,12 +156,16 @@ def make_callbacks(cfg, run, eval_env_factory, reference_scores, n_envs):
             self.last = 0
 
         def evaluate(self):
-            from stable_baselines3.common.vec_env import VecNormalize, sync_envs_normalization
+            from stable_baselines3.common.vec_env import VecNormalize
 
             if self.venv is None:
                 self.venv = eval_env_factory()
-            if isinstance(self.model.get_env(), VecNormalize):
-                sync_envs_normalization(self.model.get_env(), self.venv)
+            train_env = self.model.get_env()
+            if isinstance(train_env, VecNormalize) and isinstance(self.venv, VecNormalize):
+                # copy the statistics (the training and evaluation stacks may differ below VecNormalize:
+                # the batched env's vector wrappers against a per-env DummyVecEnv)
+                self.venv.obs_rms = copy.deepcopy(train_env.obs_rms)
+                self.venv.ret_rms = copy.deepcopy(train_env.ret_rms)
             s = summarize(run_episodes(self.model, self.venv, self.seeds))
             row = {"timesteps": int(self.num_timesteps), "wall_s": time.time() - run["t0"],
                    **{k: s[k] for k in ("return", "J_theta", "J_phi", "J_phi_theta", "J_I", "max_deflection_m")},

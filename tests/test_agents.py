@@ -194,3 +194,11 @@ def test_train_on_a_benchmark_task(tmp_path):
     bad = subprocess.run([sys.executable, "train.py", "--task", "docking", "--out", str(tmp_path / "x")], cwd=ROOT,
                          capture_output=True, text=True, timeout=120)
     assert bad.returncode != 0 and "--task must be one of" in bad.stderr
+
+
+def test_train_on_the_batched_env_with_evaluation(tmp_path):
+    """--vec batched with VecNormalize, failure penalty and evaluations during training."""
+    out, res = _train(tmp_path, "--vec", "batched", "--algo", "ppo", "--no-residual", "--total-timesteps", "64",
+                      "--n-envs", "2", "--eval-freq", "32", "--checkpoint-freq", "0", "--failure-penalty", "5",
+                      "--hp", "n_steps=16", "batch_size=32", "n_epochs=1", name="batched")
+    assert (out / "model.zip").exists() and (out / "vecnormalize.pkl").exists() and (out / "evaluations.csv").exists()
