@@ -23,7 +23,9 @@ def test_table1_tasks():
         "deployment": ((0, 0, 30, 0, 0.02, 15.0 / (20e3 * w)), 1.0),
         "retrieval": ((0, 0, 15, 0, 1.0, 0.0), 0.02),  # 20 km -> 0.4 km
     }
-    assert set(TASKS) == set(expected)
+    # the two tasks beyond the paper start from Case 2's state on the nominal system
+    derived = {"electrodynamic": 30.0, "robust_stationkeeping": 20.0}
+    assert set(TASKS) == set(expected) | set(derived)
     for name, ((th, thr, ph, phr, lam, lamr), target) in expected.items():
         p = task(name)
         ic = p.initial
@@ -32,6 +34,10 @@ def test_table1_tasks():
         assert p.target_length_ratio == target
         assert p.numerics.n_elements == 45 and p.tether.axial_stiffness == 40e3
         assert p.reference_gains.target_length_ratio == target and p.duration == 20.0
+    for name, duration in derived.items():
+        p = task(name)
+        assert p.initial == task("stationkeeping").initial and p.tether == TetherParams()
+        assert p.reference_gains == task("stationkeeping").reference_gains and p.duration == duration
     # Table 1 gains k1..k5
     assert [tuple(getattr(task(n).reference_gains, k) for k in ("k1", "k2", "k3", "k4", "k5"))
             for n in ("case1", "stationkeeping", "deployment", "retrieval")] == [
