@@ -567,7 +567,10 @@ def _bound_rows(data: dict | None, seeds, primary: str) -> tuple[dict, dict, lis
         r = data.get(str(s))
         if r is None or "metrics" not in r or r["metrics"].get(primary) is None or not r.get("feasible", True):
             continue
-        recs.append({**r["metrics"], "seed": s, "failed": False})
+        m = dict(r["metrics"])
+        if primary == "time_to_target_rad":  # the minimum-time bound ends at the target: no whole-episode costs
+            m.pop("J_I", None)
+        recs.append({**m, "seed": s, "failed": False})
         if "flexible_open_loop" in r:
             f = dict(r["flexible_open_loop"])
             f.setdefault("success", False)
@@ -932,14 +935,12 @@ def main(argv=None) -> dict:
 
         print("\n".join(benchmark_tasks()))
         return {"tasks": list(benchmark_tasks())}
+    import tether_env  # noqa: F401
+
     if args.task is not None:
         if args.episodes < 1:
             p.error("--episodes must be at least 1")
-        import tether_env  # noqa: F401
-
         return run_task_cli(args, p)
-
-    import tether_env  # noqa: F401
 
     from .io import AgentLoadError, UntrustedPickleWarning, load_agent, shipped_agents
 

@@ -47,17 +47,41 @@ Tasks:
   ``|I| <= I_max`` and the deployer's reel-speed limit.
 
 Both are built on :class:`ShootingProblem`, which takes any objective and constraints on the node
-states, the controls and (optionally free) horizon; a deployment (final-length error, minimum
-time) is the same few lines.
+states, the controls (optionally held over several nodes) and (optionally free) horizon.
+
+The benchmark's bounds (:func:`task_bound`, one per task and held-out seed; ``agents.evaluate
+--task`` reads them from ``baselines/data/bounds_<task>.json``):
+
+* The episode is the one ``tether_env.tasks.make_env(task).reset(seed)`` starts: its initial
+  state (read from the reset's info) and its system (``env.unwrapped.sim.tether``, drawn by the
+  reset for ``robust_stationkeeping``), the policies' control ranges (the total current
+  ``mission + [-I_max, I_max]`` within ``+-I_max``; the tension channel's ``[0, 34.9 N]``) and
+  its horizon (the env's steps). Full knowledge: no sensor noise, no actuator lag.
+* Nodes at the environment's samples (every ``control_dt``) and controls held one control step
+  (60 s for the current-only tasks, 10 s for the deployment: the bound optimises over exactly the
+  controls the agents have, and the reference's own commands are a point of it), so ``J_theta``,
+  ``J_phi`` and ``J_I`` are the environment's own trapezoids on its samples. The minimum-time
+  retrieval has equal free-length segments of about 60 s (:func:`retrieval_bound`).
+* Objectives and constraints follow the task (:func:`task_bound`): least ``J_theta + J_phi``
+  within the reference's ``J_I`` on that seed (stationkeeping, robust_stationkeeping,
+  deployment), most drag impulse ``-int F_y dt`` (electrodynamic), least time to 0.44 km
+  (retrieval); the success conditions the reference met on the seed hold at the nodes.
+* Checks per seed: the solution replayed in the task's environment on the rigid model gives the
+  optimiser's costs back (``replay_error``; the reel tasks' length, unstable open loop as
+  ``exp(sqrt(3) w t)``, is tracked by a small feedback, :func:`controls_policy`); never worse than
+  its warm start when that is feasible; on a few seeds other warm starts and a finer hold
+  (:func:`trust_checks`). The controls replayed on the flexible model are reported as information.
 
 Replay tolerance (``REPLAY_RTOL`` = 1e-4, relative): measured differences between CasADi's costs
 and the replay on :class:`tether_env.rigid.RigidSimulator` (RK4 at <= 0.85 s, trapezoid on 1 s
 samples) are ~1e-9 for the Case 2 bounds over 20 rad and ~2e-5 for the minimum-time retrieval
 (segments of ~44 s, RK4 steps of ~5 s, down to 0.4 km).
 
-Command (the measurements of the four Case 2 initial states, with the checks)::
+Commands (the measurements of the four Case 2 initial states, with the checks; the benchmark's
+bounds of one task, ``--backend ray`` to fan out on a cluster)::
 
     nice -n 19 python -m baselines.optimal [--retrieval] [--quick] [--out FILE.json]
+    nice -n 19 python -m baselines.optimal --task NAME --seeds 50 --checks 3 --out baselines/data/bounds_NAME.json
 """
 from __future__ import annotations
 
@@ -1825,8 +1849,23 @@ def write_bounds(data: dict, path: str, command: str) -> None:
                           f"replayed in the task's environment on the rigid model")
     os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
     with open(path, "w") as fh:
-        json.dump(data, fh, indent=1, default=_json_default)
+        fh.write(compact_json(data))
         fh.write("\n")
+
+
+_NUMBER_LIST = None
+
+
+def compact_json(obj) -> str:
+    """``json.dumps(obj, indent=1)`` with every list of numbers on one line (control histories stay short)."""
+    import re
+
+    global _NUMBER_LIST
+    if _NUMBER_LIST is None:
+        num = r"-?\d+(?:\.\d+)?(?:[eE][-+]?\d+)?|null|NaN|-?Infinity"
+        _NUMBER_LIST = re.compile(r"\[\s*((?:" + num + r")(?:,\s*(?:" + num + r"))*)\s*\]")
+    text = json.dumps(obj, indent=1, default=_json_default)
+    return _NUMBER_LIST.sub(lambda m: "[" + ", ".join(x.strip() for x in m.group(1).split(",")) + "]", text)
 
 
 def _git_head() -> str | None:
