@@ -22,13 +22,14 @@ import dataclasses
 import datetime as _dt
 import json
 import os
-import platform
 import sys
 import time
 import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
+
+from tether_env.provenance import machine, stamp_figure
 
 
 @dataclass
@@ -90,22 +91,7 @@ DEFAULT_RESIDUAL_SCALE = 0.3
 def hardware() -> dict:
     import torch
 
-    cpu = platform.processor() or platform.machine()
-    try:
-        with open("/proc/cpuinfo") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    cpu = line.split(":", 1)[1].strip()
-                    break
-    except OSError:
-        pass
-    try:
-        n_avail = len(os.sched_getaffinity(0))
-    except AttributeError:
-        n_avail = os.cpu_count()
-    return {"cpu": cpu, "cpu_count": os.cpu_count(), "cpus_available": n_avail, "platform": platform.platform(),
-            "python": platform.python_version(), "torch": torch.__version__, "torch_threads": torch.get_num_threads(),
-            "device": "cpu"}
+    return {**machine(), "torch": torch.__version__, "torch_threads": torch.get_num_threads(), "device": "cpu"}
 
 
 def versions() -> dict:
@@ -267,7 +253,7 @@ def plot_training_curve(out: str, eval_rows, reference_scores, title: str):
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
     fig.suptitle(title, fontsize=9)
-    fig.tight_layout()
+    stamp_figure(fig)
     fig.savefig(os.path.join(out, "training_curve.png"), dpi=80)
     plt.close(fig)
 

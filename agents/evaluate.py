@@ -67,6 +67,7 @@ from typing import Any
 import numpy as np
 
 from tether_env.params import DEFAULT_CONTROL_DT
+from tether_env.provenance import stamp_figure
 
 HELDOUT_SEED0 = 1_000_000
 EVAL_SEED0 = 10_000
@@ -473,7 +474,7 @@ def plot_histories(histories: dict[str, dict], omega: float, path: str, title: s
     axes[0].legend(loc="upper right", fontsize=8)
     if title:
         axes[0].set_title(title)
-    fig.tight_layout()
+    stamp_figure(fig)
     fig.savefig(path, dpi=90)
     plt.close(fig)
 
@@ -586,6 +587,16 @@ def _bound_rows(data: dict | None, seeds, primary: str) -> tuple[dict, dict, lis
         notes.append(f"the bound exists for {len(recs)} of the {len(seeds)} seeds (the others: not computed or "
                      f"no feasible solution); its ratios use those seeds only")
     return rows, {str(r["seed"]): r for r in recs}, notes
+
+
+def _ratio_on_common_seeds(row: dict, base: dict) -> float | None:
+    """Mean primary metric of ``row`` over that of ``base``, both on the seeds they share (the bound
+    may exist for fewer seeds than the policies ran)."""
+    common = [s for s in base["per_seed"] if row["per_seed"].get(s) is not None and base["per_seed"][s] is not None]
+    if not common:
+        return None
+    den = np.mean([base["per_seed"][s] for s in common])
+    return float(np.mean([row["per_seed"][s] for s in common]) / den) if den else None
 
 
 def _harness_job(item):
@@ -740,14 +751,10 @@ def task_benchmark(name: str, episodes: int, seed0: int = HELDOUT_SEED0, overrid
                 base = rows[f"reference_in_{an}_env"]
         if pn.startswith("reference_in_"):
             base = None
-        row["ratio_to_reference"] = row[primary] / base[primary] if base and base.get(primary) else None
+        row["ratio_to_reference"] = _ratio_on_common_seeds(row, base) if base and base.get(primary) else None
         row["ratio_to_bound"] = None
         if bound is not None and pn in same_env:
-            common = [s for s in bound["per_seed"] if row["per_seed"].get(s) is not None]
-            if common:
-                num = np.mean([row["per_seed"][s] for s in common])
-                den = np.mean([bound["per_seed"][s] for s in common])
-                row["ratio_to_bound"] = float(num / den) if den else None
+            row["ratio_to_bound"] = _ratio_on_common_seeds(row, bound)
     derived = {}
     if "reference_nominal" in rows and rows["reference_nominal"].get(primary):
         rise = rows["reference"][primary] / rows["reference_nominal"][primary] - 1.0
@@ -849,7 +856,7 @@ def plot_task_histories(res: dict, path: str):
     axes[-1].set_xlabel("w t [rad]")
     axes[0].legend(loc="upper right", fontsize=8)
     axes[0].set_title(f"{res['task']}: seed {res['seeds'][0]} (the bound on the rigid model: dashed)")
-    fig.tight_layout()
+    stamp_figure(fig)
     os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
     fig.savefig(path, dpi=90)
     plt.close(fig)

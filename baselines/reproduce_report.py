@@ -6,6 +6,8 @@ import os
 
 import numpy as np
 
+from tether_env.provenance import stamp_figure
+
 W = None  # orbit rate, set from the first run
 
 
@@ -33,7 +35,7 @@ def _plt():
 
 
 def _save(fig, out_dir, name):
-    fig.tight_layout()
+    stamp_figure(fig, "python -m baselines.reproduce")
     fig.savefig(os.path.join(out_dir, name), dpi=90)
     _plt().close(fig)
 
