@@ -67,7 +67,7 @@ from typing import Any
 import numpy as np
 
 from tether_env.params import DEFAULT_CONTROL_DT
-from tether_env.provenance import stamp_figure
+from tether_env.provenance import machine_line, stamp_figure
 
 HELDOUT_SEED0 = 1_000_000
 EVAL_SEED0 = 10_000
@@ -768,7 +768,8 @@ def task_benchmark(name: str, episodes: int, seed0: int = HELDOUT_SEED0, overrid
     return {"task": spec.name, "description": spec.description, "env_kwargs": json.loads(json.dumps(env_kwargs)),
             "primary_metric": primary, "maximize": spec.maximize, "success_criterion": _criterion_text(spec),
             "seeds": seeds, "policies": rows, "derived": derived, "notes": notes, "histories": histories,
-            "wall_s": time.perf_counter() - t0, "backend": backend}
+            "wall_s": time.perf_counter() - t0, "backend": backend, "workers": workers,
+            "machine": machine_line() if backend == "local" else f"Ray ({address or 'local instance'})"}
 
 
 def _criterion_text(spec) -> str:
@@ -870,7 +871,17 @@ def task_json(res: dict) -> dict:
 
 
 def run_task_cli(args, p) -> dict:
-    """``--task NAME``: :func:`task_benchmark`, printed, and written as JSON / Markdown / PNG."""
+    """``--task NAME``: :func:`task_benchmark`, printed, and written as JSON / Markdown / PNG;
+    ``--task all``: every benchmark task in turn (``--out-dir`` then holds ``<task>.json/.md/.png``)."""
+    from tether_env.tasks import benchmark_tasks
+
+    if args.task == "all":
+        if args.json or args.markdown or args.plot:
+            p.error("--task all writes one file per task: use --out-dir instead of --json/--markdown/--plot")
+        return {name: run_task_cli(argparse.Namespace(**{**vars(args), "task": name}), p) for name in benchmark_tasks()}
+    if args.out_dir:
+        args.json = args.json or os.path.join(args.out_dir, f"{args.task}.json")
+        args.markdown = args.markdown or os.path.join(args.out_dir, f"{args.task}.md")
     try:
         over = parse_kv(args.env_kwargs)
         res = task_benchmark(args.task, args.episodes, args.seed0, over, args.agent, args.bounds, args.backend,
@@ -929,8 +940,10 @@ def main(argv=None) -> dict:
     p.add_argument("--workers", type=int, default=None, help="local worker processes (default: every core)")
     p.add_argument("--list-tasks", action="store_true", help="print the benchmark task names, one a line, and exit")
     p.add_argument("--task", default=None,
-                   help="score a benchmark task (--list-tasks): reference, zero, the task's agents and the bound, "
-                        "in the task's benchmark env kwargs (--env-kwargs overrides them)")
+                   help="score a benchmark task (--list-tasks) or 'all' of them: reference, zero, the task's agents and "
+                        "the bound, in the task's benchmark env kwargs (--env-kwargs overrides them)")
+    p.add_argument("--out-dir", default=None,
+                   help="with --task: write <task>.json, <task>.md and <task>.png (one episode's time histories) here")
     p.add_argument("--bounds", default="auto", choices=("auto", "shipped", "compute", "none"),
                    help="with --task: the bound from baselines/data (shipped), solved now (compute), shipped when "
                         "it applies to these env kwargs else solved (auto, default), or none")

@@ -1900,6 +1900,38 @@ def load_bounds(task_name: str, path: str | None = None) -> dict | None:
         return json.load(fh)
 
 
+def bounds_summary_markdown(task_names) -> str:
+    """A Markdown table of the shipped bounds of ``task_names``: seeds, how the bound compares with
+    the reference on the rigid model, the replay agreement, the trust checks and the compute time."""
+    head = ("| task | seeds | primary metric | bound (rigid model) / reference (benchmark env) | seeds where the bound is worse | "
+            "largest replay error | start spread | refinement change | controls on the flexible model: success "
+            "| compute |\n|---|---|---|---|---|---|---|---|---|---|")
+    rows = [head]
+    for name in task_names:
+        data = load_bounds(name)
+        if data is None:
+            rows.append(f"| `{name}` | not computed | | | | | | | | |")
+            continue
+        recs = [r for r in data["seeds"].values() if r.get("feasible", True) and "metrics" in r]
+        key = recs[0]["primary_metric"] if recs else "?"
+        maximize = bool(recs[0]["maximize"]) if recs else False
+        bound = np.array([r["metrics"][key] for r in recs])
+        ref = np.array([r["reference"][key] for r in recs])
+        worse = int(np.sum(bound < ref - 1e-12) if maximize else np.sum(bound > ref + 1e-12))
+        checks = data.get("checks", {}).get("seeds", {})
+        spread = max((c.get("start_spread", 0.0) for c in checks.values()), default=float("nan"))
+        refine = [c.get("refinement_change") for c in checks.values() if c.get("refinement_change") is not None]
+        flex = [bool(r["flexible_open_loop"].get("success")) for r in recs if "flexible_open_loop" in r]
+        comp = data.get("compute", {})
+        refine_text = (f"{100 * min(refine):+.2f} to {100 * max(refine):+.2f} %" if refine else "–")
+        rows.append(
+            f"| `{name}` | {len(recs)} of {len(data['seeds'])} | {key} ({'higher' if maximize else 'lower'}) | "
+            f"{bound.mean() / ref.mean():.4f} | {worse} | {max(r['replay_error'] for r in recs):.1e} | "
+            f"{spread:.1e} ({len(checks)} seeds) | {refine_text} | {sum(flex)}/{len(flex)} | "
+            f"{comp.get('wall_s', float('nan')) / 60:.0f} min on {comp.get('workers', '?')} workers |")
+    return "\n".join(rows)
+
+
 # ------------------------------------------------------------------------------------------------
 # the Case 2 study: bound vs reference, with the trust checks
 # ------------------------------------------------------------------------------------------------

@@ -144,3 +144,14 @@ def test_direct_loop_equals_evaluate_policy():
         assert a["return"] == pytest.approx(b["return"], abs=1e-6)  # Monitor rounds it to 6 decimals
         a.pop("return"), b.pop("return")
         assert a == b, kind
+
+
+def test_out_dir_and_all(tmp_path, capsys):
+    """--out-dir names the three files after the task; --task all refuses single-file outputs."""
+    main(["--task", "electrodynamic", "--episodes", "1", *TINY, "--bounds", "none",
+          "--out-dir", str(tmp_path), "--workers", "1"])
+    assert {p.name for p in tmp_path.iterdir()} == {"electrodynamic.json", "electrodynamic.md", "electrodynamic.png"}
+    assert "### electrodynamic" in (tmp_path / "electrodynamic.md").read_text()
+    with pytest.raises(SystemExit) as err:
+        main(["--task", "all", "--json", str(tmp_path / "x.json")])
+    assert err.value.code == 2 and "--out-dir" in capsys.readouterr().err

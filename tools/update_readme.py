@@ -31,6 +31,30 @@ def replace(text: str, name: str, body: str) -> str:
     return pattern.sub(lambda m: m.group(1) + body.strip() + m.group(2), text)
 
 
+def task_tables() -> str:
+    """The benchmark's tables: ``docs/benchmark/<task>.md`` of ``agents.evaluate --task all --out-dir
+    docs/benchmark``, each with its wall time and its figure."""
+    import json
+
+    from tether_env.tasks import benchmark_tasks
+
+    parts = []
+    for name in benchmark_tasks():
+        md, js = ROOT / f"docs/benchmark/{name}.md", ROOT / f"docs/benchmark/{name}.json"
+        if not md.exists():
+            parts.append(f"### {name}\n\nNot measured yet: `python -m agents.evaluate --task {name} --episodes 50 "
+                         f"--out-dir docs/benchmark`.")
+            continue
+        text = md.read_text().strip()
+        if js.exists():
+            meta = json.loads(js.read_text())["_benchmark"]
+            text += (f"\n\nWall time of the command: {meta['wall_s'] / 60:.1f} min on {meta.get('machine', 'this machine')}.")
+        if (ROOT / f"docs/benchmark/{name}.png").exists():
+            text += f"\n\n![{name}: one held-out episode per policy](docs/benchmark/{name}.png)"
+        parts.append(text)
+    return "\n\n".join(parts)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--no-run", action="store_true", help="do not re-measure; use docs/verification.md, docs/benchmark.txt")
@@ -51,6 +75,11 @@ def main():
     claims = (ROOT / "docs/reproduction/claims.md").read_text().split("\n", 1)[1]  # without its title
     readme = replace(readme, "claims", claims)
     readme = replace(readme, "agents", (ROOT / "docs/agents_benchmark.md").read_text())
+    from baselines.optimal import bounds_summary_markdown
+    from tether_env.tasks import benchmark_tasks
+
+    readme = replace(readme, "bounds", bounds_summary_markdown(benchmark_tasks()))
+    readme = replace(readme, "tasks-benchmark", task_tables())
     (ROOT / "README.md").write_text(readme)
     print("README.md updated")
 
