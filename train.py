@@ -303,6 +303,7 @@ def resolve(cfg: TrainConfig) -> dict:
             "failure_penalty": cfg.failure_penalty if cfg.failure_penalty is not None
             else float(meta.get("failure_penalty", 0.0)),
             "eval_freq": cfg.eval_freq if cfg.eval_freq is not None else int(meta.get("eval_freq", 20000)),
+            "libration_shaping": float(meta.get("libration_shaping", 0.0)),
             "options": dataclasses.asdict(cfg)}
 
 
@@ -339,9 +340,10 @@ def train(cfg: TrainConfig) -> dict:
     t_start = time.time()
     print(f"train.py: {r['algo']} on {r['env_id']} {json.dumps(r['env_kwargs'])}, residual={r['residual']}, "
           f"{r['total_timesteps']} steps, {r['n_envs']} envs, out={out}", file=sys.stderr)
-    venv = make_vec_env(r["env_id"], r["n_envs"], r["env_kwargs"], r["residual_kwargs"], seed=cfg.seed,
-                        monitor_dir=os.path.join(out, "monitor"), failure_penalty=r["failure_penalty"], vec=r["vec"])
     gamma = float(r["hyperparams"].get("gamma", 0.99))
+    venv = make_vec_env(r["env_id"], r["n_envs"], r["env_kwargs"], r["residual_kwargs"], seed=cfg.seed,
+                        monitor_dir=os.path.join(out, "monitor"), failure_penalty=r["failure_penalty"], vec=r["vec"],
+                        libration_shaping=r["libration_shaping"], gamma=gamma)
     norm = r["normalize"]
     if norm:
         nkw = dict(norm) if isinstance(norm, dict) else {}

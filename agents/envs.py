@@ -82,10 +82,65 @@ def vec_failure_penalty(venv, penalty: float):
     return VecFailurePenalty(venv)
 
 
+def libration_energy(obs) -> "np.ndarray":
+    """The linearised libration energy of observations ``obs`` (``(n, 22)``, the env's scaled vector)
+    [rad^2]: ``1/2 (theta'^2 + 3 theta^2) + 1/2 (phi'^2 + 4 phi^2)``, rates in ``d/d(w t)``.
+
+    The small-angle rigid dumbbell on a circular orbit has ``theta'' + 3 theta = 0`` and
+    ``phi'' + 4 phi = 0`` (rigid-body pitch and roll frequencies ``sqrt(3) w`` and ``2 w``):
+    this is their sum of conserved energies, which only the control changes.
+    """
+    import numpy as np
+
+    from tether_env.spaces import OBS_NAMES
+
+    o = np.asarray(obs, dtype=np.float64).reshape(-1, len(OBS_NAMES))
+    i = {n: OBS_NAMES.index(n) for n in ("theta", "phi", "theta_rate", "phi_rate")}
+    # the observation divides angles by 0.2 rad and rates by 0.2 rad * w
+    th, ph = 0.2 * o[:, i["theta"]], 0.2 * o[:, i["phi"]]
+    thr, phr = 0.2 * o[:, i["theta_rate"]], 0.2 * o[:, i["phi_rate"]]
+    return 0.5 * (thr ** 2 + 3.0 * th ** 2) + 0.5 * (phr ** 2 + 4.0 * ph ** 2)
+
+
+def vec_libration_shaping(venv, weight: float, gamma: float):
+    """Potential-based shaping (Ng, Harada & Russell 1999) with the potential
+    ``Phi(s) = -weight * libration_energy(s)``: ``reward += gamma Phi(s') - Phi(s)``.
+
+    Training-time only, applied below ``VecNormalize`` on the env's own observations. A current
+    that damps the libration lowers the energy within the step, so the credit for it arrives at
+    once instead of over the following periods; the optimal policy of the discounted problem is
+    unchanged. At an episode's end ``s'`` is the terminal observation.
+    """
+    import numpy as np
+    from stable_baselines3.common.vec_env import VecEnvWrapper
+
+    class VecLibrationShaping(VecEnvWrapper):
+        def reset(self):
+            obs = self.venv.reset()
+            self.potential = -weight * libration_energy(obs)
+            return obs
+
+        def step_wait(self):
+            obs, rewards, dones, infos = self.venv.step_wait()
+            nxt = obs.copy()
+            for k in np.flatnonzero(dones):
+                nxt[k] = infos[k]["terminal_observation"]
+            after = -weight * libration_energy(nxt)
+            rewards = (rewards + gamma * after - self.potential).astype(rewards.dtype)
+            self.potential = np.where(dones, -weight * libration_energy(obs), after)
+            return obs, rewards, dones, infos
+
+    return VecLibrationShaping(venv)
+
+
 def make_vec_env(env_id: str, n_envs: int = 1, env_kwargs: dict[str, Any] | None = None,
                  residual: dict[str, Any] | None = None, seed: int | None = None, monitor_dir: str | None = None,
-                 subprocess: bool | None = None, failure_penalty: float = 0.0, vec: str = "auto"):
+                 subprocess: bool | None = None, failure_penalty: float = 0.0, vec: str = "auto",
+                 libration_shaping: float = 0.0, gamma: float = 0.99):
     """``n_envs`` monitored envs as a Stable-Baselines3 ``VecEnv``.
+
+    ``libration_shaping`` > 0 adds :func:`vec_libration_shaping` with that weight and ``gamma``
+    (outside the monitor: the recorded returns stay the environment's own).
 
     ``vec``: ``"batched"`` -- one compiled call steps all copies (``tether_env.make_sb3_vec``,
     ``VecMonitor``, the residual and penalty wrappers applied to the batch); ``"subproc"`` --
@@ -122,6 +177,8 @@ def make_vec_env(env_id: str, n_envs: int = 1, env_kwargs: dict[str, Any] | None
                for i in range(n_envs)]
         use_sub = {"subproc": True, "dummy": False}.get(vec, (n_envs > 1) if subprocess is None else subprocess)
         venv = SubprocVecEnv(fns) if use_sub else DummyVecEnv(fns)
+    if libration_shaping:
+        venv = vec_libration_shaping(venv, float(libration_shaping), float(gamma))
     if seed is not None:
         venv.seed(seed)
     return venv

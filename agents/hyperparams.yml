@@ -88,6 +88,19 @@ sac:
     residual_scale: 0.1
     residual_channels: [attach_vy, attach_vz]
     gamma: 0.995
+  # From scratch on the current-only tasks (60 s decisions, 283 a 20 rad episode): SAC's sample
+  # efficiency at a 1-D action; a small network keeps a gradient step cheap on 2 CPU cores.
+  TetherLibration-v0/stationkeeping: &sac_slow_task
+    env_kwargs: {}
+    residual: false
+    failure_penalty: 10.0
+    gamma: 0.99
+    n_timesteps: 30000
+    learning_starts: 2000
+    eval_freq: 5000
+    policy_kwargs: {net_arch: [64, 64]}
+  TetherLibration-v0/robust_stationkeeping: *sac_slow_task
+  TetherLibration-v0/electrodynamic: *sac_slow_task
 td3:
   default:
     policy: MlpPolicy

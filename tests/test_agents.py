@@ -202,3 +202,42 @@ def test_train_on_the_batched_env_with_evaluation(tmp_path):
                       "--n-envs", "2", "--eval-freq", "32", "--checkpoint-freq", "0", "--failure-penalty", "5",
                       "--hp", "n_steps=16", "batch_size=32", "n_epochs=1", name="batched")
     assert (out / "model.zip").exists() and (out / "vecnormalize.pkl").exists() and (out / "evaluations.csv").exists()
+
+
+def test_libration_shaping_telescopes_to_the_energy_change():
+    """Potential-based shaping with gamma = 1 adds Phi(s_T) - Phi(s_0) over an episode, where
+    Phi = -weight * E and E = 1/2 (theta'^2 + 3 theta^2 + phi'^2 + 4 phi^2) from the info's SI
+    angles and rates (divided by the orbit rate): an independent decoding of the observation."""
+    import numpy as np
+    from stable_baselines3.common.vec_env import DummyVecEnv
+
+    from agents.envs import env_factory, vec_libration_shaping
+    from tether_env import TetherParams
+
+    kw = {"task": "stationkeeping", "control_dt": 60.0, "duration": 0.5, "actuators": ["current"]}
+    w = TetherParams().orbit_rate
+
+    def energy(info):
+        return 0.5 * ((info["theta_rate"] / w) ** 2 + 3 * info["theta"] ** 2
+                      + (info["phi_rate"] / w) ** 2 + 4 * info["phi"] ** 2)
+
+    raw = DummyVecEnv([env_factory("TetherLibration-v0", kw)])
+    shaped = vec_libration_shaping(DummyVecEnv([env_factory("TetherLibration-v0", kw)]), 2.0, 1.0)
+    raw.seed(3)
+    shaped.seed(3)
+    raw.reset()
+    shaped.reset()
+    start = energy(raw.reset_infos[0])
+    rng = np.random.default_rng(0)
+    diff, done, steps = 0.0, False, 0
+    while not done:
+        a = rng.uniform(-1, 1, size=(1, 1)).astype(np.float32)
+        _, r0, d0, i0 = raw.step(a)
+        _, r1, d1, _ = shaped.step(a)
+        assert d0[0] == d1[0]
+        diff += float(r1[0]) - float(r0[0])
+        done, steps = bool(d0[0]), steps + 1
+    assert steps > 3 and start > 1e-3
+    expected = -2.0 * energy(i0[0]) + 2.0 * start
+    assert abs(expected) > 1e-5  # the current moved the energy
+    assert diff == pytest.approx(expected, rel=1e-4, abs=1e-7)
