@@ -1,0 +1,121 @@
+"""Learning curves of several training seeds, and intervals across seeds.
+
+    python -m agents.curves runs/sac_sk_s0 runs/sac_sk_s1 runs/sac_sk_s2 --out docs/learning/stationkeeping.png
+
+Each run directory is one ``train.py`` run (its ``config.yaml`` holds the evaluations on the
+training-time evaluation seeds and the reference's score on the same seeds). The figure shows
+the metric of every seed against the environment steps, the reference's level, and the mean
+across seeds with its 95 % interval; the command prints the final evaluations as
+``mean +- half-width`` (Student's t across seeds, as rl-zoo3 and "Deep RL that matters" report
+seeds). The held-out benchmark seeds are never involved: ``agents.evaluate --task`` scores those.
+"""
+from __future__ import annotations
+
+import argparse
+import math
+import os
+
+import numpy as np
+
+# two-sided 95 % quantiles of Student's t, t_{0.975, df}, df = 1..30 (beyond: the normal 1.960)
+_T975 = (12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160, 2.145,
+         2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048,
+         2.045, 2.042)
+
+
+def t975(df: int) -> float:
+    """``t_{0.975, df}``: the two-sided 95 % quantile of Student's t with ``df`` >= 1 degrees of freedom."""
+    if df < 1:
+        raise ValueError(f"df must be at least 1, got {df}")
+    return _T975[df - 1] if df <= len(_T975) else 1.960
+
+
+def seed_interval(values) -> tuple[float, float]:
+    """Mean and the half-width of its 95 % interval across seeds (``nan`` half-width for one seed)."""
+    x = np.asarray(values, dtype=float)
+    if x.size == 0:
+        raise ValueError("seed_interval needs at least one value")
+    if x.size == 1:
+        return float(x[0]), float("nan")
+    return float(x.mean()), float(t975(x.size - 1) * x.std(ddof=1) / math.sqrt(x.size))
+
+
+def read_run(run_dir: str) -> dict:
+    """``config.yaml`` of a ``train.py`` run: its evaluations and the reference's evaluation score."""
+    import yaml
+
+    path = os.path.join(run_dir, "config.yaml")
+    if not os.path.exists(path):
+        raise FileNotFoundError(f"{path}: not a train.py run directory (no config.yaml)")
+    with open(path) as f:
+        cfg = yaml.safe_load(f) or {}
+    if not cfg.get("evaluations"):
+        raise ValueError(f"{path}: the run has no evaluations (trained with --eval-freq 0?)")
+    return cfg
+
+
+def plot_learning_curves(run_dirs, out: str, metric: str = "J_phi_theta", title: str | None = None) -> dict:
+    """Plot ``metric`` of the evaluations of every run against the environment steps; returns the
+    final values, their mean and 95 % half-width across runs, and the reference's value."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from tether_env.provenance import stamp_figure
+
+    runs = [(os.path.basename(os.path.normpath(d)), read_run(d)) for d in run_dirs]
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    curves = []
+    for name, cfg in runs:
+        x = np.array([e["timesteps"] for e in cfg["evaluations"]], dtype=float)
+        y = np.array([e[metric] for e in cfg["evaluations"]], dtype=float)
+        ax.plot(x, y, "o-", lw=1, ms=3, label=name)
+        curves.append((x, y))
+    common = sorted(set.intersection(*[set(x.tolist()) for x, _ in curves]))
+    if len(runs) > 1 and common:
+        stats = [seed_interval([y[list(x).index(t)] for x, y in curves]) for t in common]
+        m = np.array([s[0] for s in stats])
+        h = np.array([s[1] for s in stats])
+        ax.plot(common, m, "k-", lw=2, label=f"mean of {len(runs)} seeds")
+        ax.fill_between(common, m - h, m + h, color="k", alpha=0.15, label="95 % interval")
+    refs = [cfg.get("reference_eval", {}).get(metric) for _, cfg in runs]
+    refs = [r for r in refs if r is not None]
+    if refs:
+        ax.axhline(refs[0], color="C3", ls="--", label="reference policy")
+    ax.set_xlabel("environment steps")
+    ax.set_ylabel(f"{metric} (training-time evaluation seeds)")
+    ax.set_yscale("log")
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=8)
+    ax.set_title(title or f"{metric}: {len(runs)} training seeds")
+    stamp_figure(fig)
+    os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
+    fig.savefig(out, dpi=90)
+    plt.close(fig)
+    finals = [float(cfg["evaluations"][-1][metric]) for _, cfg in runs]
+    mean, half = seed_interval(finals)
+    return {"metric": metric, "runs": [n for n, _ in runs], "final": finals, "mean": mean, "half_width_95": half,
+            "reference": refs[0] if refs else None,
+            "wall_s": [float(cfg.get("training_wall_time_s", float("nan"))) for _, cfg in runs]}
+
+
+def main(argv=None) -> dict:
+    p = argparse.ArgumentParser(prog="python -m agents.curves", description=__doc__.split("\n\n")[0])
+    p.add_argument("runs", nargs="+", help="train.py run directories (one per training seed)")
+    p.add_argument("--out", required=True, help="PNG to write")
+    p.add_argument("--metric", default="J_phi_theta", help="evaluation column (J_phi_theta, J_I, return, ...)")
+    p.add_argument("--title", default=None)
+    args = p.parse_args(argv)
+    try:
+        res = plot_learning_curves(args.runs, args.out, args.metric, args.title)
+    except (FileNotFoundError, ValueError) as e:
+        p.error(str(e))
+    print(f"{args.metric} at the last evaluation: " + ", ".join(f"{n} {v:.5g}" for n, v in zip(res["runs"], res["final"])))
+    print(f"mean {res['mean']:.5g} +- {res['half_width_95']:.2g} (95 %, {len(res['runs'])} seeds); "
+          f"reference {res['reference']}")
+    return res
+
+
+if __name__ == "__main__":
+    main()
