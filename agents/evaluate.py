@@ -589,6 +589,36 @@ def _bound_rows(data: dict | None, seeds, primary: str) -> tuple[dict, dict, lis
     return rows, {str(r["seed"]): r for r in recs}, notes
 
 
+def seed_groups(rows: dict, agent_names, primary: str) -> dict:
+    """Agents named ``<base>_s<k>`` (the training seeds of one configuration), grouped by ``<base>``
+    when there are at least two: the mean of their per-agent means of ``primary`` and of their
+    ratios, each with the 95 % half-width across seeds (:func:`agents.curves.seed_interval`)."""
+    import re
+
+    from .curves import seed_interval
+
+    by: dict[str, list[str]] = {}
+    for name in agent_names:
+        m = re.fullmatch(r"(.+)_s(\d+)", name)
+        if m:
+            by.setdefault(m.group(1), []).append(name)
+    out = {}
+    for base, names in by.items():
+        if len(names) < 2:
+            continue
+        mean, half = seed_interval([rows[n][primary] for n in names])
+        g = {"agents": names, "mean": mean, "half_width_95": half,
+             "failures": int(sum(rows[n]["failures"] for n in names)),
+             "episodes": int(sum(rows[n]["episodes"] for n in names))}
+        for k in ("ratio_to_reference", "ratio_to_bound"):
+            vals = [rows[n].get(k) for n in names]
+            if all(v is not None for v in vals):
+                m, h = seed_interval(vals)
+                g[k] = {"mean": m, "half_width_95": h}
+        out[base] = g
+    return out
+
+
 def _ratio_on_common_seeds(row: dict, base: dict) -> float | None:
     """Mean primary metric of ``row`` over that of ``base``, both on the seeds they share (the bound
     may exist for fewer seeds than the policies ran)."""
@@ -755,7 +785,17 @@ def task_benchmark(name: str, episodes: int, seed0: int = HELDOUT_SEED0, overrid
         row["ratio_to_bound"] = None
         if bound is not None and pn in same_env:
             row["ratio_to_bound"] = _ratio_on_common_seeds(row, bound)
+    groups = seed_groups(rows, [an for an, _ in agent_rows], primary)
+    for g, v in groups.items():
+        parts = [f"{METRIC_LABELS.get(primary, primary)} {_fmt(v['mean'])} ± {_fmt(v['half_width_95'])}"]
+        for k in ("ratio_to_reference", "ratio_to_bound"):
+            if v.get(k) is not None:
+                parts.append(f"{v[k]['mean']:.3f} ± {v[k]['half_width_95']:.3f} × the {k.split('_')[-1]}")
+        notes.append(f"{g} ({len(v['agents'])} training seeds, mean ± 95 % interval across seeds): "
+                     + ", ".join(parts) + f"; failures {v['failures']} of {v['episodes']} episodes")
     derived = {}
+    if groups:
+        derived["seed_groups"] = groups
     if "reference_nominal" in rows and rows["reference_nominal"].get(primary):
         rise = rows["reference"][primary] / rows["reference_nominal"][primary] - 1.0
         derived["reference_cost_rise_nominal_to_randomized"] = rise

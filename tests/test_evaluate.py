@@ -155,3 +155,20 @@ def test_out_dir_and_all(tmp_path, capsys):
     with pytest.raises(SystemExit) as err:
         main(["--task", "all", "--json", str(tmp_path / "x.json")])
     assert err.value.code == 2 and "--out-dir" in capsys.readouterr().err
+
+
+def test_seed_groups_interval():
+    """Agents <base>_s<k> are grouped; the interval is Student's t across the seeds' means."""
+    from agents.curves import t975
+    from agents.evaluate import seed_groups
+
+    rows = {f"sac_x_s{k}": {"J_phi_theta": v, "failures": k, "episodes": 5, "ratio_to_reference": v / 0.04,
+                            "ratio_to_bound": None}
+            for k, v in enumerate([0.040, 0.042, 0.044])}
+    rows["ppo_y_s0"] = {"J_phi_theta": 0.05, "failures": 0, "episodes": 5}
+    g = seed_groups(rows, list(rows), "J_phi_theta")
+    assert list(g) == ["sac_x"]  # a single seed is not a group
+    assert g["sac_x"]["mean"] == pytest.approx(0.042)
+    assert g["sac_x"]["half_width_95"] == pytest.approx(t975(2) * 0.002 / math.sqrt(3))
+    assert g["sac_x"]["ratio_to_reference"]["mean"] == pytest.approx(1.05)
+    assert "ratio_to_bound" not in g["sac_x"] and g["sac_x"]["failures"] == 3 and g["sac_x"]["episodes"] == 15
