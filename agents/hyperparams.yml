@@ -50,6 +50,7 @@ ppo:
   TetherLibration-v0/stationkeeping: &slow_task
     env_kwargs: {}
     residual: false
+    residual_channels: null   # with --residual: every channel of the task
     failure_penalty: 10.0
     gamma: 0.99
     n_steps: 512
@@ -61,6 +62,7 @@ ppo:
   TetherLibration-v0/deployment: &reel_task
     env_kwargs: {}
     residual: false
+    residual_channels: null
     failure_penalty: 10.0
     gamma: 0.998
     n_steps: 1024
@@ -93,6 +95,7 @@ sac:
   TetherLibration-v0/stationkeeping: &sac_slow_task
     env_kwargs: {}
     residual: false
+    residual_channels: null
     failure_penalty: 10.0
     gamma: 0.99
     n_timesteps: 30000

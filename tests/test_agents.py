@@ -196,6 +196,18 @@ def test_train_on_a_benchmark_task(tmp_path):
     assert bad.returncode != 0 and "--task must be one of" in bad.stderr
 
 
+@pytest.mark.parametrize("algo,name", [("sac", "stationkeeping"), ("ppo", "robust_stationkeeping"),
+                                       ("ppo", "retrieval")])
+def test_task_entries_do_not_inherit_the_default_agents_channels(algo, name):
+    """--residual on a task corrects that task's channels, not the default agent's attachment ones."""
+    from tether_env.tasks import task
+    from train import TrainConfig, resolve
+
+    r = resolve(TrainConfig(algo=algo, task=name, residual=True))
+    assert r["residual_kwargs"].get("channels") is None
+    assert r["env_kwargs"] == task(name).env_kwargs()
+
+
 def test_train_on_the_batched_env_with_evaluation(tmp_path):
     """--vec batched with VecNormalize, failure penalty and evaluations during training."""
     out, res = _train(tmp_path, "--vec", "batched", "--algo", "ppo", "--no-residual", "--total-timesteps", "64",
