@@ -92,13 +92,21 @@ sac:
     gamma: 0.995
   # From scratch on the current-only tasks (60 s decisions, 283 a 20 rad episode): SAC's sample
   # efficiency at a 1-D action; a small network keeps a gradient step cheap on 2 CPU cores.
+  # Evidence (seed 0, the 3 training-time evaluation seeds, J_theta+J_phi; reference 0.0362 at J_I 11.6):
+  # - without shaping the agent learns to switch the current off (0.158 at J_I 4.5 after 20k steps:
+  #   the cost of the current is immediate, the damping it buys arrives periods later);
+  # - libration_shaping 1.0: 0.048 at 20k, a plateau of 0.042-0.046 (J_I 13-14) from 25k to 80k steps;
+  # - libration_shaping 5.0: 0.045 at 20k, then worse (0.052 at 40k, J_I 16.9): the agent over-spends;
+  # - residual around the reference (scale 0.3, shaping 1.0): starts at the reference, ends at 0.0386
+  #   (+9 %, J_I +4 %) after 30k: exploration around a law within 2.5 % of the bound only loses.
   TetherLibration-v0/stationkeeping: &sac_slow_task
     env_kwargs: {}
     residual: false
     residual_channels: null
     failure_penalty: 10.0
+    libration_shaping: 1.0
     gamma: 0.99
-    n_timesteps: 30000
+    n_timesteps: 40000
     learning_starts: 2000
     eval_freq: 5000
     policy_kwargs: {net_arch: [64, 64]}

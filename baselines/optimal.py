@@ -75,7 +75,11 @@ The benchmark's bounds (:func:`task_bound`, one per task and held-out seed; ``ag
 Replay tolerance (``REPLAY_RTOL`` = 1e-4, relative): measured differences between CasADi's costs
 and the replay on :class:`tether_env.rigid.RigidSimulator` (RK4 at <= 0.85 s, trapezoid on 1 s
 samples) are ~1e-9 for the Case 2 bounds over 20 rad and ~2e-5 for the minimum-time retrieval
-(segments of ~44 s, RK4 steps of ~5 s, down to 0.4 km).
+(segments of ~44 s, RK4 steps of ~5 s, down to 0.4 km). With the benchmark's 60 s retrieval
+segments (RK4 steps of ~6.7 s) the final length differs by up to 1.5e-4 (7 cm at 0.44 km; 9 of 50
+seeds above 1e-4): the optimiser's RK4 step, measured on seed 1000047 -- halving it gives 4.2e-5
+and moves the time to target by 5e-6 relative. The retrieval's final length is therefore held to
+``RETRIEVAL_LENGTH_RTOL`` = 2e-4 (0.1 m, against the 40 m tolerance of the task).
 
 Commands (the measurements of the four Case 2 initial states, with the checks; the benchmark's
 bounds of one task, ``--backend ray`` to fan out on a cluster)::
@@ -100,6 +104,7 @@ N_STATE = 6  # [theta, theta', phi, phi', lambda, lambda']
 DEFAULT_SUBSTEP_RAD = 0.01  # largest RK4 step inside a segment [rad of w t] (8.5 s for Table 1)
 WARM_STARTS = ("reference", "zero", "reference+noise")
 REPLAY_RTOL = 1e-4  # relative agreement demanded between CasADi's costs and the replay's
+RETRIEVAL_LENGTH_RTOL = 2e-4  # the minimum-time retrieval's final length (60 s segments: see above)
 
 
 def _casadi():

@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 from baselines.optimal import (
-    BOUND_NAME, REPLAY_RTOL, ShootingProblem, case2_initial_states, field_expr, initial_state_array, load_bounds,
+    BOUND_NAME, REPLAY_RTOL, RETRIEVAL_LENGTH_RTOL, ShootingProblem, case2_initial_states, field_expr, initial_state_array, load_bounds,
     reference_run, replay_rigid, retrieval_bound, rigid_rhs_expr, seed_case, segment_average, segment_function,
     segment_times, stationkeeping_bound, task_bound,
 )
@@ -336,7 +336,10 @@ def test_shipped_bounds_consistent(name):
     sign = -1.0 if spec.maximize else 1.0
     for s, r in data["seeds"].items():
         assert r["feasible"], (s, r["status"])
-        assert r["replay_error"] < REPLAY_RTOL, s
+        for k, err in r["replay_errors"].items():
+            tol = RETRIEVAL_LENGTH_RTOL if (name == "retrieval" and k == "final_length_m") else REPLAY_RTOL
+            assert err < tol, (s, k, err)
+        assert r["replay_error"] == max(r["replay_errors"].values())
         assert sign * (r["metrics"][key] - r["reference"][key]) <= 0.0, s
         assert r["solve_s"] > 0.0
     case = seed_case(name, seeds[1])
