@@ -130,9 +130,11 @@ def test_direct_loop_equals_evaluate_policy():
 
     cases = [("reference", True, task("deployment").env_kwargs(duration=0.2)),
              ("zero", None, task("electrodynamic").env_kwargs(duration=0.3))]
-    agents = shipped_agents()
-    if agents:
-        cases.append(("agent", agents[0], {"control_dt": 2.0, "duration": 0.2, "actuators": ["current", "offset"]}))
+    from agents.io import _resolve, read_config
+
+    for path in shipped_agents():  # each in its own env kwargs, shortened
+        kw = {**(read_config(_resolve(path)[0]).get("env_kwargs") or {}), "duration": 0.2}
+        cases.append(("agent", path, kw))
     for kind, payload, kw in cases:
         a = run_job(EpisodeJob("x", kind, payload, "TetherLibration-v0", kw, HELDOUT_SEED0 + 3, task_metrics=True))
         if kind == "agent":
