@@ -1933,7 +1933,8 @@ def bounds_summary_markdown(task_names) -> str:
             f"| `{name}` | {len(recs)} of {len(data['seeds'])} | {key} ({'higher' if maximize else 'lower'}) | "
             f"{bound.mean() / ref.mean():.4f} | {worse} | {max(r['replay_error'] for r in recs):.1e} | "
             f"{spread:.1e} ({len(checks)} seeds) | {refine_text} | {sum(flex)}/{len(flex)} | "
-            f"{comp.get('wall_s', float('nan')) / 60:.0f} min on {comp.get('workers', '?')} workers |")
+            f"{comp.get('wall_s', float('nan')) / 60:.0f} min, {comp.get('workers', '?')} "
+            f"worker{'' if comp.get('workers') == 1 else 's'} |")
     return "\n".join(rows)
 
 
