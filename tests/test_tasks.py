@@ -60,6 +60,10 @@ def test_retrieval_success_needs_the_target_within_the_time_budget():
     assert not ok and "by w t = 20" in why
     m = episode_metrics(reached, spec, terminated=False)
     assert m["success"] and m["time_to_target_rad"] < 20.0 and m["final_length_m"] == pytest.approx(420.0)
+    # never reached: censored at the 20 rad budget, also when the episode ends (fails) before it
+    early = _history(duration_rad=8.0, length=np.linspace(20_000.0, 5_000.0, 101))
+    assert episode_metrics(early, spec, terminated=True)["time_to_target_rad"] == 20.0
+    assert episode_metrics(slow, spec, terminated=False)["time_to_target_rad"] == pytest.approx(25.0)
 
 
 def test_deployment_success_is_the_final_length():

@@ -269,8 +269,9 @@ def episode_metrics(history: dict, spec: "Task", terminated: bool) -> dict:
       ``w t``; ``J_I`` of the control current, without a mission current);
     * ``max_angle_deg``, ``final_angle_deg`` -- the largest ``|theta|, |phi|``, throughout and at the end;
     * ``max_deflection_m``, ``final_length_m``;
-    * ``time_to_target_rad`` -- first time the length is within the success tolerance of the target
-      (the episode's end if never: a censored time);
+    * ``time_to_target_rad`` -- first time the length is within the success tolerance of the target;
+      if never, the time budget (``reach_by_rad``, else the duration) or the episode's end if later:
+      a censored time, so that an episode that fails early never looks faster;
     * ``drag_impulse_Ns`` -- the along-track impulse of the Lorentz force against the orbital
       motion, ``-int F_y dt`` (the deorbit effect);
     * ``success`` -- :meth:`SuccessCriterion.evaluate` (with ``success_reason`` when it fails).
@@ -290,11 +291,12 @@ def episode_metrics(history: dict, spec: "Task", terminated: bool) -> dict:
     close = np.abs(length - spec.target_length) <= (tol if tol is not None else 0.0)
     impulse = np.asarray(history["impulse"], dtype=float).reshape(len(tau), 3)
     ok, why = spec.success.evaluate(history, spec.target_length, omega, terminated)
+    budget = float(spec.success.reach_by_rad if spec.success.reach_by_rad is not None else spec.duration)
     out = {"J_theta": j(th), "J_phi": j(ph), "J_I": j(cur),
            "max_angle_deg": float(np.degrees(max(np.abs(th).max(), np.abs(ph).max()))),
            "final_angle_deg": float(np.degrees(max(abs(th[-1]), abs(ph[-1])))),
            "max_deflection_m": float(np.hypot(defl[:, 0], defl[:, 1]).max()), "final_length_m": float(length[-1]),
-           "time_to_target_rad": float(tau[np.argmax(close)]) if close.any() else float(tau[-1]),
+           "time_to_target_rad": float(tau[np.argmax(close)]) if close.any() else max(float(tau[-1]), budget),
            "drag_impulse_Ns": float(-(impulse[-1, 1] - impulse[0, 1])), "success": bool(ok)}
     out["J_phi_theta"] = out["J_theta"] + out["J_phi"]
     if not ok:
