@@ -85,7 +85,8 @@ def plot_learning_curves(run_dirs, out: str, metric: str = "J_phi_theta", title:
         ax.axhline(refs[0], color="C3", ls="--", label="reference policy")
     ax.set_xlabel("environment steps")
     ax.set_ylabel(f"{metric} (training-time evaluation seeds)")
-    ax.set_yscale("log")
+    if all(np.all(y > 0) for _, y in curves):  # costs span decades; returns may be negative
+        ax.set_yscale("log")
     ax.grid(alpha=0.3, which="both")
     ax.legend(fontsize=8)
     ax.set_title(title or f"{metric}: {len(runs)} training seeds")

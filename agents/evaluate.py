@@ -609,6 +609,7 @@ def seed_groups(rows: dict, agent_names, primary: str) -> dict:
         mean, half = seed_interval([rows[n][primary] for n in names])
         g = {"agents": names, "mean": mean, "half_width_95": half,
              "failures": int(sum(rows[n]["failures"] for n in names)),
+             "success": int(sum(rows[n].get("success", 0) for n in names)),
              "episodes": int(sum(rows[n]["episodes"] for n in names))}
         for k in ("ratio_to_reference", "ratio_to_bound"):
             vals = [rows[n].get(k) for n in names]
@@ -792,7 +793,8 @@ def task_benchmark(name: str, episodes: int, seed0: int = HELDOUT_SEED0, overrid
             if v.get(k) is not None:
                 parts.append(f"{v[k]['mean']:.3f} ± {v[k]['half_width_95']:.3f} × the {k.split('_')[-1]}")
         notes.append(f"{g} ({len(v['agents'])} training seeds, mean ± 95 % interval across seeds): "
-                     + ", ".join(parts) + f"; failures {v['failures']} of {v['episodes']} episodes")
+                     + ", ".join(parts) + f"; success {v['success']} and failures {v['failures']} of {v['episodes']} "
+                 "episodes")
     derived = {}
     if groups:
         derived["seed_groups"] = groups
