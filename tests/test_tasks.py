@@ -64,6 +64,10 @@ def test_retrieval_success_needs_the_target_within_the_time_budget():
     early = _history(duration_rad=8.0, length=np.linspace(20_000.0, 5_000.0, 101))
     assert episode_metrics(early, spec, terminated=True)["time_to_target_rad"] == 20.0
     assert episode_metrics(slow, spec, terminated=False)["time_to_target_rad"] == pytest.approx(25.0)
+    # arriving after the libration broke its 60 deg limit is not an arrival
+    tumbled = _history(duration_rad=25.0, length=np.linspace(20_000.0, -20_000.0, 101).clip(420.0),
+                       phi_deg=np.concatenate([np.full(20, 10.0), np.full(81, 70.0)]))
+    assert episode_metrics(tumbled, spec, terminated=False)["time_to_target_rad"] == pytest.approx(25.0)
 
 
 def test_deployment_success_is_the_final_length():

@@ -269,8 +269,8 @@ def episode_metrics(history: dict, spec: "Task", terminated: bool) -> dict:
       ``w t``; ``J_I`` of the control current, without a mission current);
     * ``max_angle_deg``, ``final_angle_deg`` -- the largest ``|theta|, |phi|``, throughout and at the end;
     * ``max_deflection_m``, ``final_length_m``;
-    * ``time_to_target_rad`` -- first time the length is within the success tolerance of the target;
-      if never, the time budget (``reach_by_rad``, else the duration) or the episode's end if later:
+    * ``time_to_target_rad`` -- first time the length is within the success tolerance of the target
+      with the criterion's angle and deflection limits held until then; if never, the time budget (``reach_by_rad``, else the duration) or the episode's end if later:
       a censored time, so that an episode that fails early never looks faster;
     * ``drag_impulse_Ns`` -- the along-track impulse of the Lorentz force against the orbital
       motion, ``-int F_y dt`` (the deorbit effect);
@@ -289,6 +289,13 @@ def episode_metrics(history: dict, spec: "Task", terminated: bool) -> dict:
     defl = np.asarray(history["deflection"], dtype=float).reshape(len(tau), 2)
     tol = spec.success.length_tolerance_m
     close = np.abs(length - spec.target_length) <= (tol if tol is not None else 0.0)
+    # an arrival counts only while the criterion's limits have held: tumbling short is not retrieving
+    broken = np.zeros(len(tau), dtype=bool)
+    if spec.success.max_angle_deg is not None:
+        broken |= np.degrees(np.maximum(np.abs(th), np.abs(ph))) > spec.success.max_angle_deg
+    if spec.success.max_deflection_m is not None:
+        broken |= np.hypot(defl[:, 0], defl[:, 1]) > spec.success.max_deflection_m
+    close &= ~np.logical_or.accumulate(broken)
     impulse = np.asarray(history["impulse"], dtype=float).reshape(len(tau), 3)
     ok, why = spec.success.evaluate(history, spec.target_length, omega, terminated)
     budget = float(spec.success.reach_by_rad if spec.success.reach_by_rad is not None else spec.duration)
