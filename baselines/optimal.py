@@ -1833,7 +1833,8 @@ def trust_checks(task_name: str, seeds, segment_s: float | None = None, refine_s
         entry = {"values": vals, "best_start": min(vals, key=lambda s: sign * vals[s]),
                  "start_spread": abs(worst - best) / abs(best) if best else None,
                  "refined_value": fine, "refinement_change": (fine - base) / abs(base) if (fine is not None and base) else None,
-                 "refined_compared_with": "exact integral of the 60 s bound" if node_dt is not None else "bound",
+                 "refined_compared_with": (f"exact integral of the {segment_s:g} s bound" if node_dt is not None
+                                           else "bound"),
                  "solve_s": {s: r.get("solve_s") for s, r in runs.items()},
                  "status": {s: r.get("status") for s, r in runs.items()}}
         out["seeds"][str(seed)] = entry
