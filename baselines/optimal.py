@@ -1906,10 +1906,11 @@ def load_bounds(task_name: str, path: str | None = None) -> dict | None:
         return json.load(fh)
 
 
-def bounds_summary_markdown(task_names) -> str:
-    """A Markdown table of the shipped bounds of ``task_names``: seeds, how the bound compares with
-    the reference on the rigid model, the replay agreement, the trust checks and the compute time."""
-    head = ("| task | seeds | primary metric | bound (rigid model) / reference (benchmark env) | seeds where the bound is worse | "
+def bounds_summary_markdown(task_names, n_heldout: int = 50) -> str:
+    """A Markdown table of the shipped bounds of ``task_names``: the feasible seeds among the first
+    ``n_heldout`` held-out ones, how the bound compares with the reference, the replay agreement,
+    the trust checks and the compute time."""
+    head = ("| task | held-out seeds | primary metric | bound (rigid model) / reference (benchmark env) | seeds where the bound is worse | "
             "largest replay error | start spread | refinement change | controls on the flexible model: success "
             "| compute |\n|---|---|---|---|---|---|---|---|---|---|")
     rows = [head]
@@ -1931,9 +1932,10 @@ def bounds_summary_markdown(task_names) -> str:
         comp = data.get("compute", {})
         refine_text = (f"{100 * min(refine):+.2f} to {100 * max(refine):+.2f} %" if refine else "–")
         rows.append(
-            f"| `{name}` | {len(recs)} of {len(data['seeds'])} | {key} ({'higher' if maximize else 'lower'}) | "
+            f"| `{name}` | {len(recs)} of {n_heldout} | {key} ({'higher' if maximize else 'lower'}) | "
             f"{bound.mean() / ref.mean():.4f} | {worse} | {max(r['replay_error'] for r in recs):.1e} | "
-            f"{spread:.1e} ({len(checks)} seeds) | {refine_text} | {sum(flex)}/{len(flex)} | "
+            f"{spread:.1e} ({len(checks)} seed{'' if len(checks) == 1 else 's'}) | {refine_text} | "
+            f"{sum(flex)}/{len(flex)} | "
             f"{comp.get('wall_s', float('nan')) / 60:.0f} min, {comp.get('workers', '?')} "
             f"worker{'' if comp.get('workers') == 1 else 's'} |")
     return "\n".join(rows)

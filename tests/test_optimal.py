@@ -368,3 +368,17 @@ def test_shipped_bounds_recomputed_slow(name):
     new = task_bound(name, SEED0, flexible_replay=False)
     key = task(name).primary_metric
     assert new["metrics"][key] == pytest.approx(old["metrics"][key], rel=1e-6)
+
+
+def test_bounds_summary_table():
+    """The README's bounds table: one row per task, the held-out coverage and bound/reference from the files."""
+    from baselines.optimal import bounds_summary_markdown
+
+    rows = bounds_summary_markdown(["stationkeeping", "retrieval"]).splitlines()
+    assert len(rows) == 4 and rows[2].startswith("| `stationkeeping` |")
+    data = load_bounds("stationkeeping")
+    recs = list(data["seeds"].values())
+    ratio = np.mean([r["metrics"]["J_phi_theta"] for r in recs]) / np.mean([r["reference"]["J_phi_theta"] for r in recs])
+    cells = [c.strip() for c in rows[2].split("|")]
+    assert cells[2] == f"{len(recs)} of 50" and float(cells[4]) == pytest.approx(ratio, abs=1e-4) and ratio < 1.0
+    assert cells[5] == "0"  # no seed where the bound is worse
