@@ -24,6 +24,31 @@ from typing import Any
 BACKENDS = ("local", "ray")
 
 
+PARENT_POLL_S = 2.0  # how often a local worker checks that the command that started it is alive
+
+
+def _watch_parent(parent_pid: int) -> None:
+    """Worker initializer: end this worker soon after the process that started the pool dies.
+
+    A ``forkserver`` worker is the forkserver's child, not the command's; when the command is
+    killed (``kill PID``, a job scheduler's timeout) the worker would otherwise run its current
+    job, possibly a minutes-long solve, to the end. A daemon thread polls the command's pid."""
+    import threading
+    import time
+
+    def watch():
+        while True:
+            time.sleep(PARENT_POLL_S)
+            try:
+                os.kill(parent_pid, 0)
+            except ProcessLookupError:
+                os._exit(1)
+            except PermissionError:  # alive, owned by someone else
+                pass
+
+    threading.Thread(target=watch, name="parent-watchdog", daemon=True).start()
+
+
 def prebuild_cache() -> None:
     """Compile (or load) every kernel of the package once, so that workers find them in the cache."""
     import numpy as np
@@ -119,7 +144,8 @@ def run_cases(fn: Callable[[Any], Any], items: Sequence[Any], backend: str = "lo
         if backend == "local":
             # forkserver: this process has numba (and maybe torch) threads running, which fork does not copy
             context = multiprocessing.get_context("forkserver")
-            with ProcessPoolExecutor(max_workers=workers or os.cpu_count() or 1, mp_context=context) as pool:
+            with ProcessPoolExecutor(max_workers=workers or os.cpu_count() or 1, mp_context=context,
+                                     initializer=_watch_parent, initargs=(os.getpid(),)) as pool:
                 futures = {pool.submit(fn, item): k for k, item in enumerate(items)}
                 for f in as_completed(futures):
                     results[futures[f]] = f.result()
