@@ -339,26 +339,15 @@ def check_address(address: str) -> None:
 
 
 def connect_ray(address: str | None):
-    """``ray``, initialized: the running instance, the cluster at ``address`` or a new local instance."""
+    """``ray``, initialized (:func:`tether_env.parallel.connect_ray`); ``SweepError`` naming
+    ``--address`` when the cluster does not answer or Ray cannot start."""
+    from tether_env.parallel import connect_ray as connect
+
     try:
-        import ray
-    except ImportError as e:
-        raise ImportError("agents.sweep needs Ray Tune and Optuna: pip install -e \".[ray]\"") from e
-    if ray.is_initialized():
-        return ray
-    if address is not None:
-        check_address(address)
-    kwargs: dict[str, Any] = {"log_to_driver": False, "include_dashboard": False, "logging_level": logging.ERROR}
-    if address is None:
-        kwargs["num_cpus"] = os.cpu_count() or 1
-    else:
-        kwargs["address"] = address
-    try:
-        ray.init(**kwargs)
-    except Exception as e:  # noqa: BLE001 - Ray raises several types for an unreachable cluster
-        where = "a local Ray instance" if address is None else f"the Ray cluster at --address {address}"
-        raise SweepError(f"cannot start or reach {where}: {type(e).__name__}: {e}") from e
-    return ray
+        return connect(address, what="agents.sweep (Ray Tune and Optuna)", logging_level=logging.ERROR)
+    except (ConnectionError, ValueError) as e:
+        where = "" if address is None else f"--address {address}: "
+        raise SweepError(f"{where}{e}") from None
 
 
 def _progress_callback(n_trials: int, metric: str, mode: str, runs_dir: str):

@@ -93,16 +93,21 @@ def _check_reachable(address: str) -> None:
         raise ConnectionError(f"cannot reach the Ray cluster at address {address!r}: {e}") from None
 
 
-def _connect_ray(address: str | None):
+def connect_ray(address: str | None, what: str = "backend='ray'", **init_kwargs):
+    """``ray``, initialized: the caller's running instance, the cluster at ``address`` (checked to
+    answer within 5 s first) or a new local instance on every core. ``what`` names the feature in
+    the ``ImportError``; ``init_kwargs`` go to ``ray.init``. An unreachable cluster or a failed start
+    raises ``ConnectionError`` naming the address."""
     try:
         import ray
     except ImportError as e:
-        raise ImportError("backend='ray' needs Ray: pip install -e \".[ray]\"") from e
+        raise ImportError(f"{what} needs Ray: pip install -e \".[ray]\"") from e
     if ray.is_initialized():
         return ray  # the caller's running instance (its address wins over ``address``)
     if address is not None:
         _check_reachable(address)
-    kwargs: dict[str, Any] = {"ignore_reinit_error": True, "log_to_driver": False, "include_dashboard": False}
+    kwargs: dict[str, Any] = {"ignore_reinit_error": True, "log_to_driver": False, "include_dashboard": False,
+                              **init_kwargs}
     if address is None:
         kwargs["num_cpus"] = os.cpu_count() or 1
     else:
@@ -137,7 +142,7 @@ def run_cases(fn: Callable[[Any], Any], items: Sequence[Any], backend: str = "lo
     results: list = [None] * len(items)
     if not items:
         return results
-    ray = _connect_ray(address) if backend == "ray" else None  # an unreachable cluster fails before any work
+    ray = connect_ray(address) if backend == "ray" else None  # an unreachable cluster fails before any work
     prebuild_cache()
     bar = tqdm(total=len(items), desc=desc, disable=not progress)
     try:
