@@ -92,13 +92,13 @@ def libration_energy(obs) -> "np.ndarray":
     """
     import numpy as np
 
-    from tether_env.spaces import OBS_NAMES
+    from tether_env.spaces import ANGLE_SCALE, OBS_NAMES
 
     o = np.asarray(obs, dtype=np.float64).reshape(-1, len(OBS_NAMES))
     i = {n: OBS_NAMES.index(n) for n in ("theta", "phi", "theta_rate", "phi_rate")}
-    # the observation divides angles by 0.2 rad and rates by 0.2 rad * w
-    th, ph = 0.2 * o[:, i["theta"]], 0.2 * o[:, i["phi"]]
-    thr, phr = 0.2 * o[:, i["theta_rate"]], 0.2 * o[:, i["phi_rate"]]
+    # the observation divides angles by ANGLE_SCALE and rates by ANGLE_SCALE * w (tether_env.spaces)
+    th, ph = ANGLE_SCALE * o[:, i["theta"]], ANGLE_SCALE * o[:, i["phi"]]
+    thr, phr = ANGLE_SCALE * o[:, i["theta_rate"]], ANGLE_SCALE * o[:, i["phi_rate"]]
     return 0.5 * (thr ** 2 + 3.0 * th ** 2) + 0.5 * (phr ** 2 + 4.0 * ph ** 2)
 
 
