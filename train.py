@@ -304,6 +304,7 @@ def resolve(cfg: TrainConfig) -> dict:
             else float(meta.get("failure_penalty", 0.0)),
             "eval_freq": cfg.eval_freq if cfg.eval_freq is not None else int(meta.get("eval_freq", 20000)),
             "libration_shaping": float(meta.get("libration_shaping", 0.0)),
+            "time_feature": bool(meta.get("time_feature", False)),
             "options": dataclasses.asdict(cfg)}
 
 
@@ -343,7 +344,8 @@ def train(cfg: TrainConfig) -> dict:
     gamma = float(r["hyperparams"].get("gamma", 0.99))
     venv = make_vec_env(r["env_id"], r["n_envs"], r["env_kwargs"], r["residual_kwargs"], seed=cfg.seed,
                         monitor_dir=os.path.join(out, "monitor"), failure_penalty=r["failure_penalty"], vec=r["vec"],
-                        libration_shaping=r["libration_shaping"], gamma=gamma)
+                        libration_shaping=r["libration_shaping"], gamma=gamma, time_feature=r["time_feature"],
+                        time_limit_terminal=r["time_feature"])
     norm = r["normalize"]
     if norm:
         nkw = dict(norm) if isinstance(norm, dict) else {}
@@ -390,7 +392,8 @@ def train(cfg: TrainConfig) -> dict:
         print("note: baselines.ReferencePolicy not importable: no reference scores", file=sys.stderr)
 
     def eval_env_factory():
-        e = make_vec_env(r["env_id"], 1, r["env_kwargs"], r["residual_kwargs"], subprocess=False)
+        e = make_vec_env(r["env_id"], 1, r["env_kwargs"], r["residual_kwargs"], subprocess=False,
+                         time_feature=r["time_feature"])
         if isinstance(venv, VecNormalize):
             e = VecNormalize(e, training=False, norm_reward=False, gamma=gamma)
         return e
@@ -410,7 +413,8 @@ def train(cfg: TrainConfig) -> dict:
     final = {}
     if cfg.final_episodes > 0:
         seeds = [EVAL_SEED0 + k for k in range(cfg.final_episodes)]
-        e = make_vec_env(r["env_id"], 1, r["env_kwargs"], r["residual_kwargs"], subprocess=False)
+        e = make_vec_env(r["env_id"], 1, r["env_kwargs"], r["residual_kwargs"], subprocess=False,
+                         time_feature=r["time_feature"])
         if os.path.exists(os.path.join(out, VECNORM_FILE)):
             e = VecNormalize.load(os.path.join(out, VECNORM_FILE), e)
             e.training = False

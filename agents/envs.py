@@ -34,8 +34,59 @@ class FailurePenalty(gym.Wrapper):
         return obs, reward, terminated, truncated, info
 
 
+class TimeFeature(gym.Wrapper, gym.utils.RecordConstructorArgs):
+    """The observation gains one last entry, the fraction of the episode still to come,
+    ``1 - k / max_steps`` after ``k`` steps (1 at the reset, 0 at the time limit).
+
+    Without it a fixed-horizon task is not Markov for the learner: the same state calls for a
+    different action one orbit before the end (where the task's final-angle criterion applies)
+    than at the start (Pardo et al. 2018, "Time limits in reinforcement learning"; rl-zoo3's
+    ``TimeFeatureWrapper`` does the same). ``max_steps`` is the environment's own,
+    ``env.unwrapped.config.max_steps``.
+
+    ``time_limit_terminal`` (training only): the episode's end at the time limit is reported as a
+    termination (``terminated=True``), not a truncation. With the time in the state the episode
+    is a finite-horizon problem, and the learner must not bootstrap beyond its end; the evaluation
+    keeps the environment's own flags (a termination there is a failure).
+    """
+
+    def __init__(self, env: gym.Env, time_limit_terminal: bool = False):
+        import numpy as np
+
+        gym.utils.RecordConstructorArgs.__init__(self, time_limit_terminal=time_limit_terminal)
+        gym.Wrapper.__init__(self, env)
+        max_steps = getattr(getattr(env.unwrapped, "config", None), "max_steps", None)
+        if not isinstance(max_steps, (int, np.integer)) or max_steps < 1:
+            raise ValueError(f"TimeFeature needs an environment with config.max_steps >= 1, got {max_steps!r}")
+        self.max_steps = int(max_steps)
+        self.time_limit_terminal = bool(time_limit_terminal)
+        box = env.observation_space
+        self.observation_space = gym.spaces.Box(np.append(box.low, 0.0).astype(box.dtype),
+                                                np.append(box.high, 1.0).astype(box.dtype), dtype=box.dtype)
+        self._steps = 0
+
+    def _observe(self, obs):
+        import numpy as np
+
+        remaining = max(0.0, 1.0 - self._steps / self.max_steps)
+        return np.append(obs, remaining).astype(self.observation_space.dtype)
+
+    def reset(self, **kwargs):
+        obs, info = self.env.reset(**kwargs)
+        self._steps = 0
+        return self._observe(obs), info
+
+    def step(self, action):
+        obs, reward, terminated, truncated, info = self.env.step(action)
+        self._steps += 1
+        if self.time_limit_terminal and truncated and not terminated:
+            terminated, truncated = True, False
+        return self._observe(obs), reward, terminated, truncated, info
+
+
 def _build_env(env_id: str, env_kwargs: dict[str, Any], residual: dict[str, Any] | None, seed: int | None,
-               monitor_file: str | None, monitor: bool = True, failure_penalty: float = 0.0) -> gym.Env:
+               monitor_file: str | None, monitor: bool = True, failure_penalty: float = 0.0,
+               time_feature: bool = False, time_limit_terminal: bool = False) -> gym.Env:
     from stable_baselines3.common.monitor import Monitor
 
     env = gym.make(canonical_env_id(env_id), **(env_kwargs or {}))
@@ -47,17 +98,21 @@ def _build_env(env_id: str, env_kwargs: dict[str, Any], residual: dict[str, Any]
         env = Monitor(env, filename=monitor_file)
     if failure_penalty:
         env = FailurePenalty(env, failure_penalty)
+    if time_feature:  # outermost: the monitor and the failure penalty see the environment's own flags
+        env = TimeFeature(env, time_limit_terminal)
     if seed is not None:
         env.action_space.seed(seed)
     return env
 
 
 def env_factory(env_id: str, env_kwargs: dict[str, Any] | None = None, residual: dict[str, Any] | None = None,
-                seed: int | None = None, monitor_dir: str | None = None, rank: int = 0, failure_penalty: float = 0.0):
-    """A picklable thunk building ``Monitor([ResidualWrapper](gym.make(env_id, **env_kwargs)))``."""
+                seed: int | None = None, monitor_dir: str | None = None, rank: int = 0, failure_penalty: float = 0.0,
+                time_feature: bool = False, time_limit_terminal: bool = False):
+    """A picklable thunk building ``[TimeFeature](Monitor([ResidualWrapper](gym.make(env_id, **env_kwargs))))``."""
     monitor_file = os.path.join(monitor_dir, f"{rank}") if monitor_dir else None
     return functools.partial(_build_env, env_id, dict(env_kwargs or {}), dict(residual) if residual else None,
-                             None if seed is None else seed + rank, monitor_file, True, float(failure_penalty))
+                             None if seed is None else seed + rank, monitor_file, True, float(failure_penalty),
+                             bool(time_feature), bool(time_limit_terminal))
 
 
 VEC_KINDS = ("auto", "dummy", "subproc", "batched")
@@ -83,8 +138,8 @@ def vec_failure_penalty(venv, penalty: float):
 
 
 def libration_energy(obs) -> "np.ndarray":
-    """The linearised libration energy of observations ``obs`` (``(n, 22)``, the env's scaled vector)
-    [rad^2]: ``1/2 (theta'^2 + 3 theta^2) + 1/2 (phi'^2 + 4 phi^2)``, rates in ``d/d(w t)``.
+    """The linearised libration energy of observations ``obs`` (``(n, 22)``, the env's scaled vector;
+    entries beyond the 22nd, such as :class:`TimeFeature`'s, are ignored) [rad^2]: ``1/2 (theta'^2 + 3 theta^2) + 1/2 (phi'^2 + 4 phi^2)``, rates in ``d/d(w t)``.
 
     The small-angle rigid dumbbell on a circular orbit has ``theta'' + 3 theta = 0`` and
     ``phi'' + 4 phi = 0`` (rigid-body pitch and roll frequencies ``sqrt(3) w`` and ``2 w``):
@@ -94,7 +149,8 @@ def libration_energy(obs) -> "np.ndarray":
 
     from tether_env.spaces import ANGLE_SCALE, OBS_NAMES
 
-    o = np.asarray(obs, dtype=np.float64).reshape(-1, len(OBS_NAMES))
+    o = np.asarray(obs, dtype=np.float64)
+    o = (o.reshape(1, -1) if o.ndim == 1 else o)[:, : len(OBS_NAMES)]
     i = {n: OBS_NAMES.index(n) for n in ("theta", "phi", "theta_rate", "phi_rate")}
     # the observation divides angles by ANGLE_SCALE and rates by ANGLE_SCALE * w (tether_env.spaces)
     th, ph = ANGLE_SCALE * o[:, i["theta"]], ANGLE_SCALE * o[:, i["phi"]]
@@ -136,8 +192,12 @@ def vec_libration_shaping(venv, weight: float, gamma: float):
 def make_vec_env(env_id: str, n_envs: int = 1, env_kwargs: dict[str, Any] | None = None,
                  residual: dict[str, Any] | None = None, seed: int | None = None, monitor_dir: str | None = None,
                  subprocess: bool | None = None, failure_penalty: float = 0.0, vec: str = "auto",
-                 libration_shaping: float = 0.0, gamma: float = 0.99):
+                 libration_shaping: float = 0.0, gamma: float = 0.99, time_feature: bool = False,
+                 time_limit_terminal: bool = False):
     """``n_envs`` monitored envs as a Stable-Baselines3 ``VecEnv``.
+
+    ``time_feature`` appends :class:`TimeFeature`'s remaining-time entry to the observation;
+    ``time_limit_terminal`` (training only) makes its time limit a termination.
 
     ``libration_shaping`` > 0 adds :func:`vec_libration_shaping` with that weight and ``gamma``
     (outside the monitor: the recorded returns stay the environment's own).
@@ -156,8 +216,14 @@ def make_vec_env(env_id: str, n_envs: int = 1, env_kwargs: dict[str, Any] | None
         raise ValueError(f"n_envs must be an integer >= 1, got {n_envs!r}")
     if monitor_dir:
         os.makedirs(monitor_dir, exist_ok=True)
+    if time_limit_terminal and not time_feature:
+        raise ValueError("time_limit_terminal needs time_feature: without the time in the observation the "
+                         "episode's end is not a state the learner can see")
     if vec == "batched":
         from stable_baselines3.common.vec_env import VecMonitor
+
+        if time_feature:
+            raise ValueError("time_feature is not available with vec='batched'; use vec='dummy' or 'subproc'")
 
         import tether_env
 
@@ -173,8 +239,8 @@ def make_vec_env(env_id: str, n_envs: int = 1, env_kwargs: dict[str, Any] | None
             venv = vec_failure_penalty(venv, failure_penalty)
         venv.action_space.seed(seed)
     else:
-        fns = [env_factory(env_id, env_kwargs, residual, seed, monitor_dir, i, failure_penalty)
-               for i in range(n_envs)]
+        fns = [env_factory(env_id, env_kwargs, residual, seed, monitor_dir, i, failure_penalty, time_feature,
+                           time_limit_terminal) for i in range(n_envs)]
         use_sub = {"subproc": True, "dummy": False}.get(vec, (n_envs > 1) if subprocess is None else subprocess)
         venv = SubprocVecEnv(fns) if use_sub else DummyVecEnv(fns)
     if libration_shaping:

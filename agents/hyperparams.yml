@@ -111,7 +111,11 @@ sac:
     eval_freq: 5000
     policy_kwargs: {net_arch: [64, 64]}
   TetherLibration-v0/robust_stationkeeping: *sac_slow_task
-  TetherLibration-v0/electrodynamic: *sac_slow_task
+  TetherLibration-v0/electrodynamic:
+    <<: *sac_slow_task
+    time_feature: true
+    libration_shaping: 300.0
+    gamma: 0.998
 td3:
   default:
     policy: MlpPolicy

@@ -253,3 +253,70 @@ def test_libration_shaping_telescopes_to_the_energy_change():
     expected = -2.0 * energy(i0[0]) + 2.0 * start
     assert abs(expected) > 1e-5  # the current moved the energy
     assert diff == pytest.approx(expected, rel=1e-4, abs=1e-7)
+
+
+def test_time_feature_counts_down_and_makes_the_time_limit_terminal():
+    """TimeFeature appends 1 - k/max_steps; in training the time limit becomes a termination (no
+    bootstrap past the end), in evaluation the environment's own truncation stays; an early
+    termination by the environment stays a termination; the shaping ignores the extra entry."""
+    from gymnasium.utils.env_checker import check_env
+    from stable_baselines3.common.vec_env import DummyVecEnv
+
+    import gymnasium as gym
+
+    from agents.envs import TimeFeature, env_factory, make_vec_env, vec_libration_shaping
+
+    kw = {"task": "electrodynamic", "control_dt": 60.0, "duration": 0.4, "actuators": ["current"]}
+    check_env(TimeFeature(gym.make("tether_env:TetherLibration-v0", **kw).unwrapped), skip_render_check=True)
+    env = env_factory("TetherLibration-v0", kw, time_feature=True)()
+    max_steps = env.unwrapped.config.max_steps
+    obs, _ = env.reset(seed=1)
+    assert obs.shape == (23,) and obs[-1] == 1.0 and env.observation_space.contains(obs)
+    k, trunc = 0, False
+    while not trunc:
+        obs, _, term, trunc, _ = env.step(env.action_space.sample())
+        k += 1
+        assert not term and obs[-1] == pytest.approx(1.0 - k / max_steps)
+    assert k == max_steps and obs[-1] == 0.0
+
+    venvs = [DummyVecEnv([env_factory("TetherLibration-v0", kw, time_feature=True, time_limit_terminal=t)])
+             for t in (False, True)]
+    for v, terminal in zip(venvs, (False, True)):
+        v.seed(2)
+        v.reset()
+        for _ in range(max_steps):
+            _, _, done, infos = v.step(np.zeros((1, 1), dtype=np.float32))
+        assert done[0] and infos[0]["TimeLimit.truncated"] is (not terminal)
+
+    # an episode that fails early: a failure, whether or not the time limit is terminal
+    fail = {"task": "stationkeeping", "control_dt": 60.0, "duration": 20.0, "max_deflection": 0.01}
+    env = env_factory("TetherLibration-v0", fail, time_feature=True, time_limit_terminal=True)()
+    env.reset(seed=0)
+    term = trunc = False
+    while not (term or trunc):
+        _, _, term, trunc, info = env.step(np.zeros(env.action_space.shape, dtype=np.float32))
+    assert term and info.get("termination_reason")
+
+    with_tf, without = (vec_libration_shaping(DummyVecEnv([env_factory("TetherLibration-v0", kw, time_feature=t)]),
+                                              3.0, 0.99) for t in (True, False))
+    for v in (with_tf, without):
+        v.seed(4)
+        v.reset()
+    rng = np.random.default_rng(1)
+    for _ in range(max_steps):
+        a = rng.uniform(-1, 1, size=(1, 1)).astype(np.float32)
+        assert with_tf.step(a)[1][0] == without.step(a)[1][0]
+
+    with pytest.raises(ValueError, match="time_limit_terminal needs time_feature"):
+        make_vec_env("TetherLibration-v0", 1, kw, time_limit_terminal=True)
+    with pytest.raises(ValueError, match="time_feature is not available with vec='batched'"):
+        make_vec_env("TetherLibration-v0", 2, kw, vec="batched", time_feature=True)
+
+
+def test_train_with_the_time_feature_saves_an_agent_that_loads(tmp_path):
+    """An agent trained with time_feature: its config says so and the loaded env gives it 23 entries."""
+    out, _ = _train(tmp_path, "--algo", "sac", "--no-residual", "--total-timesteps", "48", "--eval-freq", "0",
+                    "--checkpoint-freq", "0", "--hp", "learning_starts=20", "batch_size=16", "time_feature=true",
+                    name="tf")
+    agent, _ = _evaluate_loaded(out)
+    assert agent.config["time_feature"] is True and agent.model.observation_space.shape == (23,)
