@@ -111,11 +111,21 @@ sac:
     eval_freq: 5000
     policy_kwargs: {net_arch: [64, 64]}
   TetherLibration-v0/robust_stationkeeping: *sac_slow_task
+  # Electrodynamic: the success criterion holds the final angle (2 deg), so the agent sees the time
+  # left (time_feature; the time limit is terminal in training) and gamma = 0.998 spans the whole
+  # 425-decision episode; with the episode's end terminal the shaping adds -W E(s_T), a terminal
+  # libration-energy cost. Evidence (seed 100, 10 tuning seeds 10000.., drag [N s] / success;
+  # reference 7,682 / 10 of 10):
+  # - time feature off, W = 1 (40k steps): total current pinned at +1.75 A, 15,410 / 0 (held-out seeds);
+  # - W = 300, 30k: 10,810 / 0 of 10 (final angle too large);
+  # - W = 1000, 30k: 9,057 / 7 of 10 (final angle 1.95 deg on average);
+  # - W = 2000 and 5000, 40k: 6,082 and 5,944 / 0 of 10: the per-step shaping then swamps the drag.
   TetherLibration-v0/electrodynamic:
     <<: *sac_slow_task
     time_feature: true
-    libration_shaping: 300.0
+    libration_shaping: 1000.0
     gamma: 0.998
+    n_timesteps: 30000
 td3:
   default:
     policy: MlpPolicy
