@@ -305,6 +305,7 @@ def resolve(cfg: TrainConfig) -> dict:
             "eval_freq": cfg.eval_freq if cfg.eval_freq is not None else int(meta.get("eval_freq", 20000)),
             "libration_shaping": float(meta.get("libration_shaping", 0.0)),
             "time_feature": bool(meta.get("time_feature", False)),
+            "final_angle_penalty": float(meta.get("final_angle_penalty", 0.0)),
             "options": dataclasses.asdict(cfg)}
 
 
@@ -345,7 +346,7 @@ def train(cfg: TrainConfig) -> dict:
     venv = make_vec_env(r["env_id"], r["n_envs"], r["env_kwargs"], r["residual_kwargs"], seed=cfg.seed,
                         monitor_dir=os.path.join(out, "monitor"), failure_penalty=r["failure_penalty"], vec=r["vec"],
                         libration_shaping=r["libration_shaping"], gamma=gamma, time_feature=r["time_feature"],
-                        time_limit_terminal=r["time_feature"])
+                        time_limit_terminal=r["time_feature"], final_angle_penalty=r["final_angle_penalty"])
     norm = r["normalize"]
     if norm:
         nkw = dict(norm) if isinstance(norm, dict) else {}

@@ -11,6 +11,7 @@ import os
 from typing import Any
 
 import gymnasium as gym
+import numpy as np
 
 from .algos import canonical_env_id
 
@@ -31,6 +32,34 @@ class FailurePenalty(gym.Wrapper):
         obs, reward, terminated, truncated, info = self.env.step(action)
         if terminated:
             reward = float(reward) - self.penalty
+        return obs, reward, terminated, truncated, info
+
+
+class FinalAnglePenalty(gym.Wrapper):
+    """Training-time shaping for a task whose success criterion bounds the final libration angle:
+    at the time limit, ``reward -= penalty * max(0, (a_T - a_lim / 2) / (a_lim / 2))`` with
+    ``a_T = max(|theta|, |phi|)`` at the end and ``a_lim`` the criterion's ``final_angle_deg``.
+
+    Zero up to half the limit, ``penalty`` at the limit (the cost of a failure, as
+    :class:`FailurePenalty`'s), linear beyond: the learner aims inside the criterion with a
+    margin instead of at its edge. Applied outside ``Monitor``; needs the task's criterion.
+    """
+
+    def __init__(self, env: gym.Env, penalty: float):
+        super().__init__(env)
+        spec = getattr(getattr(env.unwrapped, "config", None), "task_spec", None)
+        limit = getattr(getattr(spec, "success", None), "final_angle_deg", None)
+        if limit is None:
+            raise ValueError("final_angle_penalty needs a task whose success criterion has final_angle_deg "
+                             f"(the environment's task: {getattr(spec, 'name', None)!r})")
+        self.penalty = float(penalty)
+        self.half_limit = 0.5 * float(np.radians(limit))
+
+    def step(self, action):
+        obs, reward, terminated, truncated, info = self.env.step(action)
+        if truncated and not terminated:
+            final = max(abs(float(info["theta"])), abs(float(info["phi"])))
+            reward = float(reward) - self.penalty * max(0.0, (final - self.half_limit) / self.half_limit)
         return obs, reward, terminated, truncated, info
 
 
@@ -86,7 +115,8 @@ class TimeFeature(gym.Wrapper, gym.utils.RecordConstructorArgs):
 
 def _build_env(env_id: str, env_kwargs: dict[str, Any], residual: dict[str, Any] | None, seed: int | None,
                monitor_file: str | None, monitor: bool = True, failure_penalty: float = 0.0,
-               time_feature: bool = False, time_limit_terminal: bool = False) -> gym.Env:
+               time_feature: bool = False, time_limit_terminal: bool = False,
+               final_angle_penalty: float = 0.0) -> gym.Env:
     from stable_baselines3.common.monitor import Monitor
 
     env = gym.make(canonical_env_id(env_id), **(env_kwargs or {}))
@@ -98,6 +128,8 @@ def _build_env(env_id: str, env_kwargs: dict[str, Any], residual: dict[str, Any]
         env = Monitor(env, filename=monitor_file)
     if failure_penalty:
         env = FailurePenalty(env, failure_penalty)
+    if final_angle_penalty:
+        env = FinalAnglePenalty(env, final_angle_penalty)
     if time_feature:  # outermost: the monitor and the failure penalty see the environment's own flags
         env = TimeFeature(env, time_limit_terminal)
     if seed is not None:
@@ -107,12 +139,12 @@ def _build_env(env_id: str, env_kwargs: dict[str, Any], residual: dict[str, Any]
 
 def env_factory(env_id: str, env_kwargs: dict[str, Any] | None = None, residual: dict[str, Any] | None = None,
                 seed: int | None = None, monitor_dir: str | None = None, rank: int = 0, failure_penalty: float = 0.0,
-                time_feature: bool = False, time_limit_terminal: bool = False):
+                time_feature: bool = False, time_limit_terminal: bool = False, final_angle_penalty: float = 0.0):
     """A picklable thunk building ``[TimeFeature](Monitor([ResidualWrapper](gym.make(env_id, **env_kwargs))))``."""
     monitor_file = os.path.join(monitor_dir, f"{rank}") if monitor_dir else None
     return functools.partial(_build_env, env_id, dict(env_kwargs or {}), dict(residual) if residual else None,
                              None if seed is None else seed + rank, monitor_file, True, float(failure_penalty),
-                             bool(time_feature), bool(time_limit_terminal))
+                             bool(time_feature), bool(time_limit_terminal), float(final_angle_penalty))
 
 
 VEC_KINDS = ("auto", "dummy", "subproc", "batched")
@@ -193,8 +225,10 @@ def make_vec_env(env_id: str, n_envs: int = 1, env_kwargs: dict[str, Any] | None
                  residual: dict[str, Any] | None = None, seed: int | None = None, monitor_dir: str | None = None,
                  subprocess: bool | None = None, failure_penalty: float = 0.0, vec: str = "auto",
                  libration_shaping: float = 0.0, gamma: float = 0.99, time_feature: bool = False,
-                 time_limit_terminal: bool = False):
+                 time_limit_terminal: bool = False, final_angle_penalty: float = 0.0):
     """``n_envs`` monitored envs as a Stable-Baselines3 ``VecEnv``.
+
+    ``final_angle_penalty`` > 0 adds :class:`FinalAnglePenalty` (training only).
 
     ``time_feature`` appends :class:`TimeFeature`'s remaining-time entry to the observation;
     ``time_limit_terminal`` (training only) makes its time limit a termination.
@@ -222,8 +256,8 @@ def make_vec_env(env_id: str, n_envs: int = 1, env_kwargs: dict[str, Any] | None
     if vec == "batched":
         from stable_baselines3.common.vec_env import VecMonitor
 
-        if time_feature:
-            raise ValueError("time_feature is not available with vec='batched'; use vec='dummy' or 'subproc'")
+        if time_feature or final_angle_penalty:
+            raise ValueError("time_feature and final_angle_penalty are not available with vec='batched'; use vec='dummy' or 'subproc'")
 
         import tether_env
 
@@ -240,7 +274,7 @@ def make_vec_env(env_id: str, n_envs: int = 1, env_kwargs: dict[str, Any] | None
         venv.action_space.seed(seed)
     else:
         fns = [env_factory(env_id, env_kwargs, residual, seed, monitor_dir, i, failure_penalty, time_feature,
-                           time_limit_terminal) for i in range(n_envs)]
+                           time_limit_terminal, final_angle_penalty) for i in range(n_envs)]
         use_sub = {"subproc": True, "dummy": False}.get(vec, (n_envs > 1) if subprocess is None else subprocess)
         venv = SubprocVecEnv(fns) if use_sub else DummyVecEnv(fns)
     if libration_shaping:

@@ -309,7 +309,7 @@ def test_time_feature_counts_down_and_makes_the_time_limit_terminal():
 
     with pytest.raises(ValueError, match="time_limit_terminal needs time_feature"):
         make_vec_env("TetherLibration-v0", 1, kw, time_limit_terminal=True)
-    with pytest.raises(ValueError, match="time_feature is not available with vec='batched'"):
+    with pytest.raises(ValueError, match="time_feature and final_angle_penalty are not available with vec='batched'"):
         make_vec_env("TetherLibration-v0", 2, kw, vec="batched", time_feature=True)
 
 
@@ -320,3 +320,30 @@ def test_train_with_the_time_feature_saves_an_agent_that_loads(tmp_path):
                     name="tf")
     agent, _ = _evaluate_loaded(out)
     assert agent.config["time_feature"] is True and agent.model.observation_space.shape == (23,)
+
+
+def test_final_angle_penalty_charges_only_the_last_step():
+    """The penalty changes only the reward of the step that reaches the time limit, by
+    penalty * max(0, (a_T - a/2) / (a/2)), with a_T from the info's angles and a the task's
+    final-angle limit; a task without a final-angle criterion is refused."""
+    from agents.envs import env_factory
+    from tether_env.tasks import task
+
+    kw = {"task": "electrodynamic", "control_dt": 60.0, "duration": 0.4, "actuators": ["current"]}
+    shaped, plain = (env_factory("TetherLibration-v0", kw, final_angle_penalty=p)() for p in (10.0, 0.0))
+    shaped.reset(seed=1)
+    plain.reset(seed=1)
+    done = False
+    while not done:
+        a = np.zeros(1, dtype=np.float32)
+        _, r1, t1, tr1, info = shaped.step(a)
+        _, r0, _, _, _ = plain.step(a)
+        done = t1 or tr1
+        if not done:
+            assert r1 == r0
+    half = np.radians(task("electrodynamic").success.final_angle_deg) / 2
+    final = max(abs(info["theta"]), abs(info["phi"]))
+    assert final > 2 * half  # the mission current alone leaves the libration above the limit
+    assert r0 - r1 == pytest.approx(10.0 * (final - half) / half, rel=1e-9)
+    with pytest.raises(ValueError, match="final_angle_penalty needs a task"):
+        env_factory("TetherLibration-v0", {"task": "deployment"}, final_angle_penalty=1.0)()
