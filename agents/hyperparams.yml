@@ -119,13 +119,16 @@ sac:
   # - time feature off, W = 1 (40k steps): total current pinned at +1.75 A, 15,410 / 0 (held-out seeds);
   # - W = 300, 30k: 10,810 / 0 of 10 (final angle too large);
   # - W = 1000, 30k: 9,057 / 7 of 10 (final angle 1.95 deg on average);
-  # - W = 2000 and 5000, 40k: 6,082 and 5,944 / 0 of 10: the per-step shaping then swamps the drag.
+  # - W = 2000 and 5000, 40k: 6,082 and 5,944 / 0 of 10: the per-step shaping then swamps the drag;
+  # - W = 1000, 30k, seeds 0-2: 8,867-11,110 / 0, 8 and 10 of 10 (final angle 1.8-2.4 deg);
+  # - the same with final_angle_penalty 10: 4,201-9,581 / 7, 0 and 0 of 10;
+  # - W = 1000, 60k, seeds 0-2 (shipped): 9,004-12,140 / 10, 10 and 10 of 10 (final angle 0.6-1.1 deg).
   TetherLibration-v0/electrodynamic:
     <<: *sac_slow_task
     time_feature: true
     libration_shaping: 1000.0
     gamma: 0.998
-    n_timesteps: 30000
+    n_timesteps: 60000
 td3:
   default:
     policy: MlpPolicy

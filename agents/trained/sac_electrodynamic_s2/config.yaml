@@ -10,7 +10,7 @@ env_kwargs:
   mission_current: 1.0
   current_cost_weight: 0.0
   thrust_cost_weight: 1.0
-total_timesteps: 40000
+total_timesteps: 60000
 n_envs: 1
 vec: auto
 seed: 2
@@ -22,7 +22,7 @@ hyperparams:
   buffer_size: 300000
   batch_size: 256
   learning_starts: 2000
-  gamma: 0.99
+  gamma: 0.998
   tau: 0.005
   train_freq: 1
   gradient_steps: 1
@@ -36,13 +36,15 @@ residual_kwargs: null
 normalize: true
 failure_penalty: 10.0
 eval_freq: 5000
-libration_shaping: 1.0
+libration_shaping: 1000.0
+time_feature: true
+final_angle_penalty: 0.0
 options:
   algo: sac
   env_id: TetherLibration-v0
   task: electrodynamic
   env_kwargs: []
-  total_timesteps: null
+  total_timesteps: 60000
   n_envs: null
   vec: auto
   seed: 2
@@ -62,13 +64,13 @@ options:
   torch_threads: 1
   device: cpu
   tensorboard: true
-  progress_bar: true
+  progress_bar: false
   verbose: 0
 name: sac_electrodynamic_s2
-training_wall_time_s: 316.8
-learn_wall_time_s: 308.8
-timesteps_done: 40000
-steps_per_s: 129.6
+training_wall_time_s: 1706.2
+learn_wall_time_s: 1684.0
+timesteps_done: 60000
+steps_per_s: 35.6
 hardware:
   cpu: Intel(R) Xeon(R) Processor
   cpu_count: 2
@@ -83,79 +85,115 @@ versions:
   gymnasium: 1.2.2
   tether_env: 0.1.0
   numpy: 2.4.6
-date: '2026-12-15T00:51:38'
+date: '2026-12-15T03:50:38'
 evaluations:
 - timesteps: 5000
-  wall_s: 41.51730680465698
-  return: 11.635280666666667
-  J_theta: 0.0068959574899392605
-  J_phi: 0.1953654245638455
-  J_phi_theta: 0.20226138205378474
-  J_I: 18.515244359265278
-  max_deflection_m: 157.1269063122398
+  wall_s: 94.50949811935425
+  return: 9.881018000000001
+  J_theta: 0.005497763415357443
+  J_phi: 0.1692266565299966
+  J_phi_theta: 0.17472441994535406
+  J_I: 13.932140763735816
+  max_deflection_m: 141.6998863561665
   failures: 0
 - timesteps: 10000
-  wall_s: 92.75100612640381
-  return: 15.598823666666666
-  J_theta: 0.012064047295302196
-  J_phi: 0.18673249020627922
-  J_phi_theta: 0.19879653750158136
-  J_I: 32.48455728714914
-  max_deflection_m: 228.14698561236764
+  wall_s: 225.33285927772522
+  return: 10.728634333333334
+  J_theta: 0.00565730822825383
+  J_phi: 0.11033159258413135
+  J_phi_theta: 0.11598890081238517
+  J_I: 17.553106539082112
+  max_deflection_m: 189.5561830459313
   failures: 0
 - timesteps: 15000
-  wall_s: 132.1774196624756
-  return: 18.41664533333333
-  J_theta: 0.012650088195519766
-  J_phi: 0.17580048039265495
-  J_phi_theta: 0.1884505685881747
-  J_I: 45.90858207318539
-  max_deflection_m: 263.510176696838
+  wall_s: 373.6792953014374
+  return: 9.750302666666666
+  J_theta: 0.006364063834929031
+  J_phi: 0.054211422959747756
+  J_phi_theta: 0.06057548679467678
+  J_I: 21.45772253006888
+  max_deflection_m: 258.6789112488441
   failures: 0
 - timesteps: 20000
-  wall_s: 168.54787683486938
-  return: 18.42143
-  J_theta: 0.012729623862769658
-  J_phi: 0.17571106833713726
-  J_phi_theta: 0.18844069219990692
-  J_I: 45.940427417124226
-  max_deflection_m: 263.510176696838
+  wall_s: 510.88684010505676
+  return: 10.720720333333333
+  J_theta: 0.0044593804101903224
+  J_phi: 0.08262332931437016
+  J_phi_theta: 0.08708270972456049
+  J_I: 24.903940675526133
+  max_deflection_m: 827.1923197917193
   failures: 0
 - timesteps: 25000
-  wall_s: 203.4220027923584
-  return: 18.42143
-  J_theta: 0.012729623862769658
-  J_phi: 0.17571106833713726
-  J_phi_theta: 0.18844069219990692
-  J_I: 45.940427417124226
+  wall_s: 649.1525859832764
+  return: 12.380823333333334
+  J_theta: 0.005862725665461495
+  J_phi: 0.09167889249886023
+  J_phi_theta: 0.09754161816432172
+  J_I: 29.883889130177334
   max_deflection_m: 263.510176696838
   failures: 0
 - timesteps: 30000
-  wall_s: 240.10914158821106
-  return: 18.42143
-  J_theta: 0.012729623862769658
-  J_phi: 0.17571106833713726
-  J_phi_theta: 0.18844069219990692
-  J_I: 45.940427417124226
-  max_deflection_m: 263.510176696838
+  wall_s: 798.6884384155273
+  return: 11.683877333333333
+  J_theta: 0.005681235461433453
+  J_phi: 0.055924427145711775
+  J_phi_theta: 0.06160566260714523
+  J_I: 30.606649916398467
+  max_deflection_m: 315.7150471799843
   failures: 0
 - timesteps: 35000
-  wall_s: 277.7160918712616
-  return: 18.42143
-  J_theta: 0.012729623862769658
-  J_phi: 0.17571106833713726
-  J_phi_theta: 0.18844069219990692
-  J_I: 45.940427417124226
+  wall_s: 941.9172704219818
+  return: 9.655370666666666
+  J_theta: 0.006706348422749173
+  J_phi: 0.05247643172171109
+  J_phi_theta: 0.05918278014446027
+  J_I: 24.767443864377793
   max_deflection_m: 263.510176696838
   failures: 0
 - timesteps: 40000
-  wall_s: 312.7554142475128
-  return: 18.42143
-  J_theta: 0.012729623862769658
-  J_phi: 0.17571106833713726
-  J_phi_theta: 0.18844069219990692
-  J_I: 45.940427417124226
-  max_deflection_m: 263.510176696838
+  wall_s: 1097.6262760162354
+  return: 10.443330000000001
+  J_theta: 0.00842908517432607
+  J_phi: 0.0447047846705663
+  J_phi_theta: 0.05313386984489238
+  J_I: 28.659758385857334
+  max_deflection_m: 278.1072482997162
+  failures: 0
+- timesteps: 45000
+  wall_s: 1257.7368409633636
+  return: 11.405073666666667
+  J_theta: 0.00590858412035923
+  J_phi: 0.055320927612284944
+  J_phi_theta: 0.06122951173264418
+  J_I: 29.88610577015898
+  max_deflection_m: 373.42941876035576
+  failures: 0
+- timesteps: 50000
+  wall_s: 1404.8490948677063
+  return: 11.533683000000002
+  J_theta: 0.006899300254397801
+  J_phi: 0.06468046239198098
+  J_phi_theta: 0.07157976264637878
+  J_I: 30.3692080245697
+  max_deflection_m: 266.54379020800997
+  failures: 0
+- timesteps: 55000
+  wall_s: 1549.4843883514404
+  return: 11.788866666666665
+  J_theta: 0.004343266148100649
+  J_phi: 0.08000460966916241
+  J_phi_theta: 0.08434787581726307
+  J_I: 30.094423355282334
+  max_deflection_m: 362.82519357930636
+  failures: 0
+- timesteps: 60000
+  wall_s: 1694.2932617664337
+  return: 10.893968
+  J_theta: 0.004670209683577587
+  J_phi: 0.05325136980612186
+  J_phi_theta: 0.05792157948969945
+  J_I: 28.596896353058813
+  max_deflection_m: 365.75870700490424
   failures: 0
 reference_eval:
   return: 9.340264666666666
@@ -166,12 +204,12 @@ reference_eval:
   failures: 0
 final_comparison:
   agent:
-    return: 18.38031
-    J_theta: 0.014749658661340509
-    J_phi: 0.19266582288347567
-    J_phi_theta: 0.20741548154481615
-    J_I: 45.940427417124226
-    max_deflection_m: 265.0582974147686
+    return: 10.705848200000002
+    J_theta: 0.005004970645989837
+    J_phi: 0.060193631070485566
+    J_phi_theta: 0.0651986017164754
+    J_I: 28.56109612075428
+    max_deflection_m: 332.2541851524891
     failures: 0
     episodes: 5
   reference:
