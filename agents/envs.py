@@ -80,8 +80,6 @@ class TimeFeature(gym.Wrapper, gym.utils.RecordConstructorArgs):
     """
 
     def __init__(self, env: gym.Env, time_limit_terminal: bool = False):
-        import numpy as np
-
         gym.utils.RecordConstructorArgs.__init__(self, time_limit_terminal=time_limit_terminal)
         gym.Wrapper.__init__(self, env)
         max_steps = getattr(getattr(env.unwrapped, "config", None), "max_steps", None)
@@ -95,8 +93,6 @@ class TimeFeature(gym.Wrapper, gym.utils.RecordConstructorArgs):
         self._steps = 0
 
     def _observe(self, obs):
-        import numpy as np
-
         remaining = max(0.0, 1.0 - self._steps / self.max_steps)
         return np.append(obs, remaining).astype(self.observation_space.dtype)
 
@@ -140,7 +136,8 @@ def _build_env(env_id: str, env_kwargs: dict[str, Any], residual: dict[str, Any]
 def env_factory(env_id: str, env_kwargs: dict[str, Any] | None = None, residual: dict[str, Any] | None = None,
                 seed: int | None = None, monitor_dir: str | None = None, rank: int = 0, failure_penalty: float = 0.0,
                 time_feature: bool = False, time_limit_terminal: bool = False, final_angle_penalty: float = 0.0):
-    """A picklable thunk building ``[TimeFeature](Monitor([ResidualWrapper](gym.make(env_id, **env_kwargs))))``."""
+    """A picklable thunk building ``gym.make(env_id, **env_kwargs)`` wrapped in, from the inside out,
+    ``[ResidualWrapper]``, ``Monitor``, ``[FailurePenalty]``, ``[FinalAnglePenalty]``, ``[TimeFeature]``."""
     monitor_file = os.path.join(monitor_dir, f"{rank}") if monitor_dir else None
     return functools.partial(_build_env, env_id, dict(env_kwargs or {}), dict(residual) if residual else None,
                              None if seed is None else seed + rank, monitor_file, True, float(failure_penalty),
@@ -169,16 +166,15 @@ def vec_failure_penalty(venv, penalty: float):
     return VecFailurePenalty(venv)
 
 
-def libration_energy(obs) -> "np.ndarray":
+def libration_energy(obs) -> np.ndarray:
     """The linearised libration energy of observations ``obs`` (``(n, 22)``, the env's scaled vector;
-    entries beyond the 22nd, such as :class:`TimeFeature`'s, are ignored) [rad^2]: ``1/2 (theta'^2 + 3 theta^2) + 1/2 (phi'^2 + 4 phi^2)``, rates in ``d/d(w t)``.
+    entries beyond the 22nd, such as :class:`TimeFeature`'s, are ignored) [rad^2]:
+    ``1/2 (theta'^2 + 3 theta^2) + 1/2 (phi'^2 + 4 phi^2)``, rates in ``d/d(w t)``.
 
     The small-angle rigid dumbbell on a circular orbit has ``theta'' + 3 theta = 0`` and
     ``phi'' + 4 phi = 0`` (rigid-body pitch and roll frequencies ``sqrt(3) w`` and ``2 w``):
     this is their sum of conserved energies, which only the control changes.
     """
-    import numpy as np
-
     from tether_env.spaces import ANGLE_SCALE, OBS_NAMES
 
     o = np.asarray(obs, dtype=np.float64)
@@ -199,7 +195,6 @@ def vec_libration_shaping(venv, weight: float, gamma: float):
     once instead of over the following periods; the optimal policy of the discounted problem is
     unchanged. At an episode's end ``s'`` is the terminal observation.
     """
-    import numpy as np
     from stable_baselines3.common.vec_env import VecEnvWrapper
 
     class VecLibrationShaping(VecEnvWrapper):
@@ -257,7 +252,8 @@ def make_vec_env(env_id: str, n_envs: int = 1, env_kwargs: dict[str, Any] | None
         from stable_baselines3.common.vec_env import VecMonitor
 
         if time_feature or final_angle_penalty:
-            raise ValueError("time_feature and final_angle_penalty are not available with vec='batched'; use vec='dummy' or 'subproc'")
+            raise ValueError("time_feature and final_angle_penalty are not available with vec='batched'; "
+                             "use vec='dummy' or 'subproc'")
 
         import tether_env
 
