@@ -140,8 +140,16 @@ def make_callbacks(cfg, run, eval_env_factory, reference_scores, n_envs):
             self.best = -np.inf
             self.venv = None
             self.last = 0
+            self.eval_s = 0.0  # wall time spent in evaluations (inside model.learn)
 
         def evaluate(self):
+            t_eval = time.time()
+            try:
+                self._evaluate()
+            finally:
+                self.eval_s += time.time() - t_eval
+
+        def _evaluate(self):
             from stable_baselines3.common.vec_env import VecNormalize
 
             if self.venv is None:
@@ -402,9 +410,12 @@ def train(cfg: TrainConfig) -> dict:
     run = {"out": out, "t0": t_start, "total": r["total_timesteps"]}
     callbacks, ev = make_callbacks(cfg, run, eval_env_factory, reference_scores, r["n_envs"])
     t_learn = time.time()
+    steps_before = int(model.num_timesteps)
     model.learn(total_timesteps=r["total_timesteps"], callback=callbacks, reset_num_timesteps=not cfg.resume,
                 tb_log_name=r["algo"])
     learn_s = time.time() - t_learn
+    steps_done = int(model.num_timesteps) - steps_before
+    train_s = max(learn_s - ev.eval_s, 1e-9)  # rollouts and updates, the evaluations left out
     model.save(os.path.join(out, MODEL_FILE))
     if isinstance(venv, VecNormalize):
         venv.save(os.path.join(out, VECNORM_FILE))
@@ -427,7 +438,9 @@ def train(cfg: TrainConfig) -> dict:
     config = dict(r)
     config.update({"name": os.path.basename(os.path.normpath(out)), "training_wall_time_s": round(wall, 1),
                    "learn_wall_time_s": round(learn_s, 1), "timesteps_done": int(model.num_timesteps),
-                   "steps_per_s": round(r["total_timesteps"] / max(learn_s, 1e-9), 1), "hardware": hardware(),
+                   "steps_per_s": round(steps_done / max(learn_s, 1e-9), 1),
+                   "eval_wall_time_s": round(ev.eval_s, 1), "training_steps_per_s": round(steps_done / train_s, 1),
+                   "hardware": hardware(),
                    "versions": versions(), "date": _dt.datetime.now().isoformat(timespec="seconds"),
                    "evaluations": ev.rows, "reference_eval": reference_scores and
                    {k: reference_scores[k] for k in ("return", "J_theta", "J_phi", "J_phi_theta", "J_I", "failures")},
@@ -449,7 +462,8 @@ def train(cfg: TrainConfig) -> dict:
     except Exception as exc:  # noqa: BLE001 - a plot must not lose the run
         print(f"warning: training curve not plotted: {exc}", file=sys.stderr)
 
-    print(f"\ntrained {model.num_timesteps} steps in {learn_s:.0f} s ({config['steps_per_s']:.0f} steps/s), "
+    print(f"\ntrained {steps_done} steps in {learn_s:.0f} s ({config['steps_per_s']:.0f} steps/s; "
+          f"{config['training_steps_per_s']:.0f} steps/s without the {ev.eval_s:.0f} s of evaluations), "
           f"total {wall:.0f} s; saved to {out}")
     if final:
         print(f"final comparison on {cfg.final_episodes} evaluation seeds:")

@@ -19,6 +19,8 @@ later "environment steps per second" section):
   runs, so the numba cache is warm).
 * ``env``: environment steps per second (default kwargs, random actions), directly, through
   ``gym.make``, and the share of wall time outside the compiled step call.
+* ``vector``: the batched environment against the single one and ``SubprocVecEnv``.
+* ``training``: PPO training throughput of ``train.py`` (``SubprocVecEnv`` and the batched env).
 
 The script lives outside the installed package: it needs the source checkout (``tests/naive.py``).
 """
@@ -452,6 +454,45 @@ def benchmark_vector(sizes=(1, 8, 64, 256), subproc_sizes=(2, 8), n_steps: int =
     return out
 
 
+def benchmark_training(configs=((2, "subproc"), (2, "batched"), (16, "batched"), (64, "batched")),
+                       total_timesteps: int = 65536, residual=(False, True), seed: int = 0) -> dict:
+    """PPO training throughput of ``train.py`` (its default entry: control_dt = 2 s, n_steps 1024 a copy).
+
+    One ``train.train`` run per (n_envs, vec, residual), no evaluations (``eval_freq=0``,
+    ``eval_episodes=0``, ``final_episodes=0``): environment steps done per wall second of
+    ``model.learn`` (rollouts and PPO updates), each run in a temporary directory.
+    """
+    import contextlib
+    import io
+    import tempfile
+
+    sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    import train as train_script
+
+    rows = []
+    for n_envs, vec in configs:
+        for res in residual:
+            with tempfile.TemporaryDirectory() as out:
+                cfg = train_script.TrainConfig(algo="ppo", n_envs=n_envs, vec=vec, residual=res,
+                                               total_timesteps=total_timesteps, eval_freq=0, eval_episodes=0,
+                                               final_episodes=0, checkpoint_freq=0, tensorboard=False,
+                                               progress_bar=False, seed=seed, out=out)
+                with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(io.StringIO()):
+                    c = train_script.train(cfg)
+            rows.append({"n_envs": n_envs, "vec": vec, "residual": res, "steps": c["timesteps_done"],
+                         "learn_s": c["learn_wall_time_s"], "steps_per_s": c["steps_per_s"]})
+    return {"algo": "ppo", "control_dt": 2.0, "rows": rows}
+
+
+def section_training(results, quick):
+    """PPO training throughput (train.py's default entry) with SubprocVecEnv and the batched env."""
+    if quick:
+        results["training"] = benchmark_training(configs=((2, "subproc"), (64, "batched")), total_timesteps=16384,
+                                                 residual=(False,))
+    else:
+        results["training"] = benchmark_training()
+
+
 def section_vector(results, quick):
     """Batched environment against the single one and SubprocVecEnv."""
     results["vector"] = benchmark_vector(sizes=(1, 8, 64) if quick else (1, 8, 64, 256),
@@ -469,6 +510,7 @@ SECTIONS = [
     ("fresh_process", section_fresh_process),
     ("env", section_env),
     ("vector", section_vector),
+    ("training", section_training),
 ]
 
 
@@ -586,9 +628,20 @@ def format_report(r: dict) -> str:
                 return f"{row[key]:>10.0f} {row[key] / v['single']:>8.2f}x"
             lines.append(f"  {row['n_envs']:>5} {cell('batched')} {cell('batched_1_thread')} {cell('subproc')}")
         lines.append(f"  (steps/s summed over the copies; {v['threads']} numba threads unless '1 thread')")
+    if "training" in r:
+        t = r["training"]
+        lines.append("")
+        lines.append(f"PPO training throughput (python train.py --vec VEC --n-envs N [--no-residual], control_dt = "
+                     f"{t['control_dt']:g} s, no evaluations)")
+        lines.append(f"  {'N':>5} {'vec':>8} {'residual':>9} {'steps':>7} {'learn [s]':>10} {'steps/s':>9}")
+        for row in t["rows"]:
+            lines.append(f"  {row['n_envs']:>5} {row['vec']:>8} {str(row['residual']):>9} {row['steps']:>7} "
+                         f"{row['learn_s']:>10.1f} {row['steps_per_s']:>9.0f}")
+        lines.append("  (environment steps per wall second of model.learn: rollouts and PPO updates; target >= 2500 "
+                     "with --vec batched)")
     # sections registered later and not known to this report: print raw
     known = {"quick", "machine", "warmup", "flexible45", "yardstick", "scaling", "naive", "rigid", "fresh_process", "env",
-             "vector"}
+             "vector", "training"}
     for key, val in r.items():
         if key not in known:
             lines.append("")
