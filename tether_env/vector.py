@@ -304,13 +304,14 @@ def make_sb3_vec(num_envs: int, **kwargs):
             dones = terminated | truncated
             rewards = b.rewards().astype(np.float32)
             obs = b.observations(np.arange(n))
+            # per-copy dicts built at C speed (scalars as Python floats, rows as array views): a Python
+            # loop over copies and keys cost a third of the compiled step with 64 copies
             arrays = b.step_infos()
+            keys = list(arrays)
+            columns = [v.astype(float).tolist() if v.ndim == 1 else list(v) for v in arrays.values()]
             infos = []
-            for i in range(n):
-                info = {}
-                for key, value in arrays.items():
-                    v = value[i]
-                    info[key] = v if isinstance(v, np.ndarray) else float(v)
+            for i, row in enumerate(zip(*columns)):
+                info = dict(zip(keys, row))
                 info["TimeLimit.truncated"] = bool(truncated[i] and not terminated[i])
                 if terminated[i]:
                     info["termination_reason"] = b.reasons(i)
