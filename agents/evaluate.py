@@ -521,6 +521,36 @@ def task_agents(task_name: str, paths=None) -> list[tuple[str, str, dict]]:
     return out
 
 
+def _kwarg_default(key: str):
+    """The environment's default of env kwarg ``key`` (an ``EnvConfig`` or ``TetherParams`` field)."""
+    import dataclasses
+
+    from tether_env.config import EnvConfig
+    from tether_env.params import TetherParams
+
+    for cls in (EnvConfig, TetherParams):
+        for f in dataclasses.fields(cls):
+            if f.name == key:
+                if f.default is not dataclasses.MISSING:
+                    return f.default
+                if f.default_factory is not dataclasses.MISSING:
+                    return f.default_factory()
+    raise KeyError(f"env kwarg {key!r} has no default")
+
+
+def _nominal_kwargs(agent_kw: dict, robust_kw: dict, overrides: dict) -> dict:
+    """An agent's env kwargs on the nominal task (stationkeeping): what the robust task's benchmark
+    kwargs add (randomization, tilted dipole, sensor noise, current lag) set back to the defaults
+    (the agent's loader merges kwargs into its own, so leaving them out would keep them)."""
+    from tether_env.tasks import task as get_task
+
+    nominal = get_task("stationkeeping").env_kwargs(**overrides)
+    out = {**agent_kw, **nominal}
+    for key in set(robust_kw) - set(nominal):
+        out[key] = _kwarg_default(key)
+    return out
+
+
 def _canonical_kwargs(kw: dict) -> dict:
     """Env kwargs as the environment resolves them (``task`` included, tuples as lists): comparable."""
     from tether_env.tasks import task as get_task
@@ -689,6 +719,9 @@ def task_benchmark(name: str, episodes: int, seed0: int = HELDOUT_SEED0, overrid
         policies.append((n, "agent", path, kw))
         same = _canonical_kwargs(kw) == _canonical_kwargs(env_kwargs)
         agent_rows.append((n, same))
+        if same and spec.name == "robust_stationkeeping":
+            # the agent on the nominal task too: its own cost rise, against the reference's
+            policies.append((f"{n}_nominal", "agent", path, _nominal_kwargs(kw, env_kwargs, overrides)))
         if not same:
             policies.append((f"reference_in_{n}_env", "reference", True, kw))
             notes.append(f"{n} was trained with env kwargs {json.dumps(akw)}, not the task's benchmark kwargs: it is "
@@ -727,8 +760,12 @@ def task_benchmark(name: str, episodes: int, seed0: int = HELDOUT_SEED0, overrid
         eps = episodes_by[pn]
         rows[pn] = summarize_task(eps, primary)
         rows[pn]["env_kwargs"] = json.loads(json.dumps(kw))
-        rows[pn]["description"] = POLICY_DESCRIPTIONS.get(pn, "trained agent" if kind == "agent" else
-                                                          "the reference policy in that agent's env kwargs")
+        if kind == "agent" and pn.endswith("_nominal"):
+            desc = "that agent on the nominal task (stationkeeping), same seeds"
+        else:
+            desc = POLICY_DESCRIPTIONS.get(pn, "trained agent" if kind == "agent" else
+                                           "the reference policy in that agent's env kwargs")
+        rows[pn]["description"] = desc
         histories[pn] = eps[0].get("history")
     brows, brecs, bnotes = _bound_rows(bound_recs, seeds, primary)
     notes += bnotes
@@ -782,6 +819,8 @@ def task_benchmark(name: str, episodes: int, seed0: int = HELDOUT_SEED0, overrid
                 base = rows[f"reference_in_{an}_env"]
         if pn.startswith("reference_in_"):
             base = None
+        if pn.endswith("_nominal") and pn != "reference_nominal":
+            base = rows.get("reference_nominal")
         row["ratio_to_reference"] = _ratio_on_common_seeds(row, base) if base and base.get(primary) else None
         row["ratio_to_bound"] = None
         if bound is not None and pn in same_env:
@@ -803,6 +842,22 @@ def task_benchmark(name: str, episodes: int, seed0: int = HELDOUT_SEED0, overrid
         derived["reference_cost_rise_nominal_to_randomized"] = rise
         notes.append(f"the reference's {primary} rises by {100 * rise:+.1f} % from the nominal task to the "
                      f"randomized one (same seeds and initial states)")
+        rises = {an: rows[an][primary] / rows[f"{an}_nominal"][primary] - 1.0 for an, _ in agent_rows
+                 if f"{an}_nominal" in rows and rows[an].get(primary) and rows[f"{an}_nominal"].get(primary)}
+        if rises:
+            derived["agent_cost_rise_nominal_to_randomized"] = rises
+            notes.append("the agents' " + primary + " rises from the nominal task to the randomized one by "
+                         + ", ".join(f"{100 * v:+.1f} % ({an})" for an, v in rises.items())
+                         + f" (the reference's: {100 * rise:+.1f} %)")
+            for g, v in groups.items():
+                vals = [rises[an] for an in v["agents"] if an in rises]
+                if len(vals) == len(v["agents"]):
+                    from .curves import seed_interval
+
+                    m, h = seed_interval(vals)
+                    v["cost_rise_nominal_to_randomized"] = {"mean": m, "half_width_95": h}
+                    notes.append(f"{g}: cost rise {100 * m:+.1f} ± {100 * h:.1f} % across its training seeds "
+                                 f"(95 % interval; the reference's {100 * rise:+.1f} %)")
     if spec.name == "electrodynamic":
         notes.append("zero = the 1 A mission current alone; reference = the mission current plus the "
                      "mission-function current, the total clipped to +-1.75 A (so the reachable total current "

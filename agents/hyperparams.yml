@@ -111,6 +111,16 @@ sac:
     eval_freq: 5000
     policy_kwargs: {net_arch: [64, 64]}
   TetherLibration-v0/robust_stationkeeping: *sac_slow_task
+  # Deployment (10 s decisions, 1,699 a 20 rad episode; the libration period is 308 decisions):
+  # residual around the reference (current and tension, scale 0.3), gamma 0.995 (a 200-decision
+  # horizon). Starting point.
+  TetherLibration-v0/deployment:
+    <<: *sac_slow_task
+    residual: true
+    residual_scale: 0.3
+    gamma: 0.995
+    n_timesteps: 40000
+    eval_freq: 10000
   # Electrodynamic: the success criterion holds the final angle (2 deg), so the agent sees the time
   # left (time_feature; the time limit is terminal in training) and gamma = 0.998 spans the whole
   # 425-decision episode; with the episode's end terminal the shaping adds -W E(s_T), a terminal

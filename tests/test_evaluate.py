@@ -174,3 +174,32 @@ def test_seed_groups_interval():
     assert g["sac_x"]["half_width_95"] == pytest.approx(t975(2) * 0.002 / math.sqrt(3))
     assert g["sac_x"]["ratio_to_reference"]["mean"] == pytest.approx(1.05)
     assert "ratio_to_bound" not in g["sac_x"] and g["sac_x"]["failures"] == 3 and g["sac_x"]["episodes"] == 15
+
+
+@pytest.mark.filterwarnings("ignore::UserWarning")  # loading the agent warns that it unpickles
+def test_robust_task_scores_its_agents_on_the_nominal_task_too():
+    """robust_stationkeeping: each agent also on the nominal task (the randomization, the tilted dipole,
+    the sensor noise and the current lag all back at their defaults), and its cost rise."""
+    import gymnasium as gym
+
+    from agents.evaluate import task_agents
+
+    agents = task_agents("robust_stationkeeping")
+    if not agents:
+        pytest.skip("no shipped agent for robust_stationkeeping")
+    name, path, _ = agents[0]
+    res = task_benchmark("robust_stationkeeping", 2, overrides={"duration": 0.3}, agent_paths=[path],
+                         bounds="none", workers=2, progress=False)
+    rows = res["policies"]
+    nominal = rows[f"{name}_nominal"]
+    made = gym.make("TetherLibration-v0", **nominal["env_kwargs"]).unwrapped.config
+    want = gym.make("TetherLibration-v0", **task("stationkeeping").env_kwargs(duration=0.3)).unwrapped.config
+    assert made == want
+    robust = gym.make("TetherLibration-v0", **rows[name]["env_kwargs"]).unwrapped.config
+    assert robust.randomize and robust.obs_noise_scale > 0 and robust.actuator_lag_s > 0
+    rise = res["derived"]["agent_cost_rise_nominal_to_randomized"][name]
+    assert rise == pytest.approx(rows[name]["J_phi_theta"] / nominal["J_phi_theta"] - 1.0)
+    assert nominal["J_phi_theta"] != rows[name]["J_phi_theta"]  # the two tasks differ for the agent
+    assert nominal["ratio_to_reference"] == pytest.approx(nominal["J_phi_theta"] / rows["reference_nominal"]["J_phi_theta"],
+                                                          rel=1e-9)
+    assert any("rises from the nominal task" in n for n in res["notes"])
