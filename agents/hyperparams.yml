@@ -121,6 +121,14 @@ sac:
     gamma: 0.995
     n_timesteps: 40000
     eval_freq: 10000
+  # Retrieval (10 s decisions, 1,699 a 20 rad episode): the reference never reaches 0.44 km in
+  # 20 rad; the time left is observed (the target must be reached by the end). Starting point.
+  TetherLibration-v0/retrieval:
+    <<: *sac_slow_task
+    time_feature: true
+    gamma: 0.995
+    n_timesteps: 60000
+    eval_freq: 10000
   # Electrodynamic: the success criterion holds the final angle (2 deg), so the agent sees the time
   # left (time_feature; the time limit is terminal in training) and gamma = 0.998 spans the whole
   # 425-decision episode; with the episode's end terminal the shaping adds -W E(s_T), a terminal
