@@ -113,7 +113,13 @@ sac:
   TetherLibration-v0/robust_stationkeeping: *sac_slow_task
   # Deployment (10 s decisions, 1,699 a 20 rad episode; the libration period is 308 decisions):
   # residual around the reference (current and tension, scale 0.3), gamma 0.995 (a 200-decision
-  # horizon). Starting point.
+  # horizon). Not shipped: no setting tried matched the reference. Evidence (40k steps, about 5 min;
+  # 10 tuning seeds 10000.. or the 5 final-comparison seeds; reference J_theta+J_phi 0.672, 10 of 10):
+  # - this entry, seed 0: 0.700 and 0 of 10 successes (final length 17.5 km, bow 1.09 km: the current
+  #   residual bows the tether, J_I 10.7 against 3.8);
+  # - residual scale 0.1, seed 100: +2.1 % (5 seeds), the return falling from the reference's
+  #   -1.66 at 10k steps to -1.87 at 40k;
+  # - tension channel only at 0.3, seed 100: +6.5 % (5 seeds).
   TetherLibration-v0/deployment:
     <<: *sac_slow_task
     residual: true
@@ -122,7 +128,13 @@ sac:
     n_timesteps: 40000
     eval_freq: 10000
   # Retrieval (10 s decisions, 1,699 a 20 rad episode): the reference never reaches 0.44 km in
-  # 20 rad; the time left is observed (the target must be reached by the end). Starting point.
+  # 20 rad; the time left is observed (the target must be reached by the end). Not shipped.
+  # Evidence (seed 100, 3 training-time evaluation seeds; reference return -3.90, 0 failures; 45
+  # steps/s here, two runs sharing the cores, so stopped at 30k of 60k steps):
+  # - from scratch (this entry): return -7.3, -10.0, -9.8 at 10k, 20k, 30k (the length barely
+  #   moves), 3, 0 and 2 failures of 3;
+  # - residual around the reference at scale 0.5: -5.7, -2.9 (reeling faster, but all 3 episodes
+  #   failing by the libration), -10.0.
   TetherLibration-v0/retrieval:
     <<: *sac_slow_task
     time_feature: true
