@@ -107,6 +107,13 @@ def test_resume(tmp_path):
 
     cfg = yaml.safe_load((out2 / "config.yaml").read_text())
     assert cfg["timesteps_done"] > 64
+    # the throughput counts this run's steps only (not the checkpoint's), over its own learn time
+    first = yaml.safe_load((out / "config.yaml").read_text())["timesteps_done"]
+    resumed_from = int(ckpt.stem.split("_")[2])
+    steps_here = cfg["timesteps_done"] - resumed_from
+    assert 0 < steps_here < first + 32
+    assert abs(cfg["steps_per_s"] * cfg["learn_wall_time_s"] - steps_here) <= 0.05 * cfg["steps_per_s"] + 1
+    assert cfg["eval_wall_time_s"] == 0.0 and cfg["training_steps_per_s"] >= cfg["steps_per_s"]
 
 
 def test_residual_wrapper_zero_action_is_reference():
