@@ -303,7 +303,7 @@ def resolve(cfg: TrainConfig) -> dict:
         if k in meta:
             hp_resolved[k] = meta[k]
     return {"algo": algo, "env_id": cfg.env_id, "task": cfg.task, "env_kwargs": env_kwargs, "total_timesteps": total,
-            "n_envs": n_envs, "vec": cfg.vec,
+            "n_envs": n_envs, "vec": cfg.vec if cfg.vec != "auto" else str(meta.get("vec", "auto")),
             "seed": cfg.seed, "out": out, "resume": cfg.resume, "hyperparams_file": os.path.relpath(hp_path),
             "hyperparams": hp_resolved, "residual": residual,
             "residual_kwargs": ({"scale": scale, "channels": channels} if channels else {"scale": scale})
@@ -314,7 +314,32 @@ def resolve(cfg: TrainConfig) -> dict:
             "libration_shaping": float(meta.get("libration_shaping", 0.0)),
             "time_feature": bool(meta.get("time_feature", False)),
             "final_angle_penalty": float(meta.get("final_angle_penalty", 0.0)),
+            "final_length_penalty": float(meta.get("final_length_penalty", 0.0)),
+            "train_reward_weights": _train_reward_weights(meta.get("train_reward_weights")),
             "options": dataclasses.asdict(cfg)}
+
+
+def _train_reward_weights(spec) -> dict:
+    """``{term: weight}`` of the hyperparameter key ``train_reward_weights``, checked: weights of the
+    reward's terms (``tether_env.rewards.REWARD_TERMS``) used in training only, so that the training
+    reward can stress what a task's success criterion needs; the dynamics, the evaluations and
+    the saved agent's env kwargs stay the task's."""
+    from tether_env.rewards import REWARD_TERMS
+
+    if not spec:
+        return {}
+    if not isinstance(spec, dict):
+        raise SystemExit(f"train_reward_weights must be a mapping of reward terms to weights, got {spec!r}")
+    names = [t.name for t in REWARD_TERMS]
+    out = {}
+    for name, w in spec.items():
+        if name not in names:
+            raise SystemExit(f"train_reward_weights: unknown reward term {name!r}; the terms are {', '.join(names)}")
+        w = float(w)
+        if not (w >= 0.0 and w != float("inf")):
+            raise SystemExit(f"train_reward_weights[{name!r}] must be a finite weight >= 0, got {w!r}")
+        out[name] = w
+    return out
 
 
 def main(argv=None):
@@ -351,10 +376,12 @@ def train(cfg: TrainConfig) -> dict:
     print(f"train.py: {r['algo']} on {r['env_id']} {json.dumps(r['env_kwargs'])}, residual={r['residual']}, "
           f"{r['total_timesteps']} steps, {r['n_envs']} envs, out={out}", file=sys.stderr)
     gamma = float(r["hyperparams"].get("gamma", 0.99))
-    venv = make_vec_env(r["env_id"], r["n_envs"], r["env_kwargs"], r["residual_kwargs"], seed=cfg.seed,
+    train_kwargs = {**r["env_kwargs"], **{f"{k}_cost_weight": w for k, w in r["train_reward_weights"].items()}}
+    venv = make_vec_env(r["env_id"], r["n_envs"], train_kwargs, r["residual_kwargs"], seed=cfg.seed,
                         monitor_dir=os.path.join(out, "monitor"), failure_penalty=r["failure_penalty"], vec=r["vec"],
                         libration_shaping=r["libration_shaping"], gamma=gamma, time_feature=r["time_feature"],
-                        time_limit_terminal=r["time_feature"], final_angle_penalty=r["final_angle_penalty"])
+                        time_limit_terminal=r["time_feature"], final_angle_penalty=r["final_angle_penalty"],
+                        final_length_penalty=r["final_length_penalty"])
     norm = r["normalize"]
     if norm:
         nkw = dict(norm) if isinstance(norm, dict) else {}

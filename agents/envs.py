@@ -166,6 +166,33 @@ def vec_failure_penalty(venv, penalty: float):
     return VecFailurePenalty(venv)
 
 
+def vec_final_length_penalty(venv, penalty: float, tolerance_m: float):
+    """Training-time shaping for a task whose success criterion bounds the final length (deployment):
+    where a copy reaches the time limit, ``reward -= penalty * max(0, (e - tol/2) / (tol/2))`` with
+    ``e = |length - target_length|`` from the step's info and ``tol`` the criterion's
+    ``length_tolerance_m``: nothing within half the tolerance, the cost of a failure (as
+    :func:`vec_failure_penalty`'s) at the tolerance, linear beyond. A ``VecEnv`` wrapper, so it
+    works with every ``vec`` kind."""
+    from stable_baselines3.common.vec_env import VecEnvWrapper
+
+    half = 0.5 * float(tolerance_m)
+
+    class VecFinalLengthPenalty(VecEnvWrapper):
+        def reset(self):
+            return self.venv.reset()
+
+        def step_wait(self):
+            obs, rewards, dones, infos = self.venv.step_wait()
+            rewards = rewards.copy()
+            for i, info in enumerate(infos):
+                if dones[i] and info.get("TimeLimit.truncated", False):
+                    miss = abs(float(info["length"]) - float(info["target_length"]))
+                    rewards[i] -= penalty * max(0.0, (miss - half) / half)
+            return obs, rewards, dones, infos
+
+    return VecFinalLengthPenalty(venv)
+
+
 def libration_energy(obs) -> np.ndarray:
     """The linearised libration energy of observations ``obs`` (``(n, 22)``, the env's scaled vector;
     entries beyond the 22nd, such as :class:`TimeFeature`'s, are ignored) [rad^2]:
@@ -220,10 +247,14 @@ def make_vec_env(env_id: str, n_envs: int = 1, env_kwargs: dict[str, Any] | None
                  residual: dict[str, Any] | None = None, seed: int | None = None, monitor_dir: str | None = None,
                  subprocess: bool | None = None, failure_penalty: float = 0.0, vec: str = "auto",
                  libration_shaping: float = 0.0, gamma: float = 0.99, time_feature: bool = False,
-                 time_limit_terminal: bool = False, final_angle_penalty: float = 0.0):
+                 time_limit_terminal: bool = False, final_angle_penalty: float = 0.0,
+                 final_length_penalty: float = 0.0):
     """``n_envs`` monitored envs as a Stable-Baselines3 ``VecEnv``.
 
-    ``final_angle_penalty`` > 0 adds :class:`FinalAnglePenalty` (training only).
+    ``final_angle_penalty`` > 0 adds :class:`FinalAnglePenalty` (training only);
+    ``final_length_penalty`` > 0 adds :func:`vec_final_length_penalty` with the tolerance of the
+    task's success criterion (training only; not with ``time_limit_terminal``, which hides the
+    time limit from it).
 
     ``time_feature`` appends :class:`TimeFeature`'s remaining-time entry to the observation;
     ``time_limit_terminal`` (training only) makes its time limit a termination.
@@ -273,6 +304,18 @@ def make_vec_env(env_id: str, n_envs: int = 1, env_kwargs: dict[str, Any] | None
                            time_limit_terminal, final_angle_penalty) for i in range(n_envs)]
         use_sub = {"subproc": True, "dummy": False}.get(vec, (n_envs > 1) if subprocess is None else subprocess)
         venv = SubprocVecEnv(fns) if use_sub else DummyVecEnv(fns)
+    if final_length_penalty:
+        from tether_env.tasks import task as get_task
+
+        spec = get_task((env_kwargs or {}).get("task", "stationkeeping"))
+        tol = spec.success.length_tolerance_m
+        if tol is None:
+            raise ValueError(f"final_length_penalty needs a task whose success criterion has a length tolerance "
+                             f"(task {spec.name!r} has none)")
+        if time_limit_terminal:
+            raise ValueError("final_length_penalty does not combine with time_limit_terminal (the time limit is "
+                             "then reported as a termination)")
+        venv = vec_final_length_penalty(venv, float(final_length_penalty), float(tol))
     if libration_shaping:
         venv = vec_libration_shaping(venv, float(libration_shaping), float(gamma))
     if seed is not None:

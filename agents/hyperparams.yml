@@ -59,7 +59,7 @@ ppo:
   TetherLibration-v0/robust_stationkeeping: *slow_task
   TetherLibration-v0/electrodynamic: *slow_task
   # 10 s decisions: gamma = 0.998 keeps a horizon of 500 steps (5000 s, one and a half periods)
-  TetherLibration-v0/deployment: &reel_task
+  TetherLibration-v0/reel_tasks: &reel_task
     env_kwargs: {}
     residual: false
     residual_channels: null
@@ -69,6 +69,30 @@ ppo:
     batch_size: 256
     n_timesteps: 300000
   TetherLibration-v0/retrieval: *reel_task
+  # Deployment, the shipped agents: residual PPO around the reference (current and tension, scale
+  # 0.3), 64 batched copies (1M steps in about 3.5 min here), a small exploration noise
+  # (log_std_init -2.5: with -1 the exploration noise itself ended episodes, and the learner spent
+  # itself avoiding that), and a training-only cost on a final length more than half the success
+  # tolerance from 20 km (final_length_penalty). Evidence (seed 100, 10 tuning seeds 10000..;
+  # reference J_theta+J_phi 0.672, 10 of 10 successes):
+  # - log_std_init -1, 500k steps: 0.692, 8 of 10 (the return degrading while training);
+  # - the same with the length cost weight 0.1: the return degrading, J_theta+J_phi 0.711 at 1M;
+  # - log_std_init -2.5, 1M steps: 0.649 (0.966 x) but 0 of 10: the agent deploys slower (19.13 km
+  #   at the end) to lower J_theta;
+  # - the same with the training length cost weight 5 (train_reward_weights): 0.660, 0 of 10 (19.32 km);
+  # - with final_length_penalty 10 instead (this entry): 0.654 (0.973 x), 10 of 10 (19.82 km).
+  TetherLibration-v0/deployment:
+    <<: *reel_task
+    vec: batched
+    n_envs: 64
+    residual: true
+    residual_scale: 0.3
+    final_length_penalty: 10.0
+    n_steps: 256
+    batch_size: 2048
+    n_timesteps: 1000000
+    eval_freq: 200000
+    policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, log_std_init: -2.5}
 sac:
   default:
     policy: MlpPolicy

@@ -354,3 +354,72 @@ def test_final_angle_penalty_charges_only_the_last_step():
     assert r0 - r1 == pytest.approx(10.0 * (final - half) / half, rel=1e-9)
     with pytest.raises(ValueError, match="final_angle_penalty needs a task"):
         env_factory("TetherLibration-v0", {"task": "deployment"}, final_angle_penalty=1.0)()
+
+
+def test_train_reward_weights_apply_in_training_only(tmp_path):
+    """``train_reward_weights`` reweights the training reward (the monitor's episode returns), while the
+    saved env kwargs, and so every evaluation, keep the task's reward."""
+    import pandas as pd
+    import yaml
+
+    args = ["--algo", "ppo", "--no-residual", "--total-timesteps", "32", "--n-envs", "1", "--eval-freq", "0",
+            "--checkpoint-freq", "0", "--hp", "n_steps=32", "batch_size=32", "n_epochs=1", "--seed", "5"]
+    plain, _ = _train(tmp_path, *args, name="plain")
+    heavy, _ = _train(tmp_path, *args, "--hp", 'train_reward_weights={"phi": 1000.0}', name="heavy")
+
+    def first_return(out):
+        f = next((out / "monitor").glob("*.monitor.csv"))
+        return float(pd.read_csv(f, skiprows=1)["r"].iloc[0])
+
+    assert first_return(heavy) < 100 * first_return(plain) < 0  # same actions (same seed), a heavier phi cost
+    cfg_plain = yaml.safe_load((plain / "config.yaml").read_text())
+    cfg = yaml.safe_load((heavy / "config.yaml").read_text())
+    assert cfg["train_reward_weights"] == {"phi": 1000.0} and cfg_plain["train_reward_weights"] == {}
+    assert "phi_cost_weight" not in cfg["env_kwargs"]
+    assert cfg["final_comparison"]["reference"] == cfg_plain["final_comparison"]["reference"]
+
+
+def test_train_reward_weights_errors(tmp_path):
+    from train import TrainConfig, resolve
+
+    with pytest.raises(SystemExit, match="unknown reward term 'lenght'"):
+        resolve(TrainConfig(hp=['train_reward_weights={"lenght": 2}'], out=str(tmp_path)))
+    with pytest.raises(SystemExit, match=r"train_reward_weights\['length'\] must be a finite weight >= 0"):
+        resolve(TrainConfig(hp=['train_reward_weights={"length": -1}'], out=str(tmp_path)))
+
+
+@pytest.mark.parametrize("vec", ["dummy", "batched"])
+def test_final_length_penalty_on_the_last_step_only(vec):
+    """At the time limit only: ``P * max(0, (|l - l_target| - tol/2) / (tol/2))`` from that step's info."""
+    from agents.envs import make_vec_env
+
+    from tether_env.tasks import task
+
+    kw = task("deployment").env_kwargs(duration=0.05)  # 6 decisions of 10 s, far short of 20 km
+    plain = make_vec_env("TetherLibration-v0", 1, kw, seed=3, vec=vec)
+    pen = make_vec_env("TetherLibration-v0", 1, kw, seed=3, vec=vec, final_length_penalty=2.0)
+    plain.reset(), pen.reset()
+    action = np.array([[0.3, 0.2]], dtype=np.float32)
+    for k in range(20):
+        _, r0, d0, i0 = plain.step(action)
+        _, r1, d1, i1 = pen.step(action)
+        assert d0[0] == d1[0]
+        if d0[0]:
+            assert i0[0]["TimeLimit.truncated"]
+            miss = abs(i0[0]["length"] - i0[0]["target_length"])
+            assert miss > 200.0
+            assert r1[0] == pytest.approx(r0[0] - 2.0 * (miss - 200.0) / 200.0, rel=1e-6)
+            break
+        assert r1[0] == r0[0]
+    else:
+        pytest.fail("the episode did not reach its time limit")
+
+
+def test_final_length_penalty_errors():
+    from agents.envs import make_vec_env
+
+    with pytest.raises(ValueError, match="length tolerance"):
+        make_vec_env("TetherLibration-v0", 1, {"task": "stationkeeping", "duration": 0.05}, final_length_penalty=1.0)
+    with pytest.raises(ValueError, match="time_limit_terminal"):
+        make_vec_env("TetherLibration-v0", 1, {"task": "deployment", "duration": 0.05}, final_length_penalty=1.0,
+                     time_feature=True, time_limit_terminal=True)
