@@ -107,6 +107,10 @@ def test_sb3_vec_env_matches_dummy_vec_env_and_works_with_wrappers():
         od, rd, dd, idd = dummy.step(a)
         assert _same(ob, od) and _same(rb, rd) and _same(db, dd)
         for x, y in zip(ib, idd):
+            assert set(x) == set(y)  # the single environment's info, key for key
+            for k in set(x) - {"terminal_observation"}:
+                assert _same(x[k], y[k]) if isinstance(y[k], np.ndarray) else x[k] == y[k], k
+                assert type(x[k]) is type(y[k]), k
             assert x["TimeLimit.truncated"] == y["TimeLimit.truncated"]
             assert ("terminal_observation" in x) == ("terminal_observation" in y)
             if "terminal_observation" in x:

@@ -230,6 +230,23 @@ def _indent(table: str) -> str:
     return table.replace("\n", "\n    ")
 
 
+def step_info(meas, m: list, costs: list | None, target_length: float) -> dict:
+    """The step's ``info`` from one copy's measurement row: ``meas`` (an array the vector entries
+    become views of), ``m`` (the same row as Python floats), ``costs`` (the reward terms, in
+    :data:`COST_INFO_KEYS` order, or ``None``). Shared by the single and the batched environments."""
+    info = {
+        "time_s": m[M_TIME], "theta": m[M_THETA], "phi": m[M_PHI], "theta_rate": m[M_THETA_RATE],
+        "phi_rate": m[M_PHI_RATE], "length": m[M_LENGTH], "length_rate": m[M_LENGTH_RATE],
+        "current": m[E_CURRENT], "control_current": m[E_CONTROL_CURRENT], "tension": m[M_TENSION],
+        "offset": meas[M_OFFSET_Y:M_OFFSET_Z + 1], "attachment_angle": meas[M_ANGLE_IN:M_ANGLE_OUT + 1],
+        "deflection": meas[M_DEFL_IN:M_DEFL_OUT + 1], "energy": m[M_ENERGY],
+        "target_length": target_length, "impulse": meas[E_IMPULSE_X:E_IMPULSE_Z + 1],
+    }
+    if costs is not None:
+        info.update(zip(COST_INFO_KEYS, costs))
+    return info
+
+
 class TetherLibrationEnv(gym.Env):
     metadata = {"render_modes": ["human", "rgb_array"], "render_fps": 30}
 
@@ -352,19 +369,9 @@ class TetherLibrationEnv(gym.Env):
         return current * np.cross(chord, m.field)
 
     def _info(self, with_costs: bool) -> dict:
-        meas = self._buf.meas.copy()  # the array entries below are views of this copy
-        m = meas.tolist()
-        info = {
-            "time_s": m[M_TIME], "theta": m[M_THETA], "phi": m[M_PHI], "theta_rate": m[M_THETA_RATE],
-            "phi_rate": m[M_PHI_RATE], "length": m[M_LENGTH], "length_rate": m[M_LENGTH_RATE],
-            "current": m[E_CURRENT], "control_current": m[E_CONTROL_CURRENT], "tension": m[M_TENSION],
-            "offset": meas[M_OFFSET_Y:M_OFFSET_Z + 1], "attachment_angle": meas[M_ANGLE_IN:M_ANGLE_OUT + 1],
-            "deflection": meas[M_DEFL_IN:M_DEFL_OUT + 1], "energy": m[M_ENERGY],
-            "target_length": self._target_length, "impulse": meas[E_IMPULSE_X:E_IMPULSE_Z + 1],
-        }
-        if with_costs:
-            info.update(zip(COST_INFO_KEYS, self._buf.terms.tolist()))
-        return info
+        meas = self._buf.meas.copy()  # the array entries of the info are views of this copy
+        return step_info(meas, meas.tolist(), self._buf.terms.tolist() if with_costs else None,
+                         self._target_length)
 
     def _observation(self) -> np.ndarray:
         obs = self._buf.obs.copy()

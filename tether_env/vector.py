@@ -34,7 +34,7 @@ from .core.sensors import (
     M_PHI, M_PHI_RATE, M_TENSION, M_THETA, M_THETA_RATE, M_TIME,
 )
 from .core.state import AUX_TIME, FlexibleState, FlexibleWork
-from .env import TetherLibrationEnv, end_reason
+from .env import TetherLibrationEnv, end_reason, step_info
 from .rewards import REWARD_TERMS
 from .simulation import STATUS_MESSAGES, RunStatus
 
@@ -304,18 +304,23 @@ def make_sb3_vec(num_envs: int, **kwargs):
             dones = terminated | truncated
             rewards = b.rewards().astype(np.float32)
             obs = b.observations(np.arange(n))
-            # per-copy dicts built at C speed (scalars as Python floats, rows as array views): a Python
-            # loop over copies and keys cost a third of the compiled step with 64 copies
-            arrays = b.step_infos()
-            keys = list(arrays)
-            columns = [v.astype(float).tolist() if v.ndim == 1 else list(v) for v in arrays.values()]
+            # the single environment's info per copy, from one copy of the measurements (Python
+            # floats by one tolist, the vector entries row views): per-key arrays and a loop over
+            # copies and keys cost a third of the compiled step with 64 copies
+            meas = b.buf.meas.copy()
+            rows = meas.tolist()
+            costs = b.buf.terms.tolist()
+            target = self.config.target_length
+            time_limit = (truncated & ~terminated).tolist()
+            ended = terminated.tolist()
+            done = dones.tolist()
             infos = []
-            for i, row in enumerate(zip(*columns)):
-                info = dict(zip(keys, row))
-                info["TimeLimit.truncated"] = bool(truncated[i] and not terminated[i])
-                if terminated[i]:
+            for i in range(n):
+                info = step_info(meas[i], rows[i], costs[i], target)
+                info["TimeLimit.truncated"] = time_limit[i]
+                if ended[i]:
                     info["termination_reason"] = b.reasons(i)
-                if dones[i]:
+                if done[i]:
                     info["terminal_observation"] = obs[i].copy()
                     obs[i], self.reset_infos[i] = b.reset_copy(i)
                 infos.append(info)
