@@ -147,11 +147,12 @@ def env_factory(env_id: str, env_kwargs: dict[str, Any] | None = None, residual:
 VEC_KINDS = ("auto", "dummy", "subproc", "batched")
 
 
-def vec_failure_penalty(venv, penalty: float):
-    """:class:`FailurePenalty` for a ``VecEnv``: ``reward -= penalty`` where a copy terminated early."""
+def _vec_episode_end_cost(venv, name: str, cost):
+    """A ``VecEnv`` wrapper subtracting ``cost(info, time_limit)`` from the reward of each copy whose
+    episode ends at this step (``time_limit``: it ended by the time limit, not by a failure)."""
     from stable_baselines3.common.vec_env import VecEnvWrapper
 
-    class VecFailurePenalty(VecEnvWrapper):
+    class _EpisodeEndCost(VecEnvWrapper):
         def reset(self):
             return self.venv.reset()
 
@@ -159,11 +160,17 @@ def vec_failure_penalty(venv, penalty: float):
             obs, rewards, dones, infos = self.venv.step_wait()
             rewards = rewards.copy()
             for i, info in enumerate(infos):
-                if dones[i] and not info.get("TimeLimit.truncated", False):
-                    rewards[i] -= penalty
+                if dones[i]:
+                    rewards[i] -= cost(info, bool(info.get("TimeLimit.truncated", False)))
             return obs, rewards, dones, infos
 
-    return VecFailurePenalty(venv)
+    _EpisodeEndCost.__name__ = _EpisodeEndCost.__qualname__ = name
+    return _EpisodeEndCost(venv)
+
+
+def vec_failure_penalty(venv, penalty: float):
+    """:class:`FailurePenalty` for a ``VecEnv``: ``reward -= penalty`` where a copy terminated early."""
+    return _vec_episode_end_cost(venv, "VecFailurePenalty", lambda info, time_limit: 0.0 if time_limit else penalty)
 
 
 def vec_final_length_penalty(venv, penalty: float, tolerance_m: float):
@@ -173,24 +180,15 @@ def vec_final_length_penalty(venv, penalty: float, tolerance_m: float):
     ``length_tolerance_m``: nothing within half the tolerance, the cost of a failure (as
     :func:`vec_failure_penalty`'s) at the tolerance, linear beyond. A ``VecEnv`` wrapper, so it
     works with every ``vec`` kind."""
-    from stable_baselines3.common.vec_env import VecEnvWrapper
-
     half = 0.5 * float(tolerance_m)
 
-    class VecFinalLengthPenalty(VecEnvWrapper):
-        def reset(self):
-            return self.venv.reset()
+    def cost(info, time_limit):
+        if not time_limit:
+            return 0.0
+        miss = abs(float(info["length"]) - float(info["target_length"]))
+        return penalty * max(0.0, (miss - half) / half)
 
-        def step_wait(self):
-            obs, rewards, dones, infos = self.venv.step_wait()
-            rewards = rewards.copy()
-            for i, info in enumerate(infos):
-                if dones[i] and info.get("TimeLimit.truncated", False):
-                    miss = abs(float(info["length"]) - float(info["target_length"]))
-                    rewards[i] -= penalty * max(0.0, (miss - half) / half)
-            return obs, rewards, dones, infos
-
-    return VecFinalLengthPenalty(venv)
+    return _vec_episode_end_cost(venv, "VecFinalLengthPenalty", cost)
 
 
 def libration_energy(obs) -> np.ndarray:

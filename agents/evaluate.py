@@ -711,6 +711,7 @@ def task_benchmark(name: str, episodes: int, seed0: int = HELDOUT_SEED0, overrid
     if spec.name == "robust_stationkeeping":
         policies.append(("reference_nominal", "reference", True, get_task("stationkeeping").env_kwargs(**overrides)))
     agent_rows = []
+    nominal_of = {}  # robust task: agent row -> the row of the same agent on the nominal task
     for aname, path, akw in task_agents(spec.name, agent_paths):
         kw = {**akw, **overrides}
         n = aname
@@ -721,7 +722,8 @@ def task_benchmark(name: str, episodes: int, seed0: int = HELDOUT_SEED0, overrid
         agent_rows.append((n, same))
         if same and spec.name == "robust_stationkeeping":
             # the agent on the nominal task too: its own cost rise, against the reference's
-            policies.append((f"{n}_nominal", "agent", path, _nominal_kwargs(kw, env_kwargs, overrides)))
+            nominal_of[n] = f"{n}_nominal"
+            policies.append((nominal_of[n], "agent", path, _nominal_kwargs(kw, env_kwargs, overrides)))
         if not same:
             policies.append((f"reference_in_{n}_env", "reference", True, kw))
             notes.append(f"{n} was trained with env kwargs {json.dumps(akw)}, not the task's benchmark kwargs: it is "
@@ -760,7 +762,7 @@ def task_benchmark(name: str, episodes: int, seed0: int = HELDOUT_SEED0, overrid
         eps = episodes_by[pn]
         rows[pn] = summarize_task(eps, primary)
         rows[pn]["env_kwargs"] = json.loads(json.dumps(kw))
-        if kind == "agent" and pn.endswith("_nominal"):
+        if pn in nominal_of.values():
             desc = "that agent on the nominal task (stationkeeping), same seeds"
         else:
             desc = POLICY_DESCRIPTIONS.get(pn, "trained agent" if kind == "agent" else
@@ -819,7 +821,7 @@ def task_benchmark(name: str, episodes: int, seed0: int = HELDOUT_SEED0, overrid
                 base = rows[f"reference_in_{an}_env"]
         if pn.startswith("reference_in_"):
             base = None
-        if pn.endswith("_nominal") and pn != "reference_nominal":
+        if pn in nominal_of.values():
             base = rows.get("reference_nominal")
         row["ratio_to_reference"] = _ratio_on_common_seeds(row, base) if base and base.get(primary) else None
         row["ratio_to_bound"] = None
@@ -842,9 +844,11 @@ def task_benchmark(name: str, episodes: int, seed0: int = HELDOUT_SEED0, overrid
         derived["reference_cost_rise_nominal_to_randomized"] = rise
         notes.append(f"the reference's {primary} rises by {100 * rise:+.1f} % from the nominal task to the "
                      f"randomized one (same seeds and initial states)")
-        rises = {an: rows[an][primary] / rows[f"{an}_nominal"][primary] - 1.0 for an, _ in agent_rows
-                 if f"{an}_nominal" in rows and rows[an].get(primary) and rows[f"{an}_nominal"].get(primary)}
+        rises = {an: rows[an][primary] / rows[nom][primary] - 1.0 for an, nom in nominal_of.items()
+                 if rows[an].get(primary) and rows[nom].get(primary)}
         if rises:
+            from .curves import seed_interval
+
             derived["agent_cost_rise_nominal_to_randomized"] = rises
             notes.append("the agents' " + primary + " rises from the nominal task to the randomized one by "
                          + ", ".join(f"{100 * v:+.1f} % ({an})" for an, v in rises.items())
@@ -852,8 +856,6 @@ def task_benchmark(name: str, episodes: int, seed0: int = HELDOUT_SEED0, overrid
             for g, v in groups.items():
                 vals = [rises[an] for an in v["agents"] if an in rises]
                 if len(vals) == len(v["agents"]):
-                    from .curves import seed_interval
-
                     m, h = seed_interval(vals)
                     v["cost_rise_nominal_to_randomized"] = {"mean": m, "half_width_95": h}
                     notes.append(f"{g}: cost rise {100 * m:+.1f} ± {100 * h:.1f} % across its training seeds "
