@@ -410,12 +410,16 @@ def benchmark_vector(sizes=(1, 8, 64, 256), subproc_sizes=(2, 8), n_steps: int =
     rng = np.random.default_rng(seed)
     kw = {"control_dt": control_dt}
 
-    def rate(step, n_copies, actions):
+    def rate(step, n_copies, actions, repeats=REPEATS):
+        """Best of ``repeats`` consecutive runs over thirds of ``actions`` (the machine is shared)."""
         step(actions[0])  # warm (cache load, parallel pool start)
-        t0 = time.perf_counter()
-        for a in actions[1:]:
-            step(a)
-        return n_copies * (len(actions) - 1) / (time.perf_counter() - t0)
+        best = 0.0
+        for chunk in np.array_split(actions[1:], repeats):
+            t0 = time.perf_counter()
+            for a in chunk:
+                step(a)
+            best = max(best, n_copies * len(chunk) / (time.perf_counter() - t0))
+        return best
 
     out = {"control_dt": control_dt, "threads": numba.get_num_threads()}
     env = TetherLibrationEnv(**kw)
@@ -431,7 +435,7 @@ def benchmark_vector(sizes=(1, 8, 64, 256), subproc_sizes=(2, 8), n_steps: int =
     for n in sizes:
         venv = tether_env.make_sb3_vec(n, **kw)
         venv.reset()
-        actions = rng.uniform(-1, 1, (max(3, n_steps // n), n, 4)).astype(np.float32)
+        actions = rng.uniform(-1, 1, (max(4, n_steps // n), n, 4)).astype(np.float32)
         row = {"n_envs": n, "batched": rate(lambda a: venv.step(a), n, actions)}
         threads = numba.get_num_threads()
         numba.set_num_threads(1)
@@ -442,7 +446,7 @@ def benchmark_vector(sizes=(1, 8, 64, 256), subproc_sizes=(2, 8), n_steps: int =
     for n in subproc_sizes:
         venv = SubprocVecEnv([lambda: TetherLibrationEnv(**kw) for _ in range(n)])
         venv.reset()
-        actions = rng.uniform(-1, 1, (max(3, n_steps // n // 4), n, 4)).astype(np.float32)
+        actions = rng.uniform(-1, 1, (max(4, n_steps // n // 4), n, 4)).astype(np.float32)
         r = rate(lambda a: venv.step(a), n, actions)
         venv.close()
         row = next((x for x in rows if x["n_envs"] == n), None)
