@@ -47,6 +47,15 @@ ppo:
   # these entries undo the stationkeeping agent's residual setup and set the discount from the task's time
   # scales: 60 s decisions, a 3081 s libration period (51 decisions), so gamma = 0.99 (a 100-step horizon,
   # two periods). Starting points, not tuned values.
+  # Stationkeeping with residual PPO on 64 batched copies (n_steps 128, batch 2048; seed 100, the 3
+  # training-time evaluation seeds; reference return -0.0609, J_theta+J_phi 0.0362 at J_I 11.57),
+  # not shipped (the SAC agents are):
+  # - scale 0.3, log_std_init -2.5, 300k steps (2.6 min): return -0.0609, J_theta+J_phi +0.6 %,
+  #   J_I -0.6 % on the 5 final-comparison seeds: it stays on the reference;
+  # - scale 0.5, log_std_init -2.0, 1M steps (8 min): return -0.0607 (marginally better) by cutting the
+  #   current, J_theta+J_phi +5.4 % at J_I -6.4 %: a move along the reward's trade-off, not below it;
+  # - the same with a training current weight of 0.0025 (half the task's): the same move (J_I -5 %,
+  #   J_theta+J_phi +4 % at 400k steps; stopped).
   TetherLibration-v0/stationkeeping: &slow_task
     env_kwargs: {}
     residual: false
