@@ -84,6 +84,15 @@ ppo:
   #   end, 10 of 10 episodes ended by the libration;
   # - residual at scale 0.5, log_std_init -2.5: return -3.42 (better than the reference's), 7.06 km
   #   at the end, 0 of 10 successes, the bow up to 1.4 km.
+  # - from scratch for 3M steps (12 min) with a training length weight of 5 (train_reward_weights):
+  #   from 1.5M steps the return passes the reference's (-2.6 at 1.5M, -0.92 at 3M) because every
+  #   episode ends early (after about 130 decisions, 3 of 3 evaluation episodes): staying costs
+  #   more than the failure penalty of 10; with a failure penalty of 100 the same (-1.9 at 1.5M,
+  #   3 of 3 failures): VecNormalize clips the normalized reward at 10, which caps the penalty;
+  # - the same with the clip lifted (normalize: {clip_reward: 1000}) and the penalty 100: the same
+  #   policy (return -1.59 against -4.00 on the 5 final-comparison seeds, 5 of 5 failures): on 4
+  #   tuning seeds it reels in from 20 to 9.3 km in 2.6 rad, faster than the rigid model's minimum
+  #   time allows at 60 deg, without current (J_I 0.85), and tumbles in plane (J_theta 0.65).
   TetherLibration-v0/retrieval: *reel_task
   # Deployment, the shipped agents: residual PPO around the reference (current and tension, scale
   # 0.3), 64 batched copies (1M steps in about 3.5 min here), a small exploration noise
