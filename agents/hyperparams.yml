@@ -92,7 +92,10 @@ ppo:
   # - the same with the clip lifted (normalize: {clip_reward: 1000}) and the penalty 100: the same
   #   policy (return -1.59 against -4.00 on the 5 final-comparison seeds, 5 of 5 failures): on 4
   #   tuning seeds it reels in from 20 to 9.3 km in 2.6 rad, faster than the rigid model's minimum
-  #   time allows at 60 deg, without current (J_I 0.85), and tumbles in plane (J_theta 0.65).
+  #   time allows at 60 deg, without current (J_I 0.85), and tumbles in plane (J_theta 0.65);
+  # - residual at scale 0.5 (log_std_init -1.5) with the same costs: return -4.17 at 500k steps
+  #   (the reference's -3.90, no failure), then -8.6 and -9.8 at 1M and 1.5M with 3 and 2 of 3
+  #   episodes ending early; stopped.
   TetherLibration-v0/retrieval: *reel_task
   # Deployment, the shipped agents: residual PPO around the reference (current and tension, scale
   # 0.3), 64 batched copies (1M steps in about 3.5 min here), a small exploration noise
