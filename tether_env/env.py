@@ -268,6 +268,11 @@ class TetherLibrationEnv(gym.Env):
         self._step_kernel = None
         self._target_length = cfg.target_length
         self._max_steps = cfg.max_steps
+        # the step's integrator arguments, read once (properties of the config: per step they cost
+        # a tenth of the Python side of a step)
+        self._inner_substeps = cfg.inner_substeps
+        self._action_shape = self.action_space.shape
+        self._time_step = cfg.time_step
         self.sim = None
         if cfg.model == "flexible":
             self.sim = FlexibleSimulator(cfg.tether, cfg.simulator_numerics, cfg.task_spec.initial)
@@ -425,18 +430,19 @@ class TetherLibrationEnv(gym.Env):
         if self.sim is None or (self.config.model == "rigid" and not hasattr(self.sim, "state")):
             raise RuntimeError("call reset() before step()")
         a = np.asarray(action, dtype=np.float64)
-        if a.shape != self.action_space.shape:
-            if a.size == self.action_space.shape[0]:
-                a = a.reshape(self.action_space.shape)
+        shape = self._action_shape
+        if a.shape != shape:
+            if a.size == shape[0]:
+                a = a.reshape(shape)
             else:
-                raise ValueError(f"action must have shape {self.action_space.shape}, got {np.shape(action)}")
+                raise ValueError(f"action must have shape {shape}, got {np.shape(action)}")
         if self._done:
             raise RuntimeError("the episode has ended: call reset() before step()")
         cfg = self.config
         buf = self._buf
         sim = self.sim
         if cfg.model == "flexible":
-            args = (sim.state, sim.work, sim.kp, self._kernel_cfg, buf, cfg.inner_substeps, cfg.time_step, a)
+            args = (sim.state, sim.work, sim.kp, self._kernel_cfg, buf, self._inner_substeps, self._time_step, a)
             if self._step_kernel is None:  # resolved once: numba's per-call dispatch would cost more than a step
                 self._step_kernel = entry_point(flexible_env_step, *args)
             code, t_stop = self._step_kernel(*args)
@@ -455,8 +461,10 @@ class TetherLibrationEnv(gym.Env):
             observe(self._kernel_cfg, buf)
             record_episode_end(code, self._kernel_cfg, buf)
         self._steps += 1
-        r = reward(self._weights, buf.terms)
-        info = self._info(True)
+        costs = buf.terms.tolist()
+        r = reward(self._weights, costs)
+        meas = buf.meas.copy()  # the array entries of the info are views of this copy
+        info = step_info(meas, meas.tolist(), costs, self._target_length)
         reason = self._termination_reason()
         terminated = reason is not None
         if terminated:

@@ -48,8 +48,9 @@ COST_INFO_KEYS = tuple(t.info_key for t in REWARD_TERMS)
 
 
 def reward(weights, terms) -> float:
-    """``-(w_0 c_0 + w_1 c_1 + ...)``, summed in the order of :data:`REWARD_TERMS` (Python floats)."""
-    c = terms.tolist() if hasattr(terms, "tolist") else list(terms)
+    """``-(w_0 c_0 + w_1 c_1 + ...)``, summed in the order of :data:`REWARD_TERMS` (Python floats;
+    ``terms`` an array or a list, which is used as it is)."""
+    c = terms.tolist() if hasattr(terms, "tolist") else terms
     total = weights[0] * c[0]
     for k in range(1, len(c)):
         total = total + weights[k] * c[k]

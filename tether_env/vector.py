@@ -84,6 +84,8 @@ class _Batch:
         self.steps = np.zeros(self.num_envs, dtype=np.int64)
         self._weights = first._weights
         self._kernel_cfg = first._kernel_cfg
+        self._inner_substeps = first._inner_substeps
+        self._time_step = first._time_step
         self._noise = self.config.obs_noise_scale > 0.0
         self._kernels = {}
 
@@ -115,7 +117,7 @@ class _Batch:
         # one copy or one thread: skip the parallel dispatch, which only adds latency then
         parallel = self.num_envs > 1 and numba.get_num_threads() > 1
         args = (self.state, self.work, self.envs[0].sim.kp, self.systems, self._kernel_cfg, self.buf,
-                cfg.inner_substeps, cfg.time_step, np.ascontiguousarray(a), active, self.codes)
+                self._inner_substeps, self._time_step, np.ascontiguousarray(a), active, self.codes)
         kernel = self._kernels.get(parallel)
         if kernel is None:  # resolved once: numba's per-call type dispatch costs more than a short step
             kernel = self._kernels[parallel] = entry_point(batched_env_step if parallel else batched_env_step_serial,

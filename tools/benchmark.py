@@ -322,21 +322,25 @@ def section_fresh_process(results, quick):
                                 "recompiles": times[1] > 2.0}
 
 
-def benchmark_env(n_steps: int = 10000, control_dt: float = 1.0, seed: int = 0, **kwargs) -> dict:
+def benchmark_env(n_steps: int = 10000, control_dt: float = 1.0, seed: int = 0, repeats: int = 5, **kwargs) -> dict:
     """Steps per second of ``TetherLibration-v0`` and the share of wall time outside compiled code.
 
     ``n_steps`` pre-drawn random actions, resetting at episode ends: through the raw environment
     (the rate), through ``gym.make`` (wrappers included), and the same steps as bare calls of the
     compiled step and of the integrator alone (replaying the recorded controls), so that the
-    share of the wall time spent outside each is known.
+    share of the wall time spent outside each is known. The four are timed in turn, ``repeats``
+    rounds, and each keeps its best round: on a shared machine the speed drifts over seconds, and
+    timing them side by side keeps their ratios meaningful.
     """
     import gymnasium as gym
 
+    from tether_env.core import entry_point
     from tether_env.core.envstep import flexible_env_step
     from tether_env.core.integrate import advance
     from tether_env.env import TetherLibrationEnv
 
     env = TetherLibrationEnv(control_dt=control_dt, **kwargs)
+    made = gym.make("TetherLibration-v0", control_dt=control_dt, **kwargs)
     rng = np.random.default_rng(seed)
     actions = rng.uniform(-1.0, 1.0, size=(n_steps, env.action_space.shape[0])).astype(np.float32)
 
@@ -351,40 +355,64 @@ def benchmark_env(n_steps: int = 10000, control_dt: float = 1.0, seed: int = 0, 
                 e.reset()
         return time.perf_counter() - t0
 
-    run(env)  # warm-up (cache load / compilation)
-    wall = run(env)
-    out = {"model": env.config.model, "task": env.config.task, "control_dt": control_dt, "n_steps": n_steps,
-           "steps_per_s": n_steps / wall, "us_per_step": 1e6 * wall / n_steps}
+    timers = {"env": lambda: run(env), "gym_make": lambda: run(made)}
     if env.config.model == "flexible":
         record = []
-        run(env, record)
+        run(env, record)  # the controls each step applied (same seed and actions: the same every run)
         cfg = env.config
-        kernel = physics = 0.0
-        env.reset(seed=seed)
-        for k in range(n_steps):  # the compiled step alone, the same actions from the same states
-            sim = env.sim
-            a = actions[k].astype(np.float64)
-            t0 = time.perf_counter()
-            flexible_env_step(sim.state, sim.work, sim.kp, env._kernel_cfg, env._buf, cfg.n_substeps, cfg.time_step, a)
-            kernel += time.perf_counter() - t0
-            if record[k][1]:
-                env.reset()
-        env.reset(seed=seed)
-        for k in range(n_steps):  # the integrator alone, replaying the recorded controls
-            sim = env.sim
-            c = record[k][0]
-            t0 = time.perf_counter()
-            advance(sim.state, sim.work, sim.kp, cfg.n_substeps, cfg.time_step, c[0], c[1], c[2], c[3])
-            physics += time.perf_counter() - t0
-            if record[k][1]:
-                env.reset()
-        out["kernel_us_per_step"] = 1e6 * kernel / n_steps
-        out["physics_us_per_step"] = 1e6 * physics / n_steps
-        out["overhead_share"] = max(0.0, 1.0 - kernel / wall)
-        out["overhead_share_vs_physics"] = max(0.0, 1.0 - physics / wall)
-    made = gym.make("TetherLibration-v0", control_dt=control_dt, **kwargs)
-    run(made)
-    out["steps_per_s_gym_make"] = n_steps / run(made)
+        sim = env.sim
+        # resolved entry points, as the environment calls them (numba's per-call type dispatch on
+        # NamedTuple arguments costs several microseconds)
+        step_kernel = entry_point(flexible_env_step, sim.state, sim.work, sim.kp, env._kernel_cfg, env._buf,
+                                  cfg.n_substeps, cfg.time_step, actions[0].astype(np.float64))
+        advance_kernel = entry_point(advance, sim.state, sim.work, sim.kp, cfg.n_substeps, cfg.time_step,
+                                     0.0, 0.0, 0.0, 0.0)
+        as_float64 = actions.astype(np.float64)
+
+        def compiled_step():  # the compiled step alone, the same actions from the same states
+            total = 0.0
+            env.reset(seed=seed)
+            for k in range(n_steps):
+                s = env.sim
+                a = as_float64[k]
+                t0 = time.perf_counter()
+                step_kernel(s.state, s.work, s.kp, env._kernel_cfg, env._buf, cfg.n_substeps, cfg.time_step, a)
+                total += time.perf_counter() - t0
+                if record[k][1]:
+                    env.reset()
+            return total
+
+        def integrator():  # the integrator alone, replaying the recorded controls
+            total = 0.0
+            env.reset(seed=seed)
+            for k in range(n_steps):
+                s = env.sim
+                c = record[k][0]
+                c0, c1, c2, c3 = float(c[0]), float(c[1]), float(c[2]), float(c[3])
+                t0 = time.perf_counter()
+                advance_kernel(s.state, s.work, s.kp, cfg.n_substeps, cfg.time_step, c0, c1, c2, c3)
+                total += time.perf_counter() - t0
+                if record[k][1]:
+                    env.reset()
+            return total
+
+        timers["kernel"] = compiled_step
+        timers["physics"] = integrator
+    for f in timers.values():  # warm-up (cache load / compilation)
+        f()
+    best = {name: float("inf") for name in timers}
+    for _ in range(repeats):
+        for name, f in timers.items():
+            best[name] = min(best[name], f())
+    wall = best["env"]
+    out = {"model": env.config.model, "task": env.config.task, "control_dt": control_dt, "n_steps": n_steps,
+           "steps_per_s": n_steps / wall, "us_per_step": 1e6 * wall / n_steps,
+           "steps_per_s_gym_make": n_steps / best["gym_make"]}
+    if "kernel" in best:
+        out["kernel_us_per_step"] = 1e6 * best["kernel"] / n_steps
+        out["physics_us_per_step"] = 1e6 * best["physics"] / n_steps
+        out["overhead_share"] = max(0.0, 1.0 - best["kernel"] / wall)
+        out["overhead_share_vs_physics"] = max(0.0, 1.0 - best["physics"] / wall)
     made.close()
     env.close()
     return out
