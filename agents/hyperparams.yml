@@ -56,6 +56,9 @@ ppo:
   #   current, J_theta+J_phi +5.4 % at J_I -6.4 %: a move along the reward's trade-off, not below it;
   # - the same with a training current weight of 0.0025 (half the task's): the same move (J_I -5 %,
   #   J_theta+J_phi +4 % at 400k steps; stopped).
+  # Robust stationkeeping, the first of these on the randomized task (300k steps): it stays on the
+  # reference there too; on the 10 tuning seeds its cost rises from the nominal task by -7.5 %
+  # against the reference's -7.6 % (the goal asks for less than the reference's).
   TetherLibration-v0/stationkeeping: &slow_task
     env_kwargs: {}
     residual: false
