@@ -425,10 +425,19 @@ def section_env(results, quick):
                                          "overhead_share", "overhead_share_vs_physics", "steps_per_s_gym_make") if k in r}
 
 
-def benchmark_vector(sizes=(1, 8, 64, 256), subproc_sizes=(2, 8), n_steps: int = 20000, control_dt: float = 1.0,
-                     seed: int = 0) -> dict:
-    """Environment steps per second: single env, the batched env at each size (all threads and one),
-    and ``SubprocVecEnv`` of single envs, with random actions (about ``n_steps`` env steps each)."""
+def benchmark_vector(sizes=(1, 8, 64, 256), subproc_sizes=(2, 8), steps_per_copy: int = 200, settle_steps: int = 300,
+                     single_episodes: int = 16, control_dt: float = 1.0, seed: int = 0, repeats: int = REPEATS) -> dict:
+    """Environment steps per second: the batched env at each size (all threads and one) and
+    ``SubprocVecEnv`` of single envs, each against the single env, with uniform random actions.
+
+    Like for like: every copy, batched or single, starts from a reset, takes ``settle_steps``
+    untimed random steps (the random actions' slack, snapping tether needs three to four times
+    the Newton iterations of the first steps), then ``steps_per_copy`` timed ones; the single
+    environment does this for ``single_episodes`` episodes a round. The machine is shared and its
+    speed drifts over seconds, so each row times its candidates and the single environment in
+    turn, ``repeats`` rounds, keeps each one's best round and states its ratios against the single
+    environment timed beside it.
+    """
     import numba
     from stable_baselines3.common.vec_env import SubprocVecEnv
 
@@ -437,52 +446,72 @@ def benchmark_vector(sizes=(1, 8, 64, 256), subproc_sizes=(2, 8), n_steps: int =
 
     rng = np.random.default_rng(seed)
     kw = {"control_dt": control_dt}
+    env = TetherLibrationEnv(**kw)
+    steps = settle_steps + steps_per_copy
 
-    def rate(step, n_copies, actions, repeats=REPEATS):
-        """Best of ``repeats`` consecutive runs over thirds of ``actions`` (the machine is shared)."""
-        step(actions[0])  # warm (cache load, parallel pool start)
-        best = 0.0
-        for chunk in np.array_split(actions[1:], repeats):
+    def single_round(r):
+        actions = rng.uniform(-1, 1, (single_episodes, steps, 4)).astype(np.float32)
+        wall = 0.0
+        for e in range(single_episodes):
+            env.reset(seed=seed + 1000 * r + e)
+            for k in range(steps):
+                if k == settle_steps:
+                    t0 = time.perf_counter()
+                _, _, te, tr, _ = env.step(actions[e, k])
+                if te or tr:
+                    env.reset()
+            wall += time.perf_counter() - t0
+        return single_episodes * steps_per_copy / wall
+
+    def vec_round(venv, n, n_timed=steps_per_copy):
+        def run(r):
+            actions = rng.uniform(-1, 1, (settle_steps + n_timed, n, 4)).astype(np.float32)
+            venv.seed(seed + 1000 * r)
+            venv.reset()
+            for a in actions[:settle_steps]:
+                venv.step(a)
             t0 = time.perf_counter()
-            for a in chunk:
-                step(a)
-            best = max(best, n_copies * len(chunk) / (time.perf_counter() - t0))
+            for a in actions[settle_steps:]:
+                venv.step(a)
+            return n * n_timed / (time.perf_counter() - t0)
+        return run
+
+    def timed(candidates):
+        """``{name: steps/s}``, the best of ``repeats`` rounds, the candidates in turn each round."""
+        best = {name: 0.0 for name in candidates}
+        for r in range(repeats):
+            for name, run in candidates.items():
+                best[name] = max(best[name], run(r))
         return best
 
-    out = {"control_dt": control_dt, "threads": numba.get_num_threads()}
-    env = TetherLibrationEnv(**kw)
-    env.reset(seed=seed)
-
-    def single(a):
-        _, _, te, tr, _ = env.step(a)
-        if te or tr:
-            env.reset()
-
-    out["single"] = rate(single, 1, rng.uniform(-1, 1, (n_steps, 4)).astype(np.float32))
-    rows = []
+    single_round(repeats)  # warm (cache load), on seeds the rounds do not use
+    out = {"control_dt": control_dt, "threads": numba.get_num_threads(), "steps_per_copy": steps_per_copy,
+           "settle_steps": settle_steps}
+    rows = {}
     for n in sizes:
         venv = tether_env.make_sb3_vec(n, **kw)
+        run = vec_round(venv, n)
         venv.reset()
-        actions = rng.uniform(-1, 1, (max(4, n_steps // n), n, 4)).astype(np.float32)
-        row = {"n_envs": n, "batched": rate(lambda a: venv.step(a), n, actions)}
+        venv.step(np.zeros((n, 4), dtype=np.float32))  # warm (cache load, parallel pool start)
+        r = timed({"single": single_round, "batched": run})
         threads = numba.get_num_threads()
         numba.set_num_threads(1)
-        row["batched_1_thread"] = rate(lambda a: venv.step(a), n, actions)
-        numba.set_num_threads(threads)
+        try:
+            r1 = timed({"single": single_round, "batched_1_thread": run})
+        finally:
+            numba.set_num_threads(threads)
         venv.close()
-        rows.append(row)
+        rows[n] = {"n_envs": n, "single": r["single"], "batched": r["batched"],
+                   "single_1_thread": r1["single"], "batched_1_thread": r1["batched_1_thread"]}
     for n in subproc_sizes:
         venv = SubprocVecEnv([lambda: TetherLibrationEnv(**kw) for _ in range(n)])
-        venv.reset()
-        actions = rng.uniform(-1, 1, (max(4, n_steps // n // 4), n, 4)).astype(np.float32)
-        r = rate(lambda a: venv.step(a), n, actions)
+        r = timed({"single": single_round, "subproc": vec_round(venv, n, max(10, steps_per_copy // 4))})
         venv.close()
-        row = next((x for x in rows if x["n_envs"] == n), None)
-        if row is None:
-            row = {"n_envs": n}
-            rows.append(row)
-        row["subproc"] = r
-    out["rows"] = sorted(rows, key=lambda x: x["n_envs"])
+        row = rows.setdefault(n, {"n_envs": n})
+        row["subproc"] = r["subproc"]
+        row["single_subproc"] = r["single"]
+    out["rows"] = [rows[k] for k in sorted(rows)]
+    out["single"] = max(max(v for k, v in row.items() if k.startswith("single")) for row in out["rows"])
     return out
 
 
@@ -527,8 +556,10 @@ def section_training(results, quick):
 
 def section_vector(results, quick):
     """Batched environment against the single one and SubprocVecEnv."""
-    results["vector"] = benchmark_vector(sizes=(1, 8, 64) if quick else (1, 8, 64, 256),
-                                         n_steps=4000 if quick else 20000)
+    if quick:
+        results["vector"] = benchmark_vector(sizes=(1, 8, 64), steps_per_copy=50, settle_steps=50, single_episodes=4)
+    else:
+        results["vector"] = benchmark_vector()
 
 
 SECTIONS = [
@@ -650,16 +681,22 @@ def format_report(r: dict) -> str:
     if "vector" in r:
         v = r["vector"]
         lines.append("")
-        lines.append(f"Batched environment (tether_env.make_sb3_vec, control_dt = {v['control_dt']:g} s, random actions; "
-                     f"single environment {v['single']:.0f} steps/s)")
+        settle = (f", {v['settle_steps']} untimed then {v['steps_per_copy']} timed steps a copy from a reset"
+                  if "settle_steps" in v else "")
+        lines.append(f"Batched environment (tether_env.make_sb3_vec, control_dt = {v['control_dt']:g} s, random actions{settle}; "
+                     f"single environment up to {v['single']:.0f} steps/s)")
         lines.append(f"  {'N':>5} {'batched':>10} {'x single':>9} {'1 thread':>10} {'x single':>9} {'Subproc':>10} {'x single':>9}")
         for row in v["rows"]:
             def cell(key):
                 if key not in row:
                     return f"{'-':>10} {'':>9}"
-                return f"{row[key]:>10.0f} {row[key] / v['single']:>8.2f}x"
+                # against the single environment timed beside it (older results: against one figure)
+                ref = row.get({"batched": "single", "batched_1_thread": "single_1_thread",
+                               "subproc": "single_subproc"}[key], v["single"])
+                return f"{row[key]:>10.0f} {row[key] / ref:>8.2f}x"
             lines.append(f"  {row['n_envs']:>5} {cell('batched')} {cell('batched_1_thread')} {cell('subproc')}")
-        lines.append(f"  (steps/s summed over the copies; {v['threads']} numba threads unless '1 thread')")
+        lines.append(f"  (steps/s summed over the copies; {v['threads']} numba threads unless '1 thread'; each ratio "
+                     "against the single environment timed in turn with it, its best of the same rounds)")
     if "training" in r:
         t = r["training"]
         lines.append("")
