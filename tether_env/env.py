@@ -375,10 +375,10 @@ class TetherLibrationEnv(gym.Env):
         chord = m.length * np.array([math.cos(th) * math.cos(ph), math.sin(th) * math.cos(ph), math.sin(ph)])
         return current * np.cross(chord, m.field)
 
-    def _info(self, with_costs: bool) -> dict:
+    def _info(self, costs: list | None) -> dict:
+        """The info of the current measurement, with the step's ``costs`` (a list) or none (reset)."""
         meas = self._buf.meas.copy()  # the array entries of the info are views of this copy
-        return step_info(meas, meas.tolist(), self._buf.terms.tolist() if with_costs else None,
-                         self._target_length)
+        return step_info(meas, meas.tolist(), costs, self._target_length)
 
     def _observation(self) -> np.ndarray:
         obs = self._buf.obs.copy()
@@ -426,7 +426,7 @@ class TetherLibrationEnv(gym.Env):
         self._done = False
         if self.render_mode == "human":
             self.render()
-        return self._observation(), self._info(False)
+        return self._observation(), self._info(None)
 
     def step(self, action):
         if self.sim is None or (self.config.model == "rigid" and not hasattr(self.sim, "state")):
@@ -463,10 +463,9 @@ class TetherLibrationEnv(gym.Env):
             observe(self._kernel_cfg, buf)
             record_episode_end(code, self._kernel_cfg, buf)
         self._steps += 1
-        costs = buf.terms.tolist()
+        costs = buf.terms.tolist()  # once, for the reward and the info
         r = reward(self._weights, costs)
-        meas = buf.meas.copy()  # the array entries of the info are views of this copy
-        info = step_info(meas, meas.tolist(), costs, self._target_length)
+        info = self._info(costs)
         reason = self._termination_reason()
         terminated = reason is not None
         if terminated:
