@@ -431,8 +431,9 @@ def benchmark_vector(sizes=(1, 8, 64, 256), subproc_sizes=(2, 8), steps_per_copy
     ``SubprocVecEnv`` of single envs, each against the single env, with uniform random actions.
 
     Like for like: every copy, batched or single, starts from a reset, takes ``settle_steps``
-    untimed random steps (the random actions' slack, snapping tether needs three to four times
-    the Newton iterations of the first steps), then ``steps_per_copy`` timed ones; the single
+    untimed random steps (under random actions Newton takes 3.9 iterations a step over the first
+    10 steps after a reset and 8 from about the 100th on, once the tether is slack and
+    snapping), then ``steps_per_copy`` timed ones; the single
     environment does this for ``single_episodes`` episodes a round. The machine is shared and its
     speed drifts over seconds, so each row times its candidates and the single environment in
     turn, ``repeats`` rounds, keeps each one's best round and states its ratios against the single
