@@ -423,3 +423,21 @@ def test_final_length_penalty_errors():
     with pytest.raises(ValueError, match="time_limit_terminal"):
         make_vec_env("TetherLibration-v0", 1, {"task": "deployment", "duration": 0.05}, final_length_penalty=1.0,
                      time_feature=True, time_limit_terminal=True)
+
+
+def test_normalize_mapping_reaches_vecnormalize(tmp_path):
+    """``normalize: {clip_reward: C}`` sets VecNormalize's reward clip (default 10, which caps a large
+    failure penalty); the saved statistics carry it."""
+    import inspect
+    import pickle
+
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    assert inspect.signature(VecNormalize).parameters["clip_reward"].default == 10.0
+    args = ["--algo", "ppo", "--no-residual", "--total-timesteps", "32", "--n-envs", "1", "--eval-freq", "0",
+            "--checkpoint-freq", "0", "--seed", "5", "--hp", "n_steps=32", "batch_size=32", "n_epochs=1",
+            'normalize={"clip_reward": 1000.0}']
+    out, _ = _train(tmp_path, *args, name="clip")
+    with open(out / "vecnormalize.pkl", "rb") as f:
+        stats = pickle.load(f)
+    assert stats.clip_reward == 1000.0 and stats.norm_reward
