@@ -154,3 +154,23 @@ def test_batched_training_stack_matches_the_per_env_one():
         make_vec_env("TetherLibration-v0", 2, kw, vec="ray")
     with pytest.raises(ValueError, match="n_envs"):
         make_vec_env("TetherLibration-v0", 0, kw, vec="batched")
+
+
+def test_gymnasium_face_infos_hold_the_single_env_info_key_for_key():
+    """The batch's dict of arrays carries every entry of the single environment's step info, each
+    copy's row equal to that copy's single-env value (the two are built by different code)."""
+    n = 3
+    venv = TetherLibrationVectorEnv(num_envs=n, **SHORT)
+    singles = [TetherLibrationEnv(**SHORT) for _ in range(n)]
+    venv.reset(seed=11)
+    for i, env in enumerate(singles):
+        env.reset(seed=11 + i)
+    actions = np.random.default_rng(1).uniform(-1.0, 1.0, venv.action_space.shape).astype(np.float32)
+    _, _, _, _, infos = venv.step(actions)
+    keys = {k for k in infos if not k.startswith("_")}
+    for i, env in enumerate(singles):
+        _, _, _, _, info = env.step(actions[i])
+        assert keys == set(info)
+        for key, value in info.items():
+            assert infos["_" + key][i] and _same(infos[key][i], value), key
+    venv.close()
