@@ -322,7 +322,8 @@ def section_fresh_process(results, quick):
                                 "recompiles": times[1] > 2.0}
 
 
-def benchmark_env(n_steps: int = 10000, control_dt: float = 1.0, seed: int = 0, repeats: int = 5, **kwargs) -> dict:
+def benchmark_env(n_steps: int = 10000, control_dt: float = 1.0, seed: int = 0, repeats: int = REPEATS,
+                  **kwargs) -> dict:
     """Steps per second of ``TetherLibration-v0`` and the share of wall time outside compiled code.
 
     ``n_steps`` pre-drawn random actions, resetting at episode ends: through the raw environment
@@ -363,8 +364,10 @@ def benchmark_env(n_steps: int = 10000, control_dt: float = 1.0, seed: int = 0, 
         sim = env.sim
         # resolved entry points, as the environment calls them (numba's per-call type dispatch on
         # NamedTuple arguments costs several microseconds)
+        # the step's arguments as the environment passes them (substeps of an inner interval)
+        n_sub, dt = env._inner_substeps, env._time_step
         step_kernel = entry_point(flexible_env_step, sim.state, sim.work, sim.kp, env._kernel_cfg, env._buf,
-                                  cfg.n_substeps, cfg.time_step, actions[0].astype(np.float64))
+                                  n_sub, dt, actions[0].astype(np.float64))
         advance_kernel = entry_point(advance, sim.state, sim.work, sim.kp, cfg.n_substeps, cfg.time_step,
                                      0.0, 0.0, 0.0, 0.0)
         as_float64 = actions.astype(np.float64)
@@ -376,7 +379,7 @@ def benchmark_env(n_steps: int = 10000, control_dt: float = 1.0, seed: int = 0, 
                 s = env.sim
                 a = as_float64[k]
                 t0 = time.perf_counter()
-                step_kernel(s.state, s.work, s.kp, env._kernel_cfg, env._buf, cfg.n_substeps, cfg.time_step, a)
+                step_kernel(s.state, s.work, s.kp, env._kernel_cfg, env._buf, n_sub, dt, a)
                 total += time.perf_counter() - t0
                 if record[k][1]:
                     env.reset()
