@@ -197,10 +197,10 @@ _DOC = string.Template(r"""Libration and transverse-wave control of a 20 km elec
     partial step (``control_dt`` = 0.5 s at 1/21 s) made the Verlet composition unstable, the
     energy growing without any input.
 
-    Performance (``python tools/benchmark.py``): one compiled call per step, 22,000-31,000 steps/s
+    Performance (``python tools/benchmark.py``): one compiled call per step, 22,000-37,000 steps/s
     under uniform random actions at ``control_dt`` = 1 s on one core of the 2-core development
-    machine (random deployer tensions are the slowest case: the slack tether needs 8 Newton
-    iterations a step, smooth controls 2).
+    machine, depending on the shared host's load (random deployer tensions are the slowest case:
+    the slack tether needs 8 Newton iterations a step, smooth controls 2).
 
     Pickling: the environment pickles (simulator arrays, RNG state; not the figure) and continues
     bit-identically; it works in ``gymnasium.vector.AsyncVectorEnv`` and SB3 ``SubprocVecEnv``
