@@ -294,6 +294,16 @@ def resolve(cfg: TrainConfig) -> dict:
     scale = cfg.residual_scale if cfg.residual_scale is not None else float(meta.get("residual_scale",
                                                                                      DEFAULT_RESIDUAL_SCALE))
     channels = list(cfg.residual_channels) or meta.get("residual_channels")
+    base = str(meta.get("residual_base", "reference"))
+    from agents.residual import BASES
+
+    if base not in BASES:
+        raise SystemExit(f"residual_base must be one of {', '.join(BASES)}, got {base!r}")
+    residual_kwargs = {"scale": scale}
+    if channels:
+        residual_kwargs["channels"] = channels
+    if base != "reference":
+        residual_kwargs["base"] = base
     normalize = cfg.normalize if cfg.normalize is not None else meta.get("normalize", False)
     n_envs = cfg.n_envs if cfg.n_envs is not None else int(meta.get("n_envs", 1))
     total = cfg.total_timesteps if cfg.total_timesteps is not None else int(float(meta.get("n_timesteps", 100000)))
@@ -306,8 +316,7 @@ def resolve(cfg: TrainConfig) -> dict:
             "n_envs": n_envs, "vec": cfg.vec if cfg.vec != "auto" else str(meta.get("vec", "auto")),
             "seed": cfg.seed, "out": out, "resume": cfg.resume, "hyperparams_file": os.path.relpath(hp_path),
             "hyperparams": hp_resolved, "residual": residual,
-            "residual_kwargs": ({"scale": scale, "channels": channels} if channels else {"scale": scale})
-            if residual else None, "normalize": normalize,
+            "residual_kwargs": residual_kwargs if residual else None, "normalize": normalize,
             "failure_penalty": cfg.failure_penalty if cfg.failure_penalty is not None
             else float(meta.get("failure_penalty", 0.0)),
             "eval_freq": cfg.eval_freq if cfg.eval_freq is not None else int(meta.get("eval_freq", 20000)),

@@ -32,7 +32,8 @@ except ImportError:  # pragma: no cover - depends on the installation
 OFF_POLICY = ("sac", "td3", "ddpg", "tqc")
 HYPERPARAMS_PATH = os.path.join(os.path.dirname(__file__), "hyperparams.yml")
 # keys of a hyperparameter entry that are not constructor arguments of the algorithm
-META_KEYS = ("n_timesteps", "n_envs", "normalize", "env_kwargs", "residual", "residual_scale", "residual_channels", "failure_penalty",
+META_KEYS = ("n_timesteps", "n_envs", "normalize", "env_kwargs", "residual", "residual_scale", "residual_channels",
+             "residual_base", "failure_penalty",
              "libration_shaping", "time_feature", "final_angle_penalty", "final_length_penalty",
              "train_reward_weights",
              "noise_type", "noise_std", "policy", "eval_freq", "eval_episodes", "vec")

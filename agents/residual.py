@@ -1,4 +1,4 @@
-"""Residual mode: the agent learns a correction added to the reference policy's action.
+"""Residual mode: the agent learns a correction added to the reference policy's action (or another base's).
 
 ``action_env = clip(ref_action + scale * agent_action, -1, 1)`` where ``ref_action`` is
 ``baselines.ReferencePolicy(env, wave_absorbing=True).predict(obs, deterministic=True)`` on the
@@ -12,11 +12,23 @@ import numpy as np
 from gymnasium import spaces
 
 
-def make_reference(env, wave_absorbing: bool = True, **gain_overrides):
-    """``baselines.ReferencePolicy(env, wave_absorbing=..., **gain_overrides)``."""
-    from baselines.policy import ReferencePolicy
+BASES = ("reference", "swing_retrieval")  # the policies a residual agent can correct
 
-    return ReferencePolicy(env, wave_absorbing=wave_absorbing, **gain_overrides)
+
+def make_reference(env, wave_absorbing: bool = True, base: str = "reference", **gain_overrides):
+    """The policy a residual agent corrects: ``base="reference"``:
+    ``baselines.ReferencePolicy(env, wave_absorbing=..., **gain_overrides)``; ``"swing_retrieval"``:
+    ``baselines.swing_retrieval.SwingRetrievalPolicy(env, **gain_overrides)`` (the retrieval task's
+    wave absorption runs inside the env step, so ``wave_absorbing`` does not apply to it)."""
+    if base == "reference":
+        from baselines.policy import ReferencePolicy
+
+        return ReferencePolicy(env, wave_absorbing=wave_absorbing, **gain_overrides)
+    if base == "swing_retrieval":
+        from baselines.swing_retrieval import SwingRetrievalPolicy
+
+        return SwingRetrievalPolicy(env, **gain_overrides)
+    raise ValueError(f"base must be one of {', '.join(repr(b) for b in BASES)}, got {base!r}")
 
 
 def compose_action(reference, agent, channels, scale, low, high):
@@ -47,6 +59,7 @@ class ResidualWrapper(gym.Wrapper):
         env: the environment (``TetherLibration-v0``, possibly wrapped).
         scale: factor on the agent's action (the agent's own action space stays ``[-1, 1]``).
         wave_absorbing: reference with the wave-absorbing attachment law.
+        base: the policy corrected (:func:`make_reference`): ``"reference"`` or ``"swing_retrieval"``.
         include_reference: append the reference action to the observation (the agent sees
             what it corrects); the observation space grows by the action size.
         reference_kwargs: gain overrides passed to ``ReferencePolicy``.
@@ -58,13 +71,14 @@ class ResidualWrapper(gym.Wrapper):
     """
 
     def __init__(self, env: gym.Env, scale: float = 0.3, wave_absorbing: bool = True,
-                 include_reference: bool = False, reference_kwargs: dict | None = None, channels=None):
+                 include_reference: bool = False, reference_kwargs: dict | None = None, channels=None,
+                 base: str = "reference"):
         super().__init__(env)
         if not np.isfinite(scale) or scale <= 0:
             raise ValueError(f"scale must be > 0, got {scale!r}")
         self.scale = float(scale)
         self.include_reference = bool(include_reference)
-        self.reference = make_reference(env, wave_absorbing=wave_absorbing, **(reference_kwargs or {}))
+        self.reference = make_reference(env, wave_absorbing=wave_absorbing, base=base, **(reference_kwargs or {}))
         self._low = env.action_space.low.astype(np.float64)
         self._high = env.action_space.high.astype(np.float64)
         n = env.action_space.shape[0]
@@ -115,7 +129,7 @@ class ResidualWrapper(gym.Wrapper):
 
 
 def vec_residual(venv, scale: float = 0.3, wave_absorbing: bool = True, include_reference: bool = False,
-                 reference_kwargs: dict | None = None, channels=None):
+                 reference_kwargs: dict | None = None, channels=None, base: str = "reference"):
     """:class:`ResidualWrapper` for a whole Stable-Baselines3 ``VecEnv`` (e.g. ``tether_env.make_sb3_vec``).
 
     The same composition (:func:`compose_action`) and reference, applied to every copy; with
@@ -129,7 +143,8 @@ def vec_residual(venv, scale: float = 0.3, wave_absorbing: bool = True, include_
                 raise ValueError(f"scale must be > 0, got {scale!r}")
             self.scale = float(scale)
             self.include_reference = bool(include_reference)
-            self.reference = make_reference(venv, wave_absorbing=wave_absorbing, **(reference_kwargs or {}))
+            self.reference = make_reference(venv, wave_absorbing=wave_absorbing, base=base,
+                                            **(reference_kwargs or {}))
             names = tuple(venv.get_attr("config", [0])[0].action_names)
             self.channels = _channels(names, channels)
             self.channel_names = tuple(names[i] for i in self.channels)

@@ -146,6 +146,29 @@ def test_residual_training_smoke(tmp_path):
     _evaluate_loaded(out)
 
 
+def test_residual_around_the_swing_retrieval_law(tmp_path):
+    from agents.io import load_agent
+    from baselines.swing_retrieval import SwingRetrievalPolicy
+
+    out, _ = _train(tmp_path, "--algo", "ppo", "--task", "retrieval", "--residual", "--total-timesteps", "64",
+                    "--n-envs", "1", "--eval-freq", "0", "--checkpoint-freq", "0", "--final-episodes", "0",
+                    "--hp", "n_steps=32", "batch_size=32", "residual_base=swing_retrieval")
+    cfg = (out / "config.yaml").read_text()
+    assert "base: swing_retrieval" in cfg
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        venv = load_agent(str(out)).make_env()
+    env = venv.envs[0] if hasattr(venv, "envs") else venv.venv.envs[0]
+    while not hasattr(env, "reference"):
+        env = env.env
+    assert isinstance(env.reference, SwingRetrievalPolicy)
+    venv.close()
+    bad = subprocess.run([sys.executable, "train.py", "--out", str(tmp_path / "bad"), "--residual", "--hp",
+                          "residual_base=mission", "--total-timesteps", "32"], cwd=ROOT, capture_output=True,
+                         text=True, timeout=240)
+    assert bad.returncode != 0 and "residual_base must be one of" in bad.stderr
+
+
 def test_benchmark_command(tmp_path):
     out, _ = _train(tmp_path, "--algo", "ppo", "--no-residual", "--total-timesteps", "32", "--n-envs", "1",
                     "--eval-freq", "0", "--checkpoint-freq", "0", "--final-episodes", "0", "--hp", "n_steps=32",
