@@ -255,7 +255,8 @@ class EpisodeJob:
     """One seeded episode of one policy: the unit of work a backend runs (picklable).
 
     ``kind`` is ``"agent"`` (``payload``: run directory or model zip), ``"reference"``
-    (``payload``: wave absorption on or off) or ``"zero"``.
+    (``payload``: wave absorption on or off), ``"baseline"`` (``payload``: a name of
+    :data:`agents.residual.BASES`; task benchmark only) or ``"zero"``.
     """
 
     name: str
@@ -330,9 +331,16 @@ def run_direct(job: EpisodeJob) -> dict:
         def act(obs):
             batch = obs[None]
             return predict(norm.normalize_obs(batch) if norm is not None else batch)[0]
-    elif job.kind in ("reference", "zero"):
+    elif job.kind in ("reference", "zero", "baseline"):
         venv = reference_venv(job.env_id, job.env_kwargs)
-        if job.kind == "reference":
+        if job.kind == "baseline":
+            from .residual import make_reference
+
+            law = make_reference(venv.envs[0], base=job.payload)
+
+            def act(obs):
+                return law.predict(obs)[0]
+        elif job.kind == "reference":
             from .residual import make_reference
 
             ref = make_reference(venv.envs[0], wave_absorbing=bool(job.payload))
@@ -345,7 +353,7 @@ def run_direct(job: EpisodeJob) -> dict:
             def act(obs):
                 return zero
     else:
-        raise ValueError(f"job kind must be 'agent', 'reference' or 'zero', got {job.kind!r}")
+        raise ValueError(f"job kind must be 'agent', 'reference', 'baseline' or 'zero', got {job.kind!r}")
     env = _base_venv(venv).envs[0]
     try:
         raw = env.unwrapped
@@ -495,7 +503,11 @@ POLICY_DESCRIPTIONS = {
                          "cost rise is measured against it",
     "open_loop_optimal_flexible": "the bound's controls replayed on the flexible model (the reel's length "
                                   "tracked): what the tether's flexibility does to them (information, not a bound)",
+    "swing_retrieval": "baselines.swing_retrieval.SwingRetrievalPolicy: the in-plane swing held at 0.6 rad by the "
+                       "reel rate, reeled in at the out-of-plane turning points and out at mid-swing, a libration-"
+                       "damping current (gains chosen on tuning seeds 10000-10015)",
 }
+TASK_BASELINES = {"retrieval": ("swing_retrieval",)}  # hand-made laws scored beside the reference, by task
 
 
 def task_agents(task_name: str, paths=None) -> list[tuple[str, str, dict]]:
@@ -674,7 +686,8 @@ def task_benchmark(name: str, episodes: int, seed0: int = HELDOUT_SEED0, overrid
                    address: str | None = None, progress: bool = True) -> dict:
     """Score every policy of task ``name`` on held-out seeds ``seed0 + k`` (``k < episodes``).
 
-    Rows: ``reference``, ``zero``, ``reference_nominal`` (robust_stationkeeping only), the agents
+    Rows: ``reference``, ``zero``, ``reference_nominal`` (robust_stationkeeping only), the task's
+    hand-made baselines (:data:`TASK_BASELINES`: ``swing_retrieval`` on the retrieval task), the agents
     trained for the task (each in its own env kwargs; ``reference_in_<agent>_env`` beside it when
     those differ from the task's), ``optimal_rigid`` (the bound, :func:`baselines.optimal.task_bound`)
     and ``open_loop_optimal_flexible``. ``bounds``: ``"shipped"`` (``baselines/data``, for the seeds
@@ -710,6 +723,7 @@ def task_benchmark(name: str, episodes: int, seed0: int = HELDOUT_SEED0, overrid
     policies = [("reference", "reference", True, env_kwargs), ("zero", "zero", None, env_kwargs)]
     if spec.name == "robust_stationkeeping":
         policies.append(("reference_nominal", "reference", True, get_task("stationkeeping").env_kwargs(**overrides)))
+    policies += [(b, "baseline", b, env_kwargs) for b in TASK_BASELINES.get(spec.name, ())]
     agent_rows = []
     nominal_of = {}  # robust task: agent row -> the row of the same agent on the nominal task
     for aname, path, akw in task_agents(spec.name, agent_paths):
