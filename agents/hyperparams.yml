@@ -99,6 +99,17 @@ ppo:
   # - residual at scale 0.5 (log_std_init -1.5) with the same costs: return -4.17 at 500k steps
   #   (the reference's -3.90, no failure), then -8.6 and -9.8 at 1M and 1.5M with 3 and 2 of 3
   #   episodes ending early; stopped.
+  # - from scratch for 3M steps with those costs and a libration-energy shaping of weight 10: the
+  #   same (return -2.09 against -3.90 at 2.75M, 3 of 3 episodes ending early).
+  # Around the swing retrieval law (residual_base: swing_retrieval; the law alone succeeds on 15 of
+  # 16 tuning seeds 10000..10015), 64 batched copies, 1M steps (2 min), log_std_init -2.5,
+  # failure penalty 100 (clip lifted), final_length_penalty 10; successes on those 16 seeds:
+  # - scale 0.3, both channels, the env's reward: 7 (the agent slows the retrieval to lower J_theta);
+  # - the same with train_reward_weights {theta: 0, length: 20}: 4; {theta: 0.2, length: 5}: 3;
+  # - the current channel alone (the law's tension kept): 11.
+  # A tension residual in action units is coarse at short lengths (a = +0.025 adds 0.85 N where
+  # T_eq(400 m) is 0.3 N), and the env's reward, quadratic in the length error, barely sees the
+  # last kilometre: none of these learned to keep the law's successes.
   TetherLibration-v0/retrieval: *reel_task
   # Deployment, the shipped agents: residual PPO around the reference (current and tension, scale
   # 0.3), 64 batched copies (1M steps in about 3.5 min here), a small exploration noise
