@@ -304,6 +304,8 @@ def resolve(cfg: TrainConfig) -> dict:
         residual_kwargs["channels"] = channels
     if base != "reference":
         residual_kwargs["base"] = base
+    if meta.get("residual_compose", "action") != "action":
+        residual_kwargs["compose"] = str(meta["residual_compose"])
     normalize = cfg.normalize if cfg.normalize is not None else meta.get("normalize", False)
     n_envs = cfg.n_envs if cfg.n_envs is not None else int(meta.get("n_envs", 1))
     total = cfg.total_timesteps if cfg.total_timesteps is not None else int(float(meta.get("n_timesteps", 100000)))
@@ -324,6 +326,8 @@ def resolve(cfg: TrainConfig) -> dict:
             "time_feature": bool(meta.get("time_feature", False)),
             "final_angle_penalty": float(meta.get("final_angle_penalty", 0.0)),
             "final_length_penalty": float(meta.get("final_length_penalty", 0.0)),
+            "time_to_target_cost": float(meta.get("time_to_target_cost", 0.0)),
+            "limit_penalty": float(meta.get("limit_penalty", 0.0)),
             "train_reward_weights": _train_reward_weights(meta.get("train_reward_weights")),
             "options": dataclasses.asdict(cfg)}
 
@@ -390,7 +394,8 @@ def train(cfg: TrainConfig) -> dict:
                         monitor_dir=os.path.join(out, "monitor"), failure_penalty=r["failure_penalty"], vec=r["vec"],
                         libration_shaping=r["libration_shaping"], gamma=gamma, time_feature=r["time_feature"],
                         time_limit_terminal=r["time_feature"], final_angle_penalty=r["final_angle_penalty"],
-                        final_length_penalty=r["final_length_penalty"])
+                        final_length_penalty=r["final_length_penalty"],
+                        time_to_target_cost=r["time_to_target_cost"], limit_penalty=r["limit_penalty"])
     norm = r["normalize"]
     if norm:
         nkw = dict(norm) if isinstance(norm, dict) else {}

@@ -7,6 +7,7 @@ Workers of ``SubprocVecEnv`` (forkserver/spawn) build their environment with
 from __future__ import annotations
 
 import functools
+import math
 import os
 from typing import Any
 
@@ -191,6 +192,50 @@ def vec_final_length_penalty(venv, penalty: float, tolerance_m: float):
     return _vec_episode_end_cost(venv, "VecFinalLengthPenalty", cost)
 
 
+def vec_success_cost(venv, spec, time_weight: float, limit_penalty: float, step_rad: float):
+    """Training-time costs that follow a task's success criterion (``spec.success``) and its
+    time-to-target metric: ``reward -= time_weight * step_rad`` every step until the length first
+    comes within the criterion's tolerance of the target, and ``reward -= limit_penalty`` once, at
+    the step where a libration angle or the midpoint deflection first breaks the criterion's limit
+    (the episode goes on; the success is lost). Per copy, reset with its episode. ``step_rad`` is
+    one decision in ``w t``. A ``VecEnv`` wrapper, so it works with every ``vec`` kind."""
+    from stable_baselines3.common.vec_env import VecEnvWrapper
+
+    crit = spec.success
+    tol = crit.length_tolerance_m
+    if tol is None:
+        raise ValueError(f"time_to_target_cost needs a task whose success criterion has a length tolerance "
+                         f"(task {spec.name!r} has none)")
+    max_angle = math.radians(crit.max_angle_deg) if crit.max_angle_deg is not None else math.inf
+    max_defl = crit.max_deflection_m if crit.max_deflection_m is not None else math.inf
+
+    class VecSuccessCost(VecEnvWrapper):
+        def reset(self):
+            self.reached = np.zeros(self.num_envs, dtype=bool)
+            self.broken = np.zeros(self.num_envs, dtype=bool)
+            return self.venv.reset()
+
+        def step_wait(self):
+            obs, rewards, dones, infos = self.venv.step_wait()
+            rewards = rewards.copy()
+            for i, info in enumerate(infos):
+                if not self.broken[i]:
+                    if (max(abs(float(info["theta"])), abs(float(info["phi"]))) > max_angle
+                            or float(np.hypot(*np.asarray(info["deflection"], dtype=float))) > max_defl):
+                        self.broken[i] = True
+                        rewards[i] -= limit_penalty
+                    elif not self.reached[i]:
+                        if abs(float(info["length"]) - float(info["target_length"])) <= tol:
+                            self.reached[i] = True
+                        else:
+                            rewards[i] -= time_weight * step_rad
+                if dones[i]:
+                    self.reached[i] = self.broken[i] = False
+            return obs, rewards, dones, infos
+
+    return VecSuccessCost(venv)
+
+
 def libration_energy(obs) -> np.ndarray:
     """The linearised libration energy of observations ``obs`` (``(n, 22)``, the env's scaled vector;
     entries beyond the 22nd, such as :class:`TimeFeature`'s, are ignored) [rad^2]:
@@ -246,8 +291,11 @@ def make_vec_env(env_id: str, n_envs: int = 1, env_kwargs: dict[str, Any] | None
                  subprocess: bool | None = None, failure_penalty: float = 0.0, vec: str = "auto",
                  libration_shaping: float = 0.0, gamma: float = 0.99, time_feature: bool = False,
                  time_limit_terminal: bool = False, final_angle_penalty: float = 0.0,
-                 final_length_penalty: float = 0.0):
+                 final_length_penalty: float = 0.0, time_to_target_cost: float = 0.0, limit_penalty: float = 0.0):
     """``n_envs`` monitored envs as a Stable-Baselines3 ``VecEnv``.
+
+    ``time_to_target_cost`` or ``limit_penalty`` > 0 adds :func:`vec_success_cost` for the task's
+    success criterion (training only).
 
     ``final_angle_penalty`` > 0 adds :class:`FinalAnglePenalty` (training only);
     ``final_length_penalty`` > 0 adds :func:`vec_final_length_penalty` with the tolerance of the
@@ -314,6 +362,13 @@ def make_vec_env(env_id: str, n_envs: int = 1, env_kwargs: dict[str, Any] | None
             raise ValueError("final_length_penalty does not combine with time_limit_terminal (the time limit is "
                              "then reported as a termination)")
         venv = vec_final_length_penalty(venv, float(final_length_penalty), float(tol))
+    if time_to_target_cost or limit_penalty:
+        from tether_env.tasks import task as get_task
+
+        spec = get_task((env_kwargs or {}).get("task", "stationkeeping"))
+        config = venv.get_attr("config", [0])[0]
+        step_rad = float(config.control_dt) * float(config.tether.orbit_rate)
+        venv = vec_success_cost(venv, spec, float(time_to_target_cost), float(limit_penalty), step_rad)
     if libration_shaping:
         venv = vec_libration_shaping(venv, float(libration_shaping), float(gamma))
     if seed is not None:

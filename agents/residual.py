@@ -60,6 +60,10 @@ class ResidualWrapper(gym.Wrapper):
         scale: factor on the agent's action (the agent's own action space stays ``[-1, 1]``).
         wave_absorbing: reference with the wave-absorbing attachment law.
         base: the policy corrected (:func:`make_reference`): ``"reference"`` or ``"swing_retrieval"``.
+        compose: ``"action"`` (the composition above) or ``"law"``: the agent adjusts the base law's
+            own terms, ``base.adjusted_action(obs, scale * agent_action)`` (a base with
+            ``ADJUSTMENTS``: the swing retrieval law's reel rate and current); ``channels`` then
+            does not apply.
         include_reference: append the reference action to the observation (the agent sees
             what it corrects); the observation space grows by the action size.
         reference_kwargs: gain overrides passed to ``ReferencePolicy``.
@@ -72,7 +76,7 @@ class ResidualWrapper(gym.Wrapper):
 
     def __init__(self, env: gym.Env, scale: float = 0.3, wave_absorbing: bool = True,
                  include_reference: bool = False, reference_kwargs: dict | None = None, channels=None,
-                 base: str = "reference"):
+                 base: str = "reference", compose: str = "action"):
         super().__init__(env)
         if not np.isfinite(scale) or scale <= 0:
             raise ValueError(f"scale must be > 0, got {scale!r}")
@@ -83,9 +87,12 @@ class ResidualWrapper(gym.Wrapper):
         self._high = env.action_space.high.astype(np.float64)
         n = env.action_space.shape[0]
         names = tuple(env.unwrapped.config.action_names)
+        self.compose = _check_compose(compose, self.reference, channels)
         self.channels = _channels(names, channels)
         self.channel_names = tuple(names[i] for i in self.channels)
-        self.action_space = spaces.Box(-1.0, 1.0, (len(self.channels),), dtype=np.float32)
+        if self.compose == "law":
+            self.channel_names = tuple(self.reference.ADJUSTMENTS)
+        self.action_space = spaces.Box(-1.0, 1.0, (len(self.channel_names),), dtype=np.float32)
         if self.include_reference:
             ob = env.observation_space
             low = np.concatenate([ob.low, -np.ones(n, dtype=ob.dtype)])
@@ -118,7 +125,11 @@ class ResidualWrapper(gym.Wrapper):
 
     def step(self, action):
         a = np.asarray(action, dtype=np.float64).reshape(self.action_space.shape)
-        applied = compose_action(self._ref, a, self.channels, self.scale, self._low, self._high)
+        if self.compose == "law":
+            applied = np.clip(self.reference.adjusted_action(self._obs, self.scale * np.clip(a, -1.0, 1.0)),
+                              self._low, self._high).astype(np.float64)
+        else:
+            applied = compose_action(self._ref, a, self.channels, self.scale, self._low, self._high)
         obs, reward, terminated, truncated, info = self.env.step(applied.astype(np.float32))
         info["reference_action"] = self._ref
         info["applied_action"] = applied
@@ -128,8 +139,21 @@ class ResidualWrapper(gym.Wrapper):
         return self._augment(obs), reward, terminated, truncated, info
 
 
+def _check_compose(compose, reference, channels):
+    if compose not in ("action", "law"):
+        raise ValueError(f"compose must be 'action' or 'law', got {compose!r}")
+    if compose == "law":
+        if not hasattr(reference, "ADJUSTMENTS"):
+            raise ValueError(f"compose='law' needs a base law with adjustable terms (the swing retrieval law); "
+                             f"{type(reference).__name__} has none")
+        if channels is not None:
+            raise ValueError("channels do not apply with compose='law' (the agent adjusts the law's own terms)")
+    return compose
+
+
 def vec_residual(venv, scale: float = 0.3, wave_absorbing: bool = True, include_reference: bool = False,
-                 reference_kwargs: dict | None = None, channels=None, base: str = "reference"):
+                 reference_kwargs: dict | None = None, channels=None, base: str = "reference",
+                 compose: str = "action"):
     """:class:`ResidualWrapper` for a whole Stable-Baselines3 ``VecEnv`` (e.g. ``tether_env.make_sb3_vec``).
 
     The same composition (:func:`compose_action`) and reference, applied to every copy; with
@@ -146,8 +170,11 @@ def vec_residual(venv, scale: float = 0.3, wave_absorbing: bool = True, include_
             self.reference = make_reference(venv, wave_absorbing=wave_absorbing, base=base,
                                             **(reference_kwargs or {}))
             names = tuple(venv.get_attr("config", [0])[0].action_names)
+            self.compose = _check_compose(compose, self.reference, channels)
             self.channels = _channels(names, channels)
             self.channel_names = tuple(names[i] for i in self.channels)
+            if self.compose == "law":
+                self.channel_names = tuple(self.reference.ADJUSTMENTS)
             self._low = venv.action_space.low.astype(np.float64)
             self._high = venv.action_space.high.astype(np.float64)
             ob = venv.observation_space
@@ -156,8 +183,9 @@ def vec_residual(venv, scale: float = 0.3, wave_absorbing: bool = True, include_
                 ob = spaces.Box(np.concatenate([ob.low, -np.ones(n, dtype=ob.dtype)]),
                                 np.concatenate([ob.high, np.ones(n, dtype=ob.dtype)]), dtype=ob.dtype)
             super().__init__(venv, observation_space=ob,
-                             action_space=spaces.Box(-1.0, 1.0, (len(self.channels),), dtype=np.float32))
+                             action_space=spaces.Box(-1.0, 1.0, (len(self.channel_names),), dtype=np.float32))
             self._ref = None
+            self._obs = None
 
         def _reference(self, obs):
             act, _ = self.reference.predict(obs, deterministic=True)
@@ -168,12 +196,18 @@ def vec_residual(venv, scale: float = 0.3, wave_absorbing: bool = True, include_
 
         def reset(self):
             obs = self.venv.reset()
+            self._obs = obs
             self._ref = self._reference(obs)
             return self._augment(obs, self._ref)
 
         def step_async(self, actions):
             a = np.asarray(actions, dtype=np.float64).reshape(self.num_envs, -1)
-            self._applied = compose_action(self._ref, a, self.channels, self.scale, self._low, self._high)
+            if self.compose == "law":
+                adj = self.scale * np.clip(a, -1.0, 1.0)
+                self._applied = np.clip(np.stack([self.reference.adjusted_action(o, d) for o, d in zip(self._obs, adj)]),
+                                        self._low, self._high).astype(np.float64)
+            else:
+                self._applied = compose_action(self._ref, a, self.channels, self.scale, self._low, self._high)
             self.venv.step_async(self._applied.astype(np.float32))
 
         def step_wait(self):
@@ -183,6 +217,7 @@ def vec_residual(venv, scale: float = 0.3, wave_absorbing: bool = True, include_
                 info["applied_action"] = self._applied[i]
                 if "terminal_observation" in info:
                     info["terminal_observation"] = self._augment(info["terminal_observation"][None], self._ref[i:i + 1])[0]
+            self._obs = obs
             self._ref = self._reference(obs)
             return self._augment(obs, self._ref), rewards, dones, infos
 

@@ -70,6 +70,8 @@ class SwingRetrievalGains:
                                    None, low_open=True, unit="rad")
     max_rate: float = param(0.65, "largest relative reel rate ``|lambda'/lambda|``", 0.0, None, low_open=True,
                             unit="1/rad")
+    rate_scale: float = param(1.0, "factor on the reel rate after its limit (a residual agent's handle)", 0.0, None,
+                              low_open=True)
     approach_gain: float = param(5.0, "reel-in speed near the target, per metre to go and per rad", 0.0, None,
                                  low_open=True)
     max_payout_speed: float = param(2.0, "largest pay-out speed asked for", 0.0, None, unit="m/s")
@@ -113,7 +115,7 @@ def swing_retrieval_controls(theta, theta_rate, phi, phi_rate, range_m, range_ra
     cos2psi = (omega2 * ph * ph - phr * phr) / energy if energy > 0.0 else 0.0
     amplitude = math.sqrt(energy / omega2)
     depth = g.phase_depth * min(1.0, amplitude / g.phase_amplitude)
-    u = min(max(u_in * (1.0 + depth * cos2psi), -g.max_rate), g.max_rate)
+    u = min(max(u_in * (1.0 + depth * cos2psi), -g.max_rate), g.max_rate) * g.rate_scale
     # 3. range-rate servo through the tension (Eq. 3 feedforward)
     rate_wanted = max(u * w * l, -g.approach_gain * w * (l - target_length))
     rate_wanted = min(max(rate_wanted, -reel_speed_limit), g.max_payout_speed)
@@ -181,6 +183,22 @@ class SwingRetrievalPolicy:
         """The action (float32) for one observation vector."""
         current, tension = self.controls(obs)
         length = float(obs[0]) * self.tether.full_length  # the deployed length, as the env decodes tension
+        return self.codec.action_from_controls(current, tension, (0.0, 0.0), length)
+
+    ADJUSTMENTS = ("reel_rate", "current")  # what a residual agent composing in the law's terms changes
+
+    def adjusted_action(self, obs, adjust) -> np.ndarray:
+        """The action with the law adjusted by ``adjust`` = ``(r, c)``: the reel rate times ``exp(r)``
+        (``rate_scale``), ``c current_limit`` added to the current (clipped to the limit)."""
+        base = self.gains
+        self.gains = base.replace(rate_scale=base.rate_scale * math.exp(float(adjust[0])))
+        try:
+            current, tension = self.controls(obs)
+        finally:
+            self.gains = base
+        limit = self.tether.current_limit
+        current = min(max(current + float(adjust[1]) * limit, -limit), limit)
+        length = float(obs[0]) * self.tether.full_length
         return self.codec.action_from_controls(current, tension, (0.0, 0.0), length)
 
     def predict(self, observation, state=None, episode_start=None, deterministic: bool = True):

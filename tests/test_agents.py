@@ -169,6 +169,37 @@ def test_residual_around_the_swing_retrieval_law(tmp_path):
     assert bad.returncode != 0 and "residual_base must be one of" in bad.stderr
 
 
+def test_a_residual_composing_in_the_swing_laws_terms():
+    import gymnasium as gym
+
+    import tether_env  # noqa: F401
+    from agents.residual import ResidualWrapper
+    from baselines.swing_retrieval import SwingRetrievalPolicy
+
+    kw = {"task": "retrieval", "model": "rigid", "control_dt": 10.0, "actuators": ["current", "tension"]}
+    law = SwingRetrievalPolicy(gym.make("TetherLibration-v0", **kw))
+    env = ResidualWrapper(gym.make("TetherLibration-v0", **kw), scale=0.3, base="swing_retrieval", compose="law")
+    assert env.action_space.shape == (2,) and env.channel_names == ("reel_rate", "current")
+    obs, _ = env.reset(seed=4)
+    assert np.array_equal(law.adjusted_action(obs, (0.0, 0.0)), law.action(obs))
+    _, _, _, _, info = env.step(np.zeros(2, dtype=np.float32))
+    assert np.array_equal(info["applied_action"], info["reference_action"])
+    obs = env._obs
+    for _ in range(100):  # past the first reel-in, where the tension is at its top either way
+        if abs(law.action(obs)[1]) < 0.9:
+            break
+        obs, *_ = env.step(np.zeros(2, dtype=np.float32))
+    slower = law.adjusted_action(obs, (-0.3, 0.0))
+    assert slower[1] < law.action(obs)[1]  # the tension follows the slower reel
+    more = law.adjusted_action(obs, (0.0, 0.3))
+    assert more[0] == pytest.approx(min(1.0, law.action(obs)[0] + 0.3), abs=1e-6)
+    with pytest.raises(ValueError, match="compose='law' needs a base law"):
+        ResidualWrapper(gym.make("TetherLibration-v0", **kw), compose="law")
+    with pytest.raises(ValueError, match="channels do not apply"):
+        ResidualWrapper(gym.make("TetherLibration-v0", **kw), base="swing_retrieval", compose="law",
+                        channels=["current"])
+
+
 def test_benchmark_command(tmp_path):
     out, _ = _train(tmp_path, "--algo", "ppo", "--no-residual", "--total-timesteps", "32", "--n-envs", "1",
                     "--eval-freq", "0", "--checkpoint-freq", "0", "--final-episodes", "0", "--hp", "n_steps=32",
@@ -436,6 +467,46 @@ def test_final_length_penalty_on_the_last_step_only(vec):
         assert r1[0] == r0[0]
     else:
         pytest.fail("the episode did not reach its time limit")
+
+
+@pytest.mark.parametrize("vec", ["dummy", "batched"])
+def test_success_cost_charges_time_until_the_target_and_a_broken_limit_once(vec):
+    """``time_to_target_cost`` W: ``-W w dt`` a step while the length is outside the tolerance;
+    ``limit_penalty`` P: ``-P`` at the one step where an angle first exceeds the criterion's limit."""
+    from agents.envs import make_vec_env
+
+    from tether_env.tasks import task
+
+    kw = task("retrieval").env_kwargs(duration=0.2, model="rigid")
+    step_rad = 10.0 * task("retrieval").tether.orbit_rate
+    plain = make_vec_env("TetherLibration-v0", 1, kw, seed=3, vec=vec)
+    cost = make_vec_env("TetherLibration-v0", 1, kw, seed=3, vec=vec, time_to_target_cost=2.0, limit_penalty=7.0)
+    plain.reset(), cost.reset()
+    action = np.array([[1.0, -1.0]], dtype=np.float32)  # full current, zero tension: the libration grows
+    steps = 0
+    for _ in range(40):
+        _, r0, d0, i0 = plain.step(action)
+        _, r1, d1, _i1 = cost.step(action)
+        steps += 1
+        assert r1[0] == pytest.approx(r0[0] - 2.0 * step_rad, abs=1e-6)  # 20 km from the target throughout
+        if d0[0]:
+            break
+    assert steps >= 3
+    # a limit broken: the criterion's 60 deg is beyond this short run; a 0.01 deg one is broken at once
+    from agents.envs import vec_success_cost
+    from dataclasses import replace
+
+    spec = task("retrieval")
+    tight = replace(spec, success=replace(spec.success, max_angle_deg=0.01))
+    venv = vec_success_cost(make_vec_env("TetherLibration-v0", 1, kw, seed=3, vec=vec), tight, 0.0, 7.0, step_rad)
+    ref = make_vec_env("TetherLibration-v0", 1, kw, seed=3, vec=vec)
+    venv.reset(), ref.reset()
+    charged = []
+    for _ in range(5):
+        _, r1, _, _ = venv.step(action)
+        _, r0, _, _ = ref.step(action)
+        charged.append(float(r0[0] - r1[0]))
+    assert charged == pytest.approx([7.0, 0.0, 0.0, 0.0, 0.0], abs=1e-6)
 
 
 def test_final_length_penalty_errors():
