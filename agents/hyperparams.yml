@@ -110,6 +110,12 @@ ppo:
   # A tension residual in action units is coarse at short lengths (a = +0.025 adds 0.85 N where
   # T_eq(400 m) is 0.3 N), and the env's reward, quadratic in the length error, barely sees the
   # last kilometre: none of these learned to keep the law's successes.
+  # Composing in the law's own terms (residual_compose: law; reel rate x exp(0.3 a0), current +
+  # 0.3 a1 I_max) with success costs instead of the J terms (train_reward_weights all 0,
+  # time_to_target_cost 1, limit_penalty 50, failure penalty 100), scored on the tuning seeds
+  # 20000..20049 where the law alone has 38 of 50:
+  # - log_std_init -1.5, 1M steps (2.5 min): 26 of 50 (it slows down: 17 of the 24 failures reach
+  #   the target only after 20 rad);
   TetherLibration-v0/retrieval: *reel_task
   # Deployment, the shipped agents: residual PPO around the reference (current and tension, scale
   # 0.3), 64 batched copies (1M steps in about 3.5 min here), a small exploration noise
