@@ -116,6 +116,7 @@ ppo:
   # 20000..20049 where the law alone has 38 of 50:
   # - log_std_init -1.5, 1M steps (2.5 min): 26 of 50 (it slows down: 17 of the 24 failures reach
   #   the target only after 20 rad);
+  # - log_std_init -2.5, 3M steps (8 min): 38 of 50, the law's own count: it stays on the law.
   TetherLibration-v0/retrieval: *reel_task
   # Deployment, the shipped agents: residual PPO around the reference (current and tension, scale
   # 0.3), 64 batched copies (1M steps in about 3.5 min here), a small exploration noise
