@@ -477,12 +477,12 @@ def test_success_cost_charges_time_until_the_target_and_a_broken_limit_once(vec)
 
     from tether_env.tasks import task
 
-    kw = task("retrieval").env_kwargs(duration=0.2, model="rigid")
+    kw = task("retrieval").env_kwargs(duration=0.2)
     step_rad = 10.0 * task("retrieval").tether.orbit_rate
     plain = make_vec_env("TetherLibration-v0", 1, kw, seed=3, vec=vec)
     cost = make_vec_env("TetherLibration-v0", 1, kw, seed=3, vec=vec, time_to_target_cost=2.0, limit_penalty=7.0)
     plain.reset(), cost.reset()
-    action = np.array([[1.0, -1.0]], dtype=np.float32)  # full current, zero tension: the libration grows
+    action = np.array([[0.5, 0.0]], dtype=np.float32)  # the reel at the equilibrium tension: 20 km throughout
     steps = 0
     for _ in range(40):
         _, r0, d0, i0 = plain.step(action)
