@@ -140,3 +140,24 @@ def test_a_zero_residual_around_the_swing_law_is_the_swing_law():
     assert np.array_equal(info["applied_action"], info["reference_action"])
     with pytest.raises(ValueError, match="base must be one of"):
         make_reference(env, base="mission")
+
+
+def test_the_step_convergence_tool_scores_as_the_benchmark_harness():
+    import importlib.util
+    import os
+
+    from agents.evaluate import reference_venv, run_episodes
+    from tether_env.tasks import task
+
+    path = os.path.join(os.path.dirname(__file__), os.pardir, "tools", "step_convergence.py")
+    spec = importlib.util.spec_from_file_location("step_convergence", path)
+    tool = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(tool)
+    out = tool.main(["--seeds", "1", "--seed0", "10001", "--steps", "1", "--workers", "1"])
+    venv = reference_venv("TetherLibration-v0", task("retrieval").env_kwargs())
+    try:
+        [ep] = run_episodes(SwingRetrievalPolicy(venv.envs[0]), venv, [10001], task_metrics=True)
+    finally:
+        venv.close()
+    assert out[1.0][10001]["success"] == ep["success"]
+    assert out[1.0][10001]["primary"] == ep["time_to_target_rad"]

@@ -1,0 +1,74 @@
+"""Is a policy's benchmark score converged in the integrator step? (``python tools/step_convergence.py``)
+
+Runs one policy on a task's benchmark environment at the default integrator step and at smaller
+ones (``time_step``), on the same seeds, and prints per step the successes, the mean of the
+task's primary metric and, for each pair of steps, on how many seeds the episode's outcome
+(success or not) is the same. A chaotic phase (the late retrieval) makes single episodes differ
+between steps while the rates agree; a score that moves with the step is a numerical one.
+
+    python tools/step_convergence.py                          # swing retrieval law, retrieval, 50 tuning seeds
+    python tools/step_convergence.py --policy reference --task deployment --seeds 20
+"""
+from __future__ import annotations
+
+import argparse
+import itertools
+import time
+
+import numpy as np
+
+POLICIES = ("swing_retrieval", "reference", "zero")
+
+
+def _job(policy: str, task_name: str, seed: int, time_step: float):
+    """The benchmark harness's episode (:class:`agents.evaluate.EpisodeJob`) at integrator step ``time_step``."""
+    from agents.evaluate import EpisodeJob
+    from tether_env.tasks import task
+
+    kind, payload = {"reference": ("reference", True), "zero": ("zero", None)}.get(policy, ("baseline", policy))
+    return EpisodeJob(policy, kind, payload, "TetherLibration-v0", task(task_name).env_kwargs(time_step=time_step),
+                      int(seed), task_metrics=True)
+
+
+def main(argv=None) -> dict:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--policy", default="swing_retrieval", choices=POLICIES)
+    p.add_argument("--task", default="retrieval")
+    p.add_argument("--seeds", type=int, default=50, help="number of seeds, from --seed0")
+    p.add_argument("--seed0", type=int, default=20000, help="first seed (tuning seeds; the held-out ones are 1000000..)")
+    p.add_argument("--steps", type=float, nargs="+", default=[1.0, 0.5, 0.25], help="integrator steps [s]")
+    p.add_argument("--workers", type=int, default=None)
+    args = p.parse_args(argv)
+    from tether_env.parallel import run_cases
+    from tether_env.tasks import benchmark_tasks, task
+
+    if args.task not in benchmark_tasks():
+        p.error(f"--task must be one of {', '.join(benchmark_tasks())}, got {args.task!r}")
+    if args.seeds < 1:
+        p.error(f"--seeds must be >= 1, got {args.seeds}")
+    if any(not (0.0 < s <= 10.0) for s in args.steps):
+        p.error(f"--steps must be in (0, 10] s, got {args.steps}")
+    t0 = time.perf_counter()
+    from agents.evaluate import run_job
+
+    primary = task(args.task).primary_metric
+    items = [_job(args.policy, args.task, args.seed0 + k, float(s)) for s in args.steps for k in range(args.seeds)]
+    episodes = run_cases(run_job, items, workers=args.workers, progress=True, desc="episodes")
+    res = [{"seed": job.seed, "time_step": float(job.env_kwargs["time_step"]), "success": bool(e["success"]),
+            "primary": e[primary]} for job, e in zip(items, episodes)]
+    out = {}
+    print(f"{args.policy} on {args.task}, seeds {args.seed0}..{args.seed0 + args.seeds - 1}")
+    for s in args.steps:
+        rs = [r for r in res if r["time_step"] == s]
+        out[s] = {r["seed"]: r for r in rs}
+        print(f"  time_step {s:g} s: success {sum(r['success'] for r in rs)} of {len(rs)}, "
+              f"{primary} {np.mean([r['primary'] for r in rs]):.4g}")
+    for a, b in itertools.combinations(args.steps, 2):
+        same = sum(out[a][k]["success"] == out[b][k]["success"] for k in out[a])
+        print(f"  {a:g} s vs {b:g} s: the same outcome on {same} of {args.seeds} seeds")
+    print(f"wall {time.perf_counter() - t0:.0f} s")
+    return out
+
+
+if __name__ == "__main__":
+    main()
