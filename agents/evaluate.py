@@ -333,20 +333,14 @@ def run_direct(job: EpisodeJob) -> dict:
             return predict(norm.normalize_obs(batch) if norm is not None else batch)[0]
     elif job.kind in ("reference", "zero", "baseline"):
         venv = reference_venv(job.env_id, job.env_kwargs)
-        if job.kind == "baseline":
+        if job.kind in ("baseline", "reference"):
             from .residual import make_reference
 
-            law = make_reference(venv.envs[0], base=job.payload)
+            law = (make_reference(venv.envs[0], base=job.payload) if job.kind == "baseline"
+                   else make_reference(venv.envs[0], wave_absorbing=bool(job.payload)))
 
             def act(obs):
                 return law.predict(obs)[0]
-        elif job.kind == "reference":
-            from .residual import make_reference
-
-            ref = make_reference(venv.envs[0], wave_absorbing=bool(job.payload))
-
-            def act(obs):
-                return ref.predict(obs)[0]
         else:
             zero = np.zeros(venv.action_space.shape, dtype=np.float32)
 

@@ -168,8 +168,8 @@ class SwingRetrievalPolicy:
         self.observation_space = _env_attr(env, "observation_space")
         self.action_space = _env_attr(env, "action_space")
 
-    def controls(self, obs) -> tuple[float, float]:
-        """``(current [A], tension [N])`` at one observation vector."""
+    def controls(self, obs, gains: SwingRetrievalGains | None = None) -> tuple[float, float]:
+        """``(current [A], tension [N])`` at one observation vector (``gains``: default the policy's)."""
         d = self.codec.decode(obs)
         t = self.tether
         l = d["range"]
@@ -177,29 +177,25 @@ class SwingRetrievalPolicy:
             d["theta"], d["theta_rate"], d["phi"], d["phi_rate"], l, d["range_rate"],
             (d["field_x"], d["field_y"], d["field_z"]), t.orbit_rate, t.subsatellite_mass, t.linear_density,
             self.target_length, self.codec.equilibrium_tension(max(l, 1e-9)), self.codec.tension_max,
-            t.current_limit, t.reel_speed_limit, self.gains)
+            t.current_limit, t.reel_speed_limit, self.gains if gains is None else gains)
+
+    def _encode(self, obs, current: float, tension: float) -> np.ndarray:
+        length = float(obs[0]) * self.tether.full_length  # the deployed length, as the env decodes tension
+        return self.codec.action_from_controls(current, tension, (0.0, 0.0), length)
 
     def action(self, obs) -> np.ndarray:
         """The action (float32) for one observation vector."""
-        current, tension = self.controls(obs)
-        length = float(obs[0]) * self.tether.full_length  # the deployed length, as the env decodes tension
-        return self.codec.action_from_controls(current, tension, (0.0, 0.0), length)
+        return self._encode(obs, *self.controls(obs))
 
     ADJUSTMENTS = ("reel_rate", "current")  # what a residual agent composing in the law's terms changes
 
     def adjusted_action(self, obs, adjust) -> np.ndarray:
         """The action with the law adjusted by ``adjust`` = ``(r, c)``: the reel rate times ``exp(r)``
         (``rate_scale``), ``c current_limit`` added to the current (clipped to the limit)."""
-        base = self.gains
-        self.gains = base.replace(rate_scale=base.rate_scale * math.exp(float(adjust[0])))
-        try:
-            current, tension = self.controls(obs)
-        finally:
-            self.gains = base
+        gains = self.gains.replace(rate_scale=self.gains.rate_scale * math.exp(float(adjust[0])))
+        current, tension = self.controls(obs, gains)
         limit = self.tether.current_limit
-        current = min(max(current + float(adjust[1]) * limit, -limit), limit)
-        length = float(obs[0]) * self.tether.full_length
-        return self.codec.action_from_controls(current, tension, (0.0, 0.0), length)
+        return self._encode(obs, min(max(current + float(adjust[1]) * limit, -limit), limit), tension)
 
     def predict(self, observation, state=None, episode_start=None, deterministic: bool = True):
         """SB3 interface: ``(action, state)``; ``observation`` of shape ``(obs_dim,)`` or ``(n, obs_dim)``."""
