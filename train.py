@@ -86,6 +86,7 @@ class TrainConfig:
 
 
 DEFAULT_RESIDUAL_SCALE = 0.3
+DEMONSTRATIONS_FILE = "demonstrations.npz"  # the behaviour cloning's data (agents.imitation.Demonstrations)
 
 
 def hardware() -> dict:
@@ -329,7 +330,25 @@ def resolve(cfg: TrainConfig) -> dict:
             "time_to_target_cost": float(meta.get("time_to_target_cost", 0.0)),
             "limit_penalty": float(meta.get("limit_penalty", 0.0)),
             "train_reward_weights": _train_reward_weights(meta.get("train_reward_weights")),
+            "imitation": _imitation(meta.get("imitation"), cfg.task, algo),
             "options": dataclasses.asdict(cfg)}
+
+
+def _imitation(spec, task_name, algo) -> dict | None:
+    """The checked ``imitation`` options of the hyperparameter entry (``agents.imitation.ImitationConfig``):
+    behaviour cloning from the task's optimal-control bound before any reinforcement learning."""
+    if not spec:
+        return None
+    from agents.imitation import ImitationConfig
+
+    if task_name is None:
+        raise SystemExit("imitation needs --task (the bound is solved on the task's demonstration episodes)")
+    if algo not in ("ppo", "a2c"):
+        raise SystemExit(f"imitation fits an actor-critic policy: --algo ppo or a2c, got {algo!r}")
+    try:
+        return dataclasses.asdict(ImitationConfig.from_mapping(spec))
+    except ValueError as e:
+        raise SystemExit(str(e)) from None
 
 
 def _train_reward_weights(spec) -> dict:
@@ -353,6 +372,63 @@ def _train_reward_weights(spec) -> dict:
             raise SystemExit(f"train_reward_weights[{name!r}] must be a finite weight >= 0, got {w!r}")
         out[name] = w
     return out
+
+
+def imitate(cfg: TrainConfig, r: dict, model, venv, eval_env_factory) -> dict:
+    """Behaviour cloning of the task's bound into ``model`` before reinforcement learning (``agents.imitation``):
+    the bound solved on the demonstration seeds of ``cfg.seed``, replayed in the agent's environment,
+    the actor fitted; the closed-loop score on the evaluation seeds every ``eval_every`` epochs."""
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    from agents.evaluate import EVAL_SEED0, run_episodes, summarize
+    from agents.imitation import ImitationConfig, clone_policy, demo_seeds, record_demonstrations, solve_demonstrations
+
+    icfg = ImitationConfig(**r["imitation"])
+    t0 = time.time()
+    seeds = demo_seeds(cfg.seed, icfg.episodes)
+    print(f"imitation: the bound on {len(seeds)} demonstration episodes (seeds {seeds[0]}..{seeds[-1]})",
+          file=sys.stderr)
+    from tether_env.tasks import task as get_task
+
+    task_kwargs = get_task(r["task"]).env_kwargs()
+    overrides = {k: v for k, v in r["env_kwargs"].items() if k != "task" and task_kwargs.get(k) != v}
+    solutions = solve_demonstrations(r["task"], seeds, overrides, workers=icfg.workers, progress=cfg.progress_bar)
+    solve_s = time.time() - t0
+    demos = record_demonstrations(r["task"], solutions, r["env_id"], r["env_kwargs"], r["residual_kwargs"],
+                                  r["time_feature"], workers=icfg.workers, progress=cfg.progress_bar)
+    demos.save(os.path.join(r["out"], DEMONSTRATIONS_FILE))
+    if r["residual"]:
+        scale = float(r["residual_kwargs"]["scale"])
+    else:  # the agent's action is the whole action
+        demos.reference = np.zeros_like(demos.reference)
+        scale = 1.0
+    eval_seeds = [EVAL_SEED0 + k for k in range(cfg.eval_episodes)]
+    holder = {}
+
+    def evaluate(epoch):
+        if not eval_seeds:
+            return {}
+        if "venv" not in holder:
+            holder["venv"] = eval_env_factory()
+        e = holder["venv"]
+        if isinstance(venv, VecNormalize) and isinstance(e, VecNormalize):
+            e.obs_rms = copy.deepcopy(venv.obs_rms)
+        s = summarize(run_episodes(model, e, eval_seeds))
+        row = {k: s[k] for k in ("return", "J_theta", "J_phi", "J_phi_theta", "J_I", "max_deflection_m")}
+        row["failures"] = s["failures"]
+        print(f"\n[imitation epoch {epoch}] return {row['return']:.4g}, J_th+J_ph {row['J_phi_theta']:.4g}, "
+              f"J_I {row['J_I']:.4g}, failures {row['failures']}", file=sys.stderr, flush=True)
+        return row
+
+    t_fit = time.time()
+    rows = clone_policy(model, demos, scale, icfg, normalize=venv if isinstance(venv, VecNormalize) else None,
+                        seed=cfg.seed, evaluate=evaluate, progress=cfg.progress_bar)
+    if "venv" in holder:
+        holder["venv"].close()
+    return {"demonstrations": {**demos.summary(), "seeds": [seeds[0], seeds[-1]],
+                               "infeasible": len(solutions) - len(demos.seeds)},
+            "solve_wall_s": round(solve_s, 1), "fit_wall_s": round(time.time() - t_fit, 1),
+            "wall_s": round(time.time() - t0, 1), "evaluations": rows}
 
 
 def main(argv=None):
@@ -448,6 +524,10 @@ def train(cfg: TrainConfig) -> dict:
             e = VecNormalize(e, training=False, norm_reward=False, gamma=gamma)
         return e
 
+    imitation = None
+    if r["imitation"] is not None and not cfg.resume:
+        imitation = imitate(cfg, r, model, venv, eval_env_factory)
+
     run = {"out": out, "t0": t_start, "total": r["total_timesteps"]}
     callbacks, ev = make_callbacks(cfg, run, eval_env_factory, reference_scores, r["n_envs"])
     t_learn = time.time()
@@ -483,7 +563,7 @@ def train(cfg: TrainConfig) -> dict:
                    "eval_wall_time_s": round(ev.eval_s, 1), "training_steps_per_s": round(steps_done / train_s, 1),
                    "hardware": hardware(),
                    "versions": versions(), "date": _dt.datetime.now().isoformat(timespec="seconds"),
-                   "evaluations": ev.rows, "reference_eval": reference_scores and
+                   "evaluations": ev.rows, "imitation_result": imitation, "reference_eval": reference_scores and
                    {k: reference_scores[k] for k in ("return", "J_theta", "J_phi", "J_phi_theta", "J_I", "failures")},
                    "final_comparison": {k: {m: v[m] for m in ("return", "J_theta", "J_phi", "J_phi_theta", "J_I",
                                                                 "max_deflection_m", "failures", "episodes")}

@@ -36,7 +36,7 @@ META_KEYS = ("n_timesteps", "n_envs", "normalize", "env_kwargs", "residual", "re
              "residual_base", "residual_compose", "failure_penalty",
              "libration_shaping", "time_feature", "final_angle_penalty", "final_length_penalty",
              "time_to_target_cost", "limit_penalty",
-             "train_reward_weights",
+             "train_reward_weights", "imitation",
              "noise_type", "noise_std", "policy", "eval_freq", "eval_episodes", "vec")
 
 ACTIVATIONS = {"tanh": "Tanh", "relu": "ReLU", "elu": "ELU", "leaky_relu": "LeakyReLU", "gelu": "GELU"}

@@ -40,7 +40,22 @@ def seed_interval(values) -> tuple[float, float]:
     return float(x.mean()), float(t975(x.size - 1) * x.std(ddof=1) / math.sqrt(x.size))
 
 
-def read_run(run_dir: str) -> dict:
+X_AXES = {"timesteps": "environment steps", "epoch": "epochs of behaviour cloning"}
+
+
+def evaluation_rows(cfg: dict, x: str = "timesteps") -> list[dict]:
+    """The evaluations of a run along ``x``: ``"timesteps"`` (the reinforcement learning's,
+    ``config.yaml``'s ``evaluations``) or ``"epoch"`` (the behaviour cloning's closed-loop
+    evaluations, ``imitation_result.evaluations``, the rows that have one)."""
+    if x not in X_AXES:
+        raise ValueError(f"x must be one of {', '.join(X_AXES)}, got {x!r}")
+    if x == "timesteps":
+        return list(cfg.get("evaluations") or [])
+    rows = ((cfg.get("imitation_result") or {}).get("evaluations")) or []
+    return [r for r in rows if "J_phi_theta" in r]
+
+
+def read_run(run_dir: str, x: str = "timesteps") -> dict:
     """``config.yaml`` of a ``train.py`` run: its evaluations and the reference's evaluation score."""
     import yaml
 
@@ -49,14 +64,18 @@ def read_run(run_dir: str) -> dict:
         raise FileNotFoundError(f"{path}: not a train.py run directory (no config.yaml)")
     with open(path) as f:
         cfg = yaml.safe_load(f) or {}
-    if not cfg.get("evaluations"):
-        raise ValueError(f"{path}: the run has no evaluations (trained with --eval-freq 0?)")
+    if not evaluation_rows(cfg, x):
+        what = "behaviour-cloning evaluations (no imitation, or eval_every 0 and no evaluation seeds)" \
+            if x == "epoch" else "evaluations (trained with --eval-freq 0?)"
+        raise ValueError(f"{path}: the run has no {what}")
     return cfg
 
 
-def plot_learning_curves(run_dirs, out: str, metric: str = "J_phi_theta", title: str | None = None) -> dict:
-    """Plot ``metric`` of the evaluations of every run against the environment steps; returns the
-    final values, their mean and 95 % half-width across runs, and the reference's value."""
+def plot_learning_curves(run_dirs, out: str, metric: str = "J_phi_theta", title: str | None = None,
+                         x: str = "timesteps") -> dict:
+    """Plot ``metric`` of the evaluations of every run against ``x`` (:func:`evaluation_rows`: the
+    environment steps, or the epochs of behaviour cloning); returns the final values, their mean
+    and 95 % half-width across runs, and the reference's value."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -64,17 +83,18 @@ def plot_learning_curves(run_dirs, out: str, metric: str = "J_phi_theta", title:
 
     from tether_env.provenance import stamp_figure
 
-    runs = [(os.path.basename(os.path.normpath(d)), read_run(d)) for d in run_dirs]
+    runs = [(os.path.basename(os.path.normpath(d)), read_run(d, x)) for d in run_dirs]
     fig, ax = plt.subplots(figsize=(8, 4.5))
     curves = []
     for name, cfg in runs:
-        x = np.array([e["timesteps"] for e in cfg["evaluations"]], dtype=float)
-        y = np.array([e[metric] for e in cfg["evaluations"]], dtype=float)
-        ax.plot(x, y, "o-", lw=1, ms=3, label=name)
-        curves.append((x, y))
-    common = sorted(set.intersection(*[set(x.tolist()) for x, _ in curves]))
+        rows = evaluation_rows(cfg, x)
+        xs = np.array([e[x] for e in rows], dtype=float)
+        y = np.array([e[metric] for e in rows], dtype=float)
+        ax.plot(xs, y, "o-", lw=1, ms=3, label=name)
+        curves.append((xs, y))
+    common = sorted(set.intersection(*[set(xs.tolist()) for xs, _ in curves]))
     if len(runs) > 1 and common:
-        stats = [seed_interval([y[list(x).index(t)] for x, y in curves]) for t in common]
+        stats = [seed_interval([y[list(xs).index(t)] for xs, y in curves]) for t in common]
         m = np.array([s[0] for s in stats])
         h = np.array([s[1] for s in stats])
         ax.plot(common, m, "k-", lw=2, label=f"mean of {len(runs)} seeds")
@@ -83,7 +103,7 @@ def plot_learning_curves(run_dirs, out: str, metric: str = "J_phi_theta", title:
     refs = [r for r in refs if r is not None]
     if refs:
         ax.axhline(refs[0], color="C3", ls="--", label="reference policy")
-    ax.set_xlabel("environment steps")
+    ax.set_xlabel(X_AXES[x])
     ax.set_ylabel(f"{metric} (training-time evaluation seeds)")
     if all(np.all(y > 0) for _, y in curves):  # costs span decades; returns may be negative
         ax.set_yscale("log")
@@ -94,7 +114,7 @@ def plot_learning_curves(run_dirs, out: str, metric: str = "J_phi_theta", title:
     os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
     fig.savefig(out, dpi=90)
     plt.close(fig)
-    finals = [float(cfg["evaluations"][-1][metric]) for _, cfg in runs]
+    finals = [float(evaluation_rows(cfg, x)[-1][metric]) for _, cfg in runs]
     mean, half = seed_interval(finals)
     return {"metric": metric, "runs": [n for n, _ in runs], "final": finals, "mean": mean, "half_width_95": half,
             "reference": refs[0] if refs else None,
@@ -107,9 +127,11 @@ def main(argv=None) -> dict:
     p.add_argument("--out", required=True, help="PNG to write")
     p.add_argument("--metric", default="J_phi_theta", help="evaluation column (J_phi_theta, J_I, return, ...)")
     p.add_argument("--title", default=None)
+    p.add_argument("--x", default="timesteps", choices=tuple(X_AXES),
+                   help="horizontal axis: environment steps, or epochs of behaviour cloning (agents.imitation)")
     args = p.parse_args(argv)
     try:
-        res = plot_learning_curves(args.runs, args.out, args.metric, args.title)
+        res = plot_learning_curves(args.runs, args.out, args.metric, args.title, x=args.x)
     except (FileNotFoundError, ValueError) as e:
         p.error(str(e))
     print(f"{args.metric} at the last evaluation: " + ", ".join(f"{n} {v:.5g}" for n, v in zip(res["runs"], res["final"])))

@@ -59,7 +59,7 @@ ppo:
   # Robust stationkeeping, the first of these on the randomized task (300k steps): it stays on the
   # reference there too; on the 10 tuning seeds its cost rises from the nominal task by -7.5 %
   # against the reference's -7.6 % (the goal asks for less than the reference's).
-  TetherLibration-v0/stationkeeping: &slow_task
+  TetherLibration-v0/robust_stationkeeping: &slow_task
     env_kwargs: {}
     residual: false
     residual_channels: null   # with --residual: every channel of the task
@@ -68,8 +68,19 @@ ppo:
     n_steps: 512
     batch_size: 128
     n_timesteps: 200000
-  TetherLibration-v0/robust_stationkeeping: *slow_task
   TetherLibration-v0/electrodynamic: *slow_task
+  # Stationkeeping, the shipped PPO agents: behaviour cloning of the bound (agents.imitation), a
+  # residual around the reference at scale 0.3 with the time left observed: the bound solved on 120
+  # demonstration episodes (seeds 500000 + 1000 * seed ..), replayed on the flexible tether, the
+  # actor fitted to reproduce the optimal current.
+  TetherLibration-v0/stationkeeping:
+    <<: *slow_task
+    residual: true
+    residual_scale: 0.3
+    time_feature: true
+    imitation: {episodes: 120, epochs: 300}
+    n_timesteps: 0
+    policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, log_std_init: -3.0}
   # 10 s decisions: gamma = 0.998 keeps a horizon of 500 steps (5000 s, one and a half periods)
   TetherLibration-v0/reel_tasks: &reel_task
     env_kwargs: {}

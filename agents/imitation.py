@@ -1,0 +1,375 @@
+"""Behaviour cloning from the optimal-control bound: a residual agent that starts where the bound is.
+
+On stationkeeping the reference is within 2.4 % of the bound (``baselines.optimal.task_bound``),
+and agents trained on the reward never found the way down: the bound's controls differ from the
+reference's by a few tenths of an ampere placed over a whole episode (more current while the
+libration is large, less in the last periods, the in-plane swing kept lower), a difference that a
+policy gradient sees only through the noise of an episode's return. The bound itself says what to
+do on every episode it solves, so the agent learns it by supervision:
+
+1. solve the bound on demonstration episodes (:data:`DEMO_SEED0` and on, never the benchmark's
+   held-out seeds nor the training-time evaluation seeds), :func:`solve_demonstrations`;
+2. replay each episode's optimal controls in the agent's own environment (the task's benchmark
+   configuration, the flexible tether) and record what the agent would observe there, the
+   reference's action and the optimal action at every decision, :func:`record_demonstrations`;
+3. fit the residual policy's mean action so that the composed action
+   ``clip(reference + scale * clip(agent, -1, 1), -1, 1)`` (:class:`agents.residual.ResidualWrapper`)
+   reproduces the optimal one, :func:`clone_policy`; the observations are normalized with the
+   demonstrations' statistics (``VecNormalize.obs_rms``).
+
+The policy is an SB3 ``ActorCriticPolicy`` (PPO, A2C): the result is an ordinary trained agent
+(model, ``vecnormalize.pkl``, ``config.yaml``) that ``train.py`` can fine-tune with the reward and
+``agents.evaluate`` scores like any other. ``train.py`` does all of it when the hyperparameter
+entry has an ``imitation`` mapping (:class:`ImitationConfig`).
+
+The bound is open loop on the rigid model and knows the episode's system; the clone is a
+feedback law on the observations, so it generalizes only as far as the demonstrations cover the
+states it visits (no DAgger relabelling here).
+"""
+from __future__ import annotations
+
+import dataclasses
+import math
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+DEMO_SEED0 = 500_000  # first demonstration seed; training seed s uses DEMO_SEED0 + DEMO_SEED_STRIDE * s + k
+DEMO_SEED_STRIDE = 1_000
+
+
+@dataclass(frozen=True)
+class ImitationConfig:
+    """Options of the behaviour cloning (the ``imitation`` mapping of a hyperparameter entry)."""
+
+    episodes: int = 120
+    """demonstration episodes: the bound solved on seeds ``DEMO_SEED0 + 1000 * seed + k``, ``k < episodes``"""
+    epochs: int = 300
+    """passes over the demonstrations"""
+    learning_rate: float = 1e-3
+    """Adam step size of the fit"""
+    batch_size: int = 256
+    """decisions per gradient step"""
+    weight_decay: float = 1e-4
+    """Adam weight decay (L2 on the actor's weights)"""
+    action_penalty: float = 1e-3
+    """weight of ``mean(agent_action^2)`` in the loss: keeps the residual at zero where any value would do
+    (the reference and the bound both saturated)"""
+    validation_fraction: float = 0.2
+    """share of the demonstration episodes held out of the fit to report a validation loss"""
+    eval_every: int = 50
+    """epochs between closed-loop evaluations on the training-time evaluation seeds (0: only at the end)"""
+    workers: int | None = None
+    """processes solving the bound (default: every core)"""
+
+    def __post_init__(self):
+        for name in ("episodes", "epochs", "batch_size"):
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, int) or v < 1:
+                raise ValueError(f"imitation.{name} must be an integer >= 1, got {v!r}")
+        if self.episodes > DEMO_SEED_STRIDE:
+            raise ValueError(f"imitation.episodes must be at most {DEMO_SEED_STRIDE} (the seed stride of a "
+                             f"training seed), got {self.episodes}")
+        if isinstance(self.eval_every, bool) or not isinstance(self.eval_every, int) or self.eval_every < 0:
+            raise ValueError(f"imitation.eval_every must be an integer >= 0, got {self.eval_every!r}")
+        for name in ("learning_rate",):
+            v = getattr(self, name)
+            if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
+                raise ValueError(f"imitation.{name} must be a finite number > 0, got {v!r}")
+        for name in ("weight_decay", "action_penalty"):
+            v = getattr(self, name)
+            if not (isinstance(v, (int, float)) and math.isfinite(v) and v >= 0):
+                raise ValueError(f"imitation.{name} must be a finite number >= 0, got {v!r}")
+        if not (isinstance(self.validation_fraction, (int, float)) and 0.0 <= self.validation_fraction < 1.0):
+            raise ValueError(f"imitation.validation_fraction must be in [0, 1), got {self.validation_fraction!r}")
+        if self.workers is not None and (isinstance(self.workers, bool) or not isinstance(self.workers, int)
+                                         or self.workers < 1):
+            raise ValueError(f"imitation.workers must be an integer >= 1 or null, got {self.workers!r}")
+
+    @classmethod
+    def from_mapping(cls, spec) -> "ImitationConfig":
+        """From the hyperparameter file's mapping (``True``: the defaults); unknown keys are an error."""
+        if spec is True:
+            return cls()
+        if not isinstance(spec, dict):
+            raise ValueError(f"imitation must be a mapping of options ({', '.join(cls.option_names())}) or true, "
+                             f"got {spec!r}")
+        bad = sorted(set(spec) - set(cls.option_names()))
+        if bad:
+            raise ValueError(f"imitation: unknown option(s) {', '.join(map(repr, bad))}; the options are "
+                             f"{', '.join(cls.option_names())}")
+        return cls(**spec)
+
+    @classmethod
+    def option_names(cls) -> tuple[str, ...]:
+        return tuple(f.name for f in dataclasses.fields(cls))
+
+
+def demo_seeds(training_seed: int, episodes: int) -> list[int]:
+    """The demonstration seeds of a training seed: ``DEMO_SEED0 + 1000 * training_seed + k``, ``k < episodes``
+    (disjoint from the training-time evaluation seeds 10000.. and the held-out seeds 1000000..)."""
+    if isinstance(training_seed, bool) or not isinstance(training_seed, (int, np.integer)) or training_seed < 0:
+        raise ValueError(f"training_seed must be an integer >= 0, got {training_seed!r}")
+    first = DEMO_SEED0 + DEMO_SEED_STRIDE * int(training_seed)
+    if first + episodes > 1_000_000:
+        raise ValueError(f"training_seed {training_seed} puts demonstration seeds among the held-out ones "
+                         "(1000000..): use a training seed below 500")
+    return [first + k for k in range(int(episodes))]
+
+
+# ------------------------------------------------------------------------------------------------
+# 1. the bound on the demonstration episodes
+# ------------------------------------------------------------------------------------------------
+def _solve_one(item) -> dict:
+    task_name, seed, overrides = item
+    import warnings
+
+    from baselines.optimal import task_bound
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        r = task_bound(task_name, seed, overrides=overrides or None, replay=False, flexible_replay=False)
+    return {k: r[k] for k in ("seed", "controls", "segment_s", "feasible", "status", "solve_s", "metrics",
+                              "reference") if k in r} | {"times": r.get("times")}
+
+
+def solve_demonstrations(task_name: str, seeds, overrides: dict | None = None, workers: int | None = None,
+                         progress: bool = True) -> list[dict]:
+    """The bound (:func:`baselines.optimal.task_bound`, rigid model, no replay checks) on each of
+    ``seeds`` in the task's benchmark environment with ``overrides``; one dict per seed with the
+    optimal ``controls`` (rows: total current [A], and tension [N] with the reel), ``segment_s``,
+    ``feasible``, ``status`` and the optimiser's ``metrics`` beside the reference's."""
+    from tether_env.parallel import run_cases
+
+    items = [(task_name, int(s), dict(overrides or {})) for s in seeds]
+    return run_cases(_solve_one, items, workers=workers, progress=progress, desc="bound on demonstration seeds")
+
+
+# ------------------------------------------------------------------------------------------------
+# 2. the demonstrations in the agent's environment
+# ------------------------------------------------------------------------------------------------
+@dataclass
+class Demonstrations:
+    """Decisions of the optimal controls replayed in the agent's environment.
+
+    ``observations`` ``(N, d)``: what the agent observes (the environment's observation, and the
+    time left when the agent has the time feature); ``reference`` and ``optimal`` ``(N, k)``: the
+    base policy's action and the optimal action on the ``k`` corrected channels; ``episode``
+    ``(N,)``: the index of the demonstration episode; ``seeds``; ``metrics``: the episode metrics of
+    each replay (:func:`tether_env.tasks.episode_metrics`) and of the reference on the same seed.
+    """
+
+    observations: np.ndarray
+    reference: np.ndarray
+    optimal: np.ndarray
+    episode: np.ndarray
+    seeds: list
+    metrics: list = field(default_factory=list)
+
+    def __len__(self) -> int:
+        return int(self.observations.shape[0])
+
+    def save(self, path: str) -> None:
+        """Write the arrays and seeds to ``path`` (``.npz``; the metrics go in the run's config)."""
+        np.savez_compressed(path, observations=self.observations, reference=self.reference, optimal=self.optimal,
+                            episode=self.episode, seeds=np.asarray(self.seeds, dtype=np.int64))
+
+    @classmethod
+    def load(cls, path: str) -> "Demonstrations":
+        """Read what :meth:`save` wrote (no pickles)."""
+        with np.load(path, allow_pickle=False) as d:
+            return cls(observations=d["observations"], reference=d["reference"], optimal=d["optimal"],
+                       episode=d["episode"], seeds=[int(s) for s in d["seeds"]])
+
+    def summary(self) -> dict:
+        """Episodes, decisions, and the replays' cost against the reference's (means over episodes)."""
+        out = {"episodes": len(self.seeds), "decisions": len(self)}
+        pairs = [m for m in self.metrics if m.get("reference")]
+        if pairs:
+            out["replay_J_phi_theta_over_reference"] = float(np.mean(
+                [m["replay"]["J_phi_theta"] / m["reference"]["J_phi_theta"] for m in pairs]))
+            out["replay_J_I_over_reference"] = float(np.mean(
+                [m["replay"]["J_I"] / max(m["reference"]["J_I"], 1e-12) for m in pairs]))
+            out["replay_successes"] = int(sum(bool(m["replay"]["success"]) for m in pairs))
+        return out
+
+
+def _record_one(item):
+    task_name, sol, env_id, env_kwargs, residual_kwargs, time_feature = item
+    import gymnasium as gym
+
+    from baselines.optimal import controls_policy, seed_case
+    from tether_env.tasks import episode_metrics, task as get_task
+
+    from .algos import canonical_env_id
+    from .residual import _channels, make_reference
+
+    spec = get_task(task_name)
+    overrides = {k: v for k, v in env_kwargs.items() if k != "task" and spec.env_kwargs().get(k) != v}
+    case = seed_case(task_name, sol["seed"], overrides)
+    controls = np.asarray(sol["controls"], dtype=float)
+    times = sol.get("times")
+    if times is None:  # the columns are k * segment_s, the last one ending at the episode's end
+        n_col = controls.reshape(controls.shape[0] if controls.ndim > 1 else 1, -1).shape[1]
+        times = np.minimum(np.arange(n_col + 1) * float(sol["segment_s"]), case.horizon_s)
+    env = gym.make(canonical_env_id(env_id), **env_kwargs)
+    try:
+        raw = env.unwrapped
+        base = make_reference(env, base=(residual_kwargs or {}).get("base", "reference"))
+        channels = _channels(list(raw.config.action_names), (residual_kwargs or {}).get("channels"))
+        policy = controls_policy(case, controls, np.asarray(times, dtype=float), raw.config.codec)
+        max_steps = int(raw.config.max_steps)
+        obs, info = env.reset(seed=int(sol["seed"]))
+        keys = ("time_s", "theta", "phi", "current", "control_current", "length", "deflection", "impulse")
+        hist = {k: [np.copy(info[k])] for k in keys if k in info}
+        rows_obs, rows_ref, rows_opt = [], [], []
+        k = 0
+        terminated = truncated = False
+        while not (terminated or truncated):
+            a_ref = np.asarray(base.predict(obs, deterministic=True)[0], dtype=np.float64)
+            a_opt = np.clip(np.asarray(policy(obs, info, k), dtype=np.float64), -1.0, 1.0)
+            seen = np.append(obs, max(0.0, 1.0 - k / max_steps)) if time_feature else np.asarray(obs)
+            rows_obs.append(np.asarray(seen, dtype=np.float32))
+            rows_ref.append(a_ref[channels])
+            rows_opt.append(a_opt[channels])
+            obs, _, terminated, truncated, info = env.step(a_opt.astype(np.float32))
+            for key in hist:
+                hist[key].append(np.copy(info[key]))
+            k += 1
+    finally:
+        env.close()
+    metrics = episode_metrics({key: np.asarray(v) for key, v in hist.items()}, spec, bool(terminated))
+    return (np.array(rows_obs), np.array(rows_ref), np.array(rows_opt),
+            {"seed": int(sol["seed"]), "replay": metrics, "reference": sol.get("reference")})
+
+
+def record_demonstrations(task_name: str, solutions, env_id: str = "TetherLibration-v0", env_kwargs: dict | None = None,
+                          residual_kwargs: dict | None = None, time_feature: bool = False, workers: int | None = None,
+                          progress: bool = True) -> Demonstrations:
+    """Replay each feasible solution of :func:`solve_demonstrations` open loop in ``gym.make(env_id,
+    **env_kwargs)`` (the agent's environment) and record every decision (:class:`Demonstrations`).
+
+    The base policy is the one the residual agent corrects (:func:`agents.residual.make_reference`
+    on ``residual_kwargs['base']``), evaluated on the same observation; ``residual_kwargs['channels']``
+    selects the corrected channels; with ``time_feature`` the observation gets the time left
+    (as :class:`agents.envs.TimeFeature` appends it).
+    """
+    from tether_env.parallel import run_cases
+
+    if residual_kwargs and residual_kwargs.get("compose", "action") != "action":
+        raise ValueError("behaviour cloning fits an action-level residual: residual_compose must be 'action', "
+                         f"got {residual_kwargs.get('compose')!r}")
+    env_kwargs = dict(env_kwargs or {})
+    env_kwargs.setdefault("task", task_name)
+    usable = [s for s in solutions if s.get("feasible")]
+    if not usable:
+        raise ValueError(f"no feasible bound among the {len(solutions)} demonstration episodes")
+    items = [(task_name, s, env_id, env_kwargs, dict(residual_kwargs or {}), bool(time_feature)) for s in usable]
+    out = run_cases(_record_one, items, workers=workers, progress=progress, desc="replaying the bound")
+    return Demonstrations(observations=np.concatenate([o[0] for o in out]),
+                          reference=np.concatenate([o[1] for o in out]),
+                          optimal=np.concatenate([o[2] for o in out]),
+                          episode=np.concatenate([np.full(len(o[0]), i) for i, o in enumerate(out)]),
+                          seeds=[o[3]["seed"] for o in out], metrics=[o[3] for o in out])
+
+
+# ------------------------------------------------------------------------------------------------
+# 3. the fit
+# ------------------------------------------------------------------------------------------------
+def composed_action(reference, agent_mean, scale: float):
+    """``clip(reference + scale * clip(agent_mean, -1, 1), -1, 1)`` in torch (what the residual
+    wrapper applies to the deterministic action of an SB3 policy, whose predict clips to ``[-1, 1]``)."""
+    import torch
+
+    return torch.clamp(reference + scale * torch.clamp(agent_mean, -1.0, 1.0), -1.0, 1.0)
+
+
+def _actor_mean(policy, obs):
+    """The deterministic action of an SB3 ``ActorCriticPolicy`` (before the action-space clip)."""
+    features = policy.extract_features(obs, policy.pi_features_extractor)
+    return policy.action_net(policy.mlp_extractor.forward_actor(features))
+
+
+def set_observation_statistics(venv, observations) -> None:
+    """Make a ``VecNormalize``'s observation statistics those of ``observations`` (modified in place)."""
+    x = np.asarray(observations, dtype=np.float64)
+    venv.obs_rms.mean = x.mean(axis=0)
+    venv.obs_rms.var = x.var(axis=0)
+    venv.obs_rms.count = float(x.shape[0])
+
+
+def clone_policy(model, demos: Demonstrations, scale: float, cfg: ImitationConfig, normalize=None, seed: int = 0,
+                 evaluate=None, progress: bool = True) -> list[dict]:
+    """Fit ``model.policy``'s actor (an SB3 ``ActorCriticPolicy``) to the demonstrations (in place).
+
+    Loss: ``mean((composed_action(reference, mean, scale) - optimal)^2) + action_penalty *
+    mean(mean^2)`` over the decisions of the training episodes (the first ``validation_fraction``
+    of the episodes are held out of it and scored as ``val_loss``). ``normalize``: the agent's
+    ``VecNormalize`` (or ``None``), whose observation statistics are set to the demonstrations'
+    first. ``evaluate(epoch) -> dict``: called every ``cfg.eval_every`` epochs and after the last;
+    its values join that epoch's row. Returns the rows ``{epoch, train_loss, val_loss,
+    reference_loss, ...}`` (``reference_loss``: the loss of the zero residual, i.e. of the
+    reference's own action).
+    """
+    import torch
+    from stable_baselines3.common.policies import ActorCriticPolicy
+    from tqdm.auto import tqdm
+
+    policy = model.policy
+    if not isinstance(policy, ActorCriticPolicy):
+        raise ValueError(f"behaviour cloning needs an actor-critic policy (PPO, A2C), got {type(policy).__name__}")
+    obs = np.asarray(demos.observations, dtype=np.float32)
+    if normalize is not None:
+        set_observation_statistics(normalize, obs)
+        obs = np.asarray(normalize.normalize_obs(obs), dtype=np.float32)
+    n_val = int(round(cfg.validation_fraction * len(demos.seeds)))
+    val = demos.episode < n_val
+    train_idx, val_idx = np.where(~val)[0], np.where(val)[0]
+    if len(train_idx) == 0:
+        raise ValueError("no demonstration left to fit: lower imitation.validation_fraction or add episodes")
+    device = policy.device
+    x = torch.as_tensor(obs, device=device)
+    ref = torch.as_tensor(np.asarray(demos.reference, dtype=np.float32), device=device)
+    target = torch.as_tensor(np.asarray(demos.optimal, dtype=np.float32), device=device)
+    params = list(policy.mlp_extractor.policy_net.parameters()) + list(policy.action_net.parameters())
+    params += [p for p in policy.pi_features_extractor.parameters()]
+    opt = torch.optim.Adam(params, lr=cfg.learning_rate, weight_decay=cfg.weight_decay)
+    rng = np.random.default_rng(seed)
+
+    def loss_of(idx):
+        mean = _actor_mean(policy, x[idx])
+        fit = ((composed_action(ref[idx], mean, scale) - target[idx]) ** 2).mean()
+        return fit, mean
+
+    rows = []
+    with torch.no_grad():
+        ref_loss = {name: float(((torch.clamp(ref[i], -1, 1) - target[i]) ** 2).mean()) if len(i) else float("nan")
+                    for name, i in (("train", train_idx), ("val", val_idx))}
+    t0 = time.time()
+    policy.set_training_mode(True)
+    bar = tqdm(range(cfg.epochs), desc="behaviour cloning", unit="epoch", disable=not progress)
+    for epoch in bar:
+        perm = rng.permutation(train_idx)
+        for b in range(0, len(perm), cfg.batch_size):
+            idx = perm[b:b + cfg.batch_size]
+            fit, mean = loss_of(idx)
+            loss = fit + cfg.action_penalty * (mean ** 2).mean()
+            opt.zero_grad()
+            loss.backward()
+            opt.step()
+        last = epoch == cfg.epochs - 1
+        if last or (cfg.eval_every and (epoch + 1) % cfg.eval_every == 0) or epoch == 0:
+            policy.set_training_mode(False)
+            with torch.no_grad():
+                row = {"epoch": epoch + 1, "train_loss": float(loss_of(train_idx)[0]),
+                       "val_loss": float(loss_of(val_idx)[0]) if len(val_idx) else float("nan"),
+                       "reference_train_loss": ref_loss["train"], "reference_val_loss": ref_loss["val"],
+                       "wall_s": time.time() - t0}
+            if evaluate is not None and (last or (cfg.eval_every and (epoch + 1) % cfg.eval_every == 0)):
+                row.update(evaluate(epoch + 1))
+            rows.append(row)
+            bar.set_postfix(train=f"{row['train_loss']:.2e}", val=f"{row['val_loss']:.2e}")
+            policy.set_training_mode(True)
+    policy.set_training_mode(False)
+    return rows

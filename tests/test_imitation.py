@@ -1,0 +1,152 @@
+"""Behaviour cloning from the bound (agents.imitation): the demonstrations are the bound's controls
+in the agent's environment, the fit recovers a known residual, the trained agent acts as fitted."""
+import math
+import os
+
+import gymnasium as gym
+import numpy as np
+import pytest
+
+from agents.imitation import (DEMO_SEED0, Demonstrations, ImitationConfig, clone_policy, composed_action, demo_seeds,
+                              record_demonstrations, solve_demonstrations)
+from tether_env.tasks import task
+
+SHORT = {"duration": 0.5}  # 8 decisions of 60 s
+
+
+@pytest.fixture(scope="module")
+def short_demos():
+    seeds = demo_seeds(0, 2)
+    sols = solve_demonstrations("stationkeeping", seeds, SHORT, workers=1, progress=False)
+    kw = task("stationkeeping").env_kwargs(**SHORT)
+    demos = record_demonstrations("stationkeeping", sols, env_kwargs=kw, residual_kwargs={"scale": 0.3},
+                                  time_feature=True, workers=1, progress=False)
+    return sols, demos
+
+
+def test_demonstrations_are_the_bounds_controls_replayed(short_demos):
+    """The recorded optimal action of each decision is the bound's held current over I_max; the
+    replay on the flexible tether costs what the bound computed on the rigid model (within 3 %, the
+    difference of the two models: 0.3 % on the held-out seeds' full episodes), spends its J_I, and
+    the time feature counts down as the wrapper's does."""
+    sols, demos = short_demos
+    i_max = task("stationkeeping").tether.current_limit
+    assert demos.seeds == [DEMO_SEED0, DEMO_SEED0 + 1]
+    for e, sol in enumerate(sols):
+        rows = demos.episode == e
+        controls = np.asarray(sol["controls"], dtype=float).reshape(-1)
+        assert rows.sum() == len(controls) == 8
+        np.testing.assert_allclose(demos.optimal[rows, 0], np.clip(controls / i_max, -1, 1), atol=1e-6)
+        np.testing.assert_allclose(demos.observations[rows, -1], 1.0 - np.arange(8) / 8.0, atol=1e-7)
+        replay, bound = demos.metrics[e]["replay"], sol["metrics"]
+        assert replay["J_phi_theta"] == pytest.approx(bound["J_phi_theta"], rel=0.03)
+        assert replay["J_I"] == pytest.approx(bound["J_I"], rel=0.01)
+    # the bound does not simply repeat the reference (else there would be nothing to learn)
+    assert np.max(np.abs(demos.optimal - demos.reference)) > 0.05
+    assert demos.summary()["episodes"] == 2
+
+
+class _Box(gym.Env):
+    """A stand-in env with the spaces of the fit's test (the fit never steps it)."""
+
+    def __init__(self, d):
+        self.observation_space = gym.spaces.Box(-np.inf, np.inf, (d,), np.float32)
+        self.action_space = gym.spaces.Box(-1.0, 1.0, (1,), np.float32)
+
+    def reset(self, seed=None, options=None):
+        return np.zeros(self.observation_space.shape, np.float32), {}
+
+    def step(self, action):
+        return np.zeros(self.observation_space.shape, np.float32), 0.0, True, False, {}
+
+
+def test_clone_recovers_a_known_residual():
+    """Demonstrations made from a known residual r(x) = 0.9 tanh(x0 - 0.5 x1) around a base action
+    that is often saturated: the fitted actor reproduces the composed actions on held-out episodes
+    to a small fraction of the zero residual's error, and its mean matches r where the composition
+    is not clipped."""
+    import torch
+    from stable_baselines3 import PPO
+
+    rng = np.random.default_rng(0)
+    n_ep, per = 20, 100
+    x = rng.normal(size=(n_ep * per, 4)).astype(np.float32)
+    ref = np.clip(rng.uniform(-1.3, 1.3, size=(len(x), 1)), -1, 1)
+    r = 0.9 * np.tanh(x[:, :1] - 0.5 * x[:, 1:2])
+    opt = np.clip(ref + 0.3 * r, -1, 1)
+    demos = Demonstrations(x, ref, opt, np.repeat(np.arange(n_ep), per), list(range(n_ep)))
+    model = PPO("MlpPolicy", _Box(4), seed=0, policy_kwargs={"net_arch": [32, 32]})
+    rows = clone_policy(model, demos, 0.3, ImitationConfig(epochs=40, eval_every=0, batch_size=64), progress=False)
+    last = rows[-1]
+    assert last["epoch"] == 40
+    assert last["val_loss"] < 0.05 * last["reference_val_loss"]
+    val = demos.episode < 4
+    free = val & (np.abs(ref[:, 0]) < 0.6)  # compositions that cannot clip
+    with torch.no_grad():
+        mean = model.policy.action_net(model.policy.mlp_extractor.forward_actor(torch.as_tensor(x[free]))).numpy()
+    assert np.sqrt(np.mean((mean - r[free]) ** 2)) < 0.1
+    # the loss's composition is the residual wrapper's
+    a = composed_action(torch.tensor([[0.9]]), torch.tensor([[2.0]]), 0.3)
+    assert float(a) == pytest.approx(1.0)
+
+
+@pytest.mark.parametrize("kwargs,words", [
+    ({"epochs": 0}, "imitation.epochs must be an integer >= 1"),
+    ({"episodes": 2000}, "imitation.episodes must be at most 1000"),
+    ({"learning_rate": -1.0}, "imitation.learning_rate must be a finite number > 0"),
+    ({"validation_fraction": 1.0}, "imitation.validation_fraction must be in [0, 1)"),
+    ({"workers": 0}, "imitation.workers must be an integer >= 1 or null"),
+])
+def test_bad_options_name_the_parameter(kwargs, words):
+    with pytest.raises(ValueError, match=words.replace("[", r"\[").replace("(", r"\(").replace(")", r"\)")):
+        ImitationConfig(**kwargs)
+
+
+def test_option_mapping_and_seed_errors():
+    assert ImitationConfig.from_mapping(True) == ImitationConfig()
+    assert ImitationConfig.from_mapping({"epochs": 5}).epochs == 5
+    with pytest.raises(ValueError, match="unknown option.*'epoch'"):
+        ImitationConfig.from_mapping({"epoch": 5})
+    from agents.evaluate import EVAL_SEED0, HELDOUT_SEED0
+
+    seeds = demo_seeds(3, 120)
+    assert seeds[0] == DEMO_SEED0 + 3000 and len(seeds) == 120
+    assert not set(seeds) & set(range(EVAL_SEED0, EVAL_SEED0 + 1000)) and max(seeds) < HELDOUT_SEED0
+    with pytest.raises(ValueError, match="training_seed 600 puts demonstration seeds among the held-out"):
+        demo_seeds(600, 10)
+    with pytest.raises(ValueError, match="behaviour cloning fits an action-level residual"):
+        record_demonstrations("stationkeeping", [{"feasible": True}], residual_kwargs={"compose": "law"})
+
+
+def test_train_with_imitation_saves_an_agent_that_acts_as_fitted(tmp_path):
+    """train.py with an ``imitation`` entry: the saved agent, loaded by the benchmark's loader, sees
+    at the first decision of a demonstration episode the normalized observation the fit used and
+    applies the composition the fit optimised; SAC is refused."""
+    import torch
+
+    from agents.io import load_agent
+    from train import DEMONSTRATIONS_FILE, TrainConfig, resolve, train
+
+    out = str(tmp_path / "bc")
+    cfg = TrainConfig(algo="ppo", task="stationkeeping", seed=0, out=out, env_kwargs=["duration=0.5"],
+                      hp=['imitation={"episodes": 2, "epochs": 3, "eval_every": 0, "workers": 1}'],
+                      eval_episodes=0, final_episodes=0, checkpoint_freq=0, progress_bar=False, tensorboard=False)
+    config = train(cfg)
+    assert config["imitation_result"]["demonstrations"]["episodes"] == 2
+    assert config["imitation_result"]["evaluations"][-1]["epoch"] == 3
+    demos = Demonstrations.load(os.path.join(out, DEMONSTRATIONS_FILE))
+    agent = load_agent(out)
+    venv = agent.make_env()
+    venv.seed(demos.seeds[0])
+    obs = venv.reset()
+    np.testing.assert_allclose(obs[0], venv.normalize_obs(demos.observations[0]), rtol=0, atol=1e-6)
+    action, _ = agent.predict(obs, deterministic=True)
+    _, _, _, infos = venv.step(action)
+    with torch.no_grad():
+        mean = torch.as_tensor(np.clip(action, -1, 1))
+        expected = composed_action(torch.as_tensor(demos.reference[:1]), mean, 0.3).numpy()
+    np.testing.assert_allclose(infos[0]["reference_action"], demos.reference[0], atol=1e-6)
+    np.testing.assert_allclose(infos[0]["applied_action"], expected[0], atol=1e-6)
+    with pytest.raises(SystemExit, match="imitation fits an actor-critic policy"):
+        resolve(TrainConfig(algo="sac", task="stationkeeping", hp=['imitation={"epochs": 1}']))
+    assert not math.isnan(config["imitation_result"]["evaluations"][-1]["train_loss"])
