@@ -56,10 +56,10 @@ ppo:
   #   current, J_theta+J_phi +5.4 % at J_I -6.4 %: a move along the reward's trade-off, not below it;
   # - the same with a training current weight of 0.0025 (half the task's): the same move (J_I -5 %,
   #   J_theta+J_phi +4 % at 400k steps; stopped).
-  # Robust stationkeeping, the first of these on the randomized task (300k steps): it stays on the
-  # reference there too; on the 10 tuning seeds its cost rises from the nominal task by -7.5 %
+  # Robust stationkeeping with the same residual PPO on the randomized task (300k steps): it stays on
+  # the reference there too; on the 10 tuning seeds its cost rises from the nominal task by -7.5 %
   # against the reference's -7.6 % (the goal asks for less than the reference's).
-  TetherLibration-v0/robust_stationkeeping: &slow_task
+  TetherLibration-v0/electrodynamic: &slow_task
     env_kwargs: {}
     residual: false
     residual_channels: null   # with --residual: every channel of the task
@@ -68,12 +68,11 @@ ppo:
     n_steps: 512
     batch_size: 128
     n_timesteps: 200000
-  TetherLibration-v0/electrodynamic: *slow_task
   # Stationkeeping, the shipped PPO agents: behaviour cloning of the bound (agents.imitation), a
   # residual around the reference at scale 0.3 with the time left observed: the bound solved on 120
   # demonstration episodes (seeds 500000 + 1000 * seed ..), replayed on the flexible tether, the
   # actor fitted to reproduce the optimal current.
-  TetherLibration-v0/stationkeeping:
+  TetherLibration-v0/stationkeeping: &imitation_task
     <<: *slow_task
     residual: true
     residual_scale: 0.3
@@ -81,6 +80,9 @@ ppo:
     imitation: {episodes: 120, epochs: 300}
     n_timesteps: 0
     policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, log_std_init: -3.0}
+  # Robust stationkeeping: the same, the bound solved on the randomized demonstration episodes
+  # (each with its drawn system, the actuators ideal), replayed with the noise and the lag.
+  TetherLibration-v0/robust_stationkeeping: *imitation_task
   # 10 s decisions: gamma = 0.998 keeps a horizon of 500 steps (5000 s, one and a half periods)
   TetherLibration-v0/reel_tasks: &reel_task
     env_kwargs: {}
