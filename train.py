@@ -9,7 +9,9 @@ Hyperparameters come from ``--hyperparams`` (rl-zoo3 format: a section per algor
 id with a ``default`` key); explicit options override them. A run writes to ``--out``: the model
 (``model.zip``), the ``VecNormalize`` statistics (``vecnormalize.pkl``), the resolved configuration
 (``config.yaml``: options, hyperparameters, training wall time, hardware), ``evaluations.csv``,
-``training_curve.png``, ``checkpoints/``, ``monitor/`` and TensorBoard logs (``tb/``). During
+``training_curve.png``, ``checkpoints/``, ``monitor/``, TensorBoard logs (``tb/``) and, for an
+entry with ``imitation`` (behaviour cloning of the task's bound, ``agents.imitation``), the
+demonstrations it was fitted on (``demonstrations.npz``). During
 training an evaluation callback scores the agent on fixed evaluation seeds and compares it with the
 reference policy (``baselines.ReferencePolicy``) on the same seeds.
 

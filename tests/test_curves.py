@@ -51,3 +51,25 @@ def test_not_a_run_directory(tmp_path):
         plot_learning_curves([str(tmp_path)], str(tmp_path / "x.png"))
     with pytest.raises(SystemExit):
         main([str(tmp_path), "--out", str(tmp_path / "x.png")])
+
+
+def test_curves_along_the_cloning_epochs(tmp_path):
+    """``x="epoch"`` reads the behaviour cloning's evaluations (rows without a closed-loop score are
+    skipped); a run without them is refused with a message saying so."""
+    runs = []
+    for k in range(3):
+        d = tmp_path / f"bc{k}"
+        d.mkdir()
+        rows = [{"epoch": 1, "train_loss": 0.01}, {"epoch": 50, "train_loss": 0.004, "J_phi_theta": 0.037},
+                {"epoch": 100, "train_loss": 0.003, "J_phi_theta": 0.035 + 0.001 * k}]
+        (d / "config.yaml").write_text(yaml.safe_dump({"evaluations": [{"timesteps": 0, "J_phi_theta": 0.035}],
+                                                       "imitation_result": {"evaluations": rows},
+                                                       "reference_eval": {"J_phi_theta": 0.036}}))
+        runs.append(str(d))
+    res = plot_learning_curves(runs, str(tmp_path / "bc.png"), x="epoch")
+    assert res["final"] == pytest.approx([0.035, 0.036, 0.037]) and res["mean"] == pytest.approx(0.036)
+    plain = _run(tmp_path, "rl", [0.1, 0.05])
+    with pytest.raises(ValueError, match="no behaviour-cloning evaluations"):
+        plot_learning_curves([plain], str(tmp_path / "x.png"), x="epoch")
+    with pytest.raises(ValueError, match="x must be one of"):
+        plot_learning_curves([plain], str(tmp_path / "x.png"), x="wall")
