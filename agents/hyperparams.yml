@@ -71,7 +71,17 @@ ppo:
   # Stationkeeping, the shipped PPO agents: behaviour cloning of the bound (agents.imitation), a
   # residual around the reference at scale 0.3 with the time left observed: the bound solved on 120
   # demonstration episodes (seeds 500000 + 1000 * seed ..), replayed on the flexible tether, the
-  # actor fitted to reproduce the optimal current.
+  # actor fitted to reproduce the optimal current. Evidence (train.py's final comparison on the 5
+  # training-time evaluation seeds 10000..10004, where the reference has J_theta+J_phi 0.0410 at
+  # J_I 12.17): seeds 0, 1, 2: J_theta+J_phi -1.9 %, -1.9 %, -1.9 % at J_I -1.7 %, -1.9 %, -2.3 %, in
+  # 208-488 s a seed (the 120 solves 148-323 s, the fit 41-138 s, the machine shared). A first clone
+  # with the same recipe (the bound on the training seeds 0..119) gave 0.979 x the reference's
+  # J_theta+J_phi at 0.997 x its J_I on the tuning seeds 10000..10049, 50 of 50 successes.
+  # - PPO fine-tuning of the seed-0 clone with the env's reward (--resume, 100k steps, 3.5 min):
+  #   the evaluations go from J_theta+J_phi 0.0354 at J_I 11.47 (the clone) to 0.0359, 0.0360,
+  #   0.0362 and 0.0365 at J_I 11.2 (the reference: 0.0362 at 11.57): back along the reward's
+  #   trade-off, less current for more libration; the final comparison +1.3 % at J_I -4.3 %. So the
+  #   shipped agents are the clones (n_timesteps 0).
   TetherLibration-v0/stationkeeping: &imitation_task
     <<: *slow_task
     residual: true
