@@ -384,14 +384,13 @@ def imitate(cfg: TrainConfig, r: dict, model, venv, eval_env_factory) -> dict:
 
     from agents.evaluate import EVAL_SEED0, run_episodes, summarize
     from agents.imitation import ImitationConfig, clone_policy, demo_seeds, record_demonstrations, solve_demonstrations
+    from tether_env.tasks import task as get_task
 
     icfg = ImitationConfig(**r["imitation"])
     t0 = time.time()
     seeds = demo_seeds(cfg.seed, icfg.episodes)
     print(f"imitation: the bound on {len(seeds)} demonstration episodes (seeds {seeds[0]}..{seeds[-1]})",
           file=sys.stderr)
-    from tether_env.tasks import task as get_task
-
     task_kwargs = get_task(r["task"]).env_kwargs()
     overrides = {k: v for k, v in r["env_kwargs"].items() if k != "task" and task_kwargs.get(k) != v}
     solutions = solve_demonstrations(r["task"], seeds, overrides, workers=icfg.workers, progress=cfg.progress_bar)
