@@ -59,7 +59,7 @@ ppo:
   # Robust stationkeeping with the same residual PPO on the randomized task (300k steps): it stays on
   # the reference there too; on the 10 tuning seeds its cost rises from the nominal task by -7.5 %
   # against the reference's -7.6 % (the goal asks for less than the reference's).
-  TetherLibration-v0/electrodynamic: &slow_task
+  TetherLibration-v0/slow_tasks: &slow_task   # the 60 s tasks' common part (no task of this name)
     env_kwargs: {}
     residual: false
     residual_channels: null   # with --residual: every channel of the task
@@ -93,6 +93,13 @@ ppo:
   # Robust stationkeeping: the same, the bound solved on the randomized demonstration episodes
   # (each with its drawn system, the actuators ideal), replayed with the noise and the lag.
   TetherLibration-v0/robust_stationkeeping: *imitation_task
+  # Electrodynamic: the same at residual scale 1 (the bound drives the total current to its top
+  # for most of the episode, further from the reference's than 0.3 I_max). A first clone on 40
+  # demonstration episodes (seed 0): 1.55 x the reference's drag impulse on the tuning seeds
+  # 20000..20019, 20 of 20 successes.
+  TetherLibration-v0/electrodynamic:
+    <<: *imitation_task
+    residual_scale: 1.0
   # 10 s decisions: gamma = 0.998 keeps a horizon of 500 steps (5000 s, one and a half periods)
   TetherLibration-v0/reel_tasks: &reel_task
     env_kwargs: {}
