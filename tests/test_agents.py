@@ -247,10 +247,13 @@ def test_train_on_a_benchmark_task(tmp_path):
 
     out, res = _train(tmp_path, "--task", "electrodynamic", "--algo", "ppo", "--total-timesteps", "64",
                       "--n-envs", "1", "--eval-freq", "0", "--checkpoint-freq", "0", "--hp", "n_steps=32",
-                      "batch_size=32", "n_epochs=1")
+                      "batch_size=32", "n_epochs=1", "imitation=false")  # the cloning has its own test
     cfg = yaml.safe_load((out / "config.yaml").read_text())
     assert cfg["task"] == "electrodynamic" and cfg["env_kwargs"]["mission_current"] == 1.0
-    assert cfg["env_kwargs"]["attachment_law"] == "wave_absorbing" and cfg["residual"] is False
+    assert cfg["env_kwargs"]["attachment_law"] == "wave_absorbing"
+    # the entry TetherLibration-v0/electrodynamic applies: a residual at scale 1 with the time left observed
+    assert cfg["residual"] is True and cfg["residual_kwargs"]["scale"] == 1.0 and cfg["time_feature"] is True
+    assert cfg["imitation"] is None and cfg["imitation_result"] is None
     assert cfg["hyperparams"]["gamma"] == 0.99
     bad = subprocess.run([sys.executable, "train.py", "--task", "docking", "--out", str(tmp_path / "x")], cwd=ROOT,
                          capture_output=True, text=True, timeout=120)
