@@ -78,13 +78,17 @@ def test_tiny_run_bound_below_reference(tiny):
 
 
 def test_agents_scored_in_their_own_env(tiny):
-    """The shipped stationkeeping agent keeps its kwargs (2 s, current and offset) and gets a reference there."""
+    """The default agent, trained in its own kwargs (2 s, current and offset), keeps them and gets a
+    reference there; agents trained in the task's kwargs are scored in the task's env, without one."""
     _, out = tiny
     agents = [k for k in out if k not in ("_benchmark", "reference", "zero", BOUND_NAME, "open_loop_optimal_flexible")
               and not k.startswith("reference_")]
-    if not agents:
-        pytest.skip("no shipped agent for stationkeeping")
-    a = agents[0]
+    a = "ppo_residual_offset"
+    if a not in agents:
+        pytest.skip("the default agent is not shipped")
+    for other in agents:
+        if other != a and out[other]["env_kwargs"].get("control_dt") == 60.0:
+            assert f"reference_in_{other}_env" not in out and out[other]["env_kwargs"]["duration"] == 0.3
     assert out[a]["env_kwargs"]["control_dt"] == 2.0 and out[a]["env_kwargs"]["duration"] == 0.3
     assert f"reference_in_{a}_env" in out
     assert out[a]["ratio_to_bound"] is None
