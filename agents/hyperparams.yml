@@ -96,7 +96,9 @@ ppo:
   # Electrodynamic: the same at residual scale 1 (the bound drives the total current to its top
   # for most of the episode, further from the reference's than 0.3 I_max). A first clone on 40
   # demonstration episodes (seed 0): 1.55 x the reference's drag impulse on the tuning seeds
-  # 20000..20019, 20 of 20 successes.
+  # 20000..20019, 20 of 20 successes. Shipped (120 episodes, seeds 0-2, 7-10 min a seed): on the 5
+  # evaluation seeds J_theta+J_phi +57-62 % and J_I +68-70 % against the reference, the price of the
+  # drag (the return 14.7-15.0 against 9.3).
   TetherLibration-v0/electrodynamic:
     <<: *imitation_task
     residual_scale: 1.0
