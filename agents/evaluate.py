@@ -59,6 +59,7 @@ import argparse
 import json
 import math
 import os
+import re
 import sys
 import warnings
 from dataclasses import dataclass
@@ -932,8 +933,23 @@ def task_markdown(res: dict) -> str:
     return "\n".join(lines) + "\n"
 
 
+def plotted_policies(names) -> list[str]:
+    """The policies a task figure draws: every one, except that an agent shipped with several training
+    seeds (``<name>_s0``, ``<name>_s1``, ...) is drawn by its first seed only, and the agents'
+    ``_nominal`` rows are left out (the table has them all)."""
+    names = list(names)
+    out = []
+    for n in names:
+        m = re.fullmatch(r"(.+)_s(\d+)(_nominal)?", n)
+        if m and (m.group(3) or (int(m.group(2)) > 0 and f"{m.group(1)}_s0" in names)):
+            continue
+        out.append(n)
+    return out
+
+
 def plot_task_histories(res: dict, path: str):
-    """One episode (the first seed) per policy: theta, phi, current, length, deflection against ``w t``."""
+    """One episode (the first seed) per policy of :func:`plotted_policies`: theta, phi, current,
+    length, deflection against ``w t``."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -943,8 +959,9 @@ def plot_task_histories(res: dict, path: str):
 
     omega = get_task(res["task"]).tether.orbit_rate
     fig, axes = plt.subplots(5, 1, figsize=(9, 12), sharex=True)
+    shown = plotted_policies(res["histories"])
     for name, h in res["histories"].items():
-        if not h:
+        if not h or name not in shown:
             continue
         tau = np.asarray(h["time_s"]) * omega
         style = {"lw": 1.6, "ls": "--", "color": "k"} if name.startswith("optimal") else {"lw": 1.0}

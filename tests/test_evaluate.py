@@ -207,3 +207,13 @@ def test_robust_task_scores_its_agents_on_the_nominal_task_too():
     assert nominal["ratio_to_reference"] == pytest.approx(nominal["J_phi_theta"] / rows["reference_nominal"]["J_phi_theta"],
                                                           rel=1e-9)
     assert any("rises from the nominal task" in n for n in res["notes"])
+
+
+def test_task_figure_draws_one_line_per_policy_family():
+    """Multi-seed agents by their first seed, no ``_nominal`` rows; single agents and baselines kept."""
+    from agents.evaluate import plotted_policies
+
+    names = ["reference", "zero", "ppo_x_s0", "ppo_x_s1", "ppo_x_s2", "ppo_x_s0_nominal", "ppo_x_s1_nominal",
+             "lone_s3", "ppo_residual_offset", "reference_nominal", BOUND_NAME]
+    assert plotted_policies(names) == ["reference", "zero", "ppo_x_s0", "lone_s3", "ppo_residual_offset",
+                                       "reference_nominal", BOUND_NAME]
