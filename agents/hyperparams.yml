@@ -92,6 +92,10 @@ ppo:
     policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, log_std_init: -3.0}
   # Robust stationkeeping: the same, the bound solved on the randomized demonstration episodes
   # (each with its drawn system, the actuators ideal), replayed with the noise and the lag.
+  # A first clone (the bound on the training seeds 0..119): on the tuning seeds 10000..10049
+  # 0.984 x the reference on the randomized task, 0.982 x on the nominal one: its cost rises
+  # +3.2 % between them against the reference's +2.9 % (the goal asks for less). Shipped (seeds
+  # 0-2, 4-6 min a seed): -1.4 %, -1.6 %, -1.7 % against the reference on the 5 evaluation seeds.
   TetherLibration-v0/robust_stationkeeping: *imitation_task
   # Electrodynamic: the same at residual scale 1 (the bound drives the total current to its top
   # for most of the episode, further from the reference's than 0.3 I_max). A first clone on 40
