@@ -85,6 +85,10 @@ def test_clone_recovers_a_known_residual():
     with torch.no_grad():
         mean = model.policy.action_net(model.policy.mlp_extractor.forward_actor(torch.as_tensor(x[free]))).numpy()
     assert np.sqrt(np.mean((mean - r[free]) ** 2)) < 0.1
+    from stable_baselines3 import SAC
+
+    with pytest.raises(ValueError, match="behaviour cloning needs an actor-critic policy"):
+        clone_policy(SAC("MlpPolicy", _Box(4), seed=0), demos, 0.3, ImitationConfig(epochs=1), progress=False)
     # the loss's composition is the residual wrapper's
     a = composed_action(torch.tensor([[0.9]]), torch.tensor([[2.0]]), 0.3)
     assert float(a) == pytest.approx(1.0)
