@@ -110,10 +110,28 @@ def versions() -> dict:
 # -------------------------------------------------------------------------------------------------
 # callbacks
 # -------------------------------------------------------------------------------------------------
+EVALUATION_KEYS = ("return", "J_theta", "J_phi", "J_phi_theta", "J_I", "max_deflection_m", "failures")
+
+
+def evaluation_row(model, train_env, eval_venv, seeds) -> dict:
+    """The agent's scores on ``seeds`` (:data:`EVALUATION_KEYS`), in ``eval_venv`` with the training
+    env's ``VecNormalize`` statistics copied in (the training and evaluation stacks may differ below
+    ``VecNormalize``: the batched env's vector wrappers against a per-env ``DummyVecEnv``)."""
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    from agents.evaluate import run_episodes, summarize
+
+    if isinstance(train_env, VecNormalize) and isinstance(eval_venv, VecNormalize):
+        eval_venv.obs_rms = copy.deepcopy(train_env.obs_rms)
+        eval_venv.ret_rms = copy.deepcopy(train_env.ret_rms)
+    s = summarize(run_episodes(model, eval_venv, seeds))
+    return {k: s[k] for k in EVALUATION_KEYS}
+
+
 def make_callbacks(cfg, run, eval_env_factory, reference_scores, n_envs):
     from stable_baselines3.common.callbacks import BaseCallback, CheckpointCallback
 
-    from agents.evaluate import EVAL_SEED0, run_episodes, summarize
+    from agents.evaluate import EVAL_SEED0
 
     class ProgressBar(BaseCallback):
         def __init__(self, total):
@@ -157,16 +175,8 @@ def make_callbacks(cfg, run, eval_env_factory, reference_scores, n_envs):
 
             if self.venv is None:
                 self.venv = eval_env_factory()
-            train_env = self.model.get_env()
-            if isinstance(train_env, VecNormalize) and isinstance(self.venv, VecNormalize):
-                # copy the statistics (the training and evaluation stacks may differ below VecNormalize:
-                # the batched env's vector wrappers against a per-env DummyVecEnv)
-                self.venv.obs_rms = copy.deepcopy(train_env.obs_rms)
-                self.venv.ret_rms = copy.deepcopy(train_env.ret_rms)
-            s = summarize(run_episodes(self.model, self.venv, self.seeds))
             row = {"timesteps": int(self.num_timesteps), "wall_s": time.time() - run["t0"],
-                   **{k: s[k] for k in ("return", "J_theta", "J_phi", "J_phi_theta", "J_I", "max_deflection_m")},
-                   "failures": s["failures"]}
+                   **evaluation_row(self.model, self.model.get_env(), self.venv, self.seeds)}
             self.rows.append(row)
             for k in ("return", "J_phi_theta", "J_I", "failures"):
                 self.logger.record(f"eval/{k}", row[k])
@@ -382,18 +392,16 @@ def imitate(cfg: TrainConfig, r: dict, model, venv, eval_env_factory) -> dict:
     the actor fitted; the closed-loop score on the evaluation seeds every ``eval_every`` epochs."""
     from stable_baselines3.common.vec_env import VecNormalize
 
-    from agents.evaluate import EVAL_SEED0, run_episodes, summarize
-    from agents.imitation import ImitationConfig, clone_policy, demo_seeds, record_demonstrations, solve_demonstrations
-    from tether_env.tasks import task as get_task
+    from agents.evaluate import EVAL_SEED0
+    from agents.imitation import (ImitationConfig, clone_policy, demo_seeds, record_demonstrations,
+                                  solve_demonstrations, task_overrides)
 
     icfg = ImitationConfig(**r["imitation"])
     t0 = time.time()
     seeds = demo_seeds(cfg.seed, icfg.episodes)
     print(f"imitation: the bound on {len(seeds)} demonstration episodes (seeds {seeds[0]}..{seeds[-1]})",
           file=sys.stderr)
-    task_kwargs = get_task(r["task"]).env_kwargs()
-    overrides = {k: v for k, v in r["env_kwargs"].items() if k != "task" and task_kwargs.get(k) != v}
-    solutions = solve_demonstrations(r["task"], seeds, overrides, workers=icfg.workers, progress=cfg.progress_bar)
+    solutions = solve_demonstrations(r["task"], seeds, task_overrides(r["task"], r["env_kwargs"]), workers=icfg.workers, progress=cfg.progress_bar)
     solve_s = time.time() - t0
     demos = record_demonstrations(r["task"], solutions, r["env_id"], r["env_kwargs"], r["residual_kwargs"],
                                   r["time_feature"], workers=icfg.workers, progress=cfg.progress_bar)
@@ -411,12 +419,7 @@ def imitate(cfg: TrainConfig, r: dict, model, venv, eval_env_factory) -> dict:
             return {}
         if "venv" not in holder:
             holder["venv"] = eval_env_factory()
-        e = holder["venv"]
-        if isinstance(venv, VecNormalize) and isinstance(e, VecNormalize):
-            e.obs_rms = copy.deepcopy(venv.obs_rms)
-        s = summarize(run_episodes(model, e, eval_seeds))
-        row = {k: s[k] for k in ("return", "J_theta", "J_phi", "J_phi_theta", "J_I", "max_deflection_m")}
-        row["failures"] = s["failures"]
+        row = evaluation_row(model, venv, holder["venv"], eval_seeds)
         print(f"\n[imitation epoch {epoch}] return {row['return']:.4g}, J_th+J_ph {row['J_phi_theta']:.4g}, "
               f"J_I {row['J_I']:.4g}, failures {row['failures']}", file=sys.stderr, flush=True)
         return row

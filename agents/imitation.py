@@ -118,6 +118,15 @@ def demo_seeds(training_seed: int, episodes: int) -> list[int]:
     return [first + k for k in range(int(episodes))]
 
 
+def task_overrides(task_name: str, env_kwargs: dict) -> dict:
+    """The entries of ``env_kwargs`` that differ from the task's benchmark kwargs (what the bound and
+    :func:`baselines.optimal.seed_case` take as ``overrides``)."""
+    from tether_env.tasks import task as get_task
+
+    base = get_task(task_name).env_kwargs()
+    return {k: v for k, v in env_kwargs.items() if k != "task" and base.get(k) != v}
+
+
 # ------------------------------------------------------------------------------------------------
 # 1. the bound on the demonstration episodes
 # ------------------------------------------------------------------------------------------------
@@ -206,8 +215,7 @@ def _record_one(item):
     from .residual import _channels, make_reference
 
     spec = get_task(task_name)
-    overrides = {k: v for k, v in env_kwargs.items() if k != "task" and spec.env_kwargs().get(k) != v}
-    case = seed_case(task_name, sol["seed"], overrides)
+    case = seed_case(task_name, sol["seed"], task_overrides(task_name, env_kwargs))
     controls = np.asarray(sol["controls"], dtype=float)
     times = sol.get("times")
     if times is None:  # the columns are k * segment_s, the last one ending at the episode's end
