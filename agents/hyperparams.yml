@@ -90,13 +90,36 @@ ppo:
     imitation: {episodes: 120, epochs: 300}
     n_timesteps: 0
     policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, log_std_init: -3.0}
-  # Robust stationkeeping: the same, the bound solved on the randomized demonstration episodes
-  # (each with its drawn system, the actuators ideal), replayed with the noise and the lag.
-  # A first clone (the bound on the training seeds 0..119): on the tuning seeds 10000..10049
-  # 0.984 x the reference on the randomized task, 0.982 x on the nominal one: its cost rises
-  # +3.2 % between them against the reference's +2.9 % (the goal asks for less). Shipped (seeds
-  # 0-2, 4-6 min a seed): -1.4 %, -1.6 %, -1.7 % against the reference on the 5 evaluation seeds.
-  TetherLibration-v0/robust_stationkeeping: *imitation_task
+  # Robust stationkeeping: the same cloning, the bound solved on the randomized demonstration
+  # episodes (each with its drawn system, the actuators ideal) and replayed with the noise and the
+  # lag; but residual scale 1, 240 episodes, no weight decay and no action penalty. Evidence
+  # (seed 0; tuning seeds 20000..20029, `python -m agents.evaluate --task robust_stationkeeping
+  # --seed0 20000 --episodes 30 --bounds none --agent RUN`): there the bound is 0.03484 on the
+  # randomized task and 0.03581 on the nominal one (its cost falls -2.7 %), the reference 0.03576
+  # and 0.03666 (-2.5 %).
+  # - The stationkeeping entry (scale 0.3, shipped before): 0.03520 randomized (1.010 x the
+  #   bound), 0.03585 nominal: -1.8 %. On the held-out seeds +5.5 % against the reference's +5.0 %.
+  # - Its fit, without weight decay and action penalty, 600 epochs: 0.03506 (1.006 x), -2.2 %.
+  #   Refits of its demonstrations (python tools/clone_ablation.py RUN ...): as trained 1.010 x;
+  #   the drawn system observed (--observe-system) 1.009 x; scored without the sensor noise
+  #   1.010 x; no weight decay or action penalty, 600 epochs, 1.005 x (with a 256x256 actor
+  #   1.006 x, with 1500 epochs 1.005 x); that at --scale 1: 1.002 x (with the system observed
+  #   1.004 x, without the noise 1.003 x). The residual scale is the limit: 13 % of the
+  #   demonstrations' decisions need more than 0.3 I_max of correction, and those alone leave a
+  #   loss of 0.0052 on the fitted episodes (scale_floor_loss), 85 % of the scale-0.3 fit's
+  #   training loss (0.0062).
+  # - Scale 1, 120 episodes, 600 epochs: training loss 0.00025 (validation 0.0014); 0.03494
+  #   randomized (1.003 x the bound) at J_I 11.19 (the reference 11.15), 0.03570 nominal: -2.1 %.
+  # - This entry (240 episodes, 400 epochs): 0.03493 randomized at J_I 11.11, 0.03572 nominal:
+  #   -2.2 %. Better on both tasks, within 0.3 % of the full-knowledge bound on the randomized
+  #   one, and still rising 0.3 points more than the reference: on the nominal task the clone is
+  #   at the bound's level too (it spends 0.4 % more current than the reference there).
+  #   Shipped (seeds 0-2, 8-14 min a seed): -1.7 %, -1.9 %, -2.0 % against the reference on the 5
+  #   evaluation seeds at J_I +0.3 %, +1.6 %, +0.6 %.
+  TetherLibration-v0/robust_stationkeeping:
+    <<: *imitation_task
+    residual_scale: 1.0
+    imitation: {episodes: 240, epochs: 400, weight_decay: 0.0, action_penalty: 0.0, validation_fraction: 0.1}
   # Electrodynamic: the same at residual scale 1 (the bound drives the total current to its top
   # for most of the episode, further from the reference's than 0.3 I_max). A first clone on 40
   # demonstration episodes (seed 0): 1.55 x the reference's drag impulse on the tuning seeds

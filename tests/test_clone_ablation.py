@@ -11,7 +11,7 @@ import pytest
 import tether_env  # noqa: F401  (registers TetherLibration-v0)
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "tools"))
-from clone_ablation import RELATIVE, SystemFeature, ablation, main  # noqa: E402
+from clone_ablation import RELATIVE, SystemFeature, ablation, main, scale_floor  # noqa: E402
 
 
 def _features(task_name, seeds):
@@ -67,6 +67,7 @@ def test_ablation_refits_a_cloned_run(tmp_path):
     assert r["episodes"] == 2 and 0 <= r["successes"] <= 2
     assert r["scale"] == 1.0 and r["net"] == [16] and r["imitation"]["epochs"] == 2 and r["observe_system"]
     assert math.isfinite(r["J_phi_theta"]) and r["J_phi_theta"] > 0 and math.isfinite(r["train_loss"])
+    assert 0.0 <= r["beyond_scale_fraction"] <= 1.0 and 0.0 <= r["scale_floor_loss"] <= r["train_loss"] + 1e-9
     with pytest.raises(SystemExit, match="not a cloned agent"):
         train(TrainConfig(algo="ppo", task="stationkeeping", seed=0, out=str(tmp_path / "rl"), total_timesteps=8,
                           env_kwargs=["duration=0.1"], hp=["n_steps=8", "batch_size=8", "imitation=null"],
@@ -75,3 +76,15 @@ def test_ablation_refits_a_cloned_run(tmp_path):
         ablation(str(tmp_path / "rl"))
     with pytest.raises(SystemExit):
         main([out, "--episodes", "0"])
+
+
+def test_scale_floor_is_the_best_composition_within_the_range():
+    """By hand: the reference at 0 and the optimum at 0.5 leave (0.5 - 0.3)^2 at scale 0.3 and
+    nothing at scale 1; a reference at 0.9 and an optimum at 1 leave 0.05^2 at scale 0.05."""
+    from types import SimpleNamespace
+
+    d = SimpleNamespace(reference=np.array([[0.0], [0.9]]), optimal=np.array([[0.5], [1.0]]))
+    assert scale_floor(d, 0.3) == pytest.approx({"beyond_scale_fraction": 0.5, "scale_floor_loss": 0.5 * 0.2 ** 2})
+    assert scale_floor(d, 1.0) == pytest.approx({"beyond_scale_fraction": 0.0, "scale_floor_loss": 0.0})
+    assert scale_floor(d, 0.05) == pytest.approx({"beyond_scale_fraction": 1.0,
+                                                  "scale_floor_loss": 0.5 * (0.45 ** 2 + 0.05 ** 2)})

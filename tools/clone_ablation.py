@@ -30,6 +30,7 @@ import json
 import math
 import os
 import sys
+from types import SimpleNamespace
 
 import gymnasium as gym
 import numpy as np
@@ -109,6 +110,19 @@ def _system_rows(config: dict, demos) -> np.ndarray:
     return np.array([per_seed[demos.seeds[e]] for e in demos.episode])
 
 
+def scale_floor(demos, scale: float) -> dict:
+    """What the residual's range alone costs the fit: ``beyond_scale_fraction``, the share of the
+    demonstrations' decisions whose optimal action lies further than ``scale`` from the reference's
+    (clipped to ``[-1, 1]``), and ``scale_floor_loss``, the mean squared error of the best action
+    within the range, ``clip(reference + scale * clip((optimal - reference) / scale, -1, 1), -1, 1)``:
+    no fit of the composition can go below it. ``ablation`` reports it over the fitted episodes."""
+    ref = np.clip(np.asarray(demos.reference, dtype=float), -1.0, 1.0)
+    opt = np.asarray(demos.optimal, dtype=float)
+    best = np.clip(ref + scale * np.clip((opt - ref) / scale, -1.0, 1.0), -1.0, 1.0)
+    return {"beyond_scale_fraction": float(np.mean(np.abs(opt - ref) > scale + 1e-9)),
+            "scale_floor_loss": float(np.mean((best - opt) ** 2))}
+
+
 def ablation(run: str, observe_system: bool = False, scale: float | None = None, net=None,
              imitation: dict | None = None, env_kwargs: dict | None = None, seeds=range(20000, 20030),
              seed: int = 0) -> dict:
@@ -154,12 +168,15 @@ def ablation(run: str, observe_system: bool = False, scale: float | None = None,
     score = VecNormalize(DummyVecEnv([_thunk(config, score_kw, residual, observe_system)]), norm_reward=False,
                          training=False)
     score.obs_rms = venv.obs_rms
+    fitted = demos.episode >= int(round(icfg.validation_fraction * len(demos.seeds)))  # as clone_policy splits
+    floor = scale_floor(SimpleNamespace(reference=demos.reference[fitted], optimal=demos.optimal[fitted]),
+                        float(residual["scale"]) if residual else 1.0)
     episodes = run_episodes(model, score, list(seeds), task_metrics=True)
     venv.close()
     score.close()
     out = {k: float(np.mean([e[k] for e in episodes])) for k in ("J_phi_theta", "J_theta", "J_phi", "J_I")}
     out.update(successes=int(sum(bool(e["success"]) for e in episodes)), episodes=len(episodes),
-               train_loss=rows[-1]["train_loss"], val_loss=rows[-1]["val_loss"], run=run,
+               train_loss=rows[-1]["train_loss"], val_loss=rows[-1]["val_loss"], **floor, run=run,
                observe_system=observe_system, scale=float(residual["scale"]) if residual else None,
                net=list(policy_kwargs.get("net_arch", [])), imitation=json.loads(json.dumps(icfg.__dict__)),
                env_kwargs=dict(env_kwargs or {}), seeds=[int(min(seeds)), int(max(seeds))])
