@@ -21,7 +21,7 @@ total_timesteps: 0
 n_envs: 2
 vec: auto
 seed: 0
-out: runs/ppo_rsk_s0
+out: runs/ppo_rsk4_s0
 resume: null
 hyperparams_file: agents/hyperparams.yml
 hyperparams:
@@ -42,7 +42,7 @@ hyperparams:
   policy: MlpPolicy
 residual: true
 residual_kwargs:
-  scale: 0.3
+  scale: 1.0
 normalize: true
 failure_penalty: 10.0
 eval_freq: 25000
@@ -54,13 +54,13 @@ time_to_target_cost: 0.0
 limit_penalty: 0.0
 train_reward_weights: {}
 imitation:
-  episodes: 120
-  epochs: 300
+  episodes: 240
+  epochs: 400
   learning_rate: 0.001
   batch_size: 256
-  weight_decay: 0.0001
-  action_penalty: 0.001
-  validation_fraction: 0.2
+  weight_decay: 0
+  action_penalty: 0
+  validation_fraction: 0.1
   eval_every: 50
   workers: null
 options:
@@ -72,12 +72,13 @@ options:
   n_envs: null
   vec: auto
   seed: 0
-  out: runs/ppo_rsk_s0
+  out: runs/ppo_rsk4_s0
   resume: null
   hyperparams: null
-  hp: []
+  hp:
+  - imitation={"episodes":240,"epochs":400,"weight_decay":0,"action_penalty":0,"validation_fraction":0.1}
   residual: null
-  residual_scale: null
+  residual_scale: 1.0
   residual_channels: []
   normalize: null
   eval_freq: null
@@ -91,11 +92,11 @@ options:
   progress_bar: false
   verbose: 0
 name: ppo_imitation_robust_stationkeeping_s0
-training_wall_time_s: 325.8
+training_wall_time_s: 484.7
 learn_wall_time_s: 0.8
 timesteps_done: 0
 steps_per_s: 0.0
-eval_wall_time_s: 0.7
+eval_wall_time_s: 0.8
 training_steps_per_s: 0.0
 hardware:
   cpu: Intel(R) Xeon(R) Processor
@@ -111,115 +112,141 @@ versions:
   gymnasium: 1.2.2
   tether_env: 0.1.0
   numpy: 2.4.6
-date: '2026-12-18T09:22:40'
+date: '2026-12-18T12:27:41'
 evaluations:
 - timesteps: 0
-  wall_s: 323.75968742370605
-  return: -0.054925
-  J_theta: 0.002002503908693141
-  J_phi: 0.028327265868837465
-  J_phi_theta: 0.030329769777530605
-  J_I: 10.633636076547477
-  max_deflection_m: 312.49767006667156
+  wall_s: 481.85948157310486
+  return: -0.056320666666666665
+  J_theta: 0.001865202000978011
+  J_phi: 0.02828488489788597
+  J_phi_theta: 0.03015008689886398
+  J_I: 10.611165242955229
+  max_deflection_m: 355.301405622965
   failures: 0
 imitation_result:
   demonstrations:
-    episodes: 120
-    decisions: 34080
-    replay_J_phi_theta_over_reference: 0.9737166068499666
-    replay_J_I_over_reference: 0.9998421522268532
-    replay_successes: 120
+    episodes: 240
+    decisions: 68160
+    replay_J_phi_theta_over_reference: 0.9734251243569306
+    replay_J_I_over_reference: 0.9998436981069309
+    replay_successes: 239
     seeds:
     - 500000
-    - 500119
+    - 500239
     infeasible: 0
-  solve_wall_s: 266.7
-  fit_wall_s: 40.4
-  wall_s: 319.1
+  solve_wall_s: 359.5
+  fit_wall_s: 95.9
+  wall_s: 478.3
   evaluations:
   - epoch: 1
-    train_loss: 0.02056874707341194
-    val_loss: 0.02314799092710018
-    reference_train_loss: 0.040694840252399445
+    train_loss: 0.00857868604362011
+    val_loss: 0.008573002181947231
+    reference_train_loss: 0.04214225336909294
     reference_val_loss: 0.048218946903944016
-    wall_s: 0.11730670928955078
+    wall_s: 0.3611767292022705
   - epoch: 50
-    train_loss: 0.006659188773483038
-    val_loss: 0.008677137084305286
-    reference_train_loss: 0.040694840252399445
+    train_loss: 0.0007430905243381858
+    val_loss: 0.0011202997993677855
+    reference_train_loss: 0.04214225336909294
     reference_val_loss: 0.048218946903944016
-    wall_s: 5.053897142410278
-    return: -0.05493033333333333
-    J_theta: 0.0019702055112033987
-    J_phi: 0.02832394312830421
-    J_phi_theta: 0.030294148639507607
-    J_I: 10.549926200256941
-    max_deflection_m: 317.65066964804214
+    wall_s: 12.49788784980774
+    return: -0.056529666666666666
+    J_theta: 0.001957538574567718
+    J_phi: 0.028205410127579943
+    J_phi_theta: 0.030162948702147665
+    J_I: 10.7096503831705
+    max_deflection_m: 351.0594173013838
     failures: 0
   - epoch: 100
-    train_loss: 0.006347888149321079
-    val_loss: 0.008279304951429367
-    reference_train_loss: 0.040694840252399445
+    train_loss: 0.0005711491103284061
+    val_loss: 0.0009496173006482422
+    reference_train_loss: 0.04214225336909294
     reference_val_loss: 0.048218946903944016
-    wall_s: 15.939796924591064
-    return: -0.055205000000000004
-    J_theta: 0.0019834531183099513
-    J_phi: 0.028241502338543677
-    J_phi_theta: 0.030224955456853626
-    J_I: 10.709084058232852
-    max_deflection_m: 320.6010159534569
+    wall_s: 23.881351232528687
+    return: -0.05642666666666666
+    J_theta: 0.0019025994977095364
+    J_phi: 0.028222771344802406
+    J_phi_theta: 0.030125370842511944
+    J_I: 10.891701294517361
+    max_deflection_m: 348.0327438955422
     failures: 0
   - epoch: 150
-    train_loss: 0.006329971365630627
-    val_loss: 0.008298175409436226
-    reference_train_loss: 0.040694840252399445
+    train_loss: 0.0004806099459528923
+    val_loss: 0.0009030030923895538
+    reference_train_loss: 0.04214225336909294
     reference_val_loss: 0.048218946903944016
-    wall_s: 21.55534791946411
-    return: -0.055094333333333335
-    J_theta: 0.0019696935192992614
-    J_phi: 0.02829987743230093
-    J_phi_theta: 0.030269570951600194
-    J_I: 10.646988236345644
-    max_deflection_m: 318.0521361819285
+    wall_s: 35.33179807662964
+    return: -0.05564
+    J_theta: 0.0018624480145503315
+    J_phi: 0.02835857480205525
+    J_phi_theta: 0.030221022816605585
+    J_I: 10.55427223581618
+    max_deflection_m: 345.88700106688776
     failures: 0
   - epoch: 200
-    train_loss: 0.006253722123801708
-    val_loss: 0.008225354366004467
-    reference_train_loss: 0.040694840252399445
+    train_loss: 0.0004156813083682209
+    val_loss: 0.0008472679764963686
+    reference_train_loss: 0.04214225336909294
     reference_val_loss: 0.048218946903944016
-    wall_s: 27.62029528617859
-    return: -0.054748333333333336
-    J_theta: 0.0020350032221511907
-    J_phi: 0.028328427389306788
-    J_phi_theta: 0.03036343061145798
-    J_I: 10.577916489470352
-    max_deflection_m: 311.54459037345174
+    wall_s: 46.80111575126648
+    return: -0.05611966666666667
+    J_theta: 0.0019330393897081099
+    J_phi: 0.028206485002196566
+    J_phi_theta: 0.030139524391904676
+    J_I: 10.767052193655088
+    max_deflection_m: 349.08313627693155
     failures: 0
   - epoch: 250
-    train_loss: 0.006232094950973988
-    val_loss: 0.00812322273850441
-    reference_train_loss: 0.040694840252399445
+    train_loss: 0.0004077114281244576
+    val_loss: 0.0008554055239073932
+    reference_train_loss: 0.04214225336909294
     reference_val_loss: 0.048218946903944016
-    wall_s: 33.743022441864014
-    return: -0.05496399999999999
-    J_theta: 0.0020233348447533206
-    J_phi: 0.028261952144041393
-    J_phi_theta: 0.03028528698879471
-    J_I: 10.688777242225461
-    max_deflection_m: 313.85137960030545
+    wall_s: 58.49491739273071
+    return: -0.055956000000000006
+    J_theta: 0.0019060284603767007
+    J_phi: 0.028287007375505477
+    J_phi_theta: 0.030193035835882176
+    J_I: 10.543452073947426
+    max_deflection_m: 352.05743542728493
     failures: 0
   - epoch: 300
-    train_loss: 0.006218345370143652
-    val_loss: 0.008155779913067818
-    reference_train_loss: 0.040694840252399445
+    train_loss: 0.0003547611413523555
+    val_loss: 0.0008129821508191526
+    reference_train_loss: 0.04214225336909294
     reference_val_loss: 0.048218946903944016
-    wall_s: 39.67276906967163
-    return: -0.05492466666666667
-    J_theta: 0.0020023755461141108
-    J_phi: 0.028327259010567707
-    J_phi_theta: 0.030329634556681816
-    J_I: 10.633463222312121
-    max_deflection_m: 312.5019787888726
+    wall_s: 70.28164839744568
+    return: -0.05585966666666667
+    J_theta: 0.0018848525234138943
+    J_phi: 0.028342063122969777
+    J_phi_theta: 0.030226915646383672
+    J_I: 10.516601722186161
+    max_deflection_m: 352.6989967607987
+    failures: 0
+  - epoch: 350
+    train_loss: 0.0003544556675478816
+    val_loss: 0.0008137024124152958
+    reference_train_loss: 0.04214225336909294
+    reference_val_loss: 0.048218946903944016
+    wall_s: 82.67202115058899
+    return: -0.05582633333333333
+    J_theta: 0.0018740529198161624
+    J_phi: 0.028269818373779895
+    J_phi_theta: 0.030143871293596053
+    J_I: 10.634436620804822
+    max_deflection_m: 349.14081723933896
+    failures: 0
+  - epoch: 400
+    train_loss: 0.0003268643340561539
+    val_loss: 0.0008123655570670962
+    reference_train_loss: 0.04214225336909294
+    reference_val_loss: 0.048218946903944016
+    wall_s: 94.97976040840149
+    return: -0.056322000000000004
+    J_theta: 0.001865298349389518
+    J_phi: 0.02828465381747346
+    J_phi_theta: 0.03014995216686298
+    J_I: 10.61143078362513
+    max_deflection_m: 355.30983667685337
     failures: 0
 reference_eval:
   return: -0.05487633333333333
@@ -230,12 +257,12 @@ reference_eval:
   failures: 0
 final_comparison:
   agent:
-    return: -0.06129180000000001
-    J_theta: 0.002306291777587904
-    J_phi: 0.0330335824648856
-    J_phi_theta: 0.03533987424247351
-    J_I: 11.220558084248331
-    max_deflection_m: 317.00192333934774
+    return: -0.064128
+    J_theta: 0.002164404230445809
+    J_phi: 0.033085579373317214
+    J_phi_theta: 0.03524998360376302
+    J_I: 11.253812079387187
+    max_deflection_m: 376.28998942112696
     failures: 0
     episodes: 5
   reference:

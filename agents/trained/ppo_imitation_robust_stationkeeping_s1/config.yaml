@@ -21,7 +21,7 @@ total_timesteps: 0
 n_envs: 2
 vec: auto
 seed: 1
-out: runs/ppo_rsk_s1
+out: runs/ppo_rsk4_s1
 resume: null
 hyperparams_file: agents/hyperparams.yml
 hyperparams:
@@ -42,7 +42,7 @@ hyperparams:
   policy: MlpPolicy
 residual: true
 residual_kwargs:
-  scale: 0.3
+  scale: 1.0
 normalize: true
 failure_penalty: 10.0
 eval_freq: 25000
@@ -54,13 +54,13 @@ time_to_target_cost: 0.0
 limit_penalty: 0.0
 train_reward_weights: {}
 imitation:
-  episodes: 120
-  epochs: 300
+  episodes: 240
+  epochs: 400
   learning_rate: 0.001
   batch_size: 256
-  weight_decay: 0.0001
-  action_penalty: 0.001
-  validation_fraction: 0.2
+  weight_decay: 0.0
+  action_penalty: 0.0
+  validation_fraction: 0.1
   eval_every: 50
   workers: null
 options:
@@ -72,7 +72,7 @@ options:
   n_envs: null
   vec: auto
   seed: 1
-  out: runs/ppo_rsk_s1
+  out: runs/ppo_rsk4_s1
   resume: null
   hyperparams: null
   hp: []
@@ -91,11 +91,11 @@ options:
   progress_bar: false
   verbose: 0
 name: ppo_imitation_robust_stationkeeping_s1
-training_wall_time_s: 354.4
+training_wall_time_s: 511.0
 learn_wall_time_s: 0.8
 timesteps_done: 0
 steps_per_s: 0.0
-eval_wall_time_s: 0.7
+eval_wall_time_s: 0.8
 training_steps_per_s: 0.0
 hardware:
   cpu: Intel(R) Xeon(R) Processor
@@ -111,115 +111,141 @@ versions:
   gymnasium: 1.2.2
   tether_env: 0.1.0
   numpy: 2.4.6
-date: '2026-12-18T09:28:38'
+date: '2026-12-18T12:38:37'
 evaluations:
 - timesteps: 0
-  wall_s: 352.34862446784973
-  return: -0.05493833333333333
-  J_theta: 0.001985095274321717
-  J_phi: 0.0282861516739073
-  J_phi_theta: 0.030271246948229014
-  J_I: 10.600157411818929
-  max_deflection_m: 310.8407234915249
+  wall_s: 507.74532079696655
+  return: -0.05678933333333334
+  J_theta: 0.001928039195306975
+  J_phi: 0.028233540896598092
+  J_phi_theta: 0.03016158009190507
+  J_I: 10.815301045093578
+  max_deflection_m: 351.67972615636876
   failures: 0
 imitation_result:
   demonstrations:
-    episodes: 120
-    decisions: 34080
-    replay_J_phi_theta_over_reference: 0.9723689102220289
-    replay_J_I_over_reference: 0.9998376090036735
-    replay_successes: 120
+    episodes: 240
+    decisions: 68160
+    replay_J_phi_theta_over_reference: 0.9719836521806492
+    replay_J_I_over_reference: 0.9998385852410742
+    replay_successes: 240
     seeds:
     - 501000
-    - 501119
+    - 501239
     infeasible: 0
-  solve_wall_s: 292.7
-  fit_wall_s: 42.6
-  wall_s: 347.6
+  solve_wall_s: 375.6
+  fit_wall_s: 105.2
+  wall_s: 504.0
   evaluations:
   - epoch: 1
-    train_loss: 0.02083337865769863
-    val_loss: 0.019306205213069916
-    reference_train_loss: 0.042767904698848724
+    train_loss: 0.009741055779159069
+    val_loss: 0.008795262314379215
+    reference_train_loss: 0.044097788631916046
     reference_val_loss: 0.0409989170730114
-    wall_s: 0.1269516944885254
+    wall_s: 0.3079080581665039
   - epoch: 50
-    train_loss: 0.007644230965524912
-    val_loss: 0.0069691394455730915
-    reference_train_loss: 0.042767904698848724
+    train_loss: 0.0008970032795332372
+    val_loss: 0.0011241843458265066
+    reference_train_loss: 0.044097788631916046
     reference_val_loss: 0.0409989170730114
-    wall_s: 6.684480905532837
-    return: -0.05488966666666667
-    J_theta: 0.0020088840989791433
-    J_phi: 0.028301017026512502
-    J_phi_theta: 0.030309901125491645
-    J_I: 10.575043679099865
-    max_deflection_m: 316.20441617912246
+    wall_s: 11.870569229125977
+    return: -0.05638533333333332
+    J_theta: 0.0019791645516813766
+    J_phi: 0.028293850188342396
+    J_phi_theta: 0.03027301474002377
+    J_I: 10.722557854913964
+    max_deflection_m: 351.8956937475262
     failures: 0
   - epoch: 100
-    train_loss: 0.007340427953749895
-    val_loss: 0.00672832690179348
-    reference_train_loss: 0.042767904698848724
+    train_loss: 0.0007462569046765566
+    val_loss: 0.0010495266178622842
+    reference_train_loss: 0.044097788631916046
     reference_val_loss: 0.0409989170730114
-    wall_s: 16.063509702682495
-    return: -0.055068000000000006
-    J_theta: 0.002032462542008789
-    J_phi: 0.028185679579919336
-    J_phi_theta: 0.030218142121928127
-    J_I: 10.700578596636669
-    max_deflection_m: 310.5453666619678
+    wall_s: 24.836700677871704
+    return: -0.056946
+    J_theta: 0.0019163947808729378
+    J_phi: 0.02845134511202013
+    J_phi_theta: 0.030367739892893066
+    J_I: 10.489741375518483
+    max_deflection_m: 354.80798186432065
     failures: 0
   - epoch: 150
-    train_loss: 0.00712009659036994
-    val_loss: 0.006516478024423122
-    reference_train_loss: 0.042767904698848724
+    train_loss: 0.0006136317970231175
+    val_loss: 0.0009723491966724396
+    reference_train_loss: 0.044097788631916046
     reference_val_loss: 0.0409989170730114
-    wall_s: 22.470941066741943
-    return: -0.05485433333333333
-    J_theta: 0.002001723113604022
-    J_phi: 0.028286635998693296
-    J_phi_theta: 0.03028835911229732
-    J_I: 10.584803675835536
-    max_deflection_m: 309.41162249494954
+    wall_s: 37.61758899688721
+    return: -0.05666066666666667
+    J_theta: 0.001940693530318549
+    J_phi: 0.028284998066975122
+    J_phi_theta: 0.03022569159729367
+    J_I: 10.615808508389366
+    max_deflection_m: 357.01844416311746
     failures: 0
   - epoch: 200
-    train_loss: 0.007156104780733585
-    val_loss: 0.0065432037226855755
-    reference_train_loss: 0.042767904698848724
+    train_loss: 0.0005513314390555024
+    val_loss: 0.0009356432128697634
+    reference_train_loss: 0.044097788631916046
     reference_val_loss: 0.0409989170730114
-    wall_s: 29.001107454299927
-    return: -0.05514466666666667
-    J_theta: 0.002054887574778934
-    J_phi: 0.02816248195599615
-    J_phi_theta: 0.030217369530775084
-    J_I: 10.740856046480161
-    max_deflection_m: 317.1795055357154
+    wall_s: 50.50897836685181
+    return: -0.056755333333333345
+    J_theta: 0.0018926190704492806
+    J_phi: 0.02827327053426891
+    J_phi_theta: 0.030165889604718193
+    J_I: 10.719790384923883
+    max_deflection_m: 353.2660356691101
     failures: 0
   - epoch: 250
-    train_loss: 0.007018506992608309
-    val_loss: 0.006412046030163765
-    reference_train_loss: 0.042767904698848724
+    train_loss: 0.0005538972327485681
+    val_loss: 0.0009374292567372322
+    reference_train_loss: 0.044097788631916046
     reference_val_loss: 0.0409989170730114
-    wall_s: 35.379119873046875
-    return: -0.054956666666666674
-    J_theta: 0.0020238756750060836
-    J_phi: 0.028258756374419925
-    J_phi_theta: 0.03028263204942601
-    J_I: 10.606950184013106
-    max_deflection_m: 313.12389419206585
+    wall_s: 64.78787612915039
+    return: -0.05791333333333334
+    J_theta: 0.0019877408460724616
+    J_phi: 0.02805440740009961
+    J_phi_theta: 0.03004214824617207
+    J_I: 10.950739243364401
+    max_deflection_m: 360.4848239297051
     failures: 0
   - epoch: 300
-    train_loss: 0.0070291184820234776
-    val_loss: 0.006413315888494253
-    reference_train_loss: 0.042767904698848724
+    train_loss: 0.0005589697975665331
+    val_loss: 0.0009761318797245622
+    reference_train_loss: 0.044097788631916046
     reference_val_loss: 0.0409989170730114
-    wall_s: 41.82747030258179
-    return: -0.05493866666666667
-    J_theta: 0.001985074450530084
-    J_phi: 0.028286048957679655
-    J_phi_theta: 0.03027112340820974
-    J_I: 10.60030588509237
-    max_deflection_m: 310.84652887736
+    wall_s: 78.45749115943909
+    return: -0.057767000000000006
+    J_theta: 0.00199045673295432
+    J_phi: 0.027994366252747895
+    J_phi_theta: 0.02998482298570222
+    J_I: 11.002787541338797
+    max_deflection_m: 356.3773241362542
+    failures: 0
+  - epoch: 350
+    train_loss: 0.0004333555407356471
+    val_loss: 0.0008904439164325595
+    reference_train_loss: 0.044097788631916046
+    reference_val_loss: 0.0409989170730114
+    wall_s: 91.33108186721802
+    return: -0.056911666666666666
+    J_theta: 0.0019254259864657098
+    J_phi: 0.02814077413192739
+    J_phi_theta: 0.0300662001183931
+    J_I: 10.780175463828044
+    max_deflection_m: 355.28351319100784
+    failures: 0
+  - epoch: 400
+    train_loss: 0.0004573091573547572
+    val_loss: 0.0009159501641988754
+    reference_train_loss: 0.044097788631916046
+    reference_val_loss: 0.0409989170730114
+    wall_s: 104.31368494033813
+    return: -0.056789
+    J_theta: 0.0019280231055958605
+    J_phi: 0.02823339064209278
+    J_phi_theta: 0.030161413747688635
+    J_I: 10.815037945544164
+    max_deflection_m: 351.68721512708026
     failures: 0
 reference_eval:
   return: -0.05487633333333333
@@ -230,12 +256,12 @@ reference_eval:
   failures: 0
 final_comparison:
   agent:
-    return: -0.061217200000000006
-    J_theta: 0.0022970600269655596
-    J_phi: 0.03298222471008895
-    J_phi_theta: 0.03527928473705451
-    J_I: 11.215275331095384
-    max_deflection_m: 314.4085386046946
+    return: -0.06379240000000001
+    J_theta: 0.0021431787117506575
+    J_phi: 0.0330164841838651
+    J_phi_theta: 0.03515966289561576
+    J_I: 11.408807222339153
+    max_deflection_m: 373.42273282114485
     failures: 0
     episodes: 5
   reference:

@@ -21,7 +21,7 @@ total_timesteps: 0
 n_envs: 2
 vec: auto
 seed: 2
-out: runs/ppo_rsk_s2
+out: runs/ppo_rsk4_s2
 resume: null
 hyperparams_file: agents/hyperparams.yml
 hyperparams:
@@ -42,7 +42,7 @@ hyperparams:
   policy: MlpPolicy
 residual: true
 residual_kwargs:
-  scale: 0.3
+  scale: 1.0
 normalize: true
 failure_penalty: 10.0
 eval_freq: 25000
@@ -54,13 +54,13 @@ time_to_target_cost: 0.0
 limit_penalty: 0.0
 train_reward_weights: {}
 imitation:
-  episodes: 120
-  epochs: 300
+  episodes: 240
+  epochs: 400
   learning_rate: 0.001
   batch_size: 256
-  weight_decay: 0.0001
-  action_penalty: 0.001
-  validation_fraction: 0.2
+  weight_decay: 0.0
+  action_penalty: 0.0
+  validation_fraction: 0.1
   eval_every: 50
   workers: null
 options:
@@ -72,7 +72,7 @@ options:
   n_envs: null
   vec: auto
   seed: 2
-  out: runs/ppo_rsk_s2
+  out: runs/ppo_rsk4_s2
   resume: null
   hyperparams: null
   hp: []
@@ -91,11 +91,11 @@ options:
   progress_bar: false
   verbose: 0
 name: ppo_imitation_robust_stationkeeping_s2
-training_wall_time_s: 248.7
-learn_wall_time_s: 0.9
+training_wall_time_s: 816.6
+learn_wall_time_s: 0.8
 timesteps_done: 0
 steps_per_s: 0.0
-eval_wall_time_s: 0.8
+eval_wall_time_s: 0.7
 training_steps_per_s: 0.0
 hardware:
   cpu: Intel(R) Xeon(R) Processor
@@ -111,115 +111,141 @@ versions:
   gymnasium: 1.2.2
   tether_env: 0.1.0
   numpy: 2.4.6
-date: '2026-12-18T09:32:50'
+date: '2026-12-18T12:52:19'
 evaluations:
 - timesteps: 0
-  wall_s: 246.57364630699158
-  return: -0.055030666666666665
-  J_theta: 0.0020313101345230894
-  J_phi: 0.028244258094132103
-  J_phi_theta: 0.030275568228655195
-  J_I: 10.679123395302126
-  max_deflection_m: 314.3958076569997
+  wall_s: 813.6348600387573
+  return: -0.056286
+  J_theta: 0.0018802864621372626
+  J_phi: 0.028222713213373052
+  J_phi_theta: 0.030102999675510316
+  J_I: 10.692816744256822
+  max_deflection_m: 353.02968105967665
   failures: 0
 imitation_result:
   demonstrations:
-    episodes: 120
-    decisions: 34080
-    replay_J_phi_theta_over_reference: 0.9738785548466903
-    replay_J_I_over_reference: 0.9998437551172696
-    replay_successes: 119
+    episodes: 240
+    decisions: 68160
+    replay_J_phi_theta_over_reference: 0.9751354953561889
+    replay_J_I_over_reference: 0.9998427897171623
+    replay_successes: 239
     seeds:
     - 502000
-    - 502119
+    - 502239
     infeasible: 0
-  solve_wall_s: 183.3
-  fit_wall_s: 46.1
-  wall_s: 242.1
+  solve_wall_s: 521.5
+  fit_wall_s: 250.7
+  wall_s: 809.1
   evaluations:
   - epoch: 1
-    train_loss: 0.019672870635986328
-    val_loss: 0.018664401024580002
-    reference_train_loss: 0.042758140712976456
+    train_loss: 0.008471525274217129
+    val_loss: 0.009326445870101452
+    reference_train_loss: 0.04073548689484596
     reference_val_loss: 0.037985507398843765
-    wall_s: 0.1517179012298584
+    wall_s: 3.3591535091400146
   - epoch: 50
-    train_loss: 0.0071328929625451565
-    val_loss: 0.0064580682665109634
-    reference_train_loss: 0.042758140712976456
+    train_loss: 0.0008514274377375841
+    val_loss: 0.000966120685916394
+    reference_train_loss: 0.04073548689484596
     reference_val_loss: 0.037985507398843765
-    wall_s: 6.59602689743042
-    return: -0.05490166666666666
-    J_theta: 0.0019855976635491904
-    J_phi: 0.02841141298708443
-    J_phi_theta: 0.030397010650633622
-    J_I: 10.539239823125051
-    max_deflection_m: 318.72710598335715
+    wall_s: 102.99284839630127
+    return: -0.05614466666666667
+    J_theta: 0.001840123352641299
+    J_phi: 0.028572613952439343
+    J_phi_theta: 0.03041273730508064
+    J_I: 10.572552555052214
+    max_deflection_m: 349.7779173388637
     failures: 0
   - epoch: 100
-    train_loss: 0.006819467525929213
-    val_loss: 0.005966905504465103
-    reference_train_loss: 0.042758140712976456
+    train_loss: 0.0006381578859873116
+    val_loss: 0.0007751748198643327
+    reference_train_loss: 0.04073548689484596
     reference_val_loss: 0.037985507398843765
-    wall_s: 17.636687994003296
-    return: -0.054837666666666667
-    J_theta: 0.001985970802430311
-    J_phi: 0.028383076745328095
-    J_phi_theta: 0.030369047547758404
-    J_I: 10.539312963577133
-    max_deflection_m: 313.60592567469075
+    wall_s: 172.204008102417
+    return: -0.05668733333333333
+    J_theta: 0.0019125986517307585
+    J_phi: 0.028513226553776694
+    J_phi_theta: 0.03042582520550745
+    J_I: 10.637763996567188
+    max_deflection_m: 355.9242396007123
     failures: 0
   - epoch: 150
-    train_loss: 0.006674874108284712
-    val_loss: 0.005724805407226086
-    reference_train_loss: 0.042758140712976456
+    train_loss: 0.00048240559408441186
+    val_loss: 0.0006728980224579573
+    reference_train_loss: 0.04073548689484596
     reference_val_loss: 0.037985507398843765
-    wall_s: 25.908445835113525
-    return: -0.055149000000000004
-    J_theta: 0.0020535721168006746
-    J_phi: 0.028193896599619267
-    J_phi_theta: 0.03024746871641994
-    J_I: 10.714981044307725
-    max_deflection_m: 314.7894631991788
+    wall_s: 186.00025367736816
+    return: -0.05718633333333334
+    J_theta: 0.002053906015359767
+    J_phi: 0.0282927246447723
+    J_phi_theta: 0.030346630660132063
+    J_I: 10.635257625392496
+    max_deflection_m: 360.80398739444246
     failures: 0
   - epoch: 200
-    train_loss: 0.006611613091081381
-    val_loss: 0.005730187054723501
-    reference_train_loss: 0.042758140712976456
+    train_loss: 0.00046253460459411144
+    val_loss: 0.0006594719015993178
+    reference_train_loss: 0.04073548689484596
     reference_val_loss: 0.037985507398843765
-    wall_s: 32.571640729904175
-    return: -0.054664333333333336
-    J_theta: 0.0019837553899067673
-    J_phi: 0.02840013257502628
-    J_phi_theta: 0.030383887964933045
-    J_I: 10.456423217002017
-    max_deflection_m: 309.88684738939963
+    wall_s: 198.50735020637512
+    return: -0.05701733333333333
+    J_theta: 0.002098444370537922
+    J_phi: 0.028283090009193646
+    J_phi_theta: 0.03038153437973157
+    J_I: 10.611758135470907
+    max_deflection_m: 359.0366627027972
     failures: 0
   - epoch: 250
-    train_loss: 0.006596612744033337
-    val_loss: 0.0057314541190862656
-    reference_train_loss: 0.042758140712976456
+    train_loss: 0.0004052199947182089
+    val_loss: 0.0006047971546649933
+    reference_train_loss: 0.04073548689484596
     reference_val_loss: 0.037985507398843765
-    wall_s: 39.0613226890564
-    return: -0.05474500000000001
-    J_theta: 0.0019872296658291944
-    J_phi: 0.028395098346800107
-    J_phi_theta: 0.0303823280126293
-    J_I: 10.493483092393928
-    max_deflection_m: 313.98232197038334
+    wall_s: 210.64240550994873
+    return: -0.056354666666666664
+    J_theta: 0.001905964391483326
+    J_phi: 0.02830297795553671
+    J_phi_theta: 0.030208942347020037
+    J_I: 10.578494005093614
+    max_deflection_m: 358.4560813459229
     failures: 0
   - epoch: 300
-    train_loss: 0.006566936615854502
-    val_loss: 0.0056596789509058
-    reference_train_loss: 0.042758140712976456
+    train_loss: 0.0004029741103295237
+    val_loss: 0.0006106413202360272
+    reference_train_loss: 0.04073548689484596
     reference_val_loss: 0.037985507398843765
-    wall_s: 45.28060007095337
-    return: -0.055031
-    J_theta: 0.002031311367671158
-    J_phi: 0.028244120315481746
-    J_phi_theta: 0.0302754316831529
-    J_I: 10.679198445602168
-    max_deflection_m: 314.39706478426524
+    wall_s: 223.45877146720886
+    return: -0.056124
+    J_theta: 0.0018781269515475924
+    J_phi: 0.028805653934000017
+    J_phi_theta: 0.030683780885547605
+    J_I: 10.33763396082135
+    max_deflection_m: 357.2385130019201
+    failures: 0
+  - epoch: 350
+    train_loss: 0.00035699401632882655
+    val_loss: 0.0005831181770190597
+    reference_train_loss: 0.04073548689484596
+    reference_val_loss: 0.037985507398843765
+    wall_s: 237.15815949440002
+    return: -0.05671166666666667
+    J_theta: 0.001953076983084709
+    J_phi: 0.028233061909616636
+    J_phi_theta: 0.03018613889270134
+    J_I: 10.72443412843892
+    max_deflection_m: 356.1962943779038
+    failures: 0
+  - epoch: 400
+    train_loss: 0.0003650828148238361
+    val_loss: 0.0006232537562027574
+    reference_train_loss: 0.04073548689484596
+    reference_val_loss: 0.037985507398843765
+    wall_s: 249.91524362564087
+    return: -0.05628766666666666
+    J_theta: 0.001880292590004276
+    J_phi: 0.02822238509796876
+    J_phi_theta: 0.030102677687973034
+    J_I: 10.693210694412636
+    max_deflection_m: 353.0469880820089
     failures: 0
 reference_eval:
   return: -0.05487633333333333
@@ -230,12 +256,12 @@ reference_eval:
   failures: 0
 final_comparison:
   agent:
-    return: -0.061343999999999996
-    J_theta: 0.002338727356568284
-    J_phi: 0.032904173805598166
-    J_phi_theta: 0.035242901162166454
-    J_I: 11.297057098126826
-    max_deflection_m: 316.74422342938635
+    return: -0.0637992
+    J_theta: 0.0021131482013446185
+    J_phi: 0.03303096055220344
+    J_phi_theta: 0.03514410875354806
+    J_I: 11.297003931153391
+    max_deflection_m: 374.73650875878667
     failures: 0
     episodes: 5
   reference:
