@@ -82,6 +82,12 @@ ppo:
   #   0.0362 and 0.0365 at J_I 11.2 (the reference: 0.0362 at 11.57): back along the reward's
   #   trade-off, less current for more libration; the final comparison +1.3 % at J_I -4.3 %. So the
   #   shipped agents are the clones (n_timesteps 0).
+  # - The robust entry's fit (residual scale 1, 240 episodes, 400 epochs, no weight decay or action
+  #   penalty), seed 0, on the tuning seeds 20000..20029 (`python -m agents.evaluate --task
+  #   stationkeeping --seed0 20000 --episodes 30 --bounds none --agent RUN`): 0.03571, 0.974 x the
+  #   reference (the seed-0 clone of this entry: 0.981 x; the bound there 0.03581) but at J_I 11.56
+  #   against the reference's 11.57 (this entry's: 11.45): it follows the bound, whose J_I is the
+  #   reference's, so its current would sit on the goal's J_I <= reference limit. This entry stays.
   TetherLibration-v0/stationkeeping: &imitation_task
     <<: *slow_task
     residual: true
