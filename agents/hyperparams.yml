@@ -132,6 +132,9 @@ ppo:
   # 20000..20019, 20 of 20 successes. Shipped (120 episodes, seeds 0-2, 7-10 min a seed): on the 5
   # evaluation seeds J_theta+J_phi +57-62 % and J_I +68-70 % against the reference, the price of the
   # drag (the return 14.7-15.0 against 9.3).
+  # Without weight decay and action penalty (600 epochs; `python tools/clone_ablation.py` on the
+  # seed-0 run, tuning seeds 20000..20029): 11,952 N s against 12,365 N s as trained, the training
+  # loss 0.060 against 0.044: unlike the robust task, the penalties help here.
   TetherLibration-v0/electrodynamic:
     <<: *imitation_task
     residual_scale: 1.0

@@ -64,7 +64,7 @@ def test_ablation_refits_a_cloned_run(tmp_path):
                       eval_episodes=0, final_episodes=0, checkpoint_freq=0, progress_bar=False, tensorboard=False))
     r = ablation(out, observe_system=True, scale=1.0, net=[16], imitation={"epochs": 2},
                  env_kwargs={"obs_noise_scale": 0.0}, seeds=range(20000, 20002))
-    assert r["episodes"] == 2 and 0 <= r["successes"] <= 2
+    assert r["episodes"] == 2 and 0 <= r["successes"] <= 2 and r["primary_metric"] == "J_phi_theta"
     assert r["scale"] == 1.0 and r["net"] == [16] and r["imitation"]["epochs"] == 2 and r["observe_system"]
     assert math.isfinite(r["J_phi_theta"]) and r["J_phi_theta"] > 0 and math.isfinite(r["train_loss"])
     assert 0.0 <= r["beyond_scale_fraction"] <= 1.0 and 0.0 <= r["scale_floor_loss"] <= r["train_loss"] + 1e-9

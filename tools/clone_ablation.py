@@ -7,7 +7,7 @@
 ``RUN`` is a ``train.py`` run directory of a behaviour-cloned agent (``agents.imitation``): its
 ``config.yaml`` and its ``demonstrations.npz``. The actor is fitted again from scratch to the
 same demonstrations, with the run's options except those given here, and scored on the seeds
-``seed0 + k`` of the run's task (the task's metrics, ``tether_env.tasks.episode_metrics``). What
+``seed0 + k`` of the run's task (the task's metrics, ``tether_env.tasks.episode_metrics``, its primary metric first). What
 each option asks:
 
 * ``--observe-system``: does the clone lack the system's identity? The observation gets the drawn
@@ -174,8 +174,12 @@ def ablation(run: str, observe_system: bool = False, scale: float | None = None,
     episodes = run_episodes(model, score, list(seeds), task_metrics=True)
     venv.close()
     score.close()
-    out = {k: float(np.mean([e[k] for e in episodes])) for k in ("J_phi_theta", "J_theta", "J_phi", "J_I")}
-    out.update(successes=int(sum(bool(e["success"]) for e in episodes)), episodes=len(episodes),
+    from tether_env.tasks import task as get_task
+
+    primary = get_task(config["task"]).primary_metric if config.get("task") else "J_phi_theta"
+    keys = dict.fromkeys((primary, "J_phi_theta", "J_theta", "J_phi", "J_I"))  # the task's primary metric first
+    out = {k: float(np.mean([e[k] for e in episodes])) for k in keys}
+    out.update(primary_metric=primary, successes=int(sum(bool(e["success"]) for e in episodes)), episodes=len(episodes),
                train_loss=rows[-1]["train_loss"], val_loss=rows[-1]["val_loss"], **floor, run=run,
                observe_system=observe_system, scale=float(residual["scale"]) if residual else None,
                net=list(policy_kwargs.get("net_arch", [])), imitation=json.loads(json.dumps(icfg.__dict__)),
