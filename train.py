@@ -401,7 +401,8 @@ def imitate(cfg: TrainConfig, r: dict, model, venv, eval_env_factory) -> dict:
     seeds = demo_seeds(cfg.seed, icfg.episodes)
     print(f"imitation: the bound on {len(seeds)} demonstration episodes (seeds {seeds[0]}..{seeds[-1]})",
           file=sys.stderr)
-    solutions = solve_demonstrations(r["task"], seeds, task_overrides(r["task"], r["env_kwargs"]), workers=icfg.workers, progress=cfg.progress_bar)
+    solutions = solve_demonstrations(r["task"], seeds, task_overrides(r["task"], r["env_kwargs"]),
+                                     workers=icfg.workers, progress=cfg.progress_bar)
     solve_s = time.time() - t0
     demos = record_demonstrations(r["task"], solutions, r["env_id"], r["env_kwargs"], r["residual_kwargs"],
                                   r["time_feature"], workers=icfg.workers, progress=cfg.progress_bar)

@@ -59,20 +59,23 @@ def test_ablation_refits_a_cloned_run(tmp_path):
     from train import TrainConfig, train
 
     out = str(tmp_path / "bc")
-    train(TrainConfig(algo="ppo", task="robust_stationkeeping", seed=0, out=out, env_kwargs=["duration=0.5"],
-                      hp=['imitation={"episodes": 2, "epochs": 2, "eval_every": 0, "workers": 1}'],
-                      eval_episodes=0, final_episodes=0, checkpoint_freq=0, progress_bar=False, tensorboard=False))
+    config = train(TrainConfig(algo="ppo", task="robust_stationkeeping", seed=0, out=out, env_kwargs=["duration=0.5"],
+                               hp=['imitation={"episodes": 2, "epochs": 2, "eval_every": 0, "workers": 1}'],
+                               eval_episodes=0, final_episodes=0, checkpoint_freq=0, progress_bar=False,
+                               tensorboard=False))
+    # unchanged, the refit is the run's own fit: the same actor, data and normalization give its loss
+    same = ablation(out, seeds=range(20000, 20001))
+    assert same["train_loss"] == pytest.approx(config["imitation_result"]["evaluations"][-1]["train_loss"], rel=1e-5)
     r = ablation(out, observe_system=True, scale=1.0, net=[16], imitation={"epochs": 2},
                  env_kwargs={"obs_noise_scale": 0.0}, seeds=range(20000, 20002))
     assert r["episodes"] == 2 and 0 <= r["successes"] <= 2 and r["primary_metric"] == "J_phi_theta"
     assert r["scale"] == 1.0 and r["net"] == [16] and r["imitation"]["epochs"] == 2 and r["observe_system"]
     assert math.isfinite(r["J_phi_theta"]) and r["J_phi_theta"] > 0 and math.isfinite(r["train_loss"])
     assert 0.0 <= r["beyond_scale_fraction"] <= 1.0 and 0.0 <= r["scale_floor_loss"] <= r["train_loss"] + 1e-9
+    train(TrainConfig(algo="ppo", task="stationkeeping", seed=0, out=str(tmp_path / "rl"), total_timesteps=8,
+                      env_kwargs=["duration=0.1"], hp=["n_steps=8", "batch_size=8", "imitation=null"],
+                      eval_episodes=0, final_episodes=0, checkpoint_freq=0, progress_bar=False, tensorboard=False))
     with pytest.raises(SystemExit, match="not a cloned agent"):
-        train(TrainConfig(algo="ppo", task="stationkeeping", seed=0, out=str(tmp_path / "rl"), total_timesteps=8,
-                          env_kwargs=["duration=0.1"], hp=["n_steps=8", "batch_size=8", "imitation=null"],
-                          eval_episodes=0, final_episodes=0, checkpoint_freq=0, progress_bar=False,
-                          tensorboard=False))
         ablation(str(tmp_path / "rl"))
     with pytest.raises(SystemExit):
         main([out, "--episodes", "0"])

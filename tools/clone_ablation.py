@@ -116,24 +116,29 @@ def scale_floor(demos, scale: float) -> dict:
     (clipped to ``[-1, 1]``), and ``scale_floor_loss``, the mean squared error of the best action
     within the range, ``clip(reference + scale * clip((optimal - reference) / scale, -1, 1), -1, 1)``:
     no fit of the composition can go below it. ``ablation`` reports it over the fitted episodes."""
+    import torch
+
+    from agents.imitation import composed_action
+
     ref = np.clip(np.asarray(demos.reference, dtype=float), -1.0, 1.0)
     opt = np.asarray(demos.optimal, dtype=float)
-    best = np.clip(ref + scale * np.clip((opt - ref) / scale, -1.0, 1.0), -1.0, 1.0)
+    best = composed_action(torch.as_tensor(ref), torch.as_tensor((opt - ref) / scale), scale).numpy()
     return {"beyond_scale_fraction": float(np.mean(np.abs(opt - ref) > scale + 1e-9)),
             "scale_floor_loss": float(np.mean((best - opt) ** 2))}
 
 
 def ablation(run: str, observe_system: bool = False, scale: float | None = None, net=None,
-             imitation: dict | None = None, env_kwargs: dict | None = None, seeds=range(20000, 20030),
-             seed: int = 0) -> dict:
+             imitation: dict | None = None, env_kwargs: dict | None = None, seeds=range(20000, 20030)) -> dict:
     """Refit ``run``'s demonstrations with the changes given and score the refit on ``seeds``
-    (see the module docstring); the means of the task's metrics over the episodes."""
-    import torch
+    (see the module docstring); the means of the task's metrics over the episodes. The actor is
+    built as ``train.py`` built it (``agents.algos.make_model``, the run's seed), so that without
+    changes the refit is the run's own fit."""
+    import copy
+
     import yaml
-    from stable_baselines3 import PPO
     from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
-    from agents.algos import _policy_kwargs
+    from agents.algos import make_model
     from agents.evaluate import run_episodes
     from agents.imitation import Demonstrations, ImitationConfig, clone_policy
 
@@ -153,15 +158,13 @@ def ablation(run: str, observe_system: bool = False, scale: float | None = None,
         demos.observations = np.concatenate([demos.observations, _system_rows(config, demos)],
                                             axis=1).astype(np.float32)
     icfg = ImitationConfig(**{**config["imitation"], **(imitation or {})})
-    hp = dict(config["hyperparams"])
-    policy_kwargs = _policy_kwargs(hp.get("policy_kwargs")) or {}
+    hp = copy.deepcopy(config["hyperparams"])
     if net is not None:
-        policy_kwargs["net_arch"] = list(net)
-    torch.manual_seed(seed)
+        hp["policy_kwargs"] = {**(hp.get("policy_kwargs") or {}), "net_arch": list(net)}
+    seed = int(config.get("seed", 0))
     train_kw = dict(config["env_kwargs"])
     venv = VecNormalize(DummyVecEnv([_thunk(config, train_kw, residual, observe_system)]), norm_reward=False)
-    model = PPO("MlpPolicy", venv, n_steps=int(hp.get("n_steps", 512)), batch_size=int(hp.get("batch_size", 64)),
-                policy_kwargs=policy_kwargs, seed=seed, device="cpu")
+    model = make_model(config.get("algo", "ppo"), venv, hp, seed=seed)
     rows = clone_policy(model, demos, float(residual["scale"]) if residual else 1.0, icfg, normalize=venv,
                         seed=seed, progress=False)
     score_kw = {**train_kw, **(env_kwargs or {})}
@@ -182,7 +185,8 @@ def ablation(run: str, observe_system: bool = False, scale: float | None = None,
     out.update(primary_metric=primary, successes=int(sum(bool(e["success"]) for e in episodes)), episodes=len(episodes),
                train_loss=rows[-1]["train_loss"], val_loss=rows[-1]["val_loss"], **floor, run=run,
                observe_system=observe_system, scale=float(residual["scale"]) if residual else None,
-               net=list(policy_kwargs.get("net_arch", [])), imitation=json.loads(json.dumps(icfg.__dict__)),
+               net=list(model.policy.net_arch["pi"] if isinstance(model.policy.net_arch, dict)
+                        else model.policy.net_arch), imitation=json.loads(json.dumps(icfg.__dict__)),
                env_kwargs=dict(env_kwargs or {}), seeds=[int(min(seeds)), int(max(seeds))])
     return out
 
