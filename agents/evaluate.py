@@ -257,7 +257,8 @@ class EpisodeJob:
 
     ``kind`` is ``"agent"`` (``payload``: run directory or model zip), ``"reference"``
     (``payload``: wave absorption on or off), ``"baseline"`` (``payload``: a name of
-    :data:`agents.residual.BASES`; task benchmark only) or ``"zero"``.
+    :data:`agents.residual.BASES`, or ``(name, {gain: value})`` for other gains; task benchmark
+    only) or ``"zero"``.
     """
 
     name: str
@@ -337,8 +338,11 @@ def run_direct(job: EpisodeJob) -> dict:
         if job.kind in ("baseline", "reference"):
             from .residual import make_reference
 
-            law = (make_reference(venv.envs[0], base=job.payload) if job.kind == "baseline"
-                   else make_reference(venv.envs[0], wave_absorbing=bool(job.payload)))
+            if job.kind == "baseline":  # payload: a base name, or (name, {gain: value})
+                base, gains = (job.payload, {}) if isinstance(job.payload, str) else job.payload
+                law = make_reference(venv.envs[0], base=base, **dict(gains))
+            else:
+                law = make_reference(venv.envs[0], wave_absorbing=bool(job.payload))
 
             def act(obs):
                 return law.predict(obs)[0]
