@@ -83,3 +83,8 @@ def test_a_small_study_writes_its_trials_and_validates_the_defaults(tmp_path, ca
     assert any(v["trial"] == 0 for v in summary["validated"])
     assert (out / "study.png").stat().st_size > 0
     assert "(defaults)" in capsys.readouterr().out
+    (out / "study.png").unlink()
+    assert tsr.main(["--replot", "--out", str(out)]) == saved  # redrawn from the files, nothing run
+    assert (out / "study.png").stat().st_size > 0
+    with pytest.raises(SystemExit, match="study.json"):
+        tsr.main(["--replot", "--out", str(tmp_path / "none")])

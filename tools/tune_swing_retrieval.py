@@ -29,7 +29,6 @@ import csv
 import dataclasses
 import json
 import os
-import platform
 import sys
 import time
 
@@ -90,11 +89,14 @@ def check_seeds(seed0: int, episodes: int, what: str) -> None:
                          f"{HELDOUT_SEED0} on are the benchmark's held-out seeds, never used for tuning")
 
 
-def plot(trials: list[dict], validated: list[dict], path: str, title: str) -> None:
+def plot(trials: list[dict], validated: list[dict], path: str, command: str) -> None:
+    """``study.png``: the trials' successes in order, and the validated trials on both seed sets."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+
+    from tether_env.provenance import stamp_figure
 
     n = trials[0]["episodes"]
     fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4))
@@ -105,18 +107,35 @@ def plot(trials: list[dict], validated: list[dict], path: str, title: str) -> No
     a.set_xlabel("trial")
     a.set_ylabel(f"successes of {n} (tuning seeds)")
     a.legend(loc="lower right")
+    labels: dict[int, list[str]] = {}
     for v in validated:
         b.plot([0, 1], [v["successes"], v["validation"]["successes"]], "o-",
                color="C1" if v["trial"] == 0 else "C0")
-        b.annotate(f"#{v['trial']}", (1.02, v["validation"]["successes"]), fontsize=8)
+        labels.setdefault(v["validation"]["successes"], []).append(f"#{v['trial']}")
+    for y, names in labels.items():  # trials that tie on the validation seeds share one label
+        b.annotate(", ".join(names), (1.03, y), fontsize=8, va="center")
     b.set_xticks([0, 1], ["tuning seeds", "validation seeds"])
-    b.set_xlim(-0.3, 1.3)
+    b.set_xlim(-0.3, 1.5)
     b.set_ylabel(f"successes of {n}")
     b.set_title("validated trials (orange: defaults)", fontsize=9)
-    fig.suptitle(title, fontsize=9)
-    fig.tight_layout()
+    stamp_figure(fig, command)
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+def replot(out: str) -> dict:
+    """Redraw ``out/study.png`` from the study's files (stamped with the command that ran the study)."""
+    try:
+        with open(os.path.join(out, "study.json")) as fh:
+            summary = json.load(fh)
+        with open(os.path.join(out, "trials.csv"), newline="") as fh:
+            trials = [{"successes": int(r["successes"]), "episodes": int(r["episodes"])} for r in csv.DictReader(fh)]
+    except FileNotFoundError as e:
+        raise SystemExit(f"--replot needs the study's study.json and trials.csv in --out {out!r}: {e}") from None
+    validated = [{"trial": v["trial"], "successes": v["tuning"]["successes"], "validation": v["validation"]}
+                 for v in summary["validated"]]
+    plot(trials, validated, os.path.join(out, "study.png"), summary["command"])
+    return summary
 
 
 def main(argv=None) -> dict:
@@ -131,7 +150,11 @@ def main(argv=None) -> dict:
     p.add_argument("--workers", type=int, default=None, help="processes (default: every core)")
     p.add_argument("--out", default="docs/tuning/swing_retrieval", help="output directory")
     p.add_argument("--no-progress-bar", action="store_true")
+    p.add_argument("--replot", action="store_true",
+                   help="only redraw --out/study.png from its trials.csv and study.json (nothing is run)")
     args = p.parse_args(argv)
+    if args.replot:
+        return replot(args.out)
     if args.trials < 1:
         raise SystemExit(f"--trials must be >= 1, got {args.trials}")
     if not args.width > 1.0:
@@ -142,6 +165,8 @@ def main(argv=None) -> dict:
         raise SystemExit("the tuning and validation seeds overlap: the validation must be on other seeds")
     import optuna
     from tqdm.auto import tqdm
+
+    from tether_env.provenance import command_line, machine
 
     optuna.logging.set_verbosity(optuna.logging.WARNING)
     t0 = time.perf_counter()
@@ -178,9 +203,8 @@ def main(argv=None) -> dict:
         for t in trials:
             w.writerow([t["trial"], t["successes"], t["episodes"], f"{t['time_to_target_rad']:.4f}",
                         *(f"{t['gains'][k]:.6g}" for k in TUNED)])
-    machine = f"{platform.processor() or platform.machine()}, {os.cpu_count()} cores"
-    summary = {"command": "python tools/tune_swing_retrieval.py " + " ".join(argv if argv is not None else sys.argv[1:]),
-               "machine": machine, "wall_s": time.perf_counter() - t0, "trials": args.trials, "width": args.width,
+    command = command_line(None if argv is None else ["tools/tune_swing_retrieval.py", *argv])
+    summary = {"command": command, "machine": machine(), "wall_s": time.perf_counter() - t0, "trials": args.trials, "width": args.width,
                "tuning_seeds": [tuning.start, tuning.stop - 1], "validation_seeds": [validation.start, validation.stop - 1],
                "defaults": {"tuning": {k: trials[0][k] for k in ("successes", "time_to_target_rad", "failures")}},
                "validated": [{"trial": v["trial"], "gains": v["gains"],
@@ -189,8 +213,7 @@ def main(argv=None) -> dict:
     summary["defaults"]["validation"] = next(v["validation"] for v in validated if v["trial"] == 0)
     with open(os.path.join(args.out, "study.json"), "w") as fh:
         json.dump(summary, fh, indent=1)
-    plot(trials, validated, os.path.join(args.out, "study.png"),
-         f"{summary['command']}  ({machine})")
+    plot(trials, validated, os.path.join(args.out, "study.png"), command)
     n = args.episodes
     print(f"{args.trials} trials on the tuning seeds {tuning.start}..{tuning.stop - 1}, "
           f"{summary['wall_s'] / 60:.1f} min; successes of {n}:")
