@@ -185,7 +185,25 @@ ppo:
   # - log_std_init -1.5, 1M steps (2.5 min): 26 of 50 (it slows down: 17 of the 24 failures reach
   #   the target only after 20 rad);
   # - log_std_init -2.5, 3M steps (8 min): 38 of 50, the law's own count: it stays on the law.
-  TetherLibration-v0/retrieval: *reel_task
+  # The shipped agents are that last configuration (this entry).
+  TetherLibration-v0/retrieval:
+    <<: *reel_task
+    vec: batched
+    n_envs: 64
+    residual: true
+    residual_base: swing_retrieval
+    residual_compose: law
+    residual_scale: 0.3
+    failure_penalty: 100.0
+    normalize: {clip_reward: 1000.0}
+    train_reward_weights: {theta: 0.0, phi: 0.0, current: 0.0, length: 0.0, deflection: 0.0, thrust: 0.0}
+    time_to_target_cost: 1.0
+    limit_penalty: 50.0
+    n_steps: 256
+    batch_size: 2048
+    n_timesteps: 3000000
+    eval_freq: 500000
+    policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, log_std_init: -2.5}
   # Deployment, the shipped agents: residual PPO around the reference (current and tension, scale
   # 0.3), 64 batched copies (1M steps in about 3.5 min here), a small exploration noise
   # (log_std_init -2.5: with -1 the exploration noise itself ended episodes, and the learner spent
