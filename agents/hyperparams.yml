@@ -148,9 +148,10 @@ ppo:
     n_steps: 1024
     batch_size: 256
     n_timesteps: 300000
-  # Retrieval: not shipped. PPO on 64 batched copies, 1M steps (seed 100; 10 tuning seeds, where
-  # the reference ends at 6.27 km, 0 of 10 successes):
-  # - from scratch (this entry, n_steps 256, batch 2048, final_length_penalty 10): the length barely moves until 750k steps
+  # Retrieval (the shipped agents: the configuration at the end of this list, the entry below).
+  # PPO on 64 batched copies, 1M steps (seed 100; 10 tuning seeds, where the reference ends at
+  # 6.27 km, 0 of 10 successes):
+  # - from scratch (n_steps 256, batch 2048, final_length_penalty 10): the length barely moves until 750k steps
   #   (return -9.9 against the reference's -3.9), then it reels in fast and tumbles: 6.55 km at the
   #   end, 10 of 10 episodes ended by the libration;
   # - residual at scale 0.5, log_std_init -2.5: return -3.42 (better than the reference's), 7.06 km
