@@ -186,7 +186,8 @@ ppo:
   # - log_std_init -1.5, 1M steps (2.5 min): 26 of 50 (it slows down: 17 of the 24 failures reach
   #   the target only after 20 rad);
   # - log_std_init -2.5, 3M steps (8 min): 38 of 50, the law's own count: it stays on the law.
-  # The shipped agents are that last configuration (this entry).
+  # The shipped agents are that last configuration (this entry), seeds 0-2 in 7-8 min each: 39,
+  # 38 and 35 of 50 on the tuning seeds 20000..20049 (the law 38), at the law's level.
   TetherLibration-v0/retrieval:
     <<: *reel_task
     vec: batched
