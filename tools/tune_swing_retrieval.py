@@ -80,6 +80,7 @@ def score(gains: dict, seeds, workers: int | None = None) -> dict:
 
 
 def check_seeds(seed0: int, episodes: int, what: str) -> None:
+    """Exit with a message unless ``seed0 .. seed0 + episodes - 1`` are tuning seeds (below the held-out ones)."""
     from agents.evaluate import HELDOUT_SEED0
 
     if episodes < 1:
@@ -204,8 +205,9 @@ def main(argv=None) -> dict:
             w.writerow([t["trial"], t["successes"], t["episodes"], f"{t['time_to_target_rad']:.4f}",
                         *(f"{t['gains'][k]:.6g}" for k in TUNED)])
     command = command_line(None if argv is None else ["tools/tune_swing_retrieval.py", *argv])
-    summary = {"command": command, "machine": machine(), "wall_s": time.perf_counter() - t0, "trials": args.trials, "width": args.width,
-               "tuning_seeds": [tuning.start, tuning.stop - 1], "validation_seeds": [validation.start, validation.stop - 1],
+    summary = {"command": command, "machine": machine(), "wall_s": time.perf_counter() - t0, "trials": args.trials,
+               "width": args.width, "tuning_seeds": [tuning.start, tuning.stop - 1],
+               "validation_seeds": [validation.start, validation.stop - 1],
                "defaults": {"tuning": {k: trials[0][k] for k in ("successes", "time_to_target_rad", "failures")}},
                "validated": [{"trial": v["trial"], "gains": v["gains"],
                               "tuning": {k: v[k] for k in ("successes", "time_to_target_rad", "failures")},
