@@ -77,7 +77,8 @@ class TrainConfig:
     failure_penalty: float | None = field(default=None, metadata={
         "help": "training-only reward penalty on an early termination (the env's rewards are costs, so without "
                 "it failing early raises the return); default: the entry's failure_penalty, else 0"})
-    eval_episodes: int = field(default=3, metadata={"help": "episodes per evaluation (fixed evaluation seeds)"})
+    eval_episodes: int | None = field(default=None, metadata={
+        "help": "episodes per evaluation (fixed evaluation seeds; default: the entry's eval_episodes, else 3)"})
     checkpoint_freq: int = field(default=50000, metadata={"help": "environment steps between checkpoints (0: none)"})
     final_episodes: int = field(default=5, metadata={"help": "episodes of the final comparison with the reference"})
     torch_threads: int = field(default=1, metadata={"help": "torch CPU threads (the envs use the other cores)"})
@@ -110,7 +111,7 @@ def versions() -> dict:
 # -------------------------------------------------------------------------------------------------
 # callbacks
 # -------------------------------------------------------------------------------------------------
-EVALUATION_KEYS = ("return", "J_theta", "J_phi", "J_phi_theta", "J_I", "max_deflection_m", "failures")
+EVALUATION_KEYS = ("return", "J_theta", "J_phi", "J_phi_theta", "J_I", "max_deflection_m", "failures", "successes")
 
 
 def evaluation_row(model, train_env, eval_venv, seeds) -> dict:
@@ -178,14 +179,15 @@ def make_callbacks(cfg, run, eval_env_factory, reference_scores, n_envs):
             row = {"timesteps": int(self.num_timesteps), "wall_s": time.time() - run["t0"],
                    **evaluation_row(self.model, self.model.get_env(), self.venv, self.seeds)}
             self.rows.append(row)
-            for k in ("return", "J_phi_theta", "J_I", "failures"):
+            for k in ("return", "J_phi_theta", "J_I", "failures", "successes"):
                 self.logger.record(f"eval/{k}", row[k])
                 if reference_scores and k in reference_scores:
                     self.logger.record(f"eval/reference_{k}", reference_scores[k])
             ref = (f" | reference: return {reference_scores['return']:.4g}, J_th+J_ph "
                    f"{reference_scores['J_phi_theta']:.4g}, J_I {reference_scores['J_I']:.4g}") if reference_scores else ""
             print(f"\n[eval {row['timesteps']:>8d} steps, {row['wall_s']:6.0f} s] return {row['return']:.4g}, "
-                  f"J_th+J_ph {row['J_phi_theta']:.4g}, J_I {row['J_I']:.4g}, failures {row['failures']}{ref}",
+                  f"J_th+J_ph {row['J_phi_theta']:.4g}, J_I {row['J_I']:.4g}, failures {row['failures']}, "
+                  f"successes {row['successes']}/{len(self.seeds)}{ref}",
                   file=sys.stderr, flush=True)
             if row["return"] > self.best and row["failures"] == 0:
                 self.best = row["return"]
@@ -335,6 +337,7 @@ def resolve(cfg: TrainConfig) -> dict:
             "failure_penalty": cfg.failure_penalty if cfg.failure_penalty is not None
             else float(meta.get("failure_penalty", 0.0)),
             "eval_freq": cfg.eval_freq if cfg.eval_freq is not None else int(meta.get("eval_freq", 20000)),
+            "eval_episodes": cfg.eval_episodes if cfg.eval_episodes is not None else int(meta.get("eval_episodes", 3)),
             "libration_shaping": float(meta.get("libration_shaping", 0.0)),
             "time_feature": bool(meta.get("time_feature", False)),
             "final_angle_penalty": float(meta.get("final_angle_penalty", 0.0)),
@@ -452,7 +455,7 @@ def train(cfg: TrainConfig) -> dict:
     seeds ``agents.evaluate.EVAL_SEED0 + k``, ``k < final_episodes``).
     """
     r = resolve(cfg)
-    cfg = dataclasses.replace(cfg, eval_freq=r["eval_freq"])
+    cfg = dataclasses.replace(cfg, eval_freq=r["eval_freq"], eval_episodes=r["eval_episodes"])
     out = r["out"]
     os.makedirs(out, exist_ok=True)
 

@@ -84,6 +84,10 @@ def plot_learning_curves(run_dirs, out: str, metric: str = "J_phi_theta", title:
     from tether_env.provenance import stamp_figure
 
     runs = [(os.path.basename(os.path.normpath(d)), read_run(d, x)) for d in run_dirs]
+    for d, (_, cfg) in zip(run_dirs, runs):
+        have = evaluation_rows(cfg, x)[0]
+        if metric not in have:
+            raise ValueError(f"{d}: the evaluations have no {metric!r}; they have {', '.join(sorted(have))}")
     fig, ax = plt.subplots(figsize=(8, 4.5))
     curves = []
     for name, cfg in runs:

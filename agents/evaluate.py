@@ -154,7 +154,8 @@ def run_episodes(policy, venv, seeds, deterministic: bool = True, keep_history: 
     """Run one episode per seed with ``evaluate_policy``; per-episode metric dicts (and histories).
 
     ``venv`` is a 1-env VecEnv (Monitor-wrapped env inside, ``VecNormalize`` allowed); rewards
-    are the raw ones recorded by ``Monitor``. With ``task_metrics`` the metrics of
+    are the raw ones recorded by ``Monitor``. Each episode has ``success`` (the task's
+    :class:`~tether_env.tasks.SuccessCriterion`). With ``task_metrics`` the metrics of
     :func:`tether_env.tasks.episode_metrics` (for the env's task) are added, and replace the
     ``J`` values (``J_I`` then of the control current, without a mission current).
     """
@@ -186,11 +187,14 @@ def run_episodes(policy, venv, seeds, deterministic: bool = True, keep_history: 
         rewards, lengths = evaluate_policy(policy, venv, n_eval_episodes=1, deterministic=deterministic,
                                            callback=callback, return_episode_rewards=True, warn=False)
         m = episode_metrics(hist, omega, offset_limit)
+        arrays = {k: np.asarray(v, dtype=float) for k, v in hist.items()}
+        spec = raw.config.task_spec
         if task_metrics:
             from tether_env.tasks import episode_metrics as task_episode_metrics
 
-            arrays = {k: np.asarray(v, dtype=float) for k, v in hist.items()}
-            m.update(task_episode_metrics(arrays, raw.config.task_spec, bool(state["terminated"])))
+            m.update(task_episode_metrics(arrays, spec, bool(state["terminated"])))
+        else:  # the task's success criterion in any case (training-time evaluations count successes)
+            m["success"] = bool(spec.success.evaluate(arrays, spec.target_length, omega, bool(state["terminated"]))[0])
         m.update({"return": float(rewards[0]), "steps": int(lengths[0]), "failed": bool(state["terminated"]),
                   "termination_reason": state["reason"], "seed": int(seed)})
         if keep_history:
@@ -200,13 +204,14 @@ def run_episodes(policy, venv, seeds, deterministic: bool = True, keep_history: 
 
 
 def summarize(episodes) -> dict[str, Any]:
-    """Means with ``_std`` companions, ``failures`` and ``episodes`` counts."""
+    """Means with ``_std`` companions, ``failures``, ``successes`` and ``episodes`` counts."""
     out: dict[str, Any] = {}
     for k in METRICS:
         v = np.array([e[k] for e in episodes], dtype=float)
         out[k] = float(v.mean())
         out[k + "_std"] = float(v.std())
     out["failures"] = int(sum(e["failed"] for e in episodes))
+    out["successes"] = int(sum(bool(e.get("success")) for e in episodes))
     out["episodes"] = len(episodes)
     out["seeds"] = [e["seed"] for e in episodes]
     reasons = sorted({e["termination_reason"] for e in episodes if e["termination_reason"]})

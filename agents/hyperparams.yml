@@ -205,6 +205,7 @@ ppo:
     batch_size: 2048
     n_timesteps: 3000000
     eval_freq: 500000
+    eval_episodes: 10
     policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, log_std_init: -2.5}
   # Deployment, the shipped agents: residual PPO around the reference (current and tension, scale
   # 0.3), 64 batched copies (1M steps in about 3.5 min here), a small exploration noise

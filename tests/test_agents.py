@@ -58,6 +58,11 @@ def test_smoke_train_save_load_evaluate(tmp_path, algo, extra):
     cfg = yaml.safe_load((out / "config.yaml").read_text())
     assert cfg["algo"] == algo and SHORT.items() <= cfg["env_kwargs"].items() and cfg["training_wall_time_s"] > 0
     assert "cpu" in cfg["hardware"] and cfg["n_envs"] == int(n_envs)
+    import csv
+
+    with open(out / "evaluations.csv") as fh:
+        rows = list(csv.DictReader(fh))
+    assert rows and all(0 <= int(r["successes"]) <= cfg["eval_episodes"] for r in rows)
     agent, _ = _evaluate_loaded(out)
     assert agent.config["algo"] == algo
 
@@ -434,6 +439,14 @@ def test_train_reward_weights_apply_in_training_only(tmp_path):
     assert cfg["train_reward_weights"] == {"phi": 1000.0} and cfg_plain["train_reward_weights"] == {}
     assert "phi_cost_weight" not in cfg["env_kwargs"]
     assert cfg["final_comparison"]["reference"] == cfg_plain["final_comparison"]["reference"]
+
+
+def test_evaluation_episodes_come_from_the_entry_unless_given():
+    from train import TrainConfig, resolve
+
+    assert resolve(TrainConfig(algo="ppo", task="retrieval"))["eval_episodes"] == 10  # the entry's
+    assert resolve(TrainConfig(algo="ppo", task="retrieval", eval_episodes=2))["eval_episodes"] == 2
+    assert resolve(TrainConfig(algo="ppo", task="deployment"))["eval_episodes"] == 3  # no entry value
 
 
 def test_train_reward_weights_errors(tmp_path):

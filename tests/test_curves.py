@@ -49,6 +49,9 @@ def test_plot_and_summary(tmp_path, capsys):
 def test_not_a_run_directory(tmp_path):
     with pytest.raises(FileNotFoundError, match="config.yaml"):
         plot_learning_curves([str(tmp_path)], str(tmp_path / "x.png"))
+    run = _run(tmp_path, "old", [0.1, 0.05])  # a run evaluated before a column existed
+    with pytest.raises(ValueError, match="no 'successes'; they have J_I, J_phi_theta, timesteps"):
+        plot_learning_curves([run], str(tmp_path / "x.png"), metric="successes")
     with pytest.raises(SystemExit):
         main([str(tmp_path), "--out", str(tmp_path / "x.png")])
 

@@ -152,6 +152,22 @@ def test_direct_loop_equals_evaluate_policy():
         assert a == b, kind
 
 
+def test_every_evaluation_counts_the_tasks_successes():
+    """``run_episodes`` judges each episode by the task's success criterion even without the task
+    metrics, and ``summarize`` counts them: the reference damps the stationkeeping libration below
+    2 deg (50 of 50 in the benchmark), while the mission current alone leaves the electrodynamic
+    task's libration near 6 deg, beyond its 2 deg final limit."""
+    from agents.evaluate import EVAL_SEED0, evaluate_reference, evaluate_zero, summarize
+
+    seeds = [EVAL_SEED0, EVAL_SEED0 + 1]
+    ref = evaluate_reference("TetherLibration-v0", task("stationkeeping").env_kwargs(), seeds, True)
+    assert [e["success"] for e in ref] == [True, True] and summarize(ref)["successes"] == 2
+    zero = evaluate_zero("TetherLibration-v0", task("electrodynamic").env_kwargs(), seeds[:1])
+    assert zero[0]["success"] is False and summarize(zero)["successes"] == 0
+    with_task = evaluate_zero("TetherLibration-v0", task("electrodynamic").env_kwargs(), seeds[:1], task_metrics=True)
+    assert with_task[0]["success"] is False and with_task[0]["final_angle_deg"] > 2.0
+
+
 def test_out_dir_and_all(tmp_path, capsys):
     """--out-dir names the three files after the task; --task all refuses single-file outputs."""
     main(["--task", "electrodynamic", "--episodes", "1", *TINY, "--bounds", "none",
