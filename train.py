@@ -13,7 +13,9 @@ id with a ``default`` key); explicit options override them. A run writes to ``--
 entry with ``imitation`` (behaviour cloning of the task's bound, ``agents.imitation``), the
 demonstrations it was fitted on (``demonstrations.npz``). During
 training an evaluation callback scores the agent on fixed evaluation seeds and compares it with the
-reference policy (``baselines.ReferencePolicy``) on the same seeds.
+reference policy (``baselines.ReferencePolicy``) on the same seeds; each row of ``evaluations.csv``
+holds the return, the costs, the early terminations (``failures``) and the episodes that meet the
+task's success criterion (``successes``).
 
 SB3 model files are pickles: only ``--resume`` from checkpoints you trust.
 """
