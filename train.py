@@ -574,9 +574,11 @@ def train(cfg: TrainConfig) -> dict:
                    "hardware": hardware(),
                    "versions": versions(), "date": _dt.datetime.now().isoformat(timespec="seconds"),
                    "evaluations": ev.rows, "imitation_result": imitation, "reference_eval": reference_scores and
-                   {k: reference_scores[k] for k in ("return", "J_theta", "J_phi", "J_phi_theta", "J_I", "failures")},
+                   {k: reference_scores[k] for k in ("return", "J_theta", "J_phi", "J_phi_theta", "J_I", "failures",
+                                                     "successes")},
                    "final_comparison": {k: {m: v[m] for m in ("return", "J_theta", "J_phi", "J_phi_theta", "J_I",
-                                                                "max_deflection_m", "failures", "episodes")}
+                                                                "max_deflection_m", "failures", "successes",
+                                                                "episodes")}
                                         for k, v in final.items()}})
     with open(os.path.join(out, CONFIG_FILE), "w") as f:
         yaml.safe_dump(json.loads(json.dumps(config, default=str)), f, sort_keys=False)

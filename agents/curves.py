@@ -41,6 +41,7 @@ def seed_interval(values) -> tuple[float, float]:
 
 
 X_AXES = {"timesteps": "environment steps", "epoch": "epochs of behaviour cloning"}
+COUNTS = ("successes", "failures")  # episode counts: a linear axis
 
 
 def evaluation_rows(cfg: dict, x: str = "timesteps") -> list[dict]:
@@ -109,7 +110,7 @@ def plot_learning_curves(run_dirs, out: str, metric: str = "J_phi_theta", title:
         ax.axhline(refs[0], color="C3", ls="--", label="reference policy")
     ax.set_xlabel(X_AXES[x])
     ax.set_ylabel(f"{metric} (training-time evaluation seeds)")
-    if all(np.all(y > 0) for _, y in curves):  # costs span decades; returns may be negative
+    if metric not in COUNTS and all(np.all(y > 0) for _, y in curves):  # costs span decades; returns may be negative
         ax.set_yscale("log")
     ax.grid(alpha=0.3, which="both")
     ax.legend(fontsize=8)

@@ -63,6 +63,8 @@ def test_smoke_train_save_load_evaluate(tmp_path, algo, extra):
     with open(out / "evaluations.csv") as fh:
         rows = list(csv.DictReader(fh))
     assert rows and all(0 <= int(r["successes"]) <= cfg["eval_episodes"] for r in rows)
+    assert 0 <= cfg["reference_eval"]["successes"] <= cfg["eval_episodes"]
+    assert "successes" in cfg["final_comparison"]["agent"]
     agent, _ = _evaluate_loaded(out)
     assert agent.config["algo"] == algo
 

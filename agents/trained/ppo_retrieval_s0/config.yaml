@@ -12,7 +12,7 @@ total_timesteps: 3000000
 n_envs: 64
 vec: batched
 seed: 0
-out: runs/ppo_rt_s0
+out: runs/ppo_rt2_s0
 resume: null
 hyperparams_file: agents/hyperparams.yml
 hyperparams:
@@ -40,6 +40,7 @@ normalize:
   clip_reward: 1000.0
 failure_penalty: 100.0
 eval_freq: 500000
+eval_episodes: 10
 libration_shaping: 0.0
 time_feature: false
 final_angle_penalty: 0.0
@@ -63,7 +64,7 @@ options:
   n_envs: null
   vec: auto
   seed: 0
-  out: runs/ppo_rt_s0
+  out: runs/ppo_rt2_s0
   resume: null
   hyperparams: null
   hp: []
@@ -73,7 +74,7 @@ options:
   normalize: null
   eval_freq: null
   failure_penalty: null
-  eval_episodes: 3
+  eval_episodes: null
   checkpoint_freq: 50000
   final_episodes: 5
   torch_threads: 1
@@ -82,12 +83,12 @@ options:
   progress_bar: false
   verbose: 0
 name: ppo_retrieval_s0
-training_wall_time_s: 473.7
-learn_wall_time_s: 465.1
+training_wall_time_s: 430.6
+learn_wall_time_s: 420.7
 timesteps_done: 3014656
-steps_per_s: 6482.3
-eval_wall_time_s: 18.1
-training_steps_per_s: 6745.2
+steps_per_s: 7166.5
+eval_wall_time_s: 54.0
+training_steps_per_s: 8221.0
 hardware:
   cpu: Intel(R) Xeon(R) Processor
   cpu_count: 2
@@ -102,78 +103,85 @@ versions:
   gymnasium: 1.2.2
   tether_env: 0.1.0
   numpy: 2.4.6
-date: '2026-12-18T14:48:33'
+date: '2026-12-18T15:36:58'
 evaluations:
 - timesteps: 500032
-  wall_s: 62.398102045059204
-  return: -2.8532903333333337
-  J_theta: 0.64194004008727
-  J_phi: 1.129461563011869
-  J_phi_theta: 1.7714016030991389
-  J_I: 5.5068450607056265
-  max_deflection_m: 628.7930485141017
+  wall_s: 66.17916822433472
+  return: -2.6537444
+  J_theta: 0.5244538044587311
+  J_phi: 1.0190633973251697
+  J_phi_theta: 1.5435172017839007
+  J_I: 5.632991301481916
+  max_deflection_m: 745.6626134969122
   failures: 1
+  successes: 9
 - timesteps: 1000064
-  wall_s: 147.81309843063354
-  return: -3.5929900000000004
-  J_theta: 1.1872610994077528
-  J_phi: 1.3136418138595272
-  J_phi_theta: 2.50090291326728
-  J_I: 5.413235201154702
-  max_deflection_m: 655.4233196286956
-  failures: 1
+  wall_s: 136.43633270263672
+  return: -3.0944867
+  J_theta: 0.8400973064171442
+  J_phi: 1.1478830460177925
+  J_phi_theta: 1.9879803524349366
+  J_I: 5.551275359210028
+  max_deflection_m: 716.148730459862
+  failures: 2
+  successes: 6
 - timesteps: 1500096
-  wall_s: 229.6538827419281
-  return: -2.644327
-  J_theta: 0.43687998278432977
-  J_phi: 1.091148038009775
-  J_phi_theta: 1.5280280207941044
-  J_I: 5.857373589463276
-  max_deflection_m: 713.5481419808074
+  wall_s: 205.9495918750763
+  return: -2.6097252
+  J_theta: 0.4762654729149414
+  J_phi: 1.0039826448104507
+  J_phi_theta: 1.4802481177253923
+  J_I: 5.81786755994896
+  max_deflection_m: 784.8926440426897
   failures: 0
+  successes: 8
 - timesteps: 2000128
-  wall_s: 317.13160943984985
-  return: -2.3798366666666664
-  J_theta: 0.36778224374312507
-  J_phi: 0.848744710974425
-  J_phi_theta: 1.2165269547175501
-  J_I: 5.712393031199759
-  max_deflection_m: 938.4100589992589
-  failures: 0
+  wall_s: 275.2197849750519
+  return: -2.3847704
+  J_theta: 0.37885785980632836
+  J_phi: 0.8580056927934478
+  J_phi_theta: 1.236863552599776
+  J_I: 5.555914491200634
+  max_deflection_m: 793.4498899965884
+  failures: 1
+  successes: 7
 - timesteps: 2500160
-  wall_s: 389.56748819351196
-  return: -2.3982786666666667
-  J_theta: 0.4230506816726672
-  J_phi: 0.8353204586995729
-  J_phi_theta: 1.2583711403722402
-  J_I: 5.573652561660048
-  max_deflection_m: 842.4308215938332
-  failures: 0
+  wall_s: 340.88871335983276
+  return: -2.43803
+  J_theta: 0.42400582813761967
+  J_phi: 0.8482846071014674
+  J_phi_theta: 1.272290435239087
+  J_I: 5.650614169118813
+  max_deflection_m: 860.8808141707253
+  failures: 1
+  successes: 7
 - timesteps: 3000192
-  wall_s: 460.082754611969
-  return: -2.4809086666666667
-  J_theta: 0.47134072891953255
-  J_phi: 0.8658132409424996
-  J_phi_theta: 1.337153969862032
-  J_I: 5.66190690347895
-  max_deflection_m: 756.4340610394411
-  failures: 0
+  wall_s: 409.710072517395
+  return: -2.4757862
+  J_theta: 0.45939494708062023
+  J_phi: 0.8522123925206507
+  J_phi_theta: 1.3116073396012708
+  J_I: 5.698570539944091
+  max_deflection_m: 792.873071568372
+  failures: 1
+  successes: 8
 - timesteps: 3014656
-  wall_s: 464.9642581939697
-  return: -2.3477003333333335
-  J_theta: 0.3619405260334789
-  J_phi: 0.8164491262492012
-  J_phi_theta: 1.1783896522826802
-  J_I: 5.759494928566569
-  max_deflection_m: 864.5849153446725
-  failures: 0
+  wall_s: 418.2767210006714
+  return: -2.4075002000000003
+  J_theta: 0.3769800723097827
+  J_phi: 0.8569110368627323
+  J_phi_theta: 1.2338911091725149
+  J_I: 5.750468971245069
+  max_deflection_m: 794.8376687826434
+  failures: 1
+  successes: 8
 imitation_result: null
 reference_eval:
-  return: -3.8976450000000002
-  J_theta: 0.01961555876008192
-  J_phi: 0.20503616674198863
-  J_phi_theta: 0.22465172550207055
-  J_I: 27.54179323476467
+  return: -4.0260031
+  J_theta: 0.018988496304264017
+  J_phi: 0.21427729284422087
+  J_phi_theta: 0.2332657891484849
+  J_I: 27.662447900066248
   failures: 0
 final_comparison:
   agent:

@@ -12,7 +12,7 @@ total_timesteps: 3000000
 n_envs: 64
 vec: batched
 seed: 1
-out: runs/ppo_rt_s1
+out: runs/ppo_rt2_s1
 resume: null
 hyperparams_file: agents/hyperparams.yml
 hyperparams:
@@ -40,6 +40,7 @@ normalize:
   clip_reward: 1000.0
 failure_penalty: 100.0
 eval_freq: 500000
+eval_episodes: 10
 libration_shaping: 0.0
 time_feature: false
 final_angle_penalty: 0.0
@@ -63,7 +64,7 @@ options:
   n_envs: null
   vec: auto
   seed: 1
-  out: runs/ppo_rt_s1
+  out: runs/ppo_rt2_s1
   resume: null
   hyperparams: null
   hp: []
@@ -73,7 +74,7 @@ options:
   normalize: null
   eval_freq: null
   failure_penalty: null
-  eval_episodes: 3
+  eval_episodes: null
   checkpoint_freq: 50000
   final_episodes: 5
   torch_threads: 1
@@ -82,12 +83,12 @@ options:
   progress_bar: false
   verbose: 0
 name: ppo_retrieval_s1
-training_wall_time_s: 465.9
-learn_wall_time_s: 458.6
+training_wall_time_s: 422.5
+learn_wall_time_s: 412.5
 timesteps_done: 3014656
-steps_per_s: 6572.9
-eval_wall_time_s: 19.4
-training_steps_per_s: 6862.5
+steps_per_s: 7307.5
+eval_wall_time_s: 52.6
+training_steps_per_s: 8376.0
 hardware:
   cpu: Intel(R) Xeon(R) Processor
   cpu_count: 2
@@ -102,78 +103,85 @@ versions:
   gymnasium: 1.2.2
   tether_env: 0.1.0
   numpy: 2.4.6
-date: '2026-12-18T14:56:23'
+date: '2026-12-18T15:44:05'
 evaluations:
 - timesteps: 500032
-  wall_s: 70.67658400535583
-  return: -2.6075773333333334
-  J_theta: 0.5795692149840025
-  J_phi: 0.9491791466232596
-  J_phi_theta: 1.528748361607262
-  J_I: 5.7754167256033995
-  max_deflection_m: 640.4165658240184
+  wall_s: 68.03710722923279
+  return: -2.5611508
+  J_theta: 0.4807264816673367
+  J_phi: 0.9905540707084372
+  J_phi_theta: 1.471280552375774
+  J_I: 5.804177607343506
+  max_deflection_m: 734.3145500901757
   failures: 0
+  successes: 9
 - timesteps: 1000064
-  wall_s: 139.9779224395752
-  return: -2.56078
-  J_theta: 0.5287056945633234
-  J_phi: 0.9447062621156214
-  J_phi_theta: 1.4734119566789448
-  J_I: 5.9063806844484645
-  max_deflection_m: 750.058300817535
-  failures: 0
+  wall_s: 136.1906566619873
+  return: -2.5516518
+  J_theta: 0.5003973281066876
+  J_phi: 0.9640671060729227
+  J_phi_theta: 1.4644644341796105
+  J_I: 5.72604038650476
+  max_deflection_m: 669.9847432284357
+  failures: 1
+  successes: 8
 - timesteps: 1500096
-  wall_s: 200.47107601165771
-  return: -2.5978966666666667
-  J_theta: 0.5592080424785938
-  J_phi: 0.9597401919323033
-  J_phi_theta: 1.518948234410897
-  J_I: 5.265382471837097
-  max_deflection_m: 860.5093407797382
+  wall_s: 201.85320377349854
+  return: -2.6443481
+  J_theta: 0.5516180815522901
+  J_phi: 0.9959262928285064
+  J_phi_theta: 1.5475443743807964
+  J_I: 5.599410226200105
+  max_deflection_m: 762.4561269385981
   failures: 1
+  successes: 5
 - timesteps: 2000128
-  wall_s: 262.78098702430725
-  return: -2.3385926666666665
-  J_theta: 0.40426935095118144
-  J_phi: 0.8255232526512218
-  J_phi_theta: 1.2297926036024034
-  J_I: 5.7923474444135366
-  max_deflection_m: 748.6611953514648
+  wall_s: 266.98391795158386
+  return: -2.4972462
+  J_theta: 0.48454434905861277
+  J_phi: 0.889657080211337
+  J_phi_theta: 1.3742014292699498
+  J_I: 5.812111065025367
+  max_deflection_m: 719.9249345233626
   failures: 0
+  successes: 8
 - timesteps: 2500160
-  wall_s: 332.58058404922485
-  return: -2.8258073333333336
-  J_theta: 0.722515465461337
-  J_phi: 0.9987851331913721
-  J_phi_theta: 1.7213005986527092
-  J_I: 5.614139342364413
-  max_deflection_m: 694.1722163851219
-  failures: 1
+  wall_s: 334.28415632247925
+  return: -2.7101394
+  J_theta: 0.5758704052795085
+  J_phi: 1.01854588693598
+  J_phi_theta: 1.5944162922154888
+  J_I: 5.635772152579063
+  max_deflection_m: 743.7508426799393
+  failures: 2
+  successes: 7
 - timesteps: 3000192
-  wall_s: 453.23762369155884
-  return: -2.782488666666666
-  J_theta: 0.6743124647595112
-  J_phi: 0.9953861426917445
-  J_phi_theta: 1.6696986074512556
-  J_I: 5.863332315885291
-  max_deflection_m: 783.307566966574
-  failures: 0
-- timesteps: 3014656
-  wall_s: 458.9093577861786
-  return: -2.663710333333334
-  J_theta: 0.6003393081801521
-  J_phi: 0.9713771782973878
-  J_phi_theta: 1.5717164864775401
-  J_I: 5.619590508550178
-  max_deflection_m: 685.5842659808023
+  wall_s: 400.5239062309265
+  return: -2.5826652
+  J_theta: 0.5024070745540886
+  J_phi: 0.9661774832463841
+  J_phi_theta: 1.4685845578004728
+  J_I: 5.767651927084659
+  max_deflection_m: 739.8556911120817
   failures: 1
+  successes: 8
+- timesteps: 3014656
+  wall_s: 409.43176007270813
+  return: -2.5209462
+  J_theta: 0.4888515022452487
+  J_phi: 0.9235553330141488
+  J_phi_theta: 1.4124068352593977
+  J_I: 5.718151602820937
+  max_deflection_m: 715.9481816775243
+  failures: 2
+  successes: 7
 imitation_result: null
 reference_eval:
-  return: -3.8976450000000002
-  J_theta: 0.01961555876008192
-  J_phi: 0.20503616674198863
-  J_phi_theta: 0.22465172550207055
-  J_I: 27.54179323476467
+  return: -4.0260031
+  J_theta: 0.018988496304264017
+  J_phi: 0.21427729284422087
+  J_phi_theta: 0.2332657891484849
+  J_I: 27.662447900066248
   failures: 0
 final_comparison:
   agent:

@@ -12,7 +12,7 @@ total_timesteps: 3000000
 n_envs: 64
 vec: batched
 seed: 2
-out: runs/ppo_rt_s2
+out: runs/ppo_rt2_s2
 resume: null
 hyperparams_file: agents/hyperparams.yml
 hyperparams:
@@ -40,6 +40,7 @@ normalize:
   clip_reward: 1000.0
 failure_penalty: 100.0
 eval_freq: 500000
+eval_episodes: 10
 libration_shaping: 0.0
 time_feature: false
 final_angle_penalty: 0.0
@@ -63,7 +64,7 @@ options:
   n_envs: null
   vec: auto
   seed: 2
-  out: runs/ppo_rt_s2
+  out: runs/ppo_rt2_s2
   resume: null
   hyperparams: null
   hp: []
@@ -73,7 +74,7 @@ options:
   normalize: null
   eval_freq: null
   failure_penalty: null
-  eval_episodes: 3
+  eval_episodes: null
   checkpoint_freq: 50000
   final_episodes: 5
   torch_threads: 1
@@ -82,12 +83,12 @@ options:
   progress_bar: false
   verbose: 0
 name: ppo_retrieval_s2
-training_wall_time_s: 421.8
-learn_wall_time_s: 412.3
+training_wall_time_s: 417.1
+learn_wall_time_s: 407.5
 timesteps_done: 3014656
-steps_per_s: 7311.0
-eval_wall_time_s: 21.6
-training_steps_per_s: 7715.2
+steps_per_s: 7397.4
+eval_wall_time_s: 51.5
+training_steps_per_s: 8467.8
 hardware:
   cpu: Intel(R) Xeon(R) Processor
   cpu_count: 2
@@ -102,78 +103,85 @@ versions:
   gymnasium: 1.2.2
   tether_env: 0.1.0
   numpy: 2.4.6
-date: '2026-12-18T15:03:29'
+date: '2026-12-18T15:51:06'
 evaluations:
 - timesteps: 500032
-  wall_s: 64.45215845108032
-  return: -2.6972213333333332
-  J_theta: 0.6450573736000115
-  J_phi: 0.9823420157719491
-  J_phi_theta: 1.6273993893719607
-  J_I: 5.814018447027685
-  max_deflection_m: 784.6501710892777
-  failures: 0
+  wall_s: 62.030693769454956
+  return: -2.7026101999999996
+  J_theta: 0.6390005415453843
+  J_phi: 0.9821027235478926
+  J_phi_theta: 1.6211032650932768
+  J_I: 5.639026248545514
+  max_deflection_m: 731.2982347268912
+  failures: 1
+  successes: 8
 - timesteps: 1000064
-  wall_s: 128.7546043395996
-  return: -2.5201473333333335
-  J_theta: 0.3842830833274071
-  J_phi: 1.0605779907472104
-  J_phi_theta: 1.4448610740746173
-  J_I: 5.863999888338721
-  max_deflection_m: 732.2356475586834
+  wall_s: 133.0735034942627
+  return: -2.6166025999999993
+  J_theta: 0.46226871804937597
+  J_phi: 1.069893806780674
+  J_phi_theta: 1.5321625248300499
+  J_I: 5.698287116354445
+  max_deflection_m: 782.1825436980226
   failures: 0
+  successes: 10
 - timesteps: 1500096
-  wall_s: 191.14240908622742
-  return: -2.571066333333333
-  J_theta: 0.516329058007044
-  J_phi: 0.9717183584163878
-  J_phi_theta: 1.4880474164234319
-  J_I: 5.587809417871539
-  max_deflection_m: 752.1282653715492
-  failures: 0
+  wall_s: 197.1929886341095
+  return: -2.6410359
+  J_theta: 0.5505368316963952
+  J_phi: 1.009691828964567
+  J_phi_theta: 1.5602286606609623
+  J_I: 5.406091954885181
+  max_deflection_m: 699.3043176876329
+  failures: 3
+  successes: 7
 - timesteps: 2000128
-  wall_s: 252.65232253074646
-  return: -2.3813709999999997
-  J_theta: 0.392508625437419
-  J_phi: 0.9272674456171964
-  J_phi_theta: 1.3197760710546154
-  J_I: 5.758790648460702
-  max_deflection_m: 697.1937291627919
-  failures: 0
+  wall_s: 263.5921936035156
+  return: -2.6431084999999994
+  J_theta: 0.5634536755697266
+  J_phi: 0.9865797948247519
+  J_phi_theta: 1.5500334703944785
+  J_I: 5.634941539855492
+  max_deflection_m: 755.4427092909319
+  failures: 1
+  successes: 7
 - timesteps: 2500160
-  wall_s: 317.6122999191284
-  return: -2.5279356666666666
-  J_theta: 0.49270638505965153
-  J_phi: 0.9291719357627528
-  J_phi_theta: 1.4218783208224046
-  J_I: 5.81263141139716
-  max_deflection_m: 899.5739149502757
+  wall_s: 328.87865447998047
+  return: -2.5381205
+  J_theta: 0.45393006849158174
+  J_phi: 0.9896132617387297
+  J_phi_theta: 1.4435433302303118
+  J_I: 5.762468818273454
+  max_deflection_m: 724.5906352561694
   failures: 0
+  successes: 8
 - timesteps: 3000192
-  wall_s: 404.189049243927
-  return: -2.388991
-  J_theta: 0.397848337169516
-  J_phi: 0.9168286144303445
-  J_phi_theta: 1.3146769515998604
-  J_I: 5.793713741950962
-  max_deflection_m: 700.3982112486523
+  wall_s: 395.5972545146942
+  return: -2.3828166
+  J_theta: 0.36692589212320353
+  J_phi: 0.9237539800096203
+  J_phi_theta: 1.2906798721328236
+  J_I: 5.787916010346442
+  max_deflection_m: 751.5352281593593
   failures: 0
+  successes: 8
 - timesteps: 3014656
-  wall_s: 410.4855902194977
-  return: -2.347392333333333
-  J_theta: 0.4274245440569082
-  J_phi: 0.8314848431251987
-  J_phi_theta: 1.2589093871821069
-  J_I: 5.834620030891024
-  max_deflection_m: 717.578189604579
-  failures: 0
+  wall_s: 404.6356611251831
+  return: -2.7316914999999997
+  J_theta: 0.6628325497414231
+  J_phi: 0.9667270421943492
+  J_phi_theta: 1.6295595919357726
+  J_I: 5.842822938682103
+  max_deflection_m: 777.8545436293005
+  failures: 1
+  successes: 7
 imitation_result: null
 reference_eval:
-  return: -3.8976450000000002
-  J_theta: 0.01961555876008192
-  J_phi: 0.20503616674198863
-  J_phi_theta: 0.22465172550207055
-  J_I: 27.54179323476467
+  return: -4.0260031
+  J_theta: 0.018988496304264017
+  J_phi: 0.21427729284422087
+  J_phi_theta: 0.2332657891484849
+  J_I: 27.662447900066248
   failures: 0
 final_comparison:
   agent:
