@@ -61,22 +61,18 @@ def gains_from_factors(factors: dict) -> dict:
 
 def score(gains: dict, seeds, workers: int | None = None) -> dict:
     """``{"successes", "episodes", "time_to_target_rad", "failures": {reason: count}}`` of the law with
-    ``gains`` on the retrieval benchmark env over ``seeds``."""
-    from agents.evaluate import EpisodeJob, run_job
+    ``gains`` on the retrieval benchmark env over ``seeds`` (the benchmark's own episodes and summary,
+    :func:`agents.evaluate.summarize_task`)."""
+    from agents.evaluate import EpisodeJob, run_job, summarize_task
     from tether_env.parallel import run_cases
     from tether_env.tasks import task
 
-    kwargs = task("retrieval").env_kwargs()
-    jobs = [EpisodeJob("swing_retrieval", "baseline", ("swing_retrieval", dict(gains)), "TetherLibration-v0", kwargs,
-                       int(s), task_metrics=True) for s in seeds]
-    eps = run_cases(run_job, jobs, workers=workers, progress=False)
-    failures: dict[str, int] = {}
-    for e in eps:
-        if not e["success"]:
-            why = e.get("termination_reason") or e.get("success_reason") or "?"
-            failures[why] = failures.get(why, 0) + 1
-    return {"successes": int(sum(bool(e["success"]) for e in eps)), "episodes": len(eps),
-            "time_to_target_rad": float(np.mean([e["time_to_target_rad"] for e in eps])), "failures": failures}
+    spec = task("retrieval")
+    jobs = [EpisodeJob("swing_retrieval", "baseline", ("swing_retrieval", dict(gains)), "TetherLibration-v0",
+                       spec.env_kwargs(), int(s), task_metrics=True) for s in seeds]
+    s = summarize_task(run_cases(run_job, jobs, workers=workers, progress=False), spec.primary_metric)
+    return {"successes": s["success"], "episodes": s["episodes"], "time_to_target_rad": s["time_to_target_rad"],
+            "failures": s.get("why_not_success", {})}
 
 
 def check_seeds(seed0: int, episodes: int, what: str) -> None:
