@@ -510,8 +510,12 @@ POLICY_DESCRIPTIONS = {
     "swing_retrieval": "baselines.swing_retrieval.SwingRetrievalPolicy: the in-plane swing held at 0.6 rad by the "
                        "reel rate, reeled in at the out-of-plane turning points and out at mid-swing, a libration-"
                        "damping current (gains chosen on tuning seeds 10000-10015)",
+    "receding_horizon": "baselines.receding_horizon.RecedingHorizonRetrieval: the rigid model's calm retrieval "
+                        "plan (at the target by 15 rad, |theta|, |phi| <= 40 deg) re-solved from the observed "
+                        "state every 300 s and flown with a length feedback (options set on tuning seeds "
+                        "20000-20009)",
 }
-TASK_BASELINES = {"retrieval": ("swing_retrieval",)}  # hand-made laws scored beside the reference, by task
+TASK_BASELINES = {"retrieval": ("swing_retrieval", "receding_horizon")}  # hand-made laws scored beside the reference, by task
 
 
 def task_agents(task_name: str, paths=None) -> list[tuple[str, str, dict]]:

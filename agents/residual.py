@@ -12,7 +12,7 @@ import numpy as np
 from gymnasium import spaces
 
 
-BASES = ("reference", "swing_retrieval")  # the policies a residual agent can correct
+BASES = ("reference", "swing_retrieval", "receding_horizon")  # the policies a residual agent can correct
 
 
 def make_reference(env, wave_absorbing: bool = True, base: str = "reference", **gain_overrides):
@@ -28,6 +28,10 @@ def make_reference(env, wave_absorbing: bool = True, base: str = "reference", **
         from baselines.swing_retrieval import SwingRetrievalPolicy
 
         return SwingRetrievalPolicy(env, **gain_overrides)
+    if base == "receding_horizon":
+        from baselines.receding_horizon import RecedingHorizonRetrieval
+
+        return RecedingHorizonRetrieval(env, **gain_overrides)
     raise ValueError(f"base must be one of {', '.join(repr(b) for b in BASES)}, got {base!r}")
 
 

@@ -1,0 +1,125 @@
+"""The receding-horizon retrieval (baselines.receding_horizon) against the project's rigid simulator.
+
+Independent facts: a plan (CasADi's RK4 on Eqs. 1-3) is a trajectory of the project's own rigid
+simulator (tether_env.rigid) under the plan's controls, and it keeps the constraints it was given;
+flown in the rigid environment with its length feedback, the environment follows the plan; the
+clock re-plans on schedule and restarts with an episode; before any plan has converged the
+policy is the swing law. The retrieval on the flexible tether is scored by the benchmark
+(``python -m agents.evaluate --task retrieval``), which is too long for a unit test.
+"""
+import math
+
+import numpy as np
+import pytest
+
+from baselines.optimal import replay_rigid
+from baselines.receding_horizon import RecedingHorizonOptions, RecedingHorizonRetrieval, retrieval_plan
+from baselines.swing_retrieval import SwingRetrievalPolicy
+from tether_env.tasks import make_env
+
+SEED = 20000  # a tuning seed of the options
+
+
+@pytest.fixture(scope="module")
+def first_plan():
+    env = make_env("retrieval")
+    policy = RecedingHorizonRetrieval(env)
+    obs, _ = env.reset(seed=SEED)
+    initial = policy._state(policy.codec.decode(obs))
+    plans = [retrieval_plan(policy.tether, initial, 0.0, policy.end_s, policy.target_length,
+                            policy.codec.tension_max, policy.options) for _ in range(2)]
+    env.close()
+    return policy, initial, plans
+
+
+def test_a_plan_is_a_trajectory_of_the_rigid_simulator_within_its_constraints(first_plan):
+    policy, initial, (plan, again) = first_plan
+    assert plan["converged"], plan["status"]
+    for key in ("times", "states", "controls"):  # deterministic: the same plan bit for bit
+        assert np.array_equal(plan[key], again[key])
+    t, o = policy.tether, policy.options
+    w, lf = t.orbit_rate, t.full_length
+    tau = plan["times"] * w
+    x, u = plan["states"], plan["controls"]
+    # the open-loop length is unstable (exp(sqrt(3) w t)), so the comparison covers the first 3 rad
+    # (a plan is flown for 0.35 rad before the next one)
+    early = np.nonzero(tau <= 3.0)[0]
+    rep = replay_rigid(u[:, early[:-1]], plan["times"][early], initial, t, locked=False)
+    assert rep["status"] == "ok"
+    h = rep["history"]
+    nodes = np.searchsorted(h["time_s"], plan["times"][early] - 1e-6)
+    assert np.max(np.abs(h["theta"][nodes] - x[0, early])) < 1e-3
+    assert np.max(np.abs(h["phi"][nodes] - x[2, early])) < 1e-3
+    assert np.max(np.abs(h["length"][nodes] - x[4, early] * lf)) < 5.0
+    # the constraints: angles, the arrival band from arrive_by_rad on, the tension floor
+    limit = math.radians(o.angle_limit_deg)
+    assert np.max(np.abs(x[[0, 2], 1:])) <= limit + 1e-6
+    late = tau >= o.arrive_by_rad
+    assert np.all(np.abs(x[4, late] * lf - policy.target_length) <= o.length_margin_m + 1e-3)
+    assert x[4, 0] * lf > 19000.0 and np.all(x[4] <= 1.0 + 1e-9)
+    floor = o.plan_tension_floor * 3.0 * t.subsatellite_mass * w * w * lf * x[4, :-1]
+    assert np.all(u[1] >= floor - 1e-6) and np.all(u[1] >= o.tension_min - 1e-6)
+    assert np.all(np.abs(u[0]) <= t.current_limit + 1e-6)  # IPOPT's bound tolerance (the env clips the action)
+
+
+def test_flown_on_the_rigid_model_the_environment_follows_the_plan():
+    env = make_env("retrieval", model="rigid")
+    policy = RecedingHorizonRetrieval(env, replan_steps=10 ** 6)  # the first plan only
+    obs, info = env.reset(seed=SEED)
+    lf, w = policy.tether.full_length, policy.tether.orbit_rate
+    errors = []
+    for _ in range(150):  # 1500 s, 1.8 rad
+        a, _ = policy.predict(obs)
+        obs, _r, terminated, truncated, info = env.step(a)
+        assert not (terminated or truncated)
+        p = policy.plan
+        d = policy.codec.decode(obs)
+        now = info["time_s"]
+        errors.append((d["range"] - np.interp(now, p["times"], p["states"][4]) * lf,
+                       d["theta"] - np.interp(now, p["times"], p["states"][0]),
+                       d["phi"] - np.interp(now, p["times"], p["states"][2])))
+    env.close()
+    errors = np.abs(np.array(errors))
+    assert len(policy.plans) == 1 and policy.plans[0][1]
+    # m of 17-20 km: the length feedback holds the plan (open loop, errors grow like exp(sqrt(3) w t))
+    assert errors[:, 0].max() < 50.0
+    assert errors[:, 1:].max() < math.radians(0.5)
+    assert info["length"] < 0.9 * 20000.0  # it did retrieve
+    assert info["time_s"] * w == pytest.approx(150 * policy.control_dt * w)
+
+
+def test_the_clock_replans_on_schedule_restarts_with_an_episode_and_falls_back_to_the_swing_law():
+    env = make_env("retrieval", model="rigid")
+    policy = RecedingHorizonRetrieval(env, replan_steps=5, max_iterations=1)  # plans that never converge
+    law = SwingRetrievalPolicy(env)
+    obs, _ = env.reset(seed=SEED)
+    for k in range(11):
+        a, _ = policy.predict(obs, episode_start=np.array([k == 0]))
+        assert policy.plan is None
+        assert np.array_equal(a, law.predict(obs)[0])
+        obs, *_ = env.step(a)
+    assert [p[0] for p in policy.plans] == [0, 5, 10]
+    assert not any(p[1] for p in policy.plans)
+    obs, _ = env.reset(seed=SEED + 1)
+    policy.predict(obs, episode_start=np.array([True]))
+    assert policy.step == 1 and [p[0] for p in policy.plans] == [0]
+    env.close()
+
+
+def test_bad_options_and_environments_are_refused_with_the_parameter_named():
+    env = make_env("retrieval")
+    with pytest.raises(ValueError, match="angle_limit_deg"):
+        RecedingHorizonRetrieval(env, angle_limit_deg=120.0)
+    with pytest.raises(ValueError, match="replan_steps"):
+        RecedingHorizonOptions(replan_steps=0)
+    with pytest.raises(ValueError, match="unknown option"):
+        RecedingHorizonRetrieval(env, horizon=3)
+    policy = RecedingHorizonRetrieval(env)
+    obs, _ = env.reset(seed=SEED)
+    with pytest.raises(ValueError, match="one observation"):
+        policy.predict(np.stack([obs, obs]))
+    env.close()
+    other = make_env("stationkeeping")
+    with pytest.raises(ValueError, match="tension"):
+        RecedingHorizonRetrieval(other)
+    other.close()
