@@ -323,6 +323,9 @@ def resolve(cfg: TrainConfig) -> dict:
         residual_kwargs["base"] = base
     if meta.get("residual_compose", "action") != "action":
         residual_kwargs["compose"] = str(meta["residual_compose"])
+        if residual and meta.get("imitation"):
+            raise SystemExit("imitation fits an action-level residual: residual_compose must be 'action', got "
+                             f"{residual_kwargs['compose']!r}")
     normalize = cfg.normalize if cfg.normalize is not None else meta.get("normalize", False)
     n_envs = cfg.n_envs if cfg.n_envs is not None else int(meta.get("n_envs", 1))
     total = cfg.total_timesteps if cfg.total_timesteps is not None else int(float(meta.get("n_timesteps", 100000)))
@@ -353,7 +356,7 @@ def resolve(cfg: TrainConfig) -> dict:
 
 def _imitation(spec, task_name, algo) -> dict | None:
     """The checked ``imitation`` options of the hyperparameter entry (``agents.imitation.ImitationConfig``):
-    behaviour cloning from the task's optimal-control bound before any reinforcement learning."""
+    behaviour cloning from the task's optimal-control bound (or a teacher law) before any reinforcement learning."""
     if not spec:
         return None
     from agents.imitation import ImitationConfig
@@ -392,25 +395,34 @@ def _train_reward_weights(spec) -> dict:
 
 
 def imitate(cfg: TrainConfig, r: dict, model, venv, eval_env_factory) -> dict:
-    """Behaviour cloning of the task's bound into ``model`` before reinforcement learning (``agents.imitation``):
-    the bound solved on the demonstration seeds of ``cfg.seed``, replayed in the agent's environment,
-    the actor fitted; the closed-loop score on the evaluation seeds every ``eval_every`` epochs."""
+    """Behaviour cloning of the task's bound (or of the teacher law ``imitation.teacher``) into ``model``
+    before reinforcement learning (``agents.imitation``): the bound solved on the demonstration seeds of
+    ``cfg.seed`` and replayed in the agent's environment (or the teacher run there), the actor fitted;
+    the closed-loop score on the evaluation seeds every ``eval_every`` epochs."""
     from stable_baselines3.common.vec_env import VecNormalize
 
     from agents.evaluate import EVAL_SEED0
     from agents.imitation import (ImitationConfig, clone_policy, demo_seeds, record_demonstrations,
-                                  solve_demonstrations, task_overrides)
+                                  record_teacher_demonstrations, solve_demonstrations, task_overrides)
 
     icfg = ImitationConfig(**r["imitation"])
     t0 = time.time()
     seeds = demo_seeds(cfg.seed, icfg.episodes)
-    print(f"imitation: the bound on {len(seeds)} demonstration episodes (seeds {seeds[0]}..{seeds[-1]})",
+    print(f"imitation: the {icfg.teacher} on {len(seeds)} demonstration episodes (seeds {seeds[0]}..{seeds[-1]})",
           file=sys.stderr)
-    solutions = solve_demonstrations(r["task"], seeds, task_overrides(r["task"], r["env_kwargs"]),
-                                     workers=icfg.workers, progress=cfg.progress_bar)
-    solve_s = time.time() - t0
-    demos = record_demonstrations(r["task"], solutions, r["env_id"], r["env_kwargs"], r["residual_kwargs"],
-                                  r["time_feature"], workers=icfg.workers, progress=cfg.progress_bar)
+    if icfg.teacher == "bound":
+        solutions = solve_demonstrations(r["task"], seeds, task_overrides(r["task"], r["env_kwargs"]),
+                                         workers=icfg.workers, progress=cfg.progress_bar)
+        solve_s = time.time() - t0
+        demos = record_demonstrations(r["task"], solutions, r["env_id"], r["env_kwargs"], r["residual_kwargs"],
+                                      r["time_feature"], workers=icfg.workers, progress=cfg.progress_bar)
+        infeasible = len(solutions) - len(demos.seeds)
+    else:  # a feedback law, run closed loop in the agent's environment
+        demos = record_teacher_demonstrations(r["task"], seeds, icfg.teacher, r["env_id"], r["env_kwargs"],
+                                              r["residual_kwargs"], r["time_feature"], workers=icfg.workers,
+                                              progress=cfg.progress_bar)
+        solve_s = time.time() - t0
+        infeasible = 0
     demos.save(os.path.join(r["out"], DEMONSTRATIONS_FILE))
     if r["residual"]:
         scale = float(r["residual_kwargs"]["scale"])
@@ -435,8 +447,7 @@ def imitate(cfg: TrainConfig, r: dict, model, venv, eval_env_factory) -> dict:
                         seed=cfg.seed, evaluate=evaluate, progress=cfg.progress_bar)
     if "venv" in holder:
         holder["venv"].close()
-    return {"demonstrations": {**demos.summary(), "seeds": [seeds[0], seeds[-1]],
-                               "infeasible": len(solutions) - len(demos.seeds)},
+    return {"demonstrations": {**demos.summary(), "seeds": [seeds[0], seeds[-1]], "infeasible": infeasible},
             "solve_wall_s": round(solve_s, 1), "fit_wall_s": round(time.time() - t_fit, 1),
             "wall_s": round(time.time() - t0, 1), "evaluations": rows}
 
@@ -525,7 +536,7 @@ def train(cfg: TrainConfig) -> dict:
               f"J_theta+J_phi {reference_scores['J_phi_theta']:.4g}, J_I {reference_scores['J_I']:.4g}, "
               f"failures {reference_scores['failures']}", file=sys.stderr)
     else:
-        print("note: baselines.ReferencePolicy not importable: no reference scores", file=sys.stderr)
+        print("note: no evaluation episodes (--eval-episodes 0): no reference scores", file=sys.stderr)
 
     def eval_env_factory():
         e = make_vec_env(r["env_id"], 1, r["env_kwargs"], r["residual_kwargs"], subprocess=False,

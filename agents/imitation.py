@@ -61,7 +61,10 @@ class ImitationConfig:
     eval_every: int = 50
     """epochs between closed-loop evaluations on the training-time evaluation seeds (0: only at the end)"""
     workers: int | None = None
-    """processes solving the bound (default: every core)"""
+    """processes solving the bound or running the teacher (default: every core)"""
+    teacher: str = "bound"
+    """what is cloned: ``"bound"`` (the task's optimal-control bound, replayed open loop) or a feedback law of
+    :data:`agents.residual.BASES` run closed loop in the agent's environment (e.g. ``"receding_horizon"``)"""
 
     def __post_init__(self):
         for name in ("episodes", "epochs", "batch_size"):
@@ -83,6 +86,11 @@ class ImitationConfig:
                 raise ValueError(f"imitation.{name} must be a finite number >= 0, got {v!r}")
         if not (isinstance(self.validation_fraction, (int, float)) and 0.0 <= self.validation_fraction < 1.0):
             raise ValueError(f"imitation.validation_fraction must be in [0, 1), got {self.validation_fraction!r}")
+        from .residual import BASES
+
+        if self.teacher != "bound" and self.teacher not in BASES:
+            raise ValueError(f"imitation.teacher must be 'bound' or one of {', '.join(map(repr, BASES))}, "
+                             f"got {self.teacher!r}")
         if self.workers is not None and (isinstance(self.workers, bool) or not isinstance(self.workers, int)
                                          or self.workers < 1):
             raise ValueError(f"imitation.workers must be an integer >= 1 or null, got {self.workers!r}")
@@ -194,14 +202,45 @@ class Demonstrations:
     def summary(self) -> dict:
         """Episodes, decisions, and the replays' cost against the reference's (means over episodes)."""
         out = {"episodes": len(self.seeds), "decisions": len(self)}
+        if self.metrics:
+            out["replay_successes"] = int(sum(bool(m["replay"].get("success")) for m in self.metrics))
         pairs = [m for m in self.metrics if m.get("reference")]
         if pairs:
             out["replay_J_phi_theta_over_reference"] = float(np.mean(
                 [m["replay"]["J_phi_theta"] / m["reference"]["J_phi_theta"] for m in pairs]))
             out["replay_J_I_over_reference"] = float(np.mean(
                 [m["replay"]["J_I"] / max(m["reference"]["J_I"], 1e-12) for m in pairs]))
-            out["replay_successes"] = int(sum(bool(m["replay"]["success"]) for m in pairs))
         return out
+
+
+def _record_episode(env, seed: int, act, base, channels, time_feature: bool):
+    """One episode of ``act(obs, info, k) -> action`` in ``env`` from ``reset(seed=seed)``: the rows of
+    what the agent observes, the base policy's action and the demonstrated action on ``channels``,
+    and the episode's metrics (:func:`tether_env.tasks.episode_metrics`)."""
+    from tether_env.tasks import episode_metrics
+
+    raw = env.unwrapped
+    max_steps = int(raw.config.max_steps)
+    obs, info = env.reset(seed=int(seed))
+    keys = ("time_s", "theta", "phi", "current", "control_current", "length", "deflection", "impulse")
+    hist = {k: [np.copy(info[k])] for k in keys if k in info}
+    rows_obs, rows_ref, rows_opt = [], [], []
+    k = 0
+    terminated = truncated = False
+    while not (terminated or truncated):
+        a_ref = np.asarray(base.predict(obs, deterministic=True)[0], dtype=np.float64)
+        a_opt = np.clip(np.asarray(act(obs, info, k), dtype=np.float64), -1.0, 1.0)
+        seen = np.append(obs, max(0.0, 1.0 - k / max_steps)) if time_feature else np.asarray(obs)
+        rows_obs.append(np.asarray(seen, dtype=np.float32))
+        rows_ref.append(a_ref[channels])
+        rows_opt.append(a_opt[channels])
+        obs, _, terminated, truncated, info = env.step(a_opt.astype(np.float32))
+        for key in hist:
+            hist[key].append(np.copy(info[key]))
+        k += 1
+    metrics = episode_metrics({key: np.asarray(v) for key, v in hist.items()}, raw.config.task_spec,
+                              bool(terminated))
+    return np.array(rows_obs), np.array(rows_ref), np.array(rows_opt), metrics
 
 
 def _record_one(item):
@@ -209,12 +248,10 @@ def _record_one(item):
     import gymnasium as gym
 
     from baselines.optimal import controls_policy, seed_case
-    from tether_env.tasks import episode_metrics, task as get_task
 
     from .algos import canonical_env_id
     from .residual import _channels, make_reference
 
-    spec = get_task(task_name)
     case = seed_case(task_name, sol["seed"], task_overrides(task_name, env_kwargs))
     controls = np.asarray(sol["controls"], dtype=float)
     times = sol.get("times")
@@ -227,29 +264,65 @@ def _record_one(item):
         base = make_reference(env, base=(residual_kwargs or {}).get("base", "reference"))
         channels = _channels(list(raw.config.action_names), (residual_kwargs or {}).get("channels"))
         policy = controls_policy(case, controls, np.asarray(times, dtype=float), raw.config.codec)
-        max_steps = int(raw.config.max_steps)
-        obs, info = env.reset(seed=int(sol["seed"]))
-        keys = ("time_s", "theta", "phi", "current", "control_current", "length", "deflection", "impulse")
-        hist = {k: [np.copy(info[k])] for k in keys if k in info}
-        rows_obs, rows_ref, rows_opt = [], [], []
-        k = 0
-        terminated = truncated = False
-        while not (terminated or truncated):
-            a_ref = np.asarray(base.predict(obs, deterministic=True)[0], dtype=np.float64)
-            a_opt = np.clip(np.asarray(policy(obs, info, k), dtype=np.float64), -1.0, 1.0)
-            seen = np.append(obs, max(0.0, 1.0 - k / max_steps)) if time_feature else np.asarray(obs)
-            rows_obs.append(np.asarray(seen, dtype=np.float32))
-            rows_ref.append(a_ref[channels])
-            rows_opt.append(a_opt[channels])
-            obs, _, terminated, truncated, info = env.step(a_opt.astype(np.float32))
-            for key in hist:
-                hist[key].append(np.copy(info[key]))
-            k += 1
+        obs, ref, opt, metrics = _record_episode(env, sol["seed"], policy, base, channels, time_feature)
     finally:
         env.close()
-    metrics = episode_metrics({key: np.asarray(v) for key, v in hist.items()}, spec, bool(terminated))
-    return (np.array(rows_obs), np.array(rows_ref), np.array(rows_opt),
-            {"seed": int(sol["seed"]), "replay": metrics, "reference": sol.get("reference")})
+    return obs, ref, opt, {"seed": int(sol["seed"]), "replay": metrics, "reference": sol.get("reference")}
+
+
+def _teacher_one(item):
+    seed, teacher, env_id, env_kwargs, residual_kwargs, time_feature = item
+    import gymnasium as gym
+
+    from .algos import canonical_env_id
+    from .residual import _channels, make_reference
+
+    env = gym.make(canonical_env_id(env_id), **env_kwargs)
+    try:
+        raw = env.unwrapped
+        base = make_reference(env, base=(residual_kwargs or {}).get("base", "reference"))
+        law = make_reference(env, base=teacher)
+        channels = _channels(list(raw.config.action_names), (residual_kwargs or {}).get("channels"))
+
+        def act(obs, info, k):
+            return law.predict(obs, episode_start=np.array([k == 0]), deterministic=True)[0]
+
+        obs, ref, opt, metrics = _record_episode(env, seed, act, base, channels, time_feature)
+    finally:
+        env.close()
+    return obs, ref, opt, {"seed": int(seed), "replay": metrics, "reference": None}
+
+
+def _demonstrations(out) -> "Demonstrations":
+    return Demonstrations(observations=np.concatenate([o[0] for o in out]),
+                          reference=np.concatenate([o[1] for o in out]),
+                          optimal=np.concatenate([o[2] for o in out]),
+                          episode=np.concatenate([np.full(len(o[0]), i) for i, o in enumerate(out)]),
+                          seeds=[o[3]["seed"] for o in out], metrics=[o[3] for o in out])
+
+
+def _check_action_residual(residual_kwargs):
+    if residual_kwargs and residual_kwargs.get("compose", "action") != "action":
+        raise ValueError("behaviour cloning fits an action-level residual: residual_compose must be 'action', "
+                         f"got {residual_kwargs.get('compose')!r}")
+
+
+def record_teacher_demonstrations(task_name: str, seeds, teacher: str, env_id: str = "TetherLibration-v0",
+                                  env_kwargs: dict | None = None, residual_kwargs: dict | None = None,
+                                  time_feature: bool = False, workers: int | None = None,
+                                  progress: bool = True) -> Demonstrations:
+    """Run the feedback law ``teacher`` (a name of :data:`agents.residual.BASES`) closed loop in
+    ``gym.make(env_id, **env_kwargs)`` (the agent's environment) on each of ``seeds`` and record
+    every decision (:class:`Demonstrations`; ``optimal`` holds the teacher's actions, ``metrics``
+    each teacher episode's). Base policy, channels and time feature as in :func:`record_demonstrations`."""
+    from tether_env.parallel import run_cases
+
+    _check_action_residual(residual_kwargs)
+    env_kwargs = dict(env_kwargs or {})
+    env_kwargs.setdefault("task", task_name)
+    items = [(int(s), teacher, env_id, env_kwargs, dict(residual_kwargs or {}), bool(time_feature)) for s in seeds]
+    out = run_cases(_teacher_one, items, workers=workers, progress=progress, desc=f"running the {teacher} teacher")
+    return _demonstrations(out)
 
 
 def record_demonstrations(task_name: str, solutions, env_id: str = "TetherLibration-v0", env_kwargs: dict | None = None,
@@ -265,9 +338,7 @@ def record_demonstrations(task_name: str, solutions, env_id: str = "TetherLibrat
     """
     from tether_env.parallel import run_cases
 
-    if residual_kwargs and residual_kwargs.get("compose", "action") != "action":
-        raise ValueError("behaviour cloning fits an action-level residual: residual_compose must be 'action', "
-                         f"got {residual_kwargs.get('compose')!r}")
+    _check_action_residual(residual_kwargs)
     env_kwargs = dict(env_kwargs or {})
     env_kwargs.setdefault("task", task_name)
     usable = [s for s in solutions if s.get("feasible")]
@@ -275,11 +346,7 @@ def record_demonstrations(task_name: str, solutions, env_id: str = "TetherLibrat
         raise ValueError(f"no feasible bound among the {len(solutions)} demonstration episodes")
     items = [(task_name, s, env_id, env_kwargs, dict(residual_kwargs or {}), bool(time_feature)) for s in usable]
     out = run_cases(_record_one, items, workers=workers, progress=progress, desc="replaying the bound")
-    return Demonstrations(observations=np.concatenate([o[0] for o in out]),
-                          reference=np.concatenate([o[1] for o in out]),
-                          optimal=np.concatenate([o[2] for o in out]),
-                          episode=np.concatenate([np.full(len(o[0]), i) for i, o in enumerate(out)]),
-                          seeds=[o[3]["seed"] for o in out], metrics=[o[3] for o in out])
+    return _demonstrations(out)
 
 
 # ------------------------------------------------------------------------------------------------

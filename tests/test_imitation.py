@@ -1,5 +1,6 @@
 """Behaviour cloning from the bound (agents.imitation): the demonstrations are the bound's controls
-in the agent's environment, the fit recovers a known residual, the trained agent acts as fitted."""
+in the agent's environment (or a teacher law's closed-loop episodes, the benchmark's own episodes of
+that law), the fit recovers a known residual, the trained agent acts as fitted."""
 import math
 import os
 
@@ -8,7 +9,7 @@ import numpy as np
 import pytest
 
 from agents.imitation import (DEMO_SEED0, Demonstrations, ImitationConfig, clone_policy, composed_action, demo_seeds,
-                              record_demonstrations, solve_demonstrations)
+                              record_demonstrations, record_teacher_demonstrations, solve_demonstrations)
 from tether_env.tasks import task
 
 SHORT = {"duration": 0.5}  # 8 decisions of 60 s
@@ -154,3 +155,51 @@ def test_train_with_imitation_saves_an_agent_that_acts_as_fitted(tmp_path):
     with pytest.raises(SystemExit, match="imitation fits an actor-critic policy"):
         resolve(TrainConfig(algo="sac", task="stationkeeping", hp=['imitation={"epochs": 1}']))
     assert not math.isnan(config["imitation_result"]["evaluations"][-1]["train_loss"])
+
+
+def test_a_teacher_laws_demonstrations_are_its_benchmark_episodes():
+    """A teacher law (here the cheap swing law) recorded closed loop: each episode's outcome is the
+    benchmark's episode of that law on the same seed, and each recorded action is the law's action at
+    the recorded observation (the rows are aligned), the base's column the reference's."""
+    from agents.evaluate import EpisodeJob, run_job
+    from baselines.policy import ReferencePolicy
+    from baselines.swing_retrieval import SwingRetrievalPolicy
+
+    kw = task("retrieval").env_kwargs(duration=5.0)
+    seeds = [DEMO_SEED0 + 7, DEMO_SEED0 + 8]
+    demos = record_teacher_demonstrations("retrieval", seeds, "swing_retrieval", env_kwargs=kw, workers=1,
+                                          progress=False)
+    env = gym.make("TetherLibration-v0", **kw)
+    assert demos.seeds == seeds and len(demos) == 2 * env.unwrapped.config.max_steps  # both episodes whole
+    for i, seed in enumerate(seeds):
+        bench = run_job(EpisodeJob("swing_retrieval", "baseline", "swing_retrieval", "TetherLibration-v0", kw, seed,
+                                   task_metrics=True))
+        rec = demos.metrics[i]["replay"]
+        assert rec["J_phi_theta"] == pytest.approx(bench["J_phi_theta"], rel=1e-9)
+        assert rec["final_length_m"] == pytest.approx(bench["final_length_m"], rel=1e-9)
+    law, ref = SwingRetrievalPolicy(env), ReferencePolicy(env)
+    rows = np.linspace(0, len(demos) - 1, 25).astype(int)
+    for k in rows:
+        o = demos.observations[k].astype(np.float64)
+        np.testing.assert_allclose(demos.optimal[k], np.clip(law.predict(o)[0], -1, 1), atol=1e-6)
+        np.testing.assert_allclose(demos.reference[k], ref.predict(o)[0], atol=1e-6)
+    env.close()
+    assert demos.summary()["replay_successes"] == sum(bool(m["replay"]["success"]) for m in demos.metrics)
+    with pytest.raises(ValueError, match="imitation.teacher"):
+        ImitationConfig(teacher="oracle")
+
+
+def test_train_clones_a_teacher_law(tmp_path):
+    """train.py with ``imitation: {teacher: ...}``: the teacher's episodes are the demonstrations, no bound is solved."""
+    from train import DEMONSTRATIONS_FILE, TrainConfig, resolve, train
+
+    out = str(tmp_path / "teacher")
+    cfg = TrainConfig(algo="ppo", task="retrieval", seed=0, out=out, env_kwargs=["duration=0.3"],
+                      hp=['imitation={"episodes": 2, "epochs": 2, "eval_every": 0, "workers": 1, '
+                          '"teacher": "swing_retrieval"}', 'residual_compose="action"', "n_timesteps=0", "n_envs=1"],
+                      eval_episodes=0, final_episodes=0, checkpoint_freq=0, progress_bar=False, tensorboard=False)
+    result = train(cfg)["imitation_result"]
+    assert result["demonstrations"]["episodes"] == 2 and result["demonstrations"]["infeasible"] == 0
+    assert Demonstrations.load(os.path.join(out, DEMONSTRATIONS_FILE)).seeds == demo_seeds(0, 2)
+    with pytest.raises(SystemExit, match="residual_compose must be 'action'"):  # the entry's law composition
+        resolve(TrainConfig(algo="ppo", task="retrieval", hp=['imitation={"teacher": "swing_retrieval"}']))
