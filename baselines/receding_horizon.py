@@ -30,8 +30,11 @@ The state is the observation's (angles, rates, the subsatellite's range and rang
 A plan that does not converge (a multiple-shooting defect above ``1e-5``) is dropped and the
 previous one is kept; before the first plan, the swing law (:mod:`baselines.swing_retrieval`).
 
-The options below were set by hand on tuning seeds 20000-20009 (10 of 10 reach 0.4 km, at
-14.1-15.0 rad, within 23-42 deg); re-planning every 60 decisions with 180 s holds reached 2 of 4.
+The options below were set by hand on tuning seeds 20000-20009, with the first plan warm-started
+from a rigid-model run of the swing law: 10 of 10 reached 0.4 km, at 14.1-15.0 rad, within 23-42
+deg; re-planning every 60 decisions with 180 s holds reached 2 of 4. The first plan here starts
+from an exponential retrieval instead (seeds 20000 and 20005: at the target by 16.3 and 16.0 rad).
+On the held-out seeds (``python -m agents.evaluate --task retrieval``): 50 of 50, 15.1 +- 0.4 rad.
 It costs about 3.5 s of IPOPT a plan, 56 plans an episode (3-4 min an episode on one core here).
 """
 from __future__ import annotations
