@@ -25,6 +25,11 @@ entry has an ``imitation`` mapping (:class:`ImitationConfig`).
 The bound is open loop on the rigid model and knows the episode's system; the clone is a
 feedback law on the observations, so it generalizes only as far as the demonstrations cover the
 states it visits (no DAgger relabelling here).
+
+With ``teacher`` set to a feedback law of :data:`agents.residual.BASES` (``ImitationConfig.teacher``,
+e.g. ``"receding_horizon"``), steps 1-2 are replaced by running that law closed loop in the
+agent's environment on the demonstration episodes (:func:`record_teacher_demonstrations`); its
+actions are the targets of step 3.
 """
 from __future__ import annotations
 
