@@ -1205,6 +1205,18 @@ def default_segment_s(task_name: str) -> float:
     return float(spec.env_kwargs()["control_dt"])
 
 
+def length_tracking_correction(mass: float, full_length: float, omega: float, length_error: float,
+                               rate_error: float, bandwidth: float = TRACKING_BANDWIDTH,
+                               damping: float = TRACKING_DAMPING) -> float:
+    """Tension correction [N] that holds a planned length: ``mass L_f w^2 (k_p e + k_d e')`` with
+    ``k_p = 3 + b^2``, ``k_d = 2 zeta b`` (``b`` = ``bandwidth`` in units of ``w``, ``zeta`` =
+    ``damping``; the ``3`` cancels the gravity-gradient growth of the length, Eq. 3), ``e`` and
+    ``e'`` the errors of ``lambda`` and ``lambda'`` from the plan, ``mass`` [kg] the subsatellite's
+    and the tether's."""
+    kp, kd = 3.0 + bandwidth ** 2, 2.0 * damping * bandwidth
+    return mass * full_length * omega * omega * (kp * length_error + kd * rate_error)
+
+
 def controls_policy(case: SeedCase, controls, times, codec, track=None):
     """``policy(obs, info, k)`` applying piecewise-constant physical controls.
 
@@ -1236,7 +1248,6 @@ def controls_policy(case: SeedCase, controls, times, codec, track=None):
         per_step[r] = np.diff(c) / np.maximum(np.diff(edges), 1e-300)
     t = case.tether
     w, lf = t.orbit_rate, t.full_length
-    kp, kd = 3.0 + TRACKING_BANDWIDTH ** 2, 2.0 * TRACKING_DAMPING * TRACKING_BANDWIDTH
     corrections = []
 
     def policy(obs, info, k):
@@ -1248,7 +1259,8 @@ def controls_policy(case: SeedCase, controls, times, codec, track=None):
                 lam = float(info["length"]) / lf
                 lam_rate = float(codec.decode(obs)["range_rate"]) / (lf * w)
                 mt = t.linear_density * lam * lf
-                dtn = (t.subsatellite_mass + mt) * lf * w * w * (kp * (lam - track[0][k]) + kd * (lam_rate - track[1][k]))
+                dtn = length_tracking_correction(t.subsatellite_mass + mt, lf, w, lam - track[0][k],
+                                                 lam_rate - track[1][k])
                 corrections.append(dtn)
                 tension = min(max(tension + dtn, MIN_TENSION_N), case.tension_max)
         return codec.action_from_controls(float(per_step[0, j]) - case.mission_current, tension, (0.0, 0.0),

@@ -40,11 +40,13 @@ It costs about 3.5 s of IPOPT a plan, 56 plans an episode (3-4 min an episode on
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, fields, replace
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from tether_env.params import InitialConditions, param, validate_fields
+
+from .optimal import length_tracking_correction
 
 DEFECT_TOL = 1e-5  # largest multiple-shooting defect of a plan that is flown (nondimensional state)
 MIN_TENSION_N = 0.01  # the least tension flown: the env ends an episode after 60 s at zero tension
@@ -158,28 +160,12 @@ class RecedingHorizonRetrieval:
     """
 
     def __init__(self, env, **options):
-        from .policy import _env_attr
-        from .swing_retrieval import SwingRetrievalPolicy
+        from .swing_retrieval import SwingRetrievalPolicy, reel_law_setup
 
-        config = _env_attr(env, "config")
-        missing = {"current", "tension"} - set(config.actuators)
-        if missing:
-            raise ValueError(f"RecedingHorizonRetrieval needs the actuators 'current' and 'tension'; the env lacks "
-                             f"{sorted(missing)} (actuators={list(config.actuators)})")
-        known = {f.name for f in fields(RecedingHorizonOptions)}
-        bad = sorted(set(options) - known)
-        if bad:
-            raise ValueError(f"unknown option(s) {bad}; the options are {sorted(known)}")
-        self.options = RecedingHorizonOptions(**options)
-        self.config = config
-        self.codec = config.codec
-        self.tether = config.tether
-        self.target_length = float(config.target_length)
-        self.control_dt = float(config.control_dt)
-        self.end_s = float(config.max_steps) * self.control_dt
-        self.mission_current = float(config.mission_current)
-        self.observation_space = _env_attr(env, "observation_space")
-        self.action_space = _env_attr(env, "action_space")
+        self.options = reel_law_setup(self, env, RecedingHorizonOptions, options, "option")
+        self.control_dt = float(self.config.control_dt)
+        self.end_s = float(self.config.max_steps) * self.control_dt
+        self.mission_current = float(self.config.mission_current)
         self._fallback = SwingRetrievalPolicy(env)
         self.reset()
 
@@ -216,19 +202,17 @@ class RecedingHorizonRetrieval:
         j = int(np.clip(np.searchsorted(p["times"], now + 0.5 * self.control_dt) - 1, 0, p["controls"].shape[1] - 1))
         current, tension = float(p["controls"][0, j]), float(p["controls"][1, j])
         lam, lam_rate = float(d["range"]) / lf, float(d["range_rate"]) / (lf * w)
-        kp = 3.0 + o.tracking_bandwidth ** 2
-        kd = 2.0 * o.tracking_damping * o.tracking_bandwidth
         mass = t.subsatellite_mass + t.linear_density * float(d["range"])
-        tension += mass * lf * w * w * (kp * (lam - np.interp(now, p["times"], p["states"][4]))
-                                        + kd * (lam_rate - np.interp(now, p["times"], p["states"][5])))
+        tension += length_tracking_correction(mass, lf, w, lam - np.interp(now, p["times"], p["states"][4]),
+                                              lam_rate - np.interp(now, p["times"], p["states"][5]),
+                                              o.tracking_bandwidth, o.tracking_damping)
         floor = o.tracking_tension_floor * self.codec.equilibrium_tension(max(float(d["range"]), 1e-9))
         return current, min(max(tension, floor, MIN_TENSION_N), self.codec.tension_max)
 
     def action(self, obs) -> np.ndarray:
         """The action (float32) for one observation vector (advances the clock)."""
         current, tension = self.controls(obs)
-        length = float(obs[0]) * self.tether.full_length  # the deployed length, as the env decodes tension
-        return self.codec.action_from_controls(current - self.mission_current, tension, (0.0, 0.0), length)
+        return self._fallback._encode(obs, current - self.mission_current, tension)
 
     def predict(self, observation, state=None, episode_start=None, deterministic: bool = True):
         """SB3 interface for one environment: ``(action, state)``; an ``episode_start`` that is set resets the clock."""

@@ -136,6 +136,31 @@ def swing_retrieval_controls(theta, theta_rate, phi, phi_rate, range_m, range_ra
     return current, tension
 
 
+def reel_law_setup(law, env, options_cls, overrides: dict, kind: str):
+    """Checks and attributes shared by the retrieval laws: ``env`` must drive the current and the
+    tension; ``overrides`` must be fields of ``options_cls`` (``kind`` names them in the error).
+    Sets ``config``, ``codec``, ``tether``, ``target_length``, ``observation_space`` and
+    ``action_space`` on ``law`` and returns ``options_cls(**overrides)``."""
+    from .policy import _env_attr
+
+    config = _env_attr(env, "config")
+    missing = {"current", "tension"} - set(config.actuators)
+    if missing:
+        raise ValueError(f"{type(law).__name__} needs the actuators 'current' and 'tension'; the env lacks "
+                         f"{sorted(missing)} (actuators={list(config.actuators)})")
+    known = {f.name for f in fields(options_cls)}
+    bad = sorted(set(overrides) - known)
+    if bad:
+        raise ValueError(f"unknown {kind}(s) {bad}; the {kind}s are {sorted(known)}")
+    law.config = config
+    law.codec = config.codec
+    law.tether = config.tether
+    law.target_length = float(config.target_length)
+    law.observation_space = _env_attr(env, "observation_space")
+    law.action_space = _env_attr(env, "action_space")
+    return options_cls(**overrides)
+
+
 class SwingRetrievalPolicy:
     """:func:`swing_retrieval_controls` on ``TetherLibration-v0`` observations (SB3 ``predict`` interface).
 
@@ -149,24 +174,7 @@ class SwingRetrievalPolicy:
     """
 
     def __init__(self, env, **gain_overrides):
-        from .policy import _env_attr
-
-        config = _env_attr(env, "config")
-        missing = {"current", "tension"} - set(config.actuators)
-        if missing:
-            raise ValueError(f"SwingRetrievalPolicy needs the actuators 'current' and 'tension'; the env lacks "
-                             f"{sorted(missing)} (actuators={list(config.actuators)})")
-        known = {f.name for f in fields(SwingRetrievalGains)}
-        bad = sorted(set(gain_overrides) - known)
-        if bad:
-            raise ValueError(f"unknown gain(s) {bad}; the gains are {sorted(known)}")
-        self.gains = SwingRetrievalGains(**gain_overrides)
-        self.config = config
-        self.codec = config.codec
-        self.tether = config.tether
-        self.target_length = float(config.target_length)
-        self.observation_space = _env_attr(env, "observation_space")
-        self.action_space = _env_attr(env, "action_space")
+        self.gains = reel_law_setup(self, env, SwingRetrievalGains, gain_overrides, "gain")
 
     def controls(self, obs, gains: SwingRetrievalGains | None = None) -> tuple[float, float]:
         """``(current [A], tension [N])`` at one observation vector (``gains``: default the policy's)."""
