@@ -46,10 +46,9 @@ import numpy as np
 
 from tether_env.params import InitialConditions, param, validate_fields
 
-from .optimal import length_tracking_correction
+from .optimal import MIN_TENSION_N, length_tracking_correction  # the least tension flown
 
 DEFECT_TOL = 1e-5  # largest multiple-shooting defect of a plan that is flown (nondimensional state)
-MIN_TENSION_N = 0.01  # the least tension flown: the env ends an episode after 60 s at zero tension
 
 
 @dataclass(frozen=True)
