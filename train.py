@@ -402,12 +402,14 @@ def imitate(cfg: TrainConfig, r: dict, model, venv, eval_env_factory) -> dict:
     from stable_baselines3.common.vec_env import VecNormalize
 
     from agents.evaluate import EVAL_SEED0
-    from agents.imitation import (ImitationConfig, clone_policy, demo_seeds, record_demonstrations,
-                                  record_teacher_demonstrations, solve_demonstrations, task_overrides)
+    from agents.imitation import (ClonedActor, ImitationConfig, clone_policy, demo_seeds, record_dagger_demonstrations,
+                                  record_demonstrations, record_teacher_demonstrations, solve_demonstrations,
+                                  task_overrides)
 
     icfg = ImitationConfig(**r["imitation"])
     t0 = time.time()
-    seeds = demo_seeds(cfg.seed, icfg.episodes)
+    all_seeds = demo_seeds(cfg.seed, icfg.total_episodes)
+    seeds = all_seeds[:icfg.episodes]
     print(f"imitation: the {icfg.teacher} on {len(seeds)} demonstration episodes (seeds {seeds[0]}..{seeds[-1]})",
           file=sys.stderr)
     if icfg.teacher == "bound":
@@ -423,11 +425,12 @@ def imitate(cfg: TrainConfig, r: dict, model, venv, eval_env_factory) -> dict:
                                               progress=cfg.progress_bar)
         solve_s = time.time() - t0
         infeasible = 0
-    demos.save(os.path.join(r["out"], DEMONSTRATIONS_FILE))
+    teacher_summary = demos.summary()
+    recorded = demos  # what is saved: the base policy's actions as recorded
     if r["residual"]:
         scale = float(r["residual_kwargs"]["scale"])
     else:  # the agent's action is the whole action
-        demos.reference = np.zeros_like(demos.reference)
+        demos = dataclasses.replace(demos, reference=np.zeros_like(demos.reference))
         scale = 1.0
     eval_seeds = [EVAL_SEED0 + k for k in range(cfg.eval_episodes)]
     holder = {}
@@ -442,13 +445,40 @@ def imitate(cfg: TrainConfig, r: dict, model, venv, eval_env_factory) -> dict:
               f"J_I {row['J_I']:.4g}, failures {row['failures']}", file=sys.stderr, flush=True)
         return row
 
+    normalize = venv if isinstance(venv, VecNormalize) else None
     t_fit = time.time()
-    rows = clone_policy(model, demos, scale, icfg, normalize=venv if isinstance(venv, VecNormalize) else None,
-                        seed=cfg.seed, evaluate=evaluate, progress=cfg.progress_bar)
+    rows = clone_policy(model, demos, scale, icfg, normalize=normalize, seed=cfg.seed, evaluate=evaluate,
+                        progress=cfg.progress_bar)
+    fit_s = time.time() - t_fit
+    dagger = []
+    for k in range(icfg.dagger_rounds):  # the clone flies, the teacher labels, the actor is fitted again
+        first = icfg.episodes + k * icfg.dagger_episodes
+        round_seeds = all_seeds[first:first + icfg.dagger_episodes]
+        t_round = time.time()
+        more = record_dagger_demonstrations(r["task"], round_seeds, icfg.teacher, ClonedActor(model.policy, normalize),
+                                            r["env_id"], r["env_kwargs"], r["residual_kwargs"], r["time_feature"],
+                                            workers=icfg.workers, progress=cfg.progress_bar)
+        label_s = time.time() - t_round
+        recorded = recorded.extended(more)
+        if not r["residual"]:
+            more = dataclasses.replace(more, reference=np.zeros_like(more.reference))
+        flown = more.summary()
+        print(f"imitation: DAgger round {k + 1}: the clone succeeded on {flown.get('replay_successes', 0)} of "
+              f"{len(round_seeds)} episodes (seeds {round_seeds[0]}..{round_seeds[-1]}), {len(more)} decisions "
+              f"labelled", file=sys.stderr, flush=True)
+        demos = demos.extended(more)
+        t_fit = time.time()
+        rows += [{**row, "round": k + 1} for row in clone_policy(model, demos, scale, icfg, normalize=normalize,
+                                                                  seed=cfg.seed + k + 1, evaluate=evaluate,
+                                                                  progress=cfg.progress_bar)]
+        fit_s += time.time() - t_fit
+        dagger.append({"round": k + 1, "seeds": [round_seeds[0], round_seeds[-1]], "decisions": len(more),
+                       "clone_successes": flown.get("replay_successes", 0), "label_wall_s": round(label_s, 1)})
+    recorded.save(os.path.join(r["out"], DEMONSTRATIONS_FILE))
     if "venv" in holder:
         holder["venv"].close()
-    return {"demonstrations": {**demos.summary(), "seeds": [seeds[0], seeds[-1]], "infeasible": infeasible},
-            "solve_wall_s": round(solve_s, 1), "fit_wall_s": round(time.time() - t_fit, 1),
+    return {"demonstrations": {**teacher_summary, "seeds": [seeds[0], seeds[-1]], "infeasible": infeasible},
+            "dagger": dagger, "solve_wall_s": round(solve_s, 1), "fit_wall_s": round(fit_s, 1),
             "wall_s": round(time.time() - t0, 1), "evaluations": rows}
 
 

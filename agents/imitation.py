@@ -24,12 +24,16 @@ entry has an ``imitation`` mapping (:class:`ImitationConfig`).
 
 The bound is open loop on the rigid model and knows the episode's system; the clone is a
 feedback law on the observations, so it generalizes only as far as the demonstrations cover the
-states it visits (no DAgger relabelling here).
+states it visits.
 
 With ``teacher`` set to a feedback law of :data:`agents.residual.BASES` (``ImitationConfig.teacher``,
 e.g. ``"receding_horizon"``), steps 1-2 are replaced by running that law closed loop in the
 agent's environment on the demonstration episodes (:func:`record_teacher_demonstrations`); its
-actions are the targets of step 3.
+actions are the targets of step 3. A feedback teacher can also label the states the clone itself
+visits (DAgger, Ross, Gordon & Bagnell 2011): ``dagger_rounds`` times, the clone flies
+``dagger_episodes`` new episodes while the teacher, run alongside on the same observations, says
+what it would do (:func:`record_dagger_demonstrations`); those decisions join the demonstrations
+and the actor is fitted again.
 """
 from __future__ import annotations
 
@@ -71,14 +75,22 @@ class ImitationConfig:
     """what is cloned: ``"bound"`` (the task's optimal-control bound, replayed open loop) or a feedback law of
     :data:`agents.residual.BASES` run closed loop in the agent's environment (e.g. ``"receding_horizon"``)"""
 
+    dagger_rounds: int = 0
+    """DAgger rounds after the first fit (a feedback ``teacher`` only): the clone flies new episodes, the
+    teacher labels the decisions, the actor is fitted again on everything"""
+    dagger_episodes: int = 8
+    """episodes a DAgger round, on the demonstration seeds after the first ``episodes``"""
+
     def __post_init__(self):
-        for name in ("episodes", "epochs", "batch_size"):
+        for name in ("episodes", "epochs", "batch_size", "dagger_episodes"):
             v = getattr(self, name)
             if isinstance(v, bool) or not isinstance(v, int) or v < 1:
                 raise ValueError(f"imitation.{name} must be an integer >= 1, got {v!r}")
-        if self.episodes > DEMO_SEED_STRIDE:
-            raise ValueError(f"imitation.episodes must be at most {DEMO_SEED_STRIDE} (the seed stride of a "
-                             f"training seed), got {self.episodes}")
+        if isinstance(self.dagger_rounds, bool) or not isinstance(self.dagger_rounds, int) or self.dagger_rounds < 0:
+            raise ValueError(f"imitation.dagger_rounds must be an integer >= 0, got {self.dagger_rounds!r}")
+        if self.total_episodes > DEMO_SEED_STRIDE:
+            raise ValueError(f"imitation.episodes + dagger_rounds * dagger_episodes must be at most {DEMO_SEED_STRIDE} "
+                             f"(the seed stride of a training seed), got {self.total_episodes}")
         if isinstance(self.eval_every, bool) or not isinstance(self.eval_every, int) or self.eval_every < 0:
             raise ValueError(f"imitation.eval_every must be an integer >= 0, got {self.eval_every!r}")
         for name in ("learning_rate",):
@@ -96,9 +108,18 @@ class ImitationConfig:
         if self.teacher != "bound" and self.teacher not in BASES:
             raise ValueError(f"imitation.teacher must be 'bound' or one of {', '.join(map(repr, BASES))}, "
                              f"got {self.teacher!r}")
+        if self.dagger_rounds and self.teacher == "bound":
+            raise ValueError("imitation.dagger_rounds needs a feedback teacher (the bound's controls are open loop and "
+                             f"cannot label the clone's states): set imitation.teacher to one of "
+                             f"{', '.join(map(repr, BASES))}")
         if self.workers is not None and (isinstance(self.workers, bool) or not isinstance(self.workers, int)
                                          or self.workers < 1):
             raise ValueError(f"imitation.workers must be an integer >= 1 or null, got {self.workers!r}")
+
+    @property
+    def total_episodes(self) -> int:
+        """Demonstration seeds used: the first fit's and every DAgger round's."""
+        return self.episodes + self.dagger_rounds * self.dagger_episodes
 
     @classmethod
     def from_mapping(cls, spec) -> "ImitationConfig":
@@ -204,6 +225,14 @@ class Demonstrations:
             return cls(observations=d["observations"], reference=d["reference"], optimal=d["optimal"],
                        episode=d["episode"], seeds=[int(s) for s in d["seeds"]])
 
+    def extended(self, more: "Demonstrations") -> "Demonstrations":
+        """These decisions followed by ``more``'s (its episodes numbered after these)."""
+        return Demonstrations(observations=np.concatenate([self.observations, more.observations]),
+                              reference=np.concatenate([self.reference, more.reference]),
+                              optimal=np.concatenate([self.optimal, more.optimal]),
+                              episode=np.concatenate([self.episode, more.episode + len(self.seeds)]),
+                              seeds=list(self.seeds) + list(more.seeds), metrics=list(self.metrics) + list(more.metrics))
+
     def summary(self) -> dict:
         """Episodes, decisions, and the replays' cost against the reference's (means over episodes)."""
         out = {"episodes": len(self.seeds), "decisions": len(self)}
@@ -218,10 +247,11 @@ class Demonstrations:
         return out
 
 
-def _record_episode(env, seed: int, act, base, channels, time_feature: bool):
+def _record_episode(env, seed: int, act, base, channels, time_feature: bool, label=None):
     """One episode of ``act(obs, info, k) -> action`` in ``env`` from ``reset(seed=seed)``: the rows of
     what the agent observes, the base policy's action and the demonstrated action on ``channels``,
-    and the episode's metrics (:func:`tether_env.tasks.episode_metrics`)."""
+    and the episode's metrics (:func:`tether_env.tasks.episode_metrics`). With ``label(obs, info, k)``
+    the demonstrated action is ``label``'s while ``act``'s is flown (DAgger)."""
     from tether_env.tasks import episode_metrics
 
     raw = env.unwrapped
@@ -234,12 +264,13 @@ def _record_episode(env, seed: int, act, base, channels, time_feature: bool):
     terminated = truncated = False
     while not (terminated or truncated):
         a_ref = np.asarray(base.predict(obs, deterministic=True)[0], dtype=np.float64)
-        a_opt = np.clip(np.asarray(act(obs, info, k), dtype=np.float64), -1.0, 1.0)
         seen = np.append(obs, max(0.0, 1.0 - k / max_steps)) if time_feature else np.asarray(obs)
+        a_opt = np.clip(np.asarray((label or act)(obs, info, k), dtype=np.float64), -1.0, 1.0)
+        flown = a_opt if label is None else np.clip(np.asarray(act(seen, info, k), dtype=np.float64), -1.0, 1.0)
         rows_obs.append(np.asarray(seen, dtype=np.float32))
         rows_ref.append(a_ref[channels])
         rows_opt.append(a_opt[channels])
-        obs, _, terminated, truncated, info = env.step(a_opt.astype(np.float32))
+        obs, _, terminated, truncated, info = env.step(flown.astype(np.float32))
         for key in hist:
             hist[key].append(np.copy(info[key]))
         k += 1
@@ -296,6 +327,100 @@ def _teacher_one(item):
     finally:
         env.close()
     return obs, ref, opt, {"seed": int(seed), "replay": metrics, "reference": None}
+
+
+class ClonedActor:
+    """The deterministic action of an SB3 ``ActorCriticPolicy`` (``predict(..., deterministic=True)``)
+    behind its ``VecNormalize`` observation statistics, as a picklable function of what the agent
+    observes (for the worker processes of :func:`record_dagger_demonstrations`).
+
+    Args:
+        policy: the actor-critic policy (flat observations, no features extractor of its own).
+        normalize: the agent's ``VecNormalize`` or ``None``; its statistics are copied here.
+    """
+
+    def __init__(self, policy, normalize=None):
+        import copy
+
+        from stable_baselines3.common.policies import ActorCriticPolicy
+        from stable_baselines3.common.torch_layers import FlattenExtractor
+
+        if not isinstance(policy, ActorCriticPolicy) or not isinstance(policy.pi_features_extractor, FlattenExtractor):
+            raise ValueError("ClonedActor takes an actor-critic policy on flat observations (PPO, A2C 'MlpPolicy'), "
+                             f"got {type(policy).__name__}")
+        self.net = copy.deepcopy(policy.mlp_extractor.policy_net).cpu().eval()
+        self.head = copy.deepcopy(policy.action_net).cpu().eval()
+        self.low, self.high = policy.action_space.low, policy.action_space.high
+        self.stats = None
+        if normalize is not None and normalize.norm_obs:
+            self.stats = (np.copy(normalize.obs_rms.mean), np.copy(normalize.obs_rms.var), float(normalize.clip_obs),
+                          float(normalize.epsilon))
+
+    def __call__(self, observation) -> np.ndarray:
+        import torch
+
+        x = np.asarray(observation)
+        if self.stats is not None:  # as VecNormalize.normalize_obs
+            mean, var, clip, eps = self.stats
+            x = np.clip((x - mean) / np.sqrt(var + eps), -clip, clip)
+        with torch.no_grad():
+            out = self.head(self.net(torch.as_tensor(np.asarray(x, dtype=np.float32)[None])))[0].numpy()
+        return np.clip(out, self.low, self.high)
+
+
+def _dagger_one(item):
+    seed, teacher, actor, env_id, env_kwargs, residual_kwargs, time_feature = item
+    import gymnasium as gym
+    import torch
+
+    from .algos import canonical_env_id
+    from .residual import _channels, compose_action, make_reference
+
+    torch.set_num_threads(1)
+    env = gym.make(canonical_env_id(env_id), **env_kwargs)
+    try:
+        raw = env.unwrapped
+        residual = residual_kwargs is not None
+        base = make_reference(env, base=(residual_kwargs or {}).get("base", "reference"))
+        law = make_reference(env, base=teacher)
+        channels = _channels(list(raw.config.action_names), (residual_kwargs or {}).get("channels"))
+        low, high = env.action_space.low, env.action_space.high
+        obs_dim = env.observation_space.shape[0]
+
+        def act(seen, info, k):  # the clone, composed as agents.residual.ResidualWrapper does
+            if not residual:
+                return actor(seen)
+            a_ref = np.clip(np.asarray(base.predict(seen[:obs_dim], deterministic=True)[0], dtype=np.float64), low, high)
+            return compose_action(a_ref, actor(seen), channels, float(residual_kwargs["scale"]), low, high)
+
+        def label(obs, info, k):
+            return law.predict(obs, episode_start=np.array([k == 0]), deterministic=True)[0]
+
+        obs, ref, opt, metrics = _record_episode(env, seed, act, base, channels, time_feature, label=label)
+    finally:
+        env.close()
+    return obs, ref, opt, {"seed": int(seed), "replay": metrics, "reference": None}
+
+
+def record_dagger_demonstrations(task_name: str, seeds, teacher: str, actor: ClonedActor,
+                                 env_id: str = "TetherLibration-v0", env_kwargs: dict | None = None,
+                                 residual_kwargs: dict | None = None, time_feature: bool = False,
+                                 workers: int | None = None, progress: bool = True) -> "Demonstrations":
+    """DAgger's data: the clone ``actor`` (composed with the base policy as the residual agent is,
+    ``residual_kwargs``; ``None``: the actor's action is the whole action) flies each of ``seeds``
+    in ``gym.make(env_id, **env_kwargs)`` while the feedback law ``teacher`` sees the same
+    observations; every decision is recorded with the teacher's action as the target
+    (:class:`Demonstrations`; ``metrics``: the clone's episodes)."""
+    from tether_env.parallel import run_cases
+
+    _check_action_residual(residual_kwargs)
+    env_kwargs = dict(env_kwargs or {})
+    env_kwargs.setdefault("task", task_name)
+    res = None if residual_kwargs is None else dict(residual_kwargs)
+    items = [(int(s), teacher, actor, env_id, env_kwargs, res, bool(time_feature)) for s in seeds]
+    out = run_cases(_dagger_one, items, workers=workers, progress=progress,
+                    desc=f"the clone flying, the {teacher} labelling")
+    return _demonstrations(out)
 
 
 def _demonstrations(out) -> "Demonstrations":

@@ -203,3 +203,57 @@ def test_train_clones_a_teacher_law(tmp_path):
     assert Demonstrations.load(os.path.join(out, DEMONSTRATIONS_FILE)).seeds == demo_seeds(0, 2)
     with pytest.raises(SystemExit, match="residual_compose must be 'action'"):  # the entry's law composition
         resolve(TrainConfig(algo="ppo", task="retrieval", hp=['imitation={"teacher": "swing_retrieval"}']))
+
+
+def test_dagger_flies_the_clone_and_records_the_teachers_labels(tmp_path):
+    """DAgger's recording: the episode flown is the trained agent's own (the benchmark's episode of the
+    saved agent on that seed, through SB3's predict and the agent's wrappers), each target is the
+    teacher's action at the recorded observation; train.py's DAgger rounds add those episodes."""
+    from agents.evaluate import EpisodeJob, run_job
+    from agents.imitation import ClonedActor, record_dagger_demonstrations
+    from agents.io import load_agent
+    from baselines.swing_retrieval import SwingRetrievalPolicy
+    from train import DEMONSTRATIONS_FILE, TrainConfig, train
+
+    out = str(tmp_path / "dagger")
+    hp = ['imitation={"episodes": 2, "epochs": 2, "eval_every": 0, "workers": 1, "teacher": "swing_retrieval", '
+          '"dagger_rounds": 2, "dagger_episodes": 1}', 'residual_compose="action"', "n_timesteps=0", "n_envs=1",
+          "time_feature=true", "vec=\"dummy\""]
+    cfg = TrainConfig(algo="ppo", task="retrieval", seed=0, out=out, env_kwargs=["duration=0.3"], hp=hp,
+                      eval_episodes=0, final_episodes=0, checkpoint_freq=0, progress_bar=False, tensorboard=False)
+    result = train(cfg)["imitation_result"]
+    assert [d["round"] for d in result["dagger"]] == [1, 2]
+    assert [row.get("round", 0) for row in result["evaluations"]][-1] == 2
+    saved = Demonstrations.load(os.path.join(out, DEMONSTRATIONS_FILE))
+    assert saved.seeds == demo_seeds(0, 4) and sorted(set(saved.episode)) == [0, 1, 2, 3]
+
+    agent = load_agent(out)
+    kw = task("retrieval").env_kwargs(duration=0.3)
+    seed = DEMO_SEED0 + 900
+    flown = record_dagger_demonstrations("retrieval", [seed], "swing_retrieval",
+                                         ClonedActor(agent.model.policy, agent.make_env()), env_kwargs=kw,
+                                         residual_kwargs=agent.residual, time_feature=True,
+                                         workers=1, progress=False)
+    bench = run_job(EpisodeJob("clone", "agent", out, "TetherLibration-v0", kw, seed, task_metrics=True))
+    teacher = run_job(EpisodeJob("swing_retrieval", "baseline", "swing_retrieval", "TetherLibration-v0", kw, seed,
+                                 task_metrics=True))
+    rec = flown.metrics[0]["replay"]
+    assert rec["J_phi_theta"] == pytest.approx(bench["J_phi_theta"], rel=1e-6)
+    assert rec["final_length_m"] == pytest.approx(bench["final_length_m"], rel=1e-6)
+    assert abs(rec["final_length_m"] - teacher["final_length_m"]) > 1.0  # a clone of 2 epochs is not the teacher
+    env = gym.make("TetherLibration-v0", **kw)
+    law = SwingRetrievalPolicy(env)
+    for k in range(len(flown)):
+        o = flown.observations[k, :-1].astype(np.float64)
+        np.testing.assert_allclose(flown.optimal[k], np.clip(law.predict(o)[0], -1, 1), atol=1e-6)
+    env.close()
+
+
+def test_dagger_options_are_checked():
+    assert ImitationConfig(teacher="swing_retrieval", dagger_rounds=2, dagger_episodes=5).total_episodes == 130
+    with pytest.raises(ValueError, match="dagger_rounds needs a feedback teacher"):
+        ImitationConfig(dagger_rounds=1)
+    with pytest.raises(ValueError, match="episodes \\+ dagger_rounds \\* dagger_episodes must be at most 1000"):
+        ImitationConfig(teacher="swing_retrieval", episodes=900, dagger_rounds=2, dagger_episodes=60)
+    with pytest.raises(ValueError, match="imitation.dagger_rounds must be an integer >= 0"):
+        ImitationConfig(teacher="swing_retrieval", dagger_rounds=-1)
