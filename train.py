@@ -402,9 +402,9 @@ def imitate(cfg: TrainConfig, r: dict, model, venv, eval_env_factory) -> dict:
     from stable_baselines3.common.vec_env import VecNormalize
 
     from agents.evaluate import EVAL_SEED0
-    from agents.imitation import (ClonedActor, ImitationConfig, clone_policy, demo_seeds, record_dagger_demonstrations,
-                                  record_demonstrations, record_teacher_demonstrations, solve_demonstrations,
-                                  task_overrides)
+    from agents.imitation import (ClonedActor, ImitationConfig, clone_policy, demo_seeds, loss_units,
+                                  record_dagger_demonstrations, record_demonstrations, record_teacher_demonstrations,
+                                  solve_demonstrations, task_overrides)
 
     icfg = ImitationConfig(**r["imitation"])
     t0 = time.time()
@@ -446,9 +446,13 @@ def imitate(cfg: TrainConfig, r: dict, model, venv, eval_env_factory) -> dict:
         return row
 
     normalize = venv if isinstance(venv, VecNormalize) else None
+
+    def units(d):
+        return loss_units(icfg, r["env_id"], r["env_kwargs"], r["residual_kwargs"], d.observations)
+
     t_fit = time.time()
     rows = clone_policy(model, demos, scale, icfg, normalize=normalize, seed=cfg.seed, evaluate=evaluate,
-                        progress=cfg.progress_bar)
+                        progress=cfg.progress_bar, units=units(demos))
     fit_s = time.time() - t_fit
     dagger = []
     for k in range(icfg.dagger_rounds):  # the clone flies, the teacher labels, the actor is fitted again
@@ -470,7 +474,7 @@ def imitate(cfg: TrainConfig, r: dict, model, venv, eval_env_factory) -> dict:
         t_fit = time.time()
         rows += [{**row, "round": k + 1} for row in clone_policy(model, demos, scale, icfg, normalize=normalize,
                                                                   seed=cfg.seed + k + 1, evaluate=evaluate,
-                                                                  progress=cfg.progress_bar)]
+                                                                  progress=cfg.progress_bar, units=units(demos))]
         fit_s += time.time() - t_fit
         dagger.append({"round": k + 1, "seeds": [round_seeds[0], round_seeds[-1]], "decisions": len(more),
                        "clone_successes": flown.get("replay_successes", 0), "label_wall_s": round(label_s, 1)})

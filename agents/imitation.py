@@ -75,6 +75,11 @@ class ImitationConfig:
     """what is cloned: ``"bound"`` (the task's optimal-control bound, replayed open loop) or a feedback law of
     :data:`agents.residual.BASES` run closed loop in the agent's environment (e.g. ``"receding_horizon"``)"""
 
+    tension_units: str = "action"
+    """units of the tension channel's error in the loss: ``"action"`` (the action itself), or
+    ``"equilibrium"``: the tension in units of the equilibrium tension at the decision's length,
+    ``T / T_eq(l)`` (:func:`equilibrium_units`; the same as the action's at full length, and 100
+    times finer at 400 m, where the channel's positive half spans 115 ``T_eq``)"""
     dagger_rounds: int = 0
     """DAgger rounds after the first fit (a feedback ``teacher`` only): the clone flies new episodes, the
     teacher labels the decisions, the actor is fitted again on everything"""
@@ -108,6 +113,8 @@ class ImitationConfig:
         if self.teacher != "bound" and self.teacher not in BASES:
             raise ValueError(f"imitation.teacher must be 'bound' or one of {', '.join(map(repr, BASES))}, "
                              f"got {self.teacher!r}")
+        if self.tension_units not in ("action", "equilibrium"):
+            raise ValueError(f"imitation.tension_units must be 'action' or 'equilibrium', got {self.tension_units!r}")
         if self.dagger_rounds and self.teacher == "bound":
             raise ValueError("imitation.dagger_rounds needs a feedback teacher (the bound's controls are open loop and "
                              f"cannot label the clone's states): set imitation.teacher to one of "
@@ -482,6 +489,52 @@ def record_demonstrations(task_name: str, solutions, env_id: str = "TetherLibrat
 # ------------------------------------------------------------------------------------------------
 # 3. the fit
 # ------------------------------------------------------------------------------------------------
+def equilibrium_units(config, observations, channels) -> np.ndarray:
+    """The slopes ``(N, k)`` that put each corrected channel's action in the loss's units
+    (``ImitationConfig.tension_units = "equilibrium"``): 1 for every channel but the tension, whose
+    positive half ``T = T_eq + a (T_top - T_eq)`` (``tether_env.core.envstep.tension_from_action``)
+    has ``T / T_eq - 1 = a (T_top / T_eq - 1)``, the negative half ``T / T_eq - 1 = a``.
+
+    Args:
+        config: the environment's ``EnvConfig`` (its codec and action names).
+        observations: ``(N, d)`` what the agent observes (entry 0 the deployed length over ``L_f``).
+        channels: indices of the corrected channels among the action names.
+    """
+    codec = config.codec
+    names = [config.action_names[i] for i in channels]
+    out = np.ones((len(observations), len(names)))
+    if "tension" in names:
+        lengths = np.asarray(observations, dtype=np.float64)[:, 0] * codec.tether.full_length
+        teq = np.array([codec.equilibrium_tension(max(float(x), 1e-9)) for x in lengths])
+        out[:, names.index("tension")] = np.maximum(codec.tension_max, teq) / teq - 1.0
+    return out
+
+
+def loss_units(cfg: ImitationConfig, env_id: str, env_kwargs: dict, residual_kwargs: dict | None, observations):
+    """:func:`equilibrium_units` of the agent's environment ``gym.make(env_id, **env_kwargs)`` on its corrected
+    channels when ``cfg.tension_units`` asks for them, else ``None`` (the loss in action units)."""
+    if cfg.tension_units == "action":
+        return None
+    import gymnasium as gym
+
+    from .algos import canonical_env_id
+    from .residual import _channels
+
+    env = gym.make(canonical_env_id(env_id), **env_kwargs)
+    try:
+        config = env.unwrapped.config
+        channels = _channels(list(config.action_names), (residual_kwargs or {}).get("channels"))
+        return equilibrium_units(config, observations, channels)
+    finally:
+        env.close()
+
+
+def _in_units(a, slopes):
+    """``a`` with its positive part scaled by ``slopes`` (torch), see :func:`equilibrium_units`."""
+    import torch
+
+    return a if slopes is None else torch.where(a > 0, a * slopes, a)
+
 def composed_action(reference, agent_mean, scale: float):
     """``clip(reference + scale * clip(agent_mean, -1, 1), -1, 1)`` in torch (what the residual
     wrapper applies to the deterministic action of an SB3 policy, whose predict clips to ``[-1, 1]``)."""
@@ -505,7 +558,7 @@ def set_observation_statistics(venv, observations) -> None:
 
 
 def clone_policy(model, demos: Demonstrations, scale: float, cfg: ImitationConfig, normalize=None, seed: int = 0,
-                 evaluate=None, progress: bool = True) -> list[dict]:
+                 evaluate=None, progress: bool = True, units=None) -> list[dict]:
     """Fit ``model.policy``'s actor (an SB3 ``ActorCriticPolicy``) to the demonstrations (in place).
 
     Loss: ``mean((composed_action(reference, mean, scale) - optimal)^2) + action_penalty *
@@ -515,7 +568,8 @@ def clone_policy(model, demos: Demonstrations, scale: float, cfg: ImitationConfi
     first. ``evaluate(epoch) -> dict``: called every ``cfg.eval_every`` epochs and after the last;
     its values join that epoch's row. Returns the rows ``{epoch, train_loss, val_loss,
     reference_loss, ...}`` (``reference_loss``: the loss of the zero residual, i.e. of the
-    reference's own action).
+    reference's own action). ``units``: ``(N, k)`` slopes of the channels' positive halves in the
+    loss (:func:`equilibrium_units`; ``None``: the actions themselves).
     """
     import torch
     from stable_baselines3.common.policies import ActorCriticPolicy
@@ -537,6 +591,8 @@ def clone_policy(model, demos: Demonstrations, scale: float, cfg: ImitationConfi
     x = torch.as_tensor(obs, device=device)
     ref = torch.as_tensor(np.asarray(demos.reference, dtype=np.float32), device=device)
     target = torch.as_tensor(np.asarray(demos.optimal, dtype=np.float32), device=device)
+    slopes = None if units is None else torch.as_tensor(np.asarray(units, dtype=np.float32), device=device)
+    target_u = _in_units(target, slopes)
     params = list(policy.mlp_extractor.policy_net.parameters()) + list(policy.action_net.parameters())
     params += [p for p in policy.pi_features_extractor.parameters()]
     opt = torch.optim.Adam(params, lr=cfg.learning_rate, weight_decay=cfg.weight_decay)
@@ -544,12 +600,14 @@ def clone_policy(model, demos: Demonstrations, scale: float, cfg: ImitationConfi
 
     def loss_of(idx):
         mean = _actor_mean(policy, x[idx])
-        fit = ((composed_action(ref[idx], mean, scale) - target[idx]) ** 2).mean()
+        s = None if slopes is None else slopes[idx]
+        fit = ((_in_units(composed_action(ref[idx], mean, scale), s) - target_u[idx]) ** 2).mean()
         return fit, mean
 
     rows = []
     with torch.no_grad():
-        ref_loss = {name: float(((torch.clamp(ref[i], -1, 1) - target[i]) ** 2).mean()) if len(i) else float("nan")
+        ref_loss = {name: float(((_in_units(torch.clamp(ref[i], -1, 1), None if slopes is None else slopes[i])
+                                  - target_u[i]) ** 2).mean()) if len(i) else float("nan")
                     for name, i in (("train", train_idx), ("val", val_idx))}
     t0 = time.time()
     policy.set_training_mode(True)

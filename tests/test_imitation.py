@@ -257,3 +257,28 @@ def test_dagger_options_are_checked():
         ImitationConfig(teacher="swing_retrieval", episodes=900, dagger_rounds=2, dagger_episodes=60)
     with pytest.raises(ValueError, match="imitation.dagger_rounds must be an integer >= 0"):
         ImitationConfig(teacher="swing_retrieval", dagger_rounds=-1)
+
+
+def test_equilibrium_units_measure_tension_in_equilibrium_tensions():
+    """``tension_units: equilibrium``: the slopes make ``a -> T/T_eq - 1`` of the env's own tension
+    decoding (``Codec.tension``) on both halves, equal to the action at full length and much finer at
+    400 m; the current channel is left in action units; the option is checked."""
+    from agents.imitation import equilibrium_units
+
+    env = gym.make("TetherLibration-v0", **task("retrieval").env_kwargs())
+    config = env.unwrapped.config
+    codec, lf = config.codec, config.tether.full_length
+    lengths = np.array([lf, 10_000.0, 400.0])
+    obs = np.zeros((3, env.observation_space.shape[0]))
+    obs[:, 0] = lengths / lf
+    slopes = equilibrium_units(config, obs, np.array([0, 1]))
+    assert np.all(slopes[:, 0] == 1.0) and slopes[0, 1] == pytest.approx(1.0, rel=1e-9)
+    assert slopes[2, 1] > 100.0
+    for row, length in enumerate(lengths):
+        teq = codec.equilibrium_tension(length)
+        for a in (-0.7, -0.1, 0.003, 0.02, 0.5):
+            scaled = a * (slopes[row, 1] if a > 0 else 1.0)
+            assert scaled == pytest.approx(codec.tension(a, length) / teq - 1.0, rel=1e-9, abs=1e-12)
+    env.close()
+    with pytest.raises(ValueError, match="imitation.tension_units must be 'action' or 'equilibrium'"):
+        ImitationConfig(tension_units="newton")

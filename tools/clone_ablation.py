@@ -140,7 +140,7 @@ def ablation(run: str, observe_system: bool = False, scale: float | None = None,
 
     from agents.algos import make_model
     from agents.evaluate import run_episodes
-    from agents.imitation import Demonstrations, ImitationConfig, clone_policy
+    from agents.imitation import Demonstrations, ImitationConfig, clone_policy, loss_units
 
     with open(os.path.join(run, "config.yaml")) as f:
         config = yaml.safe_load(f)
@@ -166,7 +166,9 @@ def ablation(run: str, observe_system: bool = False, scale: float | None = None,
     venv = VecNormalize(DummyVecEnv([_thunk(config, train_kw, residual, observe_system)]), norm_reward=False)
     model = make_model(config.get("algo", "ppo"), venv, hp, seed=seed)
     rows = clone_policy(model, demos, float(residual["scale"]) if residual else 1.0, icfg, normalize=venv,
-                        seed=seed, progress=False)
+                        seed=seed, progress=False,
+                        units=loss_units(icfg, config.get("env_id", "TetherLibration-v0"), train_kw, residual,
+                                         demos.observations))
     score_kw = {**train_kw, **(env_kwargs or {})}
     score = VecNormalize(DummyVecEnv([_thunk(config, score_kw, residual, observe_system)]), norm_reward=False,
                          training=False)
