@@ -417,12 +417,12 @@ def record_dagger_demonstrations(task_name: str, seeds, teacher: str, actor: Clo
     ``residual_kwargs``; ``None``: the actor's action is the whole action) flies each of ``seeds``
     in ``gym.make(env_id, **env_kwargs)`` while the feedback law ``teacher`` sees the same
     observations; every decision is recorded with the teacher's action as the target
-    (:class:`Demonstrations`; ``metrics``: the clone's episodes)."""
+    (:class:`Demonstrations`; ``metrics``: the clone's episodes); ``env_kwargs=None``: the task's
+    benchmark configuration."""
     from tether_env.parallel import run_cases
 
     _check_action_residual(residual_kwargs)
-    env_kwargs = dict(env_kwargs or {})
-    env_kwargs.setdefault("task", task_name)
+    env_kwargs = _agent_env_kwargs(task_name, env_kwargs)
     res = None if residual_kwargs is None else dict(residual_kwargs)
     items = [(int(s), teacher, actor, env_id, env_kwargs, res, bool(time_feature)) for s in seeds]
     out = run_cases(_dagger_one, items, workers=workers, progress=progress,
@@ -438,6 +438,19 @@ def _demonstrations(out) -> "Demonstrations":
                           seeds=[o[3]["seed"] for o in out], metrics=[o[3] for o in out])
 
 
+def _agent_env_kwargs(task_name: str, env_kwargs: dict | None) -> dict:
+    """``env_kwargs`` with the task set; ``None``: the task's benchmark configuration
+    (``tether_env.tasks.task(task_name).env_kwargs()``, not the task alone, which keeps the env's
+    other defaults such as its decision interval)."""
+    if env_kwargs is None:
+        from tether_env.tasks import task as get_task
+
+        return get_task(task_name).env_kwargs()
+    out = dict(env_kwargs)
+    out.setdefault("task", task_name)
+    return out
+
+
 def _check_action_residual(residual_kwargs):
     if residual_kwargs and residual_kwargs.get("compose", "action") != "action":
         raise ValueError("behaviour cloning fits an action-level residual: residual_compose must be 'action', "
@@ -451,12 +464,12 @@ def record_teacher_demonstrations(task_name: str, seeds, teacher: str, env_id: s
     """Run the feedback law ``teacher`` (a name of :data:`agents.residual.BASES`) closed loop in
     ``gym.make(env_id, **env_kwargs)`` (the agent's environment) on each of ``seeds`` and record
     every decision (:class:`Demonstrations`; ``optimal`` holds the teacher's actions, ``metrics``
-    each teacher episode's). Base policy, channels and time feature as in :func:`record_demonstrations`."""
+    each teacher episode's). Base policy, channels and time feature as in :func:`record_demonstrations`;
+    ``env_kwargs=None``: the task's benchmark configuration."""
     from tether_env.parallel import run_cases
 
     _check_action_residual(residual_kwargs)
-    env_kwargs = dict(env_kwargs or {})
-    env_kwargs.setdefault("task", task_name)
+    env_kwargs = _agent_env_kwargs(task_name, env_kwargs)
     items = [(int(s), teacher, env_id, env_kwargs, dict(residual_kwargs or {}), bool(time_feature)) for s in seeds]
     out = run_cases(_teacher_one, items, workers=workers, progress=progress, desc=f"running the {teacher} teacher")
     return _demonstrations(out)
@@ -471,13 +484,13 @@ def record_demonstrations(task_name: str, solutions, env_id: str = "TetherLibrat
     The base policy is the one the residual agent corrects (:func:`agents.residual.make_reference`
     on ``residual_kwargs['base']``), evaluated on the same observation; ``residual_kwargs['channels']``
     selects the corrected channels; with ``time_feature`` the observation gets the time left
-    (as :class:`agents.envs.TimeFeature` appends it).
+    (as :class:`agents.envs.TimeFeature` appends it); ``env_kwargs=None``: the task's benchmark
+    configuration.
     """
     from tether_env.parallel import run_cases
 
     _check_action_residual(residual_kwargs)
-    env_kwargs = dict(env_kwargs or {})
-    env_kwargs.setdefault("task", task_name)
+    env_kwargs = _agent_env_kwargs(task_name, env_kwargs)
     usable = [s for s in solutions if s.get("feasible")]
     if not usable:
         raise ValueError(f"no feasible bound among the {len(solutions)} demonstration episodes")

@@ -282,3 +282,14 @@ def test_equilibrium_units_measure_tension_in_equilibrium_tensions():
     env.close()
     with pytest.raises(ValueError, match="imitation.tension_units must be 'action' or 'equilibrium'"):
         ImitationConfig(tension_units="newton")
+
+
+def test_demonstrations_default_to_the_tasks_benchmark_environment():
+    """Without env kwargs the teacher runs in the task's benchmark configuration (its 10 s decisions
+    on retrieval), not in the environment's defaults with only the task set."""
+    kw = task("retrieval").env_kwargs()
+    max_steps = gym.make("TetherLibration-v0", **kw).unwrapped.config.max_steps
+    assert gym.make("TetherLibration-v0", task="retrieval").unwrapped.config.max_steps != max_steps
+    demos = record_teacher_demonstrations("retrieval", [DEMO_SEED0 + 3], "swing_retrieval", time_feature=True,
+                                          workers=1, progress=False)
+    assert demos.observations[1, -1] == pytest.approx(1.0 - 1.0 / max_steps, abs=1e-7)
