@@ -293,3 +293,34 @@ def test_demonstrations_default_to_the_tasks_benchmark_environment():
     demos = record_teacher_demonstrations("retrieval", [DEMO_SEED0 + 3], "swing_retrieval", time_feature=True,
                                           workers=1, progress=False)
     assert demos.observations[1, -1] == pytest.approx(1.0 - 1.0 / max_steps, abs=1e-7)
+
+
+def test_the_loss_in_equilibrium_units_is_the_tension_error_over_t_eq():
+    """With ``units`` the fit's loss of the base's own action (``reference_*_loss``) is the mean squared
+    error of ``T / T_eq`` as the env decodes both actions (``Codec.tension``) at each row's length."""
+    from stable_baselines3 import PPO
+
+    from agents.imitation import equilibrium_units
+
+    env = gym.make("TetherLibration-v0", **task("retrieval").env_kwargs())
+    config = env.unwrapped.config
+    codec, lf = config.codec, config.tether.full_length
+    rng = np.random.default_rng(1)
+    n_ep, per = 5, 40
+    lengths = rng.uniform(400.0, lf, n_ep * per)
+    obs = np.zeros((len(lengths), 4), np.float32)
+    obs[:, 0] = lengths / lf
+    ref = rng.uniform(-0.5, 0.5, (len(lengths), 1))
+    opt = np.clip(ref + rng.normal(0.0, 0.02, ref.shape), -1, 1)
+    demos = Demonstrations(obs, ref, opt, np.repeat(np.arange(n_ep), per), list(range(n_ep)))
+    units = equilibrium_units(config, obs, np.array([1]))  # the tension channel alone
+    model = PPO("MlpPolicy", _Box(4), seed=0, policy_kwargs={"net_arch": [8]})
+    row = clone_policy(model, demos, 0.3, ImitationConfig(epochs=1, eval_every=0, validation_fraction=0.4),
+                       progress=False, units=units)[-1]
+    rel = np.array([(codec.tension(a, x) - codec.tension(b, x)) / codec.equilibrium_tension(x)
+                    for a, b, x in zip(ref[:, 0], opt[:, 0], lengths)])
+    val = demos.episode < 2
+    assert row["reference_val_loss"] == pytest.approx(np.mean(rel[val] ** 2), rel=1e-4)
+    assert row["reference_train_loss"] == pytest.approx(np.mean(rel[~val] ** 2), rel=1e-4)
+    assert np.mean(rel ** 2) > 10 * np.mean((ref - opt) ** 2)  # short lengths weigh far more than in action units
+    env.close()
