@@ -3,6 +3,7 @@ in the agent's environment (or a teacher law's closed-loop episodes, the benchma
 that law), the fit recovers a known residual, the trained agent acts as fitted."""
 import math
 import os
+import re
 
 import gymnasium as gym
 import numpy as np
@@ -97,13 +98,13 @@ def test_clone_recovers_a_known_residual():
 
 @pytest.mark.parametrize("kwargs,words", [
     ({"epochs": 0}, "imitation.epochs must be an integer >= 1"),
-    ({"episodes": 2000}, "imitation.episodes must be at most 1000"),
+    ({"episodes": 2000}, "imitation.episodes + dagger_rounds * dagger_episodes must be at most 1000"),
     ({"learning_rate": -1.0}, "imitation.learning_rate must be a finite number > 0"),
     ({"validation_fraction": 1.0}, "imitation.validation_fraction must be in [0, 1)"),
     ({"workers": 0}, "imitation.workers must be an integer >= 1 or null"),
 ])
 def test_bad_options_name_the_parameter(kwargs, words):
-    with pytest.raises(ValueError, match=words.replace("[", r"\[").replace("(", r"\(").replace(")", r"\)")):
+    with pytest.raises(ValueError, match=re.escape(words)):
         ImitationConfig(**kwargs)
 
 
