@@ -426,12 +426,11 @@ def imitate(cfg: TrainConfig, r: dict, model, venv, eval_env_factory) -> dict:
         solve_s = time.time() - t0
         infeasible = 0
     teacher_summary = demos.summary()
-    recorded = demos  # what is saved: the base policy's actions as recorded
-    if r["residual"]:
-        scale = float(r["residual_kwargs"]["scale"])
-    else:  # the agent's action is the whole action
-        demos = dataclasses.replace(demos, reference=np.zeros_like(demos.reference))
-        scale = 1.0
+    scale = float(r["residual_kwargs"]["scale"]) if r["residual"] else 1.0
+
+    def fitted(d):  # what the fit sees: without a residual the agent's action is the whole action
+        return d if r["residual"] else dataclasses.replace(d, reference=np.zeros_like(d.reference))
+
     eval_seeds = [EVAL_SEED0 + k for k in range(cfg.eval_episodes)]
     holder = {}
 
@@ -451,7 +450,7 @@ def imitate(cfg: TrainConfig, r: dict, model, venv, eval_env_factory) -> dict:
         return loss_units(icfg, r["env_id"], r["env_kwargs"], r["residual_kwargs"], d.observations)
 
     t_fit = time.time()
-    rows = clone_policy(model, demos, scale, icfg, normalize=normalize, seed=cfg.seed, evaluate=evaluate,
+    rows = clone_policy(model, fitted(demos), scale, icfg, normalize=normalize, seed=cfg.seed, evaluate=evaluate,
                         progress=cfg.progress_bar, units=units(demos))
     fit_s = time.time() - t_fit
     dagger = []
@@ -463,22 +462,20 @@ def imitate(cfg: TrainConfig, r: dict, model, venv, eval_env_factory) -> dict:
                                             r["env_id"], r["env_kwargs"], r["residual_kwargs"], r["time_feature"],
                                             workers=icfg.workers, progress=cfg.progress_bar)
         label_s = time.time() - t_round
-        recorded = recorded.extended(more)
-        if not r["residual"]:
-            more = dataclasses.replace(more, reference=np.zeros_like(more.reference))
         flown = more.summary()
         print(f"imitation: DAgger round {k + 1}: the clone succeeded on {flown.get('replay_successes', 0)} of "
               f"{len(round_seeds)} episodes (seeds {round_seeds[0]}..{round_seeds[-1]}), {len(more)} decisions "
               f"labelled", file=sys.stderr, flush=True)
         demos = demos.extended(more)
         t_fit = time.time()
-        rows += [{**row, "round": k + 1} for row in clone_policy(model, demos, scale, icfg, normalize=normalize,
-                                                                  seed=cfg.seed + k + 1, evaluate=evaluate,
-                                                                  progress=cfg.progress_bar, units=units(demos))]
+        rows += [{**row, "round": k + 1} for row in clone_policy(model, fitted(demos), scale, icfg,
+                                                                  normalize=normalize, seed=cfg.seed + k + 1,
+                                                                  evaluate=evaluate, progress=cfg.progress_bar,
+                                                                  units=units(demos))]
         fit_s += time.time() - t_fit
         dagger.append({"round": k + 1, "seeds": [round_seeds[0], round_seeds[-1]], "decisions": len(more),
                        "clone_successes": flown.get("replay_successes", 0), "label_wall_s": round(label_s, 1)})
-    recorded.save(os.path.join(r["out"], DEMONSTRATIONS_FILE))
+    demos.save(os.path.join(r["out"], DEMONSTRATIONS_FILE))
     if "venv" in holder:
         holder["venv"].close()
     return {"demonstrations": {**teacher_summary, "seeds": [seeds[0], seeds[-1]], "infeasible": infeasible},
