@@ -334,7 +334,7 @@ def resolve(cfg: TrainConfig) -> dict:
     for k in ("policy", "noise_type", "noise_std"):
         if k in meta:
             hp_resolved[k] = meta[k]
-    return {"algo": algo, "env_id": cfg.env_id, "task": cfg.task, "env_kwargs": env_kwargs, "total_timesteps": total,
+    out_r = {"algo": algo, "env_id": cfg.env_id, "task": cfg.task, "env_kwargs": env_kwargs, "total_timesteps": total,
             "n_envs": n_envs, "vec": cfg.vec if cfg.vec != "auto" else str(meta.get("vec", "auto")),
             "seed": cfg.seed, "out": out, "resume": cfg.resume, "hyperparams_file": os.path.relpath(hp_path),
             "hyperparams": hp_resolved, "residual": residual,
@@ -345,6 +345,7 @@ def resolve(cfg: TrainConfig) -> dict:
             "eval_episodes": cfg.eval_episodes if cfg.eval_episodes is not None else int(meta.get("eval_episodes", 3)),
             "libration_shaping": float(meta.get("libration_shaping", 0.0)),
             "time_feature": bool(meta.get("time_feature", False)),
+            "observation_entries": _observation_entries(meta.get("observation_entries")),
             "final_angle_penalty": float(meta.get("final_angle_penalty", 0.0)),
             "final_length_penalty": float(meta.get("final_length_penalty", 0.0)),
             "time_to_target_cost": float(meta.get("time_to_target_cost", 0.0)),
@@ -352,6 +353,31 @@ def resolve(cfg: TrainConfig) -> dict:
             "train_reward_weights": _train_reward_weights(meta.get("train_reward_weights")),
             "imitation": _imitation(meta.get("imitation"), cfg.task, algo),
             "options": dataclasses.asdict(cfg)}
+    _check_plan_labels(out_r)
+    return out_r
+
+
+def _check_plan_labels(r: dict) -> None:
+    """``imitation.labels: plans`` fits the whole action on plan nodes, which give the time and only some
+    observation entries (``agents.imitation.PLAN_ENTRIES``): no residual, the time feature, those entries
+    (and only those demonstrations record chosen entries)."""
+    if not r["imitation"]:
+        return
+    if r["imitation"]["labels"] != "plans":
+        if r["observation_entries"]:
+            raise SystemExit("observation_entries with imitation: only imitation.labels 'plans' records the chosen "
+                             "entries; the other demonstrations hold the whole observation")
+        return
+    from agents.imitation import PLAN_ENTRIES
+
+    if r["residual"]:
+        raise SystemExit("imitation.labels 'plans' fits the whole action: set residual: false")
+    if not r["time_feature"]:
+        raise SystemExit("imitation.labels 'plans' needs time_feature: true (a plan's control depends on the time left)")
+    entries = r["observation_entries"]
+    if not entries or not set(entries) <= set(PLAN_ENTRIES):
+        raise SystemExit(f"imitation.labels 'plans' needs observation_entries among {', '.join(PLAN_ENTRIES)} "
+                         f"(what a plan's node determines), got {entries!r}")
 
 
 def _imitation(spec, task_name, algo) -> dict | None:
@@ -368,6 +394,20 @@ def _imitation(spec, task_name, algo) -> dict | None:
     try:
         return dataclasses.asdict(ImitationConfig.from_mapping(spec))
     except ValueError as e:
+        raise SystemExit(str(e)) from None
+
+
+def _observation_entries(spec) -> list[str] | None:
+    """The checked hyperparameter key ``observation_entries``: the agent observes only these entries of the
+    observation (``agents.envs.ObservationEntries``), in the observation's order; ``None``: all of them."""
+    if spec is None:
+        return None
+    from agents.envs import observation_indices
+    from tether_env.spaces import OBS_NAMES
+
+    try:
+        return [OBS_NAMES[i] for i in observation_indices(spec)]
+    except (ValueError, TypeError) as e:
         raise SystemExit(str(e)) from None
 
 
@@ -403,8 +443,8 @@ def imitate(cfg: TrainConfig, r: dict, model, venv, eval_env_factory) -> dict:
 
     from agents.evaluate import EVAL_SEED0
     from agents.imitation import (ClonedActor, ImitationConfig, clone_policy, demo_seeds, loss_units,
-                                  record_dagger_demonstrations, record_demonstrations, record_teacher_demonstrations,
-                                  solve_demonstrations, task_overrides)
+                                  record_dagger_demonstrations, record_demonstrations, record_plan_demonstrations,
+                                  record_teacher_demonstrations, solve_demonstrations, task_overrides)
 
     icfg = ImitationConfig(**r["imitation"])
     t0 = time.time()
@@ -419,6 +459,11 @@ def imitate(cfg: TrainConfig, r: dict, model, venv, eval_env_factory) -> dict:
         demos = record_demonstrations(r["task"], solutions, r["env_id"], r["env_kwargs"], r["residual_kwargs"],
                                       r["time_feature"], workers=icfg.workers, progress=cfg.progress_bar)
         infeasible = len(solutions) - len(demos.seeds)
+    elif icfg.labels == "plans":  # the receding-horizon teacher's plan nodes
+        demos = record_plan_demonstrations(r["task"], seeds, None, r["env_id"], r["env_kwargs"], r["time_feature"],
+                                           r["observation_entries"], workers=icfg.workers, progress=cfg.progress_bar)
+        solve_s = time.time() - t0
+        infeasible = 0
     else:  # a feedback law, run closed loop in the agent's environment
         demos = record_teacher_demonstrations(r["task"], seeds, icfg.teacher, r["env_id"], r["env_kwargs"],
                                               r["residual_kwargs"], r["time_feature"], workers=icfg.workers,
@@ -447,7 +492,8 @@ def imitate(cfg: TrainConfig, r: dict, model, venv, eval_env_factory) -> dict:
     normalize = venv if isinstance(venv, VecNormalize) else None
 
     def units(d):
-        return loss_units(icfg, r["env_id"], r["env_kwargs"], r["residual_kwargs"], d.observations)
+        return loss_units(icfg, r["env_id"], r["env_kwargs"], r["residual_kwargs"], d.observations,
+                          r["observation_entries"])
 
     t_fit = time.time()
     rows = clone_policy(model, fitted(demos), scale, icfg, normalize=normalize, seed=cfg.seed, evaluate=evaluate,
@@ -458,9 +504,15 @@ def imitate(cfg: TrainConfig, r: dict, model, venv, eval_env_factory) -> dict:
         first = icfg.episodes + k * icfg.dagger_episodes
         round_seeds = all_seeds[first:first + icfg.dagger_episodes]
         t_round = time.time()
-        more = record_dagger_demonstrations(r["task"], round_seeds, icfg.teacher, ClonedActor(model.policy, normalize),
-                                            r["env_id"], r["env_kwargs"], r["residual_kwargs"], r["time_feature"],
-                                            workers=icfg.workers, progress=cfg.progress_bar)
+        actor = ClonedActor(model.policy, normalize)
+        if icfg.labels == "plans":
+            more = record_plan_demonstrations(r["task"], round_seeds, actor, r["env_id"], r["env_kwargs"],
+                                              r["time_feature"], r["observation_entries"], workers=icfg.workers,
+                                              progress=cfg.progress_bar)
+        else:
+            more = record_dagger_demonstrations(r["task"], round_seeds, icfg.teacher, actor, r["env_id"],
+                                                r["env_kwargs"], r["residual_kwargs"], r["time_feature"],
+                                                workers=icfg.workers, progress=cfg.progress_bar)
         label_s = time.time() - t_round
         flown = more.summary()
         print(f"imitation: DAgger round {k + 1}: the clone succeeded on {flown.get('replay_successes', 0)} of "
@@ -523,7 +575,8 @@ def train(cfg: TrainConfig) -> dict:
                         libration_shaping=r["libration_shaping"], gamma=gamma, time_feature=r["time_feature"],
                         time_limit_terminal=r["time_feature"], final_angle_penalty=r["final_angle_penalty"],
                         final_length_penalty=r["final_length_penalty"],
-                        time_to_target_cost=r["time_to_target_cost"], limit_penalty=r["limit_penalty"])
+                        time_to_target_cost=r["time_to_target_cost"], limit_penalty=r["limit_penalty"],
+                        observation_entries=r["observation_entries"])
     norm = r["normalize"]
     if norm:
         nkw = dict(norm) if isinstance(norm, dict) else {}
@@ -571,7 +624,7 @@ def train(cfg: TrainConfig) -> dict:
 
     def eval_env_factory():
         e = make_vec_env(r["env_id"], 1, r["env_kwargs"], r["residual_kwargs"], subprocess=False,
-                         time_feature=r["time_feature"])
+                         time_feature=r["time_feature"], observation_entries=r["observation_entries"])
         if isinstance(venv, VecNormalize):
             e = VecNormalize(e, training=False, norm_reward=False, gamma=gamma)
         return e
@@ -599,7 +652,7 @@ def train(cfg: TrainConfig) -> dict:
     if cfg.final_episodes > 0:
         seeds = [EVAL_SEED0 + k for k in range(cfg.final_episodes)]
         e = make_vec_env(r["env_id"], 1, r["env_kwargs"], r["residual_kwargs"], subprocess=False,
-                         time_feature=r["time_feature"])
+                         time_feature=r["time_feature"], observation_entries=r["observation_entries"])
         if os.path.exists(os.path.join(out, VECNORM_FILE)):
             e = VecNormalize.load(os.path.join(out, VECNORM_FILE), e)
             e.training = False

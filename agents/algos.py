@@ -34,7 +34,7 @@ HYPERPARAMS_PATH = os.path.join(os.path.dirname(__file__), "hyperparams.yml")
 # keys of a hyperparameter entry that are not constructor arguments of the algorithm
 META_KEYS = ("n_timesteps", "n_envs", "normalize", "env_kwargs", "residual", "residual_scale", "residual_channels",
              "residual_base", "residual_compose", "failure_penalty",
-             "libration_shaping", "time_feature", "final_angle_penalty", "final_length_penalty",
+             "libration_shaping", "time_feature", "observation_entries", "final_angle_penalty", "final_length_penalty",
              "time_to_target_cost", "limit_penalty",
              "train_reward_weights", "imitation",
              "noise_type", "noise_std", "policy", "eval_freq", "eval_episodes", "vec")

@@ -110,10 +110,45 @@ class TimeFeature(gym.Wrapper, gym.utils.RecordConstructorArgs):
         return self._observe(obs), reward, terminated, truncated, info
 
 
+class ObservationEntries(gym.ObservationWrapper, gym.utils.RecordConstructorArgs):
+    """The agent observes only the named entries of the observation (``tether_env.spaces.OBS_NAMES``),
+    in the observation's own order.
+
+    For an agent fitted on data that determine only some entries: the receding-horizon plans'
+    nodes (``agents.imitation``, ``labels: plans``) give the rigid state (angles, rates, range and
+    range rate) and the time, not the tether's flexible shape or the attachment point's motion.
+    """
+
+    def __init__(self, env: gym.Env, entries):
+        gym.utils.RecordConstructorArgs.__init__(self, entries=list(entries))
+        gym.ObservationWrapper.__init__(self, env)
+        self.index = observation_indices(entries)
+        box = env.observation_space
+        self.observation_space = gym.spaces.Box(box.low[self.index], box.high[self.index], dtype=box.dtype)
+
+    def observation(self, observation):
+        return np.asarray(observation)[self.index]
+
+
+def observation_indices(entries) -> np.ndarray:
+    """Indices of the named observation entries (checked: known names, each once, at least one), in the
+    observation's order."""
+    from tether_env.spaces import OBS_NAMES
+
+    if isinstance(entries, str) or not entries:
+        raise ValueError(f"observation_entries must be a non-empty list of observation entry names "
+                         f"({', '.join(OBS_NAMES)}), got {entries!r}")
+    bad = [e for e in entries if e not in OBS_NAMES]
+    if bad or len(set(entries)) != len(entries):
+        raise ValueError(f"observation_entries: {'unknown entries ' + repr(bad) if bad else 'an entry named twice'}; "
+                         f"the entries are {', '.join(OBS_NAMES)}")
+    return np.array(sorted(OBS_NAMES.index(e) for e in entries), dtype=np.int64)
+
+
 def _build_env(env_id: str, env_kwargs: dict[str, Any], residual: dict[str, Any] | None, seed: int | None,
                monitor_file: str | None, monitor: bool = True, failure_penalty: float = 0.0,
                time_feature: bool = False, time_limit_terminal: bool = False,
-               final_angle_penalty: float = 0.0) -> gym.Env:
+               final_angle_penalty: float = 0.0, observation_entries=None) -> gym.Env:
     from stable_baselines3.common.monitor import Monitor
 
     env = gym.make(canonical_env_id(env_id), **(env_kwargs or {}))
@@ -121,6 +156,8 @@ def _build_env(env_id: str, env_kwargs: dict[str, Any], residual: dict[str, Any]
         from .residual import ResidualWrapper
 
         env = ResidualWrapper(env, **residual)
+    if observation_entries:  # outside the residual: its base policy observes everything
+        env = ObservationEntries(env, observation_entries)
     if monitor:
         env = Monitor(env, filename=monitor_file)
     if failure_penalty:
@@ -136,13 +173,16 @@ def _build_env(env_id: str, env_kwargs: dict[str, Any], residual: dict[str, Any]
 
 def env_factory(env_id: str, env_kwargs: dict[str, Any] | None = None, residual: dict[str, Any] | None = None,
                 seed: int | None = None, monitor_dir: str | None = None, rank: int = 0, failure_penalty: float = 0.0,
-                time_feature: bool = False, time_limit_terminal: bool = False, final_angle_penalty: float = 0.0):
+                time_feature: bool = False, time_limit_terminal: bool = False, final_angle_penalty: float = 0.0,
+                observation_entries=None):
     """A picklable thunk building ``gym.make(env_id, **env_kwargs)`` wrapped in, from the inside out,
-    ``[ResidualWrapper]``, ``Monitor``, ``[FailurePenalty]``, ``[FinalAnglePenalty]``, ``[TimeFeature]``."""
+    ``[ResidualWrapper]``, ``[ObservationEntries]``, ``Monitor``, ``[FailurePenalty]``, ``[FinalAnglePenalty]``,
+    ``[TimeFeature]``."""
     monitor_file = os.path.join(monitor_dir, f"{rank}") if monitor_dir else None
     return functools.partial(_build_env, env_id, dict(env_kwargs or {}), dict(residual) if residual else None,
                              None if seed is None else seed + rank, monitor_file, True, float(failure_penalty),
-                             bool(time_feature), bool(time_limit_terminal), float(final_angle_penalty))
+                             bool(time_feature), bool(time_limit_terminal), float(final_angle_penalty),
+                             list(observation_entries) if observation_entries else None)
 
 
 VEC_KINDS = ("auto", "dummy", "subproc", "batched")
@@ -291,8 +331,11 @@ def make_vec_env(env_id: str, n_envs: int = 1, env_kwargs: dict[str, Any] | None
                  subprocess: bool | None = None, failure_penalty: float = 0.0, vec: str = "auto",
                  libration_shaping: float = 0.0, gamma: float = 0.99, time_feature: bool = False,
                  time_limit_terminal: bool = False, final_angle_penalty: float = 0.0,
-                 final_length_penalty: float = 0.0, time_to_target_cost: float = 0.0, limit_penalty: float = 0.0):
+                 final_length_penalty: float = 0.0, time_to_target_cost: float = 0.0, limit_penalty: float = 0.0,
+                 observation_entries=None):
     """``n_envs`` monitored envs as a Stable-Baselines3 ``VecEnv``.
+
+    ``observation_entries``: the agent observes only these entries (:class:`ObservationEntries`).
 
     ``time_to_target_cost`` or ``limit_penalty`` > 0 adds :func:`vec_success_cost` for the task's
     success criterion (training only).
@@ -328,9 +371,9 @@ def make_vec_env(env_id: str, n_envs: int = 1, env_kwargs: dict[str, Any] | None
     if vec == "batched":
         from stable_baselines3.common.vec_env import VecMonitor
 
-        if time_feature or final_angle_penalty:
-            raise ValueError("time_feature and final_angle_penalty are not available with vec='batched'; "
-                             "use vec='dummy' or 'subproc'")
+        if time_feature or final_angle_penalty or observation_entries:
+            raise ValueError("time_feature, final_angle_penalty and observation_entries are not available with "
+                             "vec='batched'; use vec='dummy' or 'subproc'")
 
         import tether_env
 
@@ -346,8 +389,10 @@ def make_vec_env(env_id: str, n_envs: int = 1, env_kwargs: dict[str, Any] | None
             venv = vec_failure_penalty(venv, failure_penalty)
         venv.action_space.seed(seed)
     else:
+        if observation_entries:
+            observation_indices(observation_entries)  # checked here, not in a worker
         fns = [env_factory(env_id, env_kwargs, residual, seed, monitor_dir, i, failure_penalty, time_feature,
-                           time_limit_terminal, final_angle_penalty) for i in range(n_envs)]
+                           time_limit_terminal, final_angle_penalty, observation_entries) for i in range(n_envs)]
         use_sub = {"subproc": True, "dummy": False}.get(vec, (n_envs > 1) if subprocess is None else subprocess)
         venv = SubprocVecEnv(fns) if use_sub else DummyVecEnv(fns)
     if final_length_penalty:

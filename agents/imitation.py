@@ -85,6 +85,10 @@ class ImitationConfig:
     teacher labels the decisions, the actor is fitted again on everything"""
     dagger_episodes: int = 8
     """episodes a DAgger round, on the demonstration seeds after the first ``episodes``"""
+    labels: str = "actions"
+    """the targets a feedback teacher's episodes give: ``"actions"``, the action it flew at each decision;
+    ``"plans"`` (teacher ``"receding_horizon"`` only), every node of every plan it solved, each a
+    (state, time) -> control pair by the principle of optimality (:func:`record_plan_demonstrations`)"""
 
     def __post_init__(self):
         for name in ("episodes", "epochs", "batch_size", "dagger_episodes"):
@@ -115,6 +119,11 @@ class ImitationConfig:
                              f"got {self.teacher!r}")
         if self.tension_units not in ("action", "equilibrium"):
             raise ValueError(f"imitation.tension_units must be 'action' or 'equilibrium', got {self.tension_units!r}")
+        if self.labels not in ("actions", "plans"):
+            raise ValueError(f"imitation.labels must be 'actions' or 'plans', got {self.labels!r}")
+        if self.labels == "plans" and self.teacher != "receding_horizon":
+            raise ValueError("imitation.labels 'plans' needs the teacher that plans: set imitation.teacher to "
+                             f"'receding_horizon' (got {self.teacher!r})")
         if self.dagger_rounds and self.teacher == "bound":
             raise ValueError("imitation.dagger_rounds needs a feedback teacher (the bound's controls are open loop and "
                              f"cannot label the clone's states): set imitation.teacher to one of "
@@ -254,12 +263,18 @@ class Demonstrations:
         return out
 
 
-def _record_episode(env, seed: int, act, base, channels, time_feature: bool, label=None):
+def _record_episode(env, seed: int, act, base, channels, time_feature: bool, label=None, entries=None):
     """One episode of ``act(obs, info, k) -> action`` in ``env`` from ``reset(seed=seed)``: the rows of
     what the agent observes, the base policy's action and the demonstrated action on ``channels``,
     and the episode's metrics (:func:`tether_env.tasks.episode_metrics`). With ``label(obs, info, k)``
-    the demonstrated action is ``label``'s while ``act``'s is flown (DAgger)."""
+    the demonstrated action is ``label``'s while ``act``'s is flown (DAgger), ``act`` getting what the
+    agent observes: the observation's ``entries`` (all of them for ``None``), and the time left
+    with ``time_feature``."""
     from tether_env.tasks import episode_metrics
+
+    from .envs import observation_indices
+
+    index = None if entries is None else observation_indices(entries)
 
     raw = env.unwrapped
     max_steps = int(raw.config.max_steps)
@@ -271,7 +286,8 @@ def _record_episode(env, seed: int, act, base, channels, time_feature: bool, lab
     terminated = truncated = False
     while not (terminated or truncated):
         a_ref = np.asarray(base.predict(obs, deterministic=True)[0], dtype=np.float64)
-        seen = np.append(obs, max(0.0, 1.0 - k / max_steps)) if time_feature else np.asarray(obs)
+        seen = np.asarray(obs) if index is None else np.asarray(obs)[index]
+        seen = np.append(seen, max(0.0, 1.0 - k / max_steps)) if time_feature else seen
         a_opt = np.clip(np.asarray((label or act)(obs, info, k), dtype=np.float64), -1.0, 1.0)
         flown = a_opt if label is None else np.clip(np.asarray(act(seen, info, k), dtype=np.float64), -1.0, 1.0)
         rows_obs.append(np.asarray(seen, dtype=np.float32))
@@ -430,6 +446,134 @@ def record_dagger_demonstrations(task_name: str, seeds, teacher: str, actor: Clo
     return _demonstrations(out)
 
 
+# The observation entries a node of a receding-horizon plan determines: the rigid state (Table 1:
+# angles, rates, length and its rate; the rigid tether's deployed length is its range) at the node,
+# and the entries that depend on the time alone (the field and the orbit phase along the orbit,
+# the task's target). Not the flexible shape, the tension, the current or the attachment's motion.
+PLAN_ENTRIES = ("length", "length_rate", "theta", "phi", "theta_rate", "phi_rate", "field_x", "field_y", "field_z",
+                "sin_phase", "cos_phase", "target_length", "range", "range_rate")
+
+
+class _PlanLog:
+    """The receding-horizon law as ``act(obs, info, k)`` (its action), keeping every observation it was
+    given and every plan it flew (each converged plan, once)."""
+
+    def __init__(self, law):
+        self.law, self.observations, self.plans = law, [], []
+
+    def __call__(self, obs, info, k):
+        a = self.law.predict(obs, episode_start=np.array([k == 0]), deterministic=True)[0]
+        self.observations.append(np.array(obs, dtype=np.float64))
+        if self.law.plan is not None and (not self.plans or self.law.plan is not self.plans[-1]):
+            self.plans.append(self.law.plan)
+        return a
+
+
+def plan_rows(plans, observations, config, channels, entries, time_feature: bool):
+    """The demonstrations of receding-horizon ``plans`` (:func:`baselines.receding_horizon.retrieval_plan`
+    results) flown in an episode whose observations were ``observations`` (one a decision).
+
+    Every node ``j`` of a plan (time ``t_j``, rigid state ``x_j``, control ``u_j`` held to the next
+    node) is a row: by the principle of optimality ``u_j`` is the plan's optimal control from
+    ``x_j`` at ``t_j``, so the rows are a function of (state, time), as the flown actions (the
+    plan fixed at its solution, up to ``replan_steps`` decisions earlier, plus the tracking of
+    it) are not. The row's observation is the decision's nearest ``t_j`` with the
+    :data:`PLAN_ENTRIES` of the state replaced by ``x_j``'s (in the codec's scales), restricted to
+    ``entries``, and the time left ``1 - t_j / (max_steps control_dt)`` with ``time_feature``;
+    its target is the action asking for ``u_j`` (current relative to the mission current, the
+    tension encoded at the node's length), on ``channels``. Nodes past the episode's last
+    decision are left out (the time-only entries are not known there).
+
+    Returns ``(observations (N, d) float32, targets (N, k))``.
+    """
+    from tether_env.spaces import OBS_NAMES
+
+    from .envs import observation_indices
+
+    codec = config.codec
+    w, lf = codec.tether.orbit_rate, codec.tether.full_length
+    scales = codec.observation_scales()
+    dt = float(config.control_dt)
+    end_s = float(config.max_steps) * dt
+    index = np.arange(len(OBS_NAMES)) if entries is None else observation_indices(entries)
+    at = {name: OBS_NAMES.index(name) for name in ("length", "length_rate", "theta", "phi", "theta_rate", "phi_rate",
+                                                   "range", "range_rate")}
+    rows_obs, rows_opt = [], []
+    for plan in plans:
+        times, states, controls = plan["times"], plan["states"], plan["controls"]
+        for j in range(controls.shape[1]):
+            k = int(round(float(times[j]) / dt))
+            if k >= len(observations):
+                break
+            theta, theta_rate, phi, phi_rate, lam, lam_rate = (float(v) for v in states[:, j])
+            si = {"theta": theta, "theta_rate": theta_rate * w, "phi": phi, "phi_rate": phi_rate * w,
+                  "range": lam * lf, "length": lam * lf, "range_rate": lam_rate * lf * w,
+                  "length_rate": lam_rate * lf * w}
+            x = np.array(observations[k], dtype=np.float64)
+            for name, value in si.items():
+                x[at[name]] = value / scales[at[name]]
+            seen = x[index]
+            if time_feature:
+                seen = np.append(seen, max(0.0, 1.0 - float(times[j]) / end_s))
+            a = codec.action_from_controls(float(controls[0, j]) - float(config.mission_current),
+                                           float(controls[1, j]), (0.0, 0.0), lam * lf)
+            rows_obs.append(np.asarray(seen, dtype=np.float32))
+            rows_opt.append(np.asarray(a, dtype=np.float64)[channels])
+    return np.array(rows_obs, dtype=np.float32).reshape(-1, len(index) + int(time_feature)), \
+        np.array(rows_opt).reshape(-1, len(channels))
+
+
+def _plans_one(item):
+    seed, actor, env_id, env_kwargs, time_feature, entries = item
+    import gymnasium as gym
+    import torch
+
+    from .algos import canonical_env_id
+    from .residual import _channels, make_reference
+
+    torch.set_num_threads(1)
+    env = gym.make(canonical_env_id(env_id), **env_kwargs)
+    try:
+        raw = env.unwrapped
+        base = make_reference(env, base="reference")  # for _record_episode's base column (unused here)
+        log = _PlanLog(make_reference(env, base="receding_horizon"))
+        channels = _channels(list(raw.config.action_names), None)
+        if actor is None:  # the teacher flies
+            metrics = _record_episode(env, seed, log, base, channels, time_feature, entries=entries)[3]
+        else:  # the clone flies, the teacher plans from its states on its own schedule
+            metrics = _record_episode(env, seed, lambda seen, info, k: actor(seen), base, channels, time_feature,
+                                      label=log, entries=entries)[3]
+        obs, opt = plan_rows(log.plans, log.observations, raw.config, channels, entries, time_feature)
+    finally:
+        env.close()
+    return obs, np.zeros_like(opt), opt, {"seed": int(seed), "replay": metrics, "reference": None,
+                                          "plans": len(log.plans)}
+
+
+def record_plan_demonstrations(task_name: str, seeds, actor: "ClonedActor | None" = None,
+                               env_id: str = "TetherLibration-v0", env_kwargs: dict | None = None,
+                               time_feature: bool = True, entries=PLAN_ENTRIES, workers: int | None = None,
+                               progress: bool = True) -> "Demonstrations":
+    """The receding-horizon teacher's plans as demonstrations (:func:`plan_rows`; ``labels: plans``).
+
+    On each of ``seeds`` in ``gym.make(env_id, **env_kwargs)`` (``None``: the task's benchmark
+    configuration) the teacher (:class:`baselines.receding_horizon.RecedingHorizonRetrieval`) flies
+    the episode, or with ``actor`` (DAgger) the clone flies it, seeing the observation's
+    ``entries`` and the time left, while the teacher plans from the clone's states on its own
+    schedule. ``reference`` is zero (the agent's action is the whole action); ``metrics``: the
+    flown episodes', with the number of plans.
+    """
+    from tether_env.parallel import run_cases
+
+    if not entries or not set(entries) <= set(PLAN_ENTRIES):
+        raise ValueError(f"plan demonstrations determine only the observation entries {', '.join(PLAN_ENTRIES)}: "
+                         f"observation_entries must be some of them, got {entries!r}")
+    env_kwargs = _agent_env_kwargs(task_name, env_kwargs)
+    items = [(int(s), actor, env_id, env_kwargs, bool(time_feature), list(entries)) for s in seeds]
+    who = "the receding-horizon teacher" if actor is None else "the clone flying, the receding-horizon planning"
+    return _demonstrations(run_cases(_plans_one, items, workers=workers, progress=progress, desc=who))
+
+
 def _demonstrations(out) -> "Demonstrations":
     return Demonstrations(observations=np.concatenate([o[0] for o in out]),
                           reference=np.concatenate([o[1] for o in out]),
@@ -523,11 +667,16 @@ def equilibrium_units(config, observations, channels) -> np.ndarray:
     return out
 
 
-def loss_units(cfg: ImitationConfig, env_id: str, env_kwargs: dict, residual_kwargs: dict | None, observations):
+def loss_units(cfg: ImitationConfig, env_id: str, env_kwargs: dict, residual_kwargs: dict | None, observations,
+               entries=None):
     """:func:`equilibrium_units` of the agent's environment ``gym.make(env_id, **env_kwargs)`` on its corrected
-    channels when ``cfg.tension_units`` asks for them, else ``None`` (the loss in action units)."""
+    channels when ``cfg.tension_units`` asks for them, else ``None`` (the loss in action units).
+    ``entries``: the observation entries the agent sees (``None``: all); the deployed length must be one."""
     if cfg.tension_units == "action":
         return None
+    if entries is not None and "length" not in entries:
+        raise ValueError("imitation.tension_units 'equilibrium' needs the deployed length observed: add 'length' "
+                         "to observation_entries")
     import gymnasium as gym
 
     from .algos import canonical_env_id

@@ -218,7 +218,8 @@ class LoadedAgent:
         kw = self.env_kwargs
         kw.update(env_kwargs or {})
         venv = make_vec_env(self.env_id, 1, kw, self.residual, seed=seed, subprocess=False,
-                            time_feature=bool(self.config.get("time_feature", False)))
+                            time_feature=bool(self.config.get("time_feature", False)),
+                            observation_entries=self.config.get("observation_entries"))
         if self.vecnormalize_path:
             warnings.warn(PICKLE_WARNING.format(path=self.vecnormalize_path), UntrustedPickleWarning, stacklevel=2)
             venv = VecNormalize.load(self.vecnormalize_path, venv)

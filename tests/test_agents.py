@@ -380,8 +380,53 @@ def test_time_feature_counts_down_and_makes_the_time_limit_terminal():
 
     with pytest.raises(ValueError, match="time_limit_terminal needs time_feature"):
         make_vec_env("TetherLibration-v0", 1, kw, time_limit_terminal=True)
-    with pytest.raises(ValueError, match="time_feature and final_angle_penalty are not available with vec='batched'"):
+    with pytest.raises(ValueError, match="time_feature, final_angle_penalty and observation_entries are not "
+                                         "available with vec='batched'"):
         make_vec_env("TetherLibration-v0", 2, kw, vec="batched", time_feature=True)
+
+
+def test_observation_entries_are_the_named_entries_of_the_observation():
+    """ObservationEntries: the agent sees the named entries of the environment's own observation (the
+    same episode stepped without it), in the observation's order, before the time feature; a residual
+    base still observes everything (the same actions as the residual agent without the selection);
+    unknown names, repeats and the batched env are refused with the parameter named."""
+    from gymnasium.utils.env_checker import check_env
+    from stable_baselines3.common.vec_env import DummyVecEnv
+
+    import gymnasium as gym
+
+    from agents.envs import ObservationEntries, env_factory, make_vec_env
+    from tether_env.spaces import OBS_NAMES
+    from tether_env.tasks import task
+
+    kw = task("retrieval").env_kwargs(duration=0.3)
+    check_env(ObservationEntries(gym.make("tether_env:TetherLibration-v0", **kw).unwrapped, ["theta", "range"]),
+              skip_render_check=True)
+    names = ["range", "theta", "phi_rate"]  # given out of order
+    index = [OBS_NAMES.index(n) for n in ("theta", "phi_rate", "range")]
+    for residual in (None, {"scale": 0.3, "base": "swing_retrieval"}):
+        picked = env_factory("TetherLibration-v0", kw, residual, time_feature=True, observation_entries=names)()
+        whole = env_factory("TetherLibration-v0", kw, residual, time_feature=True)()
+        assert picked.observation_space.shape == (4,)
+        rng = np.random.default_rng(3)
+        o1, _ = picked.reset(seed=5)
+        o2, _ = whole.reset(seed=5)
+        for _ in range(10):
+            np.testing.assert_array_equal(o1[:-1], o2[index])
+            assert o1[-1] == o2[-1]
+            a = rng.uniform(-1, 1, size=picked.action_space.shape).astype(np.float32)
+            o1, r1, *_ = picked.step(a)
+            o2, r2, *_ = whole.step(a)
+            assert r1 == r2
+    with pytest.raises(ValueError, match="observation_entries: unknown entries \\['thetta'\\]"):
+        make_vec_env("TetherLibration-v0", 1, kw, observation_entries=["thetta"])
+    with pytest.raises(ValueError, match="observation_entries: an entry named twice"):
+        make_vec_env("TetherLibration-v0", 1, kw, observation_entries=["theta", "theta"])
+    with pytest.raises(ValueError, match="observation_entries must be a non-empty list"):
+        make_vec_env("TetherLibration-v0", 1, kw, observation_entries="theta")
+    with pytest.raises(ValueError, match="not available with vec='batched'"):
+        make_vec_env("TetherLibration-v0", 2, kw, vec="batched", observation_entries=["theta"])
+    assert isinstance(make_vec_env("TetherLibration-v0", 1, kw, observation_entries=["theta"]), DummyVecEnv)
 
 
 def test_train_with_the_time_feature_saves_an_agent_that_loads(tmp_path):

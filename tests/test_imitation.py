@@ -325,3 +325,122 @@ def test_the_loss_in_equilibrium_units_is_the_tension_error_over_t_eq():
     assert row["reference_train_loss"] == pytest.approx(np.mean(rel[~val] ** 2), rel=1e-4)
     assert np.mean(rel ** 2) > 10 * np.mean((ref - opt) ** 2)  # short lengths weigh far more than in action units
     env.close()
+
+
+PLAN_KW = {"duration": 0.6}  # 53 decisions of 10 s: one plan, 4 holds of 132.5 s
+
+
+def test_plan_demonstrations_are_the_teachers_plan_nodes():
+    """``labels: plans``: the teacher's episode is flown as the benchmark flies it (same outcome), and
+    each row is one node of the plan it solved there, solved again here by hand from the episode's
+    first observation: the row's entries decode (``Codec.decode``) to the node's rigid state, the
+    time-only entries are the observation's at the nearest decision, the time left is the node's,
+    and the target asks the environment's ``Codec`` for the node's current and tension."""
+    from agents.evaluate import EpisodeJob, run_job
+    from agents.imitation import PLAN_ENTRIES, record_plan_demonstrations
+    from baselines.receding_horizon import RecedingHorizonRetrieval, retrieval_plan
+    from tether_env.spaces import OBS_NAMES
+
+    kw = task("retrieval").env_kwargs(**PLAN_KW)
+    seed = DEMO_SEED0 + 11
+    entries = [n for n in PLAN_ENTRIES if n != "target_length"]
+    demos = record_plan_demonstrations("retrieval", [seed], env_kwargs=kw, entries=entries, workers=1, progress=False)
+    bench = run_job(EpisodeJob("receding_horizon", "baseline", "receding_horizon", "TetherLibration-v0", kw, seed,
+                               task_metrics=True))
+    rec = demos.metrics[0]["replay"]
+    assert rec["final_length_m"] == pytest.approx(bench["final_length_m"], rel=1e-9)
+    assert demos.metrics[0]["plans"] == 1
+
+    env = gym.make("TetherLibration-v0", **kw)
+    cfg = env.unwrapped.config
+    codec, t = cfg.codec, cfg.tether
+    law = RecedingHorizonRetrieval(env)
+    obs0, _ = env.reset(seed=seed)
+    observations = [obs0]
+    for _ in range(cfg.max_steps - 1):
+        observations.append(env.step(np.zeros(2, dtype=np.float32))[0])  # the time-only entries, any actions
+    plan = retrieval_plan(t, law._state(codec.decode(obs0)), 0.0, law.end_s, law.target_length, codec.tension_max,
+                          law.options)
+    env.close()
+    nodes = plan["controls"].shape[1]
+    assert len(demos) == nodes == 4 and demos.observations.shape == (4, len(entries) + 1)
+    assert np.all(demos.reference == 0.0)
+    picked = [OBS_NAMES.index(n) for n in OBS_NAMES if n in entries]
+    w, lf = t.orbit_rate, t.full_length
+    for j in range(nodes):
+        full = np.zeros(len(OBS_NAMES))
+        full[picked] = demos.observations[j, :-1]
+        d = codec.decode(full)
+        th, thr, ph, phr, lam, lamr = plan["states"][:, j]
+        for name, value in (("theta", th), ("phi", ph), ("theta_rate", thr * w), ("phi_rate", phr * w),
+                            ("range", lam * lf), ("length", lam * lf), ("range_rate", lamr * lf * w),
+                            ("length_rate", lamr * lf * w)):
+            assert d[name] == pytest.approx(value, rel=1e-5, abs=1e-9), name
+        k = int(round(plan["times"][j] / cfg.control_dt))
+        near = codec.decode(observations[k])
+        for name in ("field_x", "field_y", "field_z", "sin_phase", "cos_phase"):
+            assert d[name] == pytest.approx(near[name], rel=1e-5, abs=1e-12), name
+        assert demos.observations[j, -1] == pytest.approx(1.0 - plan["times"][j] / law.end_s, rel=1e-6)
+        a = demos.optimal[j]
+        assert a[0] * t.current_limit + cfg.mission_current == pytest.approx(plan["controls"][0, j], abs=1e-6)
+        assert codec.tension(a[1], lam * lf) == pytest.approx(plan["controls"][1, j], rel=1e-6)
+    with pytest.raises(ValueError, match="plan demonstrations determine only the observation entries"):
+        record_plan_demonstrations("retrieval", [seed], env_kwargs=kw, entries=["tension", "theta"], workers=1,
+                                   progress=False)
+
+
+def test_train_clones_the_plans_and_dagger_plans_from_the_clones_states(tmp_path):
+    """train.py with ``labels: plans``: the demonstrations are plan nodes, the agent observes the chosen
+    entries and the time left; in a DAgger round the flown episode is the saved agent's own (the
+    benchmark's episode of it on that seed) and the teacher's plans come from its states."""
+    from agents.evaluate import EpisodeJob, run_job
+    from agents.imitation import ClonedActor, record_plan_demonstrations
+    from agents.io import load_agent
+    from train import DEMONSTRATIONS_FILE, TrainConfig, resolve, train
+
+    entries = ["length", "theta", "phi", "theta_rate", "phi_rate", "range", "range_rate"]
+    plans = ('imitation={"episodes": 2, "epochs": 2, "eval_every": 0, "workers": 1, "teacher": "receding_horizon", '
+             '"labels": "plans", "tension_units": "equilibrium", "dagger_rounds": 1, "dagger_episodes": 1}')
+    hp = [plans, "residual=false", "n_timesteps=0", "n_envs=1", "time_feature=true", 'vec="dummy"',
+          f"observation_entries={entries!r}".replace("'", '"')]
+    out = str(tmp_path / "plans")
+    cfg = TrainConfig(algo="ppo", task="retrieval", seed=0, out=out, env_kwargs=["duration=0.6"], hp=hp,
+                      eval_episodes=0, final_episodes=0, checkpoint_freq=0, progress_bar=False, tensorboard=False)
+    result = train(cfg)["imitation_result"]
+    assert result["dagger"][0]["decisions"] == 4  # the one plan's nodes
+    saved = Demonstrations.load(os.path.join(out, DEMONSTRATIONS_FILE))
+    assert saved.seeds == demo_seeds(0, 3) and len(saved) == 12
+    agent = load_agent(out)
+    assert agent.config["observation_entries"] == entries
+    assert agent.model.observation_space.shape == (len(entries) + 1,)
+
+    kw = task("retrieval").env_kwargs(**PLAN_KW)
+    seed = DEMO_SEED0 + 901
+    flown = record_plan_demonstrations("retrieval", [seed], ClonedActor(agent.model.policy, agent.make_env()),
+                                       env_kwargs=kw, entries=entries, workers=1, progress=False)
+    bench = run_job(EpisodeJob("clone", "agent", out, "TetherLibration-v0", kw, seed, task_metrics=True))
+    rec = flown.metrics[0]["replay"]
+    assert rec["final_length_m"] == pytest.approx(bench["final_length_m"], rel=1e-6)
+    assert rec["J_phi_theta"] == pytest.approx(bench["J_phi_theta"], rel=1e-6)
+
+    def bad(*extra, imitation=plans):
+        return TrainConfig(algo="ppo", task="retrieval", hp=[imitation, "residual=false", "time_feature=true",
+                                                             'observation_entries=["theta", "range"]', *extra])
+
+    resolve(bad())
+    for extra, words in ((["residual=true", 'residual_compose="action"'], "fits the whole action"),
+                         (["time_feature=false"], "needs time_feature: true"),
+                         (['observation_entries=["theta", "tension"]'], "needs observation_entries among")):
+        with pytest.raises(SystemExit, match=words):
+            resolve(bad(*extra))
+    with pytest.raises(SystemExit, match="only imitation.labels 'plans' records the chosen entries"):
+        resolve(bad(imitation='imitation={"teacher": "swing_retrieval"}'))
+    with pytest.raises(ValueError, match="labels 'plans' needs the teacher that plans"):
+        ImitationConfig(teacher="swing_retrieval", labels="plans")
+    with pytest.raises(ValueError, match="imitation.labels must be 'actions' or 'plans'"):
+        ImitationConfig(teacher="receding_horizon", labels="nodes")
+    from agents.imitation import loss_units
+
+    with pytest.raises(ValueError, match="needs the deployed length observed: add 'length'"):
+        loss_units(ImitationConfig(teacher="receding_horizon", labels="plans", tension_units="equilibrium"),
+                   "TetherLibration-v0", kw, None, saved.observations[:, 1:], entries[1:])

@@ -123,3 +123,30 @@ def test_bad_options_and_environments_are_refused_with_the_parameter_named():
     with pytest.raises(ValueError, match="tension"):
         RecedingHorizonRetrieval(other)
     other.close()
+
+
+@pytest.mark.parametrize("smoothing, current_tol, tension_tol", [(0.0, 2e-3, 0.035), (1e-3, 0.1, 0.15)])
+def test_a_plans_tail_is_the_plan_from_its_node(smoothing, current_tol, tension_tol):
+    """The principle of optimality, on which the plan demonstrations (``agents.imitation``, ``labels:
+    plans``) rest: re-solved from the state a plan predicts at one of its nodes, at that node's time,
+    the plan's remaining controls come back, so a node's control is a function of (state, time).
+    Exact without the smoothing term; with it (the default, 1e-3) the tail problem lacks the one
+    step ``(T_j - T_{j-1})^2`` across the node, which moves its first controls a little."""
+    from tether_env.params import InitialConditions
+
+    env = make_env("retrieval")
+    policy = RecedingHorizonRetrieval(env)
+    obs, _ = env.reset(seed=SEED)
+    options = policy.options.replace(smoothing=smoothing)
+    end_s, j = 2400.0, 5  # 20 holds of 120 s, the tail from the sixth node
+    args = (policy.target_length, policy.codec.tension_max, options)
+    full = retrieval_plan(policy.tether, policy._state(policy.codec.decode(obs)), 0.0, end_s, *args)
+    node = InitialConditions(*(float(v) for v in full["states"][:, j]))
+    tail = retrieval_plan(policy.tether, node, float(full["times"][j]), end_s, *args)
+    env.close()
+    assert full["converged"] and tail["converged"]
+    np.testing.assert_allclose(tail["times"], full["times"][j:], rtol=0, atol=1e-9)
+    assert np.max(np.abs(tail["controls"][0] - full["controls"][0, j:])) < current_tol  # [A]
+    assert np.max(np.abs(tail["controls"][1] - full["controls"][1, j:])) < tension_tol  # [N], 0.1 % of the top
+    if smoothing == 0.0:
+        assert np.max(np.abs(tail["states"] - full["states"][:, j:])) < 1e-3  # nondimensional (Table 1)
