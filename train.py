@@ -45,6 +45,9 @@ class TrainConfig:
     task: str | None = field(default=None, metadata={
         "help": "a benchmark task (tether_env.tasks): its benchmark env kwargs and its hyperparameter entry "
                 "'<env id>/<task>' (agents/hyperparams.yml) apply; --env-kwargs and --hp still override"})
+    variant: str | None = field(default=None, metadata={
+        "help": "a named variant of the task's configuration: the entry '<env id>/<task>/<variant>' applied over "
+                "the task's (e.g. --task retrieval --variant plans)"})
     env_kwargs: list = field(default_factory=list, metadata={
         "kind": "kv", "help": "env kwargs over the hyperparameter file's env_kwargs: a JSON object "
                               "('{\"task\": \"retrieval\"}') and/or key=value pairs (control_dt=5)"})
@@ -302,7 +305,10 @@ def resolve(cfg: TrainConfig) -> dict:
         if cfg.task not in benchmark_tasks():
             raise SystemExit(f"--task must be one of {', '.join(benchmark_tasks())}, got {cfg.task!r}")
         task_env_kwargs = task(cfg.task).env_kwargs()
-    hp = load_hyperparams(algo, cfg.env_id, hp_path, task=cfg.task)
+    try:
+        hp = load_hyperparams(algo, cfg.env_id, hp_path, task=cfg.task, variant=cfg.variant)
+    except ValueError as e:
+        raise SystemExit(str(e)) from None
     hp.update(parse_env_kwargs(cfg.hp))
     meta, kwargs = split_hyperparams(hp)
     env_kwargs = {**task_env_kwargs, **dict(meta.get("env_kwargs") or {})}

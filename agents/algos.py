@@ -54,9 +54,11 @@ def short_env_id(env_id: str) -> str:
     return env_id.split(":", 1)[1] if ":" in env_id else env_id
 
 
-def load_hyperparams(algo: str, env_id: str, path: str | None = None, task: str | None = None) -> dict[str, Any]:
+def load_hyperparams(algo: str, env_id: str, path: str | None = None, task: str | None = None,
+                     variant: str | None = None) -> dict[str, Any]:
     """The hyperparameters of ``algo`` for ``env_id``: the ``default`` entry updated by the env id's,
-    then (with ``task``) by the ``"<env id>/<task>"`` entry.
+    then (with ``task``) by the ``"<env id>/<task>"`` entry, then (with ``variant``) by the
+    ``"<env id>/<task>/<variant>"`` entry, which must exist.
 
     ``path`` defaults to ``agents/hyperparams.yml``. Returns a new dict (empty if nothing matches).
     """
@@ -72,6 +74,16 @@ def load_hyperparams(algo: str, env_id: str, path: str | None = None, task: str 
     keys = ["default", short_env_id(env_id), env_id]
     if task is not None:
         keys.append(f"{short_env_id(env_id)}/{task}")
+    if variant is not None:
+        if task is None:
+            raise ValueError("a hyperparameter variant needs a task (its entry is '<env id>/<task>/<variant>')")
+        key = f"{short_env_id(env_id)}/{task}/{variant}"
+        if key not in section:
+            prefix = f"{short_env_id(env_id)}/{task}/"
+            known = sorted(k[len(prefix):] for k in section if isinstance(k, str) and k.startswith(prefix))
+            raise ValueError(f"variant {variant!r}: no entry {key!r} for {algo} in {path}; the task's variants are "
+                             f"{', '.join(map(repr, known)) or 'none'}")
+        keys.append(key)
     for key in keys:
         entry = section.get(key)
         if entry:

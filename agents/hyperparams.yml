@@ -207,6 +207,22 @@ ppo:
     eval_freq: 500000
     eval_episodes: 10
     policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, log_std_init: -2.5}
+  # Retrieval, a clone of the receding-horizon controller's plans (--variant plans; over the entry
+  # above): every node of every plan the controller solved is a (state, time) -> control row
+  # (imitation labels: plans), the agent sees what a node determines and the time left, the
+  # whole action is fitted (no residual, no reinforcement learning), and DAgger rounds have the
+  # controller plan from the clone's own states.
+  TetherLibration-v0/retrieval/plans:
+    vec: dummy
+    n_envs: 1
+    residual: false
+    n_timesteps: 0
+    time_feature: true
+    observation_entries: [length, length_rate, theta, phi, theta_rate, phi_rate, field_x, field_y, field_z,
+                          sin_phase, cos_phase, range, range_rate]
+    imitation: {episodes: 6, epochs: 200, eval_every: 0, workers: 2, teacher: receding_horizon, labels: plans,
+                tension_units: equilibrium, dagger_rounds: 3, dagger_episodes: 2}
+    policy_kwargs: {net_arch: [128, 128], activation_fn: tanh, log_std_init: -2.5}
   # Deployment, the shipped agents: residual PPO around the reference (current and tension, scale
   # 0.3), 64 batched copies (1M steps in about 3.5 min here), a small exploration noise
   # (log_std_init -2.5: with -1 the exploration noise itself ended episodes, and the learner spent

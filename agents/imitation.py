@@ -34,6 +34,15 @@ visits (DAgger, Ross, Gordon & Bagnell 2011): ``dagger_rounds`` times, the clone
 ``dagger_episodes`` new episodes while the teacher, run alongside on the same observations, says
 what it would do (:func:`record_dagger_demonstrations`); those decisions join the demonstrations
 and the actor is fitted again.
+
+The receding-horizon teacher's flown actions are not a function of what it observes (between plans
+it flies a plan fixed up to ``replan_steps`` decisions earlier, and tracks that plan's length), so
+a feedforward clone of them averages over what it cannot see. Its plans are: with ``labels:
+plans`` every node of every plan is a row (:func:`plan_rows`), the node's control being, by the
+principle of optimality, the plan's optimal control from the node's state at the node's time;
+the agent observes the entries a node determines (:data:`PLAN_ENTRIES`, ``observation_entries``)
+and the time left, and in a DAgger round the teacher plans from the clone's states
+(:func:`record_plan_demonstrations`).
 """
 from __future__ import annotations
 

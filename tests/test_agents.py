@@ -239,6 +239,15 @@ def test_hyperparams_format(tmp_path):
     flat.write_text("default: {n_steps: 64, gamma: 0.9}\nCartPole-v1: {gamma: 0.98}\n")
     assert load_hyperparams("ppo", "CartPole-v1", str(flat)) == {"n_steps": 64, "gamma": 0.98}
     assert load_hyperparams("ppo", "Other-v0", str(flat)) == {"n_steps": 64, "gamma": 0.9}
+    tasks = tmp_path / "tasks.yml"
+    tasks.write_text("ppo:\n  default: {n_steps: 64, gamma: 0.9}\n  E-v0/t: {gamma: 0.98, vec: batched}\n"
+                     "  E-v0/t/v: {vec: dummy, n_envs: 1}\n")
+    assert load_hyperparams("ppo", "E-v0", str(tasks), task="t", variant="v") == {
+        "n_steps": 64, "gamma": 0.98, "vec": "dummy", "n_envs": 1}  # the variant over the task's entry
+    with pytest.raises(ValueError, match="variant 'w': no entry 'E-v0/t/w' .* the task's variants are 'v'"):
+        load_hyperparams("ppo", "E-v0", str(tasks), task="t", variant="w")
+    with pytest.raises(ValueError, match="a hyperparameter variant needs a task"):
+        load_hyperparams("ppo", "E-v0", str(tasks), variant="v")
 
 
 def test_env_kwargs_parsing():
