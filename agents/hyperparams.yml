@@ -218,10 +218,10 @@ ppo:
     residual: false
     n_timesteps: 0
     time_feature: true
-    observation_entries: [length, length_rate, theta, phi, theta_rate, phi_rate, field_x, field_y, field_z,
-                          sin_phase, cos_phase, range, range_rate]
-    imitation: {episodes: 6, epochs: 200, eval_every: 0, workers: 2, teacher: receding_horizon, labels: plans,
-                tension_units: equilibrium, dagger_rounds: 3, dagger_episodes: 2}
+    observation_entries: [theta, phi, theta_rate, phi_rate, field_x, field_y, field_z, sin_phase, cos_phase, range,
+                          range_rate]
+    imitation: {episodes: 4, epochs: 200, eval_every: 0, workers: 2, teacher: receding_horizon, labels: plans,
+                tension_units: equilibrium, dagger_rounds: 2, dagger_episodes: 2}
     policy_kwargs: {net_arch: [128, 128], activation_fn: tanh, log_std_init: -2.5}
   # Deployment, the shipped agents: residual PPO around the reference (current and tension, scale
   # 0.3), 64 batched copies (1M steps in about 3.5 min here), a small exploration noise

@@ -655,7 +655,7 @@ def record_demonstrations(task_name: str, solutions, env_id: str = "TetherLibrat
 # ------------------------------------------------------------------------------------------------
 # 3. the fit
 # ------------------------------------------------------------------------------------------------
-def equilibrium_units(config, observations, channels) -> np.ndarray:
+def equilibrium_units(config, observations, channels, length_column: int = 0) -> np.ndarray:
     """The slopes ``(N, k)`` that put each corrected channel's action in the loss's units
     (``ImitationConfig.tension_units = "equilibrium"``): 1 for every channel but the tension, whose
     positive half ``T = T_eq + a (T_top - T_eq)`` (``tether_env.core.envstep.tension_from_action``)
@@ -665,12 +665,14 @@ def equilibrium_units(config, observations, channels) -> np.ndarray:
         config: the environment's ``EnvConfig`` (its codec and action names).
         observations: ``(N, d)`` what the agent observes (entry 0 the deployed length over ``L_f``).
         channels: indices of the corrected channels among the action names.
+        length_column: the column of ``observations`` holding the length over ``L_f`` at which the
+            tension is encoded.
     """
     codec = config.codec
     names = [config.action_names[i] for i in channels]
     out = np.ones((len(observations), len(names)))
     if "tension" in names:
-        lengths = np.asarray(observations, dtype=np.float64)[:, 0] * codec.tether.full_length
+        lengths = np.asarray(observations, dtype=np.float64)[:, length_column] * codec.tether.full_length
         teq = np.array([codec.equilibrium_tension(max(float(x), 1e-9)) for x in lengths])
         out[:, names.index("tension")] = np.maximum(codec.tension_max, teq) / teq - 1.0
     return out
@@ -680,12 +682,20 @@ def loss_units(cfg: ImitationConfig, env_id: str, env_kwargs: dict, residual_kwa
                entries=None):
     """:func:`equilibrium_units` of the agent's environment ``gym.make(env_id, **env_kwargs)`` on its corrected
     channels when ``cfg.tension_units`` asks for them, else ``None`` (the loss in action units).
-    ``entries``: the observation entries the agent sees (``None``: all); the deployed length must be one."""
+    ``entries``: the observation entries the agent sees (``None``: all), among them the deployed ``length``
+    or, for plan demonstrations (whose rigid nodes encode the tension at the range), the ``range``."""
     if cfg.tension_units == "action":
         return None
-    if entries is not None and "length" not in entries:
-        raise ValueError("imitation.tension_units 'equilibrium' needs the deployed length observed: add 'length' "
-                         "to observation_entries")
+    column = 0
+    if entries is not None:
+        from tether_env.spaces import OBS_NAMES
+
+        seen = [n for n in OBS_NAMES if n in entries]  # the observation's order
+        length = "length" if "length" in seen else "range" if cfg.labels == "plans" and "range" in seen else None
+        if length is None:
+            raise ValueError("imitation.tension_units 'equilibrium' needs the length observed: add 'length' (or, "
+                             "with labels 'plans', 'range') to observation_entries")
+        column = seen.index(length)
     import gymnasium as gym
 
     from .algos import canonical_env_id
@@ -695,7 +705,7 @@ def loss_units(cfg: ImitationConfig, env_id: str, env_kwargs: dict, residual_kwa
     try:
         config = env.unwrapped.config
         channels = _channels(list(config.action_names), (residual_kwargs or {}).get("channels"))
-        return equilibrium_units(config, observations, channels)
+        return equilibrium_units(config, observations, channels, column)
     finally:
         env.close()
 

@@ -439,8 +439,15 @@ def test_train_clones_the_plans_and_dagger_plans_from_the_clones_states(tmp_path
         ImitationConfig(teacher="swing_retrieval", labels="plans")
     with pytest.raises(ValueError, match="imitation.labels must be 'actions' or 'plans'"):
         ImitationConfig(teacher="receding_horizon", labels="nodes")
-    from agents.imitation import loss_units
+    from agents.imitation import equilibrium_units, loss_units
 
-    with pytest.raises(ValueError, match="needs the deployed length observed: add 'length'"):
-        loss_units(ImitationConfig(teacher="receding_horizon", labels="plans", tension_units="equilibrium"),
-                   "TetherLibration-v0", kw, None, saved.observations[:, 1:], entries[1:])
+    icfg = ImitationConfig(teacher="receding_horizon", labels="plans", tension_units="equilibrium")
+    # on plan nodes the tension is encoded at the range: its column gives the units without the length
+    by_length = loss_units(icfg, "TetherLibration-v0", kw, None, saved.observations, entries)
+    by_range = loss_units(icfg, "TetherLibration-v0", kw, None, saved.observations[:, 1:], entries[1:])
+    np.testing.assert_allclose(by_range, by_length, rtol=1e-6)
+    env = gym.make("TetherLibration-v0", **kw)
+    np.testing.assert_allclose(by_length, equilibrium_units(env.unwrapped.config, saved.observations, [0, 1]))
+    env.close()
+    with pytest.raises(ValueError, match="needs the length observed: add 'length'"):
+        loss_units(icfg, "TetherLibration-v0", kw, None, saved.observations[:, 1:3], ["theta", "phi"])
