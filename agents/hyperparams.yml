@@ -211,7 +211,13 @@ ppo:
   # above): every node of every plan the controller solved is a (state, time) -> control row
   # (imitation labels: plans), the agent sees what a node determines and the time left, the
   # whole action is fitted (no residual, no reinforcement learning), and DAgger rounds have the
-  # controller plan from the clone's own states.
+  # controller plan from the clone's own states. Evidence (seed 0, the 10 training-time evaluation
+  # seeds 10000..; the reference: return -4.03, no failure):
+  # - 6 teacher episodes, the deployed length and length rate also observed (equal to the range
+  #   and its rate on every node, not on the flexible tether): the first fit ends 10 of 10 early;
+  # - this entry (4 teacher episodes, 15,975 nodes): the first fit ends none early (return -2.45,
+  #   J_theta+J_phi 0.58); the first DAgger round's 2 episodes were still flying after 1,230 of
+  #   1,699 decisions when the run was stopped (more than 27 min for the round, the cores shared).
   TetherLibration-v0/retrieval/plans:
     vec: dummy
     n_envs: 1
