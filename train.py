@@ -340,7 +340,8 @@ def resolve(cfg: TrainConfig) -> dict:
     for k in ("policy", "noise_type", "noise_std"):
         if k in meta:
             hp_resolved[k] = meta[k]
-    out_r = {"algo": algo, "env_id": cfg.env_id, "task": cfg.task, "env_kwargs": env_kwargs, "total_timesteps": total,
+    resolved = {"algo": algo, "env_id": cfg.env_id, "task": cfg.task, "env_kwargs": env_kwargs,
+                "total_timesteps": total,
             "n_envs": n_envs, "vec": cfg.vec if cfg.vec != "auto" else str(meta.get("vec", "auto")),
             "seed": cfg.seed, "out": out, "resume": cfg.resume, "hyperparams_file": os.path.relpath(hp_path),
             "hyperparams": hp_resolved, "residual": residual,
@@ -359,8 +360,8 @@ def resolve(cfg: TrainConfig) -> dict:
             "train_reward_weights": _train_reward_weights(meta.get("train_reward_weights")),
             "imitation": _imitation(meta.get("imitation"), cfg.task, algo),
             "options": dataclasses.asdict(cfg)}
-    _check_plan_labels(out_r)
-    return out_r
+    _check_plan_labels(resolved)
+    return resolved
 
 
 def _check_plan_labels(r: dict) -> None:
@@ -379,7 +380,8 @@ def _check_plan_labels(r: dict) -> None:
     if r["residual"]:
         raise SystemExit("imitation.labels 'plans' fits the whole action: set residual: false")
     if not r["time_feature"]:
-        raise SystemExit("imitation.labels 'plans' needs time_feature: true (a plan's control depends on the time left)")
+        raise SystemExit("imitation.labels 'plans' needs time_feature: true (a plan's control depends on the time "
+                         "left)")
     entries = r["observation_entries"]
     if not entries or not set(entries) <= set(PLAN_ENTRIES):
         raise SystemExit(f"imitation.labels 'plans' needs observation_entries among {', '.join(PLAN_ENTRIES)} "
