@@ -494,7 +494,8 @@ def imitate(cfg: TrainConfig, r: dict, model, venv, eval_env_factory) -> dict:
             holder["venv"] = eval_env_factory()
         row = evaluation_row(model, venv, holder["venv"], eval_seeds)
         print(f"\n[imitation epoch {epoch}] return {row['return']:.4g}, J_th+J_ph {row['J_phi_theta']:.4g}, "
-              f"J_I {row['J_I']:.4g}, failures {row['failures']}", file=sys.stderr, flush=True)
+              f"J_I {row['J_I']:.4g}, failures {row['failures']}, successes {row['successes']}/{len(eval_seeds)}",
+              file=sys.stderr, flush=True)
         return row
 
     normalize = venv if isinstance(venv, VecNormalize) else None
