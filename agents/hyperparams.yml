@@ -215,9 +215,14 @@ ppo:
   # seeds 10000..; the reference: return -4.03, no failure):
   # - 6 teacher episodes, the deployed length and length rate also observed (equal to the range
   #   and its rate on every node, not on the flexible tether): the first fit ends 10 of 10 early;
-  # - this entry (4 teacher episodes, 15,975 nodes): the first fit ends none early (return -2.45,
-  #   J_theta+J_phi 0.58); the first DAgger round's 2 episodes were still flying after 1,230 of
-  #   1,699 decisions when the run was stopped (more than 27 min for the round, the cores shared).
+  # - this entry (4 teacher episodes, 15,975 nodes; two DAgger rounds of 2 episodes, 6,070 and
+  #   6,142 nodes; 90 min in all on 2 cores): no evaluation episode ends early after any of the
+  #   three fits (return -2.45, -2.24, -2.29) but none succeeds either, nor does any of the 4
+  #   DAgger episodes; on the tuning seeds 20000-20049 the final agent succeeds on 0 of 50: 39
+  #   too slow (5.4-7.6 km at 20 rad on the first 20; on 20002 it stalls at 4.6-7.1 km from
+  #   8 rad on), 6 end early (reeled in past the target, 0.12-0.23 km, then tumbled), 5 bow past
+  #   1 km. From the stalled clone's states on 20002 at 11.8 and 14.1 rad the teacher's plan is
+  #   infeasible (the target by 15 rad), so DAgger gets no labels where the clone lags most.
   TetherLibration-v0/retrieval/plans:
     vec: dummy
     n_envs: 1
