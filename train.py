@@ -469,13 +469,14 @@ def imitate(cfg: TrainConfig, r: dict, model, venv, eval_env_factory) -> dict:
         infeasible = len(solutions) - len(demos.seeds)
     elif icfg.labels == "plans":  # the receding-horizon teacher's plan nodes
         demos = record_plan_demonstrations(r["task"], seeds, None, r["env_id"], r["env_kwargs"], r["time_feature"],
-                                           r["observation_entries"], workers=icfg.workers, progress=cfg.progress_bar)
+                                           r["observation_entries"], workers=icfg.workers, progress=cfg.progress_bar,
+                                           teacher_options=icfg.teacher_options)
         solve_s = time.time() - t0
         infeasible = 0
     else:  # a feedback law, run closed loop in the agent's environment
         demos = record_teacher_demonstrations(r["task"], seeds, icfg.teacher, r["env_id"], r["env_kwargs"],
                                               r["residual_kwargs"], r["time_feature"], workers=icfg.workers,
-                                              progress=cfg.progress_bar)
+                                              progress=cfg.progress_bar, teacher_options=icfg.teacher_options)
         solve_s = time.time() - t0
         infeasible = 0
     teacher_summary = demos.summary()
@@ -517,11 +518,12 @@ def imitate(cfg: TrainConfig, r: dict, model, venv, eval_env_factory) -> dict:
         if icfg.labels == "plans":
             more = record_plan_demonstrations(r["task"], round_seeds, actor, r["env_id"], r["env_kwargs"],
                                               r["time_feature"], r["observation_entries"], workers=icfg.workers,
-                                              progress=cfg.progress_bar)
+                                              progress=cfg.progress_bar, teacher_options=icfg.teacher_options)
         else:
             more = record_dagger_demonstrations(r["task"], round_seeds, icfg.teacher, actor, r["env_id"],
                                                 r["env_kwargs"], r["residual_kwargs"], r["time_feature"],
-                                                workers=icfg.workers, progress=cfg.progress_bar)
+                                                workers=icfg.workers, progress=cfg.progress_bar,
+                                                teacher_options=icfg.teacher_options)
         label_s = time.time() - t_round
         flown = more.summary()
         print(f"imitation: DAgger round {k + 1}: the clone succeeded on {flown.get('replay_successes', 0)} of "

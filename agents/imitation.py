@@ -98,6 +98,10 @@ class ImitationConfig:
     """the targets a feedback teacher's episodes give: ``"actions"``, the action it flew at each decision;
     ``"plans"`` (teacher ``"receding_horizon"`` only), every node of every plan it solved, each a
     (state, time) -> control pair by the principle of optimality (:func:`record_plan_demonstrations`)"""
+    teacher_options: dict = field(default_factory=dict)
+    """keyword options of a feedback ``teacher``'s constructor (e.g. ``{"late_arrive_by_rad": 19.0}`` for
+    ``"receding_horizon"``: a plan for the states too late for the nominal arrival, such as a lagging
+    clone's); ``{}``: the teacher as the benchmark scores it"""
 
     def __post_init__(self):
         for name in ("episodes", "epochs", "batch_size", "dagger_episodes"):
@@ -130,6 +134,24 @@ class ImitationConfig:
             raise ValueError(f"imitation.tension_units must be 'action' or 'equilibrium', got {self.tension_units!r}")
         if self.labels not in ("actions", "plans"):
             raise ValueError(f"imitation.labels must be 'actions' or 'plans', got {self.labels!r}")
+        if not isinstance(self.teacher_options, dict) or not all(isinstance(k, str) for k in self.teacher_options):
+            raise ValueError(f"imitation.teacher_options must be a mapping of option names to values, "
+                             f"got {self.teacher_options!r}")
+        if self.teacher_options and self.teacher == "bound":
+            raise ValueError("imitation.teacher_options are options of a feedback teacher; the bound takes none")
+        if self.teacher in ("receding_horizon", "swing_retrieval"):  # names and values checked here, not in a worker
+            from dataclasses import fields as dataclass_fields
+
+            from baselines.receding_horizon import RecedingHorizonOptions
+            from baselines.swing_retrieval import SwingRetrievalGains
+
+            cls = RecedingHorizonOptions if self.teacher == "receding_horizon" else SwingRetrievalGains
+            known = {f.name for f in dataclass_fields(cls)}
+            bad = sorted(set(self.teacher_options) - known)
+            if bad:
+                raise ValueError(f"imitation.teacher_options: unknown option(s) {bad} of the {self.teacher} teacher; "
+                                 f"its options are {sorted(known)}")
+            cls(**self.teacher_options)
         if self.labels == "plans" and self.teacher != "receding_horizon":
             raise ValueError("imitation.labels 'plans' needs the teacher that plans: set imitation.teacher to "
                              f"'receding_horizon' (got {self.teacher!r})")
@@ -339,7 +361,7 @@ def _record_one(item):
 
 
 def _teacher_one(item):
-    seed, teacher, env_id, env_kwargs, residual_kwargs, time_feature = item
+    seed, teacher, env_id, env_kwargs, residual_kwargs, time_feature, teacher_options = item
     import gymnasium as gym
 
     from .algos import canonical_env_id
@@ -349,7 +371,7 @@ def _teacher_one(item):
     try:
         raw = env.unwrapped
         base = make_reference(env, base=(residual_kwargs or {}).get("base", "reference"))
-        law = make_reference(env, base=teacher)
+        law = make_reference(env, base=teacher, **teacher_options)
         channels = _channels(list(raw.config.action_names), (residual_kwargs or {}).get("channels"))
 
         def act(obs, info, k):
@@ -401,7 +423,7 @@ class ClonedActor:
 
 
 def _dagger_one(item):
-    seed, teacher, actor, env_id, env_kwargs, residual_kwargs, time_feature = item
+    seed, teacher, actor, env_id, env_kwargs, residual_kwargs, time_feature, teacher_options = item
     import gymnasium as gym
     import torch
 
@@ -414,7 +436,7 @@ def _dagger_one(item):
         raw = env.unwrapped
         residual = residual_kwargs is not None
         base = make_reference(env, base=(residual_kwargs or {}).get("base", "reference"))
-        law = make_reference(env, base=teacher)
+        law = make_reference(env, base=teacher, **teacher_options)
         channels = _channels(list(raw.config.action_names), (residual_kwargs or {}).get("channels"))
         low, high = env.action_space.low, env.action_space.high
         obs_dim = env.observation_space.shape[0]
@@ -437,19 +459,21 @@ def _dagger_one(item):
 def record_dagger_demonstrations(task_name: str, seeds, teacher: str, actor: ClonedActor,
                                  env_id: str = "TetherLibration-v0", env_kwargs: dict | None = None,
                                  residual_kwargs: dict | None = None, time_feature: bool = False,
-                                 workers: int | None = None, progress: bool = True) -> "Demonstrations":
+                                 workers: int | None = None, progress: bool = True,
+                                 teacher_options: dict | None = None) -> "Demonstrations":
     """DAgger's data: the clone ``actor`` (composed with the base policy as the residual agent is,
     ``residual_kwargs``; ``None``: the actor's action is the whole action) flies each of ``seeds``
     in ``gym.make(env_id, **env_kwargs)`` while the feedback law ``teacher`` sees the same
     observations; every decision is recorded with the teacher's action as the target
     (:class:`Demonstrations`; ``metrics``: the clone's episodes); ``env_kwargs=None``: the task's
-    benchmark configuration."""
+    benchmark configuration; ``teacher_options``: keywords of the teacher's constructor."""
     from tether_env.parallel import run_cases
 
     _check_action_residual(residual_kwargs)
     env_kwargs = _agent_env_kwargs(task_name, env_kwargs)
     res = None if residual_kwargs is None else dict(residual_kwargs)
-    items = [(int(s), teacher, actor, env_id, env_kwargs, res, bool(time_feature)) for s in seeds]
+    items = [(int(s), teacher, actor, env_id, env_kwargs, res, bool(time_feature), dict(teacher_options or {}))
+             for s in seeds]
     out = run_cases(_dagger_one, items, workers=workers, progress=progress,
                     desc=f"the clone flying, the {teacher} labelling")
     return _demonstrations(out)
@@ -533,7 +557,7 @@ def plan_rows(plans, observations, config, channels, entries, time_feature: bool
 
 
 def _plans_one(item):
-    seed, actor, env_id, env_kwargs, time_feature, entries = item
+    seed, actor, env_id, env_kwargs, time_feature, entries, teacher_options = item
     import gymnasium as gym
     import torch
 
@@ -545,7 +569,7 @@ def _plans_one(item):
     try:
         raw = env.unwrapped
         base = make_reference(env, base="reference")  # for _record_episode's base column (unused here)
-        log = _PlanLog(make_reference(env, base="receding_horizon"))
+        log = _PlanLog(make_reference(env, base="receding_horizon", **teacher_options))
         channels = _channels(list(raw.config.action_names), None)
         if actor is None:  # the teacher flies
             metrics = _record_episode(env, seed, log, base, channels, time_feature, entries=entries)[3]
@@ -562,7 +586,7 @@ def _plans_one(item):
 def record_plan_demonstrations(task_name: str, seeds, actor: "ClonedActor | None" = None,
                                env_id: str = "TetherLibration-v0", env_kwargs: dict | None = None,
                                time_feature: bool = True, entries=PLAN_ENTRIES, workers: int | None = None,
-                               progress: bool = True) -> "Demonstrations":
+                               progress: bool = True, teacher_options: dict | None = None) -> "Demonstrations":
     """The receding-horizon teacher's plans as demonstrations (:func:`plan_rows`; ``labels: plans``).
 
     On each of ``seeds`` in ``gym.make(env_id, **env_kwargs)`` (``None``: the task's benchmark
@@ -570,7 +594,8 @@ def record_plan_demonstrations(task_name: str, seeds, actor: "ClonedActor | None
     the episode, or with ``actor`` (DAgger) the clone flies it, seeing the observation's
     ``entries`` and the time left, while the teacher plans from the clone's states on its own
     schedule. ``reference`` is zero (the agent's action is the whole action); ``metrics``: the
-    flown episodes', with the number of plans.
+    flown episodes', with the number of plans. ``teacher_options``: keywords of the teacher's
+    constructor (:class:`baselines.receding_horizon.RecedingHorizonOptions` fields).
     """
     from tether_env.parallel import run_cases
 
@@ -578,7 +603,8 @@ def record_plan_demonstrations(task_name: str, seeds, actor: "ClonedActor | None
         raise ValueError(f"plan demonstrations determine only the observation entries {', '.join(PLAN_ENTRIES)}: "
                          f"observation_entries must be some of them, got {entries!r}")
     env_kwargs = _agent_env_kwargs(task_name, env_kwargs)
-    items = [(int(s), actor, env_id, env_kwargs, bool(time_feature), list(entries)) for s in seeds]
+    items = [(int(s), actor, env_id, env_kwargs, bool(time_feature), list(entries), dict(teacher_options or {}))
+             for s in seeds]
     who = "the receding-horizon teacher" if actor is None else "the clone flying, the receding-horizon planning"
     return _demonstrations(run_cases(_plans_one, items, workers=workers, progress=progress, desc=who))
 
@@ -613,17 +639,19 @@ def _check_action_residual(residual_kwargs):
 def record_teacher_demonstrations(task_name: str, seeds, teacher: str, env_id: str = "TetherLibration-v0",
                                   env_kwargs: dict | None = None, residual_kwargs: dict | None = None,
                                   time_feature: bool = False, workers: int | None = None,
-                                  progress: bool = True) -> Demonstrations:
+                                  progress: bool = True, teacher_options: dict | None = None) -> Demonstrations:
     """Run the feedback law ``teacher`` (a name of :data:`agents.residual.BASES`) closed loop in
     ``gym.make(env_id, **env_kwargs)`` (the agent's environment) on each of ``seeds`` and record
     every decision (:class:`Demonstrations`; ``optimal`` holds the teacher's actions, ``metrics``
     each teacher episode's). Base policy, channels and time feature as in :func:`record_demonstrations`;
-    ``env_kwargs=None``: the task's benchmark configuration."""
+    ``env_kwargs=None``: the task's benchmark configuration; ``teacher_options``: keywords of the
+    teacher's constructor."""
     from tether_env.parallel import run_cases
 
     _check_action_residual(residual_kwargs)
     env_kwargs = _agent_env_kwargs(task_name, env_kwargs)
-    items = [(int(s), teacher, env_id, env_kwargs, dict(residual_kwargs or {}), bool(time_feature)) for s in seeds]
+    items = [(int(s), teacher, env_id, env_kwargs, dict(residual_kwargs or {}), bool(time_feature),
+              dict(teacher_options or {})) for s in seeds]
     out = run_cases(_teacher_one, items, workers=workers, progress=progress, desc=f"running the {teacher} teacher")
     return _demonstrations(out)
 

@@ -29,6 +29,9 @@ The state is the observation's (angles, rates, the subsatellite's range and rang
 (:meth:`RecedingHorizonRetrieval.reset`, or ``episode_start`` in :meth:`~RecedingHorizonRetrieval.predict`).
 A plan that does not converge (a multiple-shooting defect above ``1e-5``) is dropped and the
 previous one is kept; before the first plan, the swing law (:mod:`baselines.swing_retrieval`).
+With ``late_arrive_by_rad`` an unconverged plan is first solved again with that later arrival
+(off by default: a state too late for the nominal arrival, such as a lagging clone's, otherwise
+gets no plan).
 
 The options below were set by hand on tuning seeds 20000-20009, with the first plan warm-started
 from a rigid-model run of the swing law: 10 of 10 reached 0.4 km, at 14.1-15.0 rad, within 23-42
@@ -72,9 +75,16 @@ class RecedingHorizonOptions:
                                       low_open=True)
     tracking_damping: float = param(0.7, "``zeta``, the length feedback's damping ratio", 0.0, None)
     max_iterations: int = param(200, "IPOPT iterations a plan", 1, None)
+    late_arrive_by_rad: float | None = param(None, "when the plan to the target by ``arrive_by_rad`` does not "
+                                             "converge, one to the target by this later time (``None``: none, the "
+                                             "previous plan is kept)", 0.0, 100.0, low_open=True, optional=True,
+                                             unit="rad")
 
     def __post_init__(self):
         validate_fields(self)
+        if self.late_arrive_by_rad is not None and self.late_arrive_by_rad <= self.arrive_by_rad:
+            raise ValueError(f"late_arrive_by_rad must be later than arrive_by_rad ({self.arrive_by_rad} rad), "
+                             f"got {self.late_arrive_by_rad}")
 
     def replace(self, **changes) -> "RecedingHorizonOptions":
         return replace(self, **changes)
@@ -193,6 +203,11 @@ class RecedingHorizonRetrieval:
             new = retrieval_plan(t, self._state(d), now, self.end_s, self.target_length, self.codec.tension_max, o,
                                  guess=self.plan)
             self.plans.append((k, new["converged"], new["iterations"], new["solve_s"]))
+            if not new["converged"] and o.late_arrive_by_rad is not None:  # too late for the nominal arrival
+                late = o.replace(arrive_by_rad=o.late_arrive_by_rad, late_arrive_by_rad=None)
+                new = retrieval_plan(t, self._state(d), now, self.end_s, self.target_length, self.codec.tension_max,
+                                     late, guess=self.plan)
+                self.plans.append((k, new["converged"], new["iterations"], new["solve_s"]))
             if new["converged"]:
                 self.plan = new
         if self.plan is None:

@@ -188,6 +188,27 @@ def test_a_teacher_laws_demonstrations_are_its_benchmark_episodes():
     assert demos.summary()["replay_successes"] == sum(bool(m["replay"]["success"]) for m in demos.metrics)
     with pytest.raises(ValueError, match="imitation.teacher"):
         ImitationConfig(teacher="oracle")
+    # teacher_options reach the teacher's constructor in the worker
+    short = task("retrieval").env_kwargs(duration=1.0)
+    other = record_teacher_demonstrations("retrieval", seeds[:1], "swing_retrieval", env_kwargs=short, workers=1,
+                                          progress=False, teacher_options={"swing_angle": 0.3})
+    env = gym.make("TetherLibration-v0", **short)
+    law, default = SwingRetrievalPolicy(env, swing_angle=0.3), SwingRetrievalPolicy(env)
+    rows = np.linspace(0, len(other) - 1, 25).astype(int)
+    for k in rows:
+        np.testing.assert_allclose(other.optimal[k], np.clip(law.predict(other.observations[k].astype(np.float64))[0],
+                                                             -1, 1), atol=1e-6)
+    assert max(np.abs(other.optimal[k] - np.clip(default.predict(other.observations[k].astype(np.float64))[0], -1, 1)
+                      ).max() for k in rows) > 1e-3
+    env.close()
+    assert ImitationConfig(teacher="receding_horizon", teacher_options={"late_arrive_by_rad": 19.0}).teacher_options
+    for options, words in (({"horizon": 3}, r"unknown option\(s\) \['horizon'\] of the receding_horizon teacher"),
+                           ({"late_arrive_by_rad": 10.0}, "late_arrive_by_rad must be later than arrive_by_rad"),
+                           ([("a", 1)], "teacher_options must be a mapping")):
+        with pytest.raises(ValueError, match=words):
+            ImitationConfig(teacher="receding_horizon", teacher_options=options)
+    with pytest.raises(ValueError, match="the bound takes none"):
+        ImitationConfig(teacher_options={"swing_angle": 0.3})
 
 
 def test_train_clones_a_teacher_law(tmp_path):

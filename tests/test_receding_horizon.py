@@ -15,6 +15,7 @@ import pytest
 from baselines.optimal import replay_rigid
 from baselines.receding_horizon import RecedingHorizonOptions, RecedingHorizonRetrieval, retrieval_plan
 from baselines.swing_retrieval import SwingRetrievalPolicy
+from tether_env.rigid import RigidSimulator
 from tether_env.tasks import make_env
 
 SEED = 20000  # a tuning seed of the options
@@ -150,3 +151,42 @@ def test_a_plans_tail_is_the_plan_from_its_node(smoothing, current_tol, tension_
     assert np.max(np.abs(tail["controls"][1] - full["controls"][1, j:])) < tension_tol  # [N], 0.1 % of the top
     if smoothing == 0.0:
         assert np.max(np.abs(tail["states"] - full["states"][:, j:])) < 1e-3  # nondimensional (Table 1)
+
+
+@pytest.mark.slow
+def test_a_state_too_late_for_the_arrival_gets_the_late_arrivals_plan():
+    """The clock at 11.7 rad with the tether still at 20 km: the target by 15 rad within 40 deg is out
+    of reach (the rigid model needs 5.5 rad at 30 deg, tether_env.tasks), no plan converges and the
+    swing law flies; with ``late_arrive_by_rad`` the second solve is a trajectory of the project's
+    rigid simulator that keeps the limits and reaches the band by 19 rad, and it is flown."""
+    env = make_env("retrieval", model="rigid")
+    obs, _ = env.reset(seed=SEED)
+    step = 990  # a re-planning decision (a multiple of replan_steps)
+    nominal = RecedingHorizonRetrieval(env, max_iterations=100)
+    nominal.step = step
+    assert nominal.controls(obs) == SwingRetrievalPolicy(env).controls(obs)
+    assert [p[:2] for p in nominal.plans] == [(step, False)] and nominal.plan is None
+
+    policy = RecedingHorizonRetrieval(env, max_iterations=100, late_arrive_by_rad=19.0)
+    policy.step = step
+    current, tension = policy.controls(obs)
+    assert [p[:2] for p in policy.plans] == [(step, False), (step, True)]
+    plan, t, o = policy.plan, policy.tether, policy.options
+    w, lf = t.orbit_rate, t.full_length
+    tau, x, u = plan["times"] * w, plan["states"], plan["controls"]
+    assert tau[0] == pytest.approx(step * policy.control_dt * w)
+    assert np.max(np.abs(x[[0, 2], 1:])) <= math.radians(o.angle_limit_deg) + 1e-6
+    assert np.all(np.abs(x[4, tau >= 19.0] * lf - policy.target_length) <= o.length_margin_m + 1e-3)
+    assert np.interp(15.0, tau, x[4]) * lf > 1000.0  # far from the target at the nominal arrival
+    assert current == pytest.approx(u[0, 0])
+    # the plan's first 2 rad replayed through the project's rigid simulator, its clock at the plan's start
+    sim = RigidSimulator(t, None, policy._state(policy.codec.decode(obs)))
+    sim.set_state(sim.state.copy(), time_s=float(plan["times"][0]))
+    for j in range(int(np.sum(tau < tau[0] + 2.0))):
+        for _ in range(12):  # 10 s pieces of the 120 s hold
+            assert sim.advance((plan["times"][j + 1] - plan["times"][j]) / 12, float(u[0, j]), float(u[1, j])).ok
+        assert abs(sim.state[4] - x[4, j + 1]) * lf < 5.0
+        assert np.max(np.abs(sim.state[[0, 2]] - x[[0, 2], j + 1])) < 1e-3
+    with pytest.raises(ValueError, match="late_arrive_by_rad must be later than arrive_by_rad"):
+        RecedingHorizonOptions(late_arrive_by_rad=12.0)
+    env.close()
