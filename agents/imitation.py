@@ -140,18 +140,14 @@ class ImitationConfig:
         if self.teacher_options and self.teacher == "bound":
             raise ValueError("imitation.teacher_options are options of a feedback teacher; the bound takes none")
         if self.teacher in ("receding_horizon", "swing_retrieval"):  # names and values checked here, not in a worker
-            from dataclasses import fields as dataclass_fields
-
             from baselines.receding_horizon import RecedingHorizonOptions
-            from baselines.swing_retrieval import SwingRetrievalGains
+            from baselines.swing_retrieval import SwingRetrievalGains, checked_options
 
             cls = RecedingHorizonOptions if self.teacher == "receding_horizon" else SwingRetrievalGains
-            known = {f.name for f in dataclass_fields(cls)}
-            bad = sorted(set(self.teacher_options) - known)
-            if bad:
-                raise ValueError(f"imitation.teacher_options: unknown option(s) {bad} of the {self.teacher} teacher; "
-                                 f"its options are {sorted(known)}")
-            cls(**self.teacher_options)
+            try:
+                checked_options(cls, self.teacher_options, "option")
+            except ValueError as e:
+                raise ValueError(f"imitation.teacher_options of the {self.teacher} teacher: {e}") from None
         if self.labels == "plans" and self.teacher != "receding_horizon":
             raise ValueError("imitation.labels 'plans' needs the teacher that plans: set imitation.teacher to "
                              f"'receding_horizon' (got {self.teacher!r})")

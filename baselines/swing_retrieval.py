@@ -148,16 +148,23 @@ def reel_law_setup(law, env, options_cls, overrides: dict, kind: str):
     if missing:
         raise ValueError(f"{type(law).__name__} needs the actuators 'current' and 'tension'; the env lacks "
                          f"{sorted(missing)} (actuators={list(config.actuators)})")
-    known = {f.name for f in fields(options_cls)}
-    bad = sorted(set(overrides) - known)
-    if bad:
-        raise ValueError(f"unknown {kind}(s) {bad}; the {kind}s are {sorted(known)}")
+    options = checked_options(options_cls, overrides, kind)
     law.config = config
     law.codec = config.codec
     law.tether = config.tether
     law.target_length = float(config.target_length)
     law.observation_space = _env_attr(env, "observation_space")
     law.action_space = _env_attr(env, "action_space")
+    return options
+
+
+def checked_options(options_cls, overrides: dict, kind: str):
+    """``options_cls(**overrides)``, the names checked first: an unknown one is a ``ValueError`` that
+    lists the fields (``kind`` names them: "option", "gain")."""
+    known = {f.name for f in fields(options_cls)}
+    bad = sorted(set(overrides) - known)
+    if bad:
+        raise ValueError(f"unknown {kind}(s) {bad}; the {kind}s are {sorted(known)}")
     return options_cls(**overrides)
 
 

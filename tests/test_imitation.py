@@ -202,7 +202,8 @@ def test_a_teacher_laws_demonstrations_are_its_benchmark_episodes():
                       ).max() for k in rows) > 1e-3
     env.close()
     assert ImitationConfig(teacher="receding_horizon", teacher_options={"late_arrive_by_rad": 19.0}).teacher_options
-    for options, words in (({"horizon": 3}, r"unknown option\(s\) \['horizon'\] of the receding_horizon teacher"),
+    unknown = r"teacher_options of the receding_horizon teacher: unknown option\(s\) \['horizon'\]"
+    for options, words in (({"horizon": 3}, unknown),
                            ({"late_arrive_by_rad": 10.0}, "late_arrive_by_rad must be later than arrive_by_rad"),
                            ([("a", 1)], "teacher_options must be a mapping")):
         with pytest.raises(ValueError, match=words):
