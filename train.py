@@ -342,24 +342,25 @@ def resolve(cfg: TrainConfig) -> dict:
             hp_resolved[k] = meta[k]
     resolved = {"algo": algo, "env_id": cfg.env_id, "task": cfg.task, "env_kwargs": env_kwargs,
                 "total_timesteps": total,
-            "n_envs": n_envs, "vec": cfg.vec if cfg.vec != "auto" else str(meta.get("vec", "auto")),
-            "seed": cfg.seed, "out": out, "resume": cfg.resume, "hyperparams_file": os.path.relpath(hp_path),
-            "hyperparams": hp_resolved, "residual": residual,
-            "residual_kwargs": residual_kwargs if residual else None, "normalize": normalize,
-            "failure_penalty": cfg.failure_penalty if cfg.failure_penalty is not None
-            else float(meta.get("failure_penalty", 0.0)),
-            "eval_freq": cfg.eval_freq if cfg.eval_freq is not None else int(meta.get("eval_freq", 20000)),
-            "eval_episodes": cfg.eval_episodes if cfg.eval_episodes is not None else int(meta.get("eval_episodes", 3)),
-            "libration_shaping": float(meta.get("libration_shaping", 0.0)),
-            "time_feature": bool(meta.get("time_feature", False)),
-            "observation_entries": _observation_entries(meta.get("observation_entries")),
-            "final_angle_penalty": float(meta.get("final_angle_penalty", 0.0)),
-            "final_length_penalty": float(meta.get("final_length_penalty", 0.0)),
-            "time_to_target_cost": float(meta.get("time_to_target_cost", 0.0)),
-            "limit_penalty": float(meta.get("limit_penalty", 0.0)),
-            "train_reward_weights": _train_reward_weights(meta.get("train_reward_weights")),
-            "imitation": _imitation(meta.get("imitation"), cfg.task, algo),
-            "options": dataclasses.asdict(cfg)}
+                "n_envs": n_envs, "vec": cfg.vec if cfg.vec != "auto" else str(meta.get("vec", "auto")),
+                "seed": cfg.seed, "out": out, "resume": cfg.resume, "hyperparams_file": os.path.relpath(hp_path),
+                "hyperparams": hp_resolved, "residual": residual,
+                "residual_kwargs": residual_kwargs if residual else None, "normalize": normalize,
+                "failure_penalty": cfg.failure_penalty if cfg.failure_penalty is not None
+                else float(meta.get("failure_penalty", 0.0)),
+                "eval_freq": cfg.eval_freq if cfg.eval_freq is not None else int(meta.get("eval_freq", 20000)),
+                "eval_episodes": cfg.eval_episodes if cfg.eval_episodes is not None
+                else int(meta.get("eval_episodes", 3)),
+                "libration_shaping": float(meta.get("libration_shaping", 0.0)),
+                "time_feature": bool(meta.get("time_feature", False)),
+                "observation_entries": _observation_entries(meta.get("observation_entries")),
+                "final_angle_penalty": float(meta.get("final_angle_penalty", 0.0)),
+                "final_length_penalty": float(meta.get("final_length_penalty", 0.0)),
+                "time_to_target_cost": float(meta.get("time_to_target_cost", 0.0)),
+                "limit_penalty": float(meta.get("limit_penalty", 0.0)),
+                "train_reward_weights": _train_reward_weights(meta.get("train_reward_weights")),
+                "imitation": _imitation(meta.get("imitation"), cfg.task, algo),
+                "options": dataclasses.asdict(cfg)}
     _check_plan_labels(resolved)
     return resolved
 

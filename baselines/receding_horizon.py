@@ -200,13 +200,14 @@ class RecedingHorizonRetrieval:
         self.step += 1
         now = k * self.control_dt
         if k % o.replan_steps == 0 and self.end_s - now > 2.0 * o.segment_s:
-            new = retrieval_plan(t, self._state(d), now, self.end_s, self.target_length, self.codec.tension_max, o,
+            state = self._state(d)
+            new = retrieval_plan(t, state, now, self.end_s, self.target_length, self.codec.tension_max, o,
                                  guess=self.plan)
             self.plans.append((k, new["converged"], new["iterations"], new["solve_s"]))
             if not new["converged"] and o.late_arrive_by_rad is not None:  # too late for the nominal arrival
                 late = o.replace(arrive_by_rad=o.late_arrive_by_rad, late_arrive_by_rad=None)
-                new = retrieval_plan(t, self._state(d), now, self.end_s, self.target_length, self.codec.tension_max,
-                                     late, guess=self.plan)
+                new = retrieval_plan(t, state, now, self.end_s, self.target_length, self.codec.tension_max, late,
+                                     guess=self.plan)
                 self.plans.append((k, new["converged"], new["iterations"], new["solve_s"]))
             if new["converged"]:
                 self.plan = new
