@@ -451,17 +451,24 @@ def imitate(cfg: TrainConfig, r: dict, model, venv, eval_env_factory) -> dict:
     from stable_baselines3.common.vec_env import VecNormalize
 
     from agents.evaluate import EVAL_SEED0
-    from agents.imitation import (ClonedActor, ImitationConfig, clone_policy, demo_seeds, loss_units,
-                                  record_dagger_demonstrations, record_demonstrations, record_plan_demonstrations,
-                                  record_teacher_demonstrations, solve_demonstrations, task_overrides)
+    from agents.imitation import (ClonedActor, ImitationConfig, clone_policy, demo_seeds, fresh_seeds,
+                                  load_demonstrations, loss_units, record_dagger_demonstrations,
+                                  record_demonstrations, record_plan_demonstrations, record_teacher_demonstrations,
+                                  solve_demonstrations, task_overrides)
 
     icfg = ImitationConfig(**r["imitation"])
     t0 = time.time()
-    all_seeds = demo_seeds(cfg.seed, icfg.total_episodes)
-    seeds = all_seeds[:icfg.episodes]
-    print(f"imitation: the {icfg.teacher} on {len(seeds)} demonstration episodes (seeds {seeds[0]}..{seeds[-1]})",
-          file=sys.stderr)
-    if icfg.teacher == "bound":
+    seeds = demo_seeds(cfg.seed, icfg.episodes)
+    print("imitation: " + (f"the demonstrations saved in {icfg.demonstrations}" if icfg.demonstrations is not None
+                           else f"the {icfg.teacher} on {len(seeds)} demonstration episodes (seeds {seeds[0]}.."
+                                f"{seeds[-1]})"), file=sys.stderr)
+    if icfg.demonstrations is not None:  # fitted again, not recorded
+        demos = load_demonstrations(icfg.demonstrations, int(np.prod(venv.observation_space.shape)),
+                                    int(np.prod(model.action_space.shape)))
+        seeds = list(demos.seeds)
+        solve_s = time.time() - t0
+        infeasible = 0
+    elif icfg.teacher == "bound":
         solutions = solve_demonstrations(r["task"], seeds, task_overrides(r["task"], r["env_kwargs"]),
                                          workers=icfg.workers, progress=cfg.progress_bar)
         solve_s = time.time() - t0
@@ -512,8 +519,7 @@ def imitate(cfg: TrainConfig, r: dict, model, venv, eval_env_factory) -> dict:
     fit_s = time.time() - t_fit
     dagger = []
     for k in range(icfg.dagger_rounds):  # the clone flies, the teacher labels, the actor is fitted again
-        first = icfg.episodes + k * icfg.dagger_episodes
-        round_seeds = all_seeds[first:first + icfg.dagger_episodes]
+        round_seeds = fresh_seeds(cfg.seed, demos.seeds, icfg.dagger_episodes)
         t_round = time.time()
         actor = ClonedActor(model.policy, normalize)
         if icfg.labels == "plans":
@@ -542,7 +548,9 @@ def imitate(cfg: TrainConfig, r: dict, model, venv, eval_env_factory) -> dict:
     demos.save(os.path.join(r["out"], DEMONSTRATIONS_FILE))
     if "venv" in holder:
         holder["venv"].close()
-    return {"demonstrations": {**teacher_summary, "seeds": [seeds[0], seeds[-1]], "infeasible": infeasible},
+    source = {"source": icfg.demonstrations} if icfg.demonstrations is not None else {}
+    return {"demonstrations": {**teacher_summary, "seeds": [min(seeds), max(seeds)], "infeasible": infeasible,
+                               **source},
             "dagger": dagger, "solve_wall_s": round(solve_s, 1), "fit_wall_s": round(fit_s, 1),
             "wall_s": round(time.time() - t0, 1), "evaluations": rows}
 

@@ -102,6 +102,11 @@ class ImitationConfig:
     """keyword options of a feedback ``teacher``'s constructor (e.g. ``{"late_arrive_by_rad": 19.0}`` for
     ``"receding_horizon"``: a plan for the states too late for the nominal arrival, such as a lagging
     clone's); ``{}``: the teacher as the benchmark scores it"""
+    demonstrations: str | None = None
+    """a saved ``demonstrations.npz`` (or the run directory holding one) fitted instead of recording the
+    teacher's ``episodes``: the fit and the DAgger rounds start from its decisions, and the rounds fly
+    the training seed's demonstration seeds that it does not hold (:func:`load_demonstrations`);
+    ``None``: record them"""
 
     def __post_init__(self):
         for name in ("episodes", "epochs", "batch_size", "dagger_episodes"):
@@ -155,6 +160,9 @@ class ImitationConfig:
             raise ValueError("imitation.dagger_rounds needs a feedback teacher (the bound's controls are open loop and "
                              f"cannot label the clone's states): set imitation.teacher to one of "
                              f"{', '.join(map(repr, BASES))}")
+        if self.demonstrations is not None and (not isinstance(self.demonstrations, str) or not self.demonstrations):
+            raise ValueError(f"imitation.demonstrations must be the path of a demonstrations.npz (or of the run "
+                             f"directory holding one) or null, got {self.demonstrations!r}")
         if self.workers is not None and (isinstance(self.workers, bool) or not isinstance(self.workers, int)
                                          or self.workers < 1):
             raise ValueError(f"imitation.workers must be an integer >= 1 or null, got {self.workers!r}")
@@ -193,6 +201,45 @@ def demo_seeds(training_seed: int, episodes: int) -> list[int]:
         raise ValueError(f"training_seed {training_seed} puts demonstration seeds among the held-out ones "
                          "(1000000..): use a training seed below 500")
     return [first + k for k in range(int(episodes))]
+
+
+def fresh_seeds(training_seed: int, used, count: int) -> list[int]:
+    """The first ``count`` demonstration seeds of ``training_seed`` (:func:`demo_seeds`) not in ``used``
+    (the seeds a DAgger round flies: none twice, none the demonstrations already hold)."""
+    taken = set(int(s) for s in used)
+    out = [s for s in demo_seeds(training_seed, DEMO_SEED_STRIDE) if s not in taken][:int(count)]
+    if len(out) < count:
+        raise ValueError(f"training seed {training_seed} has {DEMO_SEED_STRIDE} demonstration seeds; "
+                         f"{len(taken)} are used and {count} more were asked for")
+    return out
+
+
+def load_demonstrations(path: str, observation_size: int, action_size: int) -> "Demonstrations":
+    """The saved demonstrations at ``path`` (a ``demonstrations.npz``, or a run directory holding one:
+    ``imitation.demonstrations``), checked against the agent they are to be fitted to: rows of
+    ``observation_size`` entries (what the agent observes) and ``action_size`` fitted channels, and
+    seeds that are demonstration seeds (``DEMO_SEED0`` up to the held-out benchmark seeds)."""
+    import os
+
+    from .evaluate import HELDOUT_SEED0
+
+    file = os.path.join(path, "demonstrations.npz") if os.path.isdir(path) else path
+    if not os.path.isfile(file):
+        raise ValueError(f"imitation.demonstrations: no demonstrations file at {file!r} (a demonstrations.npz "
+                         "that train.py saved, or its run directory)")
+    demos = Demonstrations.load(file)
+    if demos.observations.shape[1] != observation_size:
+        raise ValueError(f"imitation.demonstrations: {file!r} holds observations of {demos.observations.shape[1]} "
+                         f"entries; this agent observes {observation_size} (its observation_entries and time "
+                         "feature must be those the demonstrations were recorded with)")
+    if demos.optimal.shape[1] != action_size:
+        raise ValueError(f"imitation.demonstrations: {file!r} holds actions on {demos.optimal.shape[1]} channels; "
+                         f"this agent acts on {action_size}")
+    bad = [s for s in demos.seeds if not DEMO_SEED0 <= s < HELDOUT_SEED0]
+    if bad:
+        raise ValueError(f"imitation.demonstrations: {file!r} holds episodes of seeds {bad[:5]}, outside the "
+                         f"demonstration seeds {DEMO_SEED0}..{HELDOUT_SEED0 - 1}")
+    return demos
 
 
 def task_overrides(task_name: str, env_kwargs: dict) -> dict:

@@ -1,6 +1,7 @@
 """Behaviour cloning from the bound (agents.imitation): the demonstrations are the bound's controls
 in the agent's environment (or a teacher law's closed-loop episodes, the benchmark's own episodes of
 that law), the fit recovers a known residual, the trained agent acts as fitted."""
+import dataclasses
 import math
 import os
 import re
@@ -270,6 +271,60 @@ def test_dagger_flies_the_clone_and_records_the_teachers_labels(tmp_path):
         o = flown.observations[k, :-1].astype(np.float64)
         np.testing.assert_allclose(flown.optimal[k], np.clip(law.predict(o)[0], -1, 1), atol=1e-6)
     env.close()
+
+
+def test_saved_demonstrations_are_fitted_again_without_recording(tmp_path):
+    """``imitation.demonstrations``: a run fitted on another run's saved demonstrations, same training
+    seed and options, gets that run's actor bit for bit (the fit saw the same decisions); its DAgger
+    round flies the block's next seed the file does not hold; a file that does not fit the agent,
+    or holds benchmark seeds, is refused by name."""
+    import torch
+
+    from agents.imitation import fresh_seeds, load_demonstrations
+    from agents.io import load_agent
+    from train import DEMONSTRATIONS_FILE, TrainConfig, train
+
+    def run(name, imitation, extra=()):
+        out = str(tmp_path / name)
+        hp = [f"imitation={imitation}", 'residual_compose="action"', "n_timesteps=0", "n_envs=1", 'vec="dummy"',
+              *extra]
+        cfg = TrainConfig(algo="ppo", task="retrieval", seed=0, out=out, env_kwargs=["duration=0.3"], hp=hp,
+                          eval_episodes=0, final_episodes=0, checkpoint_freq=0, progress_bar=False, tensorboard=False)
+        return out, train(cfg)["imitation_result"]
+
+    common = '"epochs": 3, "eval_every": 0, "workers": 1, "teacher": "swing_retrieval"'
+    first, _ = run("recorded", '{"episodes": 2, ' + common + '}')
+    again, result = run("refitted", '{"demonstrations": "%s", ' % first + common + '}')
+    assert result["demonstrations"]["source"] == first and result["demonstrations"]["episodes"] == 2
+    a, b = load_agent(first).model.policy.state_dict(), load_agent(again).model.policy.state_dict()
+    assert all(torch.equal(a[k], b[k]) for k in a)
+    saved = Demonstrations.load(os.path.join(first, DEMONSTRATIONS_FILE))
+    one = saved.episode == 1  # a file that recording could not give: the second episode alone
+    subset = tmp_path / "second.npz"
+    Demonstrations(saved.observations[one], saved.reference[one], saved.optimal[one], np.zeros(one.sum(), int),
+                   [saved.seeds[1]]).save(str(subset))
+    part, result = run("subset", '{"demonstrations": "%s", ' % subset + common + '}')
+    fitted = Demonstrations.load(os.path.join(part, DEMONSTRATIONS_FILE))
+    assert fitted.seeds == [saved.seeds[1]] and fitted.observations.tobytes() == saved.observations[one].tobytes()
+    assert result["demonstrations"]["decisions"] == int(one.sum())
+    fresh = run("dagger", '{"demonstrations": "%s", "dagger_rounds": 1, "dagger_episodes": 1, ' % first + common + '}')[1]
+    assert fresh["dagger"][0]["seeds"] == [demo_seeds(0, 3)[2]] * 2
+    assert fresh_seeds(0, [demo_seeds(0, 3)[1]], 2) == [demo_seeds(0, 1)[0], demo_seeds(0, 3)[2]]
+    with pytest.raises(ValueError, match="imitation.demonstrations: no demonstrations file at"):
+        load_demonstrations(str(tmp_path / "nowhere"), 21, 2)
+    n_obs, n_act = saved.observations.shape[1], saved.optimal.shape[1]
+    with pytest.raises(ValueError, match=f"holds observations of {n_obs} entries; this agent observes {n_obs + 1}"):
+        load_demonstrations(first, n_obs + 1, n_act)
+    with pytest.raises(ValueError, match=f"holds actions on {n_act} channels; this agent acts on 3"):
+        load_demonstrations(first, n_obs, 3)
+    bench = tmp_path / "bench.npz"
+    dataclasses.replace(saved, seeds=[1_000_003, saved.seeds[1]]).save(str(bench))
+    with pytest.raises(ValueError, match=r"seeds \[1000003\], outside the demonstration seeds"):
+        load_demonstrations(str(bench), n_obs, n_act)
+    with pytest.raises(ValueError, match="imitation.demonstrations must be the path"):
+        ImitationConfig(teacher="swing_retrieval", demonstrations=3)
+    with pytest.raises(ValueError, match="this agent observes"):  # a time feature the file lacks
+        run("wider", '{"demonstrations": "%s", ' % first + common + '}', ["time_feature=true"])
 
 
 def test_dagger_options_are_checked():
