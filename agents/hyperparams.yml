@@ -223,7 +223,7 @@ ppo:
   #   8 rad on), 6 end early (reeled in past the target, 0.12-0.23 km, then tumbled), 5 bow past
   #   1 km. From the stalled clone's states on 20002 at 11.8 and 14.1 rad the teacher's plan is
   #   infeasible (the target by 15 rad), so DAgger gets no labels where the clone lags most.
-  TetherLibration-v0/retrieval/plans:
+  TetherLibration-v0/retrieval/plans: &plan_clone
     vec: dummy
     n_envs: 1
     residual: false
@@ -234,6 +234,22 @@ ppo:
     imitation: {episodes: 4, epochs: 200, eval_every: 0, workers: 2, teacher: receding_horizon, labels: plans,
                 tension_units: equilibrium, dagger_rounds: 2, dagger_episodes: 2}
     policy_kwargs: {net_arch: [128, 128], activation_fn: tanh, log_std_init: -2.5}
+  # Retrieval, the same clone deciding every 120 s (--variant plans_coarse): the decision interval
+  # is the plans' hold, so the nodes are the decisions, and the teacher re-plans every 3 decisions
+  # (360 s; at 120 s decisions it retrieves on tuning seed 20002, within 40 m by 16 rad).
+  # Evidence (seed 0, tuning seeds 20000-20009; the teacher's episodes recorded without
+  # late_arrive_by_rad, the DAgger rounds with it, fitted again from the saved episodes with
+  # imitation.demonstrations): the teacher's 4 episodes (all successes, 13,158 nodes, 18 min)
+  # fitted alone give a clone that reels in at the teacher's pace (0.33-1.6 km at the end) but
+  # tumbles on 9 of 10 (one reaches the target at 11.3 rad first), 0 successes; with two DAgger
+  # rounds of 2 episodes (2,093 and 1,046 nodes, 10 and 9 min): 0 of 10, 6 too slow (1.1-5.3 km
+  # at 20 rad), 4 tumbling. 39 min in all on 2 cores.
+  TetherLibration-v0/retrieval/plans_coarse:
+    <<: *plan_clone
+    env_kwargs: {control_dt: 120.0}
+    imitation: {episodes: 4, epochs: 200, eval_every: 0, workers: 2, teacher: receding_horizon, labels: plans,
+                tension_units: equilibrium, teacher_options: {replan_steps: 3, late_arrive_by_rad: 19.0},
+                dagger_rounds: 2, dagger_episodes: 2}
   # Deployment, the shipped agents: residual PPO around the reference (current and tension, scale
   # 0.3), 64 batched copies (1M steps in about 3.5 min here), a small exploration noise
   # (log_std_init -2.5: with -1 the exploration noise itself ended episodes, and the learner spent
