@@ -243,7 +243,8 @@ ppo:
   # fitted alone give a clone that reels in at the teacher's pace (0.33-1.6 km at the end) but
   # tumbles on 9 of 10 (one reaches the target at 11.3 rad first), 0 successes; with two DAgger
   # rounds of 2 episodes (2,093 and 1,046 nodes, 10 and 9 min): 0 of 10, 6 too slow (1.1-5.3 km
-  # at 20 rad), 4 tumbling. 39 min in all on 2 cores.
+  # at 20 rad), 4 tumbling. 39 min in all on 2 cores. A third round (6,466 nodes, 14 min): 0 of 10,
+  # 7 reeling in past the target (0.06-0.34 km) and tumbling, 3 too slow (2.5-2.8 km).
   TetherLibration-v0/retrieval/plans_coarse:
     <<: *plan_clone
     env_kwargs: {control_dt: 120.0}
