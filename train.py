@@ -33,6 +33,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from agents.imitation import DEMONSTRATIONS_FILE  # the behaviour cloning's data in a run directory
 from tether_env.provenance import machine, stamp_figure
 
 
@@ -94,7 +95,6 @@ class TrainConfig:
 
 
 DEFAULT_RESIDUAL_SCALE = 0.3
-DEMONSTRATIONS_FILE = "demonstrations.npz"  # the behaviour cloning's data (agents.imitation.Demonstrations)
 
 
 def hardware() -> dict:

@@ -55,6 +55,7 @@ import numpy as np
 
 DEMO_SEED0 = 500_000  # first demonstration seed; training seed s uses DEMO_SEED0 + DEMO_SEED_STRIDE * s + k
 DEMO_SEED_STRIDE = 1_000
+DEMONSTRATIONS_FILE = "demonstrations.npz"  # a run directory's saved demonstrations (Demonstrations.save)
 
 
 @dataclass(frozen=True)
@@ -223,7 +224,7 @@ def load_demonstrations(path: str, observation_size: int, action_size: int) -> "
 
     from .evaluate import HELDOUT_SEED0
 
-    file = os.path.join(path, "demonstrations.npz") if os.path.isdir(path) else path
+    file = os.path.join(path, DEMONSTRATIONS_FILE) if os.path.isdir(path) else path
     if not os.path.isfile(file):
         raise ValueError(f"imitation.demonstrations: no demonstrations file at {file!r} (a demonstrations.npz "
                          "that train.py saved, or its run directory)")

@@ -307,7 +307,8 @@ def test_saved_demonstrations_are_fitted_again_without_recording(tmp_path):
     fitted = Demonstrations.load(os.path.join(part, DEMONSTRATIONS_FILE))
     assert fitted.seeds == [saved.seeds[1]] and fitted.observations.tobytes() == saved.observations[one].tobytes()
     assert result["demonstrations"]["decisions"] == int(one.sum())
-    fresh = run("dagger", '{"demonstrations": "%s", "dagger_rounds": 1, "dagger_episodes": 1, ' % first + common + '}')[1]
+    fresh = run("dagger", '{"demonstrations": "%s", "dagger_rounds": 1, "dagger_episodes": 1, ' % first
+                + common + '}')[1]
     assert fresh["dagger"][0]["seeds"] == [demo_seeds(0, 3)[2]] * 2
     assert fresh_seeds(0, [demo_seeds(0, 3)[1]], 2) == [demo_seeds(0, 1)[0], demo_seeds(0, 3)[2]]
     with pytest.raises(ValueError, match="imitation.demonstrations: no demonstrations file at"):

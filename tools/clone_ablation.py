@@ -140,13 +140,13 @@ def ablation(run: str, observe_system: bool = False, scale: float | None = None,
 
     from agents.algos import make_model
     from agents.evaluate import run_episodes
-    from agents.imitation import Demonstrations, ImitationConfig, clone_policy, loss_units
+    from agents.imitation import DEMONSTRATIONS_FILE, Demonstrations, ImitationConfig, clone_policy, loss_units
 
     with open(os.path.join(run, "config.yaml")) as f:
         config = yaml.safe_load(f)
     if not config.get("imitation"):
         raise SystemExit(f"{run} is not a cloned agent (its config has no imitation options)")
-    demos = Demonstrations.load(os.path.join(run, "demonstrations.npz"))
+    demos = Demonstrations.load(os.path.join(run, DEMONSTRATIONS_FILE))
     residual = dict(config.get("residual_kwargs") or {}) if config.get("residual") else None
     if scale is not None:
         if not residual:
