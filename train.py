@@ -170,6 +170,8 @@ def make_callbacks(cfg, run, eval_env_factory, reference_scores, n_envs):
             self.eval_s = 0.0  # wall time spent in evaluations (inside model.learn)
 
         def evaluate(self):
+            if not self.seeds:  # --eval-episodes 0: nothing to score (no line of NaNs)
+                return
             t_eval = time.time()
             try:
                 self._evaluate()

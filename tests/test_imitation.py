@@ -5,6 +5,7 @@ import dataclasses
 import math
 import os
 import re
+import warnings
 
 import gymnasium as gym
 import numpy as np
@@ -138,7 +139,10 @@ def test_train_with_imitation_saves_an_agent_that_acts_as_fitted(tmp_path):
     cfg = TrainConfig(algo="ppo", task="stationkeeping", seed=0, out=out, env_kwargs=["duration=0.5"],
                       hp=['imitation={"episodes": 2, "epochs": 3, "eval_every": 0, "workers": 1}'],
                       eval_episodes=0, final_episodes=0, checkpoint_freq=0, progress_bar=False, tensorboard=False)
-    config = train(cfg)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", RuntimeWarning)  # no evaluation of zero episodes (a mean of nothing)
+        config = train(cfg)
+    assert config["evaluations"] == [] and not os.path.exists(os.path.join(out, "evaluations.csv"))
     assert config["imitation_result"]["demonstrations"]["episodes"] == 2
     assert config["imitation_result"]["evaluations"][-1]["epoch"] == 3
     demos = Demonstrations.load(os.path.join(out, DEMONSTRATIONS_FILE))
