@@ -670,6 +670,31 @@ def seed_groups(rows: dict, agent_names, primary: str) -> dict:
     return out
 
 
+def rise_difference(agent, agent_nominal, reference, reference_nominal, resamples: int = 10000,
+                    seed: int = 0) -> tuple[float, float, float]:
+    """How much more an agent's cost rises from the nominal task to the randomized one than the
+    reference's: ``mean(agent) / mean(agent_nominal) - mean(reference) / mean(reference_nominal)``
+    over the seeds (four per-seed arrays of the primary metric, the same seeds in the same order),
+    and its paired bootstrap 95 % interval: the seeds are resampled together, since the four
+    costs of one seed share its initial state and drawn system (percentile interval, Efron and
+    Tibshirani 1993, ch. 13). Returns ``(difference, low, high)``; a fixed ``seed`` makes it
+    reproducible."""
+    x = [np.asarray(v, dtype=float) for v in (agent, agent_nominal, reference, reference_nominal)]
+    n = x[0].size
+    if n < 2 or any(v.shape != (n,) for v in x):
+        raise ValueError(f"rise_difference needs four per-seed arrays of one length >= 2, got shapes "
+                         f"{[v.shape for v in x]}")
+    if resamples < 100:
+        raise ValueError(f"resamples must be >= 100, got {resamples}")
+
+    def diff(a, an, r, rn):
+        return a.mean(-1) / an.mean(-1) - r.mean(-1) / rn.mean(-1)
+
+    picks = np.random.default_rng(seed).integers(0, n, size=(resamples, n))
+    boot = diff(*(v[picks] for v in x))
+    return float(diff(*x)), float(np.percentile(boot, 2.5)), float(np.percentile(boot, 97.5))
+
+
 def _ratio_on_common_seeds(row: dict, base: dict) -> float | None:
     """Mean primary metric of ``row`` over that of ``base``, both on the seeds they share (the bound
     may exist for fewer seeds than the policies ran)."""
@@ -875,6 +900,20 @@ def task_benchmark(name: str, episodes: int, seed0: int = HELDOUT_SEED0, overrid
             notes.append("the agents' " + primary + " rises from the nominal task to the randomized one by "
                          + ", ".join(f"{100 * v:+.1f} % ({an})" for an, v in rises.items())
                          + f" (the reference's: {100 * rise:+.1f} %)")
+            differences = {}
+            for an, nom in nominal_of.items():
+                common = [k for k in rows["reference"]["per_seed"]
+                          if all(rows[p]["per_seed"].get(k) is not None for p in (an, nom, "reference", "reference_nominal"))]
+                if an in rises and len(common) >= 2:
+                    d, lo, hi = rise_difference(*([rows[p]["per_seed"][k] for k in common]
+                                                  for p in (an, nom, "reference", "reference_nominal")))
+                    differences[an] = {"difference": d, "low_95": lo, "high_95": hi, "seeds": len(common)}
+            if differences:
+                derived["cost_rise_difference_to_reference"] = differences
+                notes.append("each agent's rise minus the reference's, with its paired bootstrap 95 % interval over "
+                             "the seeds: " + ", ".join(f"{100 * v['difference']:+.2f} points [{100 * v['low_95']:+.2f}, "
+                                                      f"{100 * v['high_95']:+.2f}] ({an})"
+                                                      for an, v in differences.items()))
             for g, v in groups.items():
                 vals = [rises[an] for an in v["agents"] if an in rises]
                 if len(vals) == len(v["agents"]):

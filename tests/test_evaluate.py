@@ -9,6 +9,7 @@ from __future__ import annotations
 import json
 import math
 
+import numpy as np
 import pytest
 
 from agents.evaluate import HELDOUT_SEED0, main, task_benchmark
@@ -223,6 +224,43 @@ def test_robust_task_scores_its_agents_on_the_nominal_task_too():
     assert nominal["ratio_to_reference"] == pytest.approx(nominal["J_phi_theta"] / rows["reference_nominal"]["J_phi_theta"],
                                                           rel=1e-9)
     assert any("rises from the nominal task" in n for n in res["notes"])
+    diff = res["derived"]["cost_rise_difference_to_reference"][name]
+    ref_rise = res["derived"]["reference_cost_rise_nominal_to_randomized"]
+    assert diff["difference"] == pytest.approx(rise - ref_rise, rel=1e-9, abs=1e-12)
+    assert diff["low_95"] <= diff["difference"] <= diff["high_95"] and diff["seeds"] == 2
+
+
+def test_rise_difference_interval_covers_the_true_difference():
+    """The paired bootstrap interval of the rise difference: exact and of zero width when the agent is
+    the reference; over synthetic benchmarks of 50 seeds, drawn from a population whose difference is
+    known (computed on a million seeds), it covers that difference in about 95 % of them (binomial
+    spread of 200 trials: 90-99 %); bad input is refused."""
+    from agents.evaluate import rise_difference
+
+    rng = np.random.default_rng(1)
+    r_nom = rng.lognormal(np.log(0.036), 0.3, 50)
+    r = r_nom * rng.lognormal(np.log(1.05), 0.03, 50)
+    assert rise_difference(r, r_nom, r, r_nom, resamples=500) == (0.0, 0.0, 0.0)
+
+    def draw(n, g):  # a seed's costs share its difficulty (the nominal cost); the agent is 2 % better nominally
+        nom = g.lognormal(np.log(0.036), 0.3, n)
+        ref = nom * g.lognormal(np.log(1.05), 0.03, n)
+        a_nom = nom * g.lognormal(np.log(0.98), 0.01, n)
+        return ref * g.lognormal(np.log(0.975), 0.01, n), a_nom, ref, nom
+
+    big = draw(1_000_000, np.random.default_rng(2))
+    truth = big[0].mean() / big[1].mean() - big[2].mean() / big[3].mean()
+    g = np.random.default_rng(3)
+    covered = 0
+    for k in range(200):
+        d, lo, hi = rise_difference(*draw(50, g), resamples=1000, seed=k)
+        assert lo <= d <= hi
+        covered += lo <= truth <= hi
+    assert 180 <= covered <= 198
+    with pytest.raises(ValueError, match="four per-seed arrays"):
+        rise_difference(r[:3], r_nom, r, r_nom)
+    with pytest.raises(ValueError, match="resamples must be >= 100"):
+        rise_difference(r, r_nom, r, r_nom, resamples=10)
 
 
 def test_task_figure_draws_one_line_per_policy_family():
