@@ -154,6 +154,13 @@ class ImitationConfig:
                 checked_options(cls, self.teacher_options, "option")
             except ValueError as e:
                 raise ValueError(f"imitation.teacher_options of the {self.teacher} teacher: {e}") from None
+        if self.teacher == "reference":  # names checked here (the values by the policy, in the worker)
+            from baselines.policy import REFERENCE_OPTIONS
+
+            bad = sorted(set(self.teacher_options) - set(REFERENCE_OPTIONS))
+            if bad:
+                raise ValueError(f"imitation.teacher_options of the reference teacher: unknown option(s) {bad}; the "
+                                 f"options are {', '.join(REFERENCE_OPTIONS)}")
         if self.labels == "plans" and self.teacher != "receding_horizon":
             raise ValueError("imitation.labels 'plans' needs the teacher that plans: set imitation.teacher to "
                              f"'receding_horizon' (got {self.teacher!r})")

@@ -21,6 +21,8 @@ model's ``lam'`` is; with it the deployment reaches 20 km.
 """
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 
 from tether_env.params import TetherParams
@@ -123,6 +125,11 @@ def _env_attr(env, name):
     return getattr(base, name)
 
 
+WAVE_OPTIONS = ("wave_gain", "bow_correction", "tension_source")  # ReferencePolicy's options of the wave law
+# every keyword argument of ReferencePolicy after env: the mission gains, the wave law's, wave_absorbing
+REFERENCE_OPTIONS = tuple(f.name for f in dataclasses.fields(MissionGains)) + WAVE_OPTIONS + ("wave_absorbing",)
+
+
 class ReferencePolicy:
     """The paper's controller on ``TetherLibration-v0`` observations (SB3 ``predict`` interface).
 
@@ -158,8 +165,7 @@ class ReferencePolicy:
         self.tether: TetherParams = config.tether
         self.observation_space = _env_attr(env, "observation_space")
         self.action_space = _env_attr(env, "action_space")
-        wave_opts = {k: gain_overrides.pop(k) for k in ("wave_gain", "bow_correction", "tension_source")
-                     if k in gain_overrides}
+        wave_opts = {k: gain_overrides.pop(k) for k in WAVE_OPTIONS if k in gain_overrides}
         gain_overrides.setdefault("target_length_ratio", config.target_length / self.tether.full_length)
         self.gains = gains_for(self.task, **gain_overrides)
         tension_on = "tension" in self.actuators and self.gains.tension_control

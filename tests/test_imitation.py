@@ -215,6 +215,25 @@ def test_a_teacher_laws_demonstrations_are_its_benchmark_episodes():
             ImitationConfig(teacher="receding_horizon", teacher_options=options)
     with pytest.raises(ValueError, match="the bound takes none"):
         ImitationConfig(teacher_options={"swing_angle": 0.3})
+    # the reference teacher's option names are checked before any worker starts; each of them is one the
+    # policy's constructor takes (at the task's own value, so the policy is the default one)
+    from baselines.policy import REFERENCE_OPTIONS
+
+    with pytest.raises(ValueError, match=r"reference teacher: unknown option\(s\) \['k6'\]"):
+        ImitationConfig(teacher="reference", teacher_options={"k6": 1.0})
+    env = gym.make("TetherLibration-v0", **task("retrieval").env_kwargs(duration=1.0))
+    default = ReferencePolicy(env)
+    values = {**dataclasses.asdict(default.gains), "wave_absorbing": True, "bow_correction": True,
+              "tension_source": "auto", "wave_gain": "schedule"}
+    assert set(REFERENCE_OPTIONS) <= set(values)
+    obs = np.asarray(env.reset(seed=3)[0], dtype=np.float64)
+    for name in REFERENCE_OPTIONS:
+        ImitationConfig(teacher="reference", teacher_options={name: values[name]})
+        np.testing.assert_array_equal(ReferencePolicy(env, **{name: values[name]}).predict(obs)[0],
+                                      default.predict(obs)[0])
+    with pytest.raises(TypeError):
+        ReferencePolicy(env, k6=1.0)
+    env.close()
 
 
 def test_train_clones_a_teacher_law(tmp_path):
