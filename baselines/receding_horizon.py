@@ -165,7 +165,10 @@ class RecedingHorizonRetrieval:
         **options: fields of :class:`RecedingHorizonOptions`.
 
     Stateful: the clock counts the decisions since :meth:`reset` (or an ``episode_start``);
-    ``plans`` records each plan's ``(step, converged, iterations, solve_s)``.
+    ``plans`` records each plan's ``(step, converged, iterations, solve_s)``. A state outside the
+    rigid model's domain (the ranges of :class:`tether_env.params.InitialConditions`, which a
+    tumbling tether's rate can leave) is not planned from: it is recorded as an unconverged plan of
+    0 iterations, and the last plan (before any, the swing law) is flown on.
     """
 
     def __init__(self, env, **options):
@@ -200,7 +203,14 @@ class RecedingHorizonRetrieval:
         self.step += 1
         now = k * self.control_dt
         if k % o.replan_steps == 0 and self.end_s - now > 2.0 * o.segment_s:
-            state = self._state(d)
+            try:
+                state = self._state(d)
+            except ValueError:  # outside the rigid model's domain (a tumbling tether): no plan from here
+                state = None
+                self.plans.append((k, False, 0, 0.0))
+        else:
+            state = None
+        if state is not None:
             new = retrieval_plan(t, state, now, self.end_s, self.target_length, self.codec.tension_max, o,
                                  guess=self.plan)
             self.plans.append((k, new["converged"], new["iterations"], new["solve_s"]))

@@ -107,6 +107,31 @@ def test_the_clock_replans_on_schedule_restarts_with_an_episode_and_falls_back_t
     env.close()
 
 
+def test_a_state_outside_the_rigid_models_domain_is_not_planned_from():
+    """A tumbling tether's rate (theta' beyond 10 w, outside InitialConditions' range): no plan is
+    solved from it, it is recorded as an unconverged plan of 0 iterations, and the policy flies the
+    swing law (no plan yet), as it does when a plan fails; the next due state in the domain is planned
+    from again."""
+    from tether_env.spaces import OBS_NAMES, OBSERVATION
+
+    env = make_env("retrieval", model="rigid")
+    policy = RecedingHorizonRetrieval(env, replan_steps=2, max_iterations=1)
+    law = SwingRetrievalPolicy(env)
+    obs, _ = env.reset(seed=SEED)
+    k = OBS_NAMES.index("theta_rate")
+    per_unit = math.prod(policy.codec.scale_values[f] for f in OBSERVATION[k].scale)
+    wild = np.array(obs, dtype=np.float64)
+    wild[k] = 11.0 * policy.tether.orbit_rate / per_unit  # 11 w
+    assert policy.codec.decode(wild)["theta_rate"] == pytest.approx(11.0 * policy.tether.orbit_rate)
+    a, _ = policy.predict(wild)
+    assert policy.plans == [(0, False, 0, 0.0)] and policy.plan is None
+    assert np.array_equal(a, law.predict(wild)[0])
+    policy.predict(obs)  # step 1: not due
+    policy.predict(obs)  # step 2: due, in the domain: a plan is solved (1 iteration, not converged)
+    assert [p[0] for p in policy.plans] == [0, 2] and policy.plans[1][2] >= 1
+    env.close()
+
+
 def test_bad_options_and_environments_are_refused_with_the_parameter_named():
     env = make_env("retrieval")
     with pytest.raises(ValueError, match="angle_limit_deg"):
