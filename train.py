@@ -490,6 +490,8 @@ def imitate(cfg: TrainConfig, r: dict, model, venv, eval_env_factory) -> dict:
         solve_s = time.time() - t0
         infeasible = 0
     teacher_summary = demos.summary()
+    path = os.path.join(r["out"], DEMONSTRATIONS_FILE)
+    demos.save(path)  # saved whenever labels are added: a run that stops later keeps them for a refit
     scale = float(r["residual_kwargs"]["scale"]) if r["residual"] else 1.0
 
     def fitted(d):  # what the fit sees: without a residual the agent's action is the whole action
@@ -539,6 +541,7 @@ def imitate(cfg: TrainConfig, r: dict, model, venv, eval_env_factory) -> dict:
               f"{len(round_seeds)} episodes (seeds {round_seeds[0]}..{round_seeds[-1]}), {len(more)} decisions "
               f"labelled", file=sys.stderr, flush=True)
         demos = demos.extended(more)
+        demos.save(path)
         t_fit = time.time()
         rows += [{**row, "round": k + 1} for row in clone_policy(model, fitted(demos), scale, icfg,
                                                                   normalize=normalize, seed=cfg.seed + k + 1,
@@ -547,7 +550,6 @@ def imitate(cfg: TrainConfig, r: dict, model, venv, eval_env_factory) -> dict:
         fit_s += time.time() - t_fit
         dagger.append({"round": k + 1, "seeds": [round_seeds[0], round_seeds[-1]], "decisions": len(more),
                        "clone_successes": flown.get("replay_successes", 0), "label_wall_s": round(label_s, 1)})
-    demos.save(os.path.join(r["out"], DEMONSTRATIONS_FILE))
     if "venv" in holder:
         holder["venv"].close()
     source = {"source": icfg.demonstrations} if icfg.demonstrations is not None else {}

@@ -48,6 +48,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import os
 import time
 from dataclasses import dataclass, field
 
@@ -227,8 +228,6 @@ def load_demonstrations(path: str, observation_size: int, action_size: int) -> "
     ``imitation.demonstrations``), checked against the agent they are to be fitted to: rows of
     ``observation_size`` entries (what the agent observes) and ``action_size`` fitted channels, and
     seeds that are demonstration seeds (``DEMO_SEED0`` up to the held-out benchmark seeds)."""
-    import os
-
     from .evaluate import HELDOUT_SEED0
 
     file = os.path.join(path, DEMONSTRATIONS_FILE) if os.path.isdir(path) else path
@@ -312,9 +311,13 @@ class Demonstrations:
         return int(self.observations.shape[0])
 
     def save(self, path: str) -> None:
-        """Write the arrays and seeds to ``path`` (``.npz``; the metrics go in the run's config)."""
-        np.savez_compressed(path, observations=self.observations, reference=self.reference, optimal=self.optimal,
-                            episode=self.episode, seeds=np.asarray(self.seeds, dtype=np.int64))
+        """Write the arrays and seeds to ``path`` (``.npz``; the metrics go in the run's config), through a
+        temporary file and a rename, so that a run stopped while writing keeps the previous file whole."""
+        tmp = f"{path}.tmp"
+        with open(tmp, "wb") as f:
+            np.savez_compressed(f, observations=self.observations, reference=self.reference, optimal=self.optimal,
+                                episode=self.episode, seeds=np.asarray(self.seeds, dtype=np.int64))
+        os.replace(tmp, path)
 
     @classmethod
     def load(cls, path: str) -> "Demonstrations":

@@ -296,6 +296,35 @@ def test_dagger_flies_the_clone_and_records_the_teachers_labels(tmp_path):
     env.close()
 
 
+def test_a_run_that_stops_keeps_the_labels_it_recorded(tmp_path, monkeypatch):
+    """The demonstrations are saved whenever labels are added: a run stopped in the fit after its DAgger
+    round leaves the teacher's episode and the round's in its directory, ready for a refit."""
+    import agents.imitation as imitation
+    from train import DEMONSTRATIONS_FILE, TrainConfig, train
+
+    fit = imitation.clone_policy
+    calls = []
+
+    def stopping(*args, **kwargs):
+        calls.append(1)
+        if len(calls) == 2:
+            raise KeyboardInterrupt
+        return fit(*args, **kwargs)
+
+    monkeypatch.setattr(imitation, "clone_policy", stopping)
+    out = str(tmp_path / "stopped")
+    hp = ['imitation={"episodes": 1, "epochs": 2, "eval_every": 0, "workers": 1, "teacher": "swing_retrieval", '
+          '"dagger_rounds": 1, "dagger_episodes": 1}', 'residual_compose="action"', "n_timesteps=0", "n_envs=1",
+          "time_feature=true", "vec=\"dummy\""]
+    cfg = TrainConfig(algo="ppo", task="retrieval", seed=0, out=out, env_kwargs=["duration=0.2"], hp=hp,
+                      eval_episodes=0, final_episodes=0, checkpoint_freq=0, progress_bar=False, tensorboard=False)
+    with pytest.raises(KeyboardInterrupt):
+        train(cfg)
+    saved = Demonstrations.load(os.path.join(out, DEMONSTRATIONS_FILE))
+    assert saved.seeds == demo_seeds(0, 2) and sorted(set(saved.episode)) == [0, 1]
+    assert not [n for n in os.listdir(out) if n.endswith(".tmp")]
+
+
 def test_saved_demonstrations_are_fitted_again_without_recording(tmp_path):
     """``imitation.demonstrations``: a run fitted on another run's saved demonstrations, same training
     seed and options, gets that run's actor bit for bit (the fit saw the same decisions); its DAgger
