@@ -716,7 +716,7 @@ def _harness_job(item):
 
 def task_benchmark(name: str, episodes: int, seed0: int = HELDOUT_SEED0, overrides: dict | None = None,
                    agent_paths=None, bounds: str = "auto", backend: str = "local", workers: int | None = None,
-                   address: str | None = None, progress: bool = True) -> dict:
+                   address: str | None = None, progress: bool = True, baselines: bool = True) -> dict:
     """Score every policy of task ``name`` on held-out seeds ``seed0 + k`` (``k < episodes``).
 
     Rows: ``reference``, ``zero``, ``reference_nominal`` (robust_stationkeeping only), the task's
@@ -725,7 +725,9 @@ def task_benchmark(name: str, episodes: int, seed0: int = HELDOUT_SEED0, overrid
     those differ from the task's), ``optimal_rigid`` (the bound, :func:`baselines.optimal.task_bound`)
     and ``open_loop_optimal_flexible``. ``bounds``: ``"shipped"`` (``baselines/data``, for the seeds
     it has, when its env kwargs are the run's), ``"compute"`` (solved now), ``"auto"`` (shipped if
-    they apply, else computed), ``"none"``.
+    they apply, else computed), ``"none"``. ``baselines=False`` leaves the hand-made baselines out
+    (the receding-horizon controller's episodes take minutes each): for scoring agents on tuning
+    seeds beside the reference.
 
     Returns ``{"task", "env_kwargs", "primary_metric", "maximize", "seeds", "policies": {name: row},
     "notes", "histories", "wall_s"}``; a row holds the means and ``_std`` of :data:`TASK_METRICS`,
@@ -756,7 +758,8 @@ def task_benchmark(name: str, episodes: int, seed0: int = HELDOUT_SEED0, overrid
     policies = [("reference", "reference", True, env_kwargs), ("zero", "zero", None, env_kwargs)]
     if spec.name == "robust_stationkeeping":
         policies.append(("reference_nominal", "reference", True, get_task("stationkeeping").env_kwargs(**overrides)))
-    policies += [(b, "baseline", b, env_kwargs) for b in TASK_BASELINES.get(spec.name, ())]
+    if baselines:
+        policies += [(b, "baseline", b, env_kwargs) for b in TASK_BASELINES.get(spec.name, ())]
     agent_rows = []
     nominal_of = {}  # robust task: agent row -> the row of the same agent on the nominal task
     for aname, path, akw in task_agents(spec.name, agent_paths):
@@ -1061,7 +1064,7 @@ def run_task_cli(args, p) -> dict:
     try:
         over = parse_kv(args.env_kwargs)
         res = task_benchmark(args.task, args.episodes, args.seed0, over, args.agent, args.bounds, args.backend,
-                             args.workers, args.address)
+                             args.workers, args.address, baselines=not args.no_baselines)
     except (ConnectionError, ImportError) as e:
         p.error(str(e))
     except ValueError as e:
@@ -1108,7 +1111,11 @@ def main(argv=None) -> dict:
     p.add_argument("--json", default=None, help="write the metrics to this JSON file")
     p.add_argument("--markdown", default=None, help="write the Markdown table to this file")
     p.add_argument("--plot", default=None, help="PNG of one episode's time histories (default: next to --json)")
-    p.add_argument("--no-reference", action="store_true", help="skip the reference policies")
+    p.add_argument("--no-reference", action="store_true", help="skip the reference policies (not with --task: "
+                   "the task's ratios need the reference)")
+    p.add_argument("--no-baselines", action="store_true", help="with --task: leave out the task's hand-made "
+                   "baselines (retrieval: swing_retrieval, receding_horizon, minutes an episode), e.g. to score a run "
+                   "on tuning seeds: --task retrieval --agent RUN --seed0 20000 --bounds none --no-baselines")
     p.add_argument("--backend", default="local", choices=("local", "ray"),
                    help="run the episodes as local processes or as Ray tasks (pip install -e '.[ray]')")
     p.add_argument("--address", default=None,
@@ -1136,7 +1143,12 @@ def main(argv=None) -> dict:
     if args.task is not None:
         if args.episodes < 1:
             p.error("--episodes must be at least 1")
+        if args.no_reference:
+            p.error("--no-reference does not apply to --task (its ratios are to the reference); "
+                    "--no-baselines leaves out the hand-made baselines")
         return run_task_cli(args, p)
+    if args.no_baselines:
+        p.error("--no-baselines applies to --task only")
 
     from .io import AgentLoadError, UntrustedPickleWarning, load_agent, shipped_agents
 

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import json
 import math
+import os
 
 import numpy as np
 import pytest
@@ -271,3 +272,23 @@ def test_task_figure_draws_one_line_per_policy_family():
              "lone_s3", "ppo_residual_offset", "reference_nominal", BOUND_NAME]
     assert plotted_policies(names) == ["reference", "zero", "ppo_x_s0", "lone_s3", "ppo_residual_offset",
                                        "reference_nominal", BOUND_NAME]
+
+
+@pytest.mark.filterwarnings("ignore::UserWarning")  # loading the agent warns that it unpickles
+def test_no_baselines_leaves_out_the_hand_made_laws_only(capsys):
+    """``baselines=False`` (``--no-baselines``): the task's rows without its hand-made laws, the agent's
+    and the reference's episodes unchanged; ``--no-reference`` is refused with ``--task`` and
+    ``--no-baselines`` without it."""
+    agent = os.path.join(os.path.dirname(__file__), os.pardir, "agents", "trained", "ppo_retrieval_s0")
+    kw = dict(seed0=20000, overrides={"duration": 0.2}, agent_paths=[agent], bounds="none", workers=2, progress=False)
+    lean = task_benchmark("retrieval", 1, baselines=False, **kw)["policies"]
+    full = task_benchmark("retrieval", 1, **kw)["policies"]
+    assert set(full) - set(lean) == {"swing_retrieval", "receding_horizon"}
+    assert {"reference", "zero", "ppo_retrieval_s0"} <= set(lean)
+    for name in lean:
+        assert lean[name]["per_seed"] == full[name]["per_seed"] and lean[name]["J_phi_theta"] == full[name]["J_phi_theta"]
+    for argv, words in ((["--task", "retrieval", "--episodes", "1", "--no-reference"], "--no-reference does not apply"),
+                        (["--no-baselines"], "--no-baselines applies to --task only")):
+        with pytest.raises(SystemExit) as err:
+            main(argv)
+        assert err.value.code == 2 and words in capsys.readouterr().err
