@@ -245,7 +245,9 @@ ppo:
   # rounds of 2 episodes (2,093 and 1,046 nodes, 10 and 9 min): 0 of 10, 6 too slow (1.1-5.3 km
   # at 20 rad), 4 tumbling. 39 min in all on 2 cores. A third round (6,466 nodes, 14 min): 0 of 10,
   # 7 reeling in past the target (0.06-0.34 km) and tumbling, 3 too slow (2.5-2.8 km). Two more
-  # rounds of 2 from those (870 and 4,158 nodes, 20 min): 0 of 10, 7 too slow (1.1-3.3 km), 3 tumbling.
+  # rounds of 2 from those (870 and 4,158 nodes, 20 min): 0 of 10, 7 too slow (1.1-3.3 km), 3 tumbling;
+  # two more (6,150 and 2,747 nodes, 51 min): 1 of 10 (at the target by 15.1 rad), 7 too slow
+  # (1.3-2.2 km), 2 tumbling.
   TetherLibration-v0/retrieval/plans_coarse:
     <<: *plan_clone
     env_kwargs: {control_dt: 120.0}
