@@ -177,7 +177,7 @@ ppo:
   # - the same with train_reward_weights {theta: 0, length: 20}: 4; {theta: 0.2, length: 5}: 3;
   # - the current channel alone (the law's tension kept): 11.
   # A tension residual in action units is coarse at short lengths (a = +0.025 adds 0.85 N where
-  # T_eq(400 m) is 0.3 N), and the env's reward, quadratic in the length error, barely sees the
+  # T_eq(400 m) is 0.33 N), and the env's reward, quadratic in the length error, barely sees the
   # last kilometre: none of these learned to keep the law's successes.
   # Composing in the law's own terms (residual_compose: law; reel rate x exp(0.3 a0), current +
   # 0.3 a1 I_max) with success costs instead of the J terms (train_reward_weights all 0,

@@ -90,7 +90,7 @@ class ImitationConfig:
     """units of the tension channel's error in the loss: ``"action"`` (the action itself), or
     ``"equilibrium"``: the tension in units of the equilibrium tension at the decision's length,
     ``T / T_eq(l)`` (:func:`equilibrium_units`; the same as the action's at full length, and 100
-    times finer at 400 m, where the channel's positive half spans 115 ``T_eq``)"""
+    times finer at 400 m, where the channel's positive half spans 104 ``T_eq``)"""
     dagger_rounds: int = 0
     """DAgger rounds after the first fit (a feedback ``teacher`` only): the clone flies new episodes, the
     teacher labels the decisions, the actor is fitted again on everything"""

@@ -84,7 +84,7 @@ _DOC = string.Template(r"""Libration and transverse-wave control of a 20 km elec
     at the start of the step (17.47 N at 20 km), so ``a = 0`` is neutral and ``a = -1`` zero
     tension; ``a = +1`` is ``tension_max`` (default ``2 T_eq(L_f)`` = 34.9 N, so at full length the
     map is ``T_eq (1 + a)`` throughout, while a short tether can still be braked hard, as the
-    deployment law needs: about 18 N at 0.4 km where ``T_eq`` is 0.67 N). The deployer is a tension
+    deployment law needs: about 18 N at 0.4 km where ``T_eq`` is 0.33 N). The deployer is a tension
     servo (reel speed up to 20 m/s). Early termination carries no penalty in the reward (all
     terms are costs); for training add one (``train.py --failure-penalty``). The attachment
     offset is kept within +-10 m by the simulator, which stops only the outward motion at the
