@@ -252,6 +252,17 @@ def test_train_clones_a_teacher_law(tmp_path):
         resolve(TrainConfig(algo="ppo", task="retrieval", hp=['imitation={"teacher": "swing_retrieval"}']))
 
 
+def swing_dagger_run(out, episodes, rounds, duration):
+    """train.py's options for a short retrieval clone of the swing law with DAgger rounds of one episode."""
+    from train import TrainConfig
+
+    hp = [f'imitation={{"episodes": {episodes}, "epochs": 2, "eval_every": 0, "workers": 1, '
+          f'"teacher": "swing_retrieval", "dagger_rounds": {rounds}, "dagger_episodes": 1}}',
+          'residual_compose="action"', "n_timesteps=0", "n_envs=1", "time_feature=true", 'vec="dummy"']
+    return TrainConfig(algo="ppo", task="retrieval", seed=0, out=out, env_kwargs=[f"duration={duration}"], hp=hp,
+                       eval_episodes=0, final_episodes=0, checkpoint_freq=0, progress_bar=False, tensorboard=False)
+
+
 def test_dagger_flies_the_clone_and_records_the_teachers_labels(tmp_path):
     """DAgger's recording: the episode flown is the trained agent's own (the benchmark's episode of the
     saved agent on that seed, through SB3's predict and the agent's wrappers), each target is the
@@ -260,14 +271,10 @@ def test_dagger_flies_the_clone_and_records_the_teachers_labels(tmp_path):
     from agents.imitation import ClonedActor, record_dagger_demonstrations
     from agents.io import load_agent
     from baselines.swing_retrieval import SwingRetrievalPolicy
-    from train import DEMONSTRATIONS_FILE, TrainConfig, train
+    from train import DEMONSTRATIONS_FILE, train
 
     out = str(tmp_path / "dagger")
-    hp = ['imitation={"episodes": 2, "epochs": 2, "eval_every": 0, "workers": 1, "teacher": "swing_retrieval", '
-          '"dagger_rounds": 2, "dagger_episodes": 1}', 'residual_compose="action"', "n_timesteps=0", "n_envs=1",
-          "time_feature=true", "vec=\"dummy\""]
-    cfg = TrainConfig(algo="ppo", task="retrieval", seed=0, out=out, env_kwargs=["duration=0.3"], hp=hp,
-                      eval_episodes=0, final_episodes=0, checkpoint_freq=0, progress_bar=False, tensorboard=False)
+    cfg = swing_dagger_run(out, episodes=2, rounds=2, duration=0.3)
     result = train(cfg)["imitation_result"]
     assert [d["round"] for d in result["dagger"]] == [1, 2]
     assert [row.get("round", 0) for row in result["evaluations"]][-1] == 2
@@ -300,7 +307,7 @@ def test_a_run_that_stops_keeps_the_labels_it_recorded(tmp_path, monkeypatch):
     """The demonstrations are saved whenever labels are added: a run stopped in the fit after its DAgger
     round leaves the teacher's episode and the round's in its directory, ready for a refit."""
     import agents.imitation as imitation
-    from train import DEMONSTRATIONS_FILE, TrainConfig, train
+    from train import DEMONSTRATIONS_FILE, train
 
     fit = imitation.clone_policy
     calls = []
@@ -313,11 +320,7 @@ def test_a_run_that_stops_keeps_the_labels_it_recorded(tmp_path, monkeypatch):
 
     monkeypatch.setattr(imitation, "clone_policy", stopping)
     out = str(tmp_path / "stopped")
-    hp = ['imitation={"episodes": 1, "epochs": 2, "eval_every": 0, "workers": 1, "teacher": "swing_retrieval", '
-          '"dagger_rounds": 1, "dagger_episodes": 1}', 'residual_compose="action"', "n_timesteps=0", "n_envs=1",
-          "time_feature=true", "vec=\"dummy\""]
-    cfg = TrainConfig(algo="ppo", task="retrieval", seed=0, out=out, env_kwargs=["duration=0.2"], hp=hp,
-                      eval_episodes=0, final_episodes=0, checkpoint_freq=0, progress_bar=False, tensorboard=False)
+    cfg = swing_dagger_run(out, episodes=1, rounds=1, duration=0.2)
     with pytest.raises(KeyboardInterrupt):
         train(cfg)
     saved = Demonstrations.load(os.path.join(out, DEMONSTRATIONS_FILE))
