@@ -741,7 +741,8 @@ def equilibrium_units(config, observations, channels, length_column: int = 0) ->
     """The slopes ``(N, k)`` that put each corrected channel's action in the loss's units
     (``ImitationConfig.tension_units = "equilibrium"``): 1 for every channel but the tension, whose
     positive half ``T = T_eq + a (T_top - T_eq)`` (``tether_env.core.envstep.tension_from_action``)
-    has ``T / T_eq - 1 = a (T_top / T_eq - 1)``, the negative half ``T / T_eq - 1 = a``.
+    has ``T / T_eq - 1 = a (T_top / T_eq - 1)``, the negative half ``T / T_eq - 1 = a``. With the
+    ratio map (``tension_ratio = R``: ``a = log_R(T / T_eq)``) the action is already relative: slope 1.
 
     Args:
         config: the environment's ``EnvConfig`` (its codec and action names).
@@ -753,7 +754,7 @@ def equilibrium_units(config, observations, channels, length_column: int = 0) ->
     codec = config.codec
     names = [config.action_names[i] for i in channels]
     out = np.ones((len(observations), len(names)))
-    if "tension" in names:
+    if "tension" in names and codec.tension_ratio is None:
         lengths = np.asarray(observations, dtype=np.float64)[:, length_column] * codec.tether.full_length
         teq = np.array([codec.equilibrium_tension(max(float(x), 1e-9)) for x in lengths])
         out[:, names.index("tension")] = np.maximum(codec.tension_max, teq) / teq - 1.0

@@ -425,3 +425,31 @@ def test_system_kwargs_reach_the_simulator():
     assert env.config.spread.theta_range_deg == 0.0
     with pytest.raises(ValueError, match="subsatellite_mass"):
         TetherLibrationEnv(subsatellite_mass=-1.0)
+
+
+def test_tension_ratio_map_has_the_same_relative_step_at_every_length():
+    """``tension_ratio = R``: ``T = T_eq(l) R^a`` against the analytic ``T_eq`` (Eq. 3's radial
+    equilibrium), at the deployed length before the step; the codec inverts it; bad R refused."""
+    ratio = 4.0
+    env = TetherLibrationEnv(task="retrieval", actuators=("tension",), control_dt=1.0, tension_ratio=ratio)
+    env.reset(seed=0)
+    tether = env.config.tether
+    for a in (-1.0, -0.3, 0.0, 0.5, 1.0):
+        length = env._buf.meas[M_LENGTH]
+        env.step(np.array([a], dtype=np.float32))
+        assert env._buf.ctrl[1] == pytest.approx(equilibrium_tension(tether, length) * ratio ** a, rel=1e-6)
+    codec = env.config.codec
+    for length in (20000.0, 400.0):  # the piecewise-linear map's +0.01 step: 1 % vs 104 % of T_eq
+        teq = equilibrium_tension(tether, length)
+        assert codec.tension(0.1, length) / teq == pytest.approx(ratio ** 0.1, rel=1e-9)
+        a = codec.action_from_controls(0.0, 2.0 * teq, None, length)
+        assert float(a[0]) == pytest.approx(0.5, abs=1e-6)  # 2 T_eq = 4^(1/2) T_eq
+    assert codec.action_from_controls(0.0, 0.0, None, 400.0)[0] == -1.0  # zero tension: the bottom of the map
+    big = TetherLibrationEnv(task="retrieval", actuators=("tension",), tension_ratio=1e4).config.codec
+    assert big.tension(1.0, 20000.0) == pytest.approx(tether.tension_limit)  # never above the deployer's limit
+    linear = TetherLibrationEnv(task="retrieval", actuators=("tension",)).config.codec
+    teq = equilibrium_tension(tether, 400.0)
+    assert linear.tension(0.01, 400.0) / teq - 1.0 > 1.0  # why the ratio map exists
+    for bad in (1.0, 0.5, -2.0, 1e5):
+        with pytest.raises(ValueError, match="tension_ratio"):
+            TetherLibrationEnv(tension_ratio=bad)

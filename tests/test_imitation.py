@@ -414,6 +414,8 @@ def test_equilibrium_units_measure_tension_in_equilibrium_tensions():
             scaled = a * (slopes[row, 1] if a > 0 else 1.0)
             assert scaled == pytest.approx(codec.tension(a, length) / teq - 1.0, rel=1e-9, abs=1e-12)
     env.close()
+    ratio = gym.make("TetherLibration-v0", **task("retrieval").env_kwargs(), tension_ratio=4.0).unwrapped.config
+    assert np.all(equilibrium_units(ratio, obs, np.array([0, 1])) == 1.0)  # a = log_4(T/T_eq): already relative
     with pytest.raises(ValueError, match="imitation.tension_units must be 'action' or 'equilibrium'"):
         ImitationConfig(tension_units="newton")
 

@@ -68,6 +68,11 @@ class EnvConfig:
                                unit="s")
     tension_max: float | None = param(None, "deployer tension at ``a = +1`` (at most ``tension_limit``); ``None``: "
                                       "``2 T_eq(L_f)`` = 34.9 N", 0.0, None, low_open=True, optional=True, unit="N")
+    tension_ratio: float | None = param(None, "the tension channel's map: ``None``, piecewise linear (0 at ``a = -1``, "
+                                        "``T_eq(l)`` at 0, ``tension_max`` at +1); a number ``R``: "
+                                        "``T = T_eq(l) R^a`` (within ``tension_limit``; ``tension_max`` unused), the "
+                                        "same relative resolution at every length", 1.0, 1e4, low_open=True,
+                                        optional=True)
     render_exaggeration: float = param(20.0, "factor on the drawn deflection from the chord", 0.0, 1e4,
                                        low_open=True)
     mission_current: float = param(0.0, "current that always flows (an electrodynamic tether's mission current, "
@@ -243,7 +248,8 @@ class EnvConfig:
             "attachment_speed": self.attachment_speed, "angle": ANGLE_SCALE, "orbit_rate": t.orbit_rate,
             "field": t.field_scale, "one": 1.0,
         }
-        return Codec(scales, self.action_names, t, self.attachment_speed, self.full_action_tension)
+        return Codec(scales, self.action_names, t, self.attachment_speed, self.full_action_tension,
+                     self.tension_ratio)
 
     def kernel_config(self) -> EnvKernelConfig:
         """The plain-float configuration of the compiled step."""
@@ -253,8 +259,9 @@ class EnvConfig:
             current_channel=idx.get("current", -1), tension_channel=idx.get("tension", -1),
             vy_channel=idx.get("attach_vy", -1), vz_channel=idx.get("attach_vz", -1),
             current_limit=float(t.current_limit), tension_limit=float(t.tension_limit),
-            tension_max=self.full_action_tension, attachment_speed=float(self.attachment_speed),
-            omega=t.orbit_rate, m2=float(t.subsatellite_mass), rho=float(t.linear_density),
+            tension_max=self.full_action_tension,
+            tension_ratio=0.0 if self.tension_ratio is None else float(self.tension_ratio),
+            attachment_speed=float(self.attachment_speed), omega=t.orbit_rate, m2=float(t.subsatellite_mass), rho=float(t.linear_density),
             full_length=float(t.full_length), target_length=float(self.target_length),
             dtau=t.orbit_rate * float(self.control_dt), control_dt=float(self.control_dt),
             max_slack_s=float(self.max_slack_s), max_deflection=float(self.max_deflection),

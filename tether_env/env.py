@@ -84,8 +84,11 @@ _DOC = string.Template(r"""Libration and transverse-wave control of a 20 km elec
     at the start of the step (17.47 N at 20 km), so ``a = 0`` is neutral and ``a = -1`` zero
     tension; ``a = +1`` is ``tension_max`` (default ``2 T_eq(L_f)`` = 34.9 N, so at full length the
     map is ``T_eq (1 + a)`` throughout, while a short tether can still be braked hard, as the
-    deployment law needs: about 18 N at 0.4 km where ``T_eq`` is 0.33 N). The deployer is a tension
-    servo (reel speed up to 20 m/s). Early termination carries no penalty in the reward (all
+    deployment law needs: about 18 N at 0.4 km where ``T_eq`` is 0.33 N). That map is coarse on a
+    short tether (there ``a = +0.01`` adds about one ``T_eq``); ``tension_ratio = R`` maps
+    ``T = T_eq(l) R^a`` instead, the same relative step at every length (``R = 4``: ``T_eq / 4`` to
+    ``4 T_eq``, within ``tension_limit``), for learners whose exploration noise is in action units.
+    The deployer is a tension servo (reel speed up to 20 m/s). Early termination carries no penalty in the reward (all
     terms are costs); for training add one (``train.py --failure-penalty``). The attachment
     offset is kept within +-10 m by the simulator, which stops only the outward motion at the
     limit. A disabled actuator is passive: current 0, reel locked (fixed natural length),
@@ -210,7 +213,8 @@ _DOC = string.Template(r"""Libration and transverse-wave control of a 20 km elec
 
     * v0: initial version (observation of 22 entries: range and range rate of the subsatellite
       included; tension channel up to ``tension_max``; the kwarg ``task`` was called ``scenario``,
-      still accepted with a deprecation warning).
+      still accepted with a deprecation warning). The kwarg ``tension_ratio`` (default ``None``:
+      the map above) was added later without changing the default environment.
     """)
 
 

@@ -101,7 +101,8 @@ ACTUATORS = ("current", "tension", "offset")
 ACTION_CHANNELS = (
     ActionChannel("current", "current", "tether current ``I`` [A]", "``I = a * current_limit`` (1.75 A)"),
     ActionChannel("tension", "tension", "deployer tension [N]",
-                  "``T = T_eq(l) (1 + a)`` for ``a <= 0``, ``T_eq(l) + a (tension_max - T_eq(l))`` for ``a > 0``"),
+                  "``T = T_eq(l) (1 + a)`` for ``a <= 0``, ``T_eq(l) + a (tension_max - T_eq(l))`` for ``a > 0``; "
+                  "with ``tension_ratio = R``: ``T = T_eq(l) R^a``"),
     ActionChannel("attach_vy", "offset", "attachment velocity ``v_y`` [m/s]", "``v_y = a * attachment_speed``"),
     ActionChannel("attach_vz", "offset", "attachment velocity ``v_z`` [m/s]", "``v_z = a * attachment_speed``"),
 )
@@ -120,11 +121,12 @@ class Codec:
         action_names: the enabled action channels (:func:`action_channels`).
         tether: the system (limits, orbit rate, masses).
         attachment_speed: attachment velocity at ``a = 1`` [m/s].
-        tension_max: tension at ``a = +1`` [N].
+        tension_max: tension at ``a = +1`` [N] (the piecewise-linear map).
+        tension_ratio: ``None``, the piecewise-linear tension map; ``R``: the ratio map ``T = T_eq(l) R^a``.
     """
 
     def __init__(self, scale_values: dict[str, float], action_names, tether, attachment_speed: float,
-                 tension_max: float):
+                 tension_max: float, tension_ratio: float | None = None):
         missing = set(SCALES) - set(scale_values)
         if missing:
             raise ValueError(f"scale_values lacks {sorted(missing)}")
@@ -133,6 +135,7 @@ class Codec:
         self.tether = tether
         self.attachment_speed = float(attachment_speed)
         self.tension_max = float(tension_max)
+        self.tension_ratio = None if tension_ratio is None else float(tension_ratio)
         self._factors = [tuple(float(self.scale_values[f]) for f in e.scale) for e in OBSERVATION]
         self._names = OBS_NAMES
         self.index = {name: i for i, name in enumerate(self.action_names)}
@@ -172,7 +175,12 @@ class Codec:
         """Deployer tension [N] for the tension channel's action ``a`` at deployed length ``length``."""
         a = min(max(float(a), -1.0), 1.0)
         return float(tension_from_action(a, self.equilibrium_tension(length), self.tension_max,
-                                         self.tether.tension_limit))
+                                         self.tether.tension_limit, self._ratio))
+
+    @property
+    def _ratio(self) -> float:
+        """The kernels' ``tension_ratio`` (0: the piecewise-linear map)."""
+        return 0.0 if self.tension_ratio is None else self.tension_ratio
 
     def action_from_controls(self, current: float, tension, attachment_velocity, length: float) -> np.ndarray:
         """The action (float32, clipped to [-1, 1]) asking for these controls at deployed length ``length``.
@@ -185,7 +193,7 @@ class Codec:
             a[idx["current"]] = current / self.tether.current_limit
         if "tension" in idx and tension is not None:
             teq = self.equilibrium_tension(max(length, 1e-9))
-            a[idx["tension"]] = action_from_tension(float(tension), teq, self.tension_max)
+            a[idx["tension"]] = action_from_tension(float(tension), teq, self.tension_max, self._ratio)
         if "attach_vy" in idx:
             a[idx["attach_vy"]] = attachment_velocity[0] / self.attachment_speed
             a[idx["attach_vz"]] = attachment_velocity[1] / self.attachment_speed

@@ -58,7 +58,8 @@ class EnvKernelConfig(NamedTuple):
     vz_channel: int  # action channel of v_z, -1: fixed
     current_limit: float  # [A], current at a = +-1
     tension_limit: float  # [N], the deployer's largest tension
-    tension_max: float  # [N], tension at a = +1 (never below T_eq(l))
+    tension_max: float  # [N], tension at a = +1 (never below T_eq(l)); the piecewise-linear map only
+    tension_ratio: float  # R of the ratio map T = T_eq(l) R^a; 0: the piecewise-linear map
     attachment_speed: float  # [m/s], attachment velocity at a = +-1
     omega: float  # orbit rate [rad/s]
     m2: float  # subsatellite mass [kg]
@@ -105,19 +106,27 @@ class EnvBuffers(NamedTuple):
 
 
 @njit(cache=True)
-def tension_from_action(a, teq, tension_max, tension_limit):
-    """Deployer tension [N] of the tension channel's action ``a`` in [-1, 1].
+def tension_from_action(a, teq, tension_max, tension_limit, tension_ratio):
+    """Deployer tension [N] of the tension channel's action ``a`` in [-1, 1], never above ``tension_limit``.
 
-    Piecewise linear: ``-1 -> 0``, ``0 -> T_eq(l)``, ``+1 -> max(tension_max, T_eq(l))``, never
-    above ``tension_limit``.
+    ``tension_ratio = 0``: piecewise linear, ``-1 -> 0``, ``0 -> T_eq(l)``,
+    ``+1 -> max(tension_max, T_eq(l))``. ``tension_ratio = R > 1``: ``T_eq(l) R^a``, the same
+    relative step per unit of ``a`` at every length (``tension_max`` unused).
     """
+    if tension_ratio > 0.0:
+        return min(teq * tension_ratio ** a, tension_limit)
     top = max(tension_max, teq)
     return min(teq * (1.0 + a) if a <= 0.0 else teq + a * (top - teq), tension_limit)
 
 
 @njit(cache=True)
-def action_from_tension(tension, teq, tension_max):
-    """The inverse of :func:`tension_from_action` (unclipped; commands above the top map beyond 1)."""
+def action_from_tension(tension, teq, tension_max, tension_ratio):
+    """The inverse of :func:`tension_from_action` (unclipped: commands beyond the map's ends map
+    beyond +-1; with the ratio map a tension of zero or less maps to ``-inf``)."""
+    if tension_ratio > 0.0:
+        if tension <= 0.0:
+            return -math.inf
+        return math.log(tension / teq) / math.log(tension_ratio)
     if tension <= teq:
         return tension / teq - 1.0
     return (tension - teq) / max(tension_max - teq, 1e-12)
@@ -143,7 +152,7 @@ def map_action(action, length, cfg, ctrl):
     else:
         teq = equilibrium_tension(length, cfg.omega, cfg.m2, cfg.rho)
         ctrl[CTRL_TENSION] = tension_from_action(_clipped(action, cfg.tension_channel), teq, cfg.tension_max,
-                                                 cfg.tension_limit)
+                                                 cfg.tension_limit, cfg.tension_ratio)
     ctrl[CTRL_VY] = 0.0 if cfg.vy_channel < 0 else _clipped(action, cfg.vy_channel) * cfg.attachment_speed
     ctrl[CTRL_VZ] = 0.0 if cfg.vz_channel < 0 else _clipped(action, cfg.vz_channel) * cfg.attachment_speed
     return 0
