@@ -453,10 +453,11 @@ def imitate(cfg: TrainConfig, r: dict, model, venv, eval_env_factory) -> dict:
     from stable_baselines3.common.vec_env import VecNormalize
 
     from agents.evaluate import EVAL_SEED0
-    from agents.imitation import (ClonedActor, ImitationConfig, clone_policy, demo_seeds, fresh_seeds,
-                                  load_demonstrations, loss_units, record_dagger_demonstrations,
-                                  record_demonstrations, record_plan_demonstrations, record_teacher_demonstrations,
-                                  solve_demonstrations, task_overrides)
+    from agents.imitation import (ClonedActor, ImitationConfig, agent_channels, clone_policy, demo_seeds,
+                                  fresh_seeds, length_column, load_demonstrations, loss_units,
+                                  record_dagger_demonstrations, record_demonstrations, record_plan_demonstrations,
+                                  record_teacher_demonstrations, reencoded_tension, solve_demonstrations,
+                                  task_overrides)
 
     icfg = ImitationConfig(**r["imitation"])
     t0 = time.time()
@@ -467,6 +468,13 @@ def imitate(cfg: TrainConfig, r: dict, model, venv, eval_env_factory) -> dict:
     if icfg.demonstrations is not None:  # fitted again, not recorded
         demos = load_demonstrations(icfg.demonstrations, int(np.prod(venv.observation_space.shape)),
                                     int(np.prod(model.action_space.shape)))
+        ratio = float(r["env_kwargs"].get("tension_ratio") or 0.0)
+        if demos.tension_ratio != ratio:  # recorded in another tension map: the same tensions, re-encoded
+            config, channels = agent_channels(r["env_id"], r["env_kwargs"], r["residual_kwargs"])
+            column = length_column(icfg, r["observation_entries"], "re-encoding the demonstrations' tension")
+            print(f"imitation: the demonstrations' tension actions re-encoded from tension_ratio "
+                  f"{demos.tension_ratio or None} to {ratio or None}", file=sys.stderr)
+            demos = reencoded_tension(demos, config, channels, column)
         seeds = list(demos.seeds)
         solve_s = time.time() - t0
         infeasible = 0

@@ -297,7 +297,9 @@ class Demonstrations:
     time left when the agent has the time feature); ``reference`` and ``optimal`` ``(N, k)``: the
     base policy's action and the optimal action on the ``k`` corrected channels; ``episode``
     ``(N,)``: the index of the demonstration episode; ``seeds``; ``metrics``: the episode metrics of
-    each replay (:func:`tether_env.tasks.episode_metrics`) and of the reference on the same seed.
+    each replay (:func:`tether_env.tasks.episode_metrics`) and of the reference on the same seed;
+    ``tension_ratio``: the environment's tension map the actions are encoded in (its kwarg
+    ``tension_ratio``; 0 for the default map, and for files saved before the map was recorded).
     """
 
     observations: np.ndarray
@@ -306,6 +308,7 @@ class Demonstrations:
     episode: np.ndarray
     seeds: list
     metrics: list = field(default_factory=list)
+    tension_ratio: float = 0.0  # the tension map of the actions: 0 the piecewise-linear one, R > 1 ``T_eq R^a``
 
     def __len__(self) -> int:
         return int(self.observations.shape[0])
@@ -316,7 +319,8 @@ class Demonstrations:
         tmp = f"{path}.tmp"
         with open(tmp, "wb") as f:
             np.savez_compressed(f, observations=self.observations, reference=self.reference, optimal=self.optimal,
-                                episode=self.episode, seeds=np.asarray(self.seeds, dtype=np.int64))
+                                episode=self.episode, seeds=np.asarray(self.seeds, dtype=np.int64),
+                                tension_ratio=np.float64(self.tension_ratio))
         os.replace(tmp, path)
 
     @classmethod
@@ -324,15 +328,20 @@ class Demonstrations:
         """Read what :meth:`save` wrote (no pickles)."""
         with np.load(path, allow_pickle=False) as d:
             return cls(observations=d["observations"], reference=d["reference"], optimal=d["optimal"],
-                       episode=d["episode"], seeds=[int(s) for s in d["seeds"]])
+                       episode=d["episode"], seeds=[int(s) for s in d["seeds"]],
+                       tension_ratio=float(d["tension_ratio"]) if "tension_ratio" in d.files else 0.0)
 
     def extended(self, more: "Demonstrations") -> "Demonstrations":
-        """These decisions followed by ``more``'s (its episodes numbered after these)."""
+        """These decisions followed by ``more``'s (its episodes numbered after these; both in one tension map)."""
+        if more.tension_ratio != self.tension_ratio:
+            raise ValueError(f"demonstrations in different tension maps (tension_ratio {self.tension_ratio:g} and "
+                             f"{more.tension_ratio:g}) cannot be joined; re-encode one (reencoded_tension)")
         return Demonstrations(observations=np.concatenate([self.observations, more.observations]),
                               reference=np.concatenate([self.reference, more.reference]),
                               optimal=np.concatenate([self.optimal, more.optimal]),
                               episode=np.concatenate([self.episode, more.episode + len(self.seeds)]),
-                              seeds=list(self.seeds) + list(more.seeds), metrics=list(self.metrics) + list(more.metrics))
+                              seeds=list(self.seeds) + list(more.seeds), metrics=list(self.metrics) + list(more.metrics),
+                              tension_ratio=self.tension_ratio)
 
     def summary(self) -> dict:
         """Episodes, decisions, and the replays' cost against the reference's (means over episodes)."""
@@ -530,7 +539,7 @@ def record_dagger_demonstrations(task_name: str, seeds, teacher: str, actor: Clo
              for s in seeds]
     out = run_cases(_dagger_one, items, workers=workers, progress=progress,
                     desc=f"the clone flying, the {teacher} labelling")
-    return _demonstrations(out)
+    return _demonstrations(out, env_kwargs)
 
 
 # The observation entries a node of a receding-horizon plan determines: the rigid state (Table 1:
@@ -660,11 +669,12 @@ def record_plan_demonstrations(task_name: str, seeds, actor: "ClonedActor | None
     items = [(int(s), actor, env_id, env_kwargs, bool(time_feature), list(entries), dict(teacher_options or {}))
              for s in seeds]
     who = "the receding-horizon teacher" if actor is None else "the clone flying, the receding-horizon planning"
-    return _demonstrations(run_cases(_plans_one, items, workers=workers, progress=progress, desc=who))
+    return _demonstrations(run_cases(_plans_one, items, workers=workers, progress=progress, desc=who), env_kwargs)
 
 
-def _demonstrations(out) -> "Demonstrations":
-    return Demonstrations(observations=np.concatenate([o[0] for o in out]),
+def _demonstrations(out, env_kwargs: dict) -> "Demonstrations":
+    return Demonstrations(tension_ratio=float(env_kwargs.get("tension_ratio") or 0.0),
+                          observations=np.concatenate([o[0] for o in out]),
                           reference=np.concatenate([o[1] for o in out]),
                           optimal=np.concatenate([o[2] for o in out]),
                           episode=np.concatenate([np.full(len(o[0]), i) for i, o in enumerate(out)]),
@@ -707,7 +717,7 @@ def record_teacher_demonstrations(task_name: str, seeds, teacher: str, env_id: s
     items = [(int(s), teacher, env_id, env_kwargs, dict(residual_kwargs or {}), bool(time_feature),
               dict(teacher_options or {})) for s in seeds]
     out = run_cases(_teacher_one, items, workers=workers, progress=progress, desc=f"running the {teacher} teacher")
-    return _demonstrations(out)
+    return _demonstrations(out, env_kwargs)
 
 
 def record_demonstrations(task_name: str, solutions, env_id: str = "TetherLibration-v0", env_kwargs: dict | None = None,
@@ -731,7 +741,7 @@ def record_demonstrations(task_name: str, solutions, env_id: str = "TetherLibrat
         raise ValueError(f"no feasible bound among the {len(solutions)} demonstration episodes")
     items = [(task_name, s, env_id, env_kwargs, dict(residual_kwargs or {}), bool(time_feature)) for s in usable]
     out = run_cases(_record_one, items, workers=workers, progress=progress, desc="replaying the bound")
-    return _demonstrations(out)
+    return _demonstrations(out, env_kwargs)
 
 
 # ------------------------------------------------------------------------------------------------
@@ -769,16 +779,29 @@ def loss_units(cfg: ImitationConfig, env_id: str, env_kwargs: dict, residual_kwa
     or, for plan demonstrations (whose rigid nodes encode the tension at the range), the ``range``."""
     if cfg.tension_units == "action":
         return None
-    column = 0
-    if entries is not None:
-        from tether_env.spaces import OBS_NAMES
+    column = length_column(cfg, entries, "imitation.tension_units 'equilibrium'")
+    config, channels = agent_channels(env_id, env_kwargs, residual_kwargs)
+    return equilibrium_units(config, observations, channels, column)
 
-        seen = [n for n in OBS_NAMES if n in entries]  # the observation's order
-        length = "length" if "length" in seen else "range" if cfg.labels == "plans" and "range" in seen else None
-        if length is None:
-            raise ValueError("imitation.tension_units 'equilibrium' needs the length observed: add 'length' (or, "
-                             "with labels 'plans', 'range') to observation_entries")
-        column = seen.index(length)
+
+def length_column(cfg: ImitationConfig, entries, needed_by: str) -> int:
+    """The column of the agent's observation (its ``entries``, ``None``: all) holding the length the
+    tension is encoded at: the deployed ``length``, or for plan demonstrations (whose rigid nodes
+    encode the tension at the range) the ``range``; ``needed_by`` names the option in the error."""
+    if entries is None:
+        return 0
+    from tether_env.spaces import OBS_NAMES
+
+    seen = [n for n in OBS_NAMES if n in entries]  # the observation's order
+    length = "length" if "length" in seen else "range" if cfg.labels == "plans" and "range" in seen else None
+    if length is None:
+        raise ValueError(f"{needed_by} needs the length observed: add 'length' (or, with labels 'plans', 'range') "
+                         "to observation_entries")
+    return seen.index(length)
+
+
+def agent_channels(env_id: str, env_kwargs: dict, residual_kwargs: dict | None):
+    """The ``EnvConfig`` of ``gym.make(env_id, **env_kwargs)`` and the indices of the corrected channels."""
     import gymnasium as gym
 
     from .algos import canonical_env_id
@@ -787,10 +810,35 @@ def loss_units(cfg: ImitationConfig, env_id: str, env_kwargs: dict, residual_kwa
     env = gym.make(canonical_env_id(env_id), **env_kwargs)
     try:
         config = env.unwrapped.config
-        channels = _channels(list(config.action_names), (residual_kwargs or {}).get("channels"))
-        return equilibrium_units(config, observations, channels, column)
+        return config, _channels(list(config.action_names), (residual_kwargs or {}).get("channels"))
     finally:
         env.close()
+
+
+def reencoded_tension(demos: "Demonstrations", config, channels, column: int) -> "Demonstrations":
+    """``demos`` with the tension channel's actions (``optimal`` and ``reference``) re-encoded from
+    the tension map they were recorded in (``demos.tension_ratio``) into ``config``'s: the same
+    tension [N] at the length ``observations[:, column] * L_f``, clipped to [-1, 1] like any action.
+    ``config``: the agent's ``EnvConfig``; ``channels``: indices of its corrected channels."""
+    from tether_env.spaces import Codec
+
+    target = config.codec
+    ratio = float(target.tension_ratio or 0.0)
+    names = [config.action_names[i] for i in channels]
+    if demos.tension_ratio == ratio or "tension" not in names:
+        return dataclasses.replace(demos, tension_ratio=ratio)
+    source = Codec(target.scale_values, target.action_names, target.tether, target.attachment_speed,
+                   target.tension_max, demos.tension_ratio or None)
+    k = names.index("tension")
+    lengths = np.maximum(np.asarray(demos.observations, dtype=np.float64)[:, column] * target.tether.full_length, 1e-9)
+    out = {}
+    for key in ("optimal", "reference"):
+        actions = np.array(getattr(demos, key), dtype=np.float64)
+        for row, (a, length) in enumerate(zip(actions[:, k].tolist(), lengths.tolist())):
+            tension = source.tension(a, length)
+            actions[row, k] = target.action_from_controls(0.0, tension, (0.0, 0.0), length)[target.index["tension"]]
+        out[key] = actions
+    return dataclasses.replace(demos, tension_ratio=ratio, **out)
 
 
 def _in_units(a, slopes):

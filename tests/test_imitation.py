@@ -383,6 +383,46 @@ def test_saved_demonstrations_are_fitted_again_without_recording(tmp_path):
         run("wider", '{"demonstrations": "%s", ' % first + common + '}', ["time_feature=true"])
 
 
+def test_demonstrations_in_another_tension_map_are_re_encoded(tmp_path):
+    """A file recorded with the default tension map, fitted by an agent whose env maps ``T = T_eq R^a``
+    (``tension_ratio``): each tension row becomes ``log_R(T / T_eq)`` of the tension it asked for
+    (analytic ``T_eq`` at the row's deployed length), clipped to [-1, 1]; the current untouched; the
+    map recorded in the fitted run's file; files in two maps are not joined."""
+    from tether_env.analysis import equilibrium_tension
+    from train import DEMONSTRATIONS_FILE, TrainConfig, train
+
+    def run(name, imitation, env_kwargs):
+        out = str(tmp_path / name)
+        hp = [f"imitation={imitation}", 'residual_compose="action"', "n_timesteps=0", "n_envs=1", 'vec="dummy"']
+        cfg = TrainConfig(algo="ppo", task="retrieval", seed=0, out=out, env_kwargs=["duration=0.3", *env_kwargs],
+                          hp=hp, eval_episodes=0, final_episodes=0, checkpoint_freq=0, progress_bar=False,
+                          tensorboard=False)
+        train(cfg)
+        return Demonstrations.load(os.path.join(out, DEMONSTRATIONS_FILE))
+
+    common = '"epochs": 2, "eval_every": 0, "workers": 1, "teacher": "swing_retrieval"'
+    linear = run("linear", '{"episodes": 1, ' + common + '}', [])
+    assert linear.tension_ratio == 0.0
+    ratio = run("ratio", '{"demonstrations": "%s", ' % (tmp_path / "linear") + common + '}', ["tension_ratio=4"])
+    assert ratio.tension_ratio == 4.0
+    kw = {**task("retrieval").env_kwargs(), "duration": 0.3}
+    codec = gym.make("TetherLibration-v0", **kw).unwrapped.config.codec
+    tether = codec.tether
+    lengths = linear.observations[:, 0].astype(float) * tether.full_length
+    tensions = np.array([codec.tension(a, x) for a, x in zip(linear.optimal[:, 1], lengths)])
+    expected = np.clip([math.log(t / equilibrium_tension(tether, x)) / math.log(4.0) if t > 0 else -1.0
+                        for t, x in zip(tensions, lengths)], -1.0, 1.0)
+    np.testing.assert_allclose(ratio.optimal[:, 1], expected, rtol=1e-5, atol=1e-6)
+    assert np.abs(ratio.optimal[:, 1] - linear.optimal[:, 1]).max() > 0.05  # a different encoding of the same tensions
+    np.testing.assert_array_equal(ratio.optimal[:, 0], linear.optimal[:, 0])
+    with pytest.raises(ValueError, match="different tension maps"):
+        linear.extended(ratio)
+    old = tmp_path / "old.npz"  # a file saved before the map was recorded: the default map
+    np.savez(old, observations=linear.observations, reference=linear.reference, optimal=linear.optimal,
+             episode=linear.episode, seeds=np.asarray(linear.seeds))
+    assert Demonstrations.load(str(old)).tension_ratio == 0.0
+
+
 def test_dagger_options_are_checked():
     assert ImitationConfig(teacher="swing_retrieval", dagger_rounds=2, dagger_episodes=5).total_episodes == 130
     with pytest.raises(ValueError, match="dagger_rounds needs a feedback teacher"):
