@@ -254,6 +254,19 @@ ppo:
     imitation: {episodes: 4, epochs: 200, eval_every: 0, workers: 2, teacher: receding_horizon, labels: plans,
                 tension_units: equilibrium, teacher_options: {replan_steps: 3, late_arrive_by_rad: 19.0},
                 dagger_rounds: 2, dagger_episodes: 2}
+  # Retrieval, the 120 s plan clone with the tension channel mapped T = T_eq(l) 4^a (--variant
+  # plans_ratio; the env's tension_ratio): the same relative step at every length, where the default
+  # map's positive half spans 104 T_eq at 400 m. Fitted on the saved demonstrations of the 7-round
+  # run above (re-encoded on loading; imitation.demonstrations), scored on the tuning seeds
+  # 20000-20049, three fit seeds each: 13, 19 and 4 of 50 successes, against 2, 1 and 4 of 50 with
+  # the default map (tension_units: equilibrium). The range observed as ln(range / L_f) instead
+  # (same data, same fits): 0 of 50, every episode slack within the first decisions.
+  TetherLibration-v0/retrieval/plans_ratio:
+    <<: *plan_clone
+    env_kwargs: {control_dt: 120.0, tension_ratio: 4.0}
+    imitation: {episodes: 4, epochs: 200, eval_every: 0, workers: 2, teacher: receding_horizon, labels: plans,
+                tension_units: action, teacher_options: {replan_steps: 3, late_arrive_by_rad: 19.0},
+                dagger_rounds: 2, dagger_episodes: 2}
   # Deployment, the shipped agents: residual PPO around the reference (current and tension, scale
   # 0.3), 64 batched copies (1M steps in about 3.5 min here), a small exploration noise
   # (log_std_init -2.5: with -1 the exploration noise itself ended episodes, and the learner spent
