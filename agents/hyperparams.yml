@@ -259,8 +259,7 @@ ppo:
   # map's positive half spans 104 T_eq at 400 m. Fitted on the saved demonstrations of the 7-round
   # run above (re-encoded on loading; imitation.demonstrations), scored on the tuning seeds
   # 20000-20049, three fit seeds each: 13, 19 and 4 of 50 successes, against 2, 1 and 4 of 50 with
-  # the default map (tension_units: equilibrium). The range observed as ln(range / L_f) instead
-  # (same data, same fits): 0 of 50, every episode slack within the first decisions.
+  # the default map (tension_units: equilibrium).
   TetherLibration-v0/retrieval/plans_ratio:
     <<: *plan_clone
     env_kwargs: {control_dt: 120.0, tension_ratio: 4.0}

@@ -607,3 +607,29 @@ def test_normalize_mapping_reaches_vecnormalize(tmp_path):
     with open(out / "vecnormalize.pkl", "rb") as f:
         stats = pickle.load(f)
     assert stats.clip_reward == 1000.0 and stats.norm_reward
+
+
+def test_every_shipped_hyperparameter_entry_resolves_and_builds_its_env():
+    """Each task entry and variant of ``agents/hyperparams.yml`` resolves through ``train.py`` (its
+    keys known, its options checked) and its env kwargs build the environment: a typo or a value
+    out of range in a variant is caught here, not after a teacher's hour of demonstrations."""
+    import gymnasium as gym
+    import yaml
+
+    from tether_env.tasks import benchmark_tasks
+    from train import TrainConfig, resolve
+
+    with open(os.path.join(os.path.dirname(__file__), "..", "agents", "hyperparams.yml")) as f:
+        entries = yaml.safe_load(f)
+    seen = 0
+    for algo, section in entries.items():
+        for key in section:
+            parts = key.split("/")
+            if len(parts) < 2 or parts[0] != "TetherLibration-v0" or parts[1] not in benchmark_tasks():
+                continue  # the default entries and the anchors that tasks share
+            r = resolve(TrainConfig(algo=algo, task=parts[1], variant=parts[2] if len(parts) > 2 else None))
+            gym.make("TetherLibration-v0", **r["env_kwargs"]).close()
+            seen += 1
+    assert seen >= 8
+    r = resolve(TrainConfig(algo="ppo", task="retrieval", variant="plans_ratio"))
+    assert r["env_kwargs"]["tension_ratio"] == 4.0 and r["env_kwargs"]["control_dt"] == 120.0
