@@ -259,7 +259,9 @@ ppo:
   # map's positive half spans 104 T_eq at 400 m. Fitted on the saved demonstrations of the 7-round
   # run above (re-encoded on loading; imitation.demonstrations), scored on the tuning seeds
   # 20000-20049, three fit seeds each: 13, 19 and 4 of 50 successes, against 2, 1 and 4 of 50 with
-  # the default map (tension_units: equilibrium).
+  # the default map (tension_units: equilibrium). Two DAgger rounds in this map (seed 0; 5,306 and
+  # 6,478 nodes, 35 min), fits of the 48,472 rows: 8, 27, 15, 17 of 50 (fit seeds 0-3); two more
+  # (seed 1; 6,793 and 5,213 nodes, 30 min), the 60,478 rows: 27, 38, 20, 35 (the swing law: 38).
   TetherLibration-v0/retrieval/plans_ratio:
     <<: *plan_clone
     env_kwargs: {control_dt: 120.0, tension_ratio: 4.0}
