@@ -261,7 +261,8 @@ ppo:
   # 20000-20049, three fit seeds each: 13, 19 and 4 of 50 successes, against 2, 1 and 4 of 50 with
   # the default map (tension_units: equilibrium). Two DAgger rounds in this map (seed 0; 5,306 and
   # 6,478 nodes, 35 min), fits of the 48,472 rows: 8, 27, 15, 17 of 50 (fit seeds 0-3); two more
-  # (seed 1; 6,793 and 5,213 nodes, 30 min), the 60,478 rows: 27, 38, 20, 35 (the swing law: 38).
+  # (seed 1; 6,793 and 5,213 nodes, 30 min), the 60,478 rows: 27, 38, 20, 35 (the swing law: 38);
+  # a fifth (6,798 nodes), the 67,276 rows: 28, 9, 25, 43 (fit seed 3: 43 of 50 on 30000-30049 too).
   TetherLibration-v0/retrieval/plans_ratio:
     <<: *plan_clone
     env_kwargs: {control_dt: 120.0, tension_ratio: 4.0}
