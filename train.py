@@ -468,12 +468,11 @@ def imitate(cfg: TrainConfig, r: dict, model, venv, eval_env_factory) -> dict:
     if icfg.demonstrations is not None:  # fitted again, not recorded
         demos = load_demonstrations(icfg.demonstrations, int(np.prod(venv.observation_space.shape)),
                                     int(np.prod(model.action_space.shape)))
-        ratio = float(r["env_kwargs"].get("tension_ratio") or 0.0)
-        if demos.tension_ratio != ratio:  # recorded in another tension map: the same tensions, re-encoded
-            config, channels = agent_channels(r["env_id"], r["env_kwargs"], r["residual_kwargs"])
+        config, channels = agent_channels(r["env_id"], r["env_kwargs"], r["residual_kwargs"])
+        if demos.tension_ratio != config.codec.tension_ratio:  # recorded in another tension map
             column = length_column(icfg, r["observation_entries"], "re-encoding the demonstrations' tension")
             print(f"imitation: the demonstrations' tension actions re-encoded from tension_ratio "
-                  f"{demos.tension_ratio or None} to {ratio or None}", file=sys.stderr)
+                  f"{demos.tension_ratio or None} to {config.codec.tension_ratio or None}", file=sys.stderr)
             demos = reencoded_tension(demos, config, channels, column)
         seeds = list(demos.seeds)
         solve_s = time.time() - t0

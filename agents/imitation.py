@@ -764,7 +764,7 @@ def equilibrium_units(config, observations, channels, length_column: int = 0) ->
     codec = config.codec
     names = [config.action_names[i] for i in channels]
     out = np.ones((len(observations), len(names)))
-    if "tension" in names and codec.tension_ratio is None:
+    if "tension" in names and not codec.tension_ratio:
         lengths = np.asarray(observations, dtype=np.float64)[:, length_column] * codec.tether.full_length
         teq = np.array([codec.equilibrium_tension(max(float(x), 1e-9)) for x in lengths])
         out[:, names.index("tension")] = np.maximum(codec.tension_max, teq) / teq - 1.0
@@ -823,12 +823,11 @@ def reencoded_tension(demos: "Demonstrations", config, channels, column: int) ->
     from tether_env.spaces import Codec
 
     target = config.codec
-    ratio = float(target.tension_ratio or 0.0)
     names = [config.action_names[i] for i in channels]
-    if demos.tension_ratio == ratio or "tension" not in names:
-        return dataclasses.replace(demos, tension_ratio=ratio)
+    if demos.tension_ratio == target.tension_ratio or "tension" not in names:
+        return dataclasses.replace(demos, tension_ratio=target.tension_ratio)
     source = Codec(target.scale_values, target.action_names, target.tether, target.attachment_speed,
-                   target.tension_max, demos.tension_ratio or None)
+                   target.tension_max, demos.tension_ratio)
     k = names.index("tension")
     lengths = np.maximum(np.asarray(demos.observations, dtype=np.float64)[:, column] * target.tether.full_length, 1e-9)
     out = {}
@@ -838,7 +837,7 @@ def reencoded_tension(demos: "Demonstrations", config, channels, column: int) ->
             tension = source.tension(a, length)
             actions[row, k] = target.action_from_controls(0.0, tension, (0.0, 0.0), length)[target.index["tension"]]
         out[key] = actions
-    return dataclasses.replace(demos, tension_ratio=ratio, **out)
+    return dataclasses.replace(demos, tension_ratio=target.tension_ratio, **out)
 
 
 def _in_units(a, slopes):

@@ -249,7 +249,7 @@ class EnvConfig:
             "field": t.field_scale, "one": 1.0,
         }
         return Codec(scales, self.action_names, t, self.attachment_speed, self.full_action_tension,
-                     self.tension_ratio)
+                     float(self.tension_ratio or 0.0))
 
     def kernel_config(self) -> EnvKernelConfig:
         """The plain-float configuration of the compiled step."""
@@ -260,7 +260,7 @@ class EnvConfig:
             vy_channel=idx.get("attach_vy", -1), vz_channel=idx.get("attach_vz", -1),
             current_limit=float(t.current_limit), tension_limit=float(t.tension_limit),
             tension_max=self.full_action_tension,
-            tension_ratio=0.0 if self.tension_ratio is None else float(self.tension_ratio),
+            tension_ratio=self.codec.tension_ratio,
             attachment_speed=float(self.attachment_speed), omega=t.orbit_rate, m2=float(t.subsatellite_mass),
             rho=float(t.linear_density),
             full_length=float(t.full_length), target_length=float(self.target_length),

@@ -122,11 +122,12 @@ class Codec:
         tether: the system (limits, orbit rate, masses).
         attachment_speed: attachment velocity at ``a = 1`` [m/s].
         tension_max: tension at ``a = +1`` [N] (the piecewise-linear map).
-        tension_ratio: ``None``, the piecewise-linear tension map; ``R``: the ratio map ``T = T_eq(l) R^a``.
+        tension_ratio: ``R > 1``, the ratio map ``T = T_eq(l) R^a``; 0: the piecewise-linear map (the
+            kernels' convention, :class:`tether_env.core.envstep.EnvKernelConfig`).
     """
 
     def __init__(self, scale_values: dict[str, float], action_names, tether, attachment_speed: float,
-                 tension_max: float, tension_ratio: float | None = None):
+                 tension_max: float, tension_ratio: float = 0.0):
         missing = set(SCALES) - set(scale_values)
         if missing:
             raise ValueError(f"scale_values lacks {sorted(missing)}")
@@ -135,7 +136,7 @@ class Codec:
         self.tether = tether
         self.attachment_speed = float(attachment_speed)
         self.tension_max = float(tension_max)
-        self.tension_ratio = None if tension_ratio is None else float(tension_ratio)
+        self.tension_ratio = float(tension_ratio)
         self._factors = [tuple(float(self.scale_values[f]) for f in e.scale) for e in OBSERVATION]
         self._names = OBS_NAMES
         self.index = {name: i for i, name in enumerate(self.action_names)}
@@ -175,12 +176,7 @@ class Codec:
         """Deployer tension [N] for the tension channel's action ``a`` at deployed length ``length``."""
         a = min(max(float(a), -1.0), 1.0)
         return float(tension_from_action(a, self.equilibrium_tension(length), self.tension_max,
-                                         self.tether.tension_limit, self._ratio))
-
-    @property
-    def _ratio(self) -> float:
-        """The kernels' ``tension_ratio`` (0: the piecewise-linear map)."""
-        return 0.0 if self.tension_ratio is None else self.tension_ratio
+                                         self.tether.tension_limit, self.tension_ratio))
 
     def action_from_controls(self, current: float, tension, attachment_velocity, length: float) -> np.ndarray:
         """The action (float32, clipped to [-1, 1]) asking for these controls at deployed length ``length``.
@@ -193,7 +189,7 @@ class Codec:
             a[idx["current"]] = current / self.tether.current_limit
         if "tension" in idx and tension is not None:
             teq = self.equilibrium_tension(max(length, 1e-9))
-            a[idx["tension"]] = action_from_tension(float(tension), teq, self.tension_max, self._ratio)
+            a[idx["tension"]] = action_from_tension(float(tension), teq, self.tension_max, self.tension_ratio)
         if "attach_vy" in idx:
             a[idx["attach_vy"]] = attachment_velocity[0] / self.attachment_speed
             a[idx["attach_vz"]] = attachment_velocity[1] / self.attachment_speed
