@@ -263,12 +263,23 @@ ppo:
   # 6,478 nodes, 35 min), fits of the 48,472 rows: 8, 27, 15, 17 of 50 (fit seeds 0-3); two more
   # (seed 1; 6,793 and 5,213 nodes, 30 min), the 60,478 rows: 27, 38, 20, 35 (the swing law: 38);
   # a fifth (6,798 nodes), the 67,276 rows: 28, 9, 25, 43 (fit seed 3: 43 of 50 on 30000-30049 too).
-  TetherLibration-v0/retrieval/plans_ratio:
+  # Recorded in this map from the start (this entry, seed 0, dagger_rounds 5; 81 min): 37,895 rows,
+  # shipped as agents/demonstrations/retrieval_plans_ratio.npz; fits 42, 35, 24, 38 (fit seeds 0-3).
+  TetherLibration-v0/retrieval/plans_ratio: &plan_ratio_clone
     <<: *plan_clone
     env_kwargs: {control_dt: 120.0, tension_ratio: 4.0}
     imitation: {episodes: 4, epochs: 200, eval_every: 0, workers: 2, teacher: receding_horizon, labels: plans,
                 tension_units: action, teacher_options: {replan_steps: 3, late_arrive_by_rad: 19.0},
                 dagger_rounds: 2, dagger_episodes: 2}
+  # Retrieval, the same clone fitted on the plan demonstrations that ship with the project
+  # (--variant plans_ratio_fit; agents/demonstrations/retrieval_plans_ratio.npz, its recording in
+  # the .yaml beside it): a fit of about a minute instead of the teacher's hours. DAgger rounds on top
+  # (imitation dagger_rounds) fly the training seed's demonstration seeds the file does not hold.
+  TetherLibration-v0/retrieval/plans_ratio_fit:
+    <<: *plan_ratio_clone
+    imitation: {demonstrations: agents/demonstrations/retrieval_plans_ratio.npz, epochs: 200, eval_every: 0,
+                workers: 2, teacher: receding_horizon, labels: plans, tension_units: action,
+                teacher_options: {replan_steps: 3, late_arrive_by_rad: 19.0}, dagger_rounds: 0, dagger_episodes: 2}
   # Deployment, the shipped agents: residual PPO around the reference (current and tension, scale
   # 0.3), 64 batched copies (1M steps in about 3.5 min here), a small exploration noise
   # (log_std_init -2.5: with -1 the exploration noise itself ended episodes, and the learner spent

@@ -223,13 +223,30 @@ def fresh_seeds(training_seed: int, used, count: int) -> list[int]:
     return out
 
 
+SHIPPED_DEMONSTRATIONS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "demonstrations")
+"""the demonstrations that ship with the project (``agents/demonstrations``; recorded by ``train.py``,
+their recording described next to each file)"""
+
+
+def demonstrations_path(path: str) -> str:
+    """``path`` as given when it exists (from the working directory); otherwise, for a relative path, the
+    same path inside the project (so ``agents/demonstrations/NAME.npz`` works from any directory);
+    otherwise ``path`` unchanged, for :func:`load_demonstrations` to report."""
+    if os.path.exists(path) or os.path.isabs(path):
+        return path
+    inside = os.path.join(os.path.dirname(os.path.dirname(SHIPPED_DEMONSTRATIONS)), path)
+    return inside if os.path.exists(inside) else path
+
+
 def load_demonstrations(path: str, observation_size: int, action_size: int) -> "Demonstrations":
     """The saved demonstrations at ``path`` (a ``demonstrations.npz``, or a run directory holding one:
     ``imitation.demonstrations``), checked against the agent they are to be fitted to: rows of
     ``observation_size`` entries (what the agent observes) and ``action_size`` fitted channels, and
-    seeds that are demonstration seeds (``DEMO_SEED0`` up to the held-out benchmark seeds)."""
+    seeds that are demonstration seeds (``DEMO_SEED0`` up to the held-out benchmark seeds). A relative
+    ``path`` that the working directory lacks is looked up in the project (:func:`demonstrations_path`)."""
     from .evaluate import HELDOUT_SEED0
 
+    path = demonstrations_path(path)
     file = os.path.join(path, DEMONSTRATIONS_FILE) if os.path.isdir(path) else path
     if not os.path.isfile(file):
         raise ValueError(f"imitation.demonstrations: no demonstrations file at {file!r} (a demonstrations.npz "

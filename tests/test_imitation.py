@@ -626,3 +626,36 @@ def test_train_clones_the_plans_and_dagger_plans_from_the_clones_states(tmp_path
     env.close()
     with pytest.raises(ValueError, match="needs the length observed: add 'length'"):
         loss_units(icfg, "TetherLibration-v0", kw, None, saved.observations[:, 1:3], ["theta", "phi"])
+
+
+def test_shipped_plan_demonstrations_are_the_teachers_plans_in_the_variants_map(tmp_path, monkeypatch):
+    """The plan demonstrations that ship with the project load for ``--variant plans_ratio_fit`` from
+    any working directory, and hold what the variant's agent observes and acts on: decoded through the
+    variant's tension map at each row's range, every tension sits on or above the plans' floor
+    ``plan_tension_floor * 3 m_2 w^2 l`` (the constraint the teacher's IPOPT problem imposes, an
+    independent fact; a file in another map, or a range column that is not the node's length, breaks it)
+    and the floor binds somewhere; the tension stays within the channel's top."""
+    from agents.imitation import load_demonstrations
+    from baselines.receding_horizon import RecedingHorizonOptions
+    from train import TrainConfig, resolve
+
+    monkeypatch.chdir(tmp_path)  # the relative path in hyperparams.yml is found inside the project
+    r = resolve(TrainConfig(algo="ppo", task="retrieval", variant="plans_ratio_fit"))
+    entries = list(r["observation_entries"])
+    demos = load_demonstrations(r["imitation"]["demonstrations"], len(entries) + int(r["time_feature"]), 2)
+    env = gym.make("TetherLibration-v0", **r["env_kwargs"])
+    codec = env.unwrapped.codec
+    env.close()
+    assert demos.tension_ratio == r["env_kwargs"]["tension_ratio"] == codec.tension_ratio
+    assert len(demos) > 10_000 and len(set(demos.seeds)) >= 6
+    t = codec.tether
+    length = demos.observations[:, entries.index("range")].astype(np.float64) * t.full_length
+    tension = np.array([codec.tension(a, l) for a, l in zip(demos.optimal[:, 1], length)])
+    floor = RecedingHorizonOptions().plan_tension_floor * 3.0 * t.orbit_rate ** 2 * t.subsatellite_mass * length
+    ratio = tension / floor
+    assert ratio.min() > 1.0 - 1e-5, f"a tension {ratio.min():.6f} x the plans' floor"
+    assert ratio.min() < 1.01  # the floor is active on some node
+    assert tension.max() <= codec.tension_max * (1.0 + 1e-9)
+    assert np.all(np.abs(demos.optimal) <= 1.0)
+    with pytest.raises(ValueError, match="imitation.demonstrations: no demonstrations file"):
+        load_demonstrations("agents/demonstrations/no_such_file.npz", len(entries) + 1, 2)
