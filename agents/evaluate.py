@@ -960,7 +960,8 @@ def task_markdown(res: dict) -> str:
     n = len(res["seeds"])
     lines = [f"### {res['task']}", "",
              f"{res['description']}. Primary metric: **{plabel}** ({arrow}); success: {res['success_criterion']}. "
-             f"{n} held-out episodes (seeds {res['seeds'][0]}..{res['seeds'][-1]}), mean ± std; env kwargs "
+             f"{n} {'held-out' if res['seeds'][0] >= HELDOUT_SEED0 else 'tuning'} episodes (seeds "
+             f"{res['seeds'][0]}..{res['seeds'][-1]}), mean ± std; env kwargs "
              f"`{json.dumps(res['env_kwargs'])}`.", ""]
     cols = [(primary, plabel)] + [(k, METRIC_LABELS.get(k, k)) for k in ("J_theta", "J_phi", "J_I") if k != primary]
     head = "| policy | " + " | ".join(c[1] for c in cols) + " | success | / reference | / bound |"

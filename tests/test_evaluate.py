@@ -13,7 +13,7 @@ import os
 import numpy as np
 import pytest
 
-from agents.evaluate import HELDOUT_SEED0, main, task_benchmark
+from agents.evaluate import HELDOUT_SEED0, main, task_benchmark, task_markdown
 from baselines.optimal import BOUND_NAME, load_bounds
 from tether_env.tasks import benchmark_tasks, task
 
@@ -66,6 +66,9 @@ def test_tiny_run_writes_json_markdown_plot(tiny):
     md = (d / "b.md").read_text()
     assert "| policy |" in md and BOUND_NAME in md and "/ bound" in md
     assert (d / "b.png").stat().st_size > 10_000
+    # the table names its seeds for what they are: held-out ones only from HELDOUT_SEED0 on
+    assert f"2 held-out episodes (seeds {HELDOUT_SEED0}..{HELDOUT_SEED0 + 1})" in md
+    assert "2 tuning episodes (seeds 20000..20001)" in task_markdown({**meta, "policies": data, "seeds": [20000, 20001]})
 
 
 def test_tiny_run_bound_below_reference(tiny):
