@@ -264,7 +264,9 @@ ppo:
   # (seed 1; 6,793 and 5,213 nodes, 30 min), the 60,478 rows: 27, 38, 20, 35 (the swing law: 38);
   # a fifth (6,798 nodes), the 67,276 rows: 28, 9, 25, 43 (fit seed 3: 43 of 50 on 30000-30049 too).
   # Recorded in this map from the start (this entry, seed 0, dagger_rounds 5; 81 min): 37,895 rows,
-  # shipped as agents/demonstrations/retrieval_plans_ratio.npz; fits 42, 35, 24, 38 (fit seeds 0-3).
+  # the run's clone 42, refits (seeds 1-3) 35, 24, 38; two more rounds (37 min), 49,608 rows, shipped
+  # as agents/demonstrations/retrieval_plans_ratio.npz: the run's clone 38, plans_ratio_fit seeds 0-3
+  # 23, 37, 25, 43.
   TetherLibration-v0/retrieval/plans_ratio: &plan_ratio_clone
     <<: *plan_clone
     env_kwargs: {control_dt: 120.0, tension_ratio: 4.0}
