@@ -223,18 +223,14 @@ def fresh_seeds(training_seed: int, used, count: int) -> list[int]:
     return out
 
 
-SHIPPED_DEMONSTRATIONS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "demonstrations")
-"""the demonstrations that ship with the project (``agents/demonstrations``; recorded by ``train.py``,
-their recording described next to each file)"""
-
-
 def demonstrations_path(path: str) -> str:
     """``path`` as given when it exists (from the working directory); otherwise, for a relative path, the
-    same path inside the project (so ``agents/demonstrations/NAME.npz`` works from any directory);
-    otherwise ``path`` unchanged, for :func:`load_demonstrations` to report."""
+    same path inside the project (so the shipped ``agents/demonstrations/NAME.npz``, each recording
+    described in the ``.yaml`` beside it, works from any directory); otherwise ``path`` unchanged, for
+    :func:`load_demonstrations` to report."""
     if os.path.exists(path) or os.path.isabs(path):
         return path
-    inside = os.path.join(os.path.dirname(os.path.dirname(SHIPPED_DEMONSTRATIONS)), path)
+    inside = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), path)
     return inside if os.path.exists(inside) else path
 
 
