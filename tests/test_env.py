@@ -202,6 +202,49 @@ def test_truncation_at_duration():
         env.step(np.zeros(4, np.float32))
 
 
+def _released_unstretched(control_dt: float, seconds: float, max_slack_s: float):
+    """A 20 km tether on the local vertical released at its natural length (no stretch), reel
+    locked, no current: its axial mode (64 s period) takes it slack at the deployer for up to
+    29 s a cycle. Returns each step's unbroken slack time [s], deployer tension [N] and the
+    termination reason."""
+    from tether_env.core.envstep import EP_SLACK
+
+    env = TetherLibrationEnv(actuators=("current",), control_dt=control_dt, max_slack_s=max_slack_s,
+                             attachment_law="wave_absorbing")
+    env.reset(seed=0, options={"initial": {"theta_deg": 0.0, "phi_deg": 0.0}})
+    env.unwrapped.sim.scale_stretch(-1.0)
+    slack, tension, reason = [], [], None
+    for _ in range(int(round(seconds / control_dt))):
+        _, _, term, _, info = env.step(np.zeros(1, np.float32))
+        slack.append(float(env.unwrapped._buf.episode[EP_SLACK]))
+        tension.append(info["tension"])
+        if term:
+            reason = info["termination_reason"]
+            break
+    return np.array(slack), np.array(tension), reason
+
+
+def test_slack_is_timed_within_a_step_longer_than_max_slack():
+    """Persistent slack is zero deployer tension without a break for more than ``max_slack_s``.
+    Steps of 150 s (the wave law's inner loop of 1 s inside) time it like steps of 1 s: the same
+    trajectory, the same unbroken slack time at every instant both see, the same verdict. A step
+    that merely ends in one of the tether's short slack spells (at 150 s here) does not end the
+    episode, as it did when the tension was sampled once a step and the step charged whole."""
+    fine, fine_tension, fine_reason = _released_unstretched(1.0, 600.0, 60.0)
+    coarse, coarse_tension, coarse_reason = _released_unstretched(150.0, 600.0, 60.0)
+    assert np.array_equal(coarse_tension, fine_tension[149::150])  # the same motion
+    assert coarse_tension[0] == 0.0  # the first 150 s step ends slack
+    spells = int(np.sum(np.diff((fine_tension <= 0.0).astype(int)) == 1))
+    assert spells >= 5 and 20.0 <= fine.max() < 60.0  # slack every cycle, never for a minute
+    assert fine_reason is None and coarse_reason is None
+    assert np.array_equal(coarse, fine[149::150])
+    # with max_slack_s = 5 s both end in the first spell longer than 5 s
+    fine, _, fine_reason = _released_unstretched(1.0, 600.0, 5.0)
+    coarse, _, coarse_reason = _released_unstretched(150.0, 600.0, 5.0)
+    assert "slack" in fine_reason and "slack" in coarse_reason
+    assert len(coarse) == math.ceil(len(fine) / 150.0)
+
+
 def test_termination_reasons():
     # deflection beyond the limit
     env = TetherLibrationEnv(max_deflection=1e-3)

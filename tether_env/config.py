@@ -64,8 +64,8 @@ class EnvConfig:
                                     "(10 m/s)", 0.0, None, low_open=True, unit="m/s")
     max_deflection: float = param(2000.0, "termination limit on the midpoint's distance from the chord", 0.0, 1e5,
                                   low_open=True, unit="m")
-    max_slack_s: float = param(60.0, "termination after this long with zero tension at the deployer", 0.0, 1e5,
-                               unit="s")
+    max_slack_s: float = param(60.0, "termination after this long with zero tension at the deployer without a break",
+                               0.0, 1e5, unit="s")
     tension_max: float | None = param(None, "deployer tension at ``a = +1`` (at most ``tension_limit``); ``None``: "
                                       "``2 T_eq(L_f)`` = 34.9 N", 0.0, None, low_open=True, optional=True, unit="N")
     tension_ratio: float | None = param(None, "the tension channel's map: ``None``, piecewise linear (0 at ``a = -1``, "

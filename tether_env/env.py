@@ -18,7 +18,7 @@ from .config import EnvConfig, arguments_table, randomized_tether
 from .core.envstep import (
     CTRL_SIZE, END_DEFLECTION, END_NONE, END_SIMULATOR, END_SLACK, ENV_MEASURE_SIZE, OBS_BOUND, EnvBuffers,
     E_CONTROL_CURRENT, E_CURRENT, E_IMPULSE_PREVIOUS, E_IMPULSE_X, E_IMPULSE_Y, E_IMPULSE_Z, EP_DEFLECTION, EP_END,
-    EP_SLACK, EPISODE_SIZE, record_episode_end, flexible_env_step, lag_controls,
+    EP_SLACK, EPISODE_SIZE, record_episode_end, flexible_env_step, lag_controls, slack_after,
     map_action, observe,
 )
 from .core.sensors import (
@@ -140,9 +140,10 @@ _DOC = string.Template(r"""Libration and transverse-wave control of a 20 km elec
 
     * ``terminated`` (``info["termination_reason"]`` says why): the simulator stops (numerical
       divergence or tumbling, the chord beyond 90 deg from the local vertical; the simulator's
-      reason is given); persistent slack (tension at the deployer zero for more than
-      ``max_slack_s``, 60 s); ``|deflection|`` (the norm of the midpoint's in- and out-of-plane
-      distance from the chord) beyond ``max_deflection`` (2000 m).
+      reason is given); persistent slack (tension at the deployer zero without a break for more
+      than ``max_slack_s``, 60 s; timed at every inner interval of ``inner_dt``, or once a step
+      when a step is one integrator call, ``config.plain``); ``|deflection|`` (the norm of the
+      midpoint's in- and out-of-plane distance from the chord) beyond ``max_deflection`` (2000 m).
     * ``truncated`` after ``duration`` rad of orbit, i.e. after
       ``ceil(duration / (w control_dt))`` steps (``env.unwrapped.config.max_steps``; 16986 steps
       for 20 rad at 1 s). The environment truncates itself, whatever ``duration`` and
@@ -465,7 +466,10 @@ class TetherLibrationEnv(gym.Env):
             buf.meas[E_IMPULSE_PREVIOUS] = buf.meas[E_IMPULSE_Y]
             self._measure_rigid()
             observe(self._kernel_cfg, buf)
-            record_episode_end(code, self._kernel_cfg, buf)
+            # the rigid model's deployer tension is the commanded one: a sample a step times it
+            slack_s, longest_slack_s = slack_after(buf.meas[M_TENSION], self._kernel_cfg.control_dt,
+                                                   buf.episode[EP_SLACK], 0.0)
+            record_episode_end(code, self._kernel_cfg, buf, slack_s, longest_slack_s)
         self._steps += 1
         costs = buf.terms.tolist()  # once, for the reward and the info
         r = reward(self._weights, costs)

@@ -18,8 +18,8 @@ from ..params import KernelParams
 from .integrate import advance
 from .state import AUX_IMPULSE_X, AUX_IMPULSE_Y, AUX_IMPULSE_Z, FlexibleState, FlexibleWork
 from .sensors import (
-    M_ANGLE_IN, M_ANGLE_OUT, M_BX, M_BY, M_BZ, M_DEFL_IN, M_DEFL_OUT, M_LENGTH, M_PHI, M_PHI_RATE, M_TENSION,
-    M_THETA, M_THETA_RATE, M_TIME, MEASURE_SIZE, measure,
+    M_ANGLE_IN, M_ANGLE_OUT, M_BX, M_BY, M_BZ, M_DEFL_IN, M_DEFL_OUT, M_LENGTH, M_PHI, M_PHI_RATE,
+    M_THETA, M_THETA_RATE, M_TIME, MEASURE_SIZE, deployer_tension, measure,
 )
 from .wavelaw import attachment_velocity, eq40_tension, schedule_gain
 
@@ -89,8 +89,10 @@ class EnvBuffers(NamedTuple):
         terms: the cost terms (``COST_NAMES`` order).
         applied: the controls acting now, after the actuator lag (``CTRL_*`` layout; the current
             entry is the control part, without the mission current).
-        episode: the episode's bookkeeping (``EP_*``): slack time so far [s], the last midpoint
-            deflection [m] and the ``END_*`` code of the last step.
+        episode: the episode's bookkeeping (``EP_*``): the time the tension at the deployer has
+            been zero without a break up to now [s] (at the end of a persistent-slack step: the
+            longest such stretch, the one that ended the episode), the last midpoint deflection
+            [m] and the ``END_*`` code of the last step.
         obs_source: index into ``meas`` of each observation entry (int64).
         obs_scale: the scale each entry is divided by.
     """
@@ -263,14 +265,18 @@ def flexible_env_step(state, work, kp, cfg, buf, n_sub, dt, action):
         return -1, state.aux[0]
     ctrl = buf.ctrl
     applied = buf.applied
+    slack_s = buf.episode[EP_SLACK]
+    longest_slack_s = 0.0
     if cfg.plain == 1:
         for k in range(CTRL_SIZE):
             applied[k] = ctrl[k]
         status, t = advance(state, work, kp, n_sub, dt, ctrl[CTRL_CURRENT], ctrl[CTRL_TENSION], ctrl[CTRL_VY],
                             ctrl[CTRL_VZ])
+        slack_s, longest_slack_s = slack_after(deployer_tension(state, kp), cfg.control_dt, slack_s, 0.0)
     else:
         status = 0
         t = state.aux[0]
+        inner_s = cfg.control_dt / cfg.n_inner
         for _ in range(cfg.n_inner):
             current = lag_controls(ctrl, applied, cfg)
             if cfg.wave_law == 1:
@@ -283,6 +289,9 @@ def flexible_env_step(state, work, kp, cfg, buf, n_sub, dt, action):
                                 applied[CTRL_VZ])
             if status != 0:
                 break
+            # slack timed at every inner interval: sampled once a step, a step of more than
+            # max_slack_s would count one slack instant as a step's worth of slack
+            slack_s, longest_slack_s = slack_after(deployer_tension(state, kp), inner_s, slack_s, longest_slack_s)
     buf.meas[E_IMPULSE_PREVIOUS] = buf.meas[E_IMPULSE_Y]
     measure(state, kp, work.mass, buf.meas)
     aux = state.aux
@@ -290,33 +299,43 @@ def flexible_env_step(state, work, kp, cfg, buf, n_sub, dt, action):
     buf.meas[E_IMPULSE_Y] = aux[AUX_IMPULSE_Y]
     buf.meas[E_IMPULSE_Z] = aux[AUX_IMPULSE_Z]
     observe(cfg, buf)
-    record_episode_end(status, cfg, buf)
+    record_episode_end(status, cfg, buf, slack_s, longest_slack_s)
     return status, t
 
 
 @njit(cache=True)
-def record_episode_end(status, cfg, buf):
-    """:func:`episode_end` of the step just taken, into ``buf.episode``."""
+def slack_after(tension, interval_s, slack_s, longest_s):
+    """The slack bookkeeping after an interval of ``interval_s`` [s] that ends with the deployer
+    tension ``tension`` [N]: ``(unbroken slack time up to now, longest unbroken slack time)`` [s],
+    from those before it (the interval counts as slack when its end is)."""
+    if tension <= 0.0:
+        slack_s += interval_s
+        return slack_s, max(longest_s, slack_s)
+    return 0.0, longest_s
+
+
+@njit(cache=True)
+def record_episode_end(status, cfg, buf, slack_s, longest_slack_s):
+    """:func:`episode_end` of the step just taken, into ``buf.episode``; ``slack_s`` and
+    ``longest_slack_s`` from :func:`slack_after` over the step's intervals."""
     ep = buf.episode
-    end, ep[EP_SLACK], ep[EP_DEFLECTION] = episode_end(status, buf.meas, ep[EP_SLACK], cfg)
+    end, ep[EP_SLACK], ep[EP_DEFLECTION] = episode_end(status, buf.meas, slack_s, longest_slack_s, cfg)
     ep[EP_END] = end
 
 
 @njit(cache=True)
-def episode_end(status, meas, slack_s, cfg):
+def episode_end(status, meas, slack_s, longest_slack_s, cfg):
     """Whether the step just taken ends the episode: ``(END_* code, slack time [s], deflection [m])``.
 
     ``status`` is the integrator's code of the step; ``slack_s`` the time the tension at the
-    deployer has been zero before it. The order of the checks is the order of the codes.
+    deployer has been zero without a break up to the step's end, ``longest_slack_s`` the longest
+    such stretch that reached into the step (returned in place of ``slack_s`` when it ends the
+    episode). The order of the checks is the order of the codes.
     """
     if status != 0:
         return END_SIMULATOR, slack_s, 0.0
-    if meas[M_TENSION] <= 0.0:
-        slack_s += cfg.control_dt
-        if slack_s > cfg.max_slack_s:
-            return END_SLACK, slack_s, 0.0
-    else:
-        slack_s = 0.0
+    if longest_slack_s > cfg.max_slack_s:
+        return END_SLACK, longest_slack_s, 0.0
     d = math.hypot(meas[M_DEFL_IN], meas[M_DEFL_OUT])
     if d > cfg.max_deflection:
         return END_DEFLECTION, slack_s, d

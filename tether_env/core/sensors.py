@@ -23,6 +23,21 @@ MEASURE_SIZE = 23
 
 
 @njit(cache=True)
+def deployer_tension(state, kp):
+    """Tension at the deployer [N]: the last implicit step's mean load of element 1 when there is
+    one (``AUX_TENSION_VALID``, see :mod:`.implicit`), else Hooke's law on element 1 now (zero when
+    slack)."""
+    pos, _, natural, _, aux = state
+    if aux[AUX_TENSION_VALID] > 0.0:
+        return aux[AUX_TENSION_MEAN]
+    ex = pos[1, 0] - pos[0, 0]
+    ey = pos[1, 1] - pos[0, 1]
+    ez = pos[1, 2] - pos[0, 2]
+    t1 = kp.ea * (math.sqrt(ex * ex + ey * ey + ez * ez) / natural[1] - 1.0)
+    return t1 if t1 > 0.0 else 0.0
+
+
+@njit(cache=True)
 def measure(state, kp, mass, out):
     """Sensor measurements into ``out`` (length ``MEASURE_SIZE``, SI units; modified in place).
 
@@ -63,11 +78,7 @@ def measure(state, kp, mass, out):
     ey = pos[1, 1] - pos[0, 1]
     ez = pos[1, 2] - pos[0, 2]
     d1 = math.sqrt(ex * ex + ey * ey + ez * ez)
-    if aux[AUX_TENSION_VALID] > 0.0:  # the implicit step's mean load (see core.implicit)
-        out[M_TENSION] = aux[AUX_TENSION_MEAN]
-    else:
-        t1 = kp.ea * (d1 / natural[1] - 1.0)
-        out[M_TENSION] = t1 if t1 > 0.0 else 0.0
+    out[M_TENSION] = deployer_tension(state, kp)
     out[M_OFFSET_Y] = pos[0, 1]
     out[M_OFFSET_Z] = pos[0, 2]
     out[M_OFFSET_RATE_Y] = vel[0, 1]
