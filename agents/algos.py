@@ -21,6 +21,8 @@ from typing import Any
 import yaml
 from stable_baselines3 import A2C, DDPG, PPO, SAC, TD3
 
+from .policies import POLICIES
+
 ALGOS: dict[str, type] = {"ppo": PPO, "sac": SAC, "td3": TD3, "a2c": A2C, "ddpg": DDPG}
 try:  # optional: sb3-contrib
     from sb3_contrib import TQC  # type: ignore
@@ -152,4 +154,6 @@ def make_model(algo: str, env, hyperparams: dict[str, Any], seed: int | None = N
         cls = {"normal": NormalActionNoise, "ornstein-uhlenbeck": OrnsteinUhlenbeckActionNoise}[noise_type]
         kwargs["action_noise"] = cls(mean=np.zeros(n), sigma=std * np.ones(n))
     policy = meta.get("policy", "MlpPolicy")
+    if policy in POLICIES:  # the project's own policy classes, by name
+        policy = POLICIES[policy]
     return ALGOS[algo](policy, env, seed=seed, tensorboard_log=tensorboard_log, verbose=verbose, **kwargs)

@@ -282,6 +282,20 @@ ppo:
     imitation: {demonstrations: agents/demonstrations/retrieval_plans_ratio.npz, epochs: 200, eval_every: 0,
                 workers: 2, teacher: receding_horizon, labels: plans, tension_units: action,
                 teacher_options: {replan_steps: 3, late_arrive_by_rad: 19.0}, dagger_rounds: 0, dagger_episodes: 2}
+  # Retrieval, the plan clone as an ensemble (--variant plans_ratio_ensemble): the actor is 4 MLPs
+  # fitted side by side on the shipped demonstrations, each on its own loss, the action their mean
+  # (policy EnsembleMlpPolicy, agents/policies.py), without the action penalty (which pulls the
+  # tension towards T_eq, a = 0, where the last few hundred metres need a little more). Single fits
+  # (plans_ratio_fit) succeed on 23-50 of the tuning seeds 20000-20049 from one fit seed to the
+  # next; the mean of 4 such fits (action_penalty 0, fit seeds 0-3): 47 of 50 on 20000-20049 and
+  # 47 of 50 on 30000-30049.
+  TetherLibration-v0/retrieval/plans_ratio_ensemble:
+    <<: *plan_ratio_clone
+    policy: EnsembleMlpPolicy
+    policy_kwargs: {net_arch: [128, 128], activation_fn: tanh, log_std_init: -2.5, ensemble_size: 4}
+    imitation: {demonstrations: agents/demonstrations/retrieval_plans_ratio.npz, epochs: 200, eval_every: 0,
+                workers: 2, teacher: receding_horizon, labels: plans, tension_units: action, action_penalty: 0.0,
+                teacher_options: {replan_steps: 3, late_arrive_by_rad: 19.0}, dagger_rounds: 0, dagger_episodes: 2}
   # Deployment, the shipped agents: residual PPO around the reference (current and tension, scale
   # 0.3), 64 batched copies (1M steps in about 3.5 min here), a small exploration noise
   # (log_std_init -2.5: with -1 the exploration noise itself ended episodes, and the learner spent

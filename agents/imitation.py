@@ -867,10 +867,14 @@ def composed_action(reference, agent_mean, scale: float):
     return torch.clamp(reference + scale * torch.clamp(agent_mean, -1.0, 1.0), -1.0, 1.0)
 
 
-def _actor_mean(policy, obs):
-    """The deterministic action of an SB3 ``ActorCriticPolicy`` (before the action-space clip)."""
+def _member_means(policy, obs):
+    """``(batch, members, action)``: the deterministic action (before the action-space clip) of each
+    member of an :class:`agents.policies.EnsembleMlpPolicy`'s actor, or of an SB3
+    ``ActorCriticPolicy``'s one actor (one member)."""
+    if hasattr(policy, "member_actions"):
+        return policy.member_actions(obs)
     features = policy.extract_features(obs, policy.pi_features_extractor)
-    return policy.action_net(policy.mlp_extractor.forward_actor(features))
+    return policy.action_net(policy.mlp_extractor.forward_actor(features))[:, None, :]
 
 
 def set_observation_statistics(venv, observations) -> None:
@@ -893,7 +897,9 @@ def clone_policy(model, demos: Demonstrations, scale: float, cfg: ImitationConfi
     its values join that epoch's row. Returns the rows ``{epoch, train_loss, val_loss,
     reference_loss, ...}`` (``reference_loss``: the loss of the zero residual, i.e. of the
     reference's own action). ``units``: ``(N, k)`` slopes of the channels' positive halves in the
-    loss (:func:`equilibrium_units`; ``None``: the actions themselves).
+    loss (:func:`equilibrium_units`; ``None``: the actions themselves). An
+    :class:`agents.policies.EnsembleMlpPolicy`'s members are fitted side by side, the loss the mean
+    of theirs (each member's action in place of ``mean``), on the same minibatches.
     """
     import torch
     from stable_baselines3.common.policies import ActorCriticPolicy
@@ -922,11 +928,12 @@ def clone_policy(model, demos: Demonstrations, scale: float, cfg: ImitationConfi
     opt = torch.optim.Adam(params, lr=cfg.learning_rate, weight_decay=cfg.weight_decay)
     rng = np.random.default_rng(seed)
 
-    def loss_of(idx):
-        mean = _actor_mean(policy, x[idx])
-        s = None if slopes is None else slopes[idx]
-        fit = ((_in_units(composed_action(ref[idx], mean, scale), s) - target_u[idx]) ** 2).mean()
-        return fit, mean
+    def loss_of(idx):  # every member on its own error: an ensemble's members are fitted side by side
+        means = _member_means(policy, x[idx])
+        s = None if slopes is None else slopes[idx][:, None, :]
+        fit = ((_in_units(composed_action(ref[idx][:, None, :], means, scale), s) - target_u[idx][:, None, :]) ** 2
+               ).mean()
+        return fit, means
 
     rows = []
     with torch.no_grad():
