@@ -898,8 +898,9 @@ def clone_policy(model, demos: Demonstrations, scale: float, cfg: ImitationConfi
     reference_loss, ...}`` (``reference_loss``: the loss of the zero residual, i.e. of the
     reference's own action). ``units``: ``(N, k)`` slopes of the channels' positive halves in the
     loss (:func:`equilibrium_units`; ``None``: the actions themselves). An
-    :class:`agents.policies.EnsembleMlpPolicy`'s members are fitted side by side, the loss the mean
-    of theirs (each member's action in place of ``mean``), on the same minibatches.
+    :class:`agents.policies.EnsembleMlpPolicy`'s members are fitted side by side, each on its own
+    minibatches (the shuffles of independent fits), the loss the sum of theirs (each member's
+    action in place of ``mean``); the rows' losses are the members' mean.
     """
     import torch
     from stable_baselines3.common.policies import ActorCriticPolicy
@@ -928,15 +929,31 @@ def clone_policy(model, demos: Demonstrations, scale: float, cfg: ImitationConfi
     opt = torch.optim.Adam(params, lr=cfg.learning_rate, weight_decay=cfg.weight_decay)
     rng = np.random.default_rng(seed)
 
-    def loss_of(idx):  # every member on its own error: an ensemble's members are fitted side by side
-        means = _member_means(policy, x[idx])
-        s = None if slopes is None else slopes[idx][:, None, :]
-        fit = ((_in_units(composed_action(ref[idx][:, None, :], means, scale), s) - target_u[idx][:, None, :]) ** 2
-               ).mean()
-        return fit, means
+    def loss_of(idx):
+        """The fit loss of each member, summed over the members (a sum, not a mean: each member's
+        gradient is the one it would have alone, against the optimizer's weight decay), and the
+        members' actions ``(batch, members, action)``. ``idx``: rows, for every member; or
+        ``(members, batch)`` rows, each member on its own (independent minibatches)."""
+        if idx.ndim == 2:
+            means = policy.each_member_actions(x[idx])
+
+            def rows_of(t):
+                return t[idx].transpose(0, 1)
+        else:
+            means = _member_means(policy, x[idx])
+
+            def rows_of(t):
+                return t[idx][:, None, :]
+        s = None if slopes is None else rows_of(slopes)
+        errors = (_in_units(composed_action(rows_of(ref), means, scale), s) - rows_of(target_u)) ** 2
+        return errors.mean(dim=(0, 2)).sum(), means
+
+    def penalty_of(means):  # the action penalty, likewise summed over the members
+        return (means ** 2).mean(dim=(0, 2)).sum()
 
     rows = []
     with torch.no_grad():
+        members = int(_member_means(policy, x[:1]).shape[1])
         ref_loss = {name: float(((_in_units(torch.clamp(ref[i], -1, 1), None if slopes is None else slopes[i])
                                   - target_u[i]) ** 2).mean()) if len(i) else float("nan")
                     for name, i in (("train", train_idx), ("val", val_idx))}
@@ -944,11 +961,13 @@ def clone_policy(model, demos: Demonstrations, scale: float, cfg: ImitationConfi
     policy.set_training_mode(True)
     bar = tqdm(range(cfg.epochs), desc="behaviour cloning", unit="epoch", disable=not progress)
     for epoch in bar:
-        perm = rng.permutation(train_idx)
-        for b in range(0, len(perm), cfg.batch_size):
-            idx = perm[b:b + cfg.batch_size]
-            fit, mean = loss_of(idx)
-            loss = fit + cfg.action_penalty * (mean ** 2).mean()
+        # an ensemble's members each draw their own minibatches: the fits of independent fit seeds
+        perm = rng.permutation(train_idx) if members == 1 else np.stack([rng.permutation(train_idx)
+                                                                          for _ in range(members)])
+        for b in range(0, perm.shape[-1], cfg.batch_size):
+            idx = perm[..., b:b + cfg.batch_size]
+            fit, means = loss_of(idx)
+            loss = fit + cfg.action_penalty * penalty_of(means)
             opt.zero_grad()
             loss.backward()
             opt.step()
@@ -956,8 +975,8 @@ def clone_policy(model, demos: Demonstrations, scale: float, cfg: ImitationConfi
         if last or (cfg.eval_every and (epoch + 1) % cfg.eval_every == 0) or epoch == 0:
             policy.set_training_mode(False)
             with torch.no_grad():
-                row = {"epoch": epoch + 1, "train_loss": float(loss_of(train_idx)[0]),
-                       "val_loss": float(loss_of(val_idx)[0]) if len(val_idx) else float("nan"),
+                row = {"epoch": epoch + 1, "train_loss": float(loss_of(train_idx)[0]) / members,
+                       "val_loss": float(loss_of(val_idx)[0]) / members if len(val_idx) else float("nan"),
                        "reference_train_loss": ref_loss["train"], "reference_val_loss": ref_loss["val"],
                        "wall_s": time.time() - t0}
             if evaluate is not None and (last or (cfg.eval_every and (epoch + 1) % cfg.eval_every == 0)):

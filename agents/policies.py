@@ -106,5 +106,15 @@ class EnsembleMlpPolicy(ActorCriticPolicy):
         features = self.extract_features(obs, self.pi_features_extractor)
         return self.action_net.members(self.mlp_extractor.forward_actor(features))
 
+    def each_member_actions(self, obs: th.Tensor) -> th.Tensor:
+        """Member ``k``'s deterministic action on ``obs[k]`` (``(size, batch, obs)``, normalised),
+        ``(batch, size, action_dim)``: each member on its own minibatch."""
+        extractor, heads = self.mlp_extractor.policy_net, self.action_net.heads
+        out = []
+        for k in range(self.ensemble_size):
+            features = self.extract_features(obs[k], self.pi_features_extractor)
+            out.append(heads[k](extractor.members[k](features)))
+        return th.stack(out, dim=-2)
+
 
 POLICIES = {"EnsembleMlpPolicy": EnsembleMlpPolicy}

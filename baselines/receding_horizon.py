@@ -31,7 +31,9 @@ A plan that does not converge (a multiple-shooting defect above ``1e-5``) is dro
 previous one is kept; before the first plan, the swing law (:mod:`baselines.swing_retrieval`).
 With ``late_arrive_by_rad`` an unconverged plan is first solved again with that later arrival
 (off by default: a state too late for the nominal arrival, such as a lagging clone's, otherwise
-gets no plan).
+gets no plan). A plan from a state later than a radian before the episode's end has no arrival
+in its horizon, so it may hold the length short of the target; ``final_arrive_by_rad`` (off by
+default) keeps an arrival by that time in every plan.
 
 The options below were set by hand on tuning seeds 20000-20009, with the first plan warm-started
 from a rigid-model run of the swing law: 10 of 10 reached 0.4 km, at 14.1-15.0 rad, within 23-42
@@ -79,12 +81,20 @@ class RecedingHorizonOptions:
                                              "converge, one to the target by this later time (``None``: none, the "
                                              "previous plan is kept)", 0.0, 100.0, low_open=True, optional=True,
                                              unit="rad")
+    final_arrive_by_rad: float | None = param(None, "the latest arrival, however late the state: a plan from within "
+                                              "a radian of it must be at the target by then (``None``: one radian "
+                                              "after the state, which past the episode's end asks for no arrival at "
+                                              "all)", 0.0, 100.0, low_open=True, optional=True, unit="rad")
 
     def __post_init__(self):
         validate_fields(self)
         if self.late_arrive_by_rad is not None and self.late_arrive_by_rad <= self.arrive_by_rad:
             raise ValueError(f"late_arrive_by_rad must be later than arrive_by_rad ({self.arrive_by_rad} rad), "
                              f"got {self.late_arrive_by_rad}")
+        latest = max(self.arrive_by_rad, self.late_arrive_by_rad or 0.0)
+        if self.final_arrive_by_rad is not None and self.final_arrive_by_rad < latest:
+            raise ValueError(f"final_arrive_by_rad must be at least arrive_by_rad and late_arrive_by_rad "
+                             f"({latest} rad), got {self.final_arrive_by_rad}")
 
     def replace(self, **changes) -> "RecedingHorizonOptions":
         return replace(self, **changes)
@@ -119,6 +129,8 @@ def retrieval_plan(tether, initial: InitialConditions, start_s: float, end_s: fl
     prob.lbx_X[4, 1:] = low
     prob.ubx_X[4, 1:] = 1.0
     arrive = max(options.arrive_by_rad, tau[0] + 1.0)  # behind schedule: one radian to get there
+    if options.final_arrive_by_rad is not None:  # ... but by the latest arrival, however late
+        arrive = min(arrive, options.final_arrive_by_rad)
     prob.ubx_X[4, 1:][tau[1:] >= arrive] = high
     speed = tether.reel_speed_limit / (lf * w)
     prob.lbx_X[5, 1:] = -speed

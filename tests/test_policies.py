@@ -59,6 +59,9 @@ def test_the_ensembles_action_is_the_mean_of_its_members():
     with torch.no_grad():
         torch_members = model.policy.member_actions(torch.as_tensor(x)).numpy()
     assert np.allclose(torch_members, members, atol=1e-5)
+    with torch.no_grad():  # each member on its own minibatch: here the same one for all
+        each = model.policy.each_member_actions(torch.as_tensor(np.stack([x] * 3))).numpy()
+    assert np.allclose(each, members, atol=1e-5)
     assert np.abs(members[:, 0] - members[:, 1]).max() > 1e-2
     actions, _ = model.predict(x, deterministic=True)
     assert np.allclose(actions, np.clip(members.mean(axis=1), -1, 1), atol=1e-5)

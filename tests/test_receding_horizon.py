@@ -215,3 +215,33 @@ def test_a_state_too_late_for_the_arrival_gets_the_late_arrivals_plan():
     with pytest.raises(ValueError, match="late_arrive_by_rad must be later than arrive_by_rad"):
         RecedingHorizonOptions(late_arrive_by_rad=12.0)
     env.close()
+
+
+def test_a_plan_from_the_last_radian_arrives_by_the_final_arrival():
+    """From 520 m at 19.3 rad, the arrival one radian later lies past the episode's end (20 rad): the
+    plan asks for no arrival and the length ends short of the target (what a lagging clone's late
+    states were labelled with); with ``final_arrive_by_rad`` 19.6 the plan is in the band from then
+    on, within its limits."""
+    from tether_env.params import InitialConditions
+
+    env = make_env("retrieval")
+    policy = RecedingHorizonRetrieval(env)
+    env.close()
+    t = policy.tether
+    w, lf = t.orbit_rate, t.full_length
+    state = InitialConditions(theta=0.05, theta_rate=0.0, phi=0.05, phi_rate=0.0, length_ratio=520.0 / lf,
+                              length_ratio_rate=0.0)
+    lengths = {}
+    for final in (None, 19.6):
+        o = RecedingHorizonOptions(late_arrive_by_rad=19.0, final_arrive_by_rad=final)
+        plan = retrieval_plan(t, state, 19.3 / w, policy.end_s, policy.target_length, policy.codec.tension_max, o)
+        assert plan["converged"], plan["status"]
+        tau, x = plan["times"] * w, plan["states"]
+        assert np.max(np.abs(x[[0, 2], 1:])) <= math.radians(o.angle_limit_deg) + 1e-6
+        lengths[final] = (tau, x[4] * lf)
+    tau, length = lengths[None]
+    assert length[-1] > policy.target_length + 40.0  # short of the task's band at the end
+    tau, length = lengths[19.6]
+    assert np.all(np.abs(length[tau >= 19.6] - policy.target_length) <= RecedingHorizonOptions().length_margin_m + 1e-3)
+    with pytest.raises(ValueError, match="final_arrive_by_rad must be at least"):
+        RecedingHorizonOptions(late_arrive_by_rad=19.0, final_arrive_by_rad=18.0)
