@@ -277,18 +277,23 @@ ppo:
   # (--variant plans_ratio_fit; agents/demonstrations/retrieval_plans_ratio.npz, its recording in
   # the .yaml beside it): a fit of about a minute instead of the teacher's hours. DAgger rounds on top
   # (imitation dagger_rounds) fly the training seed's demonstration seeds the file does not hold.
+  # The counts above were measured while the env sampled the slack once a 120 s step (one moment of
+  # slack at a step's end ended the episode); with the slack timed within the step the fit seeds
+  # 0-3 succeed on 23, 37, 27 and 50 of the tuning seeds 20000-20049 (were 23, 37, 25, 43), and
+  # without the action penalty (imitation action_penalty 0) on 29, 43, 44 and 46 (36, 40, 41 and 49
+  # on 30000-30049): most failures are at 0.43-0.57 km at 20 rad, a few tumble.
   TetherLibration-v0/retrieval/plans_ratio_fit:
     <<: *plan_ratio_clone
     imitation: {demonstrations: agents/demonstrations/retrieval_plans_ratio.npz, epochs: 200, eval_every: 0,
                 workers: 2, teacher: receding_horizon, labels: plans, tension_units: action,
                 teacher_options: {replan_steps: 3, late_arrive_by_rad: 19.0}, dagger_rounds: 0, dagger_episodes: 2}
   # Retrieval, the plan clone as an ensemble (--variant plans_ratio_ensemble): the actor is 4 MLPs
-  # fitted side by side on the shipped demonstrations, each on its own loss, the action their mean
-  # (policy EnsembleMlpPolicy, agents/policies.py), without the action penalty (which pulls the
-  # tension towards T_eq, a = 0, where the last few hundred metres need a little more). Single fits
-  # (plans_ratio_fit) succeed on 23-50 of the tuning seeds 20000-20049 from one fit seed to the
-  # next; the mean of 4 such fits (action_penalty 0, fit seeds 0-3): 47 of 50 on 20000-20049 and
-  # 47 of 50 on 30000-30049.
+  # fitted side by side on the shipped demonstrations, each on its own minibatches and loss, the
+  # action their mean (policy EnsembleMlpPolicy, agents/policies.py), without the action penalty
+  # (which pulls the tension towards T_eq, a = 0, where the last few hundred metres need a little
+  # more). 5-6 min a fit here. Seeds 0-2: 44, 40 and 45 of 50 on the tuning seeds 20000-20049, 46, 43
+  # and 47 on 30000-30049 (the single fits above: 29-46 and 36-49); with the members on the same
+  # minibatches 42, 43 and 29. Every failure but one (a tumble) is at 0.43-0.58 km at 20 rad.
   TetherLibration-v0/retrieval/plans_ratio_ensemble:
     <<: *plan_ratio_clone
     policy: EnsembleMlpPolicy
