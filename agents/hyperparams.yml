@@ -294,6 +294,9 @@ ppo:
   # more). 5-6 min a fit here. Seeds 0-2: 44, 40 and 45 of 50 on the tuning seeds 20000-20049, 46, 43
   # and 47 on 30000-30049 (the single fits above: 29-46 and 36-49); with the members on the same
   # minibatches 42, 43 and 29. Every failure but one (a tumble) is at 0.43-0.58 km at 20 rad.
+  # Fitted on those rows plus one DAgger round whose teacher keeps an arrival by 19.5 rad in every
+  # plan (teacher_options final_arrive_by_rad 19.5; 4 episodes, 13,651 nodes, 35 min): 43, 46, 38
+  # (47, 47, 36), no better.
   TetherLibration-v0/retrieval/plans_ratio_ensemble:
     <<: *plan_ratio_clone
     policy: EnsembleMlpPolicy
