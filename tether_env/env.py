@@ -219,9 +219,9 @@ _DOC = string.Template(r"""Libration and transverse-wave control of a 20 km elec
       was first timed by sampling the deployer tension once a step and charging the whole step:
       a step longer than ``max_slack_s`` that ended in a moment of slack ended the episode, and
       at shorter steps slack between the samples went unseen or spells with taut moments between
-      them were joined. It is timed at every inner interval now; the benchmark's episodes at its
-      10 and 60 s steps are unchanged but for two of one retrieval agent's (section "The
-      benchmark").
+      them were joined. It is timed at every inner interval now; the benchmark's episodes measured
+      again at its 10 and 60 s steps are unchanged but for two of one retrieval agent's (section
+      "The benchmark").
     """)
 
 
