@@ -559,6 +559,10 @@ def imitate(cfg: TrainConfig, r: dict, model, venv, eval_env_factory) -> dict:
                        "clone_successes": flown.get("replay_successes", 0), "label_wall_s": round(label_s, 1)})
     if "venv" in holder:
         holder["venv"].close()
+    if normalize is not None and normalize.norm_obs and icfg.freeze_observation_statistics:
+        from agents.imitation import freeze_observation_statistics
+
+        freeze_observation_statistics(normalize)  # what follows learns on the inputs the actor was fitted on
     source = {"source": icfg.demonstrations} if icfg.demonstrations is not None else {}
     return {"demonstrations": {**teacher_summary, "seeds": [min(seeds), max(seeds)], "infeasible": infeasible,
                                **source},

@@ -104,6 +104,12 @@ class ImitationConfig:
     """keyword options of a feedback ``teacher``'s constructor (e.g. ``{"late_arrive_by_rad": 19.0}`` for
     ``"receding_horizon"``: a plan for the states too late for the nominal arrival, such as a lagging
     clone's); ``{}``: the teacher as the benchmark scores it"""
+    freeze_observation_statistics: bool = True
+    """keep the observation normalization (``VecNormalize.obs_rms``) at the demonstrations' statistics during
+    the reinforcement learning that follows the fit (:func:`frozen_running_mean_std`): the actor was fitted
+    on inputs normalized by them, and statistics that follow the new rollouts change the function it
+    computes (a clone scored at its fit can lose every success before one gradient step); ``False``:
+    the running statistics, as ``VecNormalize`` keeps them"""
     demonstrations: str | None = None
     """a saved ``demonstrations.npz`` (or the run directory holding one) fitted instead of recording the
     teacher's ``episodes``: the fit and the DAgger rounds start from its decisions, and the rounds fly
@@ -137,6 +143,9 @@ class ImitationConfig:
         if self.teacher != "bound" and self.teacher not in BASES:
             raise ValueError(f"imitation.teacher must be 'bound' or one of {', '.join(map(repr, BASES))}, "
                              f"got {self.teacher!r}")
+        if not isinstance(self.freeze_observation_statistics, bool):
+            raise ValueError(f"imitation.freeze_observation_statistics must be true or false, "
+                             f"got {self.freeze_observation_statistics!r}")
         if self.tension_units not in ("action", "equilibrium"):
             raise ValueError(f"imitation.tension_units must be 'action' or 'equilibrium', got {self.tension_units!r}")
         if self.labels not in ("actions", "plans"):
@@ -877,6 +886,34 @@ def _member_means(policy, obs):
     return policy.action_net(policy.mlp_extractor.forward_actor(features))[:, None, :]
 
 
+def frozen_running_mean_std(stats):
+    """A copy of ``stats`` (a Stable-Baselines3 ``RunningMeanStd``) whose ``update`` does nothing: as a
+    ``VecNormalize``'s ``obs_rms`` it normalizes the observations by fixed statistics while the reward
+    statistics still update (``VecNormalize.training`` switches both). Pickled and deep-copied as a plain
+    ``RunningMeanStd`` with the same mean, variance and count, so saved statistics load anywhere and
+    evaluation copies are ordinary."""
+    from stable_baselines3.common.running_mean_std import RunningMeanStd
+
+    class FrozenRunningMeanStd(RunningMeanStd):
+        def update(self, arr) -> None:  # the statistics stay what the actor was fitted on
+            return None
+
+        def __reduce__(self):
+            plain = RunningMeanStd(shape=self.mean.shape)
+            plain.mean, plain.var, plain.count = np.copy(self.mean), np.copy(self.var), float(self.count)
+            return plain.__reduce__()
+
+    out = FrozenRunningMeanStd(shape=np.shape(stats.mean))
+    out.mean, out.var, out.count = np.copy(stats.mean), np.copy(stats.var), float(stats.count)
+    return out
+
+
+def freeze_observation_statistics(venv) -> None:
+    """Fix a ``VecNormalize``'s observation statistics at their present values (``obs_rms`` replaced by
+    :func:`frozen_running_mean_std`; modified in place)."""
+    venv.obs_rms = frozen_running_mean_std(venv.obs_rms)
+
+
 def set_observation_statistics(venv, observations) -> None:
     """Make a ``VecNormalize``'s observation statistics those of ``observations`` (modified in place)."""
     x = np.asarray(observations, dtype=np.float64)
@@ -964,6 +1001,7 @@ def clone_policy(model, demos: Demonstrations, scale: float, cfg: ImitationConfi
         # an ensemble's members each draw their own minibatches: the fits of independent fit seeds
         perm = rng.permutation(train_idx) if members == 1 else np.stack([rng.permutation(train_idx)
                                                                           for _ in range(members)])
+        fit_sum, batches = 0.0, 0
         for b in range(0, perm.shape[-1], cfg.batch_size):
             idx = perm[..., b:b + cfg.batch_size]
             fit, means = loss_of(idx)
@@ -971,6 +1009,7 @@ def clone_policy(model, demos: Demonstrations, scale: float, cfg: ImitationConfi
             opt.zero_grad()
             loss.backward()
             opt.step()
+            fit_sum, batches = fit_sum + float(fit.detach()), batches + 1
         last = epoch == cfg.epochs - 1
         if last or (cfg.eval_every and (epoch + 1) % cfg.eval_every == 0) or epoch == 0:
             policy.set_training_mode(False)
@@ -982,7 +1021,9 @@ def clone_policy(model, demos: Demonstrations, scale: float, cfg: ImitationConfi
             if evaluate is not None and (last or (cfg.eval_every and (epoch + 1) % cfg.eval_every == 0)):
                 row.update(evaluate(epoch + 1))
             rows.append(row)
-            bar.set_postfix(train=f"{row['train_loss']:.2e}", val=f"{row['val_loss']:.2e}")
             policy.set_training_mode(True)
+        # the epoch's mean minibatch loss every epoch; the validation loss where it was last measured
+        bar.set_postfix(train=f"{fit_sum / max(batches, 1) / members:.2e}",
+                        val=f"{rows[-1]['val_loss']:.2e} (epoch {rows[-1]['epoch']})")
     policy.set_training_mode(False)
     return rows

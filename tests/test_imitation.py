@@ -383,6 +383,39 @@ def test_saved_demonstrations_are_fitted_again_without_recording(tmp_path):
         run("wider", '{"demonstrations": "%s", ' % first + common + '}', ["time_feature=true"])
 
 
+def test_learning_after_a_fit_keeps_the_observation_statistics_the_actor_was_fitted_on(tmp_path):
+    """Reinforcement learning after the fit normalizes the observations by the demonstrations' mean and
+    variance (what the actor was fitted on), not by statistics that follow the new rollouts: the saved
+    statistics are the demonstrations' own, recomputed from the file; with
+    ``freeze_observation_statistics: false`` they move with the rollouts."""
+    import pickle
+
+    from train import DEMONSTRATIONS_FILE, TrainConfig, train
+
+    def run(name, imitation, steps):
+        out = str(tmp_path / name)
+        hp = [f"imitation={imitation}", 'residual_compose="action"', f"n_timesteps={steps}", "n_envs=1",
+              'vec="dummy"', "n_steps=64", "batch_size=32", "n_epochs=1"]
+        cfg = TrainConfig(algo="ppo", task="retrieval", seed=0, out=out, env_kwargs=["duration=0.3"], hp=hp,
+                          eval_episodes=0, final_episodes=0, checkpoint_freq=0, progress_bar=False, tensorboard=False)
+        train(cfg)
+        return out
+
+    common = '"epochs": 2, "eval_every": 0, "workers": 1, "teacher": "swing_retrieval"'
+    first = run("recorded", '{"episodes": 1, ' + common + '}', 0)
+    x = Demonstrations.load(os.path.join(first, DEMONSTRATIONS_FILE)).observations.astype(np.float64)
+    for frozen in (True, False):
+        out = run(f"frozen_{frozen}", '{"demonstrations": "%s", "freeze_observation_statistics": %s, '
+                  % (first, str(frozen).lower()) + common + '}', 128)
+        with open(os.path.join(out, "vecnormalize.pkl"), "rb") as f:
+            stats = pickle.load(f).obs_rms
+        same = np.allclose(stats.mean, x.mean(axis=0), rtol=0, atol=1e-12) and np.allclose(
+            stats.var, x.var(axis=0), rtol=0, atol=1e-12)
+        assert same == frozen, f"freeze_observation_statistics {frozen}: statistics {'moved' if frozen else 'fixed'}"
+    with pytest.raises(ValueError, match="imitation.freeze_observation_statistics must be true or false"):
+        ImitationConfig(freeze_observation_statistics="yes")
+
+
 def test_demonstrations_in_another_tension_map_are_re_encoded(tmp_path):
     """A file recorded with the default tension map, fitted by an agent whose env maps ``T = T_eq R^a``
     (``tension_ratio``): each tension row becomes ``log_R(T / T_eq)`` of the tension it asked for
