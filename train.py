@@ -628,6 +628,11 @@ def train(cfg: TrainConfig) -> dict:
             warnings.warn(PICKLE_WARNING.format(path=stats))
             venv = VecNormalize.load(stats, venv)
             venv.training = True
+            if venv.norm_obs and r["imitation"] is not None and r["imitation"].get("freeze_observation_statistics",
+                                                                                    True):
+                from agents.imitation import freeze_observation_statistics
+
+                freeze_observation_statistics(venv)  # a clone resumed learns on the inputs it was fitted on
         else:
             venv = VecNormalize(venv, **nkw)
     tb = None

@@ -81,7 +81,9 @@ ppo:
   #   the evaluations go from J_theta+J_phi 0.0354 at J_I 11.47 (the clone) to 0.0359, 0.0360,
   #   0.0362 and 0.0365 at J_I 11.2 (the reference: 0.0362 at 11.57): back along the reward's
   #   trade-off, less current for more libration; the final comparison +1.3 % at J_I -4.3 %. So the
-  #   shipped agents are the clones (n_timesteps 0).
+  #   shipped agents are the clones (n_timesteps 0). With the observation statistics fixed at the
+  #   fit's (imitation freeze_observation_statistics, the default since): 0.0357, 0.0358, 0.0359 and
+  #   0.0361 at J_I 11.1-11.2, the same move, smaller.
   # - The robust entry's fit (residual scale 1, 240 episodes, 400 epochs, no weight decay or action
   #   penalty), seed 0, on the tuning seeds 20000..20029 (`python -m agents.evaluate --task
   #   stationkeeping --seed0 20000 --episodes 30 --bounds none --agent RUN`): 0.03571, 0.974 x the

@@ -386,18 +386,19 @@ def test_saved_demonstrations_are_fitted_again_without_recording(tmp_path):
 def test_learning_after_a_fit_keeps_the_observation_statistics_the_actor_was_fitted_on(tmp_path):
     """Reinforcement learning after the fit normalizes the observations by the demonstrations' mean and
     variance (what the actor was fitted on), not by statistics that follow the new rollouts: the saved
-    statistics are the demonstrations' own, recomputed from the file; with
-    ``freeze_observation_statistics: false`` they move with the rollouts."""
+    statistics are the demonstrations' own, recomputed from the file, and stay so when the run is
+    resumed; with ``freeze_observation_statistics: false`` they move with the rollouts."""
     import pickle
 
     from train import DEMONSTRATIONS_FILE, TrainConfig, train
 
-    def run(name, imitation, steps):
+    def run(name, imitation, steps, resume=None):
         out = str(tmp_path / name)
         hp = [f"imitation={imitation}", 'residual_compose="action"', f"n_timesteps={steps}", "n_envs=1",
               'vec="dummy"', "n_steps=64", "batch_size=32", "n_epochs=1"]
         cfg = TrainConfig(algo="ppo", task="retrieval", seed=0, out=out, env_kwargs=["duration=0.3"], hp=hp,
-                          eval_episodes=0, final_episodes=0, checkpoint_freq=0, progress_bar=False, tensorboard=False)
+                          eval_episodes=0, final_episodes=0, checkpoint_freq=0, progress_bar=False, tensorboard=False,
+                          resume=resume)
         train(cfg)
         return out
 
@@ -405,13 +406,16 @@ def test_learning_after_a_fit_keeps_the_observation_statistics_the_actor_was_fit
     first = run("recorded", '{"episodes": 1, ' + common + '}', 0)
     x = Demonstrations.load(os.path.join(first, DEMONSTRATIONS_FILE)).observations.astype(np.float64)
     for frozen in (True, False):
-        out = run(f"frozen_{frozen}", '{"demonstrations": "%s", "freeze_observation_statistics": %s, '
-                  % (first, str(frozen).lower()) + common + '}', 128)
-        with open(os.path.join(out, "vecnormalize.pkl"), "rb") as f:
-            stats = pickle.load(f).obs_rms
-        same = np.allclose(stats.mean, x.mean(axis=0), rtol=0, atol=1e-12) and np.allclose(
-            stats.var, x.var(axis=0), rtol=0, atol=1e-12)
-        assert same == frozen, f"freeze_observation_statistics {frozen}: statistics {'moved' if frozen else 'fixed'}"
+        imitation = '{"demonstrations": "%s", "freeze_observation_statistics": %s, ' % (first, str(frozen).lower())
+        out = run(f"frozen_{frozen}", imitation + common + '}', 128)
+        # resumed from the clone, the entry's imitation options still say whether the statistics stay
+        resumed = run(f"resumed_{frozen}", imitation + common + '}', 64, resume=os.path.join(out, "model.zip"))
+        for where in (out, resumed):
+            with open(os.path.join(where, "vecnormalize.pkl"), "rb") as f:
+                stats = pickle.load(f).obs_rms
+            same = np.allclose(stats.mean, x.mean(axis=0), rtol=0, atol=1e-12) and np.allclose(
+                stats.var, x.var(axis=0), rtol=0, atol=1e-12)
+            assert same == frozen, f"{where}: statistics {'moved' if frozen else 'fixed'}"
     with pytest.raises(ValueError, match="imitation.freeze_observation_statistics must be true or false"):
         ImitationConfig(freeze_observation_statistics="yes")
 
