@@ -221,6 +221,10 @@ def make_callbacks(cfg, run, eval_env_factory, reference_scores, n_envs):
                                       save_path=os.path.join(run["out"], "checkpoints"), save_vecnormalize=True))
     ev = EvalVsReference()
     cbs.append(ev)
+    if run.get("value_warmup_steps"):
+        from agents.algos import value_warmup_callback
+
+        cbs.append(value_warmup_callback(run["value_warmup_steps"]))
     if cfg.progress_bar:
         cbs.append(ProgressBar(run["total"]))
     return cbs, ev
@@ -362,9 +366,20 @@ def resolve(cfg: TrainConfig) -> dict:
                 "limit_penalty": float(meta.get("limit_penalty", 0.0)),
                 "train_reward_weights": _train_reward_weights(meta.get("train_reward_weights")),
                 "imitation": _imitation(meta.get("imitation"), cfg.task, algo),
+                "value_warmup_steps": _value_warmup_steps(meta.get("value_warmup_steps", 0), algo),
                 "options": dataclasses.asdict(cfg)}
     _check_plan_labels(resolved)
     return resolved
+
+
+def _value_warmup_steps(steps, algo: str) -> int:
+    """The checked ``value_warmup_steps`` of the hyperparameter entry: environment steps at the start of the
+    learning whose updates change only the critic (``agents.algos.value_warmup_callback``; PPO and A2C)."""
+    if isinstance(steps, bool) or not isinstance(steps, (int, float)) or steps < 0 or int(steps) != steps:
+        raise SystemExit(f"value_warmup_steps must be an integer >= 0, got {steps!r}")
+    if steps and algo not in ("ppo", "a2c"):
+        raise SystemExit(f"value_warmup_steps freezes an actor-critic's actor: --algo ppo or a2c, got {algo!r}")
+    return int(steps)
 
 
 def _check_plan_labels(r: dict) -> None:
@@ -673,7 +688,7 @@ def train(cfg: TrainConfig) -> dict:
     if r["imitation"] is not None and not cfg.resume:
         imitation = imitate(cfg, r, model, venv, eval_env_factory)
 
-    run = {"out": out, "t0": t_start, "total": r["total_timesteps"]}
+    run = {"out": out, "t0": t_start, "total": r["total_timesteps"], "value_warmup_steps": r["value_warmup_steps"]}
     callbacks, ev = make_callbacks(cfg, run, eval_env_factory, reference_scores, r["n_envs"])
     t_learn = time.time()
     steps_before = int(model.num_timesteps)

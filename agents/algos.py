@@ -38,7 +38,7 @@ META_KEYS = ("n_timesteps", "n_envs", "normalize", "env_kwargs", "residual", "re
              "residual_base", "residual_compose", "failure_penalty",
              "libration_shaping", "time_feature", "observation_entries", "final_angle_penalty", "final_length_penalty",
              "time_to_target_cost", "limit_penalty",
-             "train_reward_weights", "imitation",
+             "train_reward_weights", "imitation", "value_warmup_steps",
              "noise_type", "noise_std", "policy", "eval_freq", "eval_episodes", "vec")
 
 ACTIVATIONS = {"tanh": "Tanh", "relu": "ReLU", "elu": "ELU", "leaky_relu": "LeakyReLU", "gelu": "GELU"}
@@ -157,3 +157,46 @@ def make_model(algo: str, env, hyperparams: dict[str, Any], seed: int | None = N
     if policy in POLICIES:  # the project's own policy classes, by name
         policy = POLICIES[policy]
     return ALGOS[algo](policy, env, seed=seed, tensorboard_log=tensorboard_log, verbose=verbose, **kwargs)
+
+
+def actor_parameters(policy) -> list:
+    """The parameters of an SB3 ``ActorCriticPolicy`` that only the action distribution depends on: the
+    actor's layers (``mlp_extractor.policy_net``), the action head and ``log_std`` (a features extractor
+    shared with the critic is left out)."""
+    params = list(policy.mlp_extractor.policy_net.parameters()) + list(policy.action_net.parameters())
+    log_std = getattr(policy, "log_std", None)
+    return params + ([log_std] if log_std is not None else [])
+
+
+def value_warmup_callback(steps: int):
+    """An SB3 callback for PPO and A2C: the updates of the first ``steps`` environment steps of the learning
+    change only the critic; the actor's parameters (:func:`actor_parameters`) are frozen, then released at
+    the first update after ``steps``.
+
+    For reinforcement learning that starts from a fitted actor (behaviour cloning): the critic starts
+    untrained, and its first advantages are noise that would move the actor away from its fit before the
+    critic can tell good from bad; warmed up, the critic judges the clone's own returns first.
+    """
+    from stable_baselines3.common.callbacks import BaseCallback
+
+    class ValueWarmup(BaseCallback):
+        def _on_training_start(self) -> None:
+            self.start = int(self.model.num_timesteps)
+            self.frozen = steps > 0
+            for p in actor_parameters(self.model.policy):
+                p.requires_grad_(not self.frozen)
+
+        def _on_rollout_end(self) -> None:  # called before the update on this rollout
+            if self.frozen and self.model.num_timesteps - self.start > steps:  # this rollout ran past the warm-up
+                self.frozen = False
+                for p in actor_parameters(self.model.policy):
+                    p.requires_grad_(True)
+
+        def _on_step(self) -> bool:
+            return True
+
+        def _on_training_end(self) -> None:
+            for p in actor_parameters(self.model.policy):
+                p.requires_grad_(True)
+
+    return ValueWarmup()

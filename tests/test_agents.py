@@ -633,3 +633,47 @@ def test_every_shipped_hyperparameter_entry_resolves_and_builds_its_env():
     assert seen >= 8
     r = resolve(TrainConfig(algo="ppo", task="retrieval", variant="plans_ratio"))
     assert r["env_kwargs"]["tension_ratio"] == 4.0 and r["env_kwargs"]["control_dt"] == 120.0
+
+
+@pytest.mark.parametrize("policy", ["MlpPolicy", "EnsembleMlpPolicy"])
+def test_value_warmup_updates_only_the_critic_then_both(policy):
+    """``value_warmup_steps``: the updates of the first steps leave every actor parameter (layers, head,
+    log_std) bit for bit as it was while the critic's change; after the warm-up the actor learns too."""
+    import gymnasium as gym
+    import torch
+    from stable_baselines3 import PPO
+
+    from agents.algos import actor_parameters, value_warmup_callback
+    from agents.policies import EnsembleMlpPolicy
+
+    env = gym.make("Pendulum-v1")
+    cls = EnsembleMlpPolicy if policy == "EnsembleMlpPolicy" else "MlpPolicy"
+    kw = {"ensemble_size": 2} if policy == "EnsembleMlpPolicy" else {}
+    model = PPO(cls, env, n_steps=64, batch_size=32, n_epochs=2, seed=0, policy_kwargs={"net_arch": [8], **kw})
+
+    def snapshot():
+        actor = [p.detach().clone() for p in actor_parameters(model.policy)]
+        ids = {id(p) for p in actor_parameters(model.policy)}
+        critic = [p.detach().clone() for p in model.policy.parameters() if id(p) not in ids]
+        return actor, critic
+
+    a0, c0 = snapshot()
+    assert len(a0) >= 3 and c0
+    model.learn(128, callback=value_warmup_callback(128))  # two updates, both inside the warm-up
+    a1, c1 = snapshot()
+    assert all(torch.equal(x, y) for x, y in zip(a0, a1))
+    assert not all(torch.equal(x, y) for x, y in zip(c0, c1))
+    model.learn(128, callback=value_warmup_callback(64), reset_num_timesteps=False)  # one update each way
+    a2, _ = snapshot()
+    assert not all(torch.equal(x, y) for x, y in zip(a1, a2))
+    assert all(p.requires_grad for p in model.policy.parameters())
+
+
+def test_value_warmup_steps_is_checked():
+    from train import TrainConfig, resolve
+
+    with pytest.raises(SystemExit, match="value_warmup_steps must be an integer >= 0, got -1"):
+        resolve(TrainConfig(algo="ppo", hp=["value_warmup_steps=-1"]))
+    with pytest.raises(SystemExit, match="value_warmup_steps freezes an actor-critic's actor: --algo ppo or a2c"):
+        resolve(TrainConfig(algo="sac", hp=["value_warmup_steps=100"]))
+    assert resolve(TrainConfig(algo="ppo", hp=["value_warmup_steps=100"]))["value_warmup_steps"] == 100
