@@ -1,6 +1,8 @@
 # Hyperparameters in rl-zoo3 format: one section per algorithm, keyed by env id, with a `default`
 # entry that the env id's entry updates. Extra keys (not algorithm arguments): n_timesteps, n_envs,
-# normalize (VecNormalize), env_kwargs, residual, residual_scale, noise_type/noise_std (off-policy).
+# normalize (VecNormalize), env_kwargs, residual, residual_scale, noise_type/noise_std (off-policy),
+# value_warmup_steps (PPO, A2C: the first updates change only the critic) and the others of
+# agents.algos.META_KEYS.
 ppo:
   default:
     policy: MlpPolicy
