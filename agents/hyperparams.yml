@@ -301,13 +301,35 @@ ppo:
   # Fitted on those rows plus one DAgger round whose teacher keeps an arrival by 19.5 rad in every
   # plan (teacher_options final_arrive_by_rad 19.5; 4 episodes, 13,651 nodes, 35 min): 43, 46, 38
   # (47, 47, 36), no better.
-  TetherLibration-v0/retrieval/plans_ratio_ensemble:
+  TetherLibration-v0/retrieval/plans_ratio_ensemble: &plan_ratio_ensemble
     <<: *plan_ratio_clone
     policy: EnsembleMlpPolicy
     policy_kwargs: {net_arch: [128, 128], activation_fn: tanh, log_std_init: -2.5, ensemble_size: 4}
     imitation: {demonstrations: agents/demonstrations/retrieval_plans_ratio.npz, epochs: 200, eval_every: 0,
                 workers: 2, teacher: receding_horizon, labels: plans, tension_units: action, action_penalty: 0.0,
                 teacher_options: {replan_steps: 3, late_arrive_by_rad: 19.0}, dagger_rounds: 0, dagger_episodes: 2}
+  # Retrieval, the ensemble clone fine-tuned with PPO (--variant plans_ratio_finetune): the fit above,
+  # then 300k steps (about 2,000 episodes) on the task's training costs (time to the target, limit and
+  # failure penalties), the observation statistics fixed at the demonstrations' (the default), the
+  # first 50k steps' updates on the critic alone (value_warmup_steps), a small step size. Evidence
+  # (seed 0; training-time evaluation seeds 10000-10009, where the clone has 10 of 10):
+  # - without the warm-up, learning rate 3e-5: 10, 10, 10, 8, 1 of 10 at 50k-250k steps; 1e-4: 2 of 10
+  #   at 100k;
+  # - with the running observation statistics (before they were fixed), learning rate 0: 0 of 10 at 50k;
+  # - warm-up 50k, 3e-5: 10 of 10 to 200k, then 6, 3, 0;
+  # - warm-up 50k, 1e-5 (this entry): 10 of 10 at every evaluation; on the tuning seeds 20000-20049
+  #   50 of 50 at 16.1 rad to the target (the clone alone: 44 of 50).
+  TetherLibration-v0/retrieval/plans_ratio_finetune:
+    <<: *plan_ratio_ensemble
+    n_timesteps: 300000
+    learning_rate: 1.0e-5
+    clip_range: 0.1
+    n_steps: 2048
+    batch_size: 256
+    n_epochs: 5
+    value_warmup_steps: 50000
+    eval_freq: 50000
+    eval_episodes: 10
   # Deployment, the shipped agents: residual PPO around the reference (current and tension, scale
   # 0.3), 64 batched copies (1M steps in about 3.5 min here), a small exploration noise
   # (log_std_init -2.5: with -1 the exploration noise itself ended episodes, and the learner spent
