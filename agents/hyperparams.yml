@@ -317,10 +317,17 @@ ppo:
   #   at 100k;
   # - with the running observation statistics (before they were fixed), learning rate 0: 0 of 10 at 50k;
   # - warm-up 50k, 3e-5: 10 of 10 to 200k, then 6, 3, 0;
-  # - warm-up 50k, 1e-5 (this entry): 10 of 10 at every evaluation; on the tuning seeds 20000-20049
-  #   50 of 50 at 16.1 rad to the target (the clone alone: 44 of 50).
+  # - warm-up 50k, 1e-5: 10 of 10 at every evaluation; on the tuning seeds 20000-20049 50 of 50 at
+  #   16.1 rad to the target (the clone alone: 44 of 50). Seeds 1 and 2 with the same: 0 and 49 of 50
+  #   (seed 1 from 9 of 10 at 50k to 0 of 10 at 150k, slower: 0.59 km at 20 rad). Its clone flown
+  #   with the exploration noise reaches the target on 4 of 8 tuning episodes (deterministic: 8 of
+  #   8) and breaks a limit on one; at a limit penalty of 50 (against at most 20 rad of time cost)
+  #   a risky fast retrieval costs more than a safe slow one, which PPO learned;
+  # - limit_penalty 20 (this entry: a broken limit costs at least what never arriving does): seeds 0-2
+  #   49, 48, 50 of 50 on 20000-20049 and 48, 50, 48 on 30000-30049 (15.0-17.0 rad; one tumble).
   TetherLibration-v0/retrieval/plans_ratio_finetune:
     <<: *plan_ratio_ensemble
+    limit_penalty: 20.0
     n_timesteps: 300000
     learning_rate: 1.0e-5
     clip_range: 0.1
