@@ -45,6 +45,7 @@ def _evaluate_loaded(out):
     ("ppo", ["--hp", "n_steps=32", "batch_size=32", "n_epochs=1"]),
     ("sac", ["--hp", "learning_starts=20", "batch_size=16"]),
     ("td3", ["--hp", "learning_starts=20", "batch_size=16"]),
+    ("tqc", ["--hp", "learning_starts=20", "batch_size=16"]),  # sb3-contrib, in the test extra
 ])
 def test_smoke_train_save_load_evaluate(tmp_path, algo, extra):
     n_envs = "2" if algo == "ppo" else "1"  # PPO through SubprocVecEnv
