@@ -453,7 +453,12 @@ sac:
     n_timesteps: 60000
 # TQC (sb3-contrib, pip install -e '.[tqc]'): SAC with distributional critics whose top quantiles
 # are dropped against overestimation (Kuznetsov et al. 2020). The SAC entries' settings, TQC's own
-# defaults for the critics (2 critics of 25 quantiles, 2 dropped per critic).
+# defaults for the critics (2 critics of 25 quantiles, 2 dropped per critic). Not shipped: on
+# stationkeeping from scratch (seeds 0-2, 40k steps, 36-39 min a seed with three seeds and the test
+# suite sharing the 2 cores; the tuning seeds 20000-20049) J_theta+J_phi 0.0550, 0.0470, 0.0456
+# (1.31 +- 0.34 x the reference) at J_I 17.0-18.5, 131 of 150 successes, against the shipped SAC
+# agents' 0.0461, 0.0474, 0.0533 (1.30 +- 0.26 x) at J_I 13.8-16.4, 145 of 150: no better, at more
+# current.
 tqc:
   default:
     policy: MlpPolicy
