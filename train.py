@@ -460,6 +460,17 @@ def _train_reward_weights(spec) -> dict:
     return out
 
 
+def _keep_fitted_observation_statistics(venv, imitation: dict) -> None:
+    """Fix a ``VecNormalize``'s observation statistics where the resolved ``imitation`` options ask for it
+    (``freeze_observation_statistics``; modified in place); other envs are left as they are."""
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    if isinstance(venv, VecNormalize) and venv.norm_obs and imitation["freeze_observation_statistics"]:
+        from agents.imitation import freeze_observation_statistics
+
+        freeze_observation_statistics(venv)
+
+
 def imitate(cfg: TrainConfig, r: dict, model, venv, eval_env_factory) -> dict:
     """Behaviour cloning of the task's bound (or of the teacher law ``imitation.teacher``) into ``model``
     before reinforcement learning (``agents.imitation``): the bound solved on the demonstration seeds of
@@ -574,10 +585,7 @@ def imitate(cfg: TrainConfig, r: dict, model, venv, eval_env_factory) -> dict:
                        "clone_successes": flown.get("replay_successes", 0), "label_wall_s": round(label_s, 1)})
     if "venv" in holder:
         holder["venv"].close()
-    if normalize is not None and normalize.norm_obs and icfg.freeze_observation_statistics:
-        from agents.imitation import freeze_observation_statistics
-
-        freeze_observation_statistics(normalize)  # what follows learns on the inputs the actor was fitted on
+    _keep_fitted_observation_statistics(venv, r["imitation"])  # what follows learns on the fit's inputs
     source = {"source": icfg.demonstrations} if icfg.demonstrations is not None else {}
     return {"demonstrations": {**teacher_summary, "seeds": [min(seeds), max(seeds)], "infeasible": infeasible,
                                **source},
@@ -643,11 +651,8 @@ def train(cfg: TrainConfig) -> dict:
             warnings.warn(PICKLE_WARNING.format(path=stats))
             venv = VecNormalize.load(stats, venv)
             venv.training = True
-            if venv.norm_obs and r["imitation"] is not None and r["imitation"].get("freeze_observation_statistics",
-                                                                                    True):
-                from agents.imitation import freeze_observation_statistics
-
-                freeze_observation_statistics(venv)  # a clone resumed learns on the inputs it was fitted on
+            if r["imitation"] is not None:  # a clone resumed learns on the inputs it was fitted on
+                _keep_fitted_observation_statistics(venv, r["imitation"])
         else:
             venv = VecNormalize(venv, **nkw)
     tb = None

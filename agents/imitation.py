@@ -894,18 +894,19 @@ def frozen_running_mean_std(stats):
     evaluation copies are ordinary."""
     from stable_baselines3.common.running_mean_std import RunningMeanStd
 
+    def copy_into(cls, src):
+        out = cls(shape=np.shape(src.mean))
+        out.mean, out.var, out.count = np.copy(src.mean), np.copy(src.var), float(src.count)
+        return out
+
     class FrozenRunningMeanStd(RunningMeanStd):
         def update(self, arr) -> None:  # the statistics stay what the actor was fitted on
             return None
 
         def __reduce__(self):
-            plain = RunningMeanStd(shape=self.mean.shape)
-            plain.mean, plain.var, plain.count = np.copy(self.mean), np.copy(self.var), float(self.count)
-            return plain.__reduce__()
+            return copy_into(RunningMeanStd, self).__reduce__()
 
-    out = FrozenRunningMeanStd(shape=np.shape(stats.mean))
-    out.mean, out.var, out.count = np.copy(stats.mean), np.copy(stats.var), float(stats.count)
-    return out
+    return copy_into(FrozenRunningMeanStd, stats)
 
 
 def freeze_observation_statistics(venv) -> None:
