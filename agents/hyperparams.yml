@@ -362,7 +362,7 @@ ppo:
     eval_freq: 200000
     policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, log_std_init: -2.5}
 sac:
-  default:
+  default: &sac_default
     policy: MlpPolicy
     n_timesteps: 50000
     n_envs: 1
@@ -445,7 +445,7 @@ sac:
   # - W = 1000, 30k, seeds 0-2: 8,867-11,110 / 0, 8 and 10 of 10 (final angle 1.8-2.4 deg);
   # - the same with final_angle_penalty 10: 4,201-9,581 / 7, 0 and 0 of 10;
   # - W = 1000, 60k, seeds 0-2 (shipped): 9,004-12,140 / 10, 10 and 10 of 10 (final angle 0.6-1.1 deg).
-  TetherLibration-v0/electrodynamic: &sac_electrodynamic
+  TetherLibration-v0/electrodynamic:
     <<: *sac_slow_task
     time_feature: true
     libration_shaping: 1000.0
@@ -461,25 +461,11 @@ sac:
 # current.
 tqc:
   default:
-    policy: MlpPolicy
-    n_timesteps: 50000
-    n_envs: 1
-    normalize: true
-    learning_rate: 3.0e-4
-    buffer_size: 300000
-    batch_size: 256
-    learning_starts: 1000
-    gamma: 0.99
-    tau: 0.005
-    train_freq: 1
-    gradient_steps: 1
+    <<: *sac_default
     top_quantiles_to_drop_per_net: 2
     policy_kwargs: {net_arch: [256, 256], n_quantiles: 25, n_critics: 2}
   TetherLibration-v0/stationkeeping:
     <<: *sac_slow_task
-    policy_kwargs: {net_arch: [64, 64], n_quantiles: 25, n_critics: 2}
-  TetherLibration-v0/electrodynamic:
-    <<: *sac_electrodynamic
     policy_kwargs: {net_arch: [64, 64], n_quantiles: 25, n_critics: 2}
 td3:
   default:
