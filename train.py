@@ -298,7 +298,7 @@ def plot_training_curve(out: str, eval_rows, reference_scores, title: str):
 def resolve(cfg: TrainConfig) -> dict:
     """The resolved configuration: hyperparameter entry + explicit options."""
     from agents.algos import ALGOS, HYPERPARAMS_PATH, load_hyperparams, split_hyperparams
-    from agents.cli import parse_env_kwargs
+    from tether_env.env import parse_env_kwargs
 
     algo = cfg.algo.lower()
     if algo not in ALGOS:
@@ -429,7 +429,7 @@ def _observation_entries(spec) -> list[str] | None:
     if spec is None:
         return None
     from agents.envs import observation_indices
-    from tether_env.spaces import OBS_NAMES
+    from tether_env.env.spaces import OBS_NAMES
 
     try:
         return [OBS_NAMES[i] for i in observation_indices(spec)]
@@ -439,10 +439,10 @@ def _observation_entries(spec) -> list[str] | None:
 
 def _train_reward_weights(spec) -> dict:
     """``{term: weight}`` of the hyperparameter key ``train_reward_weights``, checked: weights of the
-    reward's terms (``tether_env.rewards.REWARD_TERMS``) used in training only, so that the training
+    reward's terms (``tether_env.env.rewards.REWARD_TERMS``) used in training only, so that the training
     reward can stress what a task's success criterion needs; the dynamics, the evaluations and
     the saved agent's env kwargs stay the task's."""
-    from tether_env.rewards import REWARD_TERMS
+    from tether_env.env.rewards import REWARD_TERMS
 
     if not spec:
         return {}

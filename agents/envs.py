@@ -111,7 +111,7 @@ class TimeFeature(gym.Wrapper, gym.utils.RecordConstructorArgs):
 
 
 class ObservationEntries(gym.ObservationWrapper, gym.utils.RecordConstructorArgs):
-    """The agent observes only the named entries of the observation (``tether_env.spaces.OBS_NAMES``),
+    """The agent observes only the named entries of the observation (``tether_env.env.spaces.OBS_NAMES``),
     in the observation's own order.
 
     For an agent fitted on data that determine only some entries: the receding-horizon plans'
@@ -133,7 +133,7 @@ class ObservationEntries(gym.ObservationWrapper, gym.utils.RecordConstructorArgs
 def observation_indices(entries) -> np.ndarray:
     """Indices of the named observation entries (checked: known names, each once, at least one), in the
     observation's order."""
-    from tether_env.spaces import OBS_NAMES
+    from tether_env.env.spaces import OBS_NAMES
 
     if isinstance(entries, str) or not entries:
         raise ValueError(f"observation_entries must be a non-empty list of observation entry names "
@@ -285,12 +285,12 @@ def libration_energy(obs) -> np.ndarray:
     ``phi'' + 4 phi = 0`` (rigid-body pitch and roll frequencies ``sqrt(3) w`` and ``2 w``):
     this is their sum of conserved energies, which only the control changes.
     """
-    from tether_env.spaces import ANGLE_SCALE, OBS_NAMES
+    from tether_env.env.spaces import ANGLE_SCALE, OBS_NAMES
 
     o = np.asarray(obs, dtype=np.float64)
     o = (o.reshape(1, -1) if o.ndim == 1 else o)[:, : len(OBS_NAMES)]
     i = {n: OBS_NAMES.index(n) for n in ("theta", "phi", "theta_rate", "phi_rate")}
-    # the observation divides angles by ANGLE_SCALE and rates by ANGLE_SCALE * w (tether_env.spaces)
+    # the observation divides angles by ANGLE_SCALE and rates by ANGLE_SCALE * w (tether_env.env.spaces)
     th, ph = ANGLE_SCALE * o[:, i["theta"]], ANGLE_SCALE * o[:, i["phi"]]
     thr, phr = ANGLE_SCALE * o[:, i["theta_rate"]], ANGLE_SCALE * o[:, i["phi_rate"]]
     return 0.5 * (thr ** 2 + 3.0 * th ** 2) + 0.5 * (phr ** 2 + 4.0 * ph ** 2)

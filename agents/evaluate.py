@@ -39,7 +39,7 @@ episode and every bound solved on the spot is one job of :func:`tether_env.paral
 episode starts from a fixed seed), and a step callback records the environment's ``info`` time
 histories, from which the physics metrics are computed:
 
-* ``J_theta``, ``J_phi``, ``J_phi_theta``, ``J_I`` -- Eqs. 43-46 (``tether_env.analysis.libration_costs``,
+* ``J_theta``, ``J_phi``, ``J_phi_theta``, ``J_I`` -- Eqs. 43-46 (``tether_env.sim.analysis.libration_costs``,
   ``J_I`` with the current in A), over the episode,
 * ``max_deflection_m`` -- the largest midpoint distance from the chord,
 * ``offset_rms_m``, ``offset_max_m``, ``offset_saturated_frac`` -- attachment offset usage (the
@@ -67,7 +67,8 @@ from typing import Any
 
 import numpy as np
 
-from tether_env.params import DEFAULT_CONTROL_DT
+from tether_env.sim.params import DEFAULT_CONTROL_DT
+from tether_env.tasks import episode_metrics
 from tether_env.provenance import machine_line, stamp_figure
 
 HELDOUT_SEED0 = 1_000_000
@@ -135,20 +136,6 @@ def _record(info, hist):
         hist.setdefault("impulse", []).append(np.asarray(info["impulse"], dtype=float).copy())
 
 
-def episode_metrics(hist: dict, omega: float, offset_limit: float = 10.0) -> dict[str, Any]:
-    """Physics metrics of one recorded episode (see the module docstring)."""
-    from tether_env.analysis import libration_costs
-
-    out = dict(libration_costs(hist, omega))
-    defl = np.asarray(hist["deflection"])
-    off = np.asarray(hist["offset"])
-    out["max_deflection_m"] = float(np.max(np.hypot(defl[:, 0], defl[:, 1])))
-    out["offset_rms_m"] = float(np.sqrt(np.mean(np.sum(off ** 2, axis=1))))
-    out["offset_max_m"] = float(np.max(np.abs(off)))
-    out["offset_saturated_frac"] = float(np.mean(np.any(np.abs(off) >= 0.999 * offset_limit, axis=1)))
-    return out
-
-
 def run_episodes(policy, venv, seeds, deterministic: bool = True, keep_history: bool = False,
                  task_metrics: bool = False):
     """Run one episode per seed with ``evaluate_policy``; per-episode metric dicts (and histories).
@@ -163,8 +150,6 @@ def run_episodes(policy, venv, seeds, deterministic: bool = True, keep_history: 
 
     base = _base_venv(venv)
     raw = base.envs[0].unwrapped
-    omega = raw.config.tether.orbit_rate
-    offset_limit = raw.config.tether.offset_limit
     episodes = []
     for seed in seeds:
         hist: dict[str, list] = {}
@@ -186,15 +171,8 @@ def run_episodes(policy, venv, seeds, deterministic: bool = True, keep_history: 
         venv.seed(int(seed))
         rewards, lengths = evaluate_policy(policy, venv, n_eval_episodes=1, deterministic=deterministic,
                                            callback=callback, return_episode_rewards=True, warn=False)
-        m = episode_metrics(hist, omega, offset_limit)
         arrays = {k: np.asarray(v, dtype=float) for k, v in hist.items()}
-        spec = raw.config.task_spec
-        if task_metrics:
-            from tether_env.tasks import episode_metrics as task_episode_metrics
-
-            m.update(task_episode_metrics(arrays, spec, bool(state["terminated"])))
-        else:  # the task's success criterion in any case (training-time evaluations count successes)
-            m["success"] = bool(spec.success.evaluate(arrays, spec.target_length, omega, bool(state["terminated"]))[0])
+        m = episode_metrics(arrays, raw.config.task_spec, bool(state["terminated"]))
         m.update({"return": float(rewards[0]), "steps": int(lengths[0]), "failed": bool(state["terminated"]),
                   "termination_reason": state["reason"], "seed": int(seed)})
         if keep_history:
@@ -320,8 +298,6 @@ def run_direct(job: EpisodeJob) -> dict:
     compares the two), without ``evaluate_policy``'s per-step copies and mode switches.
     Returns the metrics of :func:`run_episodes` with ``task_metrics``.
     """
-    from tether_env.tasks import episode_metrics as task_episode_metrics
-
     if job.kind == "agent":
         from stable_baselines3.common.vec_env import VecNormalize
 
@@ -372,9 +348,8 @@ def run_direct(job: EpisodeJob) -> dict:
             _record(info, hist)
         if terminated:
             reason = info.get("termination_reason")
-        m = episode_metrics(hist, raw.config.tether.orbit_rate, raw.config.tether.offset_limit)
         arrays = {k: np.asarray(v, dtype=float) for k, v in hist.items()}
-        m.update(task_episode_metrics(arrays, raw.config.task_spec, bool(terminated)))
+        m = episode_metrics(arrays, raw.config.task_spec, bool(terminated))
         m.update({"return": total, "steps": steps, "failed": bool(terminated), "termination_reason": reason,
                   "seed": int(job.seed)})
         if job.keep_history:
@@ -545,8 +520,8 @@ def _kwarg_default(key: str):
     """The environment's default of env kwarg ``key`` (an ``EnvConfig`` or ``TetherParams`` field)."""
     import dataclasses
 
-    from tether_env.config import EnvConfig
-    from tether_env.params import TetherParams
+    from tether_env.env.config import EnvConfig
+    from tether_env.sim.params import TetherParams
 
     for cls in (EnvConfig, TetherParams):
         for f in dataclasses.fields(cls):
@@ -736,6 +711,7 @@ def task_benchmark(name: str, episodes: int, seed0: int = HELDOUT_SEED0, overrid
     import time
 
     from baselines.optimal import BOUND_NAME, bound_data_path, load_bounds
+    from tether_env.env import prebuild_cache
     from tether_env.parallel import run_cases
     from tether_env.tasks import benchmark_tasks
     from tether_env.tasks import task as get_task
@@ -796,7 +772,7 @@ def task_benchmark(name: str, episodes: int, seed0: int = HELDOUT_SEED0, overrid
         to_compute = [s for s in seeds if str(s) not in bound_recs]
         items += [("bound", spec.name, s, {"overrides": overrides}) for s in to_compute]
     try:
-        results = run_cases(_harness_job, items, backend=backend, workers=workers, address=address,
+        results = run_cases(_harness_job, items, prepare=prebuild_cache, backend=backend, workers=workers, address=address,
                             progress=progress, desc=f"{spec.name} episodes and bounds")
     except (ConnectionError, ImportError):
         raise
@@ -1093,7 +1069,7 @@ def run_task_cli(args, p) -> dict:
 # CLI
 # -------------------------------------------------------------------------------------------------
 def parse_kv(items) -> dict:
-    from .cli import parse_env_kwargs
+    from tether_env.env import parse_env_kwargs
 
     return parse_env_kwargs(items)
 
@@ -1194,10 +1170,11 @@ def main(argv=None) -> dict:
     policies.append(("zero", "zero", None, env_kwargs))
     jobs = [EpisodeJob(name, kind, payload, env_id, kw, seed, keep_history=(k == 0))
             for name, kind, payload, kw in policies for k, seed in enumerate(seeds)]
+    from tether_env.env import prebuild_cache
     from tether_env.parallel import run_cases
 
     try:
-        episodes = run_cases(run_job, jobs, backend=args.backend, workers=args.workers, address=args.address,
+        episodes = run_cases(run_job, jobs, prepare=prebuild_cache, backend=args.backend, workers=args.workers, address=args.address,
                              desc="episodes")
     except (ConnectionError, ImportError) as e:
         p.error(str(e))
@@ -1231,7 +1208,7 @@ def main(argv=None) -> dict:
             json.dump(results, f, indent=2)
     plot = args.plot or (os.path.splitext(args.json)[0] + ".png" if args.json else None)
     if plot:
-        from tether_env.params import TetherParams
+        from tether_env.sim.params import TetherParams
 
         show = {k: v for k, v in histories.items() if k != "zero"} or histories
         plot_histories(show, TetherParams().orbit_rate, plot, title=f"seed {seeds[0]}")

@@ -302,10 +302,11 @@ def solve_demonstrations(task_name: str, seeds, overrides: dict | None = None, w
     ``seeds`` in the task's benchmark environment with ``overrides``; one dict per seed with the
     optimal ``controls`` (rows: total current [A], and tension [N] with the reel), ``segment_s``,
     ``feasible``, ``status`` and the optimiser's ``metrics`` beside the reference's."""
+    from tether_env.env import prebuild_cache
     from tether_env.parallel import run_cases
 
     items = [(task_name, int(s), dict(overrides or {})) for s in seeds]
-    return run_cases(_solve_one, items, workers=workers, progress=progress, desc="bound on demonstration seeds")
+    return run_cases(_solve_one, items, prepare=prebuild_cache, workers=workers, progress=progress, desc="bound on demonstration seeds")
 
 
 # ------------------------------------------------------------------------------------------------
@@ -552,6 +553,7 @@ def record_dagger_demonstrations(task_name: str, seeds, teacher: str, actor: Clo
     observations; every decision is recorded with the teacher's action as the target
     (:class:`Demonstrations`; ``metrics``: the clone's episodes); ``env_kwargs=None``: the task's
     benchmark configuration; ``teacher_options``: keywords of the teacher's constructor."""
+    from tether_env.env import prebuild_cache
     from tether_env.parallel import run_cases
 
     _check_action_residual(residual_kwargs)
@@ -559,7 +561,7 @@ def record_dagger_demonstrations(task_name: str, seeds, teacher: str, actor: Clo
     res = None if residual_kwargs is None else dict(residual_kwargs)
     items = [(int(s), teacher, actor, env_id, env_kwargs, res, bool(time_feature), dict(teacher_options or {}))
              for s in seeds]
-    out = run_cases(_dagger_one, items, workers=workers, progress=progress,
+    out = run_cases(_dagger_one, items, prepare=prebuild_cache, workers=workers, progress=progress,
                     desc=f"the clone flying, the {teacher} labelling")
     return _demonstrations(out, env_kwargs)
 
@@ -604,7 +606,7 @@ def plan_rows(plans, observations, config, channels, entries, time_feature: bool
 
     Returns ``(observations (N, d) float32, targets (N, k))``.
     """
-    from tether_env.spaces import OBS_NAMES
+    from tether_env.env.spaces import OBS_NAMES
 
     from .envs import observation_indices
 
@@ -682,6 +684,7 @@ def record_plan_demonstrations(task_name: str, seeds, actor: "ClonedActor | None
     flown episodes', with the number of plans. ``teacher_options``: keywords of the teacher's
     constructor (:class:`baselines.receding_horizon.RecedingHorizonOptions` fields).
     """
+    from tether_env.env import prebuild_cache
     from tether_env.parallel import run_cases
 
     if not entries or not set(entries) <= set(PLAN_ENTRIES):
@@ -691,7 +694,7 @@ def record_plan_demonstrations(task_name: str, seeds, actor: "ClonedActor | None
     items = [(int(s), actor, env_id, env_kwargs, bool(time_feature), list(entries), dict(teacher_options or {}))
              for s in seeds]
     who = "the receding-horizon teacher" if actor is None else "the clone flying, the receding-horizon planning"
-    return _demonstrations(run_cases(_plans_one, items, workers=workers, progress=progress, desc=who), env_kwargs)
+    return _demonstrations(run_cases(_plans_one, items, prepare=prebuild_cache, workers=workers, progress=progress, desc=who), env_kwargs)
 
 
 def _demonstrations(out, env_kwargs: dict) -> "Demonstrations":
@@ -732,13 +735,14 @@ def record_teacher_demonstrations(task_name: str, seeds, teacher: str, env_id: s
     each teacher episode's). Base policy, channels and time feature as in :func:`record_demonstrations`;
     ``env_kwargs=None``: the task's benchmark configuration; ``teacher_options``: keywords of the
     teacher's constructor."""
+    from tether_env.env import prebuild_cache
     from tether_env.parallel import run_cases
 
     _check_action_residual(residual_kwargs)
     env_kwargs = _agent_env_kwargs(task_name, env_kwargs)
     items = [(int(s), teacher, env_id, env_kwargs, dict(residual_kwargs or {}), bool(time_feature),
               dict(teacher_options or {})) for s in seeds]
-    out = run_cases(_teacher_one, items, workers=workers, progress=progress, desc=f"running the {teacher} teacher")
+    out = run_cases(_teacher_one, items, prepare=prebuild_cache, workers=workers, progress=progress, desc=f"running the {teacher} teacher")
     return _demonstrations(out, env_kwargs)
 
 
@@ -754,6 +758,7 @@ def record_demonstrations(task_name: str, solutions, env_id: str = "TetherLibrat
     (as :class:`agents.envs.TimeFeature` appends it); ``env_kwargs=None``: the task's benchmark
     configuration.
     """
+    from tether_env.env import prebuild_cache
     from tether_env.parallel import run_cases
 
     _check_action_residual(residual_kwargs)
@@ -762,7 +767,7 @@ def record_demonstrations(task_name: str, solutions, env_id: str = "TetherLibrat
     if not usable:
         raise ValueError(f"no feasible bound among the {len(solutions)} demonstration episodes")
     items = [(task_name, s, env_id, env_kwargs, dict(residual_kwargs or {}), bool(time_feature)) for s in usable]
-    out = run_cases(_record_one, items, workers=workers, progress=progress, desc="replaying the bound")
+    out = run_cases(_record_one, items, prepare=prebuild_cache, workers=workers, progress=progress, desc="replaying the bound")
     return _demonstrations(out, env_kwargs)
 
 
@@ -812,7 +817,7 @@ def length_column(cfg: ImitationConfig, entries, needed_by: str) -> int:
     encode the tension at the range) the ``range``; ``needed_by`` names the option in the error."""
     if entries is None:
         return 0
-    from tether_env.spaces import OBS_NAMES
+    from tether_env.env.spaces import OBS_NAMES
 
     seen = [n for n in OBS_NAMES if n in entries]  # the observation's order
     length = "length" if "length" in seen else "range" if cfg.labels == "plans" and "range" in seen else None
@@ -842,7 +847,7 @@ def reencoded_tension(demos: "Demonstrations", config, channels, column: int) ->
     the tension map they were recorded in (``demos.tension_ratio``) into ``config``'s: the same
     tension [N] at the length ``observations[:, column] * L_f``, clipped to [-1, 1] like any action.
     ``config``: the agent's ``EnvConfig``; ``channels``: indices of its corrected channels."""
-    from tether_env.spaces import Codec
+    from tether_env.env.spaces import Codec
 
     target = config.codec
     names = [config.action_names[i] for i in channels]

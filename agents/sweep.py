@@ -532,7 +532,7 @@ def _check_args(args, p) -> tuple[dict, dict, dict, dict]:
         except SweepError as e:
             p.error(str(e))
     from agents.algos import ALGOS
-    from agents.cli import parse_env_kwargs
+    from tether_env.env import parse_env_kwargs
 
     args.algo = args.algo.lower()
     if args.algo not in ALGOS:
@@ -574,7 +574,7 @@ def _prebuild(settings: TrialSettings) -> None:
     """Compile (or load) the kernels once in this process before the trials start, with the trials' env."""
     import numpy as np
 
-    from tether_env.parallel import prebuild_cache
+    from tether_env.env import prebuild_cache
 
     from agents.envs import make_vec_env
 

@@ -2,7 +2,7 @@
 ``python -m baselines.derive_mission_function``).
 
 Differentiates the mission function of Eq. 24 along the rigid model *as implemented* in
-``tether_env/rigid.py`` (Eqs. 1-3, masses of Eqs. 4-5, generalized forces Eq. 12 and the
+``tether_env/sim/rigid.py`` (Eqs. 1-3, masses of Eqs. 4-5, generalized forces Eq. 12 and the
 sign-corrected Eq. 13) and checks that
 
 1. ``M'`` is affine in the two controls, ``M' = lam' (A - k4 u) + I C`` (no other dependence
@@ -29,7 +29,7 @@ def derive():
     bx, by, bz = sp.symbols("B_x B_y B_z", real=True)
     m2, rho, lf, w = sp.symbols("m2 rho L_f omega", positive=True)
 
-    # Eqs. 4-5 (tether_env.rigid.mass_parameters)
+    # Eqs. 4-5 (tether_env.core.rigid.mass_parameters)
     mt = rho * lam * lf
     g1 = (m2 + mt / 2) / (m2 + mt / 3)
     g2 = mt / (2 * (m2 + mt))

@@ -7,7 +7,7 @@ Nondimensional rigid-rod state ``s = [theta, theta', phi, phi', lam, lam']`` (``
     M = 1/2 k1 (lam - lam_c)^2 + 1/2 (k2 + lam^2) H + 1/2 k4 lam'^2,
     H = phi'^2 + 4 sin^2 phi + (theta'^2 + 3 sin^2 theta) cos^2 phi.
 
-Along the rigid model as implemented in ``tether_env/rigid.py`` (Eqs. 1-3, Eq. 12, Eq. 13 with
+Along the rigid model as implemented in ``tether_env/sim/rigid.py`` (Eqs. 1-3, Eq. 12, Eq. 13 with
 the corrected sign) its derivative is (``baselines/derive_mission_function.py`` checks this
 symbolically)::
 
@@ -38,9 +38,9 @@ from __future__ import annotations
 import math
 import numpy as np
 
-from tether_env.params import TetherParams
-from tether_env.rigid import mass_parameters
-from tether_env.simulation import Controls
+from tether_env.sim.params import TetherParams
+from tether_env.core.rigid import mass_parameters
+from tether_env.sim.simulation import Controls
 from tether_env.tasks import MissionGains, task
 
 

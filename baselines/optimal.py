@@ -12,7 +12,7 @@ Method: direct multiple shooting (CasADi, IPOPT).
   controls are constant (current ``I`` [A]; the deployer tension ``T`` [N] when the reel is not
   locked), and the state is carried by ``substeps`` classical RK4 steps of the right-hand side
   of Eqs. 1-3, written here again in CasADi symbols from the paper (the numba kernels of
-  :mod:`tether_env.rigid` are not called): the mass parameters of Eqs. 4-5, the generalized
+  :mod:`tether_env.sim.rigid` are not called): the mass parameters of Eqs. 4-5, the generalized
   forces of Eq. 12 and of Eq. 13 with the corrected sign
   ``Q_phi = +(I l^2/2)(B_y cos theta - B_x sin theta)``, uniform current ``I* = I`` (Eq. 14).
 * Field at the mother satellite: the non-tilted dipole of Eqs. 21-23 (``f = u0 + tau``) or the
@@ -26,7 +26,7 @@ Method: direct multiple shooting (CasADi, IPOPT).
 
 What the number means. IPOPT returns a *local* optimum of a nonconvex problem, and the controls are
 restricted to be piecewise constant, so the value is an achievable cost (the controls are replayed
-through :class:`tether_env.rigid.RigidSimulator` and give it back), an upper estimate of the true
+through :class:`tether_env.sim.rigid.RigidSimulator` and give it back), an upper estimate of the true
 optimum. That it is close to the optimum is checked, not assumed: the solve is restarted from
 several initial guesses (zero current, the reference law's history, the history plus noise) and
 the segments are refined (60 s -> 30 s); the results state how much the value moves
@@ -39,7 +39,7 @@ Tasks:
 * :func:`stationkeeping_bound` -- Case 2 (reel locked, current only, ``|I| <= current_limit``):
   minimise ``J_theta + J_phi`` over the episode subject to ``J_I <= `` a budget, by default the
   ``J_I`` the reference law (:class:`baselines.policy.ReferenceController` on
-  :class:`tether_env.rigid.RigidSimulator`, control every 1 s, as ``baselines/reproduce.py`` runs
+  :class:`tether_env.sim.rigid.RigidSimulator`, control every 1 s, as ``baselines/reproduce.py`` runs
   it) spends from the same initial state.
 * :func:`retrieval_bound` -- Case 3 retrieval (tension and current): the least time to reach
   the target length (0.4 km), or the least length after a fixed horizon, with
@@ -52,7 +52,7 @@ states, the controls (optionally held over several nodes) and (optionally free) 
 The benchmark's bounds (:func:`task_bound`, one per task and held-out seed; ``agents.evaluate
 --task`` reads them from ``baselines/data/bounds_<task>.json``):
 
-* The episode is the one ``tether_env.tasks.make_env(task).reset(seed)`` starts: its initial
+* The episode is the one ``tether_env.env.make_env(task).reset(seed)`` starts: its initial
   state (read from the reset's info) and its system (``env.unwrapped.sim.tether``, drawn by the
   reset for ``robust_stationkeeping``), the policies' control ranges (the total current
   ``mission + [-I_max, I_max]`` within ``+-I_max``; the tension channel's ``[0, 34.9 N]``) and
@@ -73,7 +73,7 @@ The benchmark's bounds (:func:`task_bound`, one per task and held-out seed; ``ag
   (:func:`trust_checks`). The controls replayed on the flexible model are reported as information.
 
 Replay tolerance (``REPLAY_RTOL`` = 1e-4, relative): measured differences between CasADi's costs
-and the replay on :class:`tether_env.rigid.RigidSimulator` (RK4 at <= 0.85 s, trapezoid on 1 s
+and the replay on :class:`tether_env.sim.rigid.RigidSimulator` (RK4 at <= 0.85 s, trapezoid on 1 s
 samples) are ~1e-9 for the Case 2 bounds over 20 rad and ~2e-5 for the minimum-time retrieval
 (segments of ~44 s, RK4 steps of ~5 s, down to 0.4 km). With the benchmark's 60 s retrieval
 segments (RK4 steps of ~6.7 s) the final length differs by up to 1.5e-4 (7 cm at 0.44 km; 9 of 50
@@ -98,7 +98,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from tether_env.params import DEFAULT_CONTROL_DT, InitialConditions, NumericsParams, TetherParams, check_real
+from tether_env.sim.params import DEFAULT_CONTROL_DT, InitialConditions, NumericsParams, TetherParams, check_real
 
 N_STATE = 6  # [theta, theta', phi, phi', lambda, lambda']
 DEFAULT_SUBSTEP_RAD = 0.01  # largest RK4 step inside a segment [rad of w t] (8.5 s for Table 1)
@@ -516,7 +516,7 @@ class ShootingProblem:
 # ------------------------------------------------------------------------------------------------
 def reference_run(task_name: str, initial: InitialConditions, tether: TetherParams, duration_s: float,
                   numerics: NumericsParams | None = None, control_dt: float = DEFAULT_CONTROL_DT) -> dict:
-    """The reference law on :class:`tether_env.rigid.RigidSimulator`, as ``baselines/reproduce.py`` runs it.
+    """The reference law on :class:`tether_env.sim.rigid.RigidSimulator`, as ``baselines/reproduce.py`` runs it.
 
     :class:`baselines.policy.ReferenceController` with the task's Table 1 gains, no wave
     absorption, ``length_rate_source="reel"``, a decision every ``control_dt`` [s] for
@@ -525,11 +525,11 @@ def reference_run(task_name: str, initial: InitialConditions, tether: TetherPara
 
     Returns ``{"history", "applied_current" [A per interval], "applied_tension" [N or None per
     interval], "control_dt", "horizon_s", "costs"}``; ``costs`` from
-    :func:`tether_env.analysis.libration_costs` plus ``J_I_exact`` (``1/2 sum I^2 dtau`` of the
+    :func:`tether_env.sim.analysis.libration_costs` plus ``J_I_exact`` (``1/2 sum I^2 dtau`` of the
     zero-order hold) and ``status``.
     """
-    from tether_env.analysis import libration_costs
-    from tether_env.rigid import RigidSimulator
+    from tether_env.sim.analysis import libration_costs
+    from tether_env.sim.rigid import RigidSimulator
 
     from .mission_function import gains_for
     from .policy import ReferenceController
@@ -551,7 +551,7 @@ def reference_run(task_name: str, initial: InitialConditions, tether: TetherPara
             break
         m = sim.measure()
         rows.append(m)
-    from tether_env.simulation import history_from_rows
+    from tether_env.sim.simulation import history_from_rows
 
     hist = history_from_rows(rows, sim.status)
     hist["current"] = np.array([applied[0] if applied else 0.0] + applied[: len(rows) - 1])
@@ -576,7 +576,7 @@ def segment_average(values, control_dt: float, times) -> np.ndarray:
 
 def replay_rigid(controls, times, initial: InitialConditions, tether: TetherParams,
                  numerics: NumericsParams | None = None, locked: bool = True, record_dt: float = DEFAULT_CONTROL_DT) -> dict:
-    """Replay piecewise-constant controls through :class:`tether_env.rigid.RigidSimulator`.
+    """Replay piecewise-constant controls through :class:`tether_env.sim.rigid.RigidSimulator`.
 
     Args:
         controls: ``(nu, N)`` or ``(N,)``: the current [A] of each segment, and the tension [N]
@@ -588,12 +588,12 @@ def replay_rigid(controls, times, initial: InitialConditions, tether: TetherPara
             control, and measured after each (the samples of the cost integrals).
 
     Returns ``{"history", "costs", "status", "final_state"}``: ``costs`` from
-    :func:`tether_env.analysis.libration_costs` (trapezoid on the samples) plus ``J_I_exact``
+    :func:`tether_env.sim.analysis.libration_costs` (trapezoid on the samples) plus ``J_I_exact``
     (``1/2 sum I_k^2 h_k``) and ``final_length_m``.
     """
-    from tether_env.analysis import libration_costs
-    from tether_env.rigid import RigidSimulator
-    from tether_env.simulation import history_from_rows
+    from tether_env.sim.analysis import libration_costs
+    from tether_env.sim.rigid import RigidSimulator
+    from tether_env.sim.simulation import history_from_rows
 
     times = np.asarray(times, dtype=float)
     n = len(times) - 1
@@ -707,9 +707,9 @@ class BoundResult:
 # ------------------------------------------------------------------------------------------------
 def _check_common(initial, tether, duration_rad, segment_s, substeps, max_duration=100.0):
     if not isinstance(initial, InitialConditions):
-        raise ValueError(f"initial must be a tether_env.params.InitialConditions, got {type(initial).__name__}")
+        raise ValueError(f"initial must be a tether_env.sim.params.InitialConditions, got {type(initial).__name__}")
     if not isinstance(tether, TetherParams):
-        raise ValueError(f"tether must be a tether_env.params.TetherParams, got {type(tether).__name__}")
+        raise ValueError(f"tether must be a tether_env.sim.params.TetherParams, got {type(tether).__name__}")
     duration_rad = check_real("duration_rad", duration_rad, 0.0, max_duration, low_open=True)
     horizon_s = duration_rad / tether.orbit_rate
     segment_s = check_real("segment_s", segment_s, 1.0, horizon_s)
@@ -783,7 +783,7 @@ def stationkeeping_bound(initial: InitialConditions, tether: TetherParams | None
         numerics: for the replay and the reference run (only the tumble angle matters).
         control_dt: the reference law's sampling interval [s].
         reference: a :func:`reference_run` result to reuse (same initial state and horizon).
-        replay: replay the result through :class:`tether_env.rigid.RigidSimulator`.
+        replay: replay the result through :class:`tether_env.sim.rigid.RigidSimulator`.
         ipopt_options: extra IPOPT options (``{"max_iter": 500}``...).
 
     Returns a :class:`BoundResult`. The optimiser's controls are clipped to their bounds and, if
@@ -1103,7 +1103,7 @@ class SeedCase:
 
 def seed_case(task_name: str, seed: int, overrides: dict | None = None) -> SeedCase:
     """The :class:`SeedCase` of held-out ``seed`` in the benchmark environment of ``task_name``."""
-    from tether_env.tasks import make_env
+    from tether_env.env import make_env
     from tether_env.tasks import task as get_task
 
     overrides = dict(overrides or {})
@@ -1173,7 +1173,7 @@ def run_env_episode(env, seed: int, policy, max_steps: int | None = None) -> dic
 
 def reference_episode(task_name: str, seed: int, overrides: dict | None = None, model: str = "flexible") -> dict:
     """:class:`baselines.policy.ReferencePolicy` on one episode of the benchmark env (:func:`run_env_episode`)."""
-    from tether_env.tasks import make_env
+    from tether_env.env import make_env
 
     from .policy import ReferencePolicy
 
@@ -1272,11 +1272,11 @@ def controls_policy(case: SeedCase, controls, times, codec, track=None):
 
 def replay_in_env(case: SeedCase, controls, times, model: str, max_steps: int | None = None, track=None) -> dict:
     """:func:`run_env_episode` of the bound's controls in the task's environment, ``model``
-    ``"rigid"`` (the project's :class:`tether_env.rigid.RigidSimulator` behind the env: the replay
+    ``"rigid"`` (the project's :class:`tether_env.sim.rigid.RigidSimulator` behind the env: the replay
     check) or ``"flexible"`` (what the controls give on the continuum model); the actuators ideal
     (:meth:`SeedCase.replay_overrides`); ``track``: see :func:`controls_policy`. The result has
     ``max_tracking_correction_N`` (0 without tracking)."""
-    from tether_env.tasks import make_env
+    from tether_env.env import make_env
 
     over = case.replay_overrides()
     if model != "flexible":
@@ -1482,13 +1482,13 @@ def resolved_substeps(tether: TetherParams, times, states, controls_per_segment,
                       resolution: float = NLP_RESOLUTION) -> np.ndarray:
     """RK4 substeps per segment so that ``h s <= resolution`` at both ends of every segment.
 
-    ``s`` is :func:`tether_env.rigid.inverse_time_scale` of the node state (rates, relative length
+    ``s`` is :func:`tether_env.core.rigid.inverse_time_scale` of the node state (rates, relative length
     rate, accelerations) under the segment's controls ``(nu, N)``; never fewer than the default
     ``ceil(h / 0.01 rad)``. A deployment from 0.4 km at 15 m/s has ``s`` ~ 32 /rad at the start
     (8 substeps of a 10 s segment) and ~1 after a few minutes (2 substeps).
     """
-    from tether_env.params import kernel_params
-    from tether_env.rigid import inverse_time_scale, rigid_rhs
+    from tether_env.sim.params import kernel_params
+    from tether_env.core.rigid import inverse_time_scale, rigid_rhs
 
     kp = kernel_params(tether)
     w = tether.orbit_rate
@@ -1768,6 +1768,7 @@ def compute_task_bounds(task_name: str, seeds, segment_s: float | None = None, o
 
     Returns ``{"task", "env_kwargs", "segment_s", "seeds": {str(seed): record}, "compute": {...}}``.
     """
+    from tether_env.env import prebuild_cache
     from tether_env.parallel import run_cases
     from tether_env.tasks import task as get_task
 
@@ -1776,7 +1777,7 @@ def compute_task_bounds(task_name: str, seeds, segment_s: float | None = None, o
     seeds = [int(s) for s in seeds]
     kw = {"segment_s": segment_s, "overrides": dict(overrides or {}), **kwargs}
     t0 = time.perf_counter()
-    recs = run_cases(_bound_job, [(spec.name, s, kw) for s in seeds], backend=backend, workers=workers,
+    recs = run_cases(_bound_job, [(spec.name, s, kw) for s in seeds], prepare=prebuild_cache, backend=backend, workers=workers,
                      address=address, progress=progress, desc=f"bounds {spec.name}")
     wall = time.perf_counter() - t0
     for k, r in enumerate(recs):
@@ -1974,7 +1975,7 @@ def stationkeeping_study(initials: dict | None = None, tether: TetherParams | No
     from the best ``segment_s`` optimum (each segment split). The reported ``bound`` is the best
     ``J_theta + J_phi`` on ``segment_s`` segments; ``start_spread`` is (worst - best) / best over
     the starts; ``refinement_change`` is (best on ``refine_s`` - bound) / bound. Every solution is
-    replayed on :class:`tether_env.rigid.RigidSimulator` (``replay_error``).
+    replayed on :class:`tether_env.sim.rigid.RigidSimulator` (``replay_error``).
     """
     tether = tether or TetherParams()
     initials = initials or case2_initial_states()
@@ -2095,8 +2096,9 @@ def _check_job(item) -> dict:
 
 def bounds_main(args) -> dict:
     """``python -m baselines.optimal --task NAME ...``: the bounds of held-out seeds, written as JSON."""
-    from agents.cli import parse_env_kwargs
+    from tether_env.env import parse_env_kwargs
     from agents.evaluate import HELDOUT_SEED0
+    from tether_env.env import prebuild_cache
     from tether_env.parallel import run_cases
     from tether_env.tasks import task as get_task
 
@@ -2131,7 +2133,7 @@ def bounds_main(args) -> dict:
             kw["refine_s"] = args.refine_s
         check_seeds = seeds[: args.checks]
         t1 = time.perf_counter()
-        res = run_cases(_check_job, [(spec.name, s, kw) for s in check_seeds], backend=args.backend,
+        res = run_cases(_check_job, [(spec.name, s, kw) for s in check_seeds], prepare=prebuild_cache, backend=args.backend,
                         workers=args.workers, address=args.address, desc=f"checks {spec.name}")
         opts = f"--checks {args.checks}" + (f" --refine-s {args.refine_s:g}" if args.refine_s is not None else "")
         data["checks"] = {"segment_s": segment_s, "refine_s": kw.get("refine_s", segment_s / 2.0), "options": opts,

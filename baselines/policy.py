@@ -25,8 +25,8 @@ import dataclasses
 
 import numpy as np
 
-from tether_env.params import TetherParams
-from tether_env.simulation import Controls
+from tether_env.sim.params import TetherParams
+from tether_env.sim.simulation import Controls
 
 from .mission_function import MissionFunctionLaw, MissionGains, gains_for
 from .wave_absorbing import WaveAbsorbingLaw, eq40_tension

@@ -49,7 +49,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from tether_env.params import InitialConditions, param, validate_fields
+from tether_env.sim.params import InitialConditions, param, validate_fields
 
 from .optimal import MIN_TENSION_N, length_tracking_correction  # the least tension flown
 
@@ -178,7 +178,7 @@ class RecedingHorizonRetrieval:
 
     Stateful: the clock counts the decisions since :meth:`reset` (or an ``episode_start``);
     ``plans`` records each plan's ``(step, converged, iterations, solve_s)``. A state outside the
-    rigid model's domain (the ranges of :class:`tether_env.params.InitialConditions`, which a
+    rigid model's domain (the ranges of :class:`tether_env.sim.params.InitialConditions`, which a
     tumbling tether's rate can leave) is not planned from: it is recorded as an unconverged plan of
     0 iterations, and the last plan (before any, the swing law) is flown on.
     """

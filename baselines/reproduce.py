@@ -34,8 +34,8 @@ import time
 import numpy as np
 
 CASES = ("case1", "waves", "constant-current", "case2", "deployment", "retrieval")
-from tether_env.params import DEFAULT_CONTROL_DT as CONTROL_DT  # noqa: E402  (s, the laws' sampling interval)
-from tether_env.params import NumericsParams, TetherParams, default_time_step  # noqa: E402
+from tether_env.sim.params import DEFAULT_CONTROL_DT as CONTROL_DT  # noqa: E402  (s, the laws' sampling interval)
+from tether_env.sim.params import NumericsParams, TetherParams, default_time_step  # noqa: E402
 # the flexible model's integrator and step: the default ones (implicit, 1 s); each flexible case with
 # a "_halfstep" twin is re-run at half the step to show convergence
 INTEGRATOR = NumericsParams().integrator
@@ -121,10 +121,10 @@ def _shape(sim):
 
 
 def run_spec(spec: dict) -> dict:
-    from tether_env.params import InitialConditions
+    from tether_env.sim.params import InitialConditions
     from tether_env.tasks import task
-    from tether_env.flexible import FlexibleSimulator
-    from tether_env.rigid import RigidSimulator
+    from tether_env.sim.flexible import FlexibleSimulator
+    from tether_env.sim.rigid import RigidSimulator
 
     from .mission_function import gains_for
     from .policy import ReferenceController
@@ -225,6 +225,7 @@ def run_spec(spec: dict) -> dict:
 def run_all(cases, out_dir: str, workers: int | None = None, quick: bool = False, progress: bool = True,
             backend: str = "local", address: str | None = None) -> dict:
     """Run the cases' specs on ``backend`` (``tether_env.parallel.run_cases``), write figures and summaries."""
+    from tether_env.env import prebuild_cache
     from tether_env.parallel import check_backend, run_cases
 
     check_backend(backend, address)
@@ -232,7 +233,7 @@ def run_all(cases, out_dir: str, workers: int | None = None, quick: bool = False
     t0 = time.perf_counter()
     # longest first, so that the cores finish together
     order = sorted(specs, key=lambda s: 0 if s["model"] == "rigid" else -s.get("duration", s.get("duration_s", 0) / 850))
-    runs = run_cases(run_spec, order, backend=backend, workers=workers, address=address, progress=progress,
+    runs = run_cases(run_spec, order, prepare=prebuild_cache, backend=backend, workers=workers, address=address, progress=progress,
                      desc="reproduction runs")
     results = {r["spec"]["name"]: r for r in runs}
     wall = time.perf_counter() - t0

@@ -12,7 +12,7 @@ W = None  # orbit rate, set from the first run
 
 
 def _w():
-    from tether_env.params import TetherParams
+    from tether_env.sim.params import TetherParams
 
     return TetherParams().orbit_rate
 

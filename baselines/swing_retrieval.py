@@ -53,7 +53,7 @@ from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
-from tether_env.params import param, validate_fields
+from tether_env.sim.params import param, validate_fields
 
 
 @dataclass(frozen=True)

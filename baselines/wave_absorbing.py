@@ -34,7 +34,7 @@ from __future__ import annotations
 
 import math
 
-from tether_env.params import TetherParams
+from tether_env.sim.params import TetherParams
 
 from tether_env.core.wavelaw import SCHEDULE_CURRENT, SCHEDULE_GAIN  # noqa: F401  (Table 1)
 from tether_env.core.wavelaw import attachment_velocity, schedule_gain

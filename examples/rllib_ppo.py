@@ -7,7 +7,7 @@
 Each env runner steps ``--envs-per-runner`` copies of the environment in one compiled call: RLlib
 builds its vector env with ``gym.make_vec("tether_env:TetherLibration-v0", num_envs=N,
 vectorization_mode="vector_entry_point", **env_config)``, which is the batched
-:class:`tether_env.vector.TetherLibrationVectorEnv` (next-step autoreset, as RLlib expects).
+:class:`tether_env.env.vector.TetherLibrationVectorEnv` (next-step autoreset, as RLlib expects).
 After each training iteration the mean return of the episodes that ended in it is printed
 (``env_runners/episode_return_mean``: the environment's raw reward, a cost, so higher is better);
 at the end the trained policy (its deterministic action) runs one episode on the training-time
@@ -135,7 +135,7 @@ def main(argv=None) -> dict:
         import ray.rllib  # noqa: F401
     except ImportError as e:
         p.error(f"needs RLlib ({e}): pip install -e \".[ray]\"")
-    from agents.cli import parse_env_kwargs
+    from tether_env.env import parse_env_kwargs
     from agents.evaluate import EVAL_SEED0
 
     try:
@@ -145,7 +145,7 @@ def main(argv=None) -> dict:
     import gymnasium as gym
 
     import tether_env  # noqa: F401
-    from tether_env.parallel import prebuild_cache
+    from tether_env.env import prebuild_cache
 
     try:  # a bad kwarg fails here, with the environment's message, not inside an env runner
         gym.make(ENV_ID, **env_config).close()

@@ -252,7 +252,7 @@ def test_hyperparams_format(tmp_path):
 
 
 def test_env_kwargs_parsing():
-    from agents.cli import parse_env_kwargs
+    from tether_env.env import parse_env_kwargs
 
     assert parse_env_kwargs(['{"scenario": "retrieval"}', "control_dt=5", "model=rigid", "x=true"]) == {
         "scenario": "retrieval", "control_dt": 5, "model": "rigid", "x": True}
@@ -406,7 +406,7 @@ def test_observation_entries_are_the_named_entries_of_the_observation():
     import gymnasium as gym
 
     from agents.envs import ObservationEntries, env_factory, make_vec_env
-    from tether_env.spaces import OBS_NAMES
+    from tether_env.env.spaces import OBS_NAMES
     from tether_env.tasks import task
 
     kw = task("retrieval").env_kwargs(duration=0.3)

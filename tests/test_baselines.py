@@ -11,10 +11,11 @@ from baselines.mission_function import (
 )
 from baselines.policy import ReferenceController
 from baselines.wave_absorbing import eq40_tension, static_bow_angles, transverse_lorentz_force
-from tether_env.flexible import FlexibleSimulator
-from tether_env.params import InitialConditions, TetherParams, kernel_params
+from tether_env.sim.flexible import FlexibleSimulator
+from tether_env.sim.params import InitialConditions, TetherParams, kernel_params
 from tether_env.tasks import task
-from tether_env.rigid import RigidSimulator, rigid_rhs
+from tether_env.sim.rigid import RigidSimulator
+from tether_env.core.rigid import rigid_rhs
 
 TETHER = TetherParams()
 KP = kernel_params(TETHER)
@@ -64,7 +65,7 @@ def test_lyapunov_identity_at_random_states(scenario):
     rng = np.random.default_rng(7)
     g = gains_for(scenario)
     from baselines.mission_function import varphi
-    from tether_env.magnetic import field_at_time
+    from tether_env.sim.magnetic import field_at_time
 
     n_checked = 0
     for _ in range(40):
@@ -172,7 +173,7 @@ def test_equatorial_orbit_no_out_of_plane_authority():
     assert abs(h["theta"][-1]) < 0.2 * math.radians(10.0)
     # with an out-of-plane libration the law has no torque on it (Q_phi = 0 for any current): the
     # amplitude does not grow and decays only through the nonlinear coupling to the damped theta
-    from tether_env.rigid import generalized_forces
+    from tether_env.core.rigid import generalized_forces
 
     sim = RigidSimulator(t, initial=InitialConditions.from_degrees(0.0, 0.0, 10.0, 0.0, 1.0, 0.0))
     ctl = ReferenceController(t, gains_for("case1"), wave_absorbing=False, length_rate_source="reel")

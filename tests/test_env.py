@@ -14,13 +14,13 @@ matplotlib.use("Agg")
 
 import tether_env  # noqa: E402,F401  (registers the environment)
 from tether_env import ENV_ID  # noqa: E402
-from tether_env.analysis import equilibrium_tension  # noqa: E402
-from tether_env.config import EnvConfig  # noqa: E402
+from tether_env.sim.analysis import equilibrium_tension  # noqa: E402
+from tether_env.env.config import EnvConfig  # noqa: E402
 from tether_env.core.envstep import COST_NAMES  # noqa: E402
 from tether_env.core.sensors import M_LENGTH  # noqa: E402
 from tether_env.env import TetherLibrationEnv  # noqa: E402
-from tether_env.params import TetherParams  # noqa: E402
-from tether_env.spaces import OBS_NAMES  # noqa: E402
+from tether_env.sim.params import TetherParams  # noqa: E402
+from tether_env.env.spaces import OBS_NAMES  # noqa: E402
 
 W = TetherParams().orbit_rate
 SHORT = 0.03  # rad of orbit: ~25 steps of 1 s

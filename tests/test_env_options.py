@@ -9,7 +9,7 @@ import pytest
 
 from tether_env.core.envstep import SYSTEM_FIELDS, system_row, with_system
 from tether_env.env import TetherLibrationEnv
-from tether_env.params import TetherParams
+from tether_env.sim.params import TetherParams
 
 W = TetherParams().orbit_rate
 QUIET = dict(theta_range_deg=0.0, phi_range_deg=0.0, rate_range=0.0)

@@ -9,10 +9,10 @@ import numpy as np
 import pytest
 
 from tether_env import InitialConditions, NumericsParams, TetherParams, analysis
-from tether_env.analysis import crossing_period, spectral_peak
+from tether_env.sim.analysis import crossing_period, spectral_peak
 from tether_env.core.state import AUX_W_EVENTS
-from tether_env.flexible import FlexibleSimulator
-from tether_env.rigid import RigidSimulator
+from tether_env.sim.flexible import FlexibleSimulator
+from tether_env.sim.rigid import RigidSimulator
 
 TETHER = TetherParams()
 W = TETHER.orbit_rate

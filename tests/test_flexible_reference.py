@@ -1,4 +1,4 @@
-"""The numba continuum kernels and the explicit integrator against the plain-NumPy reference ``tests/naive.py``
+"""The numba continuum kernels and the explicit integrator against the plain-NumPy reference ``tether_env/sim/numpy_reference.py``
 (the implicit integrator's step is checked in ``tests/test_implicit.py``)."""
 from __future__ import annotations
 
@@ -11,11 +11,11 @@ import pytest
 
 sys.path.insert(0, os.path.dirname(__file__))
 
-from naive import naive_jacobi, naive_rhs, naive_step  # noqa: E402
+from tether_env.sim.numpy_reference import naive_jacobi, naive_rhs, naive_step  # noqa: E402
 
-from tether_env import flexible  # noqa: E402
+from tether_env.sim import flexible  # noqa: E402
 from tether_env.core import continuum  # noqa: E402
-from tether_env.params import InitialConditions, NumericsParams, TetherParams, kernel_params  # noqa: E402
+from tether_env.sim.params import InitialConditions, NumericsParams, TetherParams, kernel_params  # noqa: E402
 
 RTOL_RHS = 1e-12
 RTOL_TRAJ = 1e-9
@@ -118,7 +118,7 @@ def test_rhs_terms_isolated():
 
 def test_resultant_lorentz_force():
     """Sum over nodes of m_j (a_j with current - a_j without) = I (r_n - s0) x B (module docstring)."""
-    from naive import naive_field, naive_masses
+    from tether_env.sim.numpy_reference import naive_field, naive_masses
 
     rng = np.random.default_rng(3)
     tether = TetherParams(dipole="tilted")

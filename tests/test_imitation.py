@@ -425,7 +425,7 @@ def test_demonstrations_in_another_tension_map_are_re_encoded(tmp_path):
     (``tension_ratio``): each tension row becomes ``log_R(T / T_eq)`` of the tension it asked for
     (analytic ``T_eq`` at the row's deployed length), clipped to [-1, 1]; the current untouched; the
     map recorded in the fitted run's file; files in two maps are not joined."""
-    from tether_env.analysis import equilibrium_tension
+    from tether_env.sim.analysis import equilibrium_tension
     from train import DEMONSTRATIONS_FILE, TrainConfig, train
 
     def run(name, imitation, env_kwargs):
@@ -551,7 +551,7 @@ def test_plan_demonstrations_are_the_teachers_plan_nodes():
     from agents.evaluate import EpisodeJob, run_job
     from agents.imitation import PLAN_ENTRIES, record_plan_demonstrations
     from baselines.receding_horizon import RecedingHorizonRetrieval, retrieval_plan
-    from tether_env.spaces import OBS_NAMES
+    from tether_env.env.spaces import OBS_NAMES
 
     kw = task("retrieval").env_kwargs(**PLAN_KW)
     seed = DEMO_SEED0 + 11

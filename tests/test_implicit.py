@@ -9,7 +9,7 @@ import pytest
 
 sys.path.insert(0, os.path.dirname(__file__))
 
-from naive import naive_implicit_step  # noqa: E402
+from tether_env.sim.numpy_reference import naive_implicit_step  # noqa: E402
 
 from tether_env import InitialConditions, NumericsParams, task  # noqa: E402
 from tether_env.core import implicit as im  # noqa: E402
@@ -17,8 +17,8 @@ from tether_env.core.state import (  # noqa: E402
     AUX_TENSION_VALID, AUX_TIME, AUX_W_ATTACH, AUX_W_DAMPING, AUX_W_EVENTS, AUX_W_LORENTZ, AUX_W_REEL, K_D0, K_L0,
     K_X1, SV_ITERS, SV_MAX_SEEN, SV_STEPS, new_work,
 )
-from tether_env.flexible import FlexibleSimulator  # noqa: E402
-from tether_env.simulation import STATUS_NONFINITE, STATUS_OK  # noqa: E402
+from tether_env.sim.flexible import FlexibleSimulator  # noqa: E402
+from tether_env.sim.simulation import STATUS_NONFINITE, STATUS_OK  # noqa: E402
 
 TASK = task("stationkeeping")
 IMPLICIT = TASK.numerics  # the default integrator

@@ -6,8 +6,8 @@ import math
 import numpy as np
 import pytest
 
-from tether_env.magnetic import field_nontilted, field_tilted, magnetic_field
-from tether_env.params import NumericsParams, TetherParams
+from tether_env.sim.magnetic import field_nontilted, field_tilted, magnetic_field
+from tether_env.sim.params import NumericsParams, TetherParams
 
 
 def r1(a):

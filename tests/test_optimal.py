@@ -20,9 +20,11 @@ from baselines.optimal import (
     segment_times, stationkeeping_bound, task_bound,
 )
 from tether_env.core.field import field_at_time
-from tether_env.params import InitialConditions, TetherParams, kernel_params
-from tether_env.rigid import RigidSimulator, rigid_rhs
-from tether_env.tasks import benchmark_tasks, make_env, task
+from tether_env.sim.params import InitialConditions, TetherParams, kernel_params
+from tether_env.sim.rigid import RigidSimulator
+from tether_env.core.rigid import rigid_rhs
+from tether_env.env import make_env
+from tether_env.tasks import benchmark_tasks, task
 
 TETHER = TetherParams()
 W = TETHER.orbit_rate
@@ -35,7 +37,7 @@ HORIZON_S = round(DURATION / W)
 @pytest.mark.parametrize("dipole", ["nontilted", "tilted"])
 @pytest.mark.parametrize("locked", [True, False])
 def test_casadi_rhs_matches_numba_rhs(dipole, locked):
-    """Eqs. 1-3 written again in CasADi agree with tether_env.rigid.rigid_rhs at random states."""
+    """Eqs. 1-3 written again in CasADi agree with tether_env.core.rigid.rigid_rhs at random states."""
     tether = TETHER.replace(dipole=dipole, initial_latitude_argument_deg=30.0, node_deg=20.0)
     kp = kernel_params(tether)
     x = ca.SX.sym("x", 6)
@@ -116,7 +118,7 @@ def test_replay_of_constant_current_matches_simulator_run():
     times = segment_times(600.0, 120.0)
     rep = replay_rigid(np.full(len(times) - 1, 0.5), times, ic, TETHER)
     sim = RigidSimulator(TETHER, initial=ic)
-    from tether_env.simulation import Controls
+    from tether_env.sim.simulation import Controls
 
     hist = sim.run(600.0, controls=Controls(current=0.5), control_dt=1.0)
     np.testing.assert_allclose(rep["history"]["phi"][-1], hist["phi"][-1], rtol=1e-12)

@@ -4,7 +4,7 @@ import math
 import pytest
 
 from tether_env import TASKS, InitialConditions, NumericsParams, TetherParams, analysis, task
-from tether_env.params import default_time_step, stable_time_step_limit
+from tether_env.sim.params import default_time_step, stable_time_step_limit
 
 
 def test_seed_parameters_and_orbit():

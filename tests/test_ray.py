@@ -25,7 +25,7 @@ ray = pytest.importorskip("ray", reason="the Ray paths need Ray: pip install -e 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 
 from agents.evaluate import EVAL_SEED0, HELDOUT_SEED0, EpisodeJob, run_job  # noqa: E402
-from tether_env.params import NumericsParams  # noqa: E402
+from tether_env.sim.params import NumericsParams  # noqa: E402
 
 # the integrators an episode can run with (the kwarg exists once the implicit integrator is there)
 INTEGRATORS = (("implicit", "explicit") if "integrator" in {f.name for f in dataclasses.fields(NumericsParams)}
@@ -72,11 +72,12 @@ def _jobs():
 
 
 def test_run_cases_ray_equals_local(local_ray):
+    from tether_env.env import prebuild_cache
     from tether_env.parallel import run_cases
 
     jobs = _jobs()
-    on_ray = run_cases(run_job, jobs, backend="ray", progress=False)
-    local = run_cases(run_job, jobs, backend="local", workers=2, progress=False)
+    on_ray = run_cases(run_job, jobs, prepare=prebuild_cache, backend="ray", progress=False)
+    local = run_cases(run_job, jobs, prepare=prebuild_cache, backend="local", workers=2, progress=False)
     assert [e["seed"] for e in on_ray] == [j.seed for j in jobs]  # input order
     assert on_ray == local
     assert on_ray[0]["return"] != on_ray[1]["return"]  # the seeds matter
@@ -101,12 +102,13 @@ def test_reproduce_ray_equals_local(local_ray, tmp_path):
 # -------------------------------------------------------------------------------------------------
 def test_bad_backend_and_address(local_ray, capsys):
     from baselines import reproduce
+    from tether_env.env import prebuild_cache
     from tether_env.parallel import run_cases
 
     with pytest.raises(ValueError, match="backend must be one of 'local', 'ray'"):
-        run_cases(run_job, _jobs(), backend="dask", progress=False)
+        run_cases(run_job, _jobs(), prepare=prebuild_cache, backend="dask", progress=False)
     with pytest.raises(ValueError, match="address is only for backend='ray'"):
-        run_cases(run_job, _jobs(), backend="local", address="auto", progress=False)
+        run_cases(run_job, _jobs(), prepare=prebuild_cache, backend="local", address="auto", progress=False)
     with pytest.raises(SystemExit) as e:
         reproduce.main(["waves", "--quick", "--address", "auto"])
     assert e.value.code == 2
@@ -352,7 +354,9 @@ RAY_DRIVER = textwrap.dedent("""
     ray.init(address=sys.argv[1], runtime_env={"env_vars": {"NUMBA_CACHE_DIR": os.environ["NUMBA_CACHE_DIR"]}},
              log_to_driver=False, logging_level="ERROR")
     from agents.evaluate import EpisodeJob, run_job
-    from tether_env.parallel import prebuild_cache, run_cases
+    from tether_env.env import prebuild_cache
+    from tether_env.env import prebuild_cache
+    from tether_env.parallel import run_cases
 
     def files():
         root = pathlib.Path(os.environ["NUMBA_CACHE_DIR"])
@@ -364,7 +368,7 @@ RAY_DRIVER = textwrap.dedent("""
                        10_000) for k in range(8)]
     prebuild_cache()  # what run_cases does first; called here to see what the workers add
     before = files()
-    episodes = run_cases(run_job, jobs, backend="ray", progress=False)
+    episodes = run_cases(run_job, jobs, prepare=prebuild_cache, backend="ray", progress=False)
     after = files()
     print(json.dumps({"returns": [e["return"] for e in episodes], "steps": [e["steps"] for e in episodes],
                       "prebuilt": len(before), "written_by_workers": sorted(k for k in after if after[k] != before.get(k))}))

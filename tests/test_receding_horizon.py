@@ -1,7 +1,7 @@
 """The receding-horizon retrieval (baselines.receding_horizon) against the project's rigid simulator.
 
 Independent facts: a plan (CasADi's RK4 on Eqs. 1-3) is a trajectory of the project's own rigid
-simulator (tether_env.rigid) under the plan's controls, and it keeps the constraints it was given;
+simulator (tether_env.sim.rigid) under the plan's controls, and it keeps the constraints it was given;
 flown in the rigid environment with its length feedback, the environment follows the plan; the
 clock re-plans on schedule and restarts with an episode; before any plan has converged the
 policy is the swing law. The retrieval on the flexible tether is scored by the benchmark
@@ -15,8 +15,8 @@ import pytest
 from baselines.optimal import replay_rigid
 from baselines.receding_horizon import RecedingHorizonOptions, RecedingHorizonRetrieval, retrieval_plan
 from baselines.swing_retrieval import SwingRetrievalPolicy
-from tether_env.rigid import RigidSimulator
-from tether_env.tasks import make_env
+from tether_env.sim.rigid import RigidSimulator
+from tether_env.env import make_env
 
 SEED = 20000  # a tuning seed of the options
 
@@ -112,7 +112,7 @@ def test_a_state_outside_the_rigid_models_domain_is_not_planned_from():
     solved from it, it is recorded as an unconverged plan of 0 iterations, and the policy flies the
     swing law (no plan yet), as it does when a plan fails; the next due state in the domain is planned
     from again."""
-    from tether_env.spaces import OBS_NAMES, OBSERVATION
+    from tether_env.env.spaces import OBS_NAMES, OBSERVATION
 
     env = make_env("retrieval", model="rigid")
     policy = RecedingHorizonRetrieval(env, replan_steps=2, max_iterations=1)
@@ -158,7 +158,7 @@ def test_a_plans_tail_is_the_plan_from_its_node(smoothing, current_tol, tension_
     the plan's remaining controls come back, so a node's control is a function of (state, time).
     Exact without the smoothing term; with it (the default, 1e-3) the tail problem lacks the one
     step ``(T_j - T_{j-1})^2`` across the node, which moves its first controls a little."""
-    from tether_env.params import InitialConditions
+    from tether_env.sim.params import InitialConditions
 
     env = make_env("retrieval")
     policy = RecedingHorizonRetrieval(env)
@@ -222,7 +222,7 @@ def test_a_plan_from_the_last_radian_arrives_by_the_final_arrival():
     plan asks for no arrival and the length ends short of the target (what a lagging clone's late
     states were labelled with); with ``final_arrive_by_rad`` 19.6 the plan is in the band from then
     on, within its limits."""
-    from tether_env.params import InitialConditions
+    from tether_env.sim.params import InitialConditions
 
     env = make_env("retrieval")
     policy = RecedingHorizonRetrieval(env)

@@ -7,9 +7,10 @@ import numpy as np
 import pytest
 from scipy.integrate import quad
 
-from tether_env.params import InitialConditions, NumericsParams, TetherParams, kernel_params
-from tether_env.rigid import RigidSimulator, advance_rigid, generalized_forces, rigid_rhs
-from tether_env.simulation import STATUS_UNRESOLVED, SimulationError
+from tether_env.sim.params import InitialConditions, NumericsParams, TetherParams, kernel_params
+from tether_env.sim.rigid import RigidSimulator
+from tether_env.core.rigid import advance_rigid, generalized_forces, rigid_rhs
+from tether_env.sim.simulation import STATUS_UNRESOLVED, SimulationError
 
 TETHER = TetherParams()
 W = TETHER.orbit_rate

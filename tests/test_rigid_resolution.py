@@ -1,4 +1,4 @@
-"""Rigid-rod kernel: steps that resolve the state's own time scales (tether_env.rigid.advance_rigid).
+"""Rigid-rod kernel: steps that resolve the state's own time scales (tether_env.core.rigid.advance_rigid).
 
 Every check compares with an independent fact: bounds a learner may rely on, plain fixed-step
 RK4 written here in NumPy, and the Jacobi constant of Hill's equations.
@@ -12,11 +12,10 @@ import numpy as np
 import pytest
 
 import tether_env  # noqa: F401  (registers the environment)
-from tether_env.params import InitialConditions, NumericsParams, TetherParams, kernel_params
-from tether_env.rigid import (
-    DTAU_MAX, DTAU_MIN, RESOLUTION, UNRESOLVED_REASON, RigidSimulator, advance_rigid, inverse_time_scale, rigid_rhs,
-)
-from tether_env.simulation import STATUS_OK, STATUS_TUMBLING, STATUS_UNRESOLVED
+from tether_env.sim.params import InitialConditions, NumericsParams, TetherParams, kernel_params
+from tether_env.core.rigid import DTAU_MAX, DTAU_MIN, RESOLUTION, advance_rigid, inverse_time_scale, rigid_rhs
+from tether_env.sim.rigid import UNRESOLVED_REASON, RigidSimulator
+from tether_env.sim.simulation import STATUS_OK, STATUS_TUMBLING, STATUS_UNRESOLVED
 
 TETHER = TetherParams()
 W = TETHER.orbit_rate

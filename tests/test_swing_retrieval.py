@@ -14,7 +14,7 @@ import pytest
 
 import tether_env  # noqa: F401
 from baselines.swing_retrieval import SwingRetrievalGains, SwingRetrievalPolicy, swing_retrieval_controls
-from tether_env.rigid import generalized_forces
+from tether_env.core.rigid import generalized_forces
 
 RETRIEVAL = {"task": "retrieval", "control_dt": 10.0, "actuators": ["current", "tension"]}
 

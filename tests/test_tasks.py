@@ -6,7 +6,8 @@ import math
 import numpy as np
 import pytest
 
-from tether_env.tasks import TASKS, SuccessCriterion, benchmark_tasks, episode_metrics, make_env, task
+from tether_env.env import make_env
+from tether_env.tasks import TASKS, SuccessCriterion, benchmark_tasks, episode_metrics, task
 
 W = task("stationkeeping").tether.orbit_rate
 

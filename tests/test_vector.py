@@ -1,4 +1,4 @@
-"""The batched environments (tether_env.vector): each copy equals a single environment, bit for bit."""
+"""The batched environments (tether_env.env.vector): each copy equals a single environment, bit for bit."""
 from __future__ import annotations
 
 import numpy as np
@@ -7,7 +7,7 @@ import pytest
 import gymnasium as gym
 import tether_env  # noqa: F401  (registers the id)
 from tether_env.env import TetherLibrationEnv
-from tether_env.vector import TetherLibrationVectorEnv
+from tether_env.env.vector import TetherLibrationVectorEnv
 
 SHORT = dict(control_dt=10.0, duration=0.12)  # 11 steps an episode: several autoresets in a test
 

@@ -7,61 +7,30 @@ Simulators (rigid rod, Eqs. 1-5; flexible continuum, Eqs. 15-19) share one API::
     sim.advance(600.0, current=0.5)
     print(sim.measure().phi)
 
-The Gymnasium environment is ``gym.make("TetherLibration-v0", **kwargs)``
-(:class:`tether_env.env.TetherLibrationEnv`); its tasks are in :mod:`tether_env.tasks`.
+The Gymnasium environment is ``gym.make(tether_env.ENV_ID, **kwargs)``
+(:class:`tether_env.env.TetherLibrationEnv`); its tasks are in :mod:`tether_env.tasks`. The
+layers, from the bottom: :mod:`.core` (numba kernels), :mod:`.sim` (the simulator API),
+:mod:`.tasks`, :mod:`.env`, :mod:`.benchmark` (the harness that scores any policy).
 """
 from __future__ import annotations
 
-import gymnasium as _gym
-
-from .params import (
-    DEFAULT_CONTROL_DT,
-    InitialConditions,
-    KernelParams,
-    NumericsParams,
-    TetherParams,
-    default_time_step,
-    kernel_params,
-    stable_time_step_limit,
+from . import _deprecated
+from .env import ENV_ID, EnvConfig, make_env, make_sb3_vec
+from .sim.models import MODELS, make_simulator
+from .sim import analysis
+from .sim.params import (
+    DEFAULT_CONTROL_DT, InitialConditions, KernelParams, NumericsParams, TetherParams, default_time_step,
+    kernel_params, stable_time_step_limit,
 )
-from .simulation import MODELS, Controls, Measurements, RunStatus, SimulationError, Simulator
+from .sim.simulation import Controls, Measurements, RunStatus, SimulationError, Simulator
 from .tasks import TASKS, MissionGains, Task, task, task_names
 
 __version__ = "0.1.0"
-
-ENV_ID = "TetherLibration-v0"
-if ENV_ID not in _gym.registry:
-    # No max_episode_steps: the environment truncates itself after ``duration`` rad of orbit,
-    # whatever the duration and control_dt passed to gym.make (a step limit fixed here would
-    # cut a longer episode short without saying so).
-    _gym.register(id=ENV_ID, entry_point="tether_env.env:TetherLibrationEnv",
-                  vector_entry_point="tether_env.vector:TetherLibrationVectorEnv")
-
-
-def make_sb3_vec(num_envs: int, **kwargs):
-    """A Stable-Baselines3 ``VecEnv`` of ``num_envs`` batched copies (:func:`tether_env.vector.make_sb3_vec`)."""
-    from .vector import make_sb3_vec as _make
-
-    return _make(num_envs, **kwargs)
-
-
-def make_simulator(model: str = "flexible", tether: TetherParams | None = None,
-                   numerics: NumericsParams | None = None, initial: InitialConditions | None = None) -> Simulator:
-    """Build a simulator: ``model`` is ``"flexible"`` (continuum, default) or ``"rigid"``."""
-    if model == "flexible":
-        from .flexible import FlexibleSimulator
-
-        return FlexibleSimulator(tether, numerics, initial)
-    if model == "rigid":
-        from .rigid import RigidSimulator
-
-        return RigidSimulator(tether, numerics, initial)
-    raise ValueError(f"model must be one of {MODELS}, got {model!r}")
-
+_deprecated.install()
 
 __all__ = [
-    "DEFAULT_CONTROL_DT", "ENV_ID", "InitialConditions", "KernelParams", "NumericsParams", "TetherParams",
-    "default_time_step", "kernel_params", "stable_time_step_limit", "Controls", "Measurements", "RunStatus",
-    "SimulationError", "Simulator", "make_simulator", "make_sb3_vec", "MODELS", "TASKS", "MissionGains", "Task", "task",
-    "task_names",
+    "DEFAULT_CONTROL_DT", "ENV_ID", "EnvConfig", "InitialConditions", "KernelParams", "NumericsParams",
+    "TetherParams", "default_time_step", "kernel_params", "stable_time_step_limit", "Controls", "Measurements",
+    "RunStatus", "SimulationError", "Simulator", "make_env", "make_simulator", "make_sb3_vec", "MODELS", "TASKS",
+    "MissionGains", "Task", "analysis", "task", "task_names",
 ]

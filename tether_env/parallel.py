@@ -7,7 +7,8 @@ call or on an existing cluster (``address="ray://host:10001"`` or ``"auto"``). T
 so every figure computed from them, do not depend on the backend: each item is a complete,
 seeded run, and the results come back in the order of ``items``.
 
-Before any worker starts, the numba cache is built in this process (:func:`prebuild_cache`), so
+Before any worker starts, ``prepare`` runs in this process (for environments: the numba cache is built by
+:func:`tether_env.env.prebuild_cache`), so
 workers started together only read it instead of compiling the same kernels at once (numba issue
 7952 reported colliding temporary names of concurrent cache writers; numba 0.56 and later name
 them with uuid4, and ``tests/test_ray.py`` starts 8 cold writers with the same process id
@@ -47,24 +48,6 @@ def _watch_parent(parent_pid: int) -> None:
                 pass
 
     threading.Thread(target=watch, name="parent-watchdog", daemon=True).start()
-
-
-def prebuild_cache() -> None:
-    """Compile (or load) every kernel of the package once, so that workers find them in the cache."""
-    import numpy as np
-
-    from .env import TetherLibrationEnv
-    from .rigid import RigidSimulator
-    from .vector import TetherLibrationVectorEnv
-
-    for model in ("flexible", "rigid"):
-        env = TetherLibrationEnv(model=model, control_dt=1.0, duration=0.01)
-        env.reset(seed=0)
-        env.step(np.zeros(env.action_space.shape, dtype=np.float32))
-    RigidSimulator().advance(1.0)
-    venv = TetherLibrationVectorEnv(num_envs=2, control_dt=1.0, duration=0.01)
-    venv.reset(seed=0)
-    venv.step(np.zeros(venv.action_space.shape, dtype=np.float32))
 
 
 def check_backend(backend: str, address: str | None = None) -> None:
@@ -121,7 +104,8 @@ def connect_ray(address: str | None, what: str = "backend='ray'", **init_kwargs)
 
 
 def run_cases(fn: Callable[[Any], Any], items: Sequence[Any], backend: str = "local", workers: int | None = None,
-              address: str | None = None, progress: bool = True, desc: str = "runs") -> list:
+              address: str | None = None, progress: bool = True, desc: str = "runs",
+              prepare: Callable[[], Any] | None = None) -> list:
     """``[fn(item) for item in items]`` in worker processes (see the module docstring).
 
     Args:
@@ -132,6 +116,9 @@ def run_cases(fn: Callable[[Any], Any], items: Sequence[Any], backend: str = "lo
         address: Ray cluster address (``None``: start a local instance; ``"auto"``: the running one).
         progress: show a progress bar.
         desc: its label.
+        prepare: called once in this process before any worker starts (the environments' runs pass
+            :func:`tether_env.env.prebuild_cache`, so that the workers load the compiled kernels
+            instead of compiling them all at once).
     """
     from tqdm.auto import tqdm
 
@@ -143,7 +130,8 @@ def run_cases(fn: Callable[[Any], Any], items: Sequence[Any], backend: str = "lo
     if not items:
         return results
     ray = connect_ray(address) if backend == "ray" else None  # an unreachable cluster fails before any work
-    prebuild_cache()
+    if prepare is not None:
+        prepare()
     bar = tqdm(total=len(items), desc=desc, disable=not progress)
     try:
         if backend == "local":

@@ -13,7 +13,7 @@ later "environment steps per second" section):
   seconds per wall second, wall time for one orbit (5336 s), microseconds per step and per
   force evaluation (``core.continuum.compute_accelerations``; the scheme does one per step).
 * ``scaling``: per-step and per-force-evaluation cost for N = 15, 45, 90, 180, and per element.
-* ``naive``: speed ratio against the plain-NumPy reference ``tests/naive.py`` (same scheme, step).
+* ``naive``: speed ratio against the plain-NumPy reference ``tether_env/sim/numpy_reference.py`` (same scheme, step).
 * ``rigid``: wall time for 20 rad of orbit of the rigid model.
 * ``fresh_process``: import + build + ``advance(1 s)`` in a new Python process (second of two
   runs, so the numba cache is warm).
@@ -22,7 +22,7 @@ later "environment steps per second" section):
 * ``vector``: the batched environment against the single one and ``SubprocVecEnv``.
 * ``training``: PPO training throughput of ``train.py`` (``SubprocVecEnv`` and the batched env).
 
-The script lives outside the installed package: it needs the source checkout (``tests/naive.py``).
+The script lives outside the installed package: it needs the source checkout (``tether_env/sim/numpy_reference.py``).
 """
 from __future__ import annotations
 
@@ -39,8 +39,8 @@ import numpy as np
 from numba import njit
 
 from tether_env.core.continuum import compute_accelerations
-from tether_env.flexible import FlexibleSimulator
-from tether_env.params import InitialConditions, NumericsParams, TetherParams
+from tether_env.sim.flexible import FlexibleSimulator
+from tether_env.sim.params import InitialConditions, NumericsParams, TetherParams
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -169,7 +169,7 @@ def section_warmup(results, quick):
                 wk.tension, wk.lorentz, 1)
     t_loop = time.perf_counter() - t0
     t0 = time.perf_counter()
-    from tether_env.rigid import RigidSimulator
+    from tether_env.sim.rigid import RigidSimulator
 
     rs = RigidSimulator(initial=_case_initial())
     rs.advance(1.0, current=0.5)
@@ -253,7 +253,7 @@ def _load_naive():
     if tests_dir not in sys.path:
         sys.path.insert(0, tests_dir)
     try:
-        import naive  # type: ignore
+        import tether_env.sim.numpy_reference as naive  # type: ignore
     except ImportError:
         return None
     return naive
@@ -262,7 +262,7 @@ def _load_naive():
 def section_naive(results, quick):
     naive = _load_naive()
     if naive is None:
-        results["naive"] = {"skipped": "tests/naive.py not found (install from a source checkout)"}
+        results["naive"] = {"skipped": "tether_env/sim/numpy_reference.py not found (install from a source checkout)"}
         return
     n_steps = 100 if quick else 500
     sim = _flexible(45, "explicit")
@@ -292,7 +292,7 @@ def section_naive(results, quick):
 
 
 def section_rigid(results, quick):
-    from tether_env.rigid import RigidSimulator
+    from tether_env.sim.rigid import RigidSimulator
 
     tether = TetherParams()
     duration = 20.0 / tether.orbit_rate
@@ -306,7 +306,7 @@ def section_rigid(results, quick):
                         "sim_s_per_wall_s": duration / wall}
 
 
-FRESH_CMD = ("import time; t=time.time(); from tether_env.flexible import FlexibleSimulator; "
+FRESH_CMD = ("import time; t=time.time(); from tether_env.sim.flexible import FlexibleSimulator; "
              "s=FlexibleSimulator(); s.advance(1.0); print(time.time()-t)")
 
 
@@ -655,7 +655,7 @@ def format_report(r: dict) -> str:
         if "skipped" in nv:
             lines.append(f"Plain-NumPy reference: speed ratio skipped ({nv['skipped']})")
         else:
-            lines.append(f"Plain-NumPy reference (tests/naive.py, explicit scheme, same step, N = 45, {nv['steps']} steps)")
+            lines.append(f"Plain-NumPy reference (tether_env/sim/numpy_reference.py, explicit scheme, same step, N = 45, {nv['steps']} steps)")
             lines.append(f"  numpy {nv['naive_us_per_step']:.1f} us/step, numba {nv['numba_us_per_step']:.3f} us/step: "
                          f"speed ratio {nv['speed_ratio']:.0f}x")
     if "rigid" in r:

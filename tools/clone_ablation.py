@@ -39,7 +39,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 if ROOT not in sys.path:
     sys.path.insert(0, ROOT)
 
-#: the randomized parameters' names, as ``tether_env.config.randomized_tether`` draws them
+#: the randomized parameters' names, as ``tether_env.env.config.randomized_tether`` draws them
 RELATIVE = ("axial_stiffness", "subsatellite_mass", "linear_density")
 
 
@@ -194,7 +194,7 @@ def ablation(run: str, observe_system: bool = False, scale: float | None = None,
 
 
 def main(argv=None) -> dict:
-    from agents.cli import parse_env_kwargs
+    from tether_env.env import parse_env_kwargs
 
     p = argparse.ArgumentParser(prog="python tools/clone_ablation.py", description=__doc__.split("\n\n")[0])
     p.add_argument("run", help="run directory of a cloned agent (config.yaml, demonstrations.npz)")

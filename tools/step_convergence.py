@@ -39,6 +39,7 @@ def main(argv=None) -> dict:
     p.add_argument("--steps", type=float, nargs="+", default=[1.0, 0.5, 0.25], help="integrator steps [s]")
     p.add_argument("--workers", type=int, default=None)
     args = p.parse_args(argv)
+    from tether_env.env import prebuild_cache
     from tether_env.parallel import run_cases
     from tether_env.tasks import benchmark_tasks, task
 
@@ -53,7 +54,7 @@ def main(argv=None) -> dict:
 
     primary = task(args.task).primary_metric
     items = [_job(args.policy, args.task, args.seed0 + k, float(s)) for s in args.steps for k in range(args.seeds)]
-    episodes = run_cases(run_job, items, workers=args.workers, progress=True, desc="episodes")
+    episodes = run_cases(run_job, items, prepare=prebuild_cache, workers=args.workers, progress=True, desc="episodes")
     res = [{"seed": job.seed, "time_step": float(job.env_kwargs["time_step"]), "success": bool(e["success"]),
             "primary": e[primary]} for job, e in zip(items, episodes)]
     out = {}

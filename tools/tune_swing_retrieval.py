@@ -64,13 +64,14 @@ def score(gains: dict, seeds, workers: int | None = None) -> dict:
     ``gains`` on the retrieval benchmark env over ``seeds`` (the benchmark's own episodes and summary,
     :func:`agents.evaluate.summarize_task`)."""
     from agents.evaluate import EpisodeJob, run_job, summarize_task
+    from tether_env.env import prebuild_cache
     from tether_env.parallel import run_cases
     from tether_env.tasks import task
 
     spec = task("retrieval")
     jobs = [EpisodeJob("swing_retrieval", "baseline", ("swing_retrieval", dict(gains)), "TetherLibration-v0",
                        spec.env_kwargs(), int(s), task_metrics=True) for s in seeds]
-    s = summarize_task(run_cases(run_job, jobs, workers=workers, progress=False), spec.primary_metric)
+    s = summarize_task(run_cases(run_job, jobs, prepare=prebuild_cache, workers=workers, progress=False), spec.primary_metric)
     return {"successes": s["success"], "episodes": s["episodes"], "time_to_target_rad": s["time_to_target_rad"],
             "failures": s.get("why_not_success", {})}
 

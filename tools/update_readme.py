@@ -69,7 +69,7 @@ def main():
     readme = replace(readme, "verification", (ROOT / "docs/verification.md").read_text())
     readme = replace(readme, "benchmark", "```\n" + (ROOT / "docs/benchmark.txt").read_text().strip() + "\n```")
     readme = replace(readme, "envdoc", env_reference())
-    from tether_env.params import TetherParams, fields_table
+    from tether_env.sim.params import TetherParams, fields_table
 
     readme = replace(readme, "tetherparams", fields_table(TetherParams))
     claims = (ROOT / "docs/reproduction/claims.md").read_text().split("\n", 1)[1]  # without its title

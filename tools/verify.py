@@ -14,9 +14,9 @@ import time
 import numpy as np
 
 from tether_env import analysis
-from tether_env.flexible import FlexibleSimulator
-from tether_env.params import InitialConditions, NumericsParams, TetherParams
-from tether_env.rigid import RigidSimulator
+from tether_env.sim.flexible import FlexibleSimulator
+from tether_env.sim.params import InitialConditions, NumericsParams, TetherParams
+from tether_env.sim.rigid import RigidSimulator
 
 
 def random_action_budget(actuators, duration_rad: float = 20.0, seed: int = 0, integrator: str = "implicit") -> dict:

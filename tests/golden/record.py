@@ -42,7 +42,7 @@ INFO_ARRAYS = ("offset", "attachment_angle", "deflection")
 def _has_integrator_option() -> bool:
     from dataclasses import fields
 
-    from tether_env.params import NumericsParams
+    from tether_env.sim.params import NumericsParams
 
     return "integrator" in {f.name for f in fields(NumericsParams)}
 

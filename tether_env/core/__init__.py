@@ -2,7 +2,7 @@
 
 Nothing here knows a Python object of the layers above (no dataclasses, no Gymnasium); every
 kernel is ``@njit(cache=True)`` and allocation-free in its loops. Parameters arrive as
-:class:`tether_env.params.KernelParams`, the continuum state as :class:`state.FlexibleState` and its
+:class:`tether_env.sim.params.KernelParams`, the continuum state as :class:`state.FlexibleState` and its
 scratch arrays as :class:`state.FlexibleWork` (both modified in place).
 
 * :mod:`.status` -- the status codes every kernel returns.

@@ -3,7 +3,7 @@
 The environment's measurement vector is the simulator's (:mod:`.sensors`, ``M_*``) followed by
 four entries the environment knows (``E_*``: the current it commanded, the task's target length
 and the orbit phase), so that every observation entry is one measurement divided by its scale
-(the table in :mod:`tether_env.spaces`).
+(the table in :mod:`tether_env.env.spaces`).
 """
 from __future__ import annotations
 
@@ -14,7 +14,7 @@ import numpy as np
 from numba import njit, prange
 
 from .continuum import equilibrium_tension
-from ..params import KernelParams
+from .params import KernelParams
 from .integrate import advance
 from .state import AUX_IMPULSE_X, AUX_IMPULSE_Y, AUX_IMPULSE_Z, FlexibleState, FlexibleWork
 from .sensors import (
@@ -33,7 +33,7 @@ E_IMPULSE_X, E_IMPULSE_Y, E_IMPULSE_Z = MEASURE_SIZE + 5, MEASURE_SIZE + 6, MEAS
 E_IMPULSE_PREVIOUS = MEASURE_SIZE + 8  # E_IMPULSE_Y at the end of the previous step [N s]
 ENV_MEASURE_SIZE = MEASURE_SIZE + 9
 
-# Cost terms, in the order of ``tether_env.rewards.REWARD_TERMS``.
+# Cost terms, in the order of ``tether_env.env.rewards.REWARD_TERMS``.
 COST_NAMES = ("theta", "phi", "current", "length", "deflection", "thrust")
 DEFLECTION_SCALE = 1000.0  # m: the deflection cost is in km^2
 OBS_BOUND = 1000.0  # observation entries are clipped to +-OBS_BOUND (finite Box bounds)

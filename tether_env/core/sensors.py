@@ -1,7 +1,7 @@
 """The measurement vector: what sensors at the deployer and on the subsatellite give.
 
 :func:`measure` writes the entries of the ``M_*`` layout below (SI units) from a
-:class:`~.state.FlexibleState`; :class:`tether_env.simulation.Measurements` is its Python face.
+:class:`~.state.FlexibleState`; :class:`tether_env.sim.simulation.Measurements` is its Python face.
 """
 from __future__ import annotations
 

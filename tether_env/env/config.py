@@ -4,8 +4,8 @@
 
 * the environment's own (the fields of :class:`EnvConfig`: model, task, control interval,
   actuators, reward weights, limits);
-* any field of :class:`~tether_env.params.TetherParams` (``inclination_deg``, ``dipole``,
-  ``axial_damping``, ``subsatellite_mass``, ...) or :class:`~tether_env.params.NumericsParams`
+* any field of :class:`~tether_env.sim.params.TetherParams` (``inclination_deg``, ``dipole``,
+  ``axial_damping``, ``subsatellite_mass``, ...) or :class:`~tether_env.sim.params.NumericsParams`
   (``n_elements``, ``time_step``): they change the task's system, and are validated there;
 * any field of :class:`~tether_env.tasks.InitialSpread` (``theta_range_deg``, ...): they change
   the task's reset noise.
@@ -21,15 +21,15 @@ import warnings
 from dataclasses import dataclass, field, fields, replace
 from functools import cached_property
 
-from .core.continuum import equilibrium_tension
-from .core.envstep import EnvKernelConfig
-from .params import (
+from ..core.continuum import equilibrium_tension
+from ..core.envstep import EnvKernelConfig
+from ..sim.params import (
     DEFAULT_CONTROL_DT, NumericsParams, TetherParams, check_real, default_time_step, param, validate_fields,
 )
 from .rewards import DEFAULT_WEIGHTS, REWARD_TERMS
-from .simulation import MODELS
+from ..sim.models import MODELS
 from .spaces import ACTUATORS, ANGLE_SCALE, ATTACH_ANGLE_SCALE, LENGTH_RATE_SCALE, Codec, action_channels
-from .tasks import ALIASES, TASKS, InitialSpread, Task, task
+from ..tasks.registry import ALIASES, TASKS, InitialSpread, Task, task
 
 _TETHER_FIELDS = frozenset(f.name for f in fields(TetherParams))
 _NUMERICS_FIELDS = frozenset(f.name for f in fields(NumericsParams))
@@ -235,7 +235,7 @@ class EnvConfig:
 
     @property
     def weights(self) -> tuple[float, ...]:
-        """Reward weights in the order of :data:`tether_env.rewards.REWARD_TERMS`."""
+        """Reward weights in the order of :data:`tether_env.env.rewards.REWARD_TERMS`."""
         return tuple(float(getattr(self, t.weight_kwarg)) for t in REWARD_TERMS)
 
     @cached_property

@@ -17,13 +17,10 @@ from dataclasses import dataclass, field, fields
 
 import numpy as np
 
-from .core.status import (  # noqa: F401  (re-exported)
+from ..core.status import (  # noqa: F401  (re-exported)
     STATUS_MESSAGES, STATUS_NONFINITE, STATUS_OK, STATUS_TUMBLING, STATUS_UNRESOLVED,
 )
 from .params import DEFAULT_CONTROL_DT, InitialConditions, NumericsParams, TetherParams, check_real
-
-MODELS = ("flexible", "rigid")  # the simulators: continuum (default) and rigid rod
-
 
 class SimulationError(RuntimeError):
     """Raised when a stopped (diverged) simulation is advanced again."""

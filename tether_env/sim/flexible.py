@@ -1,5 +1,5 @@
 """The flexible tether simulator: the continuum model of :mod:`tether_env.core.continuum`
-behind the :class:`~tether_env.simulation.Simulator` API, in SI units.
+behind the :class:`~tether_env.sim.simulation.Simulator` API, in SI units.
 
 The model, its discretization and its energy bookkeeping are documented in
 :mod:`tether_env.core.continuum`; the integrator in :mod:`tether_env.core.explicit`.
@@ -10,14 +10,14 @@ import math
 
 import numpy as np
 
-from .core.continuum import jacobi_integral, node_masses
-from .core.integrate import advance
-from .core.sensors import (
+from ..core.continuum import jacobi_integral, node_masses
+from ..core.integrate import advance
+from ..core.sensors import (
     M_ANGLE_IN, M_ANGLE_OUT, M_BX, M_BZ, M_CHORD, M_DEFL_IN, M_DEFL_OUT, M_ENERGY, M_LENGTH, M_LENGTH_RATE, M_N,
     M_OFFSET_RATE_Y, M_OFFSET_RATE_Z, M_OFFSET_Y, M_OFFSET_Z, M_PHI, M_PHI_RATE, M_RANGE_RATE, M_TENSION, M_THETA,
     M_THETA_RATE, M_TIME, MEASURE_SIZE, measure,
 )
-from .core.state import (
+from ..core.state import (
     AUX_N_EVENTS, AUX_REEL_RATE, AUX_TENSION_VALID, AUX_TIME, AUX_W_ATTACH, AUX_W_DAMPING, AUX_W_EVENTS, AUX_W_LORENTZ, AUX_W_REEL,
     new_state, new_work,
 )
@@ -96,7 +96,7 @@ class FlexibleSimulator(Simulator):
             natural element lengths, deployed count, time and work accumulators), advanced in
             place; its arrays are never reallocated, so references to them stay valid.
         work: the kernels' scratch arrays (:class:`~tether_env.core.state.FlexibleWork`).
-        kp: the :class:`~tether_env.params.KernelParams`.
+        kp: the :class:`~tether_env.sim.params.KernelParams`.
         dt: the integrator step [s].
     """
 
@@ -106,7 +106,7 @@ class FlexibleSimulator(Simulator):
         super().__init__(tether, numerics, initial)
         self.kp = kernel_params(self.tether, self.numerics)
         self.dt = float(self.numerics.time_step or default_time_step(self.tether, self.numerics))
-        # ``state`` and ``work`` may be given (views into a batch of copies, see tether_env.vector)
+        # ``state`` and ``work`` may be given (views into a batch of copies, see tether_env.env.vector)
         self.state = new_state(self.numerics.n_elements) if state is None else state
         self.work = new_work(self.numerics.n_elements) if work is None else work
         self._meas = np.zeros(MEASURE_SIZE)

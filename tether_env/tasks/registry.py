@@ -20,9 +20,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
 
-import numpy as np
-
-from .params import InitialConditions, NumericsParams, TetherParams, param, validate_fields
+from ..sim.params import InitialConditions, NumericsParams, TetherParams, param, validate_fields
+from .success import SuccessCriterion
 
 
 @dataclass(frozen=True)
@@ -66,55 +65,6 @@ class InitialSpread:
 
 
 @dataclass(frozen=True)
-class SuccessCriterion:
-    """What an episode of a task must achieve; every condition given must hold.
-
-    An episode that ends early (termination: divergence, tumbling, persistent slack, deflection
-    beyond ``max_deflection``) never succeeds.
-    """
-
-    length_tolerance_m: float | None = param(None, "the deployed length within this of the target", 0.0, None,
-                                             optional=True, unit="m")
-    reach_by_rad: float | None = param(None, "...by this time (``w t``); ``None``: at the end of the episode", 0.0,
-                                       None, optional=True, unit="rad")
-    max_angle_deg: float | None = param(None, "``|theta|`` and ``|phi|`` at most this throughout", 0.0, 90.0,
-                                        optional=True, unit="deg")
-    final_angle_deg: float | None = param(None, "``|theta|`` and ``|phi|`` at most this at the end", 0.0, 90.0,
-                                          optional=True, unit="deg")
-    max_deflection_m: float | None = param(None, "the midpoint's distance from the chord at most this throughout",
-                                           0.0, None, optional=True, unit="m")
-
-    def __post_init__(self):
-        validate_fields(self)
-
-    def evaluate(self, history: dict, target_length: float, omega: float, terminated: bool) -> tuple[bool, str]:
-        """``(success, why not)`` of one episode; ``history`` holds per-step arrays of the environment's
-        info values ``time_s``, ``theta``, ``phi``, ``length`` [SI] and ``deflection`` (``(n, 2)`` m)."""
-        if terminated:
-            return False, "the episode ended early"
-        tau = np.asarray(history["time_s"], dtype=float) * omega
-        th = np.degrees(np.abs(np.asarray(history["theta"], dtype=float)))
-        ph = np.degrees(np.abs(np.asarray(history["phi"], dtype=float)))
-        if self.max_angle_deg is not None and max(th.max(), ph.max()) > self.max_angle_deg:
-            return False, f"a libration angle beyond {self.max_angle_deg:g} deg"
-        if self.final_angle_deg is not None and max(th[-1], ph[-1]) > self.final_angle_deg:
-            return False, f"a final libration angle beyond {self.final_angle_deg:g} deg"
-        if self.max_deflection_m is not None:
-            d = np.asarray(history["deflection"], dtype=float).reshape(len(tau), 2)
-            if np.hypot(d[:, 0], d[:, 1]).max() > self.max_deflection_m:
-                return False, f"a midpoint deflection beyond {self.max_deflection_m:g} m"
-        if self.length_tolerance_m is not None:
-            err = np.abs(np.asarray(history["length"], dtype=float) - target_length)
-            if self.reach_by_rad is None:
-                if err[-1] > self.length_tolerance_m:
-                    return False, f"the final length is more than {self.length_tolerance_m:g} m from the target"
-            elif not np.any((err <= self.length_tolerance_m) & (tau <= self.reach_by_rad + 1e-12)):
-                return False, (f"the length did not come within {self.length_tolerance_m:g} m of the target by "
-                               f"w t = {self.reach_by_rad:g} rad")
-        return True, ""
-
-
-@dataclass(frozen=True)
 class Task:
     """One scenario: system, initial state and its spread, target, duration, reference gains.
 
@@ -133,6 +83,9 @@ class Task:
         primary_metric: the metric the task ranks policies by (see :func:`episode_metrics`).
         maximize: whether a larger primary metric is better.
         rationale: why the task's numbers are what they are.
+        nominal: a task whose benchmark is this one's without its perturbations (the robust
+            task's: stationkeeping); the harness scores the reference there too, from the same
+            initial states, to measure the perturbations' cost.
     """
 
     name: str
@@ -149,6 +102,7 @@ class Task:
     primary_metric: str = "J_phi_theta"
     maximize: bool = False
     rationale: str = ""
+    nominal: str | None = None
 
     @property
     def target_length(self) -> float:
@@ -237,6 +191,7 @@ def _registry() -> dict[str, Task]:
                 benchmark={**_SLOW, "randomize": ROBUST_RANDOMIZATION, "dipole": "tilted", "obs_noise_scale": 0.01,
                            "actuator_lag_s": 10.0},
                 success=SuccessCriterion(max_angle_deg=20.0, final_angle_deg=2.0, max_deflection_m=1000.0),
+                nominal="stationkeeping",
                 rationale="Stationkeeping where the controller cannot know the system: EA, the subsatellite "
                           "mass and the density within +-20 %, the tilted dipole with its tilt +-5 deg and "
                           "its epoch and the node anywhere, 1 % sensor noise on the scaled observation and a "
@@ -247,6 +202,8 @@ def _registry() -> dict[str, Task]:
 
 TASKS: dict[str, Task] = _registry()
 ALIASES = {"case2": "stationkeeping"}  # the paper's name for the stationkeeping case
+_BUILT_IN = frozenset(TASKS)
+DEFAULT_TASK = "stationkeeping"  # the environment's task when none is given
 
 
 def task_names() -> tuple[str, ...]:
@@ -259,63 +216,25 @@ def benchmark_tasks() -> tuple[str, ...]:
     return tuple(name for name, t in TASKS.items() if t.benchmark is not None)
 
 
-def episode_metrics(history: dict, spec: "Task", terminated: bool) -> dict:
-    """The metrics of one recorded episode of task ``spec`` (all tasks report all of them).
+def register_task(spec: Task) -> Task:
+    """Add ``spec`` to the registry (a new name; a ``ValueError`` if it is taken) and return it.
 
-    ``history``: per-step arrays of the environment's info values (``time_s``, ``theta``, ``phi``,
-    ``current``, ``control_current``, ``length``, ``deflection`` ``(n, 2)``, ``impulse`` ``(n, 3)``).
-
-    * ``J_theta``, ``J_phi``, ``J_phi_theta``, ``J_I`` -- Eqs. 43-46 over the episode (trapezoid in
-      ``w t``; ``J_I`` of the control current, without a mission current);
-    * ``max_angle_deg``, ``final_angle_deg`` -- the largest ``|theta|, |phi|``, throughout and at the end;
-    * ``max_deflection_m``, ``final_length_m``;
-    * ``time_to_target_rad`` -- first time the length is within the success tolerance of the target
-      with the criterion's angle and deflection limits held until then; if never, the time budget (``reach_by_rad``, else the duration) or the episode's end if later:
-      a censored time, so that an episode that fails early never looks faster;
-    * ``drag_impulse_Ns`` -- the along-track impulse of the Lorentz force against the orbital
-      motion, ``-int F_y dt`` (the deorbit effect);
-    * ``success`` -- :meth:`SuccessCriterion.evaluate` (with ``success_reason`` when it fails).
+    A registered task is an environment ``task`` at once; with a ``benchmark`` configuration it is
+    scored by the harness and listed by :func:`benchmark_tasks`.
     """
-    omega = spec.tether.orbit_rate
-    tau = np.asarray(history["time_s"], dtype=float) * omega
-    th = np.asarray(history["theta"], dtype=float)
-    ph = np.asarray(history["phi"], dtype=float)
-    cur = np.asarray(history.get("control_current", history["current"]), dtype=float)
-
-    def j(x):
-        return 0.5 * float(np.sum(0.5 * (x[1:] ** 2 + x[:-1] ** 2) * np.diff(tau))) if len(tau) > 1 else 0.0
-
-    length = np.asarray(history["length"], dtype=float)
-    defl = np.asarray(history["deflection"], dtype=float).reshape(len(tau), 2)
-    tol = spec.success.length_tolerance_m
-    close = np.abs(length - spec.target_length) <= (tol if tol is not None else 0.0)
-    # an arrival counts only while the criterion's limits have held: tumbling short is not retrieving
-    broken = np.zeros(len(tau), dtype=bool)
-    if spec.success.max_angle_deg is not None:
-        broken |= np.degrees(np.maximum(np.abs(th), np.abs(ph))) > spec.success.max_angle_deg
-    if spec.success.max_deflection_m is not None:
-        broken |= np.hypot(defl[:, 0], defl[:, 1]) > spec.success.max_deflection_m
-    close &= ~np.logical_or.accumulate(broken)
-    impulse = np.asarray(history["impulse"], dtype=float).reshape(len(tau), 3)
-    ok, why = spec.success.evaluate(history, spec.target_length, omega, terminated)
-    budget = float(spec.success.reach_by_rad if spec.success.reach_by_rad is not None else spec.duration)
-    out = {"J_theta": j(th), "J_phi": j(ph), "J_I": j(cur),
-           "max_angle_deg": float(np.degrees(max(np.abs(th).max(), np.abs(ph).max()))),
-           "final_angle_deg": float(np.degrees(max(abs(th[-1]), abs(ph[-1])))),
-           "max_deflection_m": float(np.hypot(defl[:, 0], defl[:, 1]).max()), "final_length_m": float(length[-1]),
-           "time_to_target_rad": float(tau[np.argmax(close)]) if close.any() else max(float(tau[-1]), budget),
-           "drag_impulse_Ns": float(-(impulse[-1, 1] - impulse[0, 1])), "success": bool(ok)}
-    out["J_phi_theta"] = out["J_theta"] + out["J_phi"]
-    if not ok:
-        out["success_reason"] = why
-    return out
+    if not isinstance(spec, Task):
+        raise ValueError(f"register_task needs a Task, got {spec!r}")
+    if spec.name in TASKS or spec.name in ALIASES:
+        raise ValueError(f"task name {spec.name!r} is taken; registered: {', '.join(task_names())}")
+    TASKS[spec.name] = spec
+    return spec
 
 
-def make_env(name: str, **overrides):
-    """``gym.make("TetherLibration-v0", **task(name).env_kwargs(**overrides))``: the benchmark's environment."""
-    import gymnasium as gym
-
-    return gym.make("TetherLibration-v0", **task(name).env_kwargs(**overrides))
+def unregister_task(name: str) -> None:
+    """Remove a task added by :func:`register_task` (the built-in tasks stay)."""
+    if name in _BUILT_IN:
+        raise ValueError(f"task {name!r} is built in and cannot be removed")
+    TASKS.pop(name, None)
 
 
 def task(name: str) -> Task:
@@ -327,5 +246,5 @@ def task(name: str) -> Task:
         raise ValueError(f"task must be one of {allowed}, got {name!r}") from None
 
 
-__all__ = ["ALIASES", "InitialSpread", "MissionGains", "SuccessCriterion", "TASKS", "Task", "benchmark_tasks",
-           "episode_metrics", "make_env", "task", "task_names"]
+__all__ = ["ALIASES", "DEFAULT_TASK", "InitialSpread", "MissionGains", "TASKS", "Task", "benchmark_tasks",
+           "register_task", "task", "task_names", "unregister_task"]

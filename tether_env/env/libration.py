@@ -1,8 +1,8 @@
 """Gymnasium environment ``TetherLibration-v0`` on the flexible (or rigid) tether simulator.
 
 The documentation is the docstring of :class:`TetherLibrationEnv`; its tables are printed from
-the tables the code runs on (:mod:`tether_env.spaces`, :mod:`tether_env.rewards`,
-:mod:`tether_env.config`, :mod:`tether_env.tasks`). Each step of the flexible model is one
+the tables the code runs on (:mod:`tether_env.env.spaces`, :mod:`tether_env.env.rewards`,
+:mod:`tether_env.env.config`, :mod:`tether_env.tasks`). Each step of the flexible model is one
 compiled call (:func:`tether_env.core.envstep.flexible_env_step`).
 """
 from __future__ import annotations
@@ -15,25 +15,26 @@ import numpy as np
 from gymnasium import spaces
 
 from .config import EnvConfig, arguments_table, randomized_tether
-from .core.envstep import (
+from ..core.envstep import (
     CTRL_SIZE, END_DEFLECTION, END_NONE, END_SIMULATOR, END_SLACK, ENV_MEASURE_SIZE, OBS_BOUND, EnvBuffers,
     E_CONTROL_CURRENT, E_CURRENT, E_IMPULSE_PREVIOUS, E_IMPULSE_X, E_IMPULSE_Y, E_IMPULSE_Z, EP_DEFLECTION, EP_END,
     EP_SLACK, EPISODE_SIZE, record_episode_end, flexible_env_step, lag_controls, slack_after,
     map_action, observe,
 )
-from .core.sensors import (
+from ..core.sensors import (
     M_ANGLE_IN, M_ANGLE_OUT, M_BX, M_BZ, M_CHORD, M_DEFL_IN, M_DEFL_OUT, M_ENERGY, M_LENGTH, M_LENGTH_RATE, M_N,
     M_OFFSET_RATE_Y, M_OFFSET_RATE_Z, M_OFFSET_Y, M_OFFSET_Z, M_PHI, M_PHI_RATE, M_RANGE_RATE, M_TENSION, M_THETA,
     M_THETA_RATE, M_TIME,
 )
-from .core import entry_point
-from .core.state import AUX_TIME
-from .flexible import FlexibleSimulator
-from .params import InitialConditions, NumericsParams, check_real, fields_table
+from ..core import entry_point
+from ..core.state import AUX_TIME
+from ..sim.flexible import FlexibleSimulator
+from ..sim.params import InitialConditions, NumericsParams, check_real, fields_table
 from .rewards import COST_INFO_KEYS, REWARD_TERMS, reward, reward_table
-from .simulation import STATUS_MESSAGES, Controls, RunStatus
+from ..sim.simulation import STATUS_MESSAGES, Controls, RunStatus
 from .spaces import OBS_SIZE, Codec
-from .tasks import TASKS, InitialSpread
+from ..tasks.registry import TASKS, InitialSpread, task
+from .registration import ENV_ID
 
 INITIAL_KEYS = ("theta_deg", "theta_rate", "phi_deg", "phi_rate", "length_m", "length_rate_mps")
 
@@ -63,8 +64,8 @@ _DOC = string.Template(r"""Libration and transverse-wave control of a 20 km elec
     current in the tether whose Lorentz force ``I l (t x B)`` in the geomagnetic field damps the
     librations (Section III.A), the deployer tension (deployment and retrieval), and a movable
     attachment point (+-10 m) that can absorb transverse waves (Section III.B). The dynamics are
-    those of :class:`tether_env.flexible.FlexibleSimulator` (a 45-element continuum model with
-    deployment; default) or :class:`tether_env.rigid.RigidSimulator` (rigid rod). The agent only
+    those of :class:`tether_env.sim.flexible.FlexibleSimulator` (a 45-element continuum model with
+    deployment; default) or :class:`tether_env.sim.rigid.RigidSimulator` (rigid rod). The agent only
     sees what sensors at the deployer and on the subsatellite would give.
 
     Tasks (``task``; the registry :mod:`tether_env.tasks`):
@@ -100,7 +101,7 @@ _DOC = string.Template(r"""Libration and transverse-wave control of a 20 km elec
     the scale below (``w`` = orbit rate 1.1775e-3 rad/s, ``L_f`` = 20 km) and clipped to +-1000
     (reached only far outside normal operation). Optional Gaussian noise of standard deviation
     ``obs_noise_scale`` is added to every scaled entry. The codec is
-    ``env.unwrapped.config.codec`` (:class:`tether_env.spaces.Codec`): ``codec.decode(obs)``
+    ``env.unwrapped.config.codec`` (:class:`tether_env.env.spaces.Codec`): ``codec.decode(obs)``
     gives the SI values back.
 
     $observations
@@ -109,7 +110,7 @@ _DOC = string.Template(r"""Libration and transverse-wave control of a 20 km elec
 
     ## Rewards
 
-    ``reward = -sum_k w_k c_k`` over the per-step costs below (:mod:`tether_env.rewards`),
+    ``reward = -sum_k w_k c_k`` over the per-step costs below (:mod:`tether_env.env.rewards`),
     evaluated at the end of the step, in the spirit of Eqs. 43-46 (``J = 1/2 int x^2 d(w t)``) so
     that the episode sums approximate the paper's J-integrals:
 
@@ -162,13 +163,13 @@ _DOC = string.Template(r"""Libration and transverse-wave control of a 20 km elec
     ``gym.make("TetherLibration-v0", render_mode=None, **kwargs)``; ``render_mode`` is ``None``,
     ``"human"`` or ``"rgb_array"``. An unknown name raises ``TypeError``, a bad value
     ``ValueError`` naming the allowed values. The environment's own kwargs
-    (:class:`tether_env.config.EnvConfig`):
+    (:class:`tether_env.env.config.EnvConfig`):
 
     $arguments
 
-    Every field of :class:`tether_env.params.TetherParams` is a kwarg too and changes the task's
+    Every field of :class:`tether_env.sim.params.TetherParams` is a kwarg too and changes the task's
     system (``inclination_deg``, ``dipole``, ``axial_damping``, ``subsatellite_mass``, ...; the
-    README lists them all), and so are the fields of :class:`tether_env.params.NumericsParams`:
+    README lists them all), and so are the fields of :class:`tether_env.sim.params.NumericsParams`:
 
     $numerics
 
@@ -421,7 +422,7 @@ class TetherLibrationEnv(gym.Env):
             m = self.sim.measure_array()
             self._buf.meas[: len(m)] = m
         else:
-            from .rigid import RigidSimulator
+            from ..sim.rigid import RigidSimulator
 
             self.sim = RigidSimulator(tether, cfg.simulator_numerics, initial)
             self._rigid_impulse[:] = 0.0
@@ -531,3 +532,8 @@ TetherLibrationEnv.__doc__ = _DOC.substitute(
     spread=_indent(fields_table(InitialSpread)), arguments=_indent(arguments_table()),
     numerics=_indent(fields_table(NumericsParams)),
 )
+
+
+def make_env(name: str, **overrides) -> gym.Env:
+    """The benchmark environment of task ``name``: ``gym.make(ENV_ID, **task(name).env_kwargs(**overrides))``."""
+    return gym.make(ENV_ID, **task(name).env_kwargs(**overrides))

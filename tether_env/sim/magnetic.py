@@ -1,13 +1,13 @@
 """Geomagnetic field at the mother satellite, in the orbital frame (Section II.C).
 
 The models and their equations are documented with the kernels in :mod:`tether_env.core.field`;
-this module evaluates them for a :class:`~tether_env.params.TetherParams`.
+this module evaluates them for a :class:`~tether_env.sim.params.TetherParams`.
 """
 from __future__ import annotations
 
 import numpy as np
 
-from .core.field import field_at_time, field_nontilted, field_tilted  # noqa: F401  (the public names)
+from ..core.field import field_at_time, field_nontilted, field_tilted  # noqa: F401  (the public names)
 from .params import TetherParams, kernel_params
 
 

@@ -13,11 +13,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .core.continuum import equilibrium_tension
-from .core.envstep import (
+from ..core.continuum import equilibrium_tension
+from ..core.envstep import (
     E_COS_PHASE, E_CURRENT, E_SIN_PHASE, E_TARGET, action_from_tension, tension_from_action,
 )
-from .core.sensors import (
+from ..core.sensors import (
     M_ANGLE_IN, M_ANGLE_OUT, M_BX, M_BY, M_BZ, M_CHORD, M_LENGTH, M_LENGTH_RATE, M_OFFSET_RATE_Y,
     M_OFFSET_RATE_Z, M_OFFSET_Y, M_OFFSET_Z, M_PHI, M_PHI_RATE, M_RANGE_RATE, M_TENSION, M_THETA, M_THETA_RATE,
 )

@@ -14,9 +14,10 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, fields, replace
-from typing import NamedTuple
 
 import numpy as np
+
+from ..core.params import KernelParams
 
 MU_EARTH = 3.986004418e14  # m^3/s^2
 EARTH_ROTATION_RATE = 7.2921159e-5  # rad/s
@@ -278,38 +279,6 @@ def default_time_step(tether: TetherParams, numerics: NumericsParams, safety: fl
     if limit >= 1.0:
         return float(math.floor(limit))
     return 1.0 / math.ceil(1.0 / limit)
-
-
-class KernelParams(NamedTuple):
-    """Plain-float parameters for the numba kernels (derived from the dataclasses)."""
-
-    omega: float  # orbit rate w [rad/s]
-    rho: float  # linear density [kg/m]
-    ea: float  # axial stiffness EA [N]
-    axial_damping: float  # Kelvin-Voigt damping eta [N s]
-    m2: float  # subsatellite mass [kg]
-    full_length: float  # L_f [m]
-    element_length: float  # h = L_f / N [m]
-    n_total: int  # N
-    insert_length: float  # h* [m]
-    remove_length: float  # h** [m]
-    field_scale: float  # mu_m / R^3 [T]
-    inclination: float  # [rad]
-    node: float  # [rad]
-    latitude_argument0: float  # [rad]
-    tilted: int  # 0 non-tilted (Eqs. 21-23), 1 tilted with Earth rotation
-    dipole_tilt: float  # [rad]
-    dipole_ra0: float  # [rad]
-    earth_rate: float  # [rad/s]
-    current_limit: float  # [A]
-    offset_limit: float  # [m]
-    attachment_speed_limit: float  # [m/s]
-    tension_limit: float  # [N]
-    reel_speed_limit: float  # [m/s]
-    cos_tumble: float  # cosine of the tumble angle
-    integrator: int  # 0 explicit, 1 implicit (core.integrate)
-    newton_tolerance: float  # [m]
-    newton_max_iterations: int
 
 
 def kernel_params(tether: TetherParams, numerics: NumericsParams | None = None) -> KernelParams:

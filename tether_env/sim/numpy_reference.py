@@ -1,9 +1,9 @@
 r"""Independent plain-NumPy reference of the flexible (lumped-mass) tether model.
 
-Written from the equations of the ``tether_env.flexible`` module docstring, not from its numba
+Written from the equations of the ``tether_env.sim.flexible`` module docstring, not from its numba
 loops, and deliberately vectorized in a different way (``np.diff`` over the node positions,
 ``np.cross`` for the element Lorentz loads, slicing to assemble element forces on the nodes).
-Nothing is imported from ``tether_env.flexible``; the geomagnetic field is Eq. 20 evaluated with
+Nothing is imported from ``tether_env.sim.flexible``; the geomagnetic field is Eq. 20 evaluated with
 explicit rotation matrices (which reduces to Eqs. 21-23 for zero tilt).
 
 Model (nodes ``0..n``, node 0 the prescribed attachment point, element ``j`` joins ``j-1`` and ``j``)::

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from .core.envstep import COST_NAMES
+from ..core.envstep import COST_NAMES
 
 
 @dataclass(frozen=True)

@@ -10,7 +10,7 @@ import math
 
 import numpy as np
 
-from .core.continuum import equilibrium_tension as equilibrium_tension_kernel
+from ..core.continuum import equilibrium_tension as equilibrium_tension_kernel
 from .params import TetherParams
 
 
@@ -75,18 +75,27 @@ def spectral_peak(x, dt: float, low: float = 0.0) -> float:
     return float(f[np.argmax(s)])
 
 
+def cost_integral(x, tau) -> float:
+    """``1/2 int x^2 d(w t)``, the cost functions of Eqs. 43-46, by the trapezoid rule on the samples
+    ``x`` at the nondimensional times ``tau`` [rad] (0 for fewer than two samples)."""
+    x = np.asarray(x, dtype=float)
+    tau = np.asarray(tau, dtype=float)
+    if len(tau) < 2:
+        return 0.0
+    return 0.5 * float(np.sum(0.5 * (x[1:] ** 2 + x[:-1] ** 2) * np.diff(tau)))
+
+
 def libration_costs(history: dict, omega: float) -> dict:
-    """Cost functions of Eqs. 43-46 over a recorded history, with ``dt`` in ``w t`` (rad).
+    """Cost functions of Eqs. 43-46 over a recorded history (:func:`cost_integral`, ``dt`` in ``w t``).
 
     ``J_phi = 1/2 int phi^2``, ``J_theta = 1/2 int theta^2``, ``J_phi_theta = J_phi + J_theta``,
-    ``J_I = 1/2 int I^2`` (trapezoid rule on the samples).
+    ``J_I = 1/2 int I^2`` of the ``current`` samples [A].
     """
-    tau = np.asarray(history["time_s"]) * omega
-    trap = getattr(np, "trapezoid", None) or np.trapz
-    j_phi = 0.5 * float(trap(np.asarray(history["phi"]) ** 2, tau))
-    j_theta = 0.5 * float(trap(np.asarray(history["theta"]) ** 2, tau))
-    j_current = 0.5 * float(trap(np.asarray(history["current"]) ** 2, tau))
-    return {"J_theta": j_theta, "J_phi": j_phi, "J_phi_theta": j_phi + j_theta, "J_I": j_current}
+    tau = np.asarray(history["time_s"], dtype=float) * omega
+    j_phi = cost_integral(history["phi"], tau)
+    j_theta = cost_integral(history["theta"], tau)
+    return {"J_theta": j_theta, "J_phi": j_phi, "J_phi_theta": j_phi + j_theta,
+            "J_I": cost_integral(history["current"], tau)}
 
 
 def libration_history(sim, current: float = 0.3, duration: float | None = None, samples: int = 100) -> np.ndarray:

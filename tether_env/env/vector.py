@@ -24,19 +24,19 @@ import numpy as np
 from gymnasium.vector import AutoresetMode
 from gymnasium.vector.utils import batch_space
 
-from .core import entry_point
-from .core.envstep import (
+from ..core import entry_point
+from ..core.envstep import (
     END_NONE, EP_DEFLECTION, EP_END, EP_SLACK, SYSTEM_FIELDS, EnvBuffers, batched_env_step, batched_env_step_serial, system_row,
 )
-from .core.envstep import E_CONTROL_CURRENT, E_CURRENT, E_IMPULSE_X, E_IMPULSE_Z
-from .core.sensors import (
+from ..core.envstep import E_CONTROL_CURRENT, E_CURRENT, E_IMPULSE_X, E_IMPULSE_Z
+from ..core.sensors import (
     M_ANGLE_IN, M_ANGLE_OUT, M_DEFL_IN, M_DEFL_OUT, M_ENERGY, M_LENGTH, M_LENGTH_RATE, M_OFFSET_Y, M_OFFSET_Z,
     M_PHI, M_PHI_RATE, M_TENSION, M_THETA, M_THETA_RATE, M_TIME,
 )
-from .core.state import AUX_TIME, FlexibleState, FlexibleWork
-from .env import TetherLibrationEnv, end_reason, step_info
+from ..core.state import AUX_TIME, FlexibleState, FlexibleWork
+from .libration import TetherLibrationEnv, end_reason, step_info
 from .rewards import REWARD_TERMS
-from .simulation import STATUS_MESSAGES, RunStatus
+from ..sim.simulation import STATUS_MESSAGES, RunStatus
 
 # info keys read straight from the measurement vector (the single environment's ``_info``)
 _INFO_SCALARS = (("time_s", M_TIME), ("theta", M_THETA), ("phi", M_PHI), ("theta_rate", M_THETA_RATE),
