@@ -7,7 +7,7 @@
 * :mod:`agents.envs` -- Monitor-wrapped (Subproc/Dummy) vector envs built with
   ``gym.make("tether_env:TetherLibration-v0", ...)``.
 * :mod:`agents.io` -- :func:`~agents.io.load_agent` (warns: SB3 zip files and VecNormalize
-  statistics are pickles; load only agents from a trusted source), shipped agents in ``agents/trained/``.
+  statistics are pickles; load only agents from a trusted source), shipped agents in ``data/agents/``.
 * :mod:`agents.evaluate` -- the benchmark, ``python -m agents.evaluate [--agent PATH ...] --episodes N --json FILE``.
 
 Training: ``python train.py --help`` (repository root).

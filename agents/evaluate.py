@@ -15,12 +15,12 @@
 * ``zero`` -- the zero action (for ``electrodynamic``: the mission current alone);
 * ``reference_nominal`` (``robust_stationkeeping`` only) -- the reference on the nominal
   stationkeeping task, same seeds and initial states: the cost rise from nominal to randomized;
-* every agent trained for the task (``agents/trained/*/config.yaml`` with ``task: NAME`` or
+* every agent trained for the task (``data/agents/*/config.yaml`` with ``task: NAME`` or
   ``env_kwargs.task == NAME``; default stationkeeping), each scored in its own env kwargs, with
   ``reference_in_<agent>_env`` beside it when those differ from the task's (a note says so);
 * ``optimal_rigid`` -- the bound (:func:`baselines.optimal.task_bound`): the best open-loop controls
   of the rigid model from each seed's initial state with full knowledge, read from
-  ``baselines/data/bounds_<task>.json`` for the seeds that have one (``--bounds``);
+  ``data/bounds/bounds_<task>.json`` for the seeds that have one (``--bounds``);
 * ``open_loop_optimal_flexible`` -- those controls replayed on the flexible model (information).
 
 Each row: means with ``_std`` companions of :data:`TASK_METRICS` (``J_theta``, ``J_phi``,
@@ -34,7 +34,7 @@ episode and every bound solved on the spot is one job of :func:`tether_env.paral
 (every core, or Ray tasks: the numbers do not depend on the backend).
 
 **Agents' benchmark** (no ``--task``). Without ``--agent`` the agents shipped in
-``agents/trained/`` are scored. Every policy runs through
+``data/agents/`` are scored. Every policy runs through
 :func:`stable_baselines3.common.evaluation.evaluate_policy` (one call per episode so that each
 episode starts from a fixed seed), and a step callback records the environment's ``info`` time
 histories, from which the physics metrics are computed:
@@ -698,7 +698,7 @@ def task_benchmark(name: str, episodes: int, seed0: int = HELDOUT_SEED0, overrid
     hand-made baselines (:data:`TASK_BASELINES`: ``swing_retrieval`` on the retrieval task), the agents
     trained for the task (each in its own env kwargs; ``reference_in_<agent>_env`` beside it when
     those differ from the task's), ``optimal_rigid`` (the bound, :func:`baselines.optimal.task_bound`)
-    and ``open_loop_optimal_flexible``. ``bounds``: ``"shipped"`` (``baselines/data``, for the seeds
+    and ``open_loop_optimal_flexible``. ``bounds``: ``"shipped"`` (``data/bounds``, for the seeds
     it has, when its env kwargs are the run's), ``"compute"`` (solved now), ``"auto"`` (shipped if
     they apply, else computed), ``"none"``. ``baselines=False`` leaves the hand-made baselines out
     (the receding-horizon controller's episodes take minutes each): for scoring agents on tuning
@@ -1078,7 +1078,7 @@ def main(argv=None) -> dict:
     p = argparse.ArgumentParser(prog="python -m agents.evaluate", description=__doc__.split("\n\n")[0],
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--agent", action="append", default=None,
-                   help="run directory or model zip (repeatable); default: the agents in agents/trained/. "
+                   help="run directory or model zip (repeatable); default: the agents in data/agents/. "
                         "SB3 files are pickles: only load trusted agents.")
     p.add_argument("--episodes", type=int, default=10, help="episodes per policy (held-out seeds)")
     p.add_argument("--seed0", type=int, default=HELDOUT_SEED0, help="first held-out seed")
@@ -1105,7 +1105,7 @@ def main(argv=None) -> dict:
     p.add_argument("--out-dir", default=None,
                    help="with --task: write <task>.json, <task>.md and <task>.png (one episode's time histories) here")
     p.add_argument("--bounds", default="auto", choices=("auto", "shipped", "compute", "none"),
-                   help="with --task: the bound from baselines/data (shipped), solved now (compute), shipped when "
+                   help="with --task: the bound from data/bounds (shipped), solved now (compute), shipped when "
                         "it applies to these env kwargs else solved (auto, default), or none")
     args = p.parse_args(argv)
     if args.address is not None and args.backend != "ray":

@@ -269,7 +269,7 @@ ppo:
   # a fifth (6,798 nodes), the 67,276 rows: 28, 9, 25, 43 (fit seed 3: 43 of 50 on 30000-30049 too).
   # Recorded in this map from the start (this entry, seed 0, dagger_rounds 5; 81 min): 37,895 rows,
   # the run's clone 42, refits (seeds 1-3) 35, 24, 38; two more rounds (37 min), 49,608 rows, shipped
-  # as agents/demonstrations/retrieval_plans_ratio.npz: the run's clone 38, plans_ratio_fit seeds 0-3
+  # as data/demonstrations/retrieval_plans_ratio.npz: the run's clone 38, plans_ratio_fit seeds 0-3
   # 23, 37, 25, 43.
   TetherLibration-v0/retrieval/plans_ratio: &plan_ratio_clone
     <<: *plan_clone
@@ -278,7 +278,7 @@ ppo:
                 tension_units: action, teacher_options: {replan_steps: 3, late_arrive_by_rad: 19.0},
                 dagger_rounds: 2, dagger_episodes: 2}
   # Retrieval, the same clone fitted on the plan demonstrations that ship with the project
-  # (--variant plans_ratio_fit; agents/demonstrations/retrieval_plans_ratio.npz, its recording in
+  # (--variant plans_ratio_fit; data/demonstrations/retrieval_plans_ratio.npz, its recording in
   # the .yaml beside it): a fit of about a minute instead of the teacher's hours. DAgger rounds on top
   # (imitation dagger_rounds) fly the training seed's demonstration seeds the file does not hold.
   # The counts above were measured while the env sampled the slack once a 120 s step (one moment of
@@ -288,7 +288,7 @@ ppo:
   # on 30000-30049): most failures are at 0.43-0.57 km at 20 rad, a few tumble.
   TetherLibration-v0/retrieval/plans_ratio_fit:
     <<: *plan_ratio_clone
-    imitation: {demonstrations: agents/demonstrations/retrieval_plans_ratio.npz, epochs: 200, eval_every: 0,
+    imitation: {demonstrations: data/demonstrations/retrieval_plans_ratio.npz, epochs: 200, eval_every: 0,
                 workers: 2, teacher: receding_horizon, labels: plans, tension_units: action,
                 teacher_options: {replan_steps: 3, late_arrive_by_rad: 19.0}, dagger_rounds: 0, dagger_episodes: 2}
   # Retrieval, the plan clone as an ensemble (--variant plans_ratio_ensemble): the actor is 4 MLPs
@@ -305,7 +305,7 @@ ppo:
     <<: *plan_ratio_clone
     policy: EnsembleMlpPolicy
     policy_kwargs: {net_arch: [128, 128], activation_fn: tanh, log_std_init: -2.5, ensemble_size: 4}
-    imitation: {demonstrations: agents/demonstrations/retrieval_plans_ratio.npz, epochs: 200, eval_every: 0,
+    imitation: {demonstrations: data/demonstrations/retrieval_plans_ratio.npz, epochs: 200, eval_every: 0,
                 workers: 2, teacher: receding_horizon, labels: plans, tension_units: action, action_penalty: 0.0,
                 teacher_options: {replan_steps: 3, late_arrive_by_rad: 19.0}, dagger_rounds: 0, dagger_episodes: 2}
   # Retrieval, the ensemble clone fine-tuned with PPO (--variant plans_ratio_finetune): the fit above,

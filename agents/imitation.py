@@ -54,6 +54,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from tether_env.paths import PROJECT_DIR
+
 DEMO_SEED0 = 500_000  # first demonstration seed; training seed s uses DEMO_SEED0 + DEMO_SEED_STRIDE * s + k
 DEMO_SEED_STRIDE = 1_000
 DEMONSTRATIONS_FILE = "demonstrations.npz"  # a run directory's saved demonstrations (Demonstrations.save)
@@ -234,12 +236,12 @@ def fresh_seeds(training_seed: int, used, count: int) -> list[int]:
 
 def demonstrations_path(path: str) -> str:
     """``path`` as given when it exists (from the working directory); otherwise, for a relative path, the
-    same path inside the project (so the shipped ``agents/demonstrations/NAME.npz``, each recording
+    same path inside the project (so the shipped ``data/demonstrations/NAME.npz``, each recording
     described in the ``.yaml`` beside it, works from any directory); otherwise ``path`` unchanged, for
     :func:`load_demonstrations` to report."""
     if os.path.exists(path) or os.path.isabs(path):
         return path
-    inside = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), path)
+    inside = os.path.join(PROJECT_DIR, path)
     return inside if os.path.exists(inside) else path
 
 

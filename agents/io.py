@@ -1,6 +1,6 @@
 """Saving and loading trained agents.
 
-A run directory (``train.py --out DIR``, or an agent shipped in ``agents/trained/NAME/``) holds
+A run directory (``train.py --out DIR``, or an agent shipped in ``data/agents/NAME/``) holds
 
 * ``model.zip`` -- the Stable-Baselines3 model,
 * ``vecnormalize.pkl`` -- the ``VecNormalize`` statistics (if the run normalised),
@@ -30,12 +30,13 @@ from typing import Any
 
 import yaml
 
+from tether_env.paths import AGENTS_DIR
 from .algos import ALGOS
 
 MODEL_FILE = "model.zip"
 VECNORM_FILE = "vecnormalize.pkl"
 CONFIG_FILE = "config.yaml"
-TRAINED_DIR = os.path.join(os.path.dirname(__file__), "trained")
+TRAINED_DIR = AGENTS_DIR  # the shipped agents (tether_env.paths)
 PICKLE_WARNING = ("Loading {path}: Stable-Baselines3 model files and VecNormalize statistics are Python "
                   "pickles and can execute arbitrary code when loaded. Only load agents from a trusted source.")
 
@@ -300,7 +301,7 @@ def load_agent(path: str, name: str | None = None, device: str = "cpu") -> Loade
 
 
 def shipped_agents() -> list[str]:
-    """Run directories under ``agents/trained/`` that contain a model."""
+    """Run directories under ``data/agents/`` that contain a model."""
     if not os.path.isdir(TRAINED_DIR):
         return []
     out = []

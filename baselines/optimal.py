@@ -50,7 +50,7 @@ Both are built on :class:`ShootingProblem`, which takes any objective and constr
 states, the controls (optionally held over several nodes) and (optionally free) horizon.
 
 The benchmark's bounds (:func:`task_bound`, one per task and held-out seed; ``agents.evaluate
---task`` reads them from ``baselines/data/bounds_<task>.json``):
+--task`` reads them from ``data/bounds/bounds_<task>.json``):
 
 * The episode is the one ``tether_env.env.make_env(task).reset(seed)`` starts: its initial
   state (read from the reset's info) and its system (``env.unwrapped.sim.tether``, drawn by the
@@ -85,7 +85,7 @@ Commands (the measurements of the four Case 2 initial states, with the checks; t
 bounds of one task, ``--backend ray`` to fan out on a cluster)::
 
     nice -n 19 python -m baselines.optimal [--retrieval] [--quick] [--out FILE.json]
-    nice -n 19 python -m baselines.optimal --task NAME --seeds 50 --checks 3 --out baselines/data/bounds_NAME.json
+    nice -n 19 python -m baselines.optimal --task NAME --seeds 50 --checks 3 --out data/bounds/bounds_NAME.json
 """
 from __future__ import annotations
 
@@ -98,6 +98,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from tether_env.paths import BOUNDS_DIR, PROJECT_DIR
 from tether_env.sim.params import DEFAULT_CONTROL_DT, InitialConditions, NumericsParams, TetherParams, check_real
 
 N_STATE = 6  # [theta, theta', phi, phi', lambda, lambda']
@@ -1043,7 +1044,7 @@ def retrieval_bound(initial: InitialConditions | None = None, tether: TetherPara
 # ------------------------------------------------------------------------------------------------
 BENCHMARK_SEGMENT_S = 60.0  # control hold of the bounds [s]: the current-only tasks' control_dt, 6 of the reel tasks'
 BOUND_NAME = "optimal_rigid"  # the bound's row in agents.evaluate
-DATA_DIR = os.path.join(os.path.dirname(os.path.abspath(__file__)), "data")
+DATA_DIR = BOUNDS_DIR  # the shipped bounds (tether_env.paths)
 ANGLE_MARGIN = 1e-6  # rad: node constraints are imposed this far inside the success criterion's angle limits
 LENGTH_MARGIN = 1e-3  # m: and this far inside its length tolerance
 FEASIBILITY_TOL = 1e-7  # rad (angles) and relative (length, J_I): what a rollout may exceed a limit by
@@ -1054,7 +1055,7 @@ BOUND_METRICS = ("J_theta", "J_phi", "J_phi_theta", "J_I", "max_angle_deg", "fin
 
 
 def bound_data_path(task_name: str) -> str:
-    """Where the shipped bounds of ``task_name`` live: ``baselines/data/bounds_<task>.json``."""
+    """Where the shipped bounds of ``task_name`` live: ``data/bounds/bounds_<task>.json``."""
     return os.path.join(DATA_DIR, f"bounds_{task_name}.json")
 
 
@@ -1892,7 +1893,7 @@ def _git_head() -> str | None:
     import subprocess
 
     try:
-        return subprocess.run(["git", "rev-parse", "HEAD"], cwd=os.path.dirname(DATA_DIR), capture_output=True,
+        return subprocess.run(["git", "rev-parse", "HEAD"], cwd=PROJECT_DIR, capture_output=True,
                               text=True, timeout=10, check=True).stdout.strip() or None
     except (OSError, subprocess.SubprocessError):
         return None
@@ -2209,7 +2210,7 @@ def main(argv=None) -> dict:
     parser.add_argument("--quick", action="store_true", help="2 rad with 120 s segments (a smoke test, not the numbers)")
     parser.add_argument("--retrieval", action="store_true", help="also the minimum-time retrieval to 0.4 km")
     parser.add_argument("--out", default=None, help="write the JSON here (with --task: default "
-                        "baselines/data/bounds_<task>.json)")
+                        "data/bounds/bounds_<task>.json)")
     args = parser.parse_args(argv)
     if args.task is not None:
         try:

@@ -13,7 +13,7 @@ import pytest
 from agents.io import CONFIG_FILE, MODEL_FILE, VECNORM_FILE, AgentLoadError, UntrustedPickleWarning, load_agent
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-SHIPPED = os.path.join(ROOT, "agents", "trained", "ppo_residual_offset")
+SHIPPED = os.path.join(ROOT, "data", "agents", "ppo_residual_offset")
 
 
 @pytest.fixture

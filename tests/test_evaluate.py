@@ -114,7 +114,7 @@ def test_local_and_ray_agree():
 
 
 def test_shipped_bounds_are_read_and_match_the_reference():
-    """Full episodes: the bound comes from baselines/data, its reference equals this run's, bound <= reference."""
+    """Full episodes: the bound comes from data/bounds, its reference equals this run's, bound <= reference."""
     names = [n for n in benchmark_tasks() if load_bounds(n) is not None and n in ("stationkeeping", "electrodynamic")]
     if not names:
         pytest.skip("no shipped bounds")
@@ -282,7 +282,7 @@ def test_no_baselines_leaves_out_the_hand_made_laws_only(capsys):
     """``baselines=False`` (``--no-baselines``): the task's rows without its hand-made laws, the agent's
     and the reference's episodes unchanged; ``--no-reference`` is refused with ``--task`` and
     ``--no-baselines`` without it."""
-    agent = os.path.join(os.path.dirname(__file__), os.pardir, "agents", "trained", "ppo_retrieval_s0")
+    agent = os.path.join(os.path.dirname(__file__), os.pardir, "data", "agents", "ppo_retrieval_s0")
     kw = dict(seed0=20000, overrides={"duration": 0.2}, agent_paths=[agent], bounds="none", workers=2, progress=False)
     lean = task_benchmark("retrieval", 1, baselines=False, **kw)["policies"]
     full = task_benchmark("retrieval", 1, **kw)["policies"]

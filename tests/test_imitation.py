@@ -695,4 +695,4 @@ def test_shipped_plan_demonstrations_are_the_teachers_plans_in_the_variants_map(
     assert tension.max() <= codec.tension_max * (1.0 + 1e-9)
     assert np.all(np.abs(demos.optimal) <= 1.0)
     with pytest.raises(ValueError, match="imitation.demonstrations: no demonstrations file"):
-        load_demonstrations("agents/demonstrations/no_such_file.npz", len(entries) + 1, 2)
+        load_demonstrations("data/demonstrations/no_such_file.npz", len(entries) + 1, 2)

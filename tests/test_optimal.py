@@ -1,5 +1,5 @@
 """Optimal-control bound (baselines/optimal.py): model, bound <= reference, replay, budget, inputs;
-the benchmark's per-seed bounds (task_bound) and the shipped ones (baselines/data).
+the benchmark's per-seed bounds (task_bound) and the shipped ones (data/bounds).
 
 Short horizons (2 rad, 120 s segments; a few decisions of the benchmark tasks) keep the file
 fast; the full 20 rad study is ``python -m baselines.optimal`` (and the ``slow`` tests), the
@@ -246,7 +246,7 @@ def test_full_case2_bound_below_reference():
     assert math.isfinite(r.solve_s)
 
 
-# --- the benchmark's bounds (baselines.optimal.task_bound, baselines/data) ---------------------------
+# --- the benchmark's bounds (baselines.optimal.task_bound, data/bounds) ---------------------------
 SEED0 = 1_000_000  # agents.evaluate.HELDOUT_SEED0
 
 

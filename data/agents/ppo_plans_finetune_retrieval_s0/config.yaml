@@ -12,8 +12,8 @@ env_kwargs:
 total_timesteps: 300000
 n_envs: 1
 vec: dummy
-seed: 1
-out: runs/ppo_plans_finetune_retrieval_s1
+seed: 0
+out: runs/ppo_plans_finetune_retrieval_s0
 resume: null
 hyperparams_file: agents/hyperparams.yml
 hyperparams:
@@ -84,7 +84,7 @@ imitation:
     replan_steps: 3
     late_arrive_by_rad: 19.0
   freeze_observation_statistics: true
-  demonstrations: agents/demonstrations/retrieval_plans_ratio.npz
+  demonstrations: data/demonstrations/retrieval_plans_ratio.npz
 value_warmup_steps: 50000
 options:
   algo: ppo
@@ -95,8 +95,8 @@ options:
   total_timesteps: null
   n_envs: null
   vec: auto
-  seed: 1
-  out: runs/ppo_plans_finetune_retrieval_s1
+  seed: 0
+  out: runs/ppo_plans_finetune_retrieval_s0
   resume: null
   hyperparams: null
   hp: []
@@ -114,13 +114,13 @@ options:
   tensorboard: true
   progress_bar: false
   verbose: 0
-name: ppo_plans_finetune_retrieval_s1
-training_wall_time_s: 1249.1
-learn_wall_time_s: 910.5
+name: ppo_plans_finetune_retrieval_s0
+training_wall_time_s: 1239.1
+learn_wall_time_s: 902.6
 timesteps_done: 301056
-steps_per_s: 330.6
-eval_wall_time_s: 21.0
-training_steps_per_s: 338.5
+steps_per_s: 333.5
+eval_wall_time_s: 22.7
+training_steps_per_s: 342.2
 hardware:
   cpu: AMD EPYC
   cpu_count: 2
@@ -135,76 +135,76 @@ versions:
   gymnasium: 1.2.2
   tether_env: 0.1.0
   numpy: 2.4.6
-date: '2026-12-22T10:31:49'
+date: '2026-12-22T10:31:39'
 evaluations:
 - timesteps: 50000
-  wall_s: 479.1866285800934
-  return: -1.8996641
-  J_theta: 0.24664612391037447
-  J_phi: 0.2180039664178576
-  J_phi_theta: 0.46465009032823196
-  J_I: 23.243149096835992
-  max_deflection_m: 318.1464440229755
+  wall_s: 472.0277428627014
+  return: -1.9612653000000002
+  J_theta: 0.3320708616516107
+  J_phi: 0.24051813685079626
+  J_phi_theta: 0.572588998502407
+  J_I: 23.98883159574807
+  max_deflection_m: 249.2999944856229
   failures: 0
-  successes: 9
+  successes: 10
 - timesteps: 100000
-  wall_s: 623.4733371734619
-  return: -1.7570316
-  J_theta: 0.2605353390117445
-  J_phi: 0.2229700632422614
-  J_phi_theta: 0.48350540225400584
-  J_I: 23.49851007756894
-  max_deflection_m: 270.3498643020645
+  wall_s: 614.0878465175629
+  return: -1.8179977
+  J_theta: 0.2774432253084443
+  J_phi: 0.2334971351297653
+  J_phi_theta: 0.5109403604382096
+  J_I: 23.773125967039995
+  max_deflection_m: 352.4563236984629
   failures: 0
-  successes: 9
+  successes: 10
 - timesteps: 150000
-  wall_s: 789.0904545783997
-  return: -1.6819125
-  J_theta: 0.2521340067082056
-  J_phi: 0.2323119605509675
-  J_phi_theta: 0.4844459672591731
-  J_I: 23.2285207854035
-  max_deflection_m: 271.0013953442717
-  failures: 0
-  successes: 6
-- timesteps: 200000
-  wall_s: 945.1759588718414
-  return: -1.6595486999999998
-  J_theta: 0.2623803000227348
-  J_phi: 0.2567785222025715
-  J_phi_theta: 0.5191588222253063
-  J_I: 23.448325055012315
-  max_deflection_m: 211.12137255705733
-  failures: 0
-  successes: 4
-- timesteps: 250000
-  wall_s: 1099.7666606903076
-  return: -1.6718926
-  J_theta: 0.3055632763912416
-  J_phi: 0.3074076771565452
-  J_phi_theta: 0.6129709535477869
-  J_I: 23.552350337949456
-  max_deflection_m: 222.07046912864408
+  wall_s: 777.6585042476654
+  return: -1.8191802999999998
+  J_theta: 0.2946493248082954
+  J_phi: 0.23476510122027702
+  J_phi_theta: 0.5294144260285726
+  J_I: 23.452064957352224
+  max_deflection_m: 349.8567769676633
   failures: 0
   successes: 9
+- timesteps: 200000
+  wall_s: 931.6095969676971
+  return: -1.7453081000000001
+  J_theta: 0.25670203355140986
+  J_phi: 0.2345094743265725
+  J_phi_theta: 0.49121150787798235
+  J_I: 23.01741371364224
+  max_deflection_m: 352.80556379361246
+  failures: 0
+  successes: 9
+- timesteps: 250000
+  wall_s: 1085.1628592014313
+  return: -1.7669054
+  J_theta: 0.3183676441137613
+  J_phi: 0.25900857528851573
+  J_phi_theta: 0.577376219402277
+  J_I: 22.88769769829697
+  max_deflection_m: 366.6990355370078
+  failures: 0
+  successes: 10
 - timesteps: 300000
-  wall_s: 1243.2487225532532
-  return: -1.7827796
-  J_theta: 0.41597669624038336
-  J_phi: 0.3646783640521038
-  J_phi_theta: 0.7806550602924871
-  J_I: 23.975000961259543
-  max_deflection_m: 270.0086149686672
+  wall_s: 1229.0573906898499
+  return: -1.7979247999999999
+  J_theta: 0.36551139946216654
+  J_phi: 0.28971010974216055
+  J_phi_theta: 0.6552215092043271
+  J_I: 23.630542934764957
+  max_deflection_m: 340.883889436286
   failures: 0
   successes: 10
 - timesteps: 301056
-  wall_s: 1247.1726517677307
-  return: -1.7220574
-  J_theta: 0.37106661573305627
-  J_phi: 0.3613492983900081
-  J_phi_theta: 0.7324159141230643
-  J_I: 23.437617477726132
-  max_deflection_m: 255.84472154923432
+  wall_s: 1236.0408263206482
+  return: -1.8742161
+  J_theta: 0.44150638692568245
+  J_phi: 0.29933045545875825
+  J_phi_theta: 0.7408368423844407
+  J_I: 23.5620144249195
+  max_deflection_m: 324.3876348825729
   failures: 0
   successes: 10
 imitation_result:
@@ -215,32 +215,32 @@ imitation_result:
     - 500000
     - 500017
     infeasible: 0
-    source: agents/demonstrations/retrieval_plans_ratio.npz
+    source: data/demonstrations/retrieval_plans_ratio.npz
   dagger: []
   solve_wall_s: 0.0
-  fit_wall_s: 332.2
-  wall_s: 332.5
+  fit_wall_s: 330.2
+  wall_s: 330.5
   evaluations:
   - epoch: 1
-    train_loss: 0.09751832485198975
-    val_loss: 0.0654388964176178
+    train_loss: 0.09683389216661453
+    val_loss: 0.06570005416870117
     reference_train_loss: 0.4744587242603302
     reference_val_loss: 0.4525628387928009
-    wall_s: 3.3828718662261963
+    wall_s: 3.7263123989105225
   - epoch: 200
-    train_loss: 0.008252192288637161
-    val_loss: 0.009545419365167618
+    train_loss: 0.008235902525484562
+    val_loss: 0.009905345737934113
     reference_train_loss: 0.4744587242603302
     reference_val_loss: 0.4525628387928009
-    wall_s: 328.84270095825195
-    return: -1.8996641
-    J_theta: 0.24664612391037447
-    J_phi: 0.2180039664178576
-    J_phi_theta: 0.46465009032823196
-    J_I: 23.243149096835992
-    max_deflection_m: 318.1464440229755
+    wall_s: 326.9973154067993
+    return: -1.9612653000000002
+    J_theta: 0.3320708616516107
+    J_phi: 0.24051813685079626
+    J_phi_theta: 0.572588998502407
+    J_I: 23.98883159574807
+    max_deflection_m: 249.2999944856229
     failures: 0
-    successes: 9
+    successes: 10
 reference_eval:
   return: -4.359428599999999
   J_theta: 0.017098538915428108

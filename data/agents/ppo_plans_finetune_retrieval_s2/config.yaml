@@ -12,8 +12,8 @@ env_kwargs:
 total_timesteps: 300000
 n_envs: 1
 vec: dummy
-seed: 0
-out: runs/ppo_plans_finetune_retrieval_s0
+seed: 2
+out: runs/ppo_plans_finetune_retrieval_s2
 resume: null
 hyperparams_file: agents/hyperparams.yml
 hyperparams:
@@ -84,7 +84,7 @@ imitation:
     replan_steps: 3
     late_arrive_by_rad: 19.0
   freeze_observation_statistics: true
-  demonstrations: agents/demonstrations/retrieval_plans_ratio.npz
+  demonstrations: data/demonstrations/retrieval_plans_ratio.npz
 value_warmup_steps: 50000
 options:
   algo: ppo
@@ -95,8 +95,8 @@ options:
   total_timesteps: null
   n_envs: null
   vec: auto
-  seed: 0
-  out: runs/ppo_plans_finetune_retrieval_s0
+  seed: 2
+  out: runs/ppo_plans_finetune_retrieval_s2
   resume: null
   hyperparams: null
   hp: []
@@ -114,13 +114,13 @@ options:
   tensorboard: true
   progress_bar: false
   verbose: 0
-name: ppo_plans_finetune_retrieval_s0
-training_wall_time_s: 1239.1
-learn_wall_time_s: 902.6
+name: ppo_plans_finetune_retrieval_s2
+training_wall_time_s: 1238.2
+learn_wall_time_s: 899.7
 timesteps_done: 301056
-steps_per_s: 333.5
-eval_wall_time_s: 22.7
-training_steps_per_s: 342.2
+steps_per_s: 334.6
+eval_wall_time_s: 22.3
+training_steps_per_s: 343.1
 hardware:
   cpu: AMD EPYC
   cpu_count: 2
@@ -135,76 +135,76 @@ versions:
   gymnasium: 1.2.2
   tether_env: 0.1.0
   numpy: 2.4.6
-date: '2026-12-22T10:31:39'
+date: '2026-12-22T10:31:38'
 evaluations:
 - timesteps: 50000
-  wall_s: 472.0277428627014
-  return: -1.9612653000000002
-  J_theta: 0.3320708616516107
-  J_phi: 0.24051813685079626
-  J_phi_theta: 0.572588998502407
-  J_I: 23.98883159574807
-  max_deflection_m: 249.2999944856229
+  wall_s: 475.11900424957275
+  return: -1.9290276
+  J_theta: 0.2765231629317721
+  J_phi: 0.228108578081979
+  J_phi_theta: 0.5046317410137511
+  J_I: 23.74905507786189
+  max_deflection_m: 250.68074558051512
   failures: 0
-  successes: 10
+  successes: 8
 - timesteps: 100000
-  wall_s: 614.0878465175629
-  return: -1.8179977
-  J_theta: 0.2774432253084443
-  J_phi: 0.2334971351297653
-  J_phi_theta: 0.5109403604382096
-  J_I: 23.773125967039995
-  max_deflection_m: 352.4563236984629
+  wall_s: 619.3225090503693
+  return: -1.7867144
+  J_theta: 0.30873703235157035
+  J_phi: 0.2350548384734077
+  J_phi_theta: 0.5437918708249782
+  J_I: 23.368618391257947
+  max_deflection_m: 337.5943409514571
   failures: 0
   successes: 10
 - timesteps: 150000
-  wall_s: 777.6585042476654
-  return: -1.8191802999999998
-  J_theta: 0.2946493248082954
-  J_phi: 0.23476510122027702
-  J_phi_theta: 0.5294144260285726
-  J_I: 23.452064957352224
-  max_deflection_m: 349.8567769676633
+  wall_s: 782.3248908519745
+  return: -1.7036623000000002
+  J_theta: 0.3236940467302808
+  J_phi: 0.27783540186813854
+  J_phi_theta: 0.6015294485984193
+  J_I: 23.060344381519876
+  max_deflection_m: 332.6151180194203
   failures: 0
-  successes: 9
+  successes: 10
 - timesteps: 200000
-  wall_s: 931.6095969676971
-  return: -1.7453081000000001
-  J_theta: 0.25670203355140986
-  J_phi: 0.2345094743265725
-  J_phi_theta: 0.49121150787798235
-  J_I: 23.01741371364224
-  max_deflection_m: 352.80556379361246
+  wall_s: 934.0566277503967
+  return: -1.669847
+  J_theta: 0.3068346076861482
+  J_phi: 0.27800216863614824
+  J_phi_theta: 0.5848367763222964
+  J_I: 23.510747772168585
+  max_deflection_m: 467.89419826665255
   failures: 0
-  successes: 9
+  successes: 10
 - timesteps: 250000
-  wall_s: 1085.1628592014313
-  return: -1.7669054
-  J_theta: 0.3183676441137613
-  J_phi: 0.25900857528851573
-  J_phi_theta: 0.577376219402277
-  J_I: 22.88769769829697
-  max_deflection_m: 366.6990355370078
+  wall_s: 1085.0206904411316
+  return: -1.6917456000000002
+  J_theta: 0.34795490186874856
+  J_phi: 0.35225534750943976
+  J_phi_theta: 0.7002102493781883
+  J_I: 24.180771981494974
+  max_deflection_m: 414.21921860270186
   failures: 0
   successes: 10
 - timesteps: 300000
-  wall_s: 1229.0573906898499
-  return: -1.7979247999999999
-  J_theta: 0.36551139946216654
-  J_phi: 0.28971010974216055
-  J_phi_theta: 0.6552215092043271
-  J_I: 23.630542934764957
-  max_deflection_m: 340.883889436286
+  wall_s: 1229.2292091846466
+  return: -1.7574101
+  J_theta: 0.43308927900438104
+  J_phi: 0.40412712910500304
+  J_phi_theta: 0.8372164081093842
+  J_I: 23.509288352321683
+  max_deflection_m: 282.92778789806323
   failures: 0
   successes: 10
 - timesteps: 301056
-  wall_s: 1236.0408263206482
-  return: -1.8742161
-  J_theta: 0.44150638692568245
-  J_phi: 0.29933045545875825
-  J_phi_theta: 0.7408368423844407
-  J_I: 23.5620144249195
-  max_deflection_m: 324.3876348825729
+  wall_s: 1235.2999558448792
+  return: -1.7752238000000002
+  J_theta: 0.45992843574205294
+  J_phi: 0.38902323365190583
+  J_phi_theta: 0.8489516693939588
+  J_I: 23.6971105430493
+  max_deflection_m: 316.6849738722308
   failures: 0
   successes: 10
 imitation_result:
@@ -215,32 +215,32 @@ imitation_result:
     - 500000
     - 500017
     infeasible: 0
-    source: agents/demonstrations/retrieval_plans_ratio.npz
+    source: data/demonstrations/retrieval_plans_ratio.npz
   dagger: []
   solve_wall_s: 0.0
-  fit_wall_s: 330.2
-  wall_s: 330.5
+  fit_wall_s: 332.5
+  wall_s: 332.8
   evaluations:
   - epoch: 1
-    train_loss: 0.09683389216661453
-    val_loss: 0.06570005416870117
+    train_loss: 0.09678016602993011
+    val_loss: 0.06442427635192871
     reference_train_loss: 0.4744587242603302
     reference_val_loss: 0.4525628387928009
-    wall_s: 3.7263123989105225
+    wall_s: 3.3050570487976074
   - epoch: 200
-    train_loss: 0.008235902525484562
-    val_loss: 0.009905345737934113
+    train_loss: 0.007909687235951424
+    val_loss: 0.009271574206650257
     reference_train_loss: 0.4744587242603302
     reference_val_loss: 0.4525628387928009
-    wall_s: 326.9973154067993
-    return: -1.9612653000000002
-    J_theta: 0.3320708616516107
-    J_phi: 0.24051813685079626
-    J_phi_theta: 0.572588998502407
-    J_I: 23.98883159574807
-    max_deflection_m: 249.2999944856229
+    wall_s: 329.2722647190094
+    return: -1.9290276
+    J_theta: 0.2765231629317721
+    J_phi: 0.228108578081979
+    J_phi_theta: 0.5046317410137511
+    J_I: 23.74905507786189
+    max_deflection_m: 250.68074558051512
     failures: 0
-    successes: 10
+    successes: 8
 reference_eval:
   return: -4.359428599999999
   J_theta: 0.017098538915428108

@@ -12,8 +12,8 @@ env_kwargs:
 total_timesteps: 300000
 n_envs: 1
 vec: dummy
-seed: 2
-out: runs/ppo_plans_finetune_retrieval_s2
+seed: 1
+out: runs/ppo_plans_finetune_retrieval_s1
 resume: null
 hyperparams_file: agents/hyperparams.yml
 hyperparams:
@@ -84,7 +84,7 @@ imitation:
     replan_steps: 3
     late_arrive_by_rad: 19.0
   freeze_observation_statistics: true
-  demonstrations: agents/demonstrations/retrieval_plans_ratio.npz
+  demonstrations: data/demonstrations/retrieval_plans_ratio.npz
 value_warmup_steps: 50000
 options:
   algo: ppo
@@ -95,8 +95,8 @@ options:
   total_timesteps: null
   n_envs: null
   vec: auto
-  seed: 2
-  out: runs/ppo_plans_finetune_retrieval_s2
+  seed: 1
+  out: runs/ppo_plans_finetune_retrieval_s1
   resume: null
   hyperparams: null
   hp: []
@@ -114,13 +114,13 @@ options:
   tensorboard: true
   progress_bar: false
   verbose: 0
-name: ppo_plans_finetune_retrieval_s2
-training_wall_time_s: 1238.2
-learn_wall_time_s: 899.7
+name: ppo_plans_finetune_retrieval_s1
+training_wall_time_s: 1249.1
+learn_wall_time_s: 910.5
 timesteps_done: 301056
-steps_per_s: 334.6
-eval_wall_time_s: 22.3
-training_steps_per_s: 343.1
+steps_per_s: 330.6
+eval_wall_time_s: 21.0
+training_steps_per_s: 338.5
 hardware:
   cpu: AMD EPYC
   cpu_count: 2
@@ -135,76 +135,76 @@ versions:
   gymnasium: 1.2.2
   tether_env: 0.1.0
   numpy: 2.4.6
-date: '2026-12-22T10:31:38'
+date: '2026-12-22T10:31:49'
 evaluations:
 - timesteps: 50000
-  wall_s: 475.11900424957275
-  return: -1.9290276
-  J_theta: 0.2765231629317721
-  J_phi: 0.228108578081979
-  J_phi_theta: 0.5046317410137511
-  J_I: 23.74905507786189
-  max_deflection_m: 250.68074558051512
+  wall_s: 479.1866285800934
+  return: -1.8996641
+  J_theta: 0.24664612391037447
+  J_phi: 0.2180039664178576
+  J_phi_theta: 0.46465009032823196
+  J_I: 23.243149096835992
+  max_deflection_m: 318.1464440229755
   failures: 0
-  successes: 8
+  successes: 9
 - timesteps: 100000
-  wall_s: 619.3225090503693
-  return: -1.7867144
-  J_theta: 0.30873703235157035
-  J_phi: 0.2350548384734077
-  J_phi_theta: 0.5437918708249782
-  J_I: 23.368618391257947
-  max_deflection_m: 337.5943409514571
+  wall_s: 623.4733371734619
+  return: -1.7570316
+  J_theta: 0.2605353390117445
+  J_phi: 0.2229700632422614
+  J_phi_theta: 0.48350540225400584
+  J_I: 23.49851007756894
+  max_deflection_m: 270.3498643020645
   failures: 0
-  successes: 10
+  successes: 9
 - timesteps: 150000
-  wall_s: 782.3248908519745
-  return: -1.7036623000000002
-  J_theta: 0.3236940467302808
-  J_phi: 0.27783540186813854
-  J_phi_theta: 0.6015294485984193
-  J_I: 23.060344381519876
-  max_deflection_m: 332.6151180194203
+  wall_s: 789.0904545783997
+  return: -1.6819125
+  J_theta: 0.2521340067082056
+  J_phi: 0.2323119605509675
+  J_phi_theta: 0.4844459672591731
+  J_I: 23.2285207854035
+  max_deflection_m: 271.0013953442717
   failures: 0
-  successes: 10
+  successes: 6
 - timesteps: 200000
-  wall_s: 934.0566277503967
-  return: -1.669847
-  J_theta: 0.3068346076861482
-  J_phi: 0.27800216863614824
-  J_phi_theta: 0.5848367763222964
-  J_I: 23.510747772168585
-  max_deflection_m: 467.89419826665255
+  wall_s: 945.1759588718414
+  return: -1.6595486999999998
+  J_theta: 0.2623803000227348
+  J_phi: 0.2567785222025715
+  J_phi_theta: 0.5191588222253063
+  J_I: 23.448325055012315
+  max_deflection_m: 211.12137255705733
   failures: 0
-  successes: 10
+  successes: 4
 - timesteps: 250000
-  wall_s: 1085.0206904411316
-  return: -1.6917456000000002
-  J_theta: 0.34795490186874856
-  J_phi: 0.35225534750943976
-  J_phi_theta: 0.7002102493781883
-  J_I: 24.180771981494974
-  max_deflection_m: 414.21921860270186
+  wall_s: 1099.7666606903076
+  return: -1.6718926
+  J_theta: 0.3055632763912416
+  J_phi: 0.3074076771565452
+  J_phi_theta: 0.6129709535477869
+  J_I: 23.552350337949456
+  max_deflection_m: 222.07046912864408
   failures: 0
-  successes: 10
+  successes: 9
 - timesteps: 300000
-  wall_s: 1229.2292091846466
-  return: -1.7574101
-  J_theta: 0.43308927900438104
-  J_phi: 0.40412712910500304
-  J_phi_theta: 0.8372164081093842
-  J_I: 23.509288352321683
-  max_deflection_m: 282.92778789806323
+  wall_s: 1243.2487225532532
+  return: -1.7827796
+  J_theta: 0.41597669624038336
+  J_phi: 0.3646783640521038
+  J_phi_theta: 0.7806550602924871
+  J_I: 23.975000961259543
+  max_deflection_m: 270.0086149686672
   failures: 0
   successes: 10
 - timesteps: 301056
-  wall_s: 1235.2999558448792
-  return: -1.7752238000000002
-  J_theta: 0.45992843574205294
-  J_phi: 0.38902323365190583
-  J_phi_theta: 0.8489516693939588
-  J_I: 23.6971105430493
-  max_deflection_m: 316.6849738722308
+  wall_s: 1247.1726517677307
+  return: -1.7220574
+  J_theta: 0.37106661573305627
+  J_phi: 0.3613492983900081
+  J_phi_theta: 0.7324159141230643
+  J_I: 23.437617477726132
+  max_deflection_m: 255.84472154923432
   failures: 0
   successes: 10
 imitation_result:
@@ -215,32 +215,32 @@ imitation_result:
     - 500000
     - 500017
     infeasible: 0
-    source: agents/demonstrations/retrieval_plans_ratio.npz
+    source: data/demonstrations/retrieval_plans_ratio.npz
   dagger: []
   solve_wall_s: 0.0
-  fit_wall_s: 332.5
-  wall_s: 332.8
+  fit_wall_s: 332.2
+  wall_s: 332.5
   evaluations:
   - epoch: 1
-    train_loss: 0.09678016602993011
-    val_loss: 0.06442427635192871
+    train_loss: 0.09751832485198975
+    val_loss: 0.0654388964176178
     reference_train_loss: 0.4744587242603302
     reference_val_loss: 0.4525628387928009
-    wall_s: 3.3050570487976074
+    wall_s: 3.3828718662261963
   - epoch: 200
-    train_loss: 0.007909687235951424
-    val_loss: 0.009271574206650257
+    train_loss: 0.008252192288637161
+    val_loss: 0.009545419365167618
     reference_train_loss: 0.4744587242603302
     reference_val_loss: 0.4525628387928009
-    wall_s: 329.2722647190094
-    return: -1.9290276
-    J_theta: 0.2765231629317721
-    J_phi: 0.228108578081979
-    J_phi_theta: 0.5046317410137511
-    J_I: 23.74905507786189
-    max_deflection_m: 250.68074558051512
+    wall_s: 328.84270095825195
+    return: -1.8996641
+    J_theta: 0.24664612391037447
+    J_phi: 0.2180039664178576
+    J_phi_theta: 0.46465009032823196
+    J_I: 23.243149096835992
+    max_deflection_m: 318.1464440229755
     failures: 0
-    successes: 8
+    successes: 9
 reference_eval:
   return: -4.359428599999999
   J_theta: 0.017098538915428108
