@@ -17,28 +17,7 @@ import os
 
 import numpy as np
 
-# two-sided 95 % quantiles of Student's t, t_{0.975, df}, df = 1..30 (beyond: the normal 1.960)
-_T975 = (12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160, 2.145,
-         2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048,
-         2.045, 2.042)
-
-
-def t975(df: int) -> float:
-    """``t_{0.975, df}``: the two-sided 95 % quantile of Student's t with ``df`` >= 1 degrees of freedom."""
-    if df < 1:
-        raise ValueError(f"df must be at least 1, got {df}")
-    return _T975[df - 1] if df <= len(_T975) else 1.960
-
-
-def seed_interval(values) -> tuple[float, float]:
-    """Mean and the half-width of its 95 % interval across seeds (``nan`` half-width for one seed)."""
-    x = np.asarray(values, dtype=float)
-    if x.size == 0:
-        raise ValueError("seed_interval needs at least one value")
-    if x.size == 1:
-        return float(x[0]), float("nan")
-    return float(x.mean()), float(t975(x.size - 1) * x.std(ddof=1) / math.sqrt(x.size))
-
+from tether_env.benchmark.stats import seed_interval, t975  # noqa: F401  (t975: re-exported)
 
 X_AXES = {"timesteps": "environment steps", "epoch": "epochs of behaviour cloning"}
 COUNTS = ("successes", "failures")  # episode counts: a linear axis

@@ -167,8 +167,9 @@ def detect_algo(data: dict[str, Any]) -> str | None:
     return names[0] if len(names) == 1 else None
 
 
-def _load_vecnormalize(path: str, observation_space: Any) -> None:
-    """Unpickle ``vecnormalize.pkl`` and check it holds ``VecNormalize`` statistics for ``observation_space``."""
+def _load_vecnormalize(path: str, observation_space: Any):
+    """Unpickle ``vecnormalize.pkl``, check it holds ``VecNormalize`` statistics for ``observation_space``,
+    and return them (a ``VecNormalize`` without its environment)."""
     from stable_baselines3.common.vec_env import VecNormalize
 
     try:
@@ -185,6 +186,7 @@ def _load_vecnormalize(path: str, observation_space: Any) -> None:
     if shape is not None and model_shape is not None and tuple(shape) != tuple(model_shape):
         raise AgentLoadError(path, f"mismatched statistics: they are for observations of shape {tuple(shape)}, "
                                    f"the model takes shape {tuple(model_shape)}")
+    return vn
 
 
 @dataclass
@@ -197,6 +199,7 @@ class LoadedAgent:
     run_dir: str
     vecnormalize_path: str | None = None
     extra: dict[str, Any] = field(default_factory=dict)
+    normalization: Any = None  # the frozen VecNormalize statistics (without an environment), if the run normalised
 
     @property
     def env_id(self) -> str:
@@ -292,12 +295,12 @@ def load_agent(path: str, name: str | None = None, device: str = "cpu") -> Loade
     vn: str | None = os.path.join(run_dir, VECNORM_FILE)
     if os.path.exists(vn):
         warnings.warn(PICKLE_WARNING.format(path=vn), UntrustedPickleWarning, stacklevel=2)
-        _load_vecnormalize(vn, model.observation_space)
+        normalization = _load_vecnormalize(vn, model.observation_space)
     else:
-        vn = None
+        vn, normalization = None, None
     config = {**config, "algo": algo}  # the detected one if the config did not say
     return LoadedAgent(name or config.get("name") or os.path.basename(os.path.normpath(run_dir)), model, config,
-                       run_dir, vn)
+                       run_dir, vn, normalization=normalization)
 
 
 def shipped_agents() -> list[str]:

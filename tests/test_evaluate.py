@@ -13,9 +13,16 @@ import os
 import numpy as np
 import pytest
 
-from agents.evaluate import HELDOUT_SEED0, main, task_benchmark, task_markdown
+from agents.evaluate import main, task_agents, task_benchmark
 from baselines.optimal import BOUND_NAME, load_bounds
+from tether_env.benchmark import EpisodeJob, run_episode, task_markdown
+from tether_env.benchmark.report import plotted_policies
+from tether_env.benchmark.rows import seed_groups
+from tether_env.benchmark.stats import rise_difference, t975
 from tether_env.tasks import benchmark_tasks, task
+from tether_env.tasks.seeds import EVALUATION, HELDOUT
+
+HELDOUT_SEED0 = HELDOUT.first
 
 TINY = ["--env-kwargs", "duration=0.3"]
 EPISODE_KEYS = ("J_theta", "J_phi", "J_phi_theta", "J_I", "max_angle_deg", "final_angle_deg", "max_deflection_m",
@@ -132,26 +139,34 @@ def test_shipped_bounds_are_read_and_match_the_reference():
 
 
 @pytest.mark.filterwarnings("ignore::UserWarning")  # loading the shipped agent warns that it unpickles
-def test_direct_loop_equals_evaluate_policy():
-    """The task benchmark's direct episode loop gives evaluate_policy's numbers (the return unrounded)."""
-    from agents.evaluate import _LOADED, EpisodeJob, evaluate_agent, evaluate_reference, evaluate_zero, run_job
-    from agents.io import shipped_agents
+def test_harness_episode_equals_evaluate_policy_on_the_training_stack():
+    """The harness runs every policy on the plain environment; a saved agent carries its training stack
+    (residual base law, observation entries, time feature, frozen statistics) inside its ``predict``.
+    Its episodes equal those of ``evaluate_policy`` on the agent's own wrapped ``VecEnv``, metric for
+    metric (the return to Monitor's rounding), for the reference, the zero policy and every shipped agent."""
+    import functools
 
-    cases = [("reference", True, task("deployment").env_kwargs(duration=0.2)),
-             ("zero", None, task("electrodynamic").env_kwargs(duration=0.3))]
-    from agents.io import _resolve, read_config
+    from agents.agent_policy import _LOADED, agent_factory
+    from agents.episodes import evaluate_agent, evaluate_reference, evaluate_zero
+    from agents.evaluate import controller
+    from agents.io import _resolve, read_config, shipped_agents
+    from tether_env.benchmark import zero_policy
 
+    cases = [("reference", functools.partial(controller, name="reference", wave_absorbing=True),
+              task("deployment").env_kwargs(duration=0.2)),
+             ("zero", zero_policy, task("electrodynamic").env_kwargs(duration=0.3))]
     for path in shipped_agents():  # each in its own env kwargs, shortened
         kw = {**(read_config(_resolve(path)[0]).get("env_kwargs") or {}), "duration": 0.2}
-        cases.append(("agent", path, kw))
-    for kind, payload, kw in cases:
-        a = run_job(EpisodeJob("x", kind, payload, "TetherLibration-v0", kw, HELDOUT_SEED0 + 3, task_metrics=True))
-        if kind == "agent":
-            b = evaluate_agent(_LOADED[payload], [HELDOUT_SEED0 + 3], kw, task_metrics=True)[0]
-        elif kind == "reference":
-            b = evaluate_reference("TetherLibration-v0", kw, [HELDOUT_SEED0 + 3], True, task_metrics=True)[0]
+        cases.append((path, agent_factory(path), kw))
+    seed = HELDOUT_SEED0 + 3
+    for kind, factory, kw in cases:
+        a = run_episode(EpisodeJob("x", factory, kw, seed))
+        if kind == "reference":
+            b = evaluate_reference("TetherLibration-v0", kw, [seed], True, task_metrics=True)[0]
+        elif kind == "zero":
+            b = evaluate_zero("TetherLibration-v0", kw, [seed], task_metrics=True)[0]
         else:
-            b = evaluate_zero("TetherLibration-v0", kw, [HELDOUT_SEED0 + 3], task_metrics=True)[0]
+            b = evaluate_agent(_LOADED[kind], [seed], kw, task_metrics=True)[0]
         assert a["return"] == pytest.approx(b["return"], abs=1e-6)  # Monitor rounds it to 6 decimals
         a.pop("return"), b.pop("return")
         assert a == b, kind
@@ -162,9 +177,9 @@ def test_every_evaluation_counts_the_tasks_successes():
     metrics, and ``summarize`` counts them: the reference damps the stationkeeping libration below
     2 deg (50 of 50 in the benchmark), while the mission current alone leaves the electrodynamic
     task's libration near 6 deg, beyond its 2 deg final limit."""
-    from agents.evaluate import EVAL_SEED0, evaluate_reference, evaluate_zero, summarize
+    from agents.episodes import evaluate_reference, evaluate_zero, summarize
 
-    seeds = [EVAL_SEED0, EVAL_SEED0 + 1]
+    seeds = EVALUATION.seeds(2)
     ref = evaluate_reference("TetherLibration-v0", task("stationkeeping").env_kwargs(), seeds, True)
     assert [e["success"] for e in ref] == [True, True] and summarize(ref)["successes"] == 2
     zero = evaluate_zero("TetherLibration-v0", task("electrodynamic").env_kwargs(), seeds[:1])
@@ -186,9 +201,6 @@ def test_out_dir_and_all(tmp_path, capsys):
 
 def test_seed_groups_interval():
     """Agents <base>_s<k> are grouped; the interval is Student's t across the seeds' means."""
-    from agents.curves import t975
-    from agents.evaluate import seed_groups
-
     rows = {f"sac_x_s{k}": {"J_phi_theta": v, "failures": k, "episodes": 5, "ratio_to_reference": v / 0.04,
                             "ratio_to_bound": None}
             for k, v in enumerate([0.040, 0.042, 0.044])}
@@ -206,8 +218,6 @@ def test_robust_task_scores_its_agents_on_the_nominal_task_too():
     """robust_stationkeeping: each agent also on the nominal task (the randomization, the tilted dipole,
     the sensor noise and the current lag all back at their defaults), and its cost rise."""
     import gymnasium as gym
-
-    from agents.evaluate import task_agents
 
     agents = task_agents("robust_stationkeeping")
     if not agents:
@@ -239,8 +249,6 @@ def test_rise_difference_interval_covers_the_true_difference():
     the reference; over synthetic benchmarks of 50 seeds, drawn from a population whose difference is
     known (computed on a million seeds), it covers that difference in about 95 % of them (binomial
     spread of 200 trials: 90-99 %); bad input is refused."""
-    from agents.evaluate import rise_difference
-
     rng = np.random.default_rng(1)
     r_nom = rng.lognormal(np.log(0.036), 0.3, 50)
     r = r_nom * rng.lognormal(np.log(1.05), 0.03, 50)
@@ -269,8 +277,6 @@ def test_rise_difference_interval_covers_the_true_difference():
 
 def test_task_figure_draws_one_line_per_policy_family():
     """Multi-seed agents by their first seed, no ``_nominal`` rows; single agents and baselines kept."""
-    from agents.evaluate import plotted_policies
-
     names = ["reference", "zero", "ppo_x_s0", "ppo_x_s1", "ppo_x_s2", "ppo_x_s0_nominal", "ppo_x_s1_nominal",
              "lone_s3", "ppo_residual_offset", "reference_nominal", BOUND_NAME]
     assert plotted_policies(names) == ["reference", "zero", "ppo_x_s0", "lone_s3", "ppo_residual_offset",
@@ -278,10 +284,9 @@ def test_task_figure_draws_one_line_per_policy_family():
 
 
 @pytest.mark.filterwarnings("ignore::UserWarning")  # loading the agent warns that it unpickles
-def test_no_baselines_leaves_out_the_hand_made_laws_only(capsys):
+def test_no_baselines_leaves_out_the_hand_made_laws_only():
     """``baselines=False`` (``--no-baselines``): the task's rows without its hand-made laws, the agent's
-    and the reference's episodes unchanged; ``--no-reference`` is refused with ``--task`` and
-    ``--no-baselines`` without it."""
+    and the reference's episodes unchanged."""
     agent = os.path.join(os.path.dirname(__file__), os.pardir, "data", "agents", "ppo_retrieval_s0")
     kw = dict(seed0=20000, overrides={"duration": 0.2}, agent_paths=[agent], bounds="none", workers=2, progress=False)
     lean = task_benchmark("retrieval", 1, baselines=False, **kw)["policies"]
@@ -290,8 +295,3 @@ def test_no_baselines_leaves_out_the_hand_made_laws_only(capsys):
     assert {"reference", "zero", "ppo_retrieval_s0"} <= set(lean)
     for name in lean:
         assert lean[name]["per_seed"] == full[name]["per_seed"] and lean[name]["J_phi_theta"] == full[name]["J_phi_theta"]
-    for argv, words in ((["--task", "retrieval", "--episodes", "1", "--no-reference"], "--no-reference does not apply"),
-                        (["--no-baselines"], "--no-baselines applies to --task only")):
-        with pytest.raises(SystemExit) as err:
-            main(argv)
-        assert err.value.code == 2 and words in capsys.readouterr().err

@@ -24,7 +24,11 @@ ray = pytest.importorskip("ray", reason="the Ray paths need Ray: pip install -e 
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 
-from agents.evaluate import EVAL_SEED0, HELDOUT_SEED0, EpisodeJob, run_job  # noqa: E402
+from agents.evaluate import policy_factory  # noqa: E402
+from tether_env.benchmark import EpisodeJob, run_episode  # noqa: E402
+from tether_env.tasks.seeds import EVALUATION, HELDOUT  # noqa: E402
+
+EVAL_SEED0, HELDOUT_SEED0 = EVALUATION.first, HELDOUT.first
 from tether_env.sim.params import NumericsParams  # noqa: E402
 
 # the integrators an episode can run with (the kwarg exists once the implicit integrator is there)
@@ -66,8 +70,8 @@ def _env_with_root(**extra):
 # -------------------------------------------------------------------------------------------------
 def _jobs():
     kw = {"control_dt": 2.0, "duration": 0.05}
-    return [EpisodeJob("reference", "reference", True, "TetherLibration-v0", kw, EVAL_SEED0 + k) for k in range(2)] \
-        + [EpisodeJob("zero", "zero", None, "TetherLibration-v0", {**kw, "phi_range_deg": 5.0}, EVAL_SEED0 + k)
+    return [EpisodeJob("reference", policy_factory("reference", True), kw, EVAL_SEED0 + k) for k in range(2)] \
+        + [EpisodeJob("zero", policy_factory("zero"), {**kw, "phi_range_deg": 5.0}, EVAL_SEED0 + k)
            for k in range(2)]
 
 
@@ -76,8 +80,8 @@ def test_run_cases_ray_equals_local(local_ray):
     from tether_env.parallel import run_cases
 
     jobs = _jobs()
-    on_ray = run_cases(run_job, jobs, prepare=prebuild_cache, backend="ray", progress=False)
-    local = run_cases(run_job, jobs, prepare=prebuild_cache, backend="local", workers=2, progress=False)
+    on_ray = run_cases(run_episode, jobs, prepare=prebuild_cache, backend="ray", progress=False)
+    local = run_cases(run_episode, jobs, prepare=prebuild_cache, backend="local", workers=2, progress=False)
     assert [e["seed"] for e in on_ray] == [j.seed for j in jobs]  # input order
     assert on_ray == local
     assert on_ray[0]["return"] != on_ray[1]["return"]  # the seeds matter
@@ -106,9 +110,9 @@ def test_bad_backend_and_address(local_ray, capsys):
     from tether_env.parallel import run_cases
 
     with pytest.raises(ValueError, match="backend must be one of 'local', 'ray'"):
-        run_cases(run_job, _jobs(), prepare=prebuild_cache, backend="dask", progress=False)
+        run_cases(run_episode, _jobs(), prepare=prebuild_cache, backend="dask", progress=False)
     with pytest.raises(ValueError, match="address is only for backend='ray'"):
-        run_cases(run_job, _jobs(), prepare=prebuild_cache, backend="local", address="auto", progress=False)
+        run_cases(run_episode, _jobs(), prepare=prebuild_cache, backend="local", address="auto", progress=False)
     with pytest.raises(SystemExit) as e:
         reproduce.main(["waves", "--quick", "--address", "auto"])
     assert e.value.code == 2
@@ -353,8 +357,7 @@ RAY_DRIVER = textwrap.dedent("""
     # every Ray worker of this job uses this driver's (empty) numba cache directory
     ray.init(address=sys.argv[1], runtime_env={"env_vars": {"NUMBA_CACHE_DIR": os.environ["NUMBA_CACHE_DIR"]}},
              log_to_driver=False, logging_level="ERROR")
-    from agents.evaluate import EpisodeJob, run_job
-    from tether_env.env import prebuild_cache
+    from tether_env.benchmark import EpisodeJob, run_episode, zero_policy
     from tether_env.env import prebuild_cache
     from tether_env.parallel import run_cases
 
@@ -364,11 +367,11 @@ RAY_DRIVER = textwrap.dedent("""
 
     integrators = json.loads(sys.argv[2])
     kwargs = [{} if name is None else {"integrator": name} for name in integrators]
-    jobs = [EpisodeJob("zero", "zero", None, "TetherLibration-v0", {**json.loads(sys.argv[3]), **kwargs[k % len(kwargs)]},
-                       10_000) for k in range(8)]
+    jobs = [EpisodeJob("zero", zero_policy, {**json.loads(sys.argv[3]), **kwargs[k % len(kwargs)]}, 10_000)
+            for k in range(8)]
     prebuild_cache()  # what run_cases does first; called here to see what the workers add
     before = files()
-    episodes = run_cases(run_job, jobs, prepare=prebuild_cache, backend="ray", progress=False)
+    episodes = run_cases(run_episode, jobs, prepare=prebuild_cache, backend="ray", progress=False)
     after = files()
     print(json.dumps({"returns": [e["return"] for e in episodes], "steps": [e["steps"] for e in episodes],
                       "prebuilt": len(before), "written_by_workers": sorted(k for k in after if after[k] != before.get(k))}))

@@ -17,17 +17,17 @@ import time
 
 import numpy as np
 
+from agents.evaluate import policy_factory
+from tether_env.benchmark import EpisodeJob, run_jobs
+from tether_env.tasks import benchmark_tasks, task
+
 POLICIES = ("swing_retrieval", "reference", "zero")
 
 
-def _job(policy: str, task_name: str, seed: int, time_step: float):
-    """The benchmark harness's episode (:class:`agents.evaluate.EpisodeJob`) at integrator step ``time_step``."""
-    from agents.evaluate import EpisodeJob
-    from tether_env.tasks import task
-
+def _job(policy: str, task_name: str, seed: int, time_step: float) -> EpisodeJob:
+    """The benchmark harness's episode (:class:`tether_env.benchmark.EpisodeJob`) at integrator step ``time_step``."""
     kind, payload = {"reference": ("reference", True), "zero": ("zero", None)}.get(policy, ("baseline", policy))
-    return EpisodeJob(policy, kind, payload, "TetherLibration-v0", task(task_name).env_kwargs(time_step=time_step),
-                      int(seed), task_metrics=True)
+    return EpisodeJob(policy, policy_factory(kind, payload), task(task_name).env_kwargs(time_step=time_step), int(seed))
 
 
 def main(argv=None) -> dict:
@@ -39,10 +39,6 @@ def main(argv=None) -> dict:
     p.add_argument("--steps", type=float, nargs="+", default=[1.0, 0.5, 0.25], help="integrator steps [s]")
     p.add_argument("--workers", type=int, default=None)
     args = p.parse_args(argv)
-    from tether_env.env import prebuild_cache
-    from tether_env.parallel import run_cases
-    from tether_env.tasks import benchmark_tasks, task
-
     if args.task not in benchmark_tasks():
         p.error(f"--task must be one of {', '.join(benchmark_tasks())}, got {args.task!r}")
     if args.seeds < 1:
@@ -50,11 +46,9 @@ def main(argv=None) -> dict:
     if any(not (0.0 < s <= 10.0) for s in args.steps):
         p.error(f"--steps must be in (0, 10] s, got {args.steps}")
     t0 = time.perf_counter()
-    from agents.evaluate import run_job
-
     primary = task(args.task).primary_metric
     items = [_job(args.policy, args.task, args.seed0 + k, float(s)) for s in args.steps for k in range(args.seeds)]
-    episodes = run_cases(run_job, items, prepare=prebuild_cache, workers=args.workers, progress=True, desc="episodes")
+    episodes = run_jobs(items, workers=args.workers, progress=True, desc="episodes")
     res = [{"seed": job.seed, "time_step": float(job.env_kwargs["time_step"]), "success": bool(e["success"]),
             "primary": e[primary]} for job, e in zip(items, episodes)]
     out = {}

@@ -62,16 +62,16 @@ def gains_from_factors(factors: dict) -> dict:
 def score(gains: dict, seeds, workers: int | None = None) -> dict:
     """``{"successes", "episodes", "time_to_target_rad", "failures": {reason: count}}`` of the law with
     ``gains`` on the retrieval benchmark env over ``seeds`` (the benchmark's own episodes and summary,
-    :func:`agents.evaluate.summarize_task`)."""
-    from agents.evaluate import EpisodeJob, run_job, summarize_task
-    from tether_env.env import prebuild_cache
-    from tether_env.parallel import run_cases
+    :func:`tether_env.benchmark.rows.summarize`)."""
+    from agents.evaluate import policy_factory
+    from tether_env.benchmark import EpisodeJob, run_jobs
+    from tether_env.benchmark.rows import summarize
     from tether_env.tasks import task
 
     spec = task("retrieval")
-    jobs = [EpisodeJob("swing_retrieval", "baseline", ("swing_retrieval", dict(gains)), "TetherLibration-v0",
-                       spec.env_kwargs(), int(s), task_metrics=True) for s in seeds]
-    s = summarize_task(run_cases(run_job, jobs, prepare=prebuild_cache, workers=workers, progress=False), spec.primary_metric)
+    factory = policy_factory("baseline", ("swing_retrieval", dict(gains)))
+    jobs = [EpisodeJob("swing_retrieval", factory, spec.env_kwargs(), int(s)) for s in seeds]
+    s = summarize(run_jobs(jobs, workers=workers, progress=False), spec.primary_metric)
     return {"successes": s["success"], "episodes": s["episodes"], "time_to_target_rad": s["time_to_target_rad"],
             "failures": s.get("why_not_success", {})}
 

@@ -29,7 +29,7 @@ from ..sim.params import (
 from .rewards import DEFAULT_WEIGHTS, REWARD_TERMS
 from ..sim.models import MODELS
 from .spaces import ACTUATORS, ANGLE_SCALE, ATTACH_ANGLE_SCALE, LENGTH_RATE_SCALE, Codec, action_channels
-from ..tasks.registry import ALIASES, TASKS, InitialSpread, Task, task
+from ..tasks.registry import ALIASES, DEFAULT_TASK, TASKS, InitialSpread, Task, task
 
 _TETHER_FIELDS = frozenset(f.name for f in fields(TetherParams))
 _NUMERICS_FIELDS = frozenset(f.name for f in fields(NumericsParams))
@@ -41,8 +41,9 @@ class EnvConfig:
     """The environment's own settings (ranges and meanings declared with each field)."""
 
     model: str = param("flexible", "simulator: the continuum model or the rigid rod", choices=MODELS)
-    task: str = param("stationkeeping", "the task (:mod:`tether_env.tasks`): system, initial state, target, "
-                      "reference gains", choices=(*TASKS, *ALIASES))
+    task: str = field(default=DEFAULT_TASK, metadata={
+        "doc": "the task (:mod:`tether_env.tasks`): system, initial state, target, reference gains",
+        "text": ", ".join(f"``{n!r}``" for n in (*TASKS, *ALIASES)) + " or a task added with ``register_task``"})
     control_dt: float = param(DEFAULT_CONTROL_DT, "time between actions (zero-order hold)", 0.05, 600.0, unit="s")
     duration: float | None = param(None, "episode length in ``w t``; ``None``: the task's (20 rad)", 0.0, 1000.0,
                                    low_open=True, optional=True, unit="rad")
@@ -154,7 +155,7 @@ class EnvConfig:
             else:
                 raise TypeError(f"TetherLibration-v0 got an unexpected keyword argument {name!r}; it takes the "
                                 f"fields of EnvConfig, TetherParams, NumericsParams and InitialSpread")
-        spec = task(env_kw.get("task", cls.task))
+        spec = task(env_kw.get("task", DEFAULT_TASK))
         return cls(**env_kw, tether=spec.tether.replace(**tether_kw), numerics=spec.numerics.replace(**numerics_kw),
                    spread=replace(spec.spread, **spread_kw))
 

@@ -9,14 +9,14 @@ from __future__ import annotations
 
 from .metrics import METRIC_INFO, METRICS, episode_metrics
 from .registry import (
-    ALIASES, DEFAULT_TASK, TASKS, InitialSpread, MissionGains, Task, benchmark_tasks, register_task, task,
-    task_names, unregister_task,
+    ALIASES, DEFAULT_TASK, TASKS, InitialSpread, MissionGains, Task, added_tasks, benchmark_tasks, ensure_registered,
+    register_task, task, task_names, unregister_task,
 )
 from .success import SuccessCriterion
 
 __all__ = ["ALIASES", "DEFAULT_TASK", "InitialSpread", "METRICS", "METRIC_INFO", "MissionGains", "SuccessCriterion",
-           "TASKS", "Task", "benchmark_tasks", "episode_metrics", "register_task", "task", "task_names",
-           "unregister_task"]
+           "TASKS", "Task", "added_tasks", "benchmark_tasks", "ensure_registered", "episode_metrics", "register_task",
+           "task", "task_names", "unregister_task"]
 
 
 def __getattr__(name):  # deprecated names (tether_env._deprecated)

@@ -86,6 +86,7 @@ class Task:
         nominal: a task whose benchmark is this one's without its perturbations (the robust
             task's: stationkeeping); the harness scores the reference there too, from the same
             initial states, to measure the perturbations' cost.
+        notes: sentences the benchmark's table of the task carries (what its rows mean there).
     """
 
     name: str
@@ -103,6 +104,7 @@ class Task:
     maximize: bool = False
     rationale: str = ""
     nominal: str | None = None
+    notes: tuple = ()
 
     @property
     def target_length(self) -> float:
@@ -177,6 +179,9 @@ def _registry() -> dict[str, Task]:
                 _deg(0.0, 0.0, 10.0, 0.0, 1.0, 0.0), 1.0, 0.0, 0.0, 0.0, 0.0, 2e9, duration=30.0,
                 benchmark={**_SLOW, "mission_current": 1.0, "current_cost_weight": 0.0, "thrust_cost_weight": 1.0},
                 primary_metric="drag_impulse_Ns", maximize=True,
+                notes=("zero = the 1 A mission current alone; reference = the mission current plus the "
+                       "mission-function current, the total clipped to +-1.75 A (so the reachable total current "
+                       "is -0.75..1.75 A)",),
                 success=SuccessCriterion(max_angle_deg=30.0, final_angle_deg=2.0, max_deflection_m=1000.0),
                 rationale="The paper's stated future work: a control current superimposed on a mission current "
                           "(total within 1.75 A). 1 A flows for deorbit; its Lorentz force on the vertical "
@@ -230,6 +235,18 @@ def register_task(spec: Task) -> Task:
     return spec
 
 
+def added_tasks() -> tuple:
+    """The tasks added by :func:`register_task` (not built in): what a worker process must register too."""
+    return tuple(t for name, t in TASKS.items() if name not in _BUILT_IN)
+
+
+def ensure_registered(tasks) -> None:
+    """Register each of ``tasks`` that this process does not know yet (in a worker: the parent's additions)."""
+    for t in tasks:
+        if t.name not in TASKS:
+            register_task(t)
+
+
 def unregister_task(name: str) -> None:
     """Remove a task added by :func:`register_task` (the built-in tasks stay)."""
     if name in _BUILT_IN:
@@ -246,5 +263,5 @@ def task(name: str) -> Task:
         raise ValueError(f"task must be one of {allowed}, got {name!r}") from None
 
 
-__all__ = ["ALIASES", "DEFAULT_TASK", "InitialSpread", "MissionGains", "TASKS", "Task", "benchmark_tasks",
-           "register_task", "task", "task_names", "unregister_task"]
+__all__ = ["ALIASES", "DEFAULT_TASK", "InitialSpread", "MissionGains", "TASKS", "Task", "added_tasks",
+           "benchmark_tasks", "ensure_registered", "register_task", "task", "task_names", "unregister_task"]

@@ -11,7 +11,7 @@ no two ranges overlap.
 | ``TUNING`` | 20,000-29,999 | scoring candidate settings (laws' gains, training variants) |
 | ``VALIDATION`` | 30,000-39,999 | checking the chosen settings on seeds the tuning did not pick them on |
 | ``DEMONSTRATION`` | 500,000-999,999 | the teachers' demonstration episodes (1,000 per training seed) |
-| ``HELDOUT`` | 1,000,000-1,999,999 | the benchmark: scored only, never trained, tuned or demonstrated on |
+| ``HELDOUT`` | 1,000,000-9,999,999 | the benchmark: scored only, never trained, tuned or demonstrated on |
 """
 from __future__ import annotations
 
@@ -49,7 +49,7 @@ EVALUATION = SeedRange("evaluation", 10_000, 10_000, "evaluation during training
 TUNING = SeedRange("tuning", 20_000, 10_000, "scoring candidate settings while tuning")
 VALIDATION = SeedRange("validation", 30_000, 10_000, "checking tuned settings on other seeds")
 DEMONSTRATION = SeedRange("demonstration", 500_000, 500_000, "teachers' demonstration episodes")
-HELDOUT = SeedRange("held-out", 1_000_000, 1_000_000, "the benchmark's scored episodes")
+HELDOUT = SeedRange("held-out", 1_000_000, 9_000_000, "the benchmark's scored episodes")
 RANGES = (TRAINING, EVALUATION, TUNING, VALIDATION, DEMONSTRATION, HELDOUT)
 DEMONSTRATIONS_PER_TRAINING_SEED = 1_000  # training seed s demonstrates on DEMONSTRATION.first + 1000 s + k
 

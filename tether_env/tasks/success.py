@@ -98,6 +98,20 @@ class SuccessCriterion:
                 "length_tolerance_m": self.length_tolerance_m, "reach_by_rad": self.reach_by_rad,
                 "max_deflection_m": self.max_deflection_m}
 
+    def describe(self, target_length: float) -> str:
+        """The criterion in words, for tables (``target_length`` [m])."""
+        parts = []
+        if self.length_tolerance_m is not None:
+            when = f"by w t = {self.reach_by_rad:g} rad" if self.reach_by_rad is not None else "at the end"
+            parts.append(f"length within {self.length_tolerance_m:g} m of {target_length / 1000:g} km {when}")
+        if self.max_angle_deg is not None:
+            parts.append(f"|theta|, |phi| <= {self.max_angle_deg:g} deg throughout")
+        if self.final_angle_deg is not None:
+            parts.append(f"<= {self.final_angle_deg:g} deg at the end")
+        if self.max_deflection_m is not None:
+            parts.append(f"midpoint deflection <= {self.max_deflection_m:g} m")
+        return "; ".join(parts) + "; no early termination"
+
     def evaluate(self, history: dict, target_length: float, omega: float, terminated: bool) -> tuple[bool, str]:
         """``(success, why not)`` of one episode; ``history`` holds per-step arrays of the environment's
         info values ``time_s``, ``theta``, ``phi``, ``length`` [SI] and ``deflection`` (``(n, 2)`` m)."""
