@@ -1,4 +1,4 @@
-"""Optimal-control bound (baselines/optimal.py): model, bound <= reference, replay, budget, inputs;
+"""Optimal-control bound (baselines.optimal): model, bound <= reference, replay, budget, inputs;
 the benchmark's per-seed bounds (task_bound) and the shipped ones (data/bounds).
 
 Short horizons (2 rad, 120 s segments; a few decisions of the benchmark tasks) keep the file
