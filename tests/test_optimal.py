@@ -25,6 +25,7 @@ from tether_env.sim.rigid import RigidSimulator
 from tether_env.core.rigid import rigid_rhs
 from tether_env.env import make_env
 from tether_env.tasks import benchmark_tasks, task
+from tether_env.tasks.seeds import HELDOUT
 
 TETHER = TetherParams()
 W = TETHER.orbit_rate
@@ -247,7 +248,7 @@ def test_full_case2_bound_below_reference():
 
 
 # --- the benchmark's bounds (baselines.optimal.task_bound, data/bounds) ---------------------------
-SEED0 = 1_000_000  # agents.evaluate.HELDOUT_SEED0
+SEED0 = HELDOUT.first
 
 
 @pytest.mark.parametrize("name", benchmark_tasks())

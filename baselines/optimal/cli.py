@@ -14,6 +14,7 @@ import time
 from tether_env.env import parse_env_kwargs, prebuild_cache
 from tether_env.parallel import run_cases
 from tether_env.tasks import task as get_task
+from tether_env.tasks.seeds import HELDOUT
 
 from .batch import check_job, compute_task_bounds
 from .storage import bound_data_path, bounds_summary, jsonable, load_bounds, write_bounds
@@ -23,11 +24,9 @@ from .task_bounds import default_segment_s
 
 def bounds_main(args) -> dict:
     """``python -m baselines.optimal --task NAME ...``: the bounds of held-out seeds, written as JSON."""
-    from agents.evaluate import HELDOUT_SEED0
-
     spec = get_task(args.task)
     overrides = parse_env_kwargs(args.env_kwargs)
-    seed0 = HELDOUT_SEED0 if args.seed0 is None else args.seed0
+    seed0 = HELDOUT.first if args.seed0 is None else args.seed0
     seeds = [seed0 + k for k in range(args.seeds)]
     out = args.out or bound_data_path(spec.name)
     segment_s = default_segment_s(spec.name) if args.segment_s is None else args.segment_s
@@ -63,7 +62,7 @@ def bounds_main(args) -> dict:
                           "seeds": {str(s): r for s, r in zip(check_seeds, res)}, "wall_s": time.perf_counter() - t1}
     data["compute"]["this_run_wall_s"] = time.perf_counter() - t0
     parts = [f"python -m baselines.optimal --task {spec.name} --seeds {args.seeds}"]
-    if seed0 != HELDOUT_SEED0:
+    if seed0 != HELDOUT.first:
         parts.append(f"--seed0 {seed0}")
     if args.segment_s is not None:
         parts.append(f"--segment-s {args.segment_s:g}")
@@ -85,7 +84,8 @@ def main(argv=None) -> dict:
                     "Case 2 study against the reference law (no --task)")
     parser.add_argument("--task", default=None, help="benchmark task: compute its bounds for held-out seeds")
     parser.add_argument("--seeds", type=int, default=50, help="with --task: how many held-out seeds")
-    parser.add_argument("--seed0", type=int, default=None, help="with --task: first seed (default the held-out 1000000)")
+    parser.add_argument("--seed0", type=int, default=None,
+                        help=f"with --task: first seed (default the held-out {HELDOUT.first})")
     parser.add_argument("--segment-s", type=float, default=None,
                         help="with --task: control hold [s] (default the task's control_dt; 60 s for retrieval)")
     parser.add_argument("--checks", type=int, default=0,
