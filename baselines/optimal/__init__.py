@@ -81,8 +81,8 @@ The modules (each one concern; this package re-exports their public names):
 * :mod:`.problems` -- :func:`stationkeeping_bound`, :func:`retrieval_bound`;
 * :mod:`.cases` -- :class:`SeedCase`, :func:`seed_case`, :func:`run_env_episode`,
   :func:`reference_episode`, :func:`controls_policy`, :func:`replay_in_env`;
-* :mod:`.constraints` -- the task's success conditions as constraints (:func:`imposed_conditions`,
-  :func:`constraint_violation`);
+* :mod:`.constraints` -- the task's success rule (``SuccessCriterion``) as constraints
+  (:func:`imposed_conditions`, :func:`impose_success_conditions`, :func:`constraint_violation`);
 * :mod:`.task_bounds` -- :func:`task_bound` and its fixed-horizon and retrieval forms;
 * :mod:`.batch` -- :func:`compute_task_bounds`, :func:`trust_checks`;
 * :mod:`.storage` -- the JSON files in ``data/bounds`` (:func:`load_bounds`, :func:`write_bounds`);
@@ -109,7 +109,8 @@ from .cases import (
 )
 from .cli import bounds_main, main
 from .constraints import (
-    ANGLE_MARGIN, FEASIBILITY_TOL, LENGTH_MARGIN, SUCCESS_CONDITIONS, constraint_violation, imposed_conditions,
+    ANGLE_MARGIN, FEASIBILITY_TOL, LENGTH_MARGIN, SUCCESS_CONDITIONS, applicable_conditions, broken_conditions,
+    constraint_terms, constraint_violation, impose_success_conditions, imposed_conditions, success_excess,
 )
 from .model import (
     DEFAULT_SUBSTEP_RAD, N_STATE, field_expr, import_casadi, initial_state_array, rigid_rhs_expr, segment_function,
@@ -134,14 +135,15 @@ __all__ = [
     "CONTROLS_KEPT_SEEDS", "DATA_DIR", "DEFAULT_SUBSTEP_RAD", "DEFECT_TOL", "FEASIBILITY_TOL", "HISTORY_KEYS",
     "LENGTH_MARGIN", "MIN_TENSION_N", "NLP_RESOLUTION", "N_STATE", "REPLAY_RTOL", "RETRIEVAL_LENGTH_RTOL",
     "RETRIEVAL_OBJECTIVES", "SUCCESS_CONDITIONS", "SeedCase", "ShootingProblem", "TRACKING_BANDWIDTH",
-    "TRACKING_DAMPING", "WARM_STARTS", "bound_data_path", "bound_job", "bounds_main", "bounds_summary",
-    "bounds_summary_markdown", "case2_initial_states", "check_job", "compact_json", "compute_task_bounds",
-    "constraint_violation", "controls_policy", "default_segment_s", "field_expr", "import_casadi",
-    "imposed_conditions", "initial_guess", "initial_state_array", "jsonable", "length_tracking_correction",
-    "load_bounds", "main", "reference_episode", "reference_nodes", "reference_run", "replay_in_env", "replay_rigid",
-    "resolved_substeps", "retrieval_bound", "retrieval_study", "rigid_rhs_expr", "run_env_episode", "seed_case",
-    "segment_average", "segment_function", "segment_times", "stationkeeping_bound", "stationkeeping_study",
-    "study_markdown", "task_bound", "trust_checks", "write_bounds",
+    "TRACKING_DAMPING", "WARM_STARTS", "applicable_conditions", "bound_data_path", "bound_job", "bounds_main",
+    "bounds_summary", "bounds_summary_markdown", "broken_conditions", "case2_initial_states", "check_job",
+    "compact_json", "compute_task_bounds", "constraint_terms", "constraint_violation", "controls_policy",
+    "default_segment_s", "field_expr", "import_casadi", "impose_success_conditions", "imposed_conditions",
+    "initial_guess", "initial_state_array", "jsonable", "length_tracking_correction", "load_bounds", "main",
+    "reference_episode", "reference_nodes", "reference_run", "replay_in_env", "replay_rigid", "resolved_substeps",
+    "retrieval_bound", "retrieval_study", "rigid_rhs_expr", "run_env_episode", "seed_case", "segment_average",
+    "segment_function", "segment_times", "stationkeeping_bound", "stationkeeping_study", "study_markdown",
+    "success_excess", "task_bound", "trust_checks", "write_bounds",
 ]
 
 # the old module's private helpers that other modules now use, by their public names

@@ -23,7 +23,9 @@ from tether_env.tasks import task as get_task
 from .cases import (
     MIN_TENSION_N, TRACKING_BANDWIDTH, TRACKING_DAMPING, SeedCase, reference_episode, replay_in_env, seed_case,
 )
-from .constraints import ANGLE_MARGIN, FEASIBILITY_TOL, LENGTH_MARGIN, constraint_violation, imposed_conditions
+from .constraints import (
+    ANGLE_MARGIN, FEASIBILITY_TOL, LENGTH_MARGIN, constraint_violation, impose_success_conditions, imposed_conditions,
+)
 from .model import DEFAULT_SUBSTEP_RAD, N_STATE, initial_state_array
 from .problems import initial_guess, retrieval_bound
 from .replay import segment_average
@@ -226,14 +228,13 @@ class _FixedHorizon:
         spec = get_task(case.task)
         times, index, weights = _task_grid(case, segment_s, node_dt)
         budget = math.inf if spec.primary_metric == "drag_impulse_Ns" else float(reference["metrics"]["J_I"])
-        imposed = imposed_conditions(case.task, reference["metrics"])
+        imposed = imposed_conditions(case.task, reference)
         col_edges = np.concatenate([[0.0], times[1:][np.r_[np.diff(index) > 0, True]]])
         return cls(case, spec, times, index, weights, col_edges, budget, imposed, reference["metrics"])
 
     def build(self, substeps):
         """The shooting problem and its objective, with ``substeps`` RK4 steps per segment."""
         case, spec = self.case, self.spec
-        succ = spec.success
         lf = case.tether.full_length
         prob = ShootingProblem(case.tether, case.initial, self.times, locked=case.locked, control_index=self.index,
                                mission_current=case.mission_current, current_weights=self.weights, substeps=substeps)
@@ -241,25 +242,12 @@ class _FixedHorizon:
         if not case.locked:
             prob.lbx_U[1, :] = MIN_TENSION_N
             prob.ubx_U[1, :] = case.tension_max
-        if "max_angle" in self.imposed:
-            lim = math.radians(succ.max_angle_deg) - ANGLE_MARGIN
-            for row in (0, 2):
-                prob.lbx_X[row, 1:] = np.maximum(prob.lbx_X[row, 1:], -lim)
-                prob.ubx_X[row, 1:] = np.minimum(prob.ubx_X[row, 1:], lim)
-        if "final_angle" in self.imposed:
-            lim = math.radians(succ.final_angle_deg) - ANGLE_MARGIN
-            for row in (0, 2):
-                prob.lbx_X[row, -1] = max(prob.lbx_X[row, -1], -lim)
-                prob.ubx_X[row, -1] = min(prob.ubx_X[row, -1], lim)
         if not case.locked:
             vmax = case.tether.reel_speed_limit / (lf * case.tether.orbit_rate)
             prob.lbx_X[5, 1:] = -vmax * (1.0 - 1e-9)
             prob.ubx_X[5, 1:] = vmax * (1.0 - 1e-9)
             prob.ubx_X[4, 1:] = 1.0  # the deployer holds L_f
-            if "final_length" in self.imposed:
-                tol = succ.length_tolerance_m - LENGTH_MARGIN
-                prob.lbx_X[4, -1] = (spec.target_length - tol) / lf
-                prob.ubx_X[4, -1] = min(1.0, (spec.target_length + tol) / lf)
+        impose_success_conditions(prob, spec, self.imposed, lf, reel=not case.locked)
         if spec.primary_metric == "drag_impulse_Ns":
             objective = prob.impulse_y / max(abs(self.reference_metrics["drag_impulse_Ns"]), 1.0)
         else:
@@ -435,10 +423,12 @@ def _retrieval_task_bound(case, reference, segment_s, warm_start, replay, flexib
     tolerance, the angle limit :data:`ANGLE_MARGIN` inside the criterion's, replayed on the rigid
     model and (``flexible_replay``) flown on the flexible one with the planned length tracked."""
     spec = get_task(case.task)
-    succ = spec.success
+    crit = spec.success
+    limits = crit.path_limits()
+    tol = limits["length_tolerance_m"]
     lf = case.tether.full_length
     w = case.tether.orbit_rate
-    target = (spec.target_length + succ.length_tolerance_m - LENGTH_MARGIN) / lf
+    target = (spec.target_length + tol - LENGTH_MARGIN) / lf
     h = reference["history"]
     cmd = reference["commands"]
     ref = {"history": {k: h[k] for k in ("time_s", "theta", "theta_rate", "phi", "phi_rate", "length", "length_rate")},
@@ -446,10 +436,11 @@ def _retrieval_task_bound(case, reference, segment_s, warm_start, replay, flexib
            "control_dt": case.control_dt, "costs": {k: v for k, v in reference["metrics"].items()
                                                     if k in ("J_theta", "J_phi", "J_phi_theta", "J_I")}}
     duration = case.horizon_s * w  # the episode; at most the success criterion's reach-by time
-    if succ.reach_by_rad is not None:
-        duration = min(duration, succ.reach_by_rad)
+    if limits["reach_by_rad"] is not None:
+        duration = min(duration, limits["reach_by_rad"])
+    # retrieval_bound takes its angle limit in degrees: the criterion's own, less the margin
     r = retrieval_bound(case.initial, case.tether, duration_rad=duration, segment_s=segment_s, objective="time",
-                        target_length_ratio=target, angle_limit_deg=succ.max_angle_deg - math.degrees(ANGLE_MARGIN),
+                        target_length_ratio=target, angle_limit_deg=crit.max_angle_deg - math.degrees(ANGLE_MARGIN),
                         warm_start=warm_start, control_dt=case.control_dt, reference=ref, replay=replay,
                         ipopt_options=ipopt_options, tension_max=case.tension_max)
     e = r.extra
@@ -467,11 +458,12 @@ def _retrieval_task_bound(case, reference, segment_s, warm_start, replay, flexib
         out["replay_error"] = r.replay_error
         max_angle = max(e["replay_max_theta_deg"], e["replay_max_phi_deg"])
         end_len = e["replay_final_length_m"]
-        ok = (e["reached_target"] and max_angle <= succ.max_angle_deg
-              and abs(end_len - spec.target_length) <= succ.length_tolerance_m)
+        h = r.replay_history  # judged by the criterion: the limits held, the length arrived at the end
+        ok = (e["reached_target"] and not np.any(crit.angle_broken(h["theta"], h["phi"]))
+              and bool(crit.arrived(end_len, spec.target_length)))
         metrics.update({"max_angle_deg": max_angle, "final_length_m": end_len, "success": bool(ok)})
         out["replay_errors"] = {"J_phi_theta": r.replay_error,
-                                "final_length_m": abs(end_len - e["final_length_m"]) / succ.length_tolerance_m}
+                                "final_length_m": abs(end_len - e["final_length_m"]) / tol}
         out["replay_error"] = float(max(out["replay_errors"].values()))
     out["metrics"] = metrics
     cur = np.concatenate([[case.mission_current], r.controls[0]])
@@ -486,7 +478,7 @@ def _retrieval_task_bound(case, reference, segment_s, warm_start, replay, flexib
         fl = replay_in_env(case, r.controls, r.times, "flexible", max_steps=steps, track=track)
         fh = fl["history"]
         lens = fh["length"]
-        close = np.abs(lens - spec.target_length) <= succ.length_tolerance_m
+        close = crit.arrived(lens, spec.target_length)
         out["flexible_open_loop"] = {
             "steps": steps, "terminated": fl["terminated"], "length_at_bound_time_m": float(lens[-1]),
             "min_length_m": float(np.min(lens)),
