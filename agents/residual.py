@@ -1,8 +1,8 @@
 """Residual mode: the agent learns a correction added to the reference policy's action (or another base's).
 
 ``action_env = clip(ref_action + scale * agent_action, -1, 1)`` where ``ref_action`` is
-``baselines.ReferencePolicy(env, wave_absorbing=True).predict(obs, deterministic=True)`` on the
-observation the agent sees. A zero agent action reproduces the reference policy exactly, so
+``baselines.ReferencePolicy(env.unwrapped.config, wave_absorbing=True).predict(obs, deterministic=True)``
+on the observation the agent sees. A zero agent action reproduces the reference policy exactly, so
 training starts from the reference's score and only has to find improvements.
 """
 from __future__ import annotations
@@ -11,27 +11,26 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
+from baselines._config import env_config
+from baselines.policy import ReferencePolicy
+from baselines.receding_horizon import RecedingHorizonRetrieval
+from baselines.swing_retrieval import SwingRetrievalPolicy
 
 BASES = ("reference", "swing_retrieval", "receding_horizon")  # the policies a residual agent can correct
 
 
 def make_reference(env, wave_absorbing: bool = True, base: str = "reference", **gain_overrides):
-    """The policy a residual agent corrects: ``base="reference"``:
-    ``baselines.ReferencePolicy(env, wave_absorbing=..., **gain_overrides)``; ``"swing_retrieval"``:
-    ``baselines.swing_retrieval.SwingRetrievalPolicy(env, **gain_overrides)`` (the retrieval task's
-    wave absorption runs inside the env step, so ``wave_absorbing`` does not apply to it)."""
+    """The policy a residual agent corrects, built from the configuration of ``env`` (gym env, wrapper
+    or SB3 VecEnv): ``base="reference"``: ``baselines.ReferencePolicy(config, wave_absorbing=...,
+    **gain_overrides)``; ``"swing_retrieval"``: ``baselines.swing_retrieval.SwingRetrievalPolicy(config,
+    **gain_overrides)`` (the retrieval task's wave absorption runs inside the env step, so
+    ``wave_absorbing`` does not apply to it)."""
     if base == "reference":
-        from baselines.policy import ReferencePolicy
-
-        return ReferencePolicy(env, wave_absorbing=wave_absorbing, **gain_overrides)
+        return ReferencePolicy(env_config(env), wave_absorbing=wave_absorbing, **gain_overrides)
     if base == "swing_retrieval":
-        from baselines.swing_retrieval import SwingRetrievalPolicy
-
-        return SwingRetrievalPolicy(env, **gain_overrides)
+        return SwingRetrievalPolicy(env_config(env), **gain_overrides)
     if base == "receding_horizon":
-        from baselines.receding_horizon import RecedingHorizonRetrieval
-
-        return RecedingHorizonRetrieval(env, **gain_overrides)
+        return RecedingHorizonRetrieval(env_config(env), **gain_overrides)
     raise ValueError(f"base must be one of {', '.join(repr(b) for b in BASES)}, got {base!r}")
 
 
@@ -163,7 +162,7 @@ def vec_residual(venv, scale: float = 0.3, wave_absorbing: bool = True, include_
     The same composition (:func:`compose_action`) and reference, applied to every copy; with
     SB3's same-step reset the reference of a finished copy is computed on its reset observation.
     """
-    from stable_baselines3.common.vec_env import VecEnvWrapper
+    from stable_baselines3.common.vec_env import VecEnvWrapper  # on use only: stable_baselines3 imports torch
 
     class VecResidual(VecEnvWrapper):
         def __init__(self):

@@ -28,6 +28,7 @@ import numpy as np
 from tether_env.sim.params import TetherParams
 from tether_env.sim.simulation import Controls
 
+from ._config import config_of, spaces_of
 from .mission_function import MissionFunctionLaw, MissionGains, gains_for
 from .wave_absorbing import WaveAbsorbingLaw, eq40_tension
 
@@ -115,18 +116,8 @@ class ReferenceController:
 # ------------------------------------------------------------------------------------------------
 # the environment policy
 # ------------------------------------------------------------------------------------------------
-def _env_attr(env, name):
-    """Attribute of the (first) underlying TetherLibrationEnv of ``env`` (gym env, wrapper or VecEnv)."""
-    if hasattr(env, "envs"):  # DummyVecEnv
-        env = env.envs[0]
-    elif hasattr(env, "get_attr") and not hasattr(env, "unwrapped"):  # SubprocVecEnv
-        return env.get_attr(name, [0])[0]
-    base = getattr(env, "unwrapped", env)
-    return getattr(base, name)
-
-
 WAVE_OPTIONS = ("wave_gain", "bow_correction", "tension_source")  # ReferencePolicy's options of the wave law
-# every keyword argument of ReferencePolicy after env: the mission gains, the wave law's, wave_absorbing
+# every keyword argument of ReferencePolicy after config: the mission gains, the wave law's, wave_absorbing
 REFERENCE_OPTIONS = tuple(f.name for f in dataclasses.fields(MissionGains)) + WAVE_OPTIONS + ("wave_absorbing",)
 
 
@@ -134,8 +125,9 @@ class ReferencePolicy:
     """The paper's controller on ``TetherLibration-v0`` observations (SB3 ``predict`` interface).
 
     Args:
-        env: a ``TetherLibration-v0`` environment (``gym.make``'d, unwrapped, or an SB3 VecEnv of
-            them); its configuration (task, model, enabled actuators, limits, codec) is read once here.
+        config: the environment's configuration (:class:`tether_env.EnvConfig`, ``env.unwrapped.config``):
+            task, model, enabled actuators, limits, codec. An environment (``gym.make``'d, unwrapped, or an
+            SB3 VecEnv of them) is still accepted, with a ``DeprecationWarning``.
         wave_absorbing: drive the attachment point with Eq. 39 (when the ``offset`` actuator is on).
         **gain_overrides: ``k1..k5``, ``target_length_ratio`` (default: Table 1 of the task),
             ``wave_gain`` (``"schedule"``, ``"c"`` or m/s), ``bow_correction``, ``tension_source``.
@@ -154,8 +146,8 @@ class ReferencePolicy:
     cannot lock the reel).
     """
 
-    def __init__(self, env, wave_absorbing: bool = True, **gain_overrides):
-        config = _env_attr(env, "config")
+    def __init__(self, config, wave_absorbing: bool = True, **gain_overrides):
+        config = config_of(config, "ReferencePolicy")
         self.config = config
         self.codec = config.codec
         self.task = config.task
@@ -163,8 +155,7 @@ class ReferencePolicy:
         self.actuators = config.actuators
         self.action_names = config.action_names
         self.tether: TetherParams = config.tether
-        self.observation_space = _env_attr(env, "observation_space")
-        self.action_space = _env_attr(env, "action_space")
+        self.observation_space, self.action_space = spaces_of(config)
         wave_opts = {k: gain_overrides.pop(k) for k in WAVE_OPTIONS if k in gain_overrides}
         gain_overrides.setdefault("target_length_ratio", config.target_length / self.tether.full_length)
         self.gains = gains_for(self.task, **gain_overrides)

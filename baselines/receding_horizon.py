@@ -51,7 +51,9 @@ import numpy as np
 
 from tether_env.sim.params import InitialConditions, param, validate_fields
 
-from .optimal import MIN_TENSION_N, length_tracking_correction  # the least tension flown
+from ._config import config_of
+from .optimal import MIN_TENSION_N, ShootingProblem, length_tracking_correction
+from .swing_retrieval import SwingRetrievalPolicy, reel_law_setup
 
 DEFECT_TOL = 1e-5  # largest multiple-shooting defect of a plan that is flown (nondimensional state)
 
@@ -112,8 +114,6 @@ def retrieval_plan(tether, initial: InitialConditions, start_s: float, end_s: fl
     notation: ``theta, theta', phi, phi', lambda, lambda'``), ``"controls"`` (``2 x N``: current
     [A], tension [N]), ``"converged"``, ``"status"``, ``"iterations"``, ``"solve_s"``, ``"max_defect"``}.
     """
-    from .optimal import ShootingProblem
-
     w, lf = tether.orbit_rate, tether.full_length
     span = float(end_s) - float(start_s)
     n = max(1, int(round(span / options.segment_s)))
@@ -172,8 +172,9 @@ class RecedingHorizonRetrieval:
     feedback (module docstring), on ``TetherLibration-v0`` observations (SB3 ``predict`` interface).
 
     Args:
-        env: a ``TetherLibration-v0`` environment with the ``current`` and ``tension`` actuators
-            (the ``retrieval`` task's); its configuration is read once here.
+        config: the configuration (:class:`tether_env.EnvConfig`, ``env.unwrapped.config``) of an
+            environment with the ``current`` and ``tension`` actuators (the ``retrieval`` task's). An
+            environment is still accepted, with a ``DeprecationWarning``.
         **options: fields of :class:`RecedingHorizonOptions`.
 
     Stateful: the clock counts the decisions since :meth:`reset` (or an ``episode_start``);
@@ -183,14 +184,13 @@ class RecedingHorizonRetrieval:
     0 iterations, and the last plan (before any, the swing law) is flown on.
     """
 
-    def __init__(self, env, **options):
-        from .swing_retrieval import SwingRetrievalPolicy, reel_law_setup
-
-        self.options = reel_law_setup(self, env, RecedingHorizonOptions, options, "option")
+    def __init__(self, config, **options):
+        config = config_of(config, "RecedingHorizonRetrieval")
+        self.options = reel_law_setup(self, config, RecedingHorizonOptions, options, "option")
         self.control_dt = float(self.config.control_dt)
         self.end_s = float(self.config.max_steps) * self.control_dt
         self.mission_current = float(self.config.mission_current)
-        self._fallback = SwingRetrievalPolicy(env)
+        self._fallback = SwingRetrievalPolicy(config)
         self.reset()
 
     def reset(self):

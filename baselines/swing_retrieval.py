@@ -53,7 +53,10 @@ from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
+from tether_env.env import EnvConfig
 from tether_env.sim.params import param, validate_fields
+
+from ._config import config_of, spaces_of
 
 
 @dataclass(frozen=True)
@@ -136,14 +139,11 @@ def swing_retrieval_controls(theta, theta_rate, phi, phi_rate, range_m, range_ra
     return current, tension
 
 
-def reel_law_setup(law, env, options_cls, overrides: dict, kind: str):
-    """Checks and attributes shared by the retrieval laws: ``env`` must drive the current and the
-    tension; ``overrides`` must be fields of ``options_cls`` (``kind`` names them in the error).
-    Sets ``config``, ``codec``, ``tether``, ``target_length``, ``observation_space`` and
-    ``action_space`` on ``law`` and returns ``options_cls(**overrides)``."""
-    from .policy import _env_attr
-
-    config = _env_attr(env, "config")
+def reel_law_setup(law, config: EnvConfig, options_cls, overrides: dict, kind: str):
+    """Checks and attributes shared by the retrieval laws: the environment of ``config`` must drive
+    the current and the tension; ``overrides`` must be fields of ``options_cls`` (``kind`` names them
+    in the error). Sets ``config``, ``codec``, ``tether``, ``target_length``, ``observation_space``
+    and ``action_space`` on ``law`` and returns ``options_cls(**overrides)``."""
     missing = {"current", "tension"} - set(config.actuators)
     if missing:
         raise ValueError(f"{type(law).__name__} needs the actuators 'current' and 'tension'; the env lacks "
@@ -153,8 +153,7 @@ def reel_law_setup(law, env, options_cls, overrides: dict, kind: str):
     law.codec = config.codec
     law.tether = config.tether
     law.target_length = float(config.target_length)
-    law.observation_space = _env_attr(env, "observation_space")
-    law.action_space = _env_attr(env, "action_space")
+    law.observation_space, law.action_space = spaces_of(config)
     return options
 
 
@@ -172,16 +171,18 @@ class SwingRetrievalPolicy:
     """:func:`swing_retrieval_controls` on ``TetherLibration-v0`` observations (SB3 ``predict`` interface).
 
     Args:
-        env: a ``TetherLibration-v0`` environment with the ``current`` and ``tension`` actuators
-            (the ``retrieval`` task's); its configuration is read once here.
+        config: the configuration (:class:`tether_env.EnvConfig`, ``env.unwrapped.config``) of an
+            environment with the ``current`` and ``tension`` actuators (the ``retrieval`` task's). An
+            environment is still accepted, with a ``DeprecationWarning``.
         **gain_overrides: fields of :class:`SwingRetrievalGains`.
 
     The attachment channels, if the environment has them, get zero (the task runs the
     wave-absorbing law inside the step).
     """
 
-    def __init__(self, env, **gain_overrides):
-        self.gains = reel_law_setup(self, env, SwingRetrievalGains, gain_overrides, "gain")
+    def __init__(self, config, **gain_overrides):
+        self.gains = reel_law_setup(self, config_of(config, "SwingRetrievalPolicy"), SwingRetrievalGains,
+                                    gain_overrides, "gain")
 
     def controls(self, obs, gains: SwingRetrievalGains | None = None) -> tuple[float, float]:
         """``(current [A], tension [N])`` at one observation vector (``gains``: default the policy's)."""

@@ -16,6 +16,7 @@ from tether_env.sim.params import InitialConditions, TetherParams, kernel_params
 from tether_env.tasks import task
 from tether_env.sim.rigid import RigidSimulator
 from tether_env.core.rigid import rigid_rhs
+from tether_env import ENV_ID
 
 TETHER = TetherParams()
 KP = kernel_params(TETHER)
@@ -318,8 +319,8 @@ def test_reference_policy_matches_direct_reproduction(model, scenario, actuators
     from baselines.policy import ReferencePolicy
 
     n = 3000
-    env = gym.make("TetherLibration-v0", model=model, task=scenario, actuators=actuators)
-    pol = ReferencePolicy(env)
+    env = gym.make(ENV_ID, model=model, task=scenario, actuators=actuators)
+    pol = ReferencePolicy(env.unwrapped.config)
     p = task(scenario)
     ic = p.initial
     w = p.tether.orbit_rate
@@ -338,21 +339,21 @@ def test_reference_policy_predict_shapes_and_evaluate_policy():
 
     from baselines.policy import ReferencePolicy
 
-    env = gym.make("TetherLibration-v0", model="rigid", duration=0.5)
-    pol = ReferencePolicy(env)
+    env = gym.make(ENV_ID, model="rigid", duration=0.5)
+    pol = ReferencePolicy(env.unwrapped.config)
     obs, _ = env.reset(seed=1)
     a, st = pol.predict(obs)
     assert a.shape == env.action_space.shape and st is None
     a2, _ = pol.predict(np.stack([obs, obs]))
     assert a2.shape == (2,) + env.action_space.shape
     np.testing.assert_allclose(a2[0], a)
-    venv = make_vec_env("TetherLibration-v0", n_envs=2, env_kwargs=dict(model="rigid", duration=0.5))
+    venv = make_vec_env(ENV_ID, n_envs=2, env_kwargs=dict(model="rigid", duration=0.5))
     mean, std = evaluate_policy(pol, venv, n_eval_episodes=2, warn=False)
     assert math.isfinite(mean)
     for acts in (("current",), ("offset",), ("tension",), ("current", "tension", "offset")):
         for sc in ("stationkeeping", "deployment", "retrieval"):
-            e = gym.make("TetherLibration-v0", model="flexible", task=sc, actuators=acts, duration=0.05)
-            p = ReferencePolicy(e)
+            e = gym.make(ENV_ID, model="flexible", task=sc, actuators=acts, duration=0.05)
+            p = ReferencePolicy(e.unwrapped.config)
             o, _ = e.reset(seed=0)
             for _ in range(3):
                 act, _ = p.predict(o)
@@ -379,3 +380,32 @@ def test_full_reproduction(tmp_path):
 
     res = run_all(("case2",), str(tmp_path), progress=False)
     assert res["runs"]["case2_wa"]["unstable_at"] is None
+
+
+# --- controllers built from the environment's configuration; the registry ------------------------
+def test_controllers_take_the_config_and_an_env_with_a_deprecation_warning():
+    """The same actions from the configuration as from the environment (gym env, wrapper, VecEnv),
+    which still works with a DeprecationWarning; the spaces are the environment's own."""
+    import gymnasium as gym
+    from stable_baselines3.common.vec_env import DummyVecEnv
+
+    from baselines.policy import ReferencePolicy
+    from baselines.receding_horizon import RecedingHorizonRetrieval
+    from baselines.swing_retrieval import SwingRetrievalPolicy
+
+    for cls, name in ((ReferencePolicy, "deployment"), (SwingRetrievalPolicy, "retrieval"),
+                      (RecedingHorizonRetrieval, "retrieval")):
+        kwargs = {**task(name).env_kwargs(), "model": "rigid"}
+        env = gym.make(ENV_ID, **kwargs)
+        obs, _ = env.reset(seed=3)
+        law = cls(env.unwrapped.config)
+        assert law.observation_space == env.observation_space and law.action_space == env.action_space
+        for given in (env, env.unwrapped, DummyVecEnv([lambda: gym.make(ENV_ID, **kwargs)])):
+            with pytest.warns(DeprecationWarning, match=f"{cls.__name__}\\(env, ...\\) is deprecated"):
+                old = cls(given)
+            assert old.config == law.config
+            if cls is not RecedingHorizonRetrieval:  # stateful (its clock): compared on a fresh one below
+                np.testing.assert_array_equal(old.predict(obs)[0], law.predict(obs)[0])
+        np.testing.assert_array_equal(cls(env.unwrapped.config).predict(obs)[0], law.predict(obs)[0])
+        with pytest.raises(ValueError, match="config must be a tether_env.EnvConfig"):
+            cls({"task": name})

@@ -17,14 +17,15 @@ from baselines.receding_horizon import RecedingHorizonOptions, RecedingHorizonRe
 from baselines.swing_retrieval import SwingRetrievalPolicy
 from tether_env.sim.rigid import RigidSimulator
 from tether_env.env import make_env
+from tether_env.tasks.seeds import TUNING
 
-SEED = 20000  # a tuning seed of the options
+SEED = TUNING.first  # a tuning seed of the options
 
 
 @pytest.fixture(scope="module")
 def first_plan():
     env = make_env("retrieval")
-    policy = RecedingHorizonRetrieval(env)
+    policy = RecedingHorizonRetrieval(env.unwrapped.config)
     obs, _ = env.reset(seed=SEED)
     initial = policy._state(policy.codec.decode(obs))
     plans = [retrieval_plan(policy.tether, initial, 0.0, policy.end_s, policy.target_length,
@@ -65,7 +66,7 @@ def test_a_plan_is_a_trajectory_of_the_rigid_simulator_within_its_constraints(fi
 
 def test_flown_on_the_rigid_model_the_environment_follows_the_plan():
     env = make_env("retrieval", model="rigid")
-    policy = RecedingHorizonRetrieval(env, replan_steps=10 ** 6)  # the first plan only
+    policy = RecedingHorizonRetrieval(env.unwrapped.config, replan_steps=10 ** 6)  # the first plan only
     obs, info = env.reset(seed=SEED)
     lf, w = policy.tether.full_length, policy.tether.orbit_rate
     errors = []
@@ -91,8 +92,8 @@ def test_flown_on_the_rigid_model_the_environment_follows_the_plan():
 
 def test_the_clock_replans_on_schedule_restarts_with_an_episode_and_falls_back_to_the_swing_law():
     env = make_env("retrieval", model="rigid")
-    policy = RecedingHorizonRetrieval(env, replan_steps=5, max_iterations=1)  # plans that never converge
-    law = SwingRetrievalPolicy(env)
+    policy = RecedingHorizonRetrieval(env.unwrapped.config, replan_steps=5, max_iterations=1)  # plans that never converge
+    law = SwingRetrievalPolicy(env.unwrapped.config)
     obs, _ = env.reset(seed=SEED)
     for k in range(11):
         a, _ = policy.predict(obs, episode_start=np.array([k == 0]))
@@ -115,8 +116,8 @@ def test_a_state_outside_the_rigid_models_domain_is_not_planned_from():
     from tether_env.env.spaces import OBS_NAMES, OBSERVATION
 
     env = make_env("retrieval", model="rigid")
-    policy = RecedingHorizonRetrieval(env, replan_steps=2, max_iterations=1)
-    law = SwingRetrievalPolicy(env)
+    policy = RecedingHorizonRetrieval(env.unwrapped.config, replan_steps=2, max_iterations=1)
+    law = SwingRetrievalPolicy(env.unwrapped.config)
     obs, _ = env.reset(seed=SEED)
     k = OBS_NAMES.index("theta_rate")
     per_unit = math.prod(policy.codec.scale_values[f] for f in OBSERVATION[k].scale)
@@ -135,19 +136,19 @@ def test_a_state_outside_the_rigid_models_domain_is_not_planned_from():
 def test_bad_options_and_environments_are_refused_with_the_parameter_named():
     env = make_env("retrieval")
     with pytest.raises(ValueError, match="angle_limit_deg"):
-        RecedingHorizonRetrieval(env, angle_limit_deg=120.0)
+        RecedingHorizonRetrieval(env.unwrapped.config, angle_limit_deg=120.0)
     with pytest.raises(ValueError, match="replan_steps"):
         RecedingHorizonOptions(replan_steps=0)
     with pytest.raises(ValueError, match="unknown option"):
-        RecedingHorizonRetrieval(env, horizon=3)
-    policy = RecedingHorizonRetrieval(env)
+        RecedingHorizonRetrieval(env.unwrapped.config, horizon=3)
+    policy = RecedingHorizonRetrieval(env.unwrapped.config)
     obs, _ = env.reset(seed=SEED)
     with pytest.raises(ValueError, match="one observation"):
         policy.predict(np.stack([obs, obs]))
     env.close()
     other = make_env("stationkeeping")
     with pytest.raises(ValueError, match="tension"):
-        RecedingHorizonRetrieval(other)
+        RecedingHorizonRetrieval(other.unwrapped.config)
     other.close()
 
 
@@ -161,7 +162,7 @@ def test_a_plans_tail_is_the_plan_from_its_node(smoothing, current_tol, tension_
     from tether_env.sim.params import InitialConditions
 
     env = make_env("retrieval")
-    policy = RecedingHorizonRetrieval(env)
+    policy = RecedingHorizonRetrieval(env.unwrapped.config)
     obs, _ = env.reset(seed=SEED)
     options = policy.options.replace(smoothing=smoothing)
     end_s, j = 2400.0, 5  # 20 holds of 120 s, the tail from the sixth node
@@ -187,12 +188,12 @@ def test_a_state_too_late_for_the_arrival_gets_the_late_arrivals_plan():
     env = make_env("retrieval", model="rigid")
     obs, _ = env.reset(seed=SEED)
     step = 990  # a re-planning decision (a multiple of replan_steps)
-    nominal = RecedingHorizonRetrieval(env, max_iterations=100)
+    nominal = RecedingHorizonRetrieval(env.unwrapped.config, max_iterations=100)
     nominal.step = step
-    assert nominal.controls(obs) == SwingRetrievalPolicy(env).controls(obs)
+    assert nominal.controls(obs) == SwingRetrievalPolicy(env.unwrapped.config).controls(obs)
     assert [p[:2] for p in nominal.plans] == [(step, False)] and nominal.plan is None
 
-    policy = RecedingHorizonRetrieval(env, max_iterations=100, late_arrive_by_rad=19.0)
+    policy = RecedingHorizonRetrieval(env.unwrapped.config, max_iterations=100, late_arrive_by_rad=19.0)
     policy.step = step
     current, tension = policy.controls(obs)
     assert [p[:2] for p in policy.plans] == [(step, False), (step, True)]
@@ -225,7 +226,7 @@ def test_a_plan_from_the_last_radian_arrives_by_the_final_arrival():
     from tether_env.sim.params import InitialConditions
 
     env = make_env("retrieval")
-    policy = RecedingHorizonRetrieval(env)
+    policy = RecedingHorizonRetrieval(env.unwrapped.config)
     env.close()
     t = policy.tether
     w, lf = t.orbit_rate, t.full_length

@@ -12,9 +12,10 @@ import gymnasium as gym
 import numpy as np
 import pytest
 
-import tether_env  # noqa: F401
+from tether_env import ENV_ID
 from baselines.swing_retrieval import SwingRetrievalGains, SwingRetrievalPolicy, swing_retrieval_controls
 from tether_env.core.rigid import generalized_forces
+from tether_env.tasks.seeds import EVALUATION
 
 RETRIEVAL = {"task": "retrieval", "control_dt": 10.0, "actuators": ["current", "tension"]}
 
@@ -22,8 +23,8 @@ RETRIEVAL = {"task": "retrieval", "control_dt": 10.0, "actuators": ["current", "
 def _rigid_run(initial, until_length, **gains):
     """Step the rigid retrieval env under the law from ``initial`` until the length is ``until_length``;
     rows of ``(w t, theta, theta', phi, phi', length)`` (rates per rad of orbit)."""
-    env = gym.make("TetherLibration-v0", model="rigid", **RETRIEVAL)
-    law = SwingRetrievalPolicy(env, **gains)
+    env = gym.make(ENV_ID, model="rigid", **RETRIEVAL)
+    law = SwingRetrievalPolicy(env.unwrapped.config, **gains)
     codec = env.unwrapped.config.codec
     w = env.unwrapped.config.tether.orbit_rate
     obs, info = env.reset(seed=0, options={"initial": initial})
@@ -104,9 +105,9 @@ def test_it_retrieves_the_flexible_tether_on_a_tuning_seed():
     from agents.evaluate import run_episodes, reference_venv
     from tether_env.tasks import task
 
-    venv = reference_venv("TetherLibration-v0", task("retrieval").env_kwargs())
+    venv = reference_venv(ENV_ID, task("retrieval").env_kwargs())
     try:
-        [ep] = run_episodes(SwingRetrievalPolicy(venv.envs[0]), venv, [10001], task_metrics=True)
+        [ep] = run_episodes(SwingRetrievalPolicy(venv.envs[0].unwrapped.config), venv, [EVALUATION.first + 1], task_metrics=True)
     finally:
         venv.close()
     assert ep["success"], ep.get("success_reason")
@@ -115,22 +116,23 @@ def test_it_retrieves_the_flexible_tether_on_a_tuning_seed():
 
 
 def test_bad_input_is_refused_with_the_parameter_named():
-    env = gym.make("TetherLibration-v0", model="rigid", **RETRIEVAL)
+    env = gym.make(ENV_ID, model="rigid", **RETRIEVAL)
     with pytest.raises(ValueError, match="swing_angle"):
-        SwingRetrievalPolicy(env, swing_angle=2.0)
+        SwingRetrievalPolicy(env.unwrapped.config, swing_angle=2.0)
     with pytest.raises(ValueError, match="unknown gain"):
-        SwingRetrievalPolicy(env, swing=0.5)
+        SwingRetrievalPolicy(env.unwrapped.config, swing=0.5)
     with pytest.raises(ValueError, match="tension"):
-        SwingRetrievalPolicy(gym.make("TetherLibration-v0", model="rigid", task="retrieval", actuators=["current"]))
+        SwingRetrievalPolicy(gym.make(ENV_ID, model="rigid", task="retrieval",
+                                      actuators=["current"]).unwrapped.config)
 
 
 def test_a_zero_residual_around_the_swing_law_is_the_swing_law():
     from agents.residual import ResidualWrapper, make_reference
 
-    env = gym.make("TetherLibration-v0", model="rigid", **RETRIEVAL)
-    wrapped = ResidualWrapper(gym.make("TetherLibration-v0", model="rigid", **RETRIEVAL), scale=0.3,
+    env = gym.make(ENV_ID, model="rigid", **RETRIEVAL)
+    wrapped = ResidualWrapper(gym.make(ENV_ID, model="rigid", **RETRIEVAL), scale=0.3,
                               base="swing_retrieval")
-    law = SwingRetrievalPolicy(env)
+    law = SwingRetrievalPolicy(env.unwrapped.config)
     obs, _ = env.reset(seed=3)
     wobs, _ = wrapped.reset(seed=3)
     for _ in range(50):
@@ -153,11 +155,11 @@ def test_the_step_convergence_tool_scores_as_the_benchmark_harness():
     spec = importlib.util.spec_from_file_location("step_convergence", path)
     tool = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(tool)
-    out = tool.main(["--seeds", "1", "--seed0", "10001", "--steps", "1", "--workers", "1"])
-    venv = reference_venv("TetherLibration-v0", task("retrieval").env_kwargs())
+    out = tool.main(["--seeds", "1", "--seed0", str(EVALUATION.first + 1), "--steps", "1", "--workers", "1"])
+    venv = reference_venv(ENV_ID, task("retrieval").env_kwargs())
     try:
-        [ep] = run_episodes(SwingRetrievalPolicy(venv.envs[0]), venv, [10001], task_metrics=True)
+        [ep] = run_episodes(SwingRetrievalPolicy(venv.envs[0].unwrapped.config), venv, [EVALUATION.first + 1], task_metrics=True)
     finally:
         venv.close()
-    assert out[1.0][10001]["success"] == ep["success"]
-    assert out[1.0][10001]["primary"] == ep["time_to_target_rad"]
+    assert out[1.0][EVALUATION.first + 1]["success"] == ep["success"]
+    assert out[1.0][EVALUATION.first + 1]["primary"] == ep["time_to_target_rad"]

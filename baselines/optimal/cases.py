@@ -144,7 +144,7 @@ def reference_episode(task_name: str, seed: int, overrides: dict | None = None, 
         over["model"] = model
     env = make_env(task_name, **over)
     try:
-        pol = ReferencePolicy(env)
+        pol = ReferencePolicy(env.unwrapped.config)
         return run_env_episode(env, seed, lambda obs, info, k: pol.predict(obs)[0])
     finally:
         env.close()
