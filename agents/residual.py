@@ -11,27 +11,24 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from baselines._config import env_config
-from baselines.policy import ReferencePolicy
-from baselines.receding_horizon import RecedingHorizonRetrieval
-from baselines.swing_retrieval import SwingRetrievalPolicy
+from baselines.controllers import CONTROLLERS, env_config, make_controller
 
-BASES = ("reference", "swing_retrieval", "receding_horizon")  # the policies a residual agent can correct
+BASES = tuple(CONTROLLERS)  # the policies a residual agent can correct (baselines.controllers)
 
 
 def make_reference(env, wave_absorbing: bool = True, base: str = "reference", **gain_overrides):
-    """The policy a residual agent corrects, built from the configuration of ``env`` (gym env, wrapper
-    or SB3 VecEnv): ``base="reference"``: ``baselines.ReferencePolicy(config, wave_absorbing=...,
-    **gain_overrides)``; ``"swing_retrieval"``: ``baselines.swing_retrieval.SwingRetrievalPolicy(config,
-    **gain_overrides)`` (the retrieval task's wave absorption runs inside the env step, so
-    ``wave_absorbing`` does not apply to it)."""
+    """The policy a residual agent corrects, for the environment ``env`` (gym env, wrapper or SB3
+    VecEnv): :func:`baselines.controllers.make_controller` of ``base`` on its configuration.
+    ``"reference"``: ``baselines.ReferencePolicy(config, wave_absorbing=..., **gain_overrides)``;
+    ``"swing_retrieval"``: ``baselines.swing_retrieval.SwingRetrievalPolicy(config, **gain_overrides)``
+    (the retrieval task's wave absorption runs inside the env step, so ``wave_absorbing`` does not
+    apply to it, nor to ``"receding_horizon"``)."""
+    if base not in BASES:
+        raise ValueError(f"base must be one of {', '.join(repr(b) for b in BASES)}, got {base!r}")
+    options = dict(gain_overrides)
     if base == "reference":
-        return ReferencePolicy(env_config(env), wave_absorbing=wave_absorbing, **gain_overrides)
-    if base == "swing_retrieval":
-        return SwingRetrievalPolicy(env_config(env), **gain_overrides)
-    if base == "receding_horizon":
-        return RecedingHorizonRetrieval(env_config(env), **gain_overrides)
-    raise ValueError(f"base must be one of {', '.join(repr(b) for b in BASES)}, got {base!r}")
+        options["wave_absorbing"] = wave_absorbing
+    return make_controller(base, env_config(env), **options)
 
 
 def compose_action(reference, agent, channels, scale, low, high):

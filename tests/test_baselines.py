@@ -409,3 +409,35 @@ def test_controllers_take_the_config_and_an_env_with_a_deprecation_warning():
         np.testing.assert_array_equal(cls(env.unwrapped.config).predict(obs)[0], law.predict(obs)[0])
         with pytest.raises(ValueError, match="config must be a tether_env.EnvConfig"):
             cls({"task": name})
+
+
+def test_controller_registry():
+    """Every controller by name, built from a configuration by a picklable factory; where each is scored."""
+    import functools
+    import pickle
+
+    from baselines.controllers import CONTROLLERS, Controller, controller, make_controller, register_controller
+    from baselines.controllers import scored_controllers
+    from baselines.policy import ReferencePolicy
+    from baselines.receding_horizon import RecedingHorizonRetrieval
+    from baselines.swing_retrieval import SwingRetrievalPolicy
+    from tether_env.env import EnvConfig
+
+    assert {n: c.factory for n, c in CONTROLLERS.items()} == {
+        "reference": ReferencePolicy, "swing_retrieval": SwingRetrievalPolicy,
+        "receding_horizon": RecedingHorizonRetrieval}
+    assert all(c.name == n and c.description for n, c in CONTROLLERS.items())
+    assert [n for n, c in CONTROLLERS.items() if c.slow] == ["receding_horizon"]
+    assert controller("reference").tasks is None  # the yardstick: scored on every task
+    assert scored_controllers("retrieval") == ("swing_retrieval", "receding_horizon")
+    assert scored_controllers("stationkeeping") == ()
+    config = EnvConfig.from_kwargs(task="stationkeeping", actuators=("current", "offset"))
+    for wave in (True, False):
+        factory = pickle.loads(pickle.dumps(functools.partial(make_controller, "reference", wave_absorbing=wave)))
+        law = factory(config)
+        assert isinstance(law, ReferencePolicy) and (law.controller.wave is not None) == wave
+    assert make_controller("reference", config, k1=0.5).gains.k1 == 0.5
+    with pytest.raises(ValueError, match="controller must be one of 'reference', 'swing_retrieval'"):
+        make_controller("mission", config)
+    with pytest.raises(ValueError, match="registered already"):
+        register_controller(Controller("reference", ReferencePolicy, "again"))
