@@ -8,7 +8,7 @@ Nondimensional rigid-rod state ``s = [theta, theta', phi, phi', lam, lam']`` (``
     H = phi'^2 + 4 sin^2 phi + (theta'^2 + 3 sin^2 theta) cos^2 phi.
 
 Along the rigid model as implemented in ``tether_env/sim/rigid.py`` (Eqs. 1-3, Eq. 12, Eq. 13 with
-the corrected sign) its derivative is (``baselines/derive_mission_function.py`` checks this
+the corrected sign) its derivative is (``baselines/paper/derive_mission_function.py`` checks this
 symbolically)::
 
     M' = lam' (A - k4 u) + I varphi / (2 (m2 + m_t/3) w^2)

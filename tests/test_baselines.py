@@ -298,7 +298,7 @@ def _env_costs(env, policy, initial, n_steps):
 
 
 def _direct_costs(model, scenario, n_steps, inclination=51.2, wave=True):
-    from baselines.reproduce import run_spec
+    from baselines.paper.reproduce import run_spec
 
     spec = dict(case="test", name="t", model=model, task=scenario,
                 gains=scenario, wave=wave, duration_s=float(n_steps), inclination=inclination)
@@ -363,7 +363,7 @@ def test_reference_policy_predict_shapes_and_evaluate_policy():
 
 # --- reproduction command -------------------------------------------------------------------------
 def test_reproduce_smoke(tmp_path):
-    from baselines.reproduce import main
+    from baselines.paper.reproduce import main
 
     assert main(["case1", "waves", "--quick", "--out", str(tmp_path), "--workers", "1"]) == 0
     import json
@@ -376,7 +376,7 @@ def test_reproduce_smoke(tmp_path):
 
 @pytest.mark.slow
 def test_full_reproduction(tmp_path):
-    from baselines.reproduce import run_all
+    from baselines.paper.reproduce import run_all
 
     res = run_all(("case2",), str(tmp_path), progress=False)
     assert res["runs"]["case2_wa"]["unstable_at"] is None
@@ -441,3 +441,18 @@ def test_controller_registry():
         make_controller("mission", config)
     with pytest.raises(ValueError, match="registered already"):
         register_controller(Controller("reference", ReferencePolicy, "again"))
+
+
+def test_old_reproduction_modules_forward_with_a_deprecation_warning():
+    import importlib
+    import sys
+
+    from baselines.paper import findings, report, reproduce
+
+    for old, new, name in (("baselines.reproduce", reproduce, "run_all"), ("baselines.reproduce_report", report,
+                                                                            "claims_markdown"),
+                           ("baselines.findings", findings, "FINDINGS")):
+        sys.modules.pop(old, None)
+        with pytest.warns(DeprecationWarning, match=f"{old} is deprecated"):
+            module = importlib.import_module(old)
+        assert getattr(module, name) is getattr(new, name)

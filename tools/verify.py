@@ -71,7 +71,7 @@ def smooth_control_budget(duration_rad: float = 20.0) -> dict:
 
 def _retrieval(dt: float, dphi_deg: float = 0.0, duration: float = 25.0):
     """Table 1 retrieval with the reference law and wave absorption: ``(w t, |deflection| [m], length [m])``."""
-    from baselines.reproduce import run_spec
+    from baselines.paper.reproduce import run_spec
 
     spec = dict(case="verify", name="retrieval", model="flexible", task="retrieval", gains="retrieval", wave=True,
                 duration=duration, time_step=dt)
@@ -91,7 +91,7 @@ def retrieval_convergence(cut_rad: float = 17.5) -> dict:
     the tether's motion amplifies a 1e-6 deg change of the start to tens of percent, so the step
     can only be asked not to matter more than that.
     """
-    from baselines.reproduce import FLEX_DT
+    from baselines.paper.reproduce import FLEX_DT
 
     runs = {"default": _retrieval(FLEX_DT), "half": _retrieval(FLEX_DT / 2),
             "plus": _retrieval(FLEX_DT, 1e-6), "minus": _retrieval(FLEX_DT, -1e-6)}

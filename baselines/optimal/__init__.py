@@ -39,7 +39,7 @@ Tasks:
 * :func:`stationkeeping_bound` -- Case 2 (reel locked, current only, ``|I| <= current_limit``):
   minimise ``J_theta + J_phi`` over the episode subject to ``J_I <= `` a budget, by default the
   ``J_I`` the reference law (:class:`baselines.policy.ReferenceController` on
-  :class:`tether_env.sim.rigid.RigidSimulator`, control every 1 s, as ``baselines/reproduce.py`` runs
+  :class:`tether_env.sim.rigid.RigidSimulator`, control every 1 s, as ``baselines/paper/reproduce.py`` runs
   it) spends from the same initial state.
 * :func:`retrieval_bound` -- Case 3 retrieval (tension and current): the least time to reach
   the target length (0.4 km), or the least length after a fixed horizon, with

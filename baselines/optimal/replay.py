@@ -35,7 +35,7 @@ RETRIEVAL_LENGTH_RTOL = 2e-4  # the minimum-time retrieval's final length (60 s 
 
 def reference_run(task_name: str, initial: InitialConditions, tether: TetherParams, duration_s: float,
                   numerics: NumericsParams | None = None, control_dt: float = DEFAULT_CONTROL_DT) -> dict:
-    """The reference law on :class:`tether_env.sim.rigid.RigidSimulator`, as ``baselines/reproduce.py`` runs it.
+    """The reference law on :class:`tether_env.sim.rigid.RigidSimulator`, as ``baselines/paper/reproduce.py`` runs it.
 
     :class:`baselines.policy.ReferenceController` with the task's Table 1 gains, no wave
     absorption, ``length_rate_source="reel"``, a decision every ``control_dt`` [s] for
