@@ -449,9 +449,9 @@ def test_old_reproduction_modules_forward_with_a_deprecation_warning():
 
     from baselines.paper import findings, report, reproduce
 
-    for old, new, name in (("baselines.reproduce", reproduce, "run_all"), ("baselines.reproduce_report", report,
-                                                                            "claims_markdown"),
-                           ("baselines.findings", findings, "FINDINGS")):
+    moved = (("baselines.reproduce", reproduce, "run_all"), ("baselines.reproduce_report", report, "claims_markdown"),
+             ("baselines.findings", findings, "FINDINGS"))
+    for old, new, name in moved:
         sys.modules.pop(old, None)
         with pytest.warns(DeprecationWarning, match=f"{old} is deprecated"):
             module = importlib.import_module(old)

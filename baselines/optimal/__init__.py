@@ -154,6 +154,7 @@ _RENAMED = {"_bound_job": "bound_job", "_check_job": "check_job", "_casadi": "im
 def __getattr__(name):
     if name in _RENAMED:
         new = _RENAMED[name]
-        warnings.warn(f"baselines.optimal.{name} is now baselines.optimal.{new}", DeprecationWarning, stacklevel=2)
+        warnings.warn(f"baselines.optimal.{name} is deprecated and will be removed in 0.3: use "
+                      f"baselines.optimal.{new}", DeprecationWarning, stacklevel=2)
         return globals()[new]
     raise AttributeError(f"module 'baselines.optimal' has no attribute {name!r}")
