@@ -18,6 +18,7 @@ import numpy as np
 import torch as th
 from gymnasium import spaces
 
+from baselines._config import spaces_of
 from tether_env.env import EnvConfig
 
 from .envs import observation_indices
@@ -25,18 +26,6 @@ from .io import LoadedAgent, load_agent
 from .residual import _channels, _check_compose, compose_action, make_reference
 
 _LOADED: dict[str, LoadedAgent] = {}  # agents already loaded in this process, by path
-
-
-class _ConfigFace:
-    """What a base law built from an environment reads: its configuration and spaces."""
-
-    def __init__(self, config: EnvConfig):
-        from tether_env.env.spaces import OBS_SIZE
-
-        self.unwrapped = self
-        self.config = config
-        self.action_space = spaces.Box(-1.0, 1.0, (len(config.action_names),), dtype=np.float32)
-        self.observation_space = spaces.Box(-1000.0, 1000.0, (OBS_SIZE,), dtype=np.float32)
 
 
 def model_predictor(model):
@@ -77,16 +66,16 @@ class AgentPolicy:
         self.residual = None
         if residual:
             options = dict(residual)
-            face = _ConfigFace(config)
-            base = make_reference(face, wave_absorbing=options.get("wave_absorbing", True),
+            base = make_reference(config, wave_absorbing=options.get("wave_absorbing", True),
                                   base=options.get("base", "reference"), **(options.get("reference_kwargs") or {}))
+            _, action_space = spaces_of(config)
             names = tuple(config.action_names)
             compose = _check_compose(options.get("compose", "action"), base, options.get("channels"))
             self.residual = {"base": base, "scale": float(options.get("scale", 0.3)), "compose": compose,
                              "channels": _channels(names, options.get("channels")),
                              "include_reference": bool(options.get("include_reference", False)),
-                             "low": face.action_space.low.astype(np.float64),
-                             "high": face.action_space.high.astype(np.float64)}
+                             "low": action_space.low.astype(np.float64),
+                             "high": action_space.high.astype(np.float64)}
         self._steps = 0
         self._base_state = None
         self._first = True

@@ -42,7 +42,8 @@ import sys
 import warnings
 from dataclasses import dataclass
 
-from baselines.optimal import BOUND_NAME, _bound_job, bound_data_path, load_bounds
+from baselines.controllers import CONTROLLERS, make_controller, scored_controllers
+from baselines.optimal import BOUND_NAME, bound_data_path, bound_job, load_bounds
 from tether_env.benchmark import (
     BoundSource, PolicyEntry, plot_task_histories, resolve_factory, run_episode, score_task, task_json, task_markdown,
     zero_policy,
@@ -52,38 +53,20 @@ from tether_env.env import parse_env_kwargs
 from tether_env.tasks import DEFAULT_TASK, benchmark_tasks, task
 from tether_env.tasks.seeds import EVALUATION, HELDOUT
 
-from .agent_policy import _ConfigFace, agent_factory
+from .agent_policy import agent_factory
 from .episodes import (  # noqa: F401  (the training-time evaluation's names, still imported from here)
     METRICS, PerEnvPolicy, ZeroPolicy, evaluate_agent, evaluate_reference, evaluate_zero, reference_venv,
     run_episodes, summarize,
 )
 from .io import AgentLoadError, _resolve, read_config, shipped_agents
-from .residual import make_reference
 
 HELDOUT_SEED0 = HELDOUT.first  # kept for code that imports it from here
 EVAL_SEED0 = EVALUATION.first
-REFERENCE_DESCRIPTION = ("the paper's controller (baselines.ReferencePolicy): mission-function current (and "
-                         "tension), the wave-absorbing law inside the step")
 BOUND_DESCRIPTION = ("the bound: the best open-loop controls of the rigid model from each seed's initial state, "
                      "with full knowledge (baselines.optimal.task_bound)")
 FLEXIBLE_DESCRIPTION = ("the bound's controls replayed on the flexible model (the reel's length tracked): what the "
                         "tether's flexibility does to them (information, not a bound)")
-HAND_MADE = {  # the hand-made laws scored beside the reference, by task: (name, description)
-    "retrieval": (
-        ("swing_retrieval", "baselines.swing_retrieval.SwingRetrievalPolicy: the in-plane swing held at 0.6 rad by the "
-                            "reel rate, reeled in at the out-of-plane turning points and out at mid-swing, a libration-"
-                            "damping current (gains chosen on the evaluation seeds 10000-10015)"),
-        ("receding_horizon", "baselines.receding_horizon.RecedingHorizonRetrieval: the rigid model's calm retrieval "
-                             "plan (at the target by 15 rad, |theta|, |phi| <= 40 deg) re-solved from the observed "
-                             "state every 300 s and flown with a length feedback (options set on tuning seeds "
-                             "20000-20009)"),
-    ),
-}
-
-
-def controller(config, name: str = "reference", **options):
-    """The controller ``name`` for the environment configuration ``config`` (a policy factory's body)."""
-    return make_reference(_ConfigFace(config), base=name, **options)
+REFERENCE = functools.partial(make_controller, "reference", wave_absorbing=True)  # the yardstick's factory
 
 
 @dataclass(frozen=True)
@@ -95,7 +78,7 @@ class BoundJob:
     overrides: dict
 
     def run(self) -> dict:
-        return _bound_job((self.task, self.seed, {"overrides": self.overrides}))
+        return bound_job((self.task, self.seed, {"overrides": self.overrides}))
 
 
 def policy_factory(kind: str, payload=None):
@@ -103,12 +86,12 @@ def policy_factory(kind: str, payload=None):
     ``"zero"``, ``"baseline"`` (``payload``: a controller name, or ``(name, {gain: value})``) or ``"agent"``
     (``payload``: a run directory or model zip)."""
     if kind == "reference":
-        return functools.partial(controller, name="reference", wave_absorbing=bool(payload))
+        return functools.partial(make_controller, "reference", wave_absorbing=bool(payload))
     if kind == "zero":
         return zero_policy
     if kind == "baseline":
         name, gains = (payload, {}) if isinstance(payload, str) else payload
-        return functools.partial(controller, name=name, **dict(gains))
+        return functools.partial(make_controller, name, **dict(gains))
     if kind == "agent":
         return agent_factory(payload)
     raise ValueError(f"kind must be 'agent', 'reference', 'baseline' or 'zero', got {kind!r}")
@@ -171,8 +154,8 @@ def task_entries(spec, agent_paths=None, baselines: bool = True, policies=()) ->
     """The rows beside the reference and the zero policy: the task's hand-made laws, its agents, the user's."""
     entries = []
     if baselines:
-        entries += [PolicyEntry(name, functools.partial(controller, name=name), description=desc)
-                    for name, desc in HAND_MADE.get(spec.name, ())]
+        entries += [PolicyEntry(name, functools.partial(make_controller, name), description=CONTROLLERS[name].description)
+                    for name in scored_controllers(spec.name)]
     entries += [PolicyEntry(name, agent_factory(path), env_kwargs=kw, agent=True)
                 for name, path, kw in task_agents(spec.name, agent_paths)]
     return entries + list(policies)
@@ -211,8 +194,8 @@ def task_benchmark(name: str, episodes: int, seed0: int = HELDOUT.first, overrid
     overrides = dict(overrides or {})
     seeds = [seed0 + k for k in range(episodes)]
     bound, notes = bound_source(spec, spec.env_kwargs(**overrides), seeds, bounds, overrides)
-    return score_task(spec.name, functools.partial(controller, name="reference", wave_absorbing=True),
-                      REFERENCE_DESCRIPTION, task_entries(spec, agent_paths, baselines, policies), episodes, seed0,
+    return score_task(spec.name, REFERENCE, CONTROLLERS["reference"].description,
+                      task_entries(spec, agent_paths, baselines, policies), episodes, seed0,
                       overrides, bound, backend, workers, address, progress, extra_notes=notes)
 
 

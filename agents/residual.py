@@ -12,13 +12,15 @@ import numpy as np
 from gymnasium import spaces
 
 from baselines.controllers import CONTROLLERS, env_config, make_controller
+from tether_env.env import EnvConfig
 
 BASES = tuple(CONTROLLERS)  # the policies a residual agent can correct (baselines.controllers)
 
 
 def make_reference(env, wave_absorbing: bool = True, base: str = "reference", **gain_overrides):
     """The policy a residual agent corrects, for the environment ``env`` (gym env, wrapper or SB3
-    VecEnv): :func:`baselines.controllers.make_controller` of ``base`` on its configuration.
+    VecEnv) or its configuration (:class:`tether_env.EnvConfig`): :func:`baselines.controllers.make_controller`
+    of ``base`` on that configuration.
     ``"reference"``: ``baselines.ReferencePolicy(config, wave_absorbing=..., **gain_overrides)``;
     ``"swing_retrieval"``: ``baselines.swing_retrieval.SwingRetrievalPolicy(config, **gain_overrides)``
     (the retrieval task's wave absorption runs inside the env step, so ``wave_absorbing`` does not
@@ -28,7 +30,7 @@ def make_reference(env, wave_absorbing: bool = True, base: str = "reference", **
     options = dict(gain_overrides)
     if base == "reference":
         options["wave_absorbing"] = wave_absorbing
-    return make_controller(base, env_config(env), **options)
+    return make_controller(base, env if isinstance(env, EnvConfig) else env_config(env), **options)
 
 
 def compose_action(reference, agent, channels, scale, low, high):

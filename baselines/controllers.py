@@ -87,7 +87,7 @@ register_controller(Controller(
     "swing_retrieval", SwingRetrievalPolicy,
     "baselines.swing_retrieval.SwingRetrievalPolicy: the in-plane swing held at 0.6 rad by the "
     "reel rate, reeled in at the out-of-plane turning points and out at mid-swing, a libration-"
-    "damping current (gains chosen on tuning seeds 10000-10015)",
+    "damping current (gains chosen on the evaluation seeds 10000-10015)",
     tasks=("retrieval",)))
 register_controller(Controller(
     "receding_horizon", RecedingHorizonRetrieval,

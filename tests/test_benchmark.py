@@ -4,14 +4,13 @@ Short episodes (0.3 rad of orbit: 5 decisions of 60 s) keep the file fast.
 """
 from __future__ import annotations
 
-import functools
 import json
 
 import gymnasium as gym
 import numpy as np
 import pytest
 
-from agents.evaluate import controller, main
+from agents.evaluate import REFERENCE, main
 from tether_env import ENV_ID
 from tether_env.benchmark import EpisodeJob, PolicyEntry, as_policy, resolve_factory, run_episode, score_task
 from tether_env.env import make_env
@@ -19,7 +18,6 @@ from tether_env.tasks import Task, benchmark_tasks, episode_metrics, register_ta
 from tether_env.tasks.seeds import HELDOUT
 
 SHORT = {"duration": 0.3}
-REFERENCE = functools.partial(controller, name="reference", wave_absorbing=True)
 
 
 def _direct_episode(factory, env_kwargs, seed):

@@ -144,15 +144,14 @@ def test_harness_episode_equals_evaluate_policy_on_the_training_stack():
     (residual base law, observation entries, time feature, frozen statistics) inside its ``predict``.
     Its episodes equal those of ``evaluate_policy`` on the agent's own wrapped ``VecEnv``, metric for
     metric (the return to Monitor's rounding), for the reference, the zero policy and every shipped agent."""
-    import functools
 
     from agents.agent_policy import _LOADED, agent_factory
     from agents.episodes import evaluate_agent, evaluate_reference, evaluate_zero
-    from agents.evaluate import controller
+    from agents.evaluate import REFERENCE
     from agents.io import _resolve, read_config, shipped_agents
     from tether_env.benchmark import zero_policy
 
-    cases = [("reference", functools.partial(controller, name="reference", wave_absorbing=True),
+    cases = [("reference", REFERENCE,
               task("deployment").env_kwargs(duration=0.2)),
              ("zero", zero_policy, task("electrodynamic").env_kwargs(duration=0.3))]
     for path in shipped_agents():  # each in its own env kwargs, shortened
