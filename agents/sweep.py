@@ -5,9 +5,9 @@
         --search-space my_space.yml --metric J_phi_theta --address ray://head:10001 --out /shared/sweep-sac
     python -m agents.sweep --algo ppo --print-search-space > my_space.yml     # the default space, to edit
 
-Each trial is one ``train.py`` run (:func:`train.train` on a :class:`train.TrainConfig`): the
-hyperparameter entry of ``--hyperparams`` (default ``agents/hyperparams.yml``) with the trial's
-sampled values as ``--hp`` overrides, ``--timesteps-per-trial`` environment steps, the same
+Each trial is one ``train.py`` run (:func:`agents.training.train` on an
+:class:`agents.training.TrainConfig`): the hyperparameter entry of ``--hyperparams`` (default
+``agents/hyperparams.yml``) with the trial's sampled values as ``--hp`` overrides, ``--timesteps-per-trial`` environment steps, the same
 seed for every trial (``--seed``), then the agent scored on the training-time evaluation seeds
 ``agents.evaluate.EVAL_SEED0 + k`` (``k < --eval-episodes``), next to the reference policy on the
 same seeds. The held-out benchmark seeds (``HELDOUT_SEED0 + k``, ``python -m agents.evaluate``)
@@ -55,7 +55,6 @@ import copy
 import csv
 import dataclasses
 import difflib
-import importlib.util
 import inspect
 import json
 import logging
@@ -64,9 +63,12 @@ import os
 import sys
 import time
 import traceback
+import warnings
 from typing import Any
 
 import yaml
+
+from agents import training
 
 METRICS = {"return": "max", "J_phi_theta": "min", "J_theta": "min", "J_phi": "min", "J_I": "min"}
 DISTRIBUTIONS = ("uniform", "loguniform", "int", "logint", "choice")
@@ -102,30 +104,13 @@ class SweepError(ValueError):
 
 
 # -------------------------------------------------------------------------------------------------
-# train.py, the training routine of every trial
+# the training routine of every trial (agents.training, what train.py runs)
 # -------------------------------------------------------------------------------------------------
 def load_train_module():
-    """``train.py`` of the repository (next to ``agents/``), imported once under the name ``tether_train``.
-
-    Loaded from its path, not as ``import train``, so that another ``train.py`` on ``sys.path``
-    (the user's working directory) cannot stand in for it.
-    """
-    mod = sys.modules.get("tether_train")
-    if mod is not None:
-        return mod
-    path = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "train.py")
-    if not os.path.isfile(path):
-        raise ImportError(f"agents.sweep trains through the repository's train.py, not found at {path}: "
-                          "use a checkout of the project (pip install -e '.[ray]')")
-    spec = importlib.util.spec_from_file_location("tether_train", path)
-    mod = importlib.util.module_from_spec(spec)
-    sys.modules["tether_train"] = mod
-    try:
-        spec.loader.exec_module(mod)
-    except BaseException:
-        del sys.modules["tether_train"]
-        raise
-    return mod
+    """Deprecated: the training routine is :mod:`agents.training` (``TrainConfig``, ``train``, ``resolve``)."""
+    warnings.warn("agents.sweep.load_train_module() is deprecated: import agents.training", DeprecationWarning,
+                  stacklevel=2)
+    return training
 
 
 @dataclasses.dataclass(frozen=True)
@@ -147,8 +132,7 @@ class TrialSettings:
 
 
 def train_config(settings: TrialSettings, params: dict, out: str | None):
-    """The :class:`train.TrainConfig` of one trial: the sampled ``params`` as ``--hp`` overrides."""
-    train = load_train_module()
+    """The :class:`agents.training.TrainConfig` of one trial: the sampled ``params`` as ``--hp`` overrides."""
     options = dict(
         algo=settings.algo, env_id=settings.env_id, env_kwargs=[json.dumps(settings.env_kwargs)],
         total_timesteps=settings.timesteps, seed=settings.seed, out=out, hyperparams=settings.hyperparams,
@@ -159,7 +143,7 @@ def train_config(settings: TrialSettings, params: dict, out: str | None):
         tensorboard=False, progress_bar=False,
     )
     options.update(settings.train_options)
-    return train.TrainConfig(**options)
+    return training.TrainConfig(**options)
 
 
 def objective(metrics: dict, metric: str, mode: str, failure_cost: float) -> float:
@@ -184,13 +168,12 @@ def run_trial(params: dict, settings: TrialSettings) -> dict:
     run_dir = os.path.join(settings.runs_dir, trial_id)
     os.makedirs(run_dir, exist_ok=True)
     cfg = train_config(settings, params, run_dir)
-    train = load_train_module()
     t0 = time.time()
     with open(os.path.join(run_dir, "train.log"), "w") as log, contextlib.redirect_stdout(log), \
             contextlib.redirect_stderr(log):
         print(f"trial {trial_id}: {json.dumps(params)}", flush=True)
         try:
-            config = train.train(cfg)
+            config = training.train(cfg)
         except BaseException:
             traceback.print_exc()  # into train.log, then to Tune
             raise
@@ -435,8 +418,7 @@ def best_row(rows: list[dict], mode: str) -> dict | None:
 
 def best_entry(settings: TrialSettings, params: dict) -> dict:
     """The best trial's complete hyperparameter entry (what ``train.py`` resolved for it)."""
-    train = load_train_module()
-    r = train.resolve(train_config(settings, params, out=os.devnull))
+    r = training.resolve(train_config(settings, params, out=os.devnull))
     entry = dict(r["hyperparams"])
     entry.update({"n_timesteps": r["total_timesteps"], "n_envs": r["n_envs"], "normalize": r["normalize"],
                   "env_kwargs": r["env_kwargs"], "residual": r["residual"], "failure_penalty": r["failure_penalty"]})
@@ -553,8 +535,7 @@ def _check_args(args, p) -> tuple[dict, dict, dict, dict]:
         train_options = parse_env_kwargs(args.train_options)
     except ValueError as e:
         p.error(f"--train-options: {e}")
-    train = load_train_module()
-    fields = {f.name for f in dataclasses.fields(train.TrainConfig)}
+    fields = {f.name for f in dataclasses.fields(training.TrainConfig)}
     owned = {"algo", "env_id", "env_kwargs", "total_timesteps", "seed", "out", "hyperparams", "hp", "final_episodes",
              "eval_episodes", "eval_freq"}
     bad = sorted(k for k in train_options if k not in fields or k in owned)
@@ -579,8 +560,7 @@ def _prebuild(settings: TrialSettings) -> None:
     from agents.envs import make_vec_env
 
     prebuild_cache()
-    train = load_train_module()
-    r = train.resolve(train_config(settings, {}, out=os.devnull))
+    r = training.resolve(train_config(settings, {}, out=os.devnull))
     venv = make_vec_env(r["env_id"], 1, {**r["env_kwargs"], "duration": 0.002}, r["residual_kwargs"], seed=0,
                         subprocess=False)
     try:
@@ -620,7 +600,7 @@ def main(argv=None) -> dict:
         hyperparams=os.path.abspath(args.hyperparams) if args.hyperparams else None, train_options=train_options,
         runs_dir=os.path.join(out, "runs"), metric=args.metric, mode=mode, failure_cost=args.failure_cost)
     try:
-        load_train_module().resolve(train_config(settings, fixed, out=os.devnull))
+        training.resolve(train_config(settings, fixed, out=os.devnull))
     except (TypeError, ValueError, SystemExit) as e:
         p.error(f"the trials' train.py configuration is not valid: {e}")
     print(f"[sweep] {args.trials} trials of {args.algo} on {args.env_id} {json.dumps(env_kwargs)}, "

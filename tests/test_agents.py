@@ -78,6 +78,19 @@ def test_help_lists_options():
         assert opt in res.stdout
 
 
+def test_train_script_names_moved_to_agents_training():
+    """``from train import X`` still works for the names that moved to ``agents.training``, with a
+    DeprecationWarning naming the new home; other names are an AttributeError."""
+    import agents.training
+    import train
+
+    for name in ("TrainConfig", "train", "resolve", "DEMONSTRATIONS_FILE"):
+        with pytest.warns(DeprecationWarning, match=f"agents.training.{name}"):
+            assert getattr(train, name) is getattr(agents.training, name)
+    with pytest.raises(AttributeError):
+        train.no_such_name  # noqa: B018
+
+
 def _first_actions(out, n=8):
     from agents.io import load_agent
 
@@ -282,7 +295,7 @@ def test_train_on_a_benchmark_task(tmp_path):
 def test_task_entries_do_not_inherit_the_default_agents_channels(algo, name):
     """--residual on a task corrects that task's channels, not the default agent's attachment ones."""
     from tether_env.tasks import task
-    from train import TrainConfig, resolve
+    from agents.training import TrainConfig, resolve
 
     r = resolve(TrainConfig(algo=algo, task=name, residual=True))
     assert r["residual_kwargs"].get("channels") is None
@@ -499,7 +512,7 @@ def test_train_reward_weights_apply_in_training_only(tmp_path):
 
 
 def test_evaluation_episodes_come_from_the_entry_unless_given():
-    from train import TrainConfig, resolve
+    from agents.training import TrainConfig, resolve
 
     assert resolve(TrainConfig(algo="ppo", task="retrieval"))["eval_episodes"] == 10  # the entry's
     assert resolve(TrainConfig(algo="ppo", task="retrieval", eval_episodes=2))["eval_episodes"] == 2
@@ -507,7 +520,7 @@ def test_evaluation_episodes_come_from_the_entry_unless_given():
 
 
 def test_train_reward_weights_errors(tmp_path):
-    from train import TrainConfig, resolve
+    from agents.training import TrainConfig, resolve
 
     with pytest.raises(SystemExit, match="unknown reward term 'lenght'"):
         resolve(TrainConfig(hp=['train_reward_weights={"lenght": 2}'], out=str(tmp_path)))
@@ -618,7 +631,7 @@ def test_every_shipped_hyperparameter_entry_resolves_and_builds_its_env():
     import yaml
 
     from tether_env.tasks import benchmark_tasks
-    from train import TrainConfig, resolve
+    from agents.training import TrainConfig, resolve
 
     with open(os.path.join(os.path.dirname(__file__), "..", "agents", "hyperparams.yml")) as f:
         entries = yaml.safe_load(f)
@@ -671,7 +684,7 @@ def test_value_warmup_updates_only_the_critic_then_both(policy):
 
 
 def test_value_warmup_steps_is_checked():
-    from train import TrainConfig, resolve
+    from agents.training import TrainConfig, resolve
 
     with pytest.raises(SystemExit, match="value_warmup_steps must be an integer >= 0, got -1"):
         resolve(TrainConfig(algo="ppo", hp=["value_warmup_steps=-1"]))

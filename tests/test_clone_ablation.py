@@ -56,7 +56,7 @@ def test_system_feature_reports_the_drawn_system():
 def test_ablation_refits_a_cloned_run(tmp_path):
     """A cloned run refitted with the system observed, another scale and fit options, scored with a
     changed scoring env; errors name what is wrong."""
-    from train import TrainConfig, train
+    from agents.training import TrainConfig, train
 
     out = str(tmp_path / "bc")
     config = train(TrainConfig(algo="ppo", task="robust_stationkeeping", seed=0, out=out, env_kwargs=["duration=0.5"],

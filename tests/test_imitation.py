@@ -133,7 +133,7 @@ def test_train_with_imitation_saves_an_agent_that_acts_as_fitted(tmp_path):
     import torch
 
     from agents.io import load_agent
-    from train import DEMONSTRATIONS_FILE, TrainConfig, resolve, train
+    from agents.training import DEMONSTRATIONS_FILE, TrainConfig, resolve, train
 
     out = str(tmp_path / "bc")
     cfg = TrainConfig(algo="ppo", task="stationkeeping", seed=0, out=out, env_kwargs=["duration=0.5"],
@@ -238,7 +238,7 @@ def test_a_teacher_laws_demonstrations_are_its_benchmark_episodes():
 
 def test_train_clones_a_teacher_law(tmp_path):
     """train.py with ``imitation: {teacher: ...}``: the teacher's episodes are the demonstrations, no bound is solved."""
-    from train import DEMONSTRATIONS_FILE, TrainConfig, resolve, train
+    from agents.training import DEMONSTRATIONS_FILE, TrainConfig, resolve, train
 
     out = str(tmp_path / "teacher")
     cfg = TrainConfig(algo="ppo", task="retrieval", seed=0, out=out, env_kwargs=["duration=0.3"],
@@ -254,7 +254,7 @@ def test_train_clones_a_teacher_law(tmp_path):
 
 def swing_dagger_run(out, episodes, rounds, duration):
     """train.py's options for a short retrieval clone of the swing law with DAgger rounds of one episode."""
-    from train import TrainConfig
+    from agents.training import TrainConfig
 
     hp = [f'imitation={{"episodes": {episodes}, "epochs": 2, "eval_every": 0, "workers": 1, '
           f'"teacher": "swing_retrieval", "dagger_rounds": {rounds}, "dagger_episodes": 1}}',
@@ -271,7 +271,7 @@ def test_dagger_flies_the_clone_and_records_the_teachers_labels(tmp_path):
     from agents.imitation import ClonedActor, record_dagger_demonstrations
     from agents.io import load_agent
     from baselines.swing_retrieval import SwingRetrievalPolicy
-    from train import DEMONSTRATIONS_FILE, train
+    from agents.training import DEMONSTRATIONS_FILE, train
 
     out = str(tmp_path / "dagger")
     cfg = swing_dagger_run(out, episodes=2, rounds=2, duration=0.3)
@@ -307,7 +307,7 @@ def test_a_run_that_stops_keeps_the_labels_it_recorded(tmp_path, monkeypatch):
     """The demonstrations are saved whenever labels are added: a run stopped in the fit after its DAgger
     round leaves the teacher's episode and the round's in its directory, ready for a refit."""
     import agents.imitation as imitation
-    from train import DEMONSTRATIONS_FILE, train
+    from agents.training import DEMONSTRATIONS_FILE, train
 
     fit = imitation.clone_policy
     calls = []
@@ -337,7 +337,7 @@ def test_saved_demonstrations_are_fitted_again_without_recording(tmp_path):
 
     from agents.imitation import fresh_seeds, load_demonstrations
     from agents.io import load_agent
-    from train import DEMONSTRATIONS_FILE, TrainConfig, train
+    from agents.training import DEMONSTRATIONS_FILE, TrainConfig, train
 
     def run(name, imitation, extra=()):
         out = str(tmp_path / name)
@@ -390,7 +390,7 @@ def test_learning_after_a_fit_keeps_the_observation_statistics_the_actor_was_fit
     resumed; with ``freeze_observation_statistics: false`` they move with the rollouts."""
     import pickle
 
-    from train import DEMONSTRATIONS_FILE, TrainConfig, train
+    from agents.training import DEMONSTRATIONS_FILE, TrainConfig, train
 
     def run(name, imitation, steps, resume=None):
         out = str(tmp_path / name)
@@ -426,7 +426,7 @@ def test_demonstrations_in_another_tension_map_are_re_encoded(tmp_path):
     (analytic ``T_eq`` at the row's deployed length), clipped to [-1, 1]; the current untouched; the
     map recorded in the fitted run's file; files in two maps are not joined."""
     from tether_env.sim.analysis import equilibrium_tension
-    from train import DEMONSTRATIONS_FILE, TrainConfig, train
+    from agents.training import DEMONSTRATIONS_FILE, TrainConfig, train
 
     def run(name, imitation, env_kwargs):
         out = str(tmp_path / name)
@@ -608,7 +608,7 @@ def test_train_clones_the_plans_and_dagger_plans_from_the_clones_states(tmp_path
     from agents.evaluate import EpisodeJob, run_job
     from agents.imitation import ClonedActor, record_plan_demonstrations
     from agents.io import load_agent
-    from train import DEMONSTRATIONS_FILE, TrainConfig, resolve, train
+    from agents.training import DEMONSTRATIONS_FILE, TrainConfig, resolve, train
 
     entries = ["length", "theta", "phi", "theta_rate", "phi_rate", "range", "range_rate"]
     plans = ('imitation={"episodes": 2, "epochs": 2, "eval_every": 0, "workers": 1, "teacher": "receding_horizon", '
@@ -674,7 +674,7 @@ def test_shipped_plan_demonstrations_are_the_teachers_plans_in_the_variants_map(
     and the floor binds somewhere; the tension stays within the channel's top."""
     from agents.imitation import load_demonstrations
     from baselines.receding_horizon import RecedingHorizonOptions
-    from train import TrainConfig, resolve
+    from agents.training import TrainConfig, resolve
 
     monkeypatch.chdir(tmp_path)  # the relative path in hyperparams.yml is found inside the project
     r = resolve(TrainConfig(algo="ppo", task="retrieval", variant="plans_ratio_fit"))
