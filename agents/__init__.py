@@ -1,7 +1,8 @@
 """Stable-Baselines3 agents for ``TetherLibration-v0``.
 
 * :mod:`agents.algos` -- algorithm factory (``ppo``, ``sac``, ``td3``, ``a2c``, ``ddpg``; ``tqc`` with
-  sb3-contrib) and rl-zoo3-style hyperparameters (``agents/hyperparams.yml``).
+  sb3-contrib) and rl-zoo3-style hyperparameters (``agents/hyperparams/<algo>.yml``; what was tried:
+  ``docs/learning/record.md``).
 * :mod:`agents.residual` -- :class:`~agents.residual.ResidualWrapper`,
   ``action_env = clip(ref_action + scale * agent_action)`` around ``baselines.ReferencePolicy``.
 * :mod:`agents.envs` -- Monitor-wrapped (Subproc/Dummy) vector envs built with

@@ -1,16 +1,23 @@
 """Algorithm factory and hyperparameters (rl-zoo3 style YAML).
 
-``agents/hyperparams.yml`` holds one section per algorithm (``ppo``, ``sac``, ``td3``, ...), each
-keyed by environment id with a ``default`` key, as in rl-zoo3's per-algorithm files::
+``agents/hyperparams/<algo>.yml`` holds the entries of one algorithm (``ppo.yml``, ``sac.yml``,
+``tqc.yml``, ``td3.yml``, ``a2c.yml``), keyed by environment id with a ``default`` key, as
+rl-zoo3's per-algorithm files are::
 
-    ppo:
-      default: {policy: MlpPolicy, n_steps: 1024, ...}
-      TetherLibration-v0: {...}   # overrides `default` for this env id
+    default: {policy: MlpPolicy, n_steps: 1024, ...}
+    TetherLibration-v0: {...}                  # overrides `default` for this env id
+    TetherLibration-v0/stationkeeping: {...}   # and this, with --task stationkeeping
 
-A flat rl-zoo3 file (top-level keys are env ids / ``default``, e.g. a copy of rl-zoo3's
-``ppo.yml``) is accepted as well. Keys that are not constructor arguments of the algorithm
-(``n_timesteps``, ``n_envs``, ``normalize``, ``env_kwargs``, ``residual``, ``residual_scale``,
-``noise_type``, ``noise_std``, ``policy``) are handled by :func:`split_hyperparams`.
+What was measured for each entry, and what was tried and dropped, is in
+``docs/learning/record.md``. An entry may start from another algorithm's entry of the same
+directory (or file): ``inherit: sac/default`` takes ``sac.yml``'s ``default`` entry, the entry's
+own keys over it (TQC's entries take SAC's settings so). ``--hyperparams`` may also name one file:
+rl-zoo3's flat format (top-level keys are env ids / ``default``, e.g. a copy of rl-zoo3's
+``ppo.yml``) or one section per algorithm (``ppo: {default: ..., ...}``, as
+``agents.sweep``'s ``best_hyperparams.yml``). Keys that are not constructor arguments of the
+algorithm (``n_timesteps``, ``n_envs``, ``normalize``, ``env_kwargs``, ``residual``,
+``residual_scale``, ``noise_type``, ``noise_std``, ``policy``, ...) are handled by
+:func:`split_hyperparams`.
 """
 from __future__ import annotations
 
@@ -32,7 +39,8 @@ except ImportError:  # pragma: no cover - depends on the installation
     pass
 
 OFF_POLICY = ("sac", "td3", "ddpg", "tqc")
-HYPERPARAMS_PATH = os.path.join(os.path.dirname(__file__), "hyperparams.yml")
+HYPERPARAMS_PATH = os.path.join(os.path.dirname(__file__), "hyperparams")  # the per-algorithm files' directory
+INHERIT_KEY = "inherit"  # an entry's "inherit: <algo>/<entry>": that entry, this one's keys over it
 # keys of a hyperparameter entry that are not constructor arguments of the algorithm
 META_KEYS = ("n_timesteps", "n_envs", "normalize", "env_kwargs", "residual", "residual_scale", "residual_channels",
              "residual_base", "residual_compose", "failure_penalty",
@@ -56,22 +64,55 @@ def short_env_id(env_id: str) -> str:
     return env_id.split(":", 1)[1] if ":" in env_id else env_id
 
 
+def hyperparams_file(algo: str, path: str | None = None) -> str:
+    """The file holding ``algo``'s entries: ``<path>/<algo>.yml`` when ``path`` is a directory (default
+    :data:`HYPERPARAMS_PATH`), else ``path`` itself."""
+    path = path or HYPERPARAMS_PATH
+    return os.path.join(path, f"{algo}.yml") if os.path.isdir(path) else path
+
+
+def _section(algo: str, path: str | None) -> tuple[dict, str]:
+    """``(entries of algo, the file they come from)``; no entries when a directory has no file for ``algo``."""
+    file = hyperparams_file(algo, path)
+    if os.path.isdir(path or HYPERPARAMS_PATH) and not os.path.isfile(file):
+        return {}, file
+    with open(file) as f:
+        data = yaml.safe_load(f) or {}
+    if not isinstance(data, dict):
+        raise ValueError(f"{file}: expected a mapping at the top level")
+    section = data.get(algo, data if not any(k in ALGOS for k in data) else {})
+    return section or {}, file
+
+
+def _entry(section: dict, key: str, file: str, path: str | None, chain: tuple = ()):
+    """The entry ``key`` of ``section``, its ``inherit`` (:data:`INHERIT_KEY`) resolved."""
+    entry = section.get(key)
+    if not isinstance(entry, dict) or INHERIT_KEY not in entry:
+        return entry
+    ref = entry[INHERIT_KEY]
+    algo, _, other = str(ref).partition("/")
+    if algo not in ALGOS or not other:
+        raise ValueError(f"{file}: entry {key!r}: {INHERIT_KEY} must be '<algo>/<entry>' with an algo of "
+                         f"{sorted(ALGOS)}, got {ref!r}")
+    if ref in chain:
+        raise ValueError(f"{file}: entry {key!r}: {INHERIT_KEY} {ref!r} inherits from itself")
+    other_section, other_file = _section(algo, path)
+    base = _entry(other_section, other, other_file, path, chain + (ref,))
+    if not isinstance(base, dict):
+        raise ValueError(f"{file}: entry {key!r}: {INHERIT_KEY} {ref!r}: no entry {other!r} in {other_file}")
+    return {**base, **{k: v for k, v in entry.items() if k != INHERIT_KEY}}
+
+
 def load_hyperparams(algo: str, env_id: str, path: str | None = None, task: str | None = None,
                      variant: str | None = None) -> dict[str, Any]:
     """The hyperparameters of ``algo`` for ``env_id``: the ``default`` entry updated by the env id's,
     then (with ``task``) by the ``"<env id>/<task>"`` entry, then (with ``variant``) by the
     ``"<env id>/<task>/<variant>"`` entry, which must exist.
 
-    ``path`` defaults to ``agents/hyperparams.yml``. Returns a new dict (empty if nothing matches).
+    ``path`` defaults to the per-algorithm files of ``agents/hyperparams/`` (:func:`hyperparams_file`);
+    a file is read as a whole. Returns a new dict (empty if nothing matches).
     """
-    path = path or HYPERPARAMS_PATH
-    with open(path) as f:
-        data = yaml.safe_load(f) or {}
-    if not isinstance(data, dict):
-        raise ValueError(f"{path}: expected a mapping at the top level")
-    section = data.get(algo, data if not any(k in ALGOS for k in data) else {})
-    if section is None:
-        section = {}
+    section, file = _section(algo, path)
     out: dict[str, Any] = {}
     keys = ["default", short_env_id(env_id), env_id]
     if task is not None:
@@ -83,11 +124,11 @@ def load_hyperparams(algo: str, env_id: str, path: str | None = None, task: str 
         if key not in section:
             prefix = f"{short_env_id(env_id)}/{task}/"
             known = sorted(k[len(prefix):] for k in section if isinstance(k, str) and k.startswith(prefix))
-            raise ValueError(f"variant {variant!r}: no entry {key!r} for {algo} in {path}; the task's variants are "
+            raise ValueError(f"variant {variant!r}: no entry {key!r} for {algo} in {file}; the task's variants are "
                              f"{', '.join(map(repr, known)) or 'none'}")
         keys.append(key)
     for key in keys:
-        entry = section.get(key)
+        entry = _entry(section, key, file, path)
         if entry:
             out.update(copy.deepcopy(entry))
     return out

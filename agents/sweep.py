@@ -6,11 +6,12 @@
     python -m agents.sweep --algo ppo --print-search-space > my_space.yml     # the default space, to edit
 
 Each trial is one ``train.py`` run (:func:`agents.training.train` on an
-:class:`agents.training.TrainConfig`): the hyperparameter entry of ``--hyperparams`` (default
-``agents/hyperparams.yml``) with the trial's sampled values as ``--hp`` overrides, ``--timesteps-per-trial`` environment steps, the same
-seed for every trial (``--seed``), then the agent scored on the training-time evaluation seeds
-``agents.evaluate.EVAL_SEED0 + k`` (``k < --eval-episodes``), next to the reference policy on the
-same seeds. The held-out benchmark seeds (``HELDOUT_SEED0 + k``, ``python -m agents.evaluate``)
+:class:`agents.training.TrainConfig`): the hyperparameter entry of ``--hyperparams`` (default the
+per-algorithm files ``agents/hyperparams/<algo>.yml``) with the trial's sampled values as ``--hp``
+overrides, ``--timesteps-per-trial`` environment steps, the same seed for every trial (``--seed``),
+then the agent scored on the training-time evaluation seeds ``agents.evaluate.EVAL_SEED0 + k``
+(``k < --eval-episodes``), next to the reference policy on the same seeds. The held-out benchmark
+seeds (``HELDOUT_SEED0 + k``, ``python -m agents.evaluate``)
 are never used, so the benchmark of a tuned agent stays unbiased.
 
 What the search optimizes (``--metric``): ``return`` (mean evaluation episode return, the
@@ -37,7 +38,7 @@ Keys are the algorithm's constructor arguments or the entry's extra keys (``n_en
 
 Outputs in ``--out``: ``trials.csv`` and ``trials.json`` (every trial: hyperparameters,
 metrics, status, run directory), ``best_hyperparams.yml`` (the best trial's complete entry in
-the format of ``agents/hyperparams.yml``: ``python train.py --hyperparams DIR/best_hyperparams.yml``
+the format of ``agents/hyperparams/<algo>.yml``: ``python train.py --hyperparams DIR/best_hyperparams.yml``
 trains it again), ``sweep.json`` (the settings and the best trial), ``tune/`` (the Ray Tune
 experiment directory) and ``runs/<trial id>/`` (each trial's ``train.py`` run directory with
 its ``train.log``).
@@ -489,7 +490,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int, default=0, help="train.py --seed of every trial (default 0)")
     p.add_argument("--sampler-seed", type=int, default=0, help="seed of Optuna's TPE sampler (default 0)")
     p.add_argument("--hyperparams", default=None, help="base hyperparameter YAML (train.py --hyperparams; "
-                                                       "default agents/hyperparams.yml)")
+                                                       "default agents/hyperparams/<algo>.yml)")
     p.add_argument("--env-id", default="TetherLibration-v0", help="Gymnasium env id (default TetherLibration-v0)")
     p.add_argument("--train-options", nargs="*", default=[], metavar="KEY=VALUE",
                    help="other train.py options of every trial, as TrainConfig fields (e.g. n_envs=1 vec=dummy "

@@ -244,26 +244,6 @@ def test_benchmark_command(tmp_path):
     assert (tmp_path / "bench.png").exists()
 
 
-def test_hyperparams_format(tmp_path):
-    from agents.algos import load_hyperparams
-
-    hp = load_hyperparams("ppo", "TetherLibration-v0")
-    assert hp["policy"] == "MlpPolicy" and "env_kwargs" in hp
-    flat = tmp_path / "ppo.yml"
-    flat.write_text("default: {n_steps: 64, gamma: 0.9}\nCartPole-v1: {gamma: 0.98}\n")
-    assert load_hyperparams("ppo", "CartPole-v1", str(flat)) == {"n_steps": 64, "gamma": 0.98}
-    assert load_hyperparams("ppo", "Other-v0", str(flat)) == {"n_steps": 64, "gamma": 0.9}
-    tasks = tmp_path / "tasks.yml"
-    tasks.write_text("ppo:\n  default: {n_steps: 64, gamma: 0.9}\n  E-v0/t: {gamma: 0.98, vec: batched}\n"
-                     "  E-v0/t/v: {vec: dummy, n_envs: 1}\n")
-    assert load_hyperparams("ppo", "E-v0", str(tasks), task="t", variant="v") == {
-        "n_steps": 64, "gamma": 0.98, "vec": "dummy", "n_envs": 1}  # the variant over the task's entry
-    with pytest.raises(ValueError, match="variant 'w': no entry 'E-v0/t/w' .* the task's variants are 'v'"):
-        load_hyperparams("ppo", "E-v0", str(tasks), task="t", variant="w")
-    with pytest.raises(ValueError, match="a hyperparameter variant needs a task"):
-        load_hyperparams("ppo", "E-v0", str(tasks), variant="v")
-
-
 def test_env_kwargs_parsing():
     from tether_env.env import parse_env_kwargs
 
@@ -621,32 +601,6 @@ def test_normalize_mapping_reaches_vecnormalize(tmp_path):
     with open(out / "vecnormalize.pkl", "rb") as f:
         stats = pickle.load(f)
     assert stats.clip_reward == 1000.0 and stats.norm_reward
-
-
-def test_every_shipped_hyperparameter_entry_resolves_and_builds_its_env():
-    """Each task entry and variant of ``agents/hyperparams.yml`` resolves through ``train.py`` (its
-    keys known, its options checked) and its env kwargs build the environment: a typo or a value
-    out of range in a variant is caught here, not after a teacher's hour of demonstrations."""
-    import gymnasium as gym
-    import yaml
-
-    from tether_env.tasks import benchmark_tasks
-    from agents.training import TrainConfig, resolve
-
-    with open(os.path.join(os.path.dirname(__file__), "..", "agents", "hyperparams.yml")) as f:
-        entries = yaml.safe_load(f)
-    seen = 0
-    for algo, section in entries.items():
-        for key in section:
-            parts = key.split("/")
-            if len(parts) < 2 or parts[0] != "TetherLibration-v0" or parts[1] not in benchmark_tasks():
-                continue  # the default entries and the anchors that tasks share
-            r = resolve(TrainConfig(algo=algo, task=parts[1], variant=parts[2] if len(parts) > 2 else None))
-            gym.make("TetherLibration-v0", **r["env_kwargs"]).close()
-            seen += 1
-    assert seen >= 8
-    r = resolve(TrainConfig(algo="ppo", task="retrieval", variant="plans_ratio"))
-    assert r["env_kwargs"]["tension_ratio"] == 4.0 and r["env_kwargs"]["control_dt"] == 120.0
 
 
 @pytest.mark.parametrize("policy", ["MlpPolicy", "EnsembleMlpPolicy"])

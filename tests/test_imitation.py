@@ -676,7 +676,7 @@ def test_shipped_plan_demonstrations_are_the_teachers_plans_in_the_variants_map(
     from baselines.receding_horizon import RecedingHorizonOptions
     from agents.training import TrainConfig, resolve
 
-    monkeypatch.chdir(tmp_path)  # the relative path in hyperparams.yml is found inside the project
+    monkeypatch.chdir(tmp_path)  # the entry's relative path is found inside the project
     r = resolve(TrainConfig(algo="ppo", task="retrieval", variant="plans_ratio_fit"))
     entries = list(r["observation_entries"])
     demos = load_demonstrations(r["imitation"]["demonstrations"], len(entries) + int(r["time_feature"]), 2)

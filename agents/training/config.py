@@ -19,7 +19,7 @@ from tether_env.env.spaces import OBS_NAMES
 from tether_env.provenance import machine
 from tether_env.tasks import benchmark_tasks, task
 
-from agents.algos import ALGOS, HYPERPARAMS_PATH, load_hyperparams, split_hyperparams
+from agents.algos import ALGOS, HYPERPARAMS_PATH, hyperparams_file, load_hyperparams, split_hyperparams
 from agents.envs import observation_indices
 from agents.imitation import PLAN_ENTRIES, ImitationConfig
 from agents.residual import BASES
@@ -33,7 +33,7 @@ class TrainConfig:
     env_id: str = field(default="TetherLibration-v0", metadata={"help": "Gymnasium env id (hyperparameter key)"})
     task: str | None = field(default=None, metadata={
         "help": "a benchmark task (tether_env.tasks): its benchmark env kwargs and its hyperparameter entry "
-                "'<env id>/<task>' (agents/hyperparams.yml) apply; --env-kwargs and --hp still override"})
+                "'<env id>/<task>' (agents/hyperparams/<algo>.yml) apply; --env-kwargs and --hp still override"})
     variant: str | None = field(default=None, metadata={
         "help": "a named variant of the task's configuration: the entry '<env id>/<task>/<variant>' applied over "
                 "the task's (e.g. --task retrieval --variant plans)"})
@@ -53,7 +53,7 @@ class TrainConfig:
         "help": "checkpoint .zip to continue from (VecNormalize stats next to it are loaded too); trusted files only"})
     hyperparams: str | None = field(default=None, metadata={
         "help": "hyperparameter YAML (rl-zoo3 format, keyed by env id with a 'default' key); "
-                "default agents/hyperparams.yml"})
+                "default the per-algorithm files agents/hyperparams/<algo>.yml"})
     hp: list = field(default_factory=list, metadata={
         "kind": "kv", "help": "hyperparameter overrides, key=value or JSON (e.g. learning_rate=1e-4 gamma=0.995)"})
     residual: bool | None = field(default=None, metadata={
@@ -141,7 +141,8 @@ def resolve(cfg: TrainConfig) -> dict:
     resolved = {"algo": algo, "env_id": cfg.env_id, "task": cfg.task, "env_kwargs": env_kwargs,
                 "total_timesteps": total,
                 "n_envs": n_envs, "vec": cfg.vec if cfg.vec != "auto" else str(meta.get("vec", "auto")),
-                "seed": cfg.seed, "out": out, "resume": cfg.resume, "hyperparams_file": os.path.relpath(hp_path),
+                "seed": cfg.seed, "out": out, "resume": cfg.resume,
+                "hyperparams_file": os.path.relpath(hyperparams_file(algo, hp_path)),
                 "hyperparams": hp_resolved, "residual": residual,
                 "residual_kwargs": residual_kwargs if residual else None, "normalize": normalize,
                 "failure_penalty": cfg.failure_penalty if cfg.failure_penalty is not None

@@ -1,6 +1,6 @@
 """Train a Stable-Baselines3 agent on TetherLibration-v0 (or another env id).
 
-    python train.py                       # the default agent (see agents/hyperparams.yml), < 30 min on 2 cores
+    python train.py                       # the default agent (agents/hyperparams/ppo.yml), < 30 min on 2 cores
     python train.py --algo sac --total-timesteps 200000 --env-kwargs '{"task": "retrieval"}'
     python train.py --residual --residual-scale 0.3 --n-envs 2 --out runs/mine
     python train.py --resume runs/mine/checkpoints/rl_model_100000_steps.zip --total-timesteps 100000
