@@ -6,13 +6,16 @@ Workers of ``SubprocVecEnv`` (forkserver/spawn) build their environment with
 """
 from __future__ import annotations
 
+import dataclasses
 import functools
-import math
 import os
+import warnings
 from typing import Any
 
 import gymnasium as gym
 import numpy as np
+
+from tether_env.tasks import SuccessCriterion
 
 from .algos import canonical_env_id
 
@@ -41,9 +44,11 @@ class FinalAnglePenalty(gym.Wrapper):
     at the time limit, ``reward -= penalty * max(0, (a_T - a_lim / 2) / (a_lim / 2))`` with
     ``a_T = max(|theta|, |phi|)`` at the end and ``a_lim`` the criterion's ``final_angle_deg``.
 
-    Zero up to half the limit, ``penalty`` at the limit (the cost of a failure, as
-    :class:`FailurePenalty`'s), linear beyond: the learner aims inside the criterion with a
-    margin instead of at its edge. Applied outside ``Monitor``; needs the task's criterion.
+    Zero up to half the limit (where the criterion with half the limit,
+    :meth:`~tether_env.tasks.SuccessCriterion.final_broken`, still holds), ``penalty`` at the limit
+    (the cost of a failure, as :class:`FailurePenalty`'s), linear beyond: the learner aims inside
+    the criterion with a margin instead of at its edge. Applied outside ``Monitor``; needs the
+    task's criterion.
     """
 
     def __init__(self, env: gym.Env, penalty: float):
@@ -55,12 +60,15 @@ class FinalAnglePenalty(gym.Wrapper):
                              f"(the environment's task: {getattr(spec, 'name', None)!r})")
         self.penalty = float(penalty)
         self.half_limit = 0.5 * float(np.radians(limit))
+        self.margin = dataclasses.replace(spec.success, final_angle_deg=0.5 * float(limit))  # the rule at half
 
     def step(self, action):
         obs, reward, terminated, truncated, info = self.env.step(action)
         if truncated and not terminated:
             final = max(abs(float(info["theta"])), abs(float(info["phi"])))
-            reward = float(reward) - self.penalty * max(0.0, (final - self.half_limit) / self.half_limit)
+            excess = max(0.0, (final - self.half_limit) / self.half_limit) \
+                if self.margin.final_broken(info["theta"], info["phi"]) else 0.0
+            reward = float(reward) - self.penalty * excess
         return obs, reward, terminated, truncated, info
 
 
@@ -214,22 +222,49 @@ def vec_failure_penalty(venv, penalty: float):
     return _vec_episode_end_cost(venv, "VecFailurePenalty", lambda info, time_limit: 0.0 if time_limit else penalty)
 
 
-def vec_final_length_penalty(venv, penalty: float, tolerance_m: float):
-    """Training-time shaping for a task whose success criterion bounds the final length (deployment):
-    where a copy reaches the time limit, ``reward -= penalty * max(0, (e - tol/2) / (tol/2))`` with
-    ``e = |length - target_length|`` from the step's info and ``tol`` the criterion's
-    ``length_tolerance_m``: nothing within half the tolerance, the cost of a failure (as
+def vec_final_length_penalty(venv, penalty: float, criterion):
+    """Training-time shaping for a task whose success criterion (``criterion``, a
+    :class:`~tether_env.tasks.SuccessCriterion` with ``length_tolerance_m``) bounds the final length
+    (deployment): where a copy reaches the time limit, ``reward -= penalty * max(0, (e - tol/2) / (tol/2))``
+    with ``e = |length - target_length|`` from the step's info and ``tol`` the criterion's
+    ``length_tolerance_m``: nothing where the criterion with half the tolerance has the length
+    arrived (:meth:`~tether_env.tasks.SuccessCriterion.arrived`), the cost of a failure (as
     :func:`vec_failure_penalty`'s) at the tolerance, linear beyond. A ``VecEnv`` wrapper, so it
     works with every ``vec`` kind."""
-    half = 0.5 * float(tolerance_m)
+    if isinstance(criterion, (int, float)):  # the former signature's tolerance [m]
+        warnings.warn("vec_final_length_penalty(venv, penalty, tolerance_m) is deprecated: pass the task's "
+                      "SuccessCriterion", DeprecationWarning, stacklevel=2)
+        criterion = SuccessCriterion(length_tolerance_m=float(criterion))
+    tol = criterion.length_tolerance_m
+    if tol is None:
+        raise ValueError("final_length_penalty needs a success criterion with a length tolerance")
+    half = 0.5 * float(tol)
+    margin = dataclasses.replace(criterion, length_tolerance_m=half)  # the rule at half the tolerance
 
     def cost(info, time_limit):
-        if not time_limit:
+        if not time_limit or margin.arrived(info["length"], float(info["target_length"])):
             return 0.0
         miss = abs(float(info["length"]) - float(info["target_length"]))
         return penalty * max(0.0, (miss - half) / half)
 
     return _vec_episode_end_cost(venv, "VecFinalLengthPenalty", cost)
+
+
+def success_cost_flags(criterion, info, reached: bool, broken: bool) -> tuple[bool, bool]:
+    """The flags of :func:`vec_success_cost` after one step: ``(reached, broken)`` from those before
+    it and the step's ``info`` (``theta``, ``phi``, ``deflection``, ``length``, ``target_length``),
+    by the task's rule (:class:`~tether_env.tasks.SuccessCriterion`): ``broken`` once a path limit is
+    broken (:meth:`~tether_env.tasks.SuccessCriterion.limit_broken`), for the rest of the episode;
+    ``reached`` once the length has arrived (:meth:`~tether_env.tasks.SuccessCriterion.arrived`)
+    with no limit broken up to then, as the time to the target of
+    :func:`tether_env.tasks.episode_metrics` counts it (:meth:`~tether_env.tasks.SuccessCriterion.arrival_mask`)."""
+    if broken:
+        return reached, True
+    if criterion.limit_broken(info["theta"], info["phi"], info["deflection"]):
+        return reached, True
+    if reached:
+        return True, False
+    return bool(criterion.arrived(info["length"], float(info["target_length"]))), False
 
 
 def vec_success_cost(venv, spec, time_weight: float, limit_penalty: float, step_rad: float):
@@ -242,12 +277,9 @@ def vec_success_cost(venv, spec, time_weight: float, limit_penalty: float, step_
     from stable_baselines3.common.vec_env import VecEnvWrapper
 
     crit = spec.success
-    tol = crit.length_tolerance_m
-    if tol is None:
+    if crit.length_tolerance_m is None:
         raise ValueError(f"time_to_target_cost needs a task whose success criterion has a length tolerance "
                          f"(task {spec.name!r} has none)")
-    max_angle = math.radians(crit.max_angle_deg) if crit.max_angle_deg is not None else math.inf
-    max_defl = crit.max_deflection_m if crit.max_deflection_m is not None else math.inf
 
     class VecSuccessCost(VecEnvWrapper):
         def reset(self):
@@ -259,16 +291,12 @@ def vec_success_cost(venv, spec, time_weight: float, limit_penalty: float, step_
             obs, rewards, dones, infos = self.venv.step_wait()
             rewards = rewards.copy()
             for i, info in enumerate(infos):
-                if not self.broken[i]:
-                    if (max(abs(float(info["theta"])), abs(float(info["phi"]))) > max_angle
-                            or float(np.hypot(*np.asarray(info["deflection"], dtype=float))) > max_defl):
-                        self.broken[i] = True
-                        rewards[i] -= limit_penalty
-                    elif not self.reached[i]:
-                        if abs(float(info["length"]) - float(info["target_length"])) <= tol:
-                            self.reached[i] = True
-                        else:
-                            rewards[i] -= time_weight * step_rad
+                reached, broken = success_cost_flags(crit, info, bool(self.reached[i]), bool(self.broken[i]))
+                if broken and not self.broken[i]:
+                    rewards[i] -= limit_penalty
+                elif not (broken or self.reached[i] or reached):
+                    rewards[i] -= time_weight * step_rad
+                self.reached[i], self.broken[i] = reached, broken
                 if dones[i]:
                     self.reached[i] = self.broken[i] = False
             return obs, rewards, dones, infos
@@ -399,14 +427,13 @@ def make_vec_env(env_id: str, n_envs: int = 1, env_kwargs: dict[str, Any] | None
         from tether_env.tasks import task as get_task
 
         spec = get_task((env_kwargs or {}).get("task", "stationkeeping"))
-        tol = spec.success.length_tolerance_m
-        if tol is None:
+        if spec.success.length_tolerance_m is None:
             raise ValueError(f"final_length_penalty needs a task whose success criterion has a length tolerance "
                              f"(task {spec.name!r} has none)")
         if time_limit_terminal:
             raise ValueError("final_length_penalty does not combine with time_limit_terminal (the time limit is "
                              "then reported as a termination)")
-        venv = vec_final_length_penalty(venv, float(final_length_penalty), float(tol))
+        venv = vec_final_length_penalty(venv, float(final_length_penalty), spec.success)
     if time_to_target_cost or limit_penalty:
         from tether_env.tasks import task as get_task
 
