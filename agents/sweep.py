@@ -9,9 +9,9 @@ Each trial is one ``train.py`` run (:func:`agents.training.train` on an
 :class:`agents.training.TrainConfig`): the hyperparameter entry of ``--hyperparams`` (default the
 per-algorithm files ``agents/hyperparams/<algo>.yml``) with the trial's sampled values as ``--hp``
 overrides, ``--timesteps-per-trial`` environment steps, the same seed for every trial (``--seed``),
-then the agent scored on the training-time evaluation seeds ``agents.evaluate.EVAL_SEED0 + k``
-(``k < --eval-episodes``), next to the reference policy on the same seeds. The held-out benchmark
-seeds (``HELDOUT_SEED0 + k``, ``python -m agents.evaluate``)
+then the agent scored on the training-time evaluation seeds ``tether_env.tasks.seeds.EVALUATION``
+(the first ``--eval-episodes``), next to the reference policy on the same seeds. The held-out
+benchmark seeds (``seeds.HELDOUT``, ``python -m agents.evaluate``)
 are never used, so the benchmark of a tuned agent stays unbiased.
 
 What the search optimizes (``--metric``): ``return`` (mean evaluation episode return, the
@@ -68,6 +68,8 @@ import warnings
 from typing import Any
 
 import yaml
+
+from tether_env.tasks import seeds
 
 from agents import training
 
@@ -138,7 +140,7 @@ def train_config(settings: TrialSettings, params: dict, out: str | None):
         algo=settings.algo, env_id=settings.env_id, env_kwargs=[json.dumps(settings.env_kwargs)],
         total_timesteps=settings.timesteps, seed=settings.seed, out=out, hyperparams=settings.hyperparams,
         hp=[json.dumps(params)] if params else [],
-        # the score: the final comparison on EVAL_SEED0 + k (k < eval_episodes); no evaluations during training,
+        # the score: the final comparison on the evaluation seeds (seeds.EVALUATION); no evaluations during training,
         # no checkpoints, no TensorBoard logs
         eval_freq=0, eval_episodes=settings.eval_episodes, final_episodes=settings.eval_episodes, checkpoint_freq=0,
         tensorboard=False, progress_bar=False,
@@ -162,8 +164,6 @@ def run_trial(params: dict, settings: TrialSettings) -> dict:
     reference policy's on the same seeds; ``objective``; ``eval_seed0``; ``timesteps``;
     ``learn_s`` / ``wall_s`` [s]; ``run_dir``.
     """
-    from agents.evaluate import EVAL_SEED0
-
     params = decode_params(params)
     trial_id = _trial_id()
     run_dir = os.path.join(settings.runs_dir, trial_id)
@@ -184,7 +184,7 @@ def run_trial(params: dict, settings: TrialSettings) -> dict:
                                  "failures", "episodes")}
     out.update({f"reference_{k}": ref[k] for k in ("return", "J_phi_theta", "J_I", "failures") if k in ref})
     out["objective"] = objective(out, settings.metric, settings.mode, settings.failure_cost)
-    out.update({"eval_seed0": EVAL_SEED0, "timesteps": int(config["timesteps_done"]),
+    out.update({"eval_seed0": seeds.EVALUATION.first, "timesteps": int(config["timesteps_done"]),
                 "learn_s": float(config["learn_wall_time_s"]), "wall_s": round(time.time() - t0, 1),
                 "run_dir": run_dir})
     return out
@@ -486,8 +486,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help=f"objective penalty per failed fraction of the evaluation episodes (default "
                         f"{DEFAULT_FAILURE_COST:g}, in the metric's units)")
     p.add_argument("--eval-episodes", type=int, default=3,
-                   help="evaluation episodes per trial, seeds EVAL_SEED0 + k (default 3)")
-    p.add_argument("--seed", type=int, default=0, help="train.py --seed of every trial (default 0)")
+                   help=f"evaluation episodes per trial, seeds {seeds.EVALUATION.first} + k (default 3)")
+    p.add_argument("--seed", type=int, default=seeds.TRAINING.first,
+                   help=f"train.py --seed of every trial (default {seeds.TRAINING.first})")
     p.add_argument("--sampler-seed", type=int, default=0, help="seed of Optuna's TPE sampler (default 0)")
     p.add_argument("--hyperparams", default=None, help="base hyperparameter YAML (train.py --hyperparams; "
                                                        "default agents/hyperparams/<algo>.yml)")

@@ -11,7 +11,7 @@ vectorization_mode="vector_entry_point", **env_config)``, which is the batched
 After each training iteration the mean return of the episodes that ended in it is printed
 (``env_runners/episode_return_mean``: the environment's raw reward, a cost, so higher is better);
 at the end the trained policy (its deterministic action) runs one episode on the training-time
-evaluation seed ``agents.evaluate.EVAL_SEED0`` and that episode's return is printed.
+evaluation seed ``tether_env.tasks.seeds.EVALUATION.first`` and that episode's return is printed.
 
 Needs ``pip install -e ".[ray]"``. The default environment is short (``duration`` 0.5 rad of
 orbit at 2 s control steps, about 220 steps per episode) so that the example finishes in a
@@ -27,12 +27,15 @@ import os
 import sys
 import time
 
+from tether_env.tasks import seeds
+
 ENV_ID = "tether_env:TetherLibration-v0"  # the module prefix makes every env runner import tether_env
 DEFAULT_ENV_CONFIG = {"control_dt": 2.0, "duration": 0.5}
 
 
 def build_config(env_config: dict, env_runners: int = 1, envs_per_runner: int = 4, train_batch: int = 2000,
-                 minibatch: int = 250, epochs: int = 5, lr: float = 3e-4, gamma: float = 0.99, seed: int = 0):
+                 minibatch: int = 250, epochs: int = 5, lr: float = 3e-4, gamma: float = 0.99,
+                 seed: int = seeds.TRAINING.first):
     """The ``PPOConfig``: ``env_runners`` remote runners of ``envs_per_runner`` batched copies each.
 
     ``train_batch`` environment steps per iteration (over all runners), SGD in ``minibatch``-step
@@ -110,7 +113,8 @@ def main(argv=None) -> dict:
     p.add_argument("--lr", type=float, default=3e-4, help="learning rate (default 3e-4)")
     p.add_argument("--env-kwargs", nargs="*", default=[], metavar="JSON|KEY=VALUE",
                    help=f"env kwargs over the example's {json.dumps(DEFAULT_ENV_CONFIG)}")
-    p.add_argument("--seed", type=int, default=0, help="RLlib seed (default 0)")
+    p.add_argument("--seed", type=int, default=seeds.TRAINING.first,
+                   help=f"RLlib seed (default {seeds.TRAINING.first})")
     p.add_argument("--address", default=None,
                    help="Ray cluster to use (auto, host:port or ray://host:10001); default: a local Ray instance")
     p.add_argument("--num-cpus", type=int, default=None, help="CPUs of the local Ray instance (default: all)")
@@ -136,7 +140,6 @@ def main(argv=None) -> dict:
     except ImportError as e:
         p.error(f"needs RLlib ({e}): pip install -e \".[ray]\"")
     from tether_env.env import parse_env_kwargs
-    from agents.evaluate import EVAL_SEED0
 
     try:
         env_config = {**DEFAULT_ENV_CONFIG, **parse_env_kwargs(args.env_kwargs)}
@@ -178,8 +181,8 @@ def main(argv=None) -> dict:
                   flush=True)
         out = {"iteration_returns": returns, "env_config": env_config, "wall_s": time.time() - t0}
         if not args.no_eval:
-            ret, steps, failed = evaluate(algo.get_module(), env_config, EVAL_SEED0)
-            print(f"evaluation (deterministic, seed {EVAL_SEED0}): episode return {ret:.5g} over {steps} steps"
+            ret, steps, failed = evaluate(algo.get_module(), env_config, seeds.EVALUATION.first)
+            print(f"evaluation (deterministic, seed {seeds.EVALUATION.first}): episode return {ret:.5g} over {steps} steps"
                   f"{' (terminated early)' if failed else ''}", flush=True)
             out.update({"eval_return": ret, "eval_steps": steps, "eval_terminated": failed})
     finally:

@@ -91,6 +91,17 @@ def test_train_script_names_moved_to_agents_training():
         train.no_such_name  # noqa: B018
 
 
+def test_demonstration_seed_constants_moved_to_the_seed_ranges():
+    """``agents.imitation.DEMO_SEED0`` / ``DEMO_SEED_STRIDE`` still import, with a DeprecationWarning naming
+    their home in ``tether_env.tasks.seeds``."""
+    import agents.imitation
+
+    with pytest.warns(DeprecationWarning, match="seeds.DEMONSTRATION.first"):
+        assert agents.imitation.DEMO_SEED0 == 500_000
+    with pytest.warns(DeprecationWarning, match="seeds.DEMONSTRATIONS_PER_TRAINING_SEED"):
+        assert agents.imitation.DEMO_SEED_STRIDE == 1000
+
+
 def _first_actions(out, n=8):
     from agents.io import load_agent
 

@@ -11,9 +11,12 @@ import gymnasium as gym
 import numpy as np
 import pytest
 
-from agents.imitation import (DEMO_SEED0, Demonstrations, ImitationConfig, clone_policy, composed_action, demo_seeds,
+from agents.imitation import (Demonstrations, ImitationConfig, clone_policy, composed_action, demo_seeds,
                               record_demonstrations, record_teacher_demonstrations, solve_demonstrations)
 from tether_env.tasks import task
+from tether_env.tasks.seeds import DEMONSTRATION, EVALUATION, HELDOUT
+
+DEMO_SEED0 = 500_000  # the first demonstration seed (tether_env.tasks.seeds), written out
 
 SHORT = {"duration": 0.5}  # 8 decisions of 60 s
 
@@ -115,11 +118,9 @@ def test_option_mapping_and_seed_errors():
     assert ImitationConfig.from_mapping({"epochs": 5}).epochs == 5
     with pytest.raises(ValueError, match="unknown option.*'epoch'"):
         ImitationConfig.from_mapping({"epoch": 5})
-    from agents.evaluate import EVAL_SEED0, HELDOUT_SEED0
-
     seeds = demo_seeds(3, 120)
-    assert seeds[0] == DEMO_SEED0 + 3000 and len(seeds) == 120
-    assert not set(seeds) & set(range(EVAL_SEED0, EVAL_SEED0 + 1000)) and max(seeds) < HELDOUT_SEED0
+    assert seeds[0] == DEMO_SEED0 + 3000 and len(seeds) == 120 and all(s in DEMONSTRATION for s in seeds)
+    assert not set(seeds) & set(EVALUATION.seeds(1000)) and max(seeds) < HELDOUT.first
     with pytest.raises(ValueError, match="training_seed 600 puts demonstration seeds among the held-out"):
         demo_seeds(600, 10)
     with pytest.raises(ValueError, match="behaviour cloning fits an action-level residual"):

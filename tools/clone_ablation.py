@@ -2,7 +2,7 @@
 
     python tools/clone_ablation.py RUN [--observe-system] [--scale S] [--net 64,64]
                                    [--imitation epochs=600 weight_decay=0 ...]
-                                   [--env-kwargs obs_noise_scale=0 ...] [--seed0 20000] [--episodes 30]
+                                   [--env-kwargs obs_noise_scale=0 ...] [--seed0 SEED] [--episodes 30]
 
 ``RUN`` is a ``train.py`` run directory of a behaviour-cloned agent (``agents.imitation``): its
 ``config.yaml`` and its ``demonstrations.npz``. The actor is fitted again from scratch to the
@@ -20,8 +20,9 @@ each option asks:
 * ``--scale``, ``--net``, ``--imitation``: the residual scale, the actor's layers and the
   fit's options (:class:`agents.imitation.ImitationConfig`).
 
-The scores are on seeds of the caller's choosing: keep them off the benchmark's held-out seeds
-(1000000..) when tuning. Prints one JSON line (the means, ``successes``, the options).
+The scores are on seeds of the caller's choosing (default: the first tuning seeds,
+``tether_env.tasks.seeds.TUNING``): keep them off the benchmark's held-out seeds (``seeds.HELDOUT``)
+when tuning. Prints one JSON line (the means, ``successes``, the options).
 """
 from __future__ import annotations
 
@@ -39,6 +40,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 if ROOT not in sys.path:
     sys.path.insert(0, ROOT)
 
+from tether_env.tasks.seeds import HELDOUT, TUNING  # noqa: E402
 #: the randomized parameters' names, as ``tether_env.env.config.randomized_tether`` draws them
 RELATIVE = ("axial_stiffness", "subsatellite_mass", "linear_density")
 
@@ -128,7 +130,7 @@ def scale_floor(demos, scale: float) -> dict:
 
 
 def ablation(run: str, observe_system: bool = False, scale: float | None = None, net=None,
-             imitation: dict | None = None, env_kwargs: dict | None = None, seeds=range(20000, 20030)) -> dict:
+             imitation: dict | None = None, env_kwargs: dict | None = None, seeds=TUNING.seeds(30)) -> dict:
     """Refit ``run``'s demonstrations with the changes given and score the refit on ``seeds``
     (see the module docstring); the means of the task's metrics over the episodes. The actor is
     built as ``train.py`` built it (``agents.algos.make_model``, the run's seed), so that without
@@ -203,7 +205,9 @@ def main(argv=None) -> dict:
     p.add_argument("--net", default=None, help="actor layers, e.g. 256,256 (default: the run's)")
     p.add_argument("--imitation", nargs="*", default=[], help="fit options key=value (ImitationConfig)")
     p.add_argument("--env-kwargs", nargs="*", default=[], help="scoring env changes key=value")
-    p.add_argument("--seed0", type=int, default=20000, help="first scoring seed (not the held-out 1000000..)")
+    p.add_argument("--seed0", type=int, default=TUNING.first,
+                   help=f"first scoring seed (default {TUNING.first}, the tuning seeds; not the held-out "
+                        f"{HELDOUT.first}..)")
     p.add_argument("--episodes", type=int, default=30, help="scoring episodes")
     a = p.parse_args(argv)
     if a.episodes < 1:

@@ -17,6 +17,8 @@ import time
 
 import numpy as np
 
+from tether_env.tasks.seeds import HELDOUT, TUNING
+
 POLICIES = ("swing_retrieval", "reference", "zero")
 
 
@@ -35,7 +37,8 @@ def main(argv=None) -> dict:
     p.add_argument("--policy", default="swing_retrieval", choices=POLICIES)
     p.add_argument("--task", default="retrieval")
     p.add_argument("--seeds", type=int, default=50, help="number of seeds, from --seed0")
-    p.add_argument("--seed0", type=int, default=20000, help="first seed (tuning seeds; the held-out ones are 1000000..)")
+    p.add_argument("--seed0", type=int, default=TUNING.first,
+                   help=f"first seed (default {TUNING.first}, the tuning seeds; the held-out ones are {HELDOUT.first}..)")
     p.add_argument("--steps", type=float, nargs="+", default=[1.0, 0.5, 0.25], help="integrator steps [s]")
     p.add_argument("--workers", type=int, default=None)
     args = p.parse_args(argv)

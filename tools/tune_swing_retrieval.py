@@ -1,12 +1,12 @@
 """Optuna study of the swing retrieval law's gains, and whether the best gains carry over to fresh seeds.
 
-    python tools/tune_swing_retrieval.py [--trials 120] [--episodes 100] [--seed0 20000]
-                                         [--validate-seed0 30000] [--validate-top 5] [--width 1.35]
+    python tools/tune_swing_retrieval.py [--trials 120] [--episodes 100] [--seed0 SEED]
+                                         [--validate-seed0 SEED] [--validate-top 5] [--width 1.35]
                                          [--out docs/tuning/swing_retrieval]
 
 Each trial scores :class:`baselines.swing_retrieval.SwingRetrievalPolicy` with one set of gains
 on the retrieval task's benchmark environment (the flexible tether) over the tuning seeds
-``seed0 + k`` (``k < episodes``). Every gain of :class:`~baselines.swing_retrieval.SwingRetrievalGains`
+``seed0 + k`` (``k < episodes``; default the first of ``tether_env.tasks.seeds.TUNING``). Every gain of :class:`~baselines.swing_retrieval.SwingRetrievalGains`
 except ``rate_scale`` (a residual agent's handle) is the default times a factor drawn
 log-uniformly in ``[1/width, width]`` (clipped to the gain's allowed range); the first trial is
 the defaults. The sampler is Optuna's multivariate TPE (seeded by ``--sampler-seed``). A trial's
@@ -14,9 +14,9 @@ objective is its number of successes (the task's criterion), ties broken by the 
 time to the target.
 
 Afterwards the ``--validate-top`` best trials and the defaults are scored on other tuning seeds
-(``validate-seed0 + k``, as many): a gain set that is really better keeps its lead there, one
-that was lucky on the tuning seeds falls back. The benchmark's held-out seeds (1000000..) are
-refused.
+(``validate-seed0 + k``, as many; default the first of ``seeds.VALIDATION``): a gain set that is
+really better keeps its lead there, one that was lucky on the tuning seeds falls back. The
+benchmark's held-out seeds (``seeds.HELDOUT``) are refused.
 
 Outputs in ``--out``: ``trials.csv`` (every trial: successes, mean time to target, gains),
 ``study.json`` (the settings, the defaults' score, the validated trials), ``study.png`` (successes
@@ -38,6 +38,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 if ROOT not in sys.path:
     sys.path.insert(0, ROOT)
 
+from tether_env.tasks.seeds import HELDOUT, TUNING, VALIDATION  # noqa: E402
 from baselines.swing_retrieval import SwingRetrievalGains  # noqa: E402
 
 TUNED = tuple(f.name for f in dataclasses.fields(SwingRetrievalGains) if f.name != "rate_scale")  # the searched gains
@@ -78,13 +79,11 @@ def score(gains: dict, seeds, workers: int | None = None) -> dict:
 
 def check_seeds(seed0: int, episodes: int, what: str) -> None:
     """Exit with a message unless ``seed0 .. seed0 + episodes - 1`` are tuning seeds (below the held-out ones)."""
-    from agents.evaluate import HELDOUT_SEED0
-
     if episodes < 1:
         raise SystemExit(f"--episodes must be >= 1, got {episodes}")
-    if seed0 < 0 or seed0 + episodes > HELDOUT_SEED0:
-        raise SystemExit(f"{what} {seed0}..{seed0 + episodes - 1} must lie in 0..{HELDOUT_SEED0 - 1}: the seeds from "
-                         f"{HELDOUT_SEED0} on are the benchmark's held-out seeds, never used for tuning")
+    if seed0 < 0 or seed0 + episodes > HELDOUT.first:
+        raise SystemExit(f"{what} {seed0}..{seed0 + episodes - 1} must lie in 0..{HELDOUT.first - 1}: the seeds from "
+                         f"{HELDOUT.first} on are the benchmark's held-out seeds, never used for tuning")
 
 
 def plot(trials: list[dict], validated: list[dict], path: str, command: str) -> None:
@@ -140,8 +139,9 @@ def main(argv=None) -> dict:
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("--trials", type=int, default=120, help="trials of the study (the first: the defaults)")
     p.add_argument("--episodes", type=int, default=100, help="tuning episodes per trial (and validation episodes)")
-    p.add_argument("--seed0", type=int, default=20000, help="first tuning seed")
-    p.add_argument("--validate-seed0", type=int, default=30000, help="first validation seed")
+    p.add_argument("--seed0", type=int, default=TUNING.first, help=f"first tuning seed (default {TUNING.first})")
+    p.add_argument("--validate-seed0", type=int, default=VALIDATION.first,
+                   help=f"first validation seed (default {VALIDATION.first})")
     p.add_argument("--validate-top", type=int, default=5, help="best trials scored again on the validation seeds")
     p.add_argument("--width", type=float, default=1.35, help="each gain is its default times [1/width, width]")
     p.add_argument("--sampler-seed", type=int, default=0, help="seed of the TPE sampler")

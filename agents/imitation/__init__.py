@@ -7,7 +7,7 @@ libration is large, less in the last periods, the in-plane swing kept lower), a 
 policy gradient sees only through the noise of an episode's return. The bound itself says what to
 do on every episode it solves, so the agent learns it by supervision:
 
-1. solve the bound on demonstration episodes (:data:`DEMO_SEED0` and on, never the benchmark's
+1. solve the bound on demonstration episodes (``tether_env.tasks.seeds.DEMONSTRATION``, never the benchmark's
    held-out seeds nor the training-time evaluation seeds), :func:`solve_demonstrations`;
 2. replay each episode's optimal controls in the agent's own environment (the task's benchmark
    configuration, the flexible tether) and record what the agent would observe there, the
@@ -52,7 +52,11 @@ units, the frozen observation statistics); every public name is importable from 
 """
 from __future__ import annotations
 
-from .config import DEMO_SEED0, DEMO_SEED_STRIDE, DEMONSTRATIONS_FILE, ImitationConfig
+import warnings
+
+from tether_env.tasks import seeds
+
+from .config import DEMONSTRATIONS_FILE, ImitationConfig
 from .demonstrations import (Demonstrations, demo_seeds, demonstrations_path, fresh_seeds, load_demonstrations,
                              record_demonstrations, reencoded_tension, solve_demonstrations, task_overrides)
 from .fit import (agent_channels, clone_policy, composed_action, equilibrium_units, freeze_observation_statistics,
@@ -61,10 +65,23 @@ from .teachers import (PLAN_ENTRIES, ClonedActor, plan_rows, record_dagger_demon
                        record_plan_demonstrations, record_teacher_demonstrations)
 
 __all__ = [
-    "DEMONSTRATIONS_FILE", "DEMO_SEED0", "DEMO_SEED_STRIDE", "PLAN_ENTRIES", "ClonedActor", "Demonstrations",
+    "DEMONSTRATIONS_FILE", "PLAN_ENTRIES", "ClonedActor", "Demonstrations",
     "ImitationConfig", "agent_channels", "clone_policy", "composed_action", "demo_seeds", "demonstrations_path",
     "equilibrium_units", "freeze_observation_statistics", "fresh_seeds", "frozen_running_mean_std", "length_column",
     "load_demonstrations", "loss_units", "plan_rows", "record_dagger_demonstrations", "record_demonstrations",
     "record_plan_demonstrations", "record_teacher_demonstrations", "reencoded_tension", "set_observation_statistics",
     "solve_demonstrations", "task_overrides",
 ]
+
+# the seed constants that lived here, now tether_env.tasks.seeds' (one home for the seeds)
+_MOVED = {"DEMO_SEED0": ("seeds.DEMONSTRATION.first", seeds.DEMONSTRATION.first),
+          "DEMO_SEED_STRIDE": ("seeds.DEMONSTRATIONS_PER_TRAINING_SEED", seeds.DEMONSTRATIONS_PER_TRAINING_SEED)}
+
+
+def __getattr__(name):
+    if name in _MOVED:
+        new, value = _MOVED[name]
+        warnings.warn(f"agents.imitation.{name} is deprecated: use tether_env.tasks.{new}", DeprecationWarning,
+                      stacklevel=2)
+        return value
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -10,10 +10,10 @@ from baselines.policy import REFERENCE_OPTIONS
 from baselines.receding_horizon import RecedingHorizonOptions
 from baselines.swing_retrieval import SwingRetrievalGains, checked_options
 
+from tether_env.tasks import seeds
+
 from agents.residual import BASES
 
-DEMO_SEED0 = 500_000  # first demonstration seed; training seed s uses DEMO_SEED0 + DEMO_SEED_STRIDE * s + k
-DEMO_SEED_STRIDE = 1_000
 DEMONSTRATIONS_FILE = "demonstrations.npz"  # a run directory's saved demonstrations (Demonstrations.save)
 
 
@@ -22,7 +22,8 @@ class ImitationConfig:
     """Options of the behaviour cloning (the ``imitation`` mapping of a hyperparameter entry)."""
 
     episodes: int = 120
-    """demonstration episodes: the bound solved on seeds ``DEMO_SEED0 + 1000 * seed + k``, ``k < episodes``"""
+    """demonstration episodes: the bound solved on seeds ``seeds.DEMONSTRATION.first + 1000 * seed + k``,
+    ``k < episodes`` (:func:`agents.imitation.demo_seeds`)"""
     epochs: int = 300
     """passes over the demonstrations"""
     learning_rate: float = 1e-3
@@ -81,8 +82,9 @@ class ImitationConfig:
                 raise ValueError(f"imitation.{name} must be an integer >= 1, got {v!r}")
         if isinstance(self.dagger_rounds, bool) or not isinstance(self.dagger_rounds, int) or self.dagger_rounds < 0:
             raise ValueError(f"imitation.dagger_rounds must be an integer >= 0, got {self.dagger_rounds!r}")
-        if self.total_episodes > DEMO_SEED_STRIDE:
-            raise ValueError(f"imitation.episodes + dagger_rounds * dagger_episodes must be at most {DEMO_SEED_STRIDE} "
+        if self.total_episodes > seeds.DEMONSTRATIONS_PER_TRAINING_SEED:
+            raise ValueError(f"imitation.episodes + dagger_rounds * dagger_episodes must be at most "
+                             f"{seeds.DEMONSTRATIONS_PER_TRAINING_SEED} "
                              f"(the seed stride of a training seed), got {self.total_episodes}")
         if isinstance(self.eval_every, bool) or not isinstance(self.eval_every, int) or self.eval_every < 0:
             raise ValueError(f"imitation.eval_every must be an integer >= 0, got {self.eval_every!r}")

@@ -20,25 +20,27 @@ from tether_env.env import prebuild_cache
 from tether_env.env.spaces import Codec
 from tether_env.parallel import run_cases
 from tether_env.paths import PROJECT_DIR
-from tether_env.tasks import episode_metrics
+from tether_env.tasks import episode_metrics, seeds
 from tether_env.tasks import task as get_task
 
 from agents.algos import canonical_env_id
 from agents.envs import observation_indices
 from agents.residual import _channels, make_reference
 
-from .config import DEMO_SEED0, DEMO_SEED_STRIDE, DEMONSTRATIONS_FILE
+from .config import DEMONSTRATIONS_FILE
 
 
 def demo_seeds(training_seed: int, episodes: int) -> list[int]:
-    """The demonstration seeds of a training seed: ``DEMO_SEED0 + 1000 * training_seed + k``, ``k < episodes``
-    (disjoint from the training-time evaluation seeds 10000.. and the held-out seeds 1000000..)."""
+    """The demonstration seeds of a training seed: ``seeds.DEMONSTRATION.first + 1000 * training_seed + k``,
+    ``k < episodes`` (``tether_env.tasks.seeds``: 1000 a training seed, ``DEMONSTRATIONS_PER_TRAINING_SEED``;
+    disjoint from the evaluation, tuning and held-out seeds)."""
     if isinstance(training_seed, bool) or not isinstance(training_seed, (int, np.integer)) or training_seed < 0:
         raise ValueError(f"training_seed must be an integer >= 0, got {training_seed!r}")
-    first = DEMO_SEED0 + DEMO_SEED_STRIDE * int(training_seed)
-    if first + episodes > 1_000_000:
+    stride = seeds.DEMONSTRATIONS_PER_TRAINING_SEED
+    first = seeds.DEMONSTRATION.first + stride * int(training_seed)
+    if first + episodes > seeds.DEMONSTRATION.stop:
         raise ValueError(f"training_seed {training_seed} puts demonstration seeds among the held-out ones "
-                         "(1000000..): use a training seed below 500")
+                         f"({seeds.HELDOUT.first}..): use a training seed below {seeds.DEMONSTRATION.size // stride}")
     return [first + k for k in range(int(episodes))]
 
 
@@ -46,9 +48,10 @@ def fresh_seeds(training_seed: int, used, count: int) -> list[int]:
     """The first ``count`` demonstration seeds of ``training_seed`` (:func:`demo_seeds`) not in ``used``
     (the seeds a DAgger round flies: none twice, none the demonstrations already hold)."""
     taken = set(int(s) for s in used)
-    out = [s for s in demo_seeds(training_seed, DEMO_SEED_STRIDE) if s not in taken][:int(count)]
+    stride = seeds.DEMONSTRATIONS_PER_TRAINING_SEED
+    out = [s for s in demo_seeds(training_seed, stride) if s not in taken][:int(count)]
     if len(out) < count:
-        raise ValueError(f"training seed {training_seed} has {DEMO_SEED_STRIDE} demonstration seeds; "
+        raise ValueError(f"training seed {training_seed} has {stride} demonstration seeds; "
                          f"{len(taken)} are used and {count} more were asked for")
     return out
 
@@ -68,10 +71,8 @@ def load_demonstrations(path: str, observation_size: int, action_size: int) -> "
     """The saved demonstrations at ``path`` (a ``demonstrations.npz``, or a run directory holding one:
     ``imitation.demonstrations``), checked against the agent they are to be fitted to: rows of
     ``observation_size`` entries (what the agent observes) and ``action_size`` fitted channels, and
-    seeds that are demonstration seeds (``DEMO_SEED0`` up to the held-out benchmark seeds). A relative
+    seeds that are demonstration seeds (``tether_env.tasks.seeds.DEMONSTRATION``). A relative
     ``path`` that the working directory lacks is looked up in the project (:func:`demonstrations_path`)."""
-    from agents.evaluate import HELDOUT_SEED0
-
     path = demonstrations_path(path)
     file = os.path.join(path, DEMONSTRATIONS_FILE) if os.path.isdir(path) else path
     if not os.path.isfile(file):
@@ -85,10 +86,10 @@ def load_demonstrations(path: str, observation_size: int, action_size: int) -> "
     if demos.optimal.shape[1] != action_size:
         raise ValueError(f"imitation.demonstrations: {file!r} holds actions on {demos.optimal.shape[1]} channels; "
                          f"this agent acts on {action_size}")
-    bad = [s for s in demos.seeds if not DEMO_SEED0 <= s < HELDOUT_SEED0]
+    bad = [s for s in demos.seeds if s not in seeds.DEMONSTRATION]
     if bad:
         raise ValueError(f"imitation.demonstrations: {file!r} holds episodes of seeds {bad[:5]}, outside the "
-                         f"demonstration seeds {DEMO_SEED0}..{HELDOUT_SEED0 - 1}")
+                         f"demonstration seeds {seeds.DEMONSTRATION.first}..{seeds.DEMONSTRATION.stop - 1}")
     return demos
 
 

@@ -13,8 +13,10 @@ from stable_baselines3.common.callbacks import BaseCallback, CheckpointCallback
 from stable_baselines3.common.vec_env import VecNormalize
 from tqdm.auto import tqdm
 
+from tether_env.tasks import seeds
+
 from agents.algos import value_warmup_callback
-from agents.evaluate import EVAL_SEED0, run_episodes, summarize
+from agents.evaluate import run_episodes, summarize
 
 EVALUATION_KEYS = ("return", "J_theta", "J_phi", "J_phi_theta", "J_I", "max_deflection_m", "failures", "successes")
 
@@ -61,7 +63,7 @@ class EvalVsReference(BaseCallback):
     def __init__(self, cfg, run, eval_env_factory, reference_scores):
         super().__init__()
         self.cfg, self.run, self.eval_env_factory, self.reference_scores = cfg, run, eval_env_factory, reference_scores
-        self.seeds = [EVAL_SEED0 + k for k in range(cfg.eval_episodes)]
+        self.seeds = seeds.EVALUATION.seeds(cfg.eval_episodes)
         self.rows = []
         self.best = -np.inf
         self.venv = None

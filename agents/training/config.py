@@ -17,7 +17,7 @@ from tether_env.env import parse_env_kwargs
 from tether_env.env.rewards import REWARD_TERMS
 from tether_env.env.spaces import OBS_NAMES
 from tether_env.provenance import machine
-from tether_env.tasks import benchmark_tasks, task
+from tether_env.tasks import benchmark_tasks, seeds, task
 
 from agents.algos import ALGOS, HYPERPARAMS_PATH, hyperparams_file, load_hyperparams, split_hyperparams
 from agents.envs import observation_indices
@@ -47,7 +47,8 @@ class TrainConfig:
     vec: str = field(default="auto", metadata={
         "help": "vector env: batched (all copies in one compiled call, tether_env.make_sb3_vec), subproc "
                 "(SubprocVecEnv), dummy (DummyVecEnv) or auto (SubprocVecEnv when n_envs > 1)"})
-    seed: int = field(default=0, metadata={"help": "seed of the model and of the training envs (env i: seed + i)"})
+    seed: int = field(default=seeds.TRAINING.first, metadata={
+        "help": "seed of the model and of the training envs (env i: seed + i)"})
     out: str | None = field(default=None, metadata={"help": "run directory (default runs/<algo>-<date-time>)"})
     resume: str | None = field(default=None, metadata={
         "help": "checkpoint .zip to continue from (VecNormalize stats next to it are loaded too); trusted files only"})

@@ -11,8 +11,9 @@ import time
 import numpy as np
 from stable_baselines3.common.vec_env import VecNormalize
 
+from tether_env.tasks import seeds
+
 from agents import imitation  # looked up at call time, so that a test can stand in for a step
-from agents.evaluate import EVAL_SEED0
 from agents.imitation import DEMONSTRATIONS_FILE, ImitationConfig
 
 from .callbacks import evaluation_row
@@ -104,7 +105,7 @@ class _Fitter:
         self.cfg, self.r, self.icfg, self.model, self.venv = cfg, r, icfg, model, venv
         self.eval_env_factory = eval_env_factory
         self.scale = float(r["residual_kwargs"]["scale"]) if r["residual"] else 1.0
-        self.eval_seeds = [EVAL_SEED0 + k for k in range(cfg.eval_episodes)]
+        self.eval_seeds = seeds.EVALUATION.seeds(cfg.eval_episodes)
         self.eval_venv = None
         self.normalize = venv if isinstance(venv, VecNormalize) else None
 

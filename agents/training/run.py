@@ -37,8 +37,10 @@ from stable_baselines3.common.vec_env import VecNormalize
 from agents.algos import ALGOS, make_model
 from agents.cli import parser_from_dataclass
 from agents.envs import make_vec_env
-from agents.evaluate import EVAL_SEED0, evaluate_reference, run_episodes, summarize
+from agents.evaluate import evaluate_reference, run_episodes, summarize
 from agents.io import CONFIG_FILE, MODEL_FILE, PICKLE_WARNING, VECNORM_FILE
+
+from tether_env.tasks import seeds
 
 from .callbacks import make_callbacks
 from .config import TrainConfig, hardware, resolve, versions
@@ -59,7 +61,7 @@ def train(cfg: TrainConfig) -> dict:
 
     The returned dict is what ``config.yaml`` holds: the resolved options, ``evaluations`` (the
     rows of ``evaluations.csv``) and ``final_comparison`` (agent and reference on the evaluation
-    seeds ``agents.evaluate.EVAL_SEED0 + k``, ``k < final_episodes``).
+    seeds ``tether_env.tasks.seeds.EVALUATION.first + k``, ``k < final_episodes``).
     """
     r = resolve(cfg)
     cfg = dataclasses.replace(cfg, eval_freq=r["eval_freq"], eval_episodes=r["eval_episodes"])
@@ -168,7 +170,7 @@ def _reference_scores(cfg: TrainConfig, r: dict) -> dict | None:
     if cfg.eval_episodes <= 0:
         print("note: no evaluation episodes (--eval-episodes 0): no reference scores", file=sys.stderr)
         return None
-    eval_seeds = [EVAL_SEED0 + k for k in range(cfg.eval_episodes)]
+    eval_seeds = seeds.EVALUATION.seeds(cfg.eval_episodes)
     reference_scores = summarize(evaluate_reference(r["env_id"], r["env_kwargs"], eval_seeds))
     print(f"reference policy on the evaluation seeds: return {reference_scores['return']:.4g}, "
           f"J_theta+J_phi {reference_scores['J_phi_theta']:.4g}, J_I {reference_scores['J_I']:.4g}, "
@@ -182,16 +184,16 @@ def _final_comparison(cfg: TrainConfig, r: dict, model, out: str) -> dict:
     final = {}
     if cfg.final_episodes <= 0:
         return final
-    seeds = [EVAL_SEED0 + k for k in range(cfg.final_episodes)]
+    final_seeds = seeds.EVALUATION.seeds(cfg.final_episodes)
     e = make_vec_env(r["env_id"], 1, r["env_kwargs"], r["residual_kwargs"], subprocess=False,
                      time_feature=r["time_feature"], observation_entries=r["observation_entries"])
     if os.path.exists(os.path.join(out, VECNORM_FILE)):
         e = VecNormalize.load(os.path.join(out, VECNORM_FILE), e)
         e.training = False
         e.norm_reward = False
-    final["agent"] = summarize(run_episodes(model, e, seeds))
+    final["agent"] = summarize(run_episodes(model, e, final_seeds))
     e.close()
-    final["reference"] = summarize(evaluate_reference(r["env_id"], r["env_kwargs"], seeds))
+    final["reference"] = summarize(evaluate_reference(r["env_id"], r["env_kwargs"], final_seeds))
     return final
 
 
