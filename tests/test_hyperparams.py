@@ -83,6 +83,21 @@ def test_every_shipped_hyperparameter_entry_resolves_and_builds_its_env():
     assert r["env_kwargs"]["tension_ratio"] == 4.0 and r["env_kwargs"]["control_dt"] == 120.0
 
 
+def test_shipped_demonstrations_are_found_in_the_data_directory(tmp_path, monkeypatch):
+    """An entry's relative ``imitation.demonstrations`` (``data/demonstrations/NAME.npz``) is the shipped file
+    in ``tether_env.paths.DEMONSTRATIONS_DIR`` from any working directory (looked up in ``PROJECT_DIR``)."""
+    from agents.imitation import demonstrations_path
+    from agents.training import TrainConfig, resolve
+    from tether_env.paths import DEMONSTRATIONS_DIR
+
+    monkeypatch.chdir(tmp_path)
+    for variant in ("plans_ratio_fit", "plans_ratio_ensemble", "plans_ratio_finetune"):
+        path = resolve(TrainConfig(algo="ppo", task="retrieval", variant=variant))["imitation"]["demonstrations"]
+        assert not os.path.isabs(path) and not os.path.exists(path)
+        assert demonstrations_path(path) == os.path.join(DEMONSTRATIONS_DIR, "retrieval_plans_ratio.npz")
+        assert os.path.isfile(demonstrations_path(path))
+
+
 def test_the_files_comments_point_to_the_record():
     """The measurements live in ``docs/learning/record.md``: each comment line of the files is a
     one-line pointer there (or a short note on a value), no entry has more than one comment line

@@ -58,7 +58,8 @@ def fresh_seeds(training_seed: int, used, count: int) -> list[int]:
 
 def demonstrations_path(path: str) -> str:
     """``path`` as given when it exists (from the working directory); otherwise, for a relative path, the
-    same path inside the project (so the shipped ``data/demonstrations/NAME.npz``, each recording
+    same path inside the project (``tether_env.paths.PROJECT_DIR``: so the shipped
+    ``data/demonstrations/NAME.npz``, in ``tether_env.paths.DEMONSTRATIONS_DIR``, each recording
     described in the ``.yaml`` beside it, works from any directory); otherwise ``path`` unchanged, for
     :func:`load_demonstrations` to report."""
     if os.path.exists(path) or os.path.isabs(path):
