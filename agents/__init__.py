@@ -9,7 +9,10 @@
   ``gym.make("tether_env:TetherLibration-v0", ...)``.
 * :mod:`agents.io` -- :func:`~agents.io.load_agent` (warns: SB3 zip files and VecNormalize
   statistics are pickles; load only agents from a trusted source), shipped agents in ``data/agents/``.
+* :mod:`agents.policies` -- the ensemble actor (``EnsembleMlpPolicy``).
+* :mod:`agents.imitation` -- behaviour cloning (of the bound, of a teacher law, of the receding-horizon
+  plans), with DAgger rounds.
+* :mod:`agents.training` -- a training run, what ``python train.py`` does (``--help``: its options);
+  :mod:`agents.sweep` -- hyperparameter sweeps on Ray Tune; :mod:`agents.curves` -- learning curves.
 * :mod:`agents.evaluate` -- the benchmark, ``python -m agents.evaluate [--agent PATH ...] --episodes N --json FILE``.
-
-Training: ``python train.py --help`` (repository root).
 """

@@ -25,13 +25,19 @@ import copy
 import os
 from typing import Any
 
+import numpy as np
+import torch.nn as nn
 import yaml
 from stable_baselines3 import A2C, DDPG, PPO, SAC, TD3
+from stable_baselines3.common.callbacks import BaseCallback
+from stable_baselines3.common.noise import NormalActionNoise, OrnsteinUhlenbeckActionNoise
+
+from tether_env import ENV_ID
 
 from .policies import POLICIES
 
 ALGOS: dict[str, type] = {"ppo": PPO, "sac": SAC, "td3": TD3, "a2c": A2C, "ddpg": DDPG}
-try:  # optional: sb3-contrib
+try:  # optional: sb3-contrib (the 'tqc' extra)
     from sb3_contrib import TQC  # type: ignore
 
     ALGOS["tqc"] = TQC
@@ -53,8 +59,8 @@ ACTIVATIONS = {"tanh": "Tanh", "relu": "ReLU", "elu": "ELU", "leaky_relu": "Leak
 
 
 def canonical_env_id(env_id: str) -> str:
-    """``"TetherLibration-v0"`` -> ``"tether_env:TetherLibration-v0"`` (importable in spawned workers)."""
-    if ":" not in env_id and env_id.startswith("TetherLibration"):
+    """``tether_env.ENV_ID`` -> ``"tether_env:" + ENV_ID`` (importable in spawned workers)."""
+    if ":" not in env_id and env_id.startswith(ENV_ID.split("-")[0]):
         return "tether_env:" + env_id
     return env_id
 
@@ -149,8 +155,6 @@ def _schedule(value):
 
 
 def _policy_kwargs(pk):
-    import torch.nn as nn
-
     if pk is None:
         return None
     if isinstance(pk, str):  # rl-zoo3 writes "dict(net_arch=[64, 64])"
@@ -173,8 +177,6 @@ def split_hyperparams(hp: dict[str, Any]) -> tuple[dict[str, Any], dict[str, Any
 def make_model(algo: str, env, hyperparams: dict[str, Any], seed: int | None = None,
                tensorboard_log: str | None = None, verbose: int = 0):
     """Build ``ALGOS[algo]`` on ``env`` from a hyperparameter entry (meta keys are ignored here)."""
-    import numpy as np
-
     algo = algo.lower()
     if algo not in ALGOS:
         raise ValueError(f"algo must be one of {sorted(ALGOS)}, got {algo!r}")
@@ -188,8 +190,6 @@ def make_model(algo: str, env, hyperparams: dict[str, Any], seed: int | None = N
         kwargs["train_freq"] = tuple(kwargs["train_freq"])
     noise_type = meta.get("noise_type")
     if noise_type and algo in OFF_POLICY:
-        from stable_baselines3.common.noise import NormalActionNoise, OrnsteinUhlenbeckActionNoise
-
         n = env.action_space.shape[0]
         std = float(meta.get("noise_std", 0.1))
         cls = {"normal": NormalActionNoise, "ornstein-uhlenbeck": OrnsteinUhlenbeckActionNoise}[noise_type]
@@ -218,8 +218,6 @@ def value_warmup_callback(steps: int):
     untrained, and its first advantages are noise that would move the actor away from its fit before the
     critic can tell good from bad; warmed up, the critic judges the clone's own returns first.
     """
-    from stable_baselines3.common.callbacks import BaseCallback
-
     class ValueWarmup(BaseCallback):
         def _on_training_start(self) -> None:
             self.start = int(self.model.num_timesteps)

@@ -4,7 +4,6 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import typing
-from typing import Any
 
 
 def _field_help(cls) -> dict[str, str]:

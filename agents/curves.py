@@ -16,6 +16,9 @@ import math
 import os
 
 import numpy as np
+import yaml
+
+from tether_env.provenance import stamp_figure
 
 # two-sided 95 % quantiles of Student's t, t_{0.975, df}, df = 1..30 (beyond: the normal 1.960)
 _T975 = (12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160, 2.145,
@@ -58,8 +61,6 @@ def evaluation_rows(cfg: dict, x: str = "timesteps") -> list[dict]:
 
 def read_run(run_dir: str, x: str = "timesteps") -> dict:
     """``config.yaml`` of a ``train.py`` run: its evaluations and the reference's evaluation score."""
-    import yaml
-
     path = os.path.join(run_dir, "config.yaml")
     if not os.path.exists(path):
         raise FileNotFoundError(f"{path}: not a train.py run directory (no config.yaml)")
@@ -77,12 +78,10 @@ def plot_learning_curves(run_dirs, out: str, metric: str = "J_phi_theta", title:
     """Plot ``metric`` of the evaluations of every run against ``x`` (:func:`evaluation_rows`: the
     environment steps, or the epochs of behaviour cloning); returns the final values, their mean
     and 95 % half-width across runs, and the reference's value."""
-    import matplotlib
+    import matplotlib  # optional at import: only the plot needs it
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-
-    from tether_env.provenance import stamp_figure
 
     runs = [(os.path.basename(os.path.normpath(d)), read_run(d, x)) for d in run_dirs]
     for d, (_, cfg) in zip(run_dirs, runs):

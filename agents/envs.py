@@ -14,10 +14,17 @@ from typing import Any
 
 import gymnasium as gym
 import numpy as np
+from stable_baselines3.common.monitor import Monitor
+from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecEnvWrapper, VecMonitor
 
+import tether_env
+from tether_env import ENV_ID
+from tether_env.env.spaces import ANGLE_SCALE, OBS_NAMES
 from tether_env.tasks import SuccessCriterion
+from tether_env.tasks import task as get_task
 
 from .algos import canonical_env_id
+from .residual import ResidualWrapper, vec_residual
 
 
 class FailurePenalty(gym.Wrapper):
@@ -141,8 +148,6 @@ class ObservationEntries(gym.ObservationWrapper, gym.utils.RecordConstructorArgs
 def observation_indices(entries) -> np.ndarray:
     """Indices of the named observation entries (checked: known names, each once, at least one), in the
     observation's order."""
-    from tether_env.env.spaces import OBS_NAMES
-
     if isinstance(entries, str) or not entries:
         raise ValueError(f"observation_entries must be a non-empty list of observation entry names "
                          f"({', '.join(OBS_NAMES)}), got {entries!r}")
@@ -157,12 +162,8 @@ def _build_env(env_id: str, env_kwargs: dict[str, Any], residual: dict[str, Any]
                monitor_file: str | None, monitor: bool = True, failure_penalty: float = 0.0,
                time_feature: bool = False, time_limit_terminal: bool = False,
                final_angle_penalty: float = 0.0, observation_entries=None) -> gym.Env:
-    from stable_baselines3.common.monitor import Monitor
-
     env = gym.make(canonical_env_id(env_id), **(env_kwargs or {}))
     if residual:
-        from .residual import ResidualWrapper
-
         env = ResidualWrapper(env, **residual)
     if observation_entries:  # outside the residual: its base policy observes everything
         env = ObservationEntries(env, observation_entries)
@@ -199,8 +200,6 @@ VEC_KINDS = ("auto", "dummy", "subproc", "batched")
 def _vec_episode_end_cost(venv, name: str, cost):
     """A ``VecEnv`` wrapper subtracting ``cost(info, time_limit)`` from the reward of each copy whose
     episode ends at this step (``time_limit``: it ended by the time limit, not by a failure)."""
-    from stable_baselines3.common.vec_env import VecEnvWrapper
-
     class _EpisodeEndCost(VecEnvWrapper):
         def reset(self):
             return self.venv.reset()
@@ -274,8 +273,6 @@ def vec_success_cost(venv, spec, time_weight: float, limit_penalty: float, step_
     the step where a libration angle or the midpoint deflection first breaks the criterion's limit
     (the episode goes on; the success is lost). Per copy, reset with its episode. ``step_rad`` is
     one decision in ``w t``. A ``VecEnv`` wrapper, so it works with every ``vec`` kind."""
-    from stable_baselines3.common.vec_env import VecEnvWrapper
-
     crit = spec.success
     if crit.length_tolerance_m is None:
         raise ValueError(f"time_to_target_cost needs a task whose success criterion has a length tolerance "
@@ -313,8 +310,6 @@ def libration_energy(obs) -> np.ndarray:
     ``phi'' + 4 phi = 0`` (rigid-body pitch and roll frequencies ``sqrt(3) w`` and ``2 w``):
     this is their sum of conserved energies, which only the control changes.
     """
-    from tether_env.env.spaces import ANGLE_SCALE, OBS_NAMES
-
     o = np.asarray(obs, dtype=np.float64)
     o = (o.reshape(1, -1) if o.ndim == 1 else o)[:, : len(OBS_NAMES)]
     i = {n: OBS_NAMES.index(n) for n in ("theta", "phi", "theta_rate", "phi_rate")}
@@ -333,8 +328,6 @@ def vec_libration_shaping(venv, weight: float, gamma: float):
     once instead of over the following periods; the optimal policy of the discounted problem is
     unchanged. At an episode's end ``s'`` is the terminal observation.
     """
-    from stable_baselines3.common.vec_env import VecEnvWrapper
-
     class VecLibrationShaping(VecEnvWrapper):
         def reset(self):
             obs = self.venv.reset()
@@ -385,8 +378,6 @@ def make_vec_env(env_id: str, n_envs: int = 1, env_kwargs: dict[str, Any] | None
     ``n_envs > 1`` (or as ``subprocess`` says), else ``DummyVecEnv``. Env ``i`` gets reset seed
     ``seed + i`` (applied at its first reset; later episodes continue its RNG).
     """
-    from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv
-
     if vec not in VEC_KINDS:
         raise ValueError(f"vec must be one of {', '.join(repr(v) for v in VEC_KINDS)}, got {vec!r}")
     if isinstance(n_envs, bool) or not isinstance(n_envs, int) or n_envs < 1:
@@ -397,20 +388,14 @@ def make_vec_env(env_id: str, n_envs: int = 1, env_kwargs: dict[str, Any] | None
         raise ValueError("time_limit_terminal needs time_feature: without the time in the observation the "
                          "episode's end is not a state the learner can see")
     if vec == "batched":
-        from stable_baselines3.common.vec_env import VecMonitor
-
         if time_feature or final_angle_penalty or observation_entries:
             raise ValueError("time_feature, final_angle_penalty and observation_entries are not available with "
                              "vec='batched'; use vec='dummy' or 'subproc'")
 
-        import tether_env
-
-        if canonical_env_id(env_id) != canonical_env_id("TetherLibration-v0"):
-            raise ValueError(f"vec='batched' needs env_id 'TetherLibration-v0', got {env_id!r}")
+        if canonical_env_id(env_id) != canonical_env_id(ENV_ID):
+            raise ValueError(f"vec='batched' needs env_id {ENV_ID!r}, got {env_id!r}")
         venv = tether_env.make_sb3_vec(n_envs, **(env_kwargs or {}))
         if residual:
-            from .residual import vec_residual
-
             venv = vec_residual(venv, **residual)
         venv = VecMonitor(venv, filename=os.path.join(monitor_dir, "batched") if monitor_dir else None)
         if failure_penalty:
@@ -424,8 +409,6 @@ def make_vec_env(env_id: str, n_envs: int = 1, env_kwargs: dict[str, Any] | None
         use_sub = {"subproc": True, "dummy": False}.get(vec, (n_envs > 1) if subprocess is None else subprocess)
         venv = SubprocVecEnv(fns) if use_sub else DummyVecEnv(fns)
     if final_length_penalty:
-        from tether_env.tasks import task as get_task
-
         spec = get_task((env_kwargs or {}).get("task", "stationkeeping"))
         if spec.success.length_tolerance_m is None:
             raise ValueError(f"final_length_penalty needs a task whose success criterion has a length tolerance "
@@ -435,8 +418,6 @@ def make_vec_env(env_id: str, n_envs: int = 1, env_kwargs: dict[str, Any] | None
                              "then reported as a termination)")
         venv = vec_final_length_penalty(venv, float(final_length_penalty), spec.success)
     if time_to_target_cost or limit_penalty:
-        from tether_env.tasks import task as get_task
-
         spec = get_task((env_kwargs or {}).get("task", "stationkeeping"))
         config = venv.get_attr("config", [0])[0]
         step_rad = float(config.control_dt) * float(config.tether.orbit_rate)

@@ -55,6 +55,7 @@ import contextlib
 import copy
 import csv
 import dataclasses
+import datetime as _dt
 import difflib
 import inspect
 import json
@@ -67,11 +68,18 @@ import traceback
 import warnings
 from typing import Any
 
+import numpy as np
 import yaml
 
+from tether_env import ENV_ID
+from tether_env.env import parse_env_kwargs, prebuild_cache
+from tether_env.parallel import _check_reachable
+from tether_env.parallel import connect_ray as _connect_ray
 from tether_env.tasks import seeds
 
 from agents import training
+from agents.algos import ALGOS, META_KEYS, short_env_id
+from agents.envs import make_vec_env
 
 METRICS = {"return": "max", "J_phi_theta": "min", "J_theta": "min", "J_phi": "min", "J_I": "min"}
 DISTRIBUTIONS = ("uniform", "loguniform", "int", "logint", "choice")
@@ -192,7 +200,7 @@ def run_trial(params: dict, settings: TrialSettings) -> dict:
 
 def _trial_id() -> str:
     try:
-        from ray import tune
+        from ray import tune  # optional: the 'ray' extra
 
         return tune.get_context().get_trial_id() or f"local-{os.getpid()}"
     except Exception:  # noqa: BLE001 - outside a Tune trial
@@ -201,7 +209,7 @@ def _trial_id() -> str:
 
 def tune_trainable(config: dict, settings: TrialSettings, fixed: dict | None = None) -> None:
     """The Tune function trainable: one :func:`run_trial` (sampled ``config`` over ``fixed``), one report."""
-    from ray import tune
+    from ray import tune  # optional: the 'ray' extra
 
     tune.report(run_trial({**(fixed or {}), **config}, settings))
 
@@ -241,8 +249,6 @@ def load_search_space(source: str, algo: str) -> dict[str, Any]:
         raise SweepError(f"--search-space {source}: not valid YAML: {e}") from None
     if not isinstance(data, dict) or not data:
         raise SweepError(f"--search-space {source}: expected a mapping of hyperparameter to distribution")
-    from agents.algos import ALGOS
-
     if any(k in ALGOS for k in data):
         if algo not in data:
             raise SweepError(f"--search-space {source}: no section for --algo {algo} (sections: {sorted(data)})")
@@ -260,7 +266,7 @@ def _number(name, value, what):
 
 def optuna_space(space: dict[str, Any]) -> tuple[dict, dict]:
     """``(distributions, fixed)``: Optuna distributions of the sampled keys, values of the fixed ones."""
-    import optuna.distributions as od
+    import optuna.distributions as od  # optional: the 'ray' extra
 
     dists, fixed = {}, {}
     for name, spec in space.items():
@@ -298,8 +304,6 @@ def optuna_space(space: dict[str, Any]) -> tuple[dict, dict]:
 
 def check_keys(algo: str, keys) -> None:
     """``SweepError`` for a key that is neither an argument of the algorithm nor an entry's extra key."""
-    from agents.algos import ALGOS, META_KEYS
-
     allowed = set(inspect.signature(ALGOS[algo].__init__).parameters) - {"self", "env", "policy"}
     allowed |= set(META_KEYS)
     bad = sorted(k for k in keys if k not in allowed)
@@ -314,8 +318,6 @@ def check_keys(algo: str, keys) -> None:
 # -------------------------------------------------------------------------------------------------
 def check_address(address: str) -> None:
     """``SweepError`` (within 5 s) when ``address`` (``host:port`` or ``ray://host:port``) does not answer."""
-    from tether_env.parallel import _check_reachable
-
     try:
         _check_reachable(address)
     except (ConnectionError, ValueError) as e:
@@ -325,17 +327,15 @@ def check_address(address: str) -> None:
 def connect_ray(address: str | None):
     """``ray``, initialized (:func:`tether_env.parallel.connect_ray`); ``SweepError`` naming
     ``--address`` when the cluster does not answer or Ray cannot start."""
-    from tether_env.parallel import connect_ray as connect
-
     try:
-        return connect(address, what="agents.sweep (Ray Tune and Optuna)", logging_level=logging.ERROR)
+        return _connect_ray(address, what="agents.sweep (Ray Tune and Optuna)", logging_level=logging.ERROR)
     except (ConnectionError, ValueError) as e:
         where = "" if address is None else f"--address {address}: "
         raise SweepError(f"{where}{e}") from None
 
 
 def _progress_callback(n_trials: int, metric: str, mode: str, runs_dir: str):
-    from ray.tune import Callback
+    from ray.tune import Callback  # optional: the 'ray' extra
 
     class Progress(Callback):
         """One line per trial start and end on stderr, with the best objective so far."""
@@ -446,8 +446,6 @@ def write_outputs(out: str, rows: list[dict], best: dict | None, settings: Trial
         json.dump(summary, f, indent=1, default=str)
     if best is None:
         return
-    from agents.algos import short_env_id
-
     entry = best_entry(settings, best["params"])
     head = (f"# Best of {len(rows)} trials of python -m agents.sweep (trial {best['trial_id']}): objective "
             f"{best['objective']:.6g}, {settings.metric} {best[settings.metric]:.6g} ({meta['mode']}), "
@@ -492,7 +490,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--sampler-seed", type=int, default=0, help="seed of Optuna's TPE sampler (default 0)")
     p.add_argument("--hyperparams", default=None, help="base hyperparameter YAML (train.py --hyperparams; "
                                                        "default agents/hyperparams/<algo>.yml)")
-    p.add_argument("--env-id", default="TetherLibration-v0", help="Gymnasium env id (default TetherLibration-v0)")
+    p.add_argument("--env-id", default=ENV_ID, help=f"Gymnasium env id (default {ENV_ID})")
     p.add_argument("--train-options", nargs="*", default=[], metavar="KEY=VALUE",
                    help="other train.py options of every trial, as TrainConfig fields (e.g. n_envs=1 vec=dummy "
                         "residual=false)")
@@ -510,14 +508,11 @@ def _check_args(args, p) -> tuple[dict, dict, dict, dict]:
                         ("--eval-episodes", args.eval_episodes, 1)):
         if v < low:
             p.error(f"{opt} must be >= {low}, got {v}")
-    if args.address is not None:  # before the slow imports: an unreachable cluster fails in seconds
+    if args.address is not None:  # before Ray starts: an unreachable cluster fails in seconds
         try:
             check_address(args.address)
         except SweepError as e:
             p.error(str(e))
-    from agents.algos import ALGOS
-    from tether_env.env import parse_env_kwargs
-
     args.algo = args.algo.lower()
     if args.algo not in ALGOS:
         p.error(f"--algo must be one of {', '.join(sorted(ALGOS))}, got {args.algo!r}")
@@ -555,12 +550,6 @@ def _check_args(args, p) -> tuple[dict, dict, dict, dict]:
 
 def _prebuild(settings: TrialSettings) -> None:
     """Compile (or load) the kernels once in this process before the trials start, with the trials' env."""
-    import numpy as np
-
-    from tether_env.env import prebuild_cache
-
-    from agents.envs import make_vec_env
-
     prebuild_cache()
     r = training.resolve(train_config(settings, {}, out=os.devnull))
     venv = make_vec_env(r["env_id"], 1, {**r["env_kwargs"], "duration": 0.002}, r["residual_kwargs"], seed=0,
@@ -588,8 +577,6 @@ def main(argv=None) -> dict:
         import ray.tune  # noqa: F401
     except ImportError as e:
         p.error(f"agents.sweep needs Ray Tune and Optuna ({e}): pip install -e \".[ray]\"")
-    import datetime as _dt
-
     out = os.path.abspath(args.out or os.path.join(
         "runs", f"sweep-{args.algo}-{_dt.datetime.now().strftime('%Y%m%d-%H%M%S')}"))
     if os.path.isdir(os.path.join(out, "tune")) and os.listdir(os.path.join(out, "tune")):
@@ -617,10 +604,10 @@ def main(argv=None) -> dict:
         ray = connect_ray(args.address)
     except (SweepError, ImportError) as e:
         p.error(str(e))
-    from ray import tune
-    from ray.tune.search.optuna import OptunaSearch
+    from ray import tune  # optional: the 'ray' extra
+    from ray.tune.search.optuna import OptunaSearch  # optional: the 'ray' extra
 
-    import optuna
+    import optuna  # optional: the 'ray' extra
 
     optuna.logging.set_verbosity(optuna.logging.WARNING)
     logging.getLogger("ray").setLevel(logging.ERROR)

@@ -27,9 +27,16 @@ import os
 import sys
 import time
 
+import gymnasium as gym
+import numpy as np
+import torch
+
+import tether_env
+from tether_env.env import parse_env_kwargs, prebuild_cache
+from tether_env.parallel import _check_reachable
 from tether_env.tasks import seeds
 
-ENV_ID = "tether_env:TetherLibration-v0"  # the module prefix makes every env runner import tether_env
+ENV_ID = f"tether_env:{tether_env.ENV_ID}"  # the module prefix makes every env runner import tether_env
 DEFAULT_ENV_CONFIG = {"control_dt": 2.0, "duration": 0.5}
 
 
@@ -41,7 +48,7 @@ def build_config(env_config: dict, env_runners: int = 1, envs_per_runner: int = 
     ``train_batch`` environment steps per iteration (over all runners), SGD in ``minibatch``-step
     minibatches for ``epochs`` passes, Adam step size ``lr``, discount ``gamma``.
     """
-    from ray.rllib.algorithms.ppo import PPOConfig
+    from ray.rllib.algorithms.ppo import PPOConfig  # optional: the 'ray' extra
 
     return (
         PPOConfig()
@@ -64,10 +71,7 @@ def _vector_env(runner) -> str:
 
 def evaluate(module, env_config: dict, seed: int) -> tuple[float, int, bool]:
     """One episode of ``module``'s deterministic action on ``seed``: (return, steps, terminated early)."""
-    import gymnasium as gym
-    import numpy as np
-    import torch
-    from ray.rllib.core.columns import Columns
+    from ray.rllib.core.columns import Columns  # optional: the 'ray' extra
 
     env = gym.make(ENV_ID, **env_config)
     dist_cls = module.get_inference_action_dist_cls()
@@ -86,7 +90,7 @@ def evaluate(module, env_config: dict, seed: int) -> tuple[float, int, bool]:
 
 
 def _connect(address: str | None, num_cpus: int | None):
-    import ray
+    import ray  # optional: the 'ray' extra
 
     if ray.is_initialized():
         return ray
@@ -128,9 +132,7 @@ def main(argv=None) -> dict:
         p.error(f"--env-runners must be >= 0, got {args.env_runners}")
     if args.minibatch > args.train_batch:
         p.error(f"--minibatch ({args.minibatch}) must not exceed --train-batch ({args.train_batch})")
-    if args.address is not None:  # before anything slow: an unreachable cluster fails in seconds
-        from tether_env.parallel import _check_reachable
-
+    if args.address is not None:  # before Ray starts: an unreachable cluster fails in seconds
         try:
             _check_reachable(args.address)
         except (ConnectionError, ValueError) as e:
@@ -139,17 +141,10 @@ def main(argv=None) -> dict:
         import ray.rllib  # noqa: F401
     except ImportError as e:
         p.error(f"needs RLlib ({e}): pip install -e \".[ray]\"")
-    from tether_env.env import parse_env_kwargs
-
     try:
         env_config = {**DEFAULT_ENV_CONFIG, **parse_env_kwargs(args.env_kwargs)}
     except ValueError as e:
         p.error(f"--env-kwargs: {e}")
-    import gymnasium as gym
-
-    import tether_env  # noqa: F401
-    from tether_env.env import prebuild_cache
-
     try:  # a bad kwarg fails here, with the environment's message, not inside an env runner
         gym.make(ENV_ID, **env_config).close()
     except (TypeError, ValueError) as e:

@@ -106,7 +106,9 @@ def test_the_files_comments_point_to_the_record():
 
     for name in os.listdir(HYPERPARAMS_PATH):
         lines = open(os.path.join(HYPERPARAMS_PATH, name)).read().splitlines()
-        for k, line in enumerate(lines[2:], start=2):  # after the file's header
+        start = next(k for k, line in enumerate(lines) if not line.startswith("#"))  # after the file's header
+        assert "docs/learning/record.md" in " ".join(lines[:start]), name
+        for k, line in enumerate(lines[start:], start=start):
             if line.startswith("#"):
                 assert line.endswith("docs/learning/record.md"), (name, line)
                 assert re.match(r"^[\w/.-]+:", lines[k + 1]), (name, "a pointer not followed by its entry", line)

@@ -106,8 +106,9 @@ def test_success_cost_flags_follow_the_success_rule_on_recorded_episodes(name):
 
 def test_success_cost_flags_at_the_limits_built_by_hand():
     """Samples at a limit: the angle at 60 deg (the last float within it) and the deflection at 1 km hold (at
-    most), the length at the tolerance's edge has arrived; one step past a limit breaks it; arriving while breaking a limit
-    is no arrival. The flags agree with the criterion's predicates, ``evaluate`` and the time to the target."""
+    most), the length at the tolerance's edge has arrived; one step past a limit breaks it; arriving while
+    breaking a limit is no arrival. The flags agree with the criterion's predicates, ``evaluate`` and the time
+    to the target."""
     from tether_env.tasks import task
 
     spec = task("retrieval")

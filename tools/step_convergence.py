@@ -38,7 +38,8 @@ def main(argv=None) -> dict:
     p.add_argument("--task", default="retrieval")
     p.add_argument("--seeds", type=int, default=50, help="number of seeds, from --seed0")
     p.add_argument("--seed0", type=int, default=TUNING.first,
-                   help=f"first seed (default {TUNING.first}, the tuning seeds; the held-out ones are {HELDOUT.first}..)")
+                   help=f"first seed (default {TUNING.first}, the tuning seeds; the held-out ones are "
+                        f"{HELDOUT.first}..)")
     p.add_argument("--steps", type=float, nargs="+", default=[1.0, 0.5, 0.25], help="integrator steps [s]")
     p.add_argument("--workers", type=int, default=None)
     args = p.parse_args(argv)

@@ -1,4 +1,5 @@
-# TQC (sb3-contrib) hyperparameters (rl-zoo3 format, agents.algos.load_hyperparams); what was tried: docs/learning/record.md
+# TQC hyperparameters (sb3-contrib; rl-zoo3 format, agents.algos.load_hyperparams); what was tried:
+# docs/learning/record.md
 # Each entry starts from SAC's of the same name (sac.yml; `inherit`), TQC's critics over it.
 default:
   inherit: sac/default

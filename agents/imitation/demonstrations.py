@@ -16,6 +16,7 @@ import gymnasium as gym
 import numpy as np
 
 from baselines.optimal import controls_policy, seed_case, task_bound
+from tether_env import ENV_ID
 from tether_env.env import prebuild_cache
 from tether_env.env.spaces import Codec
 from tether_env.parallel import run_cases
@@ -251,7 +252,7 @@ def _record_one(item):
     return obs, ref, opt, {"seed": int(sol["seed"]), "replay": metrics, "reference": sol.get("reference")}
 
 
-def record_demonstrations(task_name: str, solutions, env_id: str = "TetherLibration-v0", env_kwargs: dict | None = None,
+def record_demonstrations(task_name: str, solutions, env_id: str = ENV_ID, env_kwargs: dict | None = None,
                           residual_kwargs: dict | None = None, time_feature: bool = False, workers: int | None = None,
                           progress: bool = True) -> Demonstrations:
     """Replay each feasible solution of :func:`solve_demonstrations` open loop in ``gym.make(env_id,

@@ -14,6 +14,7 @@ import torch
 from stable_baselines3.common.policies import ActorCriticPolicy
 from stable_baselines3.common.torch_layers import FlattenExtractor
 
+from tether_env import ENV_ID
 from tether_env.env import prebuild_cache
 from tether_env.env.spaces import OBS_NAMES
 from tether_env.parallel import run_cases
@@ -105,7 +106,7 @@ def _dagger_one(item):
 
 
 def record_dagger_demonstrations(task_name: str, seeds, teacher: str, actor: ClonedActor,
-                                 env_id: str = "TetherLibration-v0", env_kwargs: dict | None = None,
+                                 env_id: str = ENV_ID, env_kwargs: dict | None = None,
                                  residual_kwargs: dict | None = None, time_feature: bool = False,
                                  workers: int | None = None, progress: bool = True,
                                  teacher_options: dict | None = None) -> "Demonstrations":
@@ -220,7 +221,7 @@ def _plans_one(item):
 
 
 def record_plan_demonstrations(task_name: str, seeds, actor: "ClonedActor | None" = None,
-                               env_id: str = "TetherLibration-v0", env_kwargs: dict | None = None,
+                               env_id: str = ENV_ID, env_kwargs: dict | None = None,
                                time_feature: bool = True, entries=PLAN_ENTRIES, workers: int | None = None,
                                progress: bool = True, teacher_options: dict | None = None) -> "Demonstrations":
     """The receding-horizon teacher's plans as demonstrations (:func:`plan_rows`; ``labels: plans``).
@@ -243,7 +244,7 @@ def record_plan_demonstrations(task_name: str, seeds, actor: "ClonedActor | None
     return _demonstrations(run_cases(_plans_one, items, prepare=prebuild_cache, workers=workers, progress=progress, desc=who), env_kwargs)
 
 
-def record_teacher_demonstrations(task_name: str, seeds, teacher: str, env_id: str = "TetherLibration-v0",
+def record_teacher_demonstrations(task_name: str, seeds, teacher: str, env_id: str = ENV_ID,
                                   env_kwargs: dict | None = None, residual_kwargs: dict | None = None,
                                   time_feature: bool = False, workers: int | None = None,
                                   progress: bool = True, teacher_options: dict | None = None) -> Demonstrations:

@@ -13,6 +13,7 @@ import stable_baselines3
 import torch
 
 import tether_env
+from tether_env import ENV_ID
 from tether_env.env import parse_env_kwargs
 from tether_env.env.rewards import REWARD_TERMS
 from tether_env.env.spaces import OBS_NAMES
@@ -30,7 +31,7 @@ class TrainConfig:
     """Train a Stable-Baselines3 agent on TetherLibration-v0; see the module docstring of train.py."""
 
     algo: str = field(default="ppo", metadata={"help": "algorithm: ppo, sac, td3, a2c, ddpg (tqc with sb3-contrib)"})
-    env_id: str = field(default="TetherLibration-v0", metadata={"help": "Gymnasium env id (hyperparameter key)"})
+    env_id: str = field(default=ENV_ID, metadata={"help": "Gymnasium env id (hyperparameter key)"})
     task: str | None = field(default=None, metadata={
         "help": "a benchmark task (tether_env.tasks): its benchmark env kwargs and its hyperparameter entry "
                 "'<env id>/<task>' (agents/hyperparams/<algo>.yml) apply; --env-kwargs and --hp still override"})
