@@ -16,6 +16,9 @@ import math
 import os
 
 import numpy as np
+import yaml
+
+from tether_env.provenance import stamp_figure
 
 from tether_env.benchmark.stats import seed_interval, t975  # noqa: F401  (t975: re-exported)
 
@@ -37,8 +40,6 @@ def evaluation_rows(cfg: dict, x: str = "timesteps") -> list[dict]:
 
 def read_run(run_dir: str, x: str = "timesteps") -> dict:
     """``config.yaml`` of a ``train.py`` run: its evaluations and the reference's evaluation score."""
-    import yaml
-
     path = os.path.join(run_dir, "config.yaml")
     if not os.path.exists(path):
         raise FileNotFoundError(f"{path}: not a train.py run directory (no config.yaml)")
@@ -56,12 +57,10 @@ def plot_learning_curves(run_dirs, out: str, metric: str = "J_phi_theta", title:
     """Plot ``metric`` of the evaluations of every run against ``x`` (:func:`evaluation_rows`: the
     environment steps, or the epochs of behaviour cloning); returns the final values, their mean
     and 95 % half-width across runs, and the reference's value."""
-    import matplotlib
+    import matplotlib  # optional at import: only the plot needs it
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-
-    from tether_env.provenance import stamp_figure
 
     runs = [(os.path.basename(os.path.normpath(d)), read_run(d, x)) for d in run_dirs]
     for d, (_, cfg) in zip(run_dirs, runs):

@@ -36,6 +36,7 @@ from __future__ import annotations
 
 import argparse
 import functools
+import importlib
 import json
 import os
 import sys
@@ -54,10 +55,6 @@ from tether_env.tasks import DEFAULT_TASK, benchmark_tasks, task
 from tether_env.tasks.seeds import EVALUATION, HELDOUT
 
 from .agent_policy import agent_factory
-from .episodes import (  # noqa: F401  (the training-time evaluation's names, still imported from here)
-    METRICS, PerEnvPolicy, ZeroPolicy, evaluate_agent, evaluate_reference, evaluate_zero, reference_venv,
-    run_episodes, summarize,
-)
 from .io import AgentLoadError, _resolve, read_config, shipped_agents
 
 HELDOUT_SEED0 = HELDOUT.first  # kept for code that imports it from here
@@ -298,6 +295,20 @@ def main(argv=None) -> dict:
         by_task.setdefault(name, []).append(path)
     return {name: run_task_cli(argparse.Namespace(**{**vars(args), "task": name}), p, group)
             for name, group in by_task.items()}
+
+
+_MOVED = {name: "agents.training.evaluation" for name in (
+    "METRICS", "PerEnvPolicy", "ZeroPolicy", "evaluate_agent", "evaluate_reference", "evaluate_zero", "reference_venv",
+    "run_episodes", "summarize")}
+
+
+def __getattr__(name):
+    """Names that moved (the training-time evaluation), until 0.3, with a ``DeprecationWarning``."""
+    if name in _MOVED:
+        warnings.warn(f"agents.evaluate.{name} is deprecated and will be removed in 0.3: use {_MOVED[name]}.{name}",
+                      DeprecationWarning, stacklevel=2)
+        return getattr(importlib.import_module(_MOVED[name]), name)
+    raise AttributeError(f"module 'agents.evaluate' has no attribute {name!r}")
 
 
 if __name__ == "__main__":

@@ -5,12 +5,13 @@
         --search-space my_space.yml --metric J_phi_theta --address ray://head:10001 --out /shared/sweep-sac
     python -m agents.sweep --algo ppo --print-search-space > my_space.yml     # the default space, to edit
 
-Each trial is one ``train.py`` run (:func:`train.train` on a :class:`train.TrainConfig`): the
-hyperparameter entry of ``--hyperparams`` (default ``agents/hyperparams.yml``) with the trial's
-sampled values as ``--hp`` overrides, ``--timesteps-per-trial`` environment steps, the same
-seed for every trial (``--seed``), then the agent scored on the training-time evaluation seeds
-``agents.evaluate.EVAL_SEED0 + k`` (``k < --eval-episodes``), next to the reference policy on the
-same seeds. The held-out benchmark seeds (``HELDOUT_SEED0 + k``, ``python -m agents.evaluate``)
+Each trial is one ``train.py`` run (:func:`agents.training.train` on an
+:class:`agents.training.TrainConfig`): the hyperparameter entry of ``--hyperparams`` (default the
+per-algorithm files ``agents/hyperparams/<algo>.yml``) with the trial's sampled values as ``--hp``
+overrides, ``--timesteps-per-trial`` environment steps, the same seed for every trial (``--seed``),
+then the agent scored on the training-time evaluation seeds ``tether_env.tasks.seeds.EVALUATION``
+(the first ``--eval-episodes``), next to the reference policy on the same seeds. The held-out
+benchmark seeds (``seeds.HELDOUT``, ``python -m agents.evaluate``)
 are never used, so the benchmark of a tuned agent stays unbiased.
 
 What the search optimizes (``--metric``): ``return`` (mean evaluation episode return, the
@@ -37,7 +38,7 @@ Keys are the algorithm's constructor arguments or the entry's extra keys (``n_en
 
 Outputs in ``--out``: ``trials.csv`` and ``trials.json`` (every trial: hyperparameters,
 metrics, status, run directory), ``best_hyperparams.yml`` (the best trial's complete entry in
-the format of ``agents/hyperparams.yml``: ``python train.py --hyperparams DIR/best_hyperparams.yml``
+the format of ``agents/hyperparams/<algo>.yml``: ``python train.py --hyperparams DIR/best_hyperparams.yml``
 trains it again), ``sweep.json`` (the settings and the best trial), ``tune/`` (the Ray Tune
 experiment directory) and ``runs/<trial id>/`` (each trial's ``train.py`` run directory with
 its ``train.log``).
@@ -54,8 +55,8 @@ import contextlib
 import copy
 import csv
 import dataclasses
+import datetime as _dt
 import difflib
-import importlib.util
 import inspect
 import json
 import logging
@@ -64,9 +65,21 @@ import os
 import sys
 import time
 import traceback
+import warnings
 from typing import Any
 
+import numpy as np
 import yaml
+
+from tether_env import ENV_ID
+from tether_env.env import parse_env_kwargs, prebuild_cache
+from tether_env.parallel import _check_reachable
+from tether_env.parallel import connect_ray as _connect_ray
+from tether_env.tasks import seeds
+
+from agents import training
+from agents.algos import ALGOS, META_KEYS, short_env_id
+from agents.envs import make_vec_env
 
 METRICS = {"return": "max", "J_phi_theta": "min", "J_theta": "min", "J_phi": "min", "J_I": "min"}
 DISTRIBUTIONS = ("uniform", "loguniform", "int", "logint", "choice")
@@ -102,30 +115,13 @@ class SweepError(ValueError):
 
 
 # -------------------------------------------------------------------------------------------------
-# train.py, the training routine of every trial
+# the training routine of every trial (agents.training, what train.py runs)
 # -------------------------------------------------------------------------------------------------
 def load_train_module():
-    """``train.py`` of the repository (next to ``agents/``), imported once under the name ``tether_train``.
-
-    Loaded from its path, not as ``import train``, so that another ``train.py`` on ``sys.path``
-    (the user's working directory) cannot stand in for it.
-    """
-    mod = sys.modules.get("tether_train")
-    if mod is not None:
-        return mod
-    path = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "train.py")
-    if not os.path.isfile(path):
-        raise ImportError(f"agents.sweep trains through the repository's train.py, not found at {path}: "
-                          "use a checkout of the project (pip install -e '.[ray]')")
-    spec = importlib.util.spec_from_file_location("tether_train", path)
-    mod = importlib.util.module_from_spec(spec)
-    sys.modules["tether_train"] = mod
-    try:
-        spec.loader.exec_module(mod)
-    except BaseException:
-        del sys.modules["tether_train"]
-        raise
-    return mod
+    """Deprecated: the training routine is :mod:`agents.training` (``TrainConfig``, ``train``, ``resolve``)."""
+    warnings.warn("agents.sweep.load_train_module() is deprecated: import agents.training", DeprecationWarning,
+                  stacklevel=2)
+    return training
 
 
 @dataclasses.dataclass(frozen=True)
@@ -147,19 +143,18 @@ class TrialSettings:
 
 
 def train_config(settings: TrialSettings, params: dict, out: str | None):
-    """The :class:`train.TrainConfig` of one trial: the sampled ``params`` as ``--hp`` overrides."""
-    train = load_train_module()
+    """The :class:`agents.training.TrainConfig` of one trial: the sampled ``params`` as ``--hp`` overrides."""
     options = dict(
         algo=settings.algo, env_id=settings.env_id, env_kwargs=[json.dumps(settings.env_kwargs)],
         total_timesteps=settings.timesteps, seed=settings.seed, out=out, hyperparams=settings.hyperparams,
         hp=[json.dumps(params)] if params else [],
-        # the score: the final comparison on EVAL_SEED0 + k (k < eval_episodes); no evaluations during training,
+        # the score: the final comparison on the evaluation seeds (seeds.EVALUATION); no evaluations during training,
         # no checkpoints, no TensorBoard logs
         eval_freq=0, eval_episodes=settings.eval_episodes, final_episodes=settings.eval_episodes, checkpoint_freq=0,
         tensorboard=False, progress_bar=False,
     )
     options.update(settings.train_options)
-    return train.TrainConfig(**options)
+    return training.TrainConfig(**options)
 
 
 def objective(metrics: dict, metric: str, mode: str, failure_cost: float) -> float:
@@ -177,20 +172,17 @@ def run_trial(params: dict, settings: TrialSettings) -> dict:
     reference policy's on the same seeds; ``objective``; ``eval_seed0``; ``timesteps``;
     ``learn_s`` / ``wall_s`` [s]; ``run_dir``.
     """
-    from agents.evaluate import EVAL_SEED0
-
     params = decode_params(params)
     trial_id = _trial_id()
     run_dir = os.path.join(settings.runs_dir, trial_id)
     os.makedirs(run_dir, exist_ok=True)
     cfg = train_config(settings, params, run_dir)
-    train = load_train_module()
     t0 = time.time()
     with open(os.path.join(run_dir, "train.log"), "w") as log, contextlib.redirect_stdout(log), \
             contextlib.redirect_stderr(log):
         print(f"trial {trial_id}: {json.dumps(params)}", flush=True)
         try:
-            config = train.train(cfg)
+            config = training.train(cfg)
         except BaseException:
             traceback.print_exc()  # into train.log, then to Tune
             raise
@@ -200,7 +192,7 @@ def run_trial(params: dict, settings: TrialSettings) -> dict:
                                  "failures", "episodes")}
     out.update({f"reference_{k}": ref[k] for k in ("return", "J_phi_theta", "J_I", "failures") if k in ref})
     out["objective"] = objective(out, settings.metric, settings.mode, settings.failure_cost)
-    out.update({"eval_seed0": EVAL_SEED0, "timesteps": int(config["timesteps_done"]),
+    out.update({"eval_seed0": seeds.EVALUATION.first, "timesteps": int(config["timesteps_done"]),
                 "learn_s": float(config["learn_wall_time_s"]), "wall_s": round(time.time() - t0, 1),
                 "run_dir": run_dir})
     return out
@@ -208,7 +200,7 @@ def run_trial(params: dict, settings: TrialSettings) -> dict:
 
 def _trial_id() -> str:
     try:
-        from ray import tune
+        from ray import tune  # optional: the 'ray' extra
 
         return tune.get_context().get_trial_id() or f"local-{os.getpid()}"
     except Exception:  # noqa: BLE001 - outside a Tune trial
@@ -217,7 +209,7 @@ def _trial_id() -> str:
 
 def tune_trainable(config: dict, settings: TrialSettings, fixed: dict | None = None) -> None:
     """The Tune function trainable: one :func:`run_trial` (sampled ``config`` over ``fixed``), one report."""
-    from ray import tune
+    from ray import tune  # optional: the 'ray' extra
 
     tune.report(run_trial({**(fixed or {}), **config}, settings))
 
@@ -257,8 +249,6 @@ def load_search_space(source: str, algo: str) -> dict[str, Any]:
         raise SweepError(f"--search-space {source}: not valid YAML: {e}") from None
     if not isinstance(data, dict) or not data:
         raise SweepError(f"--search-space {source}: expected a mapping of hyperparameter to distribution")
-    from agents.algos import ALGOS
-
     if any(k in ALGOS for k in data):
         if algo not in data:
             raise SweepError(f"--search-space {source}: no section for --algo {algo} (sections: {sorted(data)})")
@@ -276,7 +266,7 @@ def _number(name, value, what):
 
 def optuna_space(space: dict[str, Any]) -> tuple[dict, dict]:
     """``(distributions, fixed)``: Optuna distributions of the sampled keys, values of the fixed ones."""
-    import optuna.distributions as od
+    import optuna.distributions as od  # optional: the 'ray' extra
 
     dists, fixed = {}, {}
     for name, spec in space.items():
@@ -314,8 +304,6 @@ def optuna_space(space: dict[str, Any]) -> tuple[dict, dict]:
 
 def check_keys(algo: str, keys) -> None:
     """``SweepError`` for a key that is neither an argument of the algorithm nor an entry's extra key."""
-    from agents.algos import ALGOS, META_KEYS
-
     allowed = set(inspect.signature(ALGOS[algo].__init__).parameters) - {"self", "env", "policy"}
     allowed |= set(META_KEYS)
     bad = sorted(k for k in keys if k not in allowed)
@@ -330,8 +318,6 @@ def check_keys(algo: str, keys) -> None:
 # -------------------------------------------------------------------------------------------------
 def check_address(address: str) -> None:
     """``SweepError`` (within 5 s) when ``address`` (``host:port`` or ``ray://host:port``) does not answer."""
-    from tether_env.parallel import _check_reachable
-
     try:
         _check_reachable(address)
     except (ConnectionError, ValueError) as e:
@@ -341,17 +327,15 @@ def check_address(address: str) -> None:
 def connect_ray(address: str | None):
     """``ray``, initialized (:func:`tether_env.parallel.connect_ray`); ``SweepError`` naming
     ``--address`` when the cluster does not answer or Ray cannot start."""
-    from tether_env.parallel import connect_ray as connect
-
     try:
-        return connect(address, what="agents.sweep (Ray Tune and Optuna)", logging_level=logging.ERROR)
+        return _connect_ray(address, what="agents.sweep (Ray Tune and Optuna)", logging_level=logging.ERROR)
     except (ConnectionError, ValueError) as e:
         where = "" if address is None else f"--address {address}: "
         raise SweepError(f"{where}{e}") from None
 
 
 def _progress_callback(n_trials: int, metric: str, mode: str, runs_dir: str):
-    from ray.tune import Callback
+    from ray.tune import Callback  # optional: the 'ray' extra
 
     class Progress(Callback):
         """One line per trial start and end on stderr, with the best objective so far."""
@@ -435,8 +419,7 @@ def best_row(rows: list[dict], mode: str) -> dict | None:
 
 def best_entry(settings: TrialSettings, params: dict) -> dict:
     """The best trial's complete hyperparameter entry (what ``train.py`` resolved for it)."""
-    train = load_train_module()
-    r = train.resolve(train_config(settings, params, out=os.devnull))
+    r = training.resolve(train_config(settings, params, out=os.devnull))
     entry = dict(r["hyperparams"])
     entry.update({"n_timesteps": r["total_timesteps"], "n_envs": r["n_envs"], "normalize": r["normalize"],
                   "env_kwargs": r["env_kwargs"], "residual": r["residual"], "failure_penalty": r["failure_penalty"]})
@@ -463,8 +446,6 @@ def write_outputs(out: str, rows: list[dict], best: dict | None, settings: Trial
         json.dump(summary, f, indent=1, default=str)
     if best is None:
         return
-    from agents.algos import short_env_id
-
     entry = best_entry(settings, best["params"])
     head = (f"# Best of {len(rows)} trials of python -m agents.sweep (trial {best['trial_id']}): objective "
             f"{best['objective']:.6g}, {settings.metric} {best[settings.metric]:.6g} ({meta['mode']}), "
@@ -503,12 +484,13 @@ def build_parser() -> argparse.ArgumentParser:
                    help=f"objective penalty per failed fraction of the evaluation episodes (default "
                         f"{DEFAULT_FAILURE_COST:g}, in the metric's units)")
     p.add_argument("--eval-episodes", type=int, default=3,
-                   help="evaluation episodes per trial, seeds EVAL_SEED0 + k (default 3)")
-    p.add_argument("--seed", type=int, default=0, help="train.py --seed of every trial (default 0)")
+                   help=f"evaluation episodes per trial, seeds {seeds.EVALUATION.first} + k (default 3)")
+    p.add_argument("--seed", type=int, default=seeds.TRAINING.first,
+                   help=f"train.py --seed of every trial (default {seeds.TRAINING.first})")
     p.add_argument("--sampler-seed", type=int, default=0, help="seed of Optuna's TPE sampler (default 0)")
     p.add_argument("--hyperparams", default=None, help="base hyperparameter YAML (train.py --hyperparams; "
-                                                       "default agents/hyperparams.yml)")
-    p.add_argument("--env-id", default="TetherLibration-v0", help="Gymnasium env id (default TetherLibration-v0)")
+                                                       "default agents/hyperparams/<algo>.yml)")
+    p.add_argument("--env-id", default=ENV_ID, help=f"Gymnasium env id (default {ENV_ID})")
     p.add_argument("--train-options", nargs="*", default=[], metavar="KEY=VALUE",
                    help="other train.py options of every trial, as TrainConfig fields (e.g. n_envs=1 vec=dummy "
                         "residual=false)")
@@ -526,14 +508,11 @@ def _check_args(args, p) -> tuple[dict, dict, dict, dict]:
                         ("--eval-episodes", args.eval_episodes, 1)):
         if v < low:
             p.error(f"{opt} must be >= {low}, got {v}")
-    if args.address is not None:  # before the slow imports: an unreachable cluster fails in seconds
+    if args.address is not None:  # before Ray starts: an unreachable cluster fails in seconds
         try:
             check_address(args.address)
         except SweepError as e:
             p.error(str(e))
-    from agents.algos import ALGOS
-    from tether_env.env import parse_env_kwargs
-
     args.algo = args.algo.lower()
     if args.algo not in ALGOS:
         p.error(f"--algo must be one of {', '.join(sorted(ALGOS))}, got {args.algo!r}")
@@ -553,8 +532,7 @@ def _check_args(args, p) -> tuple[dict, dict, dict, dict]:
         train_options = parse_env_kwargs(args.train_options)
     except ValueError as e:
         p.error(f"--train-options: {e}")
-    train = load_train_module()
-    fields = {f.name for f in dataclasses.fields(train.TrainConfig)}
+    fields = {f.name for f in dataclasses.fields(training.TrainConfig)}
     owned = {"algo", "env_id", "env_kwargs", "total_timesteps", "seed", "out", "hyperparams", "hp", "final_episodes",
              "eval_episodes", "eval_freq"}
     bad = sorted(k for k in train_options if k not in fields or k in owned)
@@ -572,15 +550,8 @@ def _check_args(args, p) -> tuple[dict, dict, dict, dict]:
 
 def _prebuild(settings: TrialSettings) -> None:
     """Compile (or load) the kernels once in this process before the trials start, with the trials' env."""
-    import numpy as np
-
-    from tether_env.env import prebuild_cache
-
-    from agents.envs import make_vec_env
-
     prebuild_cache()
-    train = load_train_module()
-    r = train.resolve(train_config(settings, {}, out=os.devnull))
+    r = training.resolve(train_config(settings, {}, out=os.devnull))
     venv = make_vec_env(r["env_id"], 1, {**r["env_kwargs"], "duration": 0.002}, r["residual_kwargs"], seed=0,
                         subprocess=False)
     try:
@@ -606,8 +577,6 @@ def main(argv=None) -> dict:
         import ray.tune  # noqa: F401
     except ImportError as e:
         p.error(f"agents.sweep needs Ray Tune and Optuna ({e}): pip install -e \".[ray]\"")
-    import datetime as _dt
-
     out = os.path.abspath(args.out or os.path.join(
         "runs", f"sweep-{args.algo}-{_dt.datetime.now().strftime('%Y%m%d-%H%M%S')}"))
     if os.path.isdir(os.path.join(out, "tune")) and os.listdir(os.path.join(out, "tune")):
@@ -620,7 +589,7 @@ def main(argv=None) -> dict:
         hyperparams=os.path.abspath(args.hyperparams) if args.hyperparams else None, train_options=train_options,
         runs_dir=os.path.join(out, "runs"), metric=args.metric, mode=mode, failure_cost=args.failure_cost)
     try:
-        load_train_module().resolve(train_config(settings, fixed, out=os.devnull))
+        training.resolve(train_config(settings, fixed, out=os.devnull))
     except (TypeError, ValueError, SystemExit) as e:
         p.error(f"the trials' train.py configuration is not valid: {e}")
     print(f"[sweep] {args.trials} trials of {args.algo} on {args.env_id} {json.dumps(env_kwargs)}, "
@@ -635,10 +604,10 @@ def main(argv=None) -> dict:
         ray = connect_ray(args.address)
     except (SweepError, ImportError) as e:
         p.error(str(e))
-    from ray import tune
-    from ray.tune.search.optuna import OptunaSearch
+    from ray import tune  # optional: the 'ray' extra
+    from ray.tune.search.optuna import OptunaSearch  # optional: the 'ray' extra
 
-    import optuna
+    import optuna  # optional: the 'ray' extra
 
     optuna.logging.set_verbosity(optuna.logging.WARNING)
     logging.getLogger("ray").setLevel(logging.ERROR)

@@ -146,7 +146,7 @@ def test_harness_episode_equals_evaluate_policy_on_the_training_stack():
     metric (the return to Monitor's rounding), for the reference, the zero policy and every shipped agent."""
 
     from agents.agent_policy import _LOADED, agent_factory
-    from agents.episodes import evaluate_agent, evaluate_reference, evaluate_zero
+    from agents.training.evaluation import evaluate_agent, evaluate_reference, evaluate_zero
     from agents.evaluate import REFERENCE
     from agents.io import _resolve, read_config, shipped_agents
     from tether_env.benchmark import zero_policy
@@ -176,7 +176,7 @@ def test_every_evaluation_counts_the_tasks_successes():
     metrics, and ``summarize`` counts them: the reference damps the stationkeeping libration below
     2 deg (50 of 50 in the benchmark), while the mission current alone leaves the electrodynamic
     task's libration near 6 deg, beyond its 2 deg final limit."""
-    from agents.episodes import evaluate_reference, evaluate_zero, summarize
+    from agents.training.evaluation import evaluate_reference, evaluate_zero, summarize
 
     seeds = EVALUATION.seeds(2)
     ref = evaluate_reference("TetherLibration-v0", task("stationkeeping").env_kwargs(), seeds, True)

@@ -11,9 +11,12 @@ import gymnasium as gym
 import numpy as np
 import pytest
 
-from agents.imitation import (DEMO_SEED0, Demonstrations, ImitationConfig, clone_policy, composed_action, demo_seeds,
+from agents.imitation import (Demonstrations, ImitationConfig, clone_policy, composed_action, demo_seeds,
                               record_demonstrations, record_teacher_demonstrations, solve_demonstrations)
 from tether_env.tasks import task
+from tether_env.tasks.seeds import DEMONSTRATION, EVALUATION, HELDOUT
+
+DEMO_SEED0 = 500_000  # the first demonstration seed (tether_env.tasks.seeds), written out
 
 SHORT = {"duration": 0.5}  # 8 decisions of 60 s
 
@@ -115,11 +118,9 @@ def test_option_mapping_and_seed_errors():
     assert ImitationConfig.from_mapping({"epochs": 5}).epochs == 5
     with pytest.raises(ValueError, match="unknown option.*'epoch'"):
         ImitationConfig.from_mapping({"epoch": 5})
-    from agents.evaluate import EVAL_SEED0, HELDOUT_SEED0
-
     seeds = demo_seeds(3, 120)
-    assert seeds[0] == DEMO_SEED0 + 3000 and len(seeds) == 120
-    assert not set(seeds) & set(range(EVAL_SEED0, EVAL_SEED0 + 1000)) and max(seeds) < HELDOUT_SEED0
+    assert seeds[0] == DEMO_SEED0 + 3000 and len(seeds) == 120 and all(s in DEMONSTRATION for s in seeds)
+    assert not set(seeds) & set(EVALUATION.seeds(1000)) and max(seeds) < HELDOUT.first
     with pytest.raises(ValueError, match="training_seed 600 puts demonstration seeds among the held-out"):
         demo_seeds(600, 10)
     with pytest.raises(ValueError, match="behaviour cloning fits an action-level residual"):
@@ -133,7 +134,7 @@ def test_train_with_imitation_saves_an_agent_that_acts_as_fitted(tmp_path):
     import torch
 
     from agents.io import load_agent
-    from train import DEMONSTRATIONS_FILE, TrainConfig, resolve, train
+    from agents.training import DEMONSTRATIONS_FILE, TrainConfig, resolve, train
 
     out = str(tmp_path / "bc")
     cfg = TrainConfig(algo="ppo", task="stationkeeping", seed=0, out=out, env_kwargs=["duration=0.5"],
@@ -167,7 +168,8 @@ def test_a_teacher_laws_demonstrations_are_its_benchmark_episodes():
     """A teacher law (here the cheap swing law) recorded closed loop: each episode's outcome is the
     benchmark's episode of that law on the same seed, and each recorded action is the law's action at
     the recorded observation (the rows are aligned), the base's column the reference's."""
-    from agents.evaluate import EpisodeJob, run_job
+    from agents.evaluate import policy_factory
+    from tether_env.benchmark import EpisodeJob, run_episode
     from baselines.policy import ReferencePolicy
     from baselines.swing_retrieval import SwingRetrievalPolicy
 
@@ -178,8 +180,7 @@ def test_a_teacher_laws_demonstrations_are_its_benchmark_episodes():
     env = gym.make("TetherLibration-v0", **kw)
     assert demos.seeds == seeds and len(demos) == 2 * env.unwrapped.config.max_steps  # both episodes whole
     for i, seed in enumerate(seeds):
-        bench = run_job(EpisodeJob("swing_retrieval", "baseline", "swing_retrieval", "TetherLibration-v0", kw, seed,
-                                   task_metrics=True))
+        bench = run_episode(EpisodeJob("swing_retrieval", policy_factory("baseline", "swing_retrieval"), kw, seed))
         rec = demos.metrics[i]["replay"]
         assert rec["J_phi_theta"] == pytest.approx(bench["J_phi_theta"], rel=1e-9)
         assert rec["final_length_m"] == pytest.approx(bench["final_length_m"], rel=1e-9)
@@ -238,7 +239,7 @@ def test_a_teacher_laws_demonstrations_are_its_benchmark_episodes():
 
 def test_train_clones_a_teacher_law(tmp_path):
     """train.py with ``imitation: {teacher: ...}``: the teacher's episodes are the demonstrations, no bound is solved."""
-    from train import DEMONSTRATIONS_FILE, TrainConfig, resolve, train
+    from agents.training import DEMONSTRATIONS_FILE, TrainConfig, resolve, train
 
     out = str(tmp_path / "teacher")
     cfg = TrainConfig(algo="ppo", task="retrieval", seed=0, out=out, env_kwargs=["duration=0.3"],
@@ -254,7 +255,7 @@ def test_train_clones_a_teacher_law(tmp_path):
 
 def swing_dagger_run(out, episodes, rounds, duration):
     """train.py's options for a short retrieval clone of the swing law with DAgger rounds of one episode."""
-    from train import TrainConfig
+    from agents.training import TrainConfig
 
     hp = [f'imitation={{"episodes": {episodes}, "epochs": 2, "eval_every": 0, "workers": 1, '
           f'"teacher": "swing_retrieval", "dagger_rounds": {rounds}, "dagger_episodes": 1}}',
@@ -267,11 +268,12 @@ def test_dagger_flies_the_clone_and_records_the_teachers_labels(tmp_path):
     """DAgger's recording: the episode flown is the trained agent's own (the benchmark's episode of the
     saved agent on that seed, through SB3's predict and the agent's wrappers), each target is the
     teacher's action at the recorded observation; train.py's DAgger rounds add those episodes."""
-    from agents.evaluate import EpisodeJob, run_job
+    from agents.evaluate import policy_factory
+    from tether_env.benchmark import EpisodeJob, run_episode
     from agents.imitation import ClonedActor, record_dagger_demonstrations
     from agents.io import load_agent
     from baselines.swing_retrieval import SwingRetrievalPolicy
-    from train import DEMONSTRATIONS_FILE, train
+    from agents.training import DEMONSTRATIONS_FILE, train
 
     out = str(tmp_path / "dagger")
     cfg = swing_dagger_run(out, episodes=2, rounds=2, duration=0.3)
@@ -288,9 +290,8 @@ def test_dagger_flies_the_clone_and_records_the_teachers_labels(tmp_path):
                                          ClonedActor(agent.model.policy, agent.make_env()), env_kwargs=kw,
                                          residual_kwargs=agent.residual, time_feature=True,
                                          workers=1, progress=False)
-    bench = run_job(EpisodeJob("clone", "agent", out, "TetherLibration-v0", kw, seed, task_metrics=True))
-    teacher = run_job(EpisodeJob("swing_retrieval", "baseline", "swing_retrieval", "TetherLibration-v0", kw, seed,
-                                 task_metrics=True))
+    bench = run_episode(EpisodeJob("clone", policy_factory("agent", out), kw, seed))
+    teacher = run_episode(EpisodeJob("swing_retrieval", policy_factory("baseline", "swing_retrieval"), kw, seed))
     rec = flown.metrics[0]["replay"]
     assert rec["J_phi_theta"] == pytest.approx(bench["J_phi_theta"], rel=1e-6)
     assert rec["final_length_m"] == pytest.approx(bench["final_length_m"], rel=1e-6)
@@ -307,7 +308,7 @@ def test_a_run_that_stops_keeps_the_labels_it_recorded(tmp_path, monkeypatch):
     """The demonstrations are saved whenever labels are added: a run stopped in the fit after its DAgger
     round leaves the teacher's episode and the round's in its directory, ready for a refit."""
     import agents.imitation as imitation
-    from train import DEMONSTRATIONS_FILE, train
+    from agents.training import DEMONSTRATIONS_FILE, train
 
     fit = imitation.clone_policy
     calls = []
@@ -337,7 +338,7 @@ def test_saved_demonstrations_are_fitted_again_without_recording(tmp_path):
 
     from agents.imitation import fresh_seeds, load_demonstrations
     from agents.io import load_agent
-    from train import DEMONSTRATIONS_FILE, TrainConfig, train
+    from agents.training import DEMONSTRATIONS_FILE, TrainConfig, train
 
     def run(name, imitation, extra=()):
         out = str(tmp_path / name)
@@ -390,7 +391,7 @@ def test_learning_after_a_fit_keeps_the_observation_statistics_the_actor_was_fit
     resumed; with ``freeze_observation_statistics: false`` they move with the rollouts."""
     import pickle
 
-    from train import DEMONSTRATIONS_FILE, TrainConfig, train
+    from agents.training import DEMONSTRATIONS_FILE, TrainConfig, train
 
     def run(name, imitation, steps, resume=None):
         out = str(tmp_path / name)
@@ -426,7 +427,7 @@ def test_demonstrations_in_another_tension_map_are_re_encoded(tmp_path):
     (analytic ``T_eq`` at the row's deployed length), clipped to [-1, 1]; the current untouched; the
     map recorded in the fitted run's file; files in two maps are not joined."""
     from tether_env.sim.analysis import equilibrium_tension
-    from train import DEMONSTRATIONS_FILE, TrainConfig, train
+    from agents.training import DEMONSTRATIONS_FILE, TrainConfig, train
 
     def run(name, imitation, env_kwargs):
         out = str(tmp_path / name)
@@ -548,7 +549,8 @@ def test_plan_demonstrations_are_the_teachers_plan_nodes():
     first observation: the row's entries decode (``Codec.decode``) to the node's rigid state, the
     time-only entries are the observation's at the nearest decision, the time left is the node's,
     and the target asks the environment's ``Codec`` for the node's current and tension."""
-    from agents.evaluate import EpisodeJob, run_job
+    from agents.evaluate import policy_factory
+    from tether_env.benchmark import EpisodeJob, run_episode
     from agents.imitation import PLAN_ENTRIES, record_plan_demonstrations
     from baselines.receding_horizon import RecedingHorizonRetrieval, retrieval_plan
     from tether_env.env.spaces import OBS_NAMES
@@ -557,8 +559,7 @@ def test_plan_demonstrations_are_the_teachers_plan_nodes():
     seed = DEMO_SEED0 + 11
     entries = [n for n in PLAN_ENTRIES if n != "target_length"]
     demos = record_plan_demonstrations("retrieval", [seed], env_kwargs=kw, entries=entries, workers=1, progress=False)
-    bench = run_job(EpisodeJob("receding_horizon", "baseline", "receding_horizon", "TetherLibration-v0", kw, seed,
-                               task_metrics=True))
+    bench = run_episode(EpisodeJob("receding_horizon", policy_factory("baseline", "receding_horizon"), kw, seed))
     rec = demos.metrics[0]["replay"]
     assert rec["final_length_m"] == pytest.approx(bench["final_length_m"], rel=1e-9)
     assert demos.metrics[0]["plans"] == 1
@@ -605,10 +606,11 @@ def test_train_clones_the_plans_and_dagger_plans_from_the_clones_states(tmp_path
     """train.py with ``labels: plans``: the demonstrations are plan nodes, the agent observes the chosen
     entries and the time left; in a DAgger round the flown episode is the saved agent's own (the
     benchmark's episode of it on that seed) and the teacher's plans come from its states."""
-    from agents.evaluate import EpisodeJob, run_job
+    from agents.evaluate import policy_factory
+    from tether_env.benchmark import EpisodeJob, run_episode
     from agents.imitation import ClonedActor, record_plan_demonstrations
     from agents.io import load_agent
-    from train import DEMONSTRATIONS_FILE, TrainConfig, resolve, train
+    from agents.training import DEMONSTRATIONS_FILE, TrainConfig, resolve, train
 
     entries = ["length", "theta", "phi", "theta_rate", "phi_rate", "range", "range_rate"]
     plans = ('imitation={"episodes": 2, "epochs": 2, "eval_every": 0, "workers": 1, "teacher": "receding_horizon", '
@@ -630,7 +632,7 @@ def test_train_clones_the_plans_and_dagger_plans_from_the_clones_states(tmp_path
     seed = DEMO_SEED0 + 901
     flown = record_plan_demonstrations("retrieval", [seed], ClonedActor(agent.model.policy, agent.make_env()),
                                        env_kwargs=kw, entries=entries, workers=1, progress=False)
-    bench = run_job(EpisodeJob("clone", "agent", out, "TetherLibration-v0", kw, seed, task_metrics=True))
+    bench = run_episode(EpisodeJob("clone", policy_factory("agent", out), kw, seed))
     rec = flown.metrics[0]["replay"]
     assert rec["final_length_m"] == pytest.approx(bench["final_length_m"], rel=1e-6)
     assert rec["J_phi_theta"] == pytest.approx(bench["J_phi_theta"], rel=1e-6)
@@ -674,9 +676,9 @@ def test_shipped_plan_demonstrations_are_the_teachers_plans_in_the_variants_map(
     and the floor binds somewhere; the tension stays within the channel's top."""
     from agents.imitation import load_demonstrations
     from baselines.receding_horizon import RecedingHorizonOptions
-    from train import TrainConfig, resolve
+    from agents.training import TrainConfig, resolve
 
-    monkeypatch.chdir(tmp_path)  # the relative path in hyperparams.yml is found inside the project
+    monkeypatch.chdir(tmp_path)  # the entry's relative path is found inside the project
     r = resolve(TrainConfig(algo="ppo", task="retrieval", variant="plans_ratio_fit"))
     entries = list(r["observation_entries"])
     demos = load_demonstrations(r["imitation"]["demonstrations"], len(entries) + int(r["time_feature"]), 2)

@@ -17,8 +17,8 @@ from tether_env.benchmark import ZeroPolicy
 from tether_env.benchmark.harness import record as _record
 from tether_env.tasks import episode_metrics
 
-from .envs import make_vec_env
-from .residual import make_reference
+from ..envs import make_vec_env
+from ..residual import make_reference
 
 METRICS = ("J_theta", "J_phi", "J_phi_theta", "J_I", "J_I_total", "max_deflection_m", "offset_rms_m",
            "offset_max_m", "offset_saturated_frac", "return", "steps")
