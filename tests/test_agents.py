@@ -209,7 +209,7 @@ def test_a_residual_composing_in_the_swing_laws_terms():
     from baselines.swing_retrieval import SwingRetrievalPolicy
 
     kw = {"task": "retrieval", "model": "rigid", "control_dt": 10.0, "actuators": ["current", "tension"]}
-    law = SwingRetrievalPolicy(gym.make("TetherLibration-v0", **kw))
+    law = SwingRetrievalPolicy(gym.make("TetherLibration-v0", **kw).unwrapped.config)
     env = ResidualWrapper(gym.make("TetherLibration-v0", **kw), scale=0.3, base="swing_retrieval", compose="law")
     assert env.action_space.shape == (2,) and env.channel_names == ("reel_rate", "current")
     obs, _ = env.reset(seed=4)

@@ -184,7 +184,7 @@ def test_a_teacher_laws_demonstrations_are_its_benchmark_episodes():
         rec = demos.metrics[i]["replay"]
         assert rec["J_phi_theta"] == pytest.approx(bench["J_phi_theta"], rel=1e-9)
         assert rec["final_length_m"] == pytest.approx(bench["final_length_m"], rel=1e-9)
-    law, ref = SwingRetrievalPolicy(env), ReferencePolicy(env)
+    law, ref = SwingRetrievalPolicy(env.unwrapped.config), ReferencePolicy(env.unwrapped.config)
     rows = np.linspace(0, len(demos) - 1, 25).astype(int)
     for k in rows:
         o = demos.observations[k].astype(np.float64)
@@ -199,7 +199,7 @@ def test_a_teacher_laws_demonstrations_are_its_benchmark_episodes():
     other = record_teacher_demonstrations("retrieval", seeds[:1], "swing_retrieval", env_kwargs=short, workers=1,
                                           progress=False, teacher_options={"swing_angle": 0.3})
     env = gym.make("TetherLibration-v0", **short)
-    law, default = SwingRetrievalPolicy(env, swing_angle=0.3), SwingRetrievalPolicy(env)
+    law, default = SwingRetrievalPolicy(env.unwrapped.config, swing_angle=0.3), SwingRetrievalPolicy(env.unwrapped.config)
     rows = np.linspace(0, len(other) - 1, 25).astype(int)
     for k in rows:
         np.testing.assert_allclose(other.optimal[k], np.clip(law.predict(other.observations[k].astype(np.float64))[0],
@@ -223,17 +223,17 @@ def test_a_teacher_laws_demonstrations_are_its_benchmark_episodes():
     with pytest.raises(ValueError, match=r"reference teacher: unknown option\(s\) \['k6'\]"):
         ImitationConfig(teacher="reference", teacher_options={"k6": 1.0})
     env = gym.make("TetherLibration-v0", **task("retrieval").env_kwargs(duration=1.0))
-    default = ReferencePolicy(env)
+    default = ReferencePolicy(env.unwrapped.config)
     values = {**dataclasses.asdict(default.gains), "wave_absorbing": True, "bow_correction": True,
               "tension_source": "auto", "wave_gain": "schedule"}
     assert set(REFERENCE_OPTIONS) <= set(values)
     obs = np.asarray(env.reset(seed=3)[0], dtype=np.float64)
     for name in REFERENCE_OPTIONS:
         ImitationConfig(teacher="reference", teacher_options={name: values[name]})
-        np.testing.assert_array_equal(ReferencePolicy(env, **{name: values[name]}).predict(obs)[0],
+        np.testing.assert_array_equal(ReferencePolicy(env.unwrapped.config, **{name: values[name]}).predict(obs)[0],
                                       default.predict(obs)[0])
     with pytest.raises(TypeError):
-        ReferencePolicy(env, k6=1.0)
+        ReferencePolicy(env.unwrapped.config, k6=1.0)
     env.close()
 
 
@@ -297,7 +297,7 @@ def test_dagger_flies_the_clone_and_records_the_teachers_labels(tmp_path):
     assert rec["final_length_m"] == pytest.approx(bench["final_length_m"], rel=1e-6)
     assert abs(rec["final_length_m"] - teacher["final_length_m"]) > 1.0  # a clone of 2 epochs is not the teacher
     env = gym.make("TetherLibration-v0", **kw)
-    law = SwingRetrievalPolicy(env)
+    law = SwingRetrievalPolicy(env.unwrapped.config)
     for k in range(len(flown)):
         o = flown.observations[k, :-1].astype(np.float64)
         np.testing.assert_allclose(flown.optimal[k], np.clip(law.predict(o)[0], -1, 1), atol=1e-6)
@@ -567,7 +567,7 @@ def test_plan_demonstrations_are_the_teachers_plan_nodes():
     env = gym.make("TetherLibration-v0", **kw)
     cfg = env.unwrapped.config
     codec, t = cfg.codec, cfg.tether
-    law = RecedingHorizonRetrieval(env)
+    law = RecedingHorizonRetrieval(env.unwrapped.config)
     obs0, _ = env.reset(seed=seed)
     observations = [obs0]
     for _ in range(cfg.max_steps - 1):

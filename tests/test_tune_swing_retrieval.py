@@ -41,7 +41,7 @@ def _plain_episode(seed, **gains):
     """The law stepped by hand on the retrieval benchmark env, scored by the task's own metrics."""
     spec = task("retrieval")
     env = gym.make("TetherLibration-v0", **spec.env_kwargs())
-    law = SwingRetrievalPolicy(env, **gains)
+    law = SwingRetrievalPolicy(env.unwrapped.config, **gains)
     obs, info = env.reset(seed=seed)
     keys = ("time_s", "theta", "phi", "current", "control_current", "length", "deflection", "impulse")
     hist = {k: [info[k]] for k in keys}
