@@ -199,6 +199,29 @@ def task_benchmark(name: str, episodes: int, seed0: int = HELDOUT.first, overrid
                       overrides, bound, backend, workers, address, progress, extra_notes=notes)
 
 
+def score_policy(factory, task_name: str, name: str = "policy", episodes: int = 50, seed0: int = HELDOUT.first,
+                 overrides: dict | None = None, bounds: str = "shipped", backend: str = "local",
+                 workers: int | None = None, address: str | None = None, progress: bool = False) -> dict:
+    """The leaderboard row of one policy on benchmark task ``task_name``.
+
+    ``factory(config) -> policy`` (or a ``"module:attribute"`` string naming one) builds the policy
+    in each worker from the environment's :class:`tether_env.EnvConfig`; the policy has SB3's
+    ``predict`` or is a callable observation -> action. It is scored, beside the reference on the
+    same seeds ``seed0 + k`` (``k < episodes``; default the held-out ones), in the task's benchmark
+    environment updated by ``overrides``. ``bounds``: as ``--bounds`` (``"shipped"``: the shipped
+    bound where it applies to these env kwargs, else none; ``"none"``; ``"auto"`` and ``"compute"``
+    solve missing ones, minutes a seed).
+
+    Returns the row as the leaderboard's JSON holds it: the means and ``_std`` of the metrics,
+    ``success``, ``failures``, ``episodes``, ``per_seed``, ``ratio_to_reference`` and
+    ``ratio_to_bound`` (``None`` without a bound). The whole leaderboard is :func:`task_benchmark`.
+    """
+    entry = PolicyEntry(name, factory, description=f"a user's policy ({factory if isinstance(factory, str) else name})")
+    res = task_benchmark(task_name, episodes, seed0, overrides, agent_paths=[], bounds=bounds, backend=backend,
+                         workers=workers, address=address, progress=progress, baselines=False, policies=[entry])
+    return res["policies"][name]
+
+
 def write_outputs(res: dict, json_path: str | None, markdown_path: str | None, plot_path: str | None) -> dict:
     """Print the table; write its Markdown, JSON and figure where asked; the JSON's content."""
     md = task_markdown(res)

@@ -13,9 +13,9 @@ import os
 import numpy as np
 import pytest
 
-from agents.evaluate import main, task_agents, task_benchmark
+from agents.evaluate import main, score_policy, task_agents, task_benchmark
 from baselines.optimal import BOUND_NAME, load_bounds
-from tether_env.benchmark import EpisodeJob, run_episode, task_markdown
+from tether_env.benchmark import EpisodeJob, run_episode, task_markdown, zero_policy
 from tether_env.benchmark.report import plotted_policies
 from tether_env.benchmark.rows import seed_groups
 from tether_env.benchmark.stats import rise_difference, t975
@@ -294,3 +294,16 @@ def test_no_baselines_leaves_out_the_hand_made_laws_only():
     assert {"reference", "zero", "ppo_retrieval_s0"} <= set(lean)
     for name in lean:
         assert lean[name]["per_seed"] == full[name]["per_seed"] and lean[name]["J_phi_theta"] == full[name]["J_phi_theta"]
+
+
+def test_score_policy_is_the_policys_leaderboard_row():
+    """``score_policy`` returns the row the full leaderboard gives the policy: the zero policy scored as a
+    user's policy has the ``zero`` row's episodes, and its ratio is its mean over the reference's."""
+    kw = dict(overrides={"duration": 0.3}, bounds="none", workers=2)
+    row = score_policy(zero_policy, "stationkeeping", name="mine", episodes=2, **kw)
+    full = task_benchmark("stationkeeping", 2, agent_paths=[], progress=False, **kw)["policies"]
+    zero, ref = full["zero"], full["reference"]
+    assert row["per_seed"] == zero["per_seed"] and row["J_phi_theta"] == zero["J_phi_theta"]
+    assert row["ratio_to_reference"] == pytest.approx(np.mean(list(zero["per_seed"].values()))
+                                                      / np.mean(list(ref["per_seed"].values())), rel=1e-12)
+    assert row["ratio_to_bound"] is None and row["episodes"] == 2
