@@ -1,4 +1,4 @@
-"""The README's Python examples run as written."""
+"""The README's Python examples run as written, and the README stays short (the rest is in docs/)."""
 import pathlib
 import re
 
@@ -16,3 +16,8 @@ def test_readme_example_runs(index):
         assert namespace["history"]["status"].ok
     if "frame" in namespace:
         assert namespace["frame"].shape == (400, 640, 3)
+
+
+def test_readme_is_short():
+    """At most 250 lines: what it is, the set-up, the quick starts, the tasks, the leaderboard, links."""
+    assert len(README.read_text().splitlines()) <= 250
