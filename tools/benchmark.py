@@ -365,10 +365,10 @@ def benchmark_env(n_steps: int = 10000, control_dt: float = 1.0, seed: int = 0, 
         # resolved entry points, as the environment calls them (numba's per-call type dispatch on
         # NamedTuple arguments costs several microseconds)
         # the step's arguments as the environment passes them (substeps of an inner interval)
-        n_sub, dt = env._inner_substeps, env._time_step
-        step_kernel = entry_point(flexible_env_step, sim.state, sim.work, sim.kp, env._kernel_cfg, env._buf,
+        n_sub, dt = env._kernel_cfg.inner_substeps, sim.dt
+        step_kernel = entry_point(flexible_env_step, sim.state, sim.work, sim.kernel_params, env._kernel_cfg, env._buf,
                                   n_sub, dt, actions[0].astype(np.float64))
-        advance_kernel = entry_point(advance, sim.state, sim.work, sim.kp, cfg.n_substeps, cfg.time_step,
+        advance_kernel = entry_point(advance, sim.state, sim.work, sim.kernel_params, cfg.n_substeps, cfg.time_step,
                                      0.0, 0.0, 0.0, 0.0)
         as_float64 = actions.astype(np.float64)
 
@@ -379,7 +379,7 @@ def benchmark_env(n_steps: int = 10000, control_dt: float = 1.0, seed: int = 0, 
                 s = env.sim
                 a = as_float64[k]
                 t0 = time.perf_counter()
-                step_kernel(s.state, s.work, s.kp, env._kernel_cfg, env._buf, n_sub, dt, a)
+                step_kernel(s.state, s.work, s.kernel_params, env._kernel_cfg, env._buf, n_sub, dt, a)
                 total += time.perf_counter() - t0
                 if record[k][1]:
                     env.reset()
@@ -393,7 +393,7 @@ def benchmark_env(n_steps: int = 10000, control_dt: float = 1.0, seed: int = 0, 
                 c = record[k][0]
                 c0, c1, c2, c3 = float(c[0]), float(c[1]), float(c[2]), float(c[3])
                 t0 = time.perf_counter()
-                advance_kernel(s.state, s.work, s.kp, cfg.n_substeps, cfg.time_step, c0, c1, c2, c3)
+                advance_kernel(s.state, s.work, s.kernel_params, cfg.n_substeps, cfg.time_step, c0, c1, c2, c3)
                 total += time.perf_counter() - t0
                 if record[k][1]:
                     env.reset()

@@ -1,5 +1,9 @@
 """One environment step in one compiled call: action map, integration, observation, costs.
 
+:func:`flexible_env_step` and :func:`rigid_env_step` are the same step on the two models (the
+rod has no attachment to move, so the wave-absorbing law does not apply to it, and its deployer
+tension is the commanded one, so its slack is timed once a step).
+
 The environment's measurement vector is the simulator's (:mod:`.sensors`, ``M_*``) followed by
 four entries the environment knows (``E_*``: the current it commanded, the task's target length
 and the orbit phase), so that every observation entry is one measurement divided by its scale
@@ -16,10 +20,11 @@ from numba import njit, prange
 from .continuum import equilibrium_tension
 from .params import KernelParams
 from .integrate import advance
+from .rigid import RA_IMPULSE_X, RA_IMPULSE_Y, RA_IMPULSE_Z, RA_TIME, advance_interval, measure_rigid
 from .state import AUX_IMPULSE_X, AUX_IMPULSE_Y, AUX_IMPULSE_Z, FlexibleState, FlexibleWork
 from .sensors import (
     M_ANGLE_IN, M_ANGLE_OUT, M_BX, M_BY, M_BZ, M_DEFL_IN, M_DEFL_OUT, M_LENGTH, M_PHI, M_PHI_RATE,
-    M_THETA, M_THETA_RATE, M_TIME, MEASURE_SIZE, deployer_tension, measure,
+    M_TENSION, M_THETA, M_THETA_RATE, M_TIME, MEASURE_SIZE, deployer_tension, measure,
 )
 from .wavelaw import attachment_velocity, eq40_tension, schedule_gain
 
@@ -299,6 +304,57 @@ def flexible_env_step(state, work, kp, cfg, buf, n_sub, dt, action):
     buf.meas[E_IMPULSE_Y] = aux[AUX_IMPULSE_Y]
     buf.meas[E_IMPULSE_Z] = aux[AUX_IMPULSE_Z]
     observe(cfg, buf)
+    record_episode_end(status, cfg, buf, slack_s, longest_slack_s)
+    return status, t
+
+
+@njit(cache=True)
+def rigid_env_step(state, aux, kp, cfg, buf, action):
+    """One environment step of the rigid model: map, integrate, measure, observe.
+
+    The mirror of :func:`flexible_env_step` on the rod (``state`` and ``aux`` of
+    :mod:`.rigid`): ``plain`` configurations integrate the control interval at once; otherwise
+    ``n_inner`` inner intervals, at the start of each the lagged controls moving towards the
+    commands and the current adding to the mission current. The attachment velocity does not
+    apply to the rod (no wave-absorbing law). The Lorentz impulse is the trapezoid over each
+    interval (:func:`.rigid.advance_interval`). The deployer tension is the commanded one (or the
+    constraint tension of a locked reel), so slack is timed from the tension at the step's end.
+
+    Returns ``(code, time_s)`` as :func:`flexible_env_step`.
+    """
+    if map_action(action, buf.meas[M_LENGTH], cfg, buf.ctrl) < 0:
+        return -1, aux[RA_TIME]
+    ctrl = buf.ctrl
+    applied = buf.applied
+    status = 0
+    t = aux[RA_TIME]
+    if cfg.plain == 1:
+        n_intervals = 1
+        duration = cfg.control_dt
+    else:
+        n_intervals = cfg.n_inner
+        duration = cfg.control_dt / cfg.n_inner
+    for _ in range(n_intervals):
+        if cfg.plain == 1:
+            for k in range(CTRL_SIZE):
+                applied[k] = ctrl[k]
+            current = ctrl[CTRL_CURRENT]
+        else:
+            current = lag_controls(ctrl, applied, cfg)
+        tension = applied[CTRL_TENSION]
+        if tension >= 0.0:
+            tension = min(tension, kp.tension_limit)
+        current = min(max(current, -kp.current_limit), kp.current_limit)
+        status, t = advance_interval(state, aux, kp, duration, current, tension)
+        if status != 0:
+            break
+    buf.meas[E_IMPULSE_PREVIOUS] = buf.meas[E_IMPULSE_Y]
+    measure_rigid(state, aux, kp, buf.meas)
+    buf.meas[E_IMPULSE_X] = aux[RA_IMPULSE_X]
+    buf.meas[E_IMPULSE_Y] = aux[RA_IMPULSE_Y]
+    buf.meas[E_IMPULSE_Z] = aux[RA_IMPULSE_Z]
+    observe(cfg, buf)
+    slack_s, longest_slack_s = slack_after(buf.meas[M_TENSION], cfg.control_dt, buf.episode[EP_SLACK], 0.0)
     record_episode_end(status, cfg, buf, slack_s, longest_slack_s)
     return status, t
 

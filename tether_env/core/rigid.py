@@ -78,6 +78,11 @@ import numpy as np
 from numba import njit
 
 from .field import field_at_time
+from .sensors import (
+    M_ANGLE_IN, M_ANGLE_OUT, M_BX, M_BY, M_BZ, M_CHORD, M_DEFL_IN, M_DEFL_OUT, M_ENERGY, M_LENGTH, M_LENGTH_RATE, M_N,
+    M_OFFSET_RATE_Y, M_OFFSET_RATE_Z, M_OFFSET_Y, M_OFFSET_Z, M_PHI, M_PHI_RATE, M_RANGE_RATE, M_TENSION, M_THETA,
+    M_THETA_RATE, M_TIME,
+)
 from .status import STATUS_NONFINITE, STATUS_OK, STATUS_TUMBLING, STATUS_UNRESOLVED
 
 DTAU_MAX = 1.0e-3  # largest RK4 step in nondimensional time w t [rad]; see the module docstring
@@ -86,6 +91,14 @@ DTAU_MIN = 1.0e-6  # smallest substep [rad of w t]; a state that needs a shorter
 
 N_STATE = 6
 I_THETA, I_THETA_RATE, I_PHI, I_PHI_RATE, I_LAMBDA, I_LAMBDA_RATE = range(N_STATE)
+
+# Layout of the rigid model's ``aux`` vector: the time and the controls of the last interval (what
+# the measurement needs besides the state), and the Lorentz impulse accumulated since the reset.
+RA_TIME = 0  # simulated time [s]
+RA_CURRENT = 1  # current of the last interval [A]
+RA_TENSION = 2  # deployer tension commanded over the last interval [N]; negative: reel locked
+RA_IMPULSE_X, RA_IMPULSE_Y, RA_IMPULSE_Z = 3, 4, 5  # impulse of the Lorentz force [N s] (trapezoid per interval)
+RIGID_AUX_SIZE = 6
 
 
 @njit(cache=True)
@@ -360,3 +373,87 @@ def jacobi_integral(state, kp):
     cp2 = math.cos(ph) ** 2
     sp2 = math.sin(ph) ** 2
     return 0.5 * ir * kp.omega ** 2 * (phd * phd + thd * thd * cp2 - (3.0 * math.cos(th) ** 2 * cp2 - sp2))
+
+
+@njit(cache=True)
+def lorentz_resultant(state, time_s, current, kp):
+    """Lorentz force ``I l (t x B)`` on the rod [N] at ``time_s`` [s] (the field at the mother satellite)."""
+    th = state[I_THETA]
+    ph = state[I_PHI]
+    length = state[I_LAMBDA] * kp.full_length
+    bx, by, bz = field_at_time(time_s, kp)
+    cx = length * (math.cos(th) * math.cos(ph))
+    cy = length * (math.sin(th) * math.cos(ph))
+    cz = length * math.sin(ph)
+    return current * (cy * bz - cz * by), current * (cz * bx - cx * bz), current * (cx * by - cy * bx)
+
+
+@njit(cache=True)
+def advance_interval(state, aux, kp, duration_s, current, tension):
+    """Advance by ``duration_s`` [s] under constant controls: RK4 steps of at most ``DTAU_MAX``.
+
+    ``current`` [A] (already within the limit), ``tension`` [N] (negative: the reel is locked,
+    ``lambda'`` is set to 0 first and held there). ``state`` and ``aux`` (layout ``RA_*``) are
+    modified in place: the time, the controls the measurement needs, and the impulse of the
+    Lorentz force over the interval by the trapezoid rule (at the interval's start and at the
+    time the run reached). Returns ``(status, time_s)`` of :func:`advance_rigid`.
+    """
+    w = kp.omega
+    n_steps = max(1, int(math.ceil(duration_s * w / DTAU_MAX - 1e-9)))
+    dtau = duration_s * w / n_steps
+    fixed = tension < 0.0
+    t0 = aux[RA_TIME]
+    f0x, f0y, f0z = lorentz_resultant(state, t0, current, kp)
+    if fixed:
+        state[I_LAMBDA_RATE] = 0.0
+    aux[RA_CURRENT] = current
+    aux[RA_TENSION] = -1.0 if fixed else tension
+    code, t = advance_rigid(state, t0, n_steps, dtau, current, 0.0 if fixed else tension, fixed, kp)
+    if code == STATUS_OK:
+        aux[RA_TIME] = t0 + duration_s  # exact, no accumulated round-off from the steps
+    else:
+        aux[RA_TIME] = t
+    f1x, f1y, f1z = lorentz_resultant(state, aux[RA_TIME], current, kp)
+    half = 0.5 * duration_s
+    aux[RA_IMPULSE_X] += half * (f0x + f1x)
+    aux[RA_IMPULSE_Y] += half * (f0y + f1y)
+    aux[RA_IMPULSE_Z] += half * (f0z + f1z)
+    return code, t
+
+
+@njit(cache=True)
+def measure_rigid(state, aux, kp, out):
+    """The measurement vector of the rod (layout :mod:`.sensors` ``M_*``, SI units) into ``out``.
+
+    The tension at the deployer is the commanded one, or with the reel locked the constraint
+    tension of Eq. 3; the rod has no offset, attachment angle or deflection (zeros), one element,
+    and its chord is its length. ``out`` may be longer than ``MEASURE_SIZE``.
+    """
+    w = kp.omega
+    lf = kp.full_length
+    t = aux[RA_TIME]
+    length = state[I_LAMBDA] * lf
+    out[M_TIME] = t
+    out[M_THETA] = state[I_THETA]
+    out[M_PHI] = state[I_PHI]
+    out[M_THETA_RATE] = state[I_THETA_RATE] * w
+    out[M_PHI_RATE] = state[I_PHI_RATE] * w
+    out[M_LENGTH] = length
+    out[M_LENGTH_RATE] = state[I_LAMBDA_RATE] * lf * w
+    out[M_TENSION] = constraint_tension(state, kp) if aux[RA_TENSION] < 0.0 else aux[RA_TENSION]
+    out[M_OFFSET_Y] = 0.0
+    out[M_OFFSET_Z] = 0.0
+    out[M_OFFSET_RATE_Y] = 0.0
+    out[M_OFFSET_RATE_Z] = 0.0
+    out[M_ANGLE_IN] = 0.0
+    out[M_ANGLE_OUT] = 0.0
+    out[M_DEFL_IN] = 0.0
+    out[M_DEFL_OUT] = 0.0
+    out[M_ENERGY] = jacobi_integral(state, kp)
+    bx, by, bz = field_at_time(t, kp)
+    out[M_BX] = bx
+    out[M_BY] = by
+    out[M_BZ] = bz
+    out[M_N] = 1.0
+    out[M_CHORD] = length
+    out[M_RANGE_RATE] = state[I_LAMBDA_RATE] * lf * w

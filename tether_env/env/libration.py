@@ -2,8 +2,10 @@
 
 The documentation is the docstring of :class:`TetherLibrationEnv`; its tables are printed from
 the tables the code runs on (:mod:`tether_env.env.spaces`, :mod:`tether_env.env.rewards`,
-:mod:`tether_env.env.config`, :mod:`tether_env.tasks`). Each step of the flexible model is one
-compiled call (:func:`tether_env.core.envstep.flexible_env_step`).
+:mod:`tether_env.env.config`, :mod:`tether_env.tasks`). The environment drives either model
+through the simulator interface (:class:`tether_env.sim.simulation.Simulator`): each step is one
+compiled call (:func:`tether_env.core.envstep.flexible_env_step` or
+:func:`tether_env.core.envstep.rigid_env_step`).
 """
 from __future__ import annotations
 
@@ -17,21 +19,16 @@ from gymnasium import spaces
 from .config import EnvConfig, arguments_table, randomized_tether
 from ..core.envstep import (
     CTRL_SIZE, END_DEFLECTION, END_NONE, END_SIMULATOR, END_SLACK, ENV_MEASURE_SIZE, OBS_BOUND, EnvBuffers,
-    E_CONTROL_CURRENT, E_CURRENT, E_IMPULSE_PREVIOUS, E_IMPULSE_X, E_IMPULSE_Y, E_IMPULSE_Z, EP_DEFLECTION, EP_END,
-    EP_SLACK, EPISODE_SIZE, record_episode_end, flexible_env_step, lag_controls, slack_after,
-    map_action, observe,
+    E_CONTROL_CURRENT, E_CURRENT, E_IMPULSE_X, E_IMPULSE_Z, EP_DEFLECTION, EP_END, EP_SLACK, EPISODE_SIZE, observe,
 )
 from ..core.sensors import (
-    M_ANGLE_IN, M_ANGLE_OUT, M_BX, M_BZ, M_CHORD, M_DEFL_IN, M_DEFL_OUT, M_ENERGY, M_LENGTH, M_LENGTH_RATE, M_N,
-    M_OFFSET_RATE_Y, M_OFFSET_RATE_Z, M_OFFSET_Y, M_OFFSET_Z, M_PHI, M_PHI_RATE, M_RANGE_RATE, M_TENSION, M_THETA,
-    M_THETA_RATE, M_TIME,
+    M_ANGLE_IN, M_ANGLE_OUT, M_DEFL_IN, M_DEFL_OUT, M_ENERGY, M_LENGTH, M_LENGTH_RATE, M_OFFSET_Y, M_OFFSET_Z, M_PHI,
+    M_PHI_RATE, M_TENSION, M_THETA, M_THETA_RATE, M_TIME,
 )
-from ..core import entry_point
-from ..core.state import AUX_TIME
-from ..sim.flexible import FlexibleSimulator
+from ..sim.models import make_simulator
 from ..sim.params import InitialConditions, NumericsParams, check_real, fields_table
 from .rewards import COST_INFO_KEYS, REWARD_TERMS, reward, reward_table
-from ..sim.simulation import STATUS_MESSAGES, Controls, RunStatus
+from ..sim.simulation import Controls
 from .spaces import OBS_SIZE, Codec
 from ..tasks.registry import TASKS, InitialSpread, task
 from .registration import ENV_ID
@@ -278,20 +275,13 @@ class TetherLibrationEnv(gym.Env):
         self._buf = EnvBuffers(np.zeros(CTRL_SIZE), np.zeros(ENV_MEASURE_SIZE), np.zeros(OBS_SIZE, dtype=np.float32),
                                np.zeros(len(REWARD_TERMS)), np.zeros(CTRL_SIZE), np.zeros(EPISODE_SIZE),
                                codec.observation_sources(), codec.observation_scales())
-        self._rigid_impulse = np.zeros(3)
-        self._step_kernel = None
         self._target_length = cfg.target_length
         self._max_steps = cfg.max_steps
-        # the step's integrator arguments, read once (properties of the config: per step they cost
-        # a tenth of the Python side of a step)
-        self._inner_substeps = cfg.inner_substeps
         self._action_shape = self.action_space.shape
-        self._time_step = cfg.time_step
-        self.sim = None
-        if cfg.model == "flexible":
-            self.sim = FlexibleSimulator(cfg.tether, cfg.simulator_numerics, cfg.task_spec.initial)
+        self.sim = make_simulator(cfg.model, cfg.tether, cfg.simulator_numerics, cfg.task_spec.initial)
         self._steps = 0
         self._done = True
+        self._started = False  # reset() not called yet
         self._renderer = None
 
     @property
@@ -339,54 +329,6 @@ class TetherLibrationEnv(gym.Env):
         except ValueError as e:
             raise ValueError(f"invalid initial conditions: {e}") from None
 
-    def _measure_rigid(self):
-        """Copy the rigid simulator's measurements into the measurement vector."""
-        m = self.sim.measure()
-        out = self._buf.meas
-        out[M_TIME] = m.time_s
-        out[M_THETA] = m.theta
-        out[M_PHI] = m.phi
-        out[M_THETA_RATE] = m.theta_rate
-        out[M_PHI_RATE] = m.phi_rate
-        out[M_LENGTH] = m.length
-        out[M_LENGTH_RATE] = m.length_rate
-        out[M_TENSION] = m.tension
-        out[M_OFFSET_Y:M_OFFSET_Z + 1] = m.offset
-        out[M_OFFSET_RATE_Y:M_OFFSET_RATE_Z + 1] = m.offset_rate
-        out[M_ANGLE_IN:M_ANGLE_OUT + 1] = m.attachment_angle
-        out[M_DEFL_IN:M_DEFL_OUT + 1] = m.deflection
-        out[M_ENERGY] = m.energy
-        out[M_BX:M_BZ + 1] = m.field
-        out[M_N] = m.n_deployed
-        out[M_CHORD] = m.chord_length
-        out[M_RANGE_RATE] = m.range_rate
-        out[E_IMPULSE_X:E_IMPULSE_Z + 1] = self._rigid_impulse
-
-    def _advance_rigid(self):
-        """The control interval of the rigid model: as the compiled flexible step, in Python."""
-        cfg = self.config
-        c, applied = self._buf.ctrl, self._buf.applied
-        intervals = [(cfg.control_dt, None)] if cfg.plain else [(cfg.control_dt / cfg.n_inner, k)
-                                                                 for k in range(cfg.n_inner)]
-        for duration, inner in intervals:
-            if inner is None:
-                applied[:] = c
-                current = c[0]
-            else:
-                current = lag_controls(c, applied, self._kernel_cfg)
-            before = self._rigid_force(current)
-            self.sim.advance(duration, current, None if applied[1] < 0.0 else applied[1], (applied[2], applied[3]))
-            self._rigid_impulse += 0.5 * duration * (before + self._rigid_force(current))
-            if not self.sim.status.ok:
-                break
-
-    def _rigid_force(self, current: float) -> np.ndarray:
-        """Lorentz resultant ``I l (t x B)`` on the rigid rod now [N]."""
-        m = self.sim.measure()
-        th, ph = m.theta, m.phi
-        chord = m.length * np.array([math.cos(th) * math.cos(ph), math.sin(th) * math.cos(ph), math.sin(ph)])
-        return current * np.cross(chord, m.field)
-
     def _info(self, costs: list | None) -> dict:
         """The info of the current measurement, with the step's ``costs`` (a list) or none (reset)."""
         meas = self._buf.meas.copy()  # the array entries of the info are views of this copy
@@ -414,19 +356,11 @@ class TetherLibrationEnv(gym.Env):
         initial = self._initial_conditions(options)
         cfg = self.config
         tether = randomized_tether(cfg.tether, cfg.randomize, self.np_random)
-        if cfg.model == "flexible":
-            if cfg.randomize:
-                self.sim.set_tether(tether)
-            self.sim.reset(initial)
-            self.sim.controls = Controls()
-            m = self.sim.measure_array()
-            self._buf.meas[: len(m)] = m
-        else:
-            from ..sim.rigid import RigidSimulator
-
-            self.sim = RigidSimulator(tether, cfg.simulator_numerics, initial)
-            self._rigid_impulse[:] = 0.0
-            self._measure_rigid()
+        if cfg.randomize:
+            self.sim.set_tether(tether)
+        self.sim.reset(initial)
+        self.sim.controls = Controls()
+        self.sim.measure_into(self._buf.meas)
         self._buf.meas[E_IMPULSE_X:] = 0.0  # no impulse yet (E_* entries before E_IMPULSE_X: set by observe)
         self._buf.ctrl[:] = (0.0, -1.0, 0.0, 0.0)
         # before the first command: no control current; a controlled tension starts at equilibrium
@@ -436,12 +370,13 @@ class TetherLibrationEnv(gym.Env):
         self._buf.episode[:] = 0.0
         self._steps = 0
         self._done = False
+        self._started = True
         if self.render_mode == "human":
             self.render()
         return self._observation(), self._info(None)
 
     def step(self, action):
-        if self.sim is None or (self.config.model == "rigid" and not hasattr(self.sim, "state")):
+        if not self._started:
             raise RuntimeError("call reset() before step()")
         a = np.asarray(action, dtype=np.float64)
         shape = self._action_shape
@@ -452,31 +387,10 @@ class TetherLibrationEnv(gym.Env):
                 raise ValueError(f"action must have shape {shape}, got {np.shape(action)}")
         if self._done:
             raise RuntimeError("the episode has ended: call reset() before step()")
-        cfg = self.config
         buf = self._buf
-        sim = self.sim
-        if cfg.model == "flexible":
-            args = (sim.state, sim.work, sim.kp, self._kernel_cfg, buf, self._inner_substeps, self._time_step, a)
-            if self._step_kernel is None:  # resolved once: numba's per-call dispatch would cost more than a step
-                self._step_kernel = entry_point(flexible_env_step, *args)
-            code, t_stop = self._step_kernel(*args)
-            if code < 0:
-                raise ValueError(f"action must be finite, got {action!r}")
-            sim.time_s = sim.state.aux[AUX_TIME]
-            if code != 0:
-                sim.status = RunStatus(False, STATUS_MESSAGES.get(code, f"kernel status {code}"), float(t_stop), code)
-        else:
-            if map_action(a, buf.meas[M_LENGTH], self._kernel_cfg, buf.ctrl) < 0:
-                raise ValueError(f"action must be finite, got {action!r}")
-            self._advance_rigid()
-            code = sim.status.code
-            buf.meas[E_IMPULSE_PREVIOUS] = buf.meas[E_IMPULSE_Y]
-            self._measure_rigid()
-            observe(self._kernel_cfg, buf)
-            # the rigid model's deployer tension is the commanded one: a sample a step times it
-            slack_s, longest_slack_s = slack_after(buf.meas[M_TENSION], self._kernel_cfg.control_dt,
-                                                   buf.episode[EP_SLACK], 0.0)
-            record_episode_end(code, self._kernel_cfg, buf, slack_s, longest_slack_s)
+        code, _ = self.sim.env_step(self._kernel_cfg, buf, a)
+        if code < 0:
+            raise ValueError(f"action must be finite, got {action!r}")
         self._steps += 1
         costs = buf.terms.tolist()  # once, for the reward and the info
         r = reward(self._weights, costs)
@@ -493,12 +407,7 @@ class TetherLibrationEnv(gym.Env):
 
     def node_positions(self) -> np.ndarray:
         """Node positions ``(n+1, 3)`` [m] (for the rigid model: attachment point and subsatellite)."""
-        if self.config.model == "flexible":
-            return self.sim.node_positions()
-        m = self._buf.meas
-        th, ph, l = m[M_THETA], m[M_PHI], m[M_LENGTH]
-        tip = l * np.array([math.cos(th) * math.cos(ph), math.sin(th) * math.cos(ph), math.sin(ph)])
-        return np.stack([np.zeros(3), tip])
+        return self.sim.node_positions()
 
     def render(self):
         if self.render_mode is None:
@@ -522,7 +431,6 @@ class TetherLibrationEnv(gym.Env):
     def __getstate__(self):
         state = self.__dict__.copy()
         state["_renderer"] = None
-        state["_step_kernel"] = None  # compiled entry points do not pickle; resolved again on the next step
         return state
 
 

@@ -11,8 +11,8 @@ Each copy is a :class:`~tether_env.env.TetherLibrationEnv` whose arrays are view
 batch arrays: resets, seeding and episode bookkeeping are the single environment's own code, and
 a step is :func:`tether_env.core.envstep.batched_env_step` (numba ``prange`` over the copies, each
 advanced by the single environment's compiled step). So copy ``i`` equals a single environment
-with the matching seed and actions, bit for bit. The flexible model only: the rigid model's step
-is not compiled (use ``vectorization_mode="sync"`` for it).
+with the matching seed and actions, bit for bit. The flexible model only: the batched kernel
+steps the continuum model (use ``vectorization_mode="sync"`` for the rigid one).
 """
 from __future__ import annotations
 
@@ -36,7 +36,6 @@ from ..core.sensors import (
 from ..core.state import AUX_TIME, FlexibleState, FlexibleWork
 from .libration import TetherLibrationEnv, end_reason, step_info
 from .rewards import REWARD_TERMS
-from ..sim.simulation import STATUS_MESSAGES, RunStatus
 
 # info keys read straight from the measurement vector (the single environment's ``_info``)
 _INFO_SCALARS = (("time_s", M_TIME), ("theta", M_THETA), ("phi", M_PHI), ("theta_rate", M_THETA_RATE),
@@ -66,8 +65,8 @@ class _Batch:
         first = self.envs[0]
         self.config = first.config
         if self.config.model != "flexible":
-            raise ValueError("model must be 'flexible' for the batched environment (the rigid model's step is not "
-                             "compiled); use gym.make_vec(..., vectorization_mode='sync') for model='rigid'")
+            raise ValueError("model must be 'flexible' for the batched environment (its batched kernel steps the "
+                             "continuum model); use gym.make_vec(..., vectorization_mode='sync') for model='rigid'")
         self.state = _stack(first.sim.state, self.num_envs)
         self.work = _stack(first.sim.work, self.num_envs)
         b = first._buf
@@ -75,17 +74,16 @@ class _Batch:
                               b.obs_source, b.obs_scale)
         self.systems = np.zeros((self.num_envs, len(SYSTEM_FIELDS)))
         for i, env in enumerate(self.envs):  # each copy works on its rows of the batch
-            env.sim.state = FlexibleState(*(a[i] for a in self.state))
-            env.sim.work = FlexibleWork(*(a[i] for a in self.work))
+            env.sim.use_arrays(FlexibleState(*(a[i] for a in self.state)), FlexibleWork(*(a[i] for a in self.work)))
             env._buf = EnvBuffers(*(a[i] for a in self.buf[:6]), b.obs_source, b.obs_scale)
             env.sim.reset()
-            self.systems[i] = system_row(env.sim.kp)
+            self.systems[i] = system_row(env.sim.kernel_params)
         self.codes = np.zeros(self.num_envs, dtype=np.int64)
         self.steps = np.zeros(self.num_envs, dtype=np.int64)
         self._weights = first._weights
         self._kernel_cfg = first._kernel_cfg
-        self._inner_substeps = first._inner_substeps
-        self._time_step = first._time_step
+        self._inner_substeps = self._kernel_cfg.inner_substeps
+        self._time_step = first.sim.dt
         self._noise = self.config.obs_noise_scale > 0.0
         self._kernels = {}
 
@@ -97,13 +95,12 @@ class _Batch:
     # -- pieces ------------------------------------------------------------------------------
     def reset_copy(self, i: int, seed=None, options=None):
         obs, info = self.envs[i].reset(seed=seed, options=options)
-        self.systems[i] = system_row(self.envs[i].sim.kp)  # randomized systems differ per episode
+        self.systems[i] = system_row(self.envs[i].sim.kernel_params)  # randomized systems differ per episode
         self.steps[i] = 0
         return obs, info
 
     def advance(self, actions, active) -> None:
         """One compiled call: step the ``active`` copies (codes and the copies' buffers updated in place)."""
-        cfg = self.config
         a = np.asarray(actions, dtype=np.float64)
         shape = (self.num_envs,) + self.envs[0].action_space.shape
         if a.shape != shape:
@@ -116,7 +113,7 @@ class _Batch:
             raise ValueError(f"actions must be finite, got non-finite values for copies {np.flatnonzero(bad).tolist()}")
         # one copy or one thread: skip the parallel dispatch, which only adds latency then
         parallel = self.num_envs > 1 and numba.get_num_threads() > 1
-        args = (self.state, self.work, self.envs[0].sim.kp, self.systems, self._kernel_cfg, self.buf,
+        args = (self.state, self.work, self.envs[0].sim.kernel_params, self.systems, self._kernel_cfg, self.buf,
                 self._inner_substeps, self._time_step, np.ascontiguousarray(a), active, self.codes)
         kernel = self._kernels.get(parallel)
         if kernel is None:  # resolved once: numba's per-call type dispatch costs more than a short step
@@ -125,10 +122,7 @@ class _Batch:
         kernel(*args)
         self.steps[active] += 1
         for i in np.flatnonzero(active & (self.codes != 0)):  # failures are rare: the simulator's status
-            sim = self.envs[i].sim
-            code = int(self.codes[i])
-            sim.status = RunStatus(False, STATUS_MESSAGES.get(code, f"kernel status {code}"),
-                                   float(self.state.aux[i, AUX_TIME]), code)
+            self.envs[i].sim.record_stop(int(self.codes[i]), self.state.aux[i, AUX_TIME])
 
     def rewards(self) -> np.ndarray:
         """Each copy's reward, summed in the single environment's order."""

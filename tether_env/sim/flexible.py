@@ -10,7 +10,9 @@ import math
 
 import numpy as np
 
+from ..core import entry_point
 from ..core.continuum import jacobi_integral, node_masses
+from ..core.envstep import flexible_env_step
 from ..core.integrate import advance
 from ..core.sensors import (
     M_ANGLE_IN, M_ANGLE_OUT, M_BX, M_BZ, M_CHORD, M_DEFL_IN, M_DEFL_OUT, M_ENERGY, M_LENGTH, M_LENGTH_RATE, M_N,
@@ -19,7 +21,7 @@ from ..core.sensors import (
 )
 from ..core.state import (
     AUX_N_EVENTS, AUX_REEL_RATE, AUX_TENSION_VALID, AUX_TIME, AUX_W_ATTACH, AUX_W_DAMPING, AUX_W_EVENTS, AUX_W_LORENTZ, AUX_W_REEL,
-    new_state, new_work,
+    FlexibleState, FlexibleWork, new_state, new_work,
 )
 from .params import InitialConditions, NumericsParams, TetherParams, default_time_step, kernel_params
 from .simulation import Measurements, RunStatus, Simulator
@@ -116,6 +118,17 @@ class FlexibleSimulator(Simulator):
         """Change the physical parameters (e.g. a randomized system for the next episode); reset next."""
         self.tether = tether
         self.kp = kernel_params(tether, self.numerics)
+
+    def use_arrays(self, state: FlexibleState, work: FlexibleWork) -> None:
+        """Work on these arrays from now on (e.g. one copy's rows of a batch, see :mod:`tether_env.env.vector`).
+
+        They must be sized as this simulator's own; their contents are taken as they are (reset next).
+        """
+        for new, old in ((state, self.state), (work, self.work)):
+            if type(new) is not type(old) or any(a.shape != b.shape or a.dtype != b.dtype for a, b in zip(new, old)):
+                raise ValueError(f"arrays must be a {type(old).__name__} shaped as the simulator's own")
+        self.state = state
+        self.work = work
 
     def reset(self, initial: InitialConditions | None = None):
         """Put the tether straight along the chord of ``initial`` (see :func:`straight_tether_state`)."""
@@ -240,6 +253,25 @@ class FlexibleSimulator(Simulator):
                             tension, float(controls.attachment_velocity[0]), float(controls.attachment_velocity[1]))
         self.time_s = float(self.state.aux[AUX_TIME])
         return status, float(t)
+
+    def env_step(self, cfg, buf, action: np.ndarray) -> tuple[int, float]:
+        """One environment step: :func:`tether_env.core.envstep.flexible_env_step` (see :meth:`Simulator.env_step`).
+
+        Each inner interval is ``cfg.inner_substeps`` integrator steps of :attr:`dt`.
+        """
+        args = (self.state, self.work, self.kp, cfg, buf, cfg.inner_substeps, self.dt, action)
+        kernel = self._env_kernel
+        if kernel is None:  # resolved once: numba's per-call dispatch would cost more than a step
+            kernel = self._env_kernel = entry_point(flexible_env_step, *args)
+        code, t = kernel(*args)
+        self.time_s = self.state.aux[AUX_TIME]
+        if code > 0:
+            self.record_stop(code, t)
+        return code, t
+
+    def measure_into(self, out: np.ndarray) -> None:
+        """The measurement vector (``core.sensors.M_*``) into ``out`` (see :func:`tether_env.core.sensors.measure`)."""
+        measure(self.state, self.kp, self.work.mass, out)
 
     def measure_array(self) -> np.ndarray:
         """The raw measurement vector (layout ``core.sensors.M_*``); a view, overwritten by the next call."""

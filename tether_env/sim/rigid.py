@@ -10,14 +10,20 @@ import math
 
 import numpy as np
 
-from ..core.field import field_at_time
+from ..core import entry_point
+from ..core.envstep import rigid_env_step
 from ..core.rigid import (
-    DTAU_MAX, I_LAMBDA, I_LAMBDA_RATE, I_PHI, I_PHI_RATE, I_THETA, I_THETA_RATE, N_STATE, advance_rigid,
-    constraint_tension, jacobi_integral,
+    I_LAMBDA, I_PHI, I_THETA, N_STATE, RA_CURRENT, RA_TENSION, RA_TIME, RIGID_AUX_SIZE, advance_interval,
+    measure_rigid,
 )
-from ..core.status import STATUS_MESSAGES, STATUS_OK, STATUS_UNRESOLVED
+from ..core.sensors import (
+    M_ANGLE_IN, M_ANGLE_OUT, M_BX, M_BZ, M_CHORD, M_DEFL_IN, M_DEFL_OUT, M_ENERGY, M_LENGTH, M_LENGTH_RATE, M_N,
+    M_OFFSET_RATE_Y, M_OFFSET_RATE_Z, M_OFFSET_Y, M_OFFSET_Z, M_PHI, M_PHI_RATE, M_RANGE_RATE, M_TENSION, M_THETA,
+    M_THETA_RATE, M_TIME, MEASURE_SIZE,
+)
+from ..core.status import STATUS_MESSAGES, STATUS_UNRESOLVED
 from .params import InitialConditions, NumericsParams, TetherParams, kernel_params
-from .simulation import Controls, Measurements, Simulator
+from .simulation import Controls, Measurements, RunStatus, Simulator
 
 UNRESOLVED_REASON = STATUS_MESSAGES[STATUS_UNRESOLVED]
 
@@ -39,6 +45,8 @@ class RigidSimulator(Simulator):
     Attributes:
         state: the nondimensional state ``[theta, theta', phi, phi', lambda, lambda']`` (a NumPy
             array, advanced in place).
+        aux: the time, the controls of the last interval and the accumulated Lorentz impulse
+            (layout ``tether_env.core.rigid.RA_*``), modified in place by the kernels.
         kp: the :class:`tether_env.sim.params.KernelParams`.
     """
 
@@ -46,11 +54,46 @@ class RigidSimulator(Simulator):
 
     def __init__(self, tether: TetherParams | None = None, numerics: NumericsParams | None = None,
                  initial: InitialConditions | None = None):
+        self.aux = np.zeros(RIGID_AUX_SIZE)  # before the base class sets the time and the controls into it
+        self.state = np.zeros(N_STATE)
+        self._meas = np.zeros(MEASURE_SIZE)
         super().__init__(tether, numerics, initial)
         self.kp = kernel_params(self.tether, self.numerics)
-        ic = self.initial
-        self.state = np.array([ic.theta, ic.theta_rate, ic.phi, ic.phi_rate, ic.length_ratio, ic.length_ratio_rate],
-                              dtype=float)
+        self.set_state(self.initial)
+
+    # the time and the controls live in ``aux``, where the compiled step reads and writes them
+    @property
+    def time_s(self) -> float:
+        """Simulated time [s]."""
+        return float(self.aux[RA_TIME])
+
+    @time_s.setter
+    def time_s(self, value: float) -> None:
+        self.aux[RA_TIME] = value
+
+    @property
+    def controls(self) -> Controls:
+        """The controls of the last :meth:`advance` (the measured tension follows ``aux``)."""
+        return self._controls
+
+    @controls.setter
+    def controls(self, value: Controls) -> None:
+        self._controls = value
+        self.aux[RA_CURRENT] = value.current
+        self.aux[RA_TENSION] = -1.0 if value.tension is None else value.tension
+
+    def set_tether(self, tether: TetherParams) -> None:
+        """Change the physical parameters (e.g. a randomized system for the next episode); reset next."""
+        self.tether = tether
+        self.kp = kernel_params(tether, self.numerics)
+
+    def reset(self, initial: InitialConditions | None = None) -> None:
+        """Start again from ``initial`` (default: the last one) at ``t = 0``, reel locked, no impulse."""
+        self.initial = initial or self.initial
+        self.aux[:] = 0.0
+        self.set_state(self.initial, time_s=0.0)
+        self.status = RunStatus()
+        self.controls = Controls()
 
     def set_state(self, state, time_s: float | None = None) -> None:
         """Replace the state.
@@ -77,48 +120,43 @@ class RigidSimulator(Simulator):
             self.time_s = time_s
 
     def _advance(self, duration_s: float, controls: Controls):
-        w = self.kp.omega
-        n_steps = max(1, int(math.ceil(duration_s * w / DTAU_MAX - 1e-9)))
-        dtau = duration_s * w / n_steps
-        fixed = controls.tension is None
-        if fixed:
-            self.state[I_LAMBDA_RATE] = 0.0
-        tension = 0.0 if fixed else float(controls.tension)
-        current = float(controls.current)
-        code, t = advance_rigid(self.state, self.time_s, n_steps, dtau, current, tension, fixed, self.kp)
-        if code == STATUS_OK:
-            self.time_s = self.time_s + duration_s  # exact, no accumulated round-off from the steps
-        else:
-            self.time_s = float(t)
+        tension = -1.0 if controls.tension is None else float(controls.tension)
+        code, t = advance_interval(self.state, self.aux, self.kp, duration_s, float(controls.current), tension)
         return code, float(t)
+
+    def env_step(self, cfg, buf, action: np.ndarray) -> tuple[int, float]:
+        """One environment step: :func:`tether_env.core.envstep.rigid_env_step` (see :meth:`Simulator.env_step`)."""
+        args = (self.state, self.aux, self.kp, cfg, buf, action)
+        kernel = self._env_kernel
+        if kernel is None:  # resolved once: numba's per-call dispatch would cost more than a step
+            kernel = self._env_kernel = entry_point(rigid_env_step, *args)
+        code, t = kernel(*args)
+        if code > 0:
+            self.record_stop(code, t)
+        return code, t
+
+    def measure_into(self, out: np.ndarray) -> None:
+        """The measurement vector (``core.sensors.M_*``) into ``out`` (see :func:`tether_env.core.rigid.measure_rigid`)."""
+        measure_rigid(self.state, self.aux, self.kp, out)
+
+    def node_positions(self) -> np.ndarray:
+        """The attachment point and the subsatellite ``(2, 3)`` [m]."""
+        s = self.state
+        th, ph, length = s[I_THETA], s[I_PHI], s[I_LAMBDA] * self.kp.full_length
+        tip = length * np.array([math.cos(th) * math.cos(ph), math.sin(th) * math.cos(ph), math.sin(ph)])
+        return np.stack([np.zeros(3), tip])
 
     def measure(self) -> Measurements:
         """The state in SI units (see :class:`tether_env.sim.simulation.Measurements`)."""
-        s = self.state
-        w = self.kp.omega
-        lf = self.kp.full_length
-        if self.controls.tension is None:
-            tension = float(constraint_tension(s, self.kp))
-        else:
-            tension = float(self.controls.tension)
-        length = float(s[I_LAMBDA] * lf)
+        m = self._meas
+        measure_rigid(self.state, self.aux, self.kp, m)
         return Measurements(
-            time_s=float(self.time_s),
-            theta=float(s[I_THETA]),
-            phi=float(s[I_PHI]),
-            theta_rate=float(s[I_THETA_RATE] * w),
-            phi_rate=float(s[I_PHI_RATE] * w),
-            length=length,
-            length_rate=float(s[I_LAMBDA_RATE] * lf * w),
-            tension=tension,
-            current=float(self.controls.current),
-            offset=np.zeros(2),
-            offset_rate=np.zeros(2),
-            attachment_angle=np.zeros(2),
-            deflection=np.zeros(2),
-            energy=float(jacobi_integral(s, self.kp)),
-            field=np.array(field_at_time(float(self.time_s), self.kp)),
-            n_deployed=1,
-            chord_length=length,
-            range_rate=float(s[I_LAMBDA_RATE] * lf * w),
+            time_s=float(m[M_TIME]), theta=float(m[M_THETA]), phi=float(m[M_PHI]),
+            theta_rate=float(m[M_THETA_RATE]), phi_rate=float(m[M_PHI_RATE]),
+            length=float(m[M_LENGTH]), length_rate=float(m[M_LENGTH_RATE]), tension=float(m[M_TENSION]),
+            current=float(self.aux[RA_CURRENT]),
+            offset=m[M_OFFSET_Y:M_OFFSET_Z + 1].copy(), offset_rate=m[M_OFFSET_RATE_Y:M_OFFSET_RATE_Z + 1].copy(),
+            attachment_angle=m[M_ANGLE_IN:M_ANGLE_OUT + 1].copy(), deflection=m[M_DEFL_IN:M_DEFL_OUT + 1].copy(),
+            energy=float(m[M_ENERGY]), field=m[M_BX:M_BZ + 1].copy(), n_deployed=int(m[M_N]),
+            chord_length=float(m[M_CHORD]), range_rate=float(m[M_RANGE_RATE]),
         )

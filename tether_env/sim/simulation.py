@@ -10,6 +10,11 @@ constant (zero-order-hold) controls, and measured. Everything here is in SI unit
     >>> history = sim.run(5336.0, controller=None, record_every=10.0)
 
 ``controller`` in :meth:`Simulator.run` is any callable ``controller(measurements) -> Controls``.
+
+The environment (:mod:`tether_env.env`) drives either model through one interface, the same
+calls for both: :meth:`Simulator.set_tether`, :meth:`Simulator.reset`, :meth:`Simulator.env_step`
+(one compiled call a step), :meth:`Simulator.measure_into`, :meth:`Simulator.node_positions`
+and :attr:`Simulator.kernel_params`.
 """
 from __future__ import annotations
 
@@ -20,7 +25,9 @@ import numpy as np
 from ..core.status import (  # noqa: F401  (re-exported)
     STATUS_MESSAGES, STATUS_NONFINITE, STATUS_OK, STATUS_TUMBLING, STATUS_UNRESOLVED,
 )
+from ..core.params import KernelParams
 from .params import DEFAULT_CONTROL_DT, InitialConditions, NumericsParams, TetherParams, check_real
+
 
 class SimulationError(RuntimeError):
     """Raised when a stopped (diverged) simulation is advanced again."""
@@ -105,11 +112,13 @@ class RunStatus:
 class Simulator:
     """Base class: holds the parameters, time, failure state and the recording loop.
 
-    Subclasses implement ``_advance(duration_s, controls) -> (status_code, time_s)`` and
-    ``measure()``.
+    Subclasses implement ``_advance(duration_s, controls) -> (status_code, time_s)``,
+    ``measure()`` and the environment's interface: ``set_tether``, ``reset``, ``env_step``,
+    ``measure_into``, ``node_positions`` and the attribute ``kp`` behind :attr:`kernel_params`.
     """
 
     model_name = "base"
+    _env_kernel = None  # the compiled entry point of the environment step, resolved at the first step
 
     def __init__(self, tether: TetherParams | None = None, numerics: NumericsParams | None = None,
                  initial: InitialConditions | None = None):
@@ -148,7 +157,7 @@ class Simulator:
             return self.status
         code, t_stop = self._advance(duration_s, self.controls)
         if code != STATUS_OK:
-            self.status = RunStatus(False, STATUS_MESSAGES.get(code, f"kernel status {code}"), t_stop, code)
+            self.record_stop(code, t_stop)
         return self.status
 
     def _advance(self, duration_s: float, controls: Controls):  # pragma: no cover - abstract
@@ -156,6 +165,47 @@ class Simulator:
 
     def measure(self) -> Measurements:  # pragma: no cover - abstract
         raise NotImplementedError
+
+    # -- the environment's interface -----------------------------------------------------
+    @property
+    def kernel_params(self) -> KernelParams:
+        """The kernels' parameters of the current system (:class:`tether_env.core.params.KernelParams`)."""
+        return self.kp
+
+    def set_tether(self, tether: TetherParams) -> None:  # pragma: no cover - abstract
+        """Change the physical parameters (e.g. a randomized system for the next episode); reset next."""
+        raise NotImplementedError
+
+    def reset(self, initial: InitialConditions | None = None) -> None:  # pragma: no cover - abstract
+        """Start again from ``initial`` (default: the last initial conditions) at ``t = 0``."""
+        raise NotImplementedError
+
+    def env_step(self, cfg, buf, action: np.ndarray) -> tuple[int, float]:  # pragma: no cover - abstract
+        """One environment step in one compiled call (:mod:`tether_env.core.envstep`).
+
+        ``cfg`` is the step's :class:`~tether_env.core.envstep.EnvKernelConfig`, ``buf`` its
+        :class:`~tether_env.core.envstep.EnvBuffers` (modified in place), ``action`` a float64
+        array. Returns ``(code, time_s)``: -1 for a non-finite action (nothing touched), else the
+        integrator's status code; a non-zero status stops the simulator (:attr:`status`).
+        """
+        raise NotImplementedError
+
+    def measure_into(self, out: np.ndarray) -> None:  # pragma: no cover - abstract
+        """The measurement vector (layout :mod:`tether_env.core.sensors` ``M_*``) into ``out[:MEASURE_SIZE]``."""
+        raise NotImplementedError
+
+    def node_positions(self) -> np.ndarray:  # pragma: no cover - abstract
+        """Node positions ``(n+1, 3)`` [m] in the orbital frame, row 0 the attachment point."""
+        raise NotImplementedError
+
+    def record_stop(self, code: int, time_s: float) -> None:
+        """Record that a kernel stopped the run with the status ``code`` at ``time_s`` [s]."""
+        self.status = RunStatus(False, STATUS_MESSAGES.get(code, f"kernel status {code}"), float(time_s), int(code))
+
+    def __getstate__(self):
+        state = self.__dict__.copy()
+        state.pop("_env_kernel", None)  # compiled entry points do not pickle; resolved again at the next step
+        return state
 
     # -- recording -----------------------------------------------------------------------
     def run(self, duration_s: float, controller=None, control_dt: float = DEFAULT_CONTROL_DT, record_every: float | None = None,
