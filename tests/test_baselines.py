@@ -263,7 +263,8 @@ def test_force_directions_match_the_simulator():
     acc = np.zeros_like(sim.work.acc)
     lor = np.zeros_like(sim.work.lorentz)
     s = sim.state
-    compute_accelerations(s.pos, s.vel, s.natural, n, 1.0, *b, 0.0, sim.kp, acc, sim.work.mass.copy(), sim.work.tension.copy(), lor)
+    work = sim.work._replace(acc=acc, mass=sim.work.mass.copy(), tension=sim.work.tension.copy(), lorentz=lor)
+    compute_accelerations(s, work, sim.kp, 1.0, *b, 0.0)
     total = lor[1: n + 1].sum(axis=0)
     m = sim.measure()
     th, ph = m.theta, m.phi

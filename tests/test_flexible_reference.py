@@ -15,6 +15,7 @@ from tether_env.sim.numpy_reference import naive_jacobi, naive_rhs, naive_step  
 
 from tether_env.sim import flexible  # noqa: E402
 from tether_env.core import continuum  # noqa: E402
+from tether_env.core.state import AUX_SIZE, FlexibleState, new_work  # noqa: E402
 from tether_env.sim.params import InitialConditions, NumericsParams, TetherParams, kernel_params  # noqa: E402
 
 RTOL_RHS = 1e-12
@@ -55,15 +56,17 @@ def random_state(rng, tether, numerics, n):
     return pos, vel, natural, n, rate
 
 
+def containers(pos, vel, natural, n, N):
+    """The kernels' state and work containers around the arrays of a state with ``n`` elements."""
+    return FlexibleState(pos, vel, natural, np.array([n], dtype=np.int64), np.zeros(AUX_SIZE)), new_work(N)
+
+
 def kernel_rhs(pos, vel, natural, n, current, time_s, reel_rate, kp, N):
     dpos = np.zeros((N + 1, 3))
     dvel = np.zeros((N + 1, 3))
-    acc = np.zeros((N + 1, 3))
-    mass = np.zeros(N + 1)
-    tension = np.zeros(N + 1)
-    lorentz = np.zeros((N + 1, 3))
-    continuum.flexible_rhs(pos, vel, natural, n, current, time_s, reel_rate, kp, dpos, dvel, acc, mass, tension, lorentz)
-    return dpos[: n + 1], dvel[: n + 1], tension[1: n + 1]
+    state, work = containers(pos, vel, natural, n, N)
+    continuum.flexible_rhs(state, work, kp, current, time_s, reel_rate, dpos, dvel)
+    return dpos[: n + 1], dvel[: n + 1], work.tension[1: n + 1]
 
 
 CONFIGS = [(N, dipole, 0.0) for N in (45, 7) for dipole in ("nontilted", "tilted")] + [(45, "nontilted", 3000.0)]
@@ -144,7 +147,7 @@ def test_jacobi_matches_naive(N):
     for n in sorted({1, 2, N // 2, N}):
         for _ in range(3):
             pos, vel, natural, n, _ = random_state(rng, tether, numerics, n)
-            j_kernel = continuum.jacobi_integral(pos, vel, natural, n, kp, mass)
+            j_kernel = continuum.jacobi_integral(*containers(pos, vel, natural, n, N), kp)
             j_ref = naive_jacobi(pos, vel, natural, n, tether, numerics)
             e = abs(j_kernel - j_ref) / abs(j_ref)
             MAX_SEEN["jacobi"] = max(MAX_SEEN["jacobi"], e)

@@ -15,7 +15,7 @@ from tether_env import InitialConditions, NumericsParams, task  # noqa: E402
 from tether_env.core import implicit as im  # noqa: E402
 from tether_env.core.state import (  # noqa: E402
     AUX_TENSION_VALID, AUX_TIME, AUX_W_ATTACH, AUX_W_DAMPING, AUX_W_EVENTS, AUX_W_LORENTZ, AUX_W_REEL, K_D0, K_L0,
-    K_X1, SV_ITERS, SV_MAX_SEEN, SV_STEPS, new_work,
+    K_X1, SV_ITERS, SV_MAX_SEEN, SV_STEPS, FlexibleState, new_work,
 )
 from tether_env.sim.flexible import FlexibleSimulator  # noqa: E402
 from tether_env.sim.simulation import STATUS_NONFINITE, STATUS_OK  # noqa: E402
@@ -83,8 +83,8 @@ def test_one_step_equals_numpy_reference(kind):
     pos, vel, nat, aux = s.pos.copy(), s.vel.copy(), s.natural.copy(), np.zeros_like(s.aux)
     work = new_work(sim.numerics.n_elements)
     kp = sim.kp._replace(newton_tolerance=1e-11, newton_max_iterations=40)
-    ok, rate = im.implicit_step(pos, vel, nat, n, dt, t0, s1[1], s1[2], c["current"], c["tension"], kp, aux,
-                                work.mass, work.newton, work.solver)
+    state = FlexibleState(pos, vel, nat, np.array([n], dtype=np.int64), aux)
+    ok, rate = im.implicit_step(state, work, kp, dt, t0, s1[1], s1[2], c["current"], c["tension"])
     assert ok
     vel[0] = (s1 - s.pos[0]) / dt
     # positions agree to 1e-13 .. 1e-11 m (of 2e4 m), velocities to 1e-12 .. 1e-10 m/s
@@ -132,7 +132,7 @@ def test_quadratic_newton_convergence():
     wk[1:n + 1, K_X1:K_X1 + 3] = pos[1:n + 1] + dt * vel[1:n + 1]
     d = []
     for _ in range(12):
-        im._newton_pass(pos, vel, nat, n, dt, c["current"], bx, by, bz, -1.0, 0.0, mass[1], kp, mass, wk)
+        im._newton_pass(s, sim.work, kp, dt, c["current"], bx, by, bz, -1.0, 0.0, mass[1])
         d.append(im._back_substitute(n, wk))
     d = np.array(d)
     k = int(np.argmax(d < 1e-3))  # first update inside the basin

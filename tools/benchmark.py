@@ -63,11 +63,11 @@ def best_of(fn, repeats=REPEATS, setup=None):
 
 
 @njit(cache=True)
-def _force_loop(pos, vel, natural, n, current, bx, by, bz, reel_rate, kp, acc, mass, tension, lorentz, n_calls):
+def _force_loop(state, work, kp, current, bx, by, bz, reel_rate, n_calls):
     """``n_calls`` force evaluations (the cost of the right-hand side inside the integrator)."""
     total = 0.0
     for _ in range(n_calls):
-        total += compute_accelerations(pos, vel, natural, n, current, bx, by, bz, reel_rate, kp, acc, mass, tension, lorentz)
+        total += compute_accelerations(state, work, kp, current, bx, by, bz, reel_rate)
     return total
 
 
@@ -106,10 +106,8 @@ def measure_flexible(n_elements, n_steps, quick=False, integrator="implicit"):
     # force evaluations alone, in a numba loop
     sim.reset()
     bx, by, bz = 1e-5, 2e-5, 3e-5
-    n = sim.n_deployed
     n_calls = n_steps
-    st, wk = sim.state, sim.work
-    args = (st.pos, st.vel, st.natural, n, 0.5, bx, by, bz, 0.0, sim.kp, wk.acc, wk.mass, wk.tension, wk.lorentz)
+    args = (sim.state, sim.work, sim.kernel_params, 0.5, bx, by, bz, 0.0)
     _force_loop(*args, 10)
     t_rhs = best_of(lambda: _force_loop(*args, n_calls))
     us_rhs = 1e6 * t_rhs / n_calls
@@ -164,9 +162,7 @@ def section_warmup(results, quick):
     t_flex = time.perf_counter() - t0
     t0 = time.perf_counter()
     sim = _flexible(45)
-    st, wk = sim.state, sim.work
-    _force_loop(st.pos, st.vel, st.natural, sim.n_deployed, 0.5, 1e-5, 2e-5, 3e-5, 0.0, sim.kp, wk.acc, wk.mass,
-                wk.tension, wk.lorentz, 1)
+    _force_loop(sim.state, sim.work, sim.kernel_params, 0.5, 1e-5, 2e-5, 3e-5, 0.0, 1)
     t_loop = time.perf_counter() - t0
     t0 = time.perf_counter()
     from tether_env.sim.rigid import RigidSimulator

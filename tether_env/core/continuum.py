@@ -77,25 +77,27 @@ def node_masses(natural, n, kp, mass):
 
 
 @njit(cache=True)
-def compute_accelerations(pos, vel, natural, n, current, bx, by, bz, reel_rate, kp, acc, mass, tension, lorentz):
-    """Accelerations of nodes ``1..n`` [m/s^2] from every force but Coriolis.
+def compute_accelerations(state, work, kp, current, bx, by, bz, reel_rate):
+    """Accelerations of nodes ``1..n`` [m/s^2] from every force but Coriolis, into ``work.acc``.
 
     Args:
-        pos: node positions (N+1, 3) [m]; row 0 is the attachment point.
-        vel: node velocities (N+1, 3) [m/s], for the axial material damping only
-            (``T = EA eps + eta d(eps)/dt`` while taut, never below zero; ``eta = kp.axial_damping``).
-        natural: natural element lengths (N+1,) [m]; entry j for element j (entry 0 unused).
-        n: number of deployed elements.
+        state: the :class:`~.state.FlexibleState`: node positions (row 0 the attachment point),
+            velocities (for the axial material damping only: ``T = EA eps + eta d(eps)/dt`` while
+            taut, never below zero; ``eta = kp.axial_damping``), natural element lengths (entry j
+            for element j), the deployed count ``n``.
+        work: the :class:`~.state.FlexibleWork`; written: ``acc`` (N+1, 3) [m/s^2], ``mass``
+            the node masses [kg], ``tension`` the element tensions [N] (``tension[0]``: the power
+            of the damping forces [W], ``<= 0``), ``lorentz`` the node Lorentz forces [N].
+        kp: ``params.KernelParams``.
         current: tether current [A]; bx, by, bz: magnetic field [T].
         reel_rate: dh_1/dt [m/s] for the momentum-flux force on node 1.
-        kp: ``params.KernelParams``.
-        acc, mass, tension, lorentz: work arrays (modified in place): accelerations (N+1, 3),
-            node masses (N+1,), element tensions (N+1,) [N], node Lorentz forces (N+1, 3) [N].
-            ``tension[0]`` receives the power of the damping forces [W] (``<= 0``).
 
     Returns:
         Sum of the element lengths [m] (non-finite if the state is).
     """
+    pos, vel, natural = state.pos, state.vel, state.natural
+    n = state.n_deployed[0]
+    acc, mass, tension, lorentz = work.acc, work.mass, work.tension, work.lorentz
     node_masses(natural, n, kp, mass)
     ea = kp.ea
     w2 = kp.omega * kp.omega
@@ -178,14 +180,16 @@ def compute_accelerations(pos, vel, natural, n, current, bx, by, bz, reel_rate, 
 
 
 @njit(cache=True)
-def flexible_rhs(pos, vel, natural, n, current, time_s, reel_rate, kp, dpos, dvel, acc, mass, tension, lorentz):
+def flexible_rhs(state, work, kp, current, time_s, reel_rate, dpos, dvel):
     """Full right-hand side of the discretized Eqs. 16-19 (with Coriolis), for testing.
 
     Writes ``dpos = vel`` and ``dvel`` (nodes 1..n; row 0 untouched) in place. The magnetic
-    field is evaluated at ``time_s``. Work arrays as in :func:`compute_accelerations`.
+    field is evaluated at ``time_s``. ``work`` as in :func:`compute_accelerations`.
     """
     bx, by, bz = field_at_time(time_s, kp)
-    compute_accelerations(pos, vel, natural, n, current, bx, by, bz, reel_rate, kp, acc, mass, tension, lorentz)
+    compute_accelerations(state, work, kp, current, bx, by, bz, reel_rate)
+    vel, acc = state.vel, work.acc
+    n = state.n_deployed[0]
     two_w = 2.0 * kp.omega
     for j in range(1, n + 1):
         dpos[j, 0] = vel[j, 0]
@@ -197,12 +201,15 @@ def flexible_rhs(pos, vel, natural, n, current, time_s, reel_rate, kp, dpos, dve
 
 
 @njit(cache=True)
-def jacobi_integral(pos, vel, natural, n, kp, mass):
+def jacobi_integral(state, work, kp):
     """Jacobi integral of the discretized tether [J] (physics notes, item 2.3).
 
     ``J = sum 1/2 m_j |v_j|^2 - (w^2/2) sum m_j (3 x_j^2 - z_j^2) + sum 1/2 EA h_j eps_j^2 [eps_j > 0]``
-    with ``eps_j = |d_j|/h_j - 1``. ``mass`` is a work array (modified in place).
+    with ``eps_j = |d_j|/h_j - 1``. ``work.mass`` receives the node masses.
     """
+    pos, vel, natural = state.pos, state.vel, state.natural
+    n = state.n_deployed[0]
+    mass = work.mass
     node_masses(natural, n, kp, mass)
     w2 = kp.omega * kp.omega
     e = 0.0
@@ -219,8 +226,10 @@ def jacobi_integral(pos, vel, natural, n, kp, mass):
 
 
 @njit(cache=True)
-def insert_element(pos, vel, natural, n, kp):
-    """Split the deployer element (see the module docstring). Returns the new ``n``."""
+def insert_element(state, kp):
+    """Split the deployer element (see the module docstring); ``state.n_deployed`` grows by one."""
+    pos, vel, natural, n_arr = state.pos, state.vel, state.natural, state.n_deployed
+    n = n_arr[0]
     h = kp.element_length
     h1 = natural[1]
     frac = (h1 - h) / h1
@@ -253,12 +262,15 @@ def insert_element(pos, vel, natural, n, kp):
     vel[1, 0] = vel[0, 0] + along * ex + frac * sx
     vel[1, 1] = vel[0, 1] + along * ey + frac * sy
     vel[1, 2] = vel[0, 2] + along * ez + frac * sz
-    return n + 1
+    n_arr[0] = n + 1
 
 
 @njit(cache=True)
-def remove_element(pos, vel, natural, n, kp, mass):
-    """Merge the deployer element with its neighbour. Returns the new ``n``."""
+def remove_element(state, work, kp):
+    """Merge the deployer element with its neighbour; ``state.n_deployed`` shrinks by one."""
+    pos, vel, natural, n_arr = state.pos, state.vel, state.natural, state.n_deployed
+    n = n_arr[0]
+    mass = work.mass
     node_masses(natural, n, kp, mass)
     m1 = mass[1]
     m2 = mass[2]
@@ -275,17 +287,18 @@ def remove_element(pos, vel, natural, n, kp, mass):
     for c in range(3):
         pos[n, c] = 0.0
         vel[n, c] = 0.0
-    return n - 1
+    n_arr[0] = n - 1
 
 
 
 
 @njit(cache=True)
-def move_attachment(pos, vel, vy, vz, dt, lim):
+def move_attachment(state, vy, vz, dt, lim):
     """Move the attachment point for ``dt``; only outward motion stops at the offset limit.
 
-    Returns the displacement ``(dy, dz)`` [m]; the effective velocity goes into ``vel[0]``.
+    Returns the displacement ``(dy, dz)`` [m]; the effective velocity goes into ``state.vel[0]``.
     """
+    pos, vel = state.pos, state.vel
     old_y = pos[0, 1]
     old_z = pos[0, 2]
     new_y = old_y + vy * dt
@@ -319,7 +332,7 @@ def attachment_work(ex, ey, ez, h1, dy, dz, ea):
 
 
 @njit(cache=True)
-def reel_servo(pos, vel, natural, n, dt, tension_cmd, kp, aux):
+def reel_servo(state, kp, dt, tension_cmd):
     """The deployer after a step: an ideal tension servo with a reel-speed limit.
 
     The natural length of element 1 becomes ``h_target = |d_1| / (1 + T_c/EA)``, the length at
@@ -331,6 +344,8 @@ def reel_servo(pos, vel, natural, n, dt, tension_cmd, kp, aux):
     Adds the exact change of ``J`` with ``h_1`` at frozen states (node 1's mass grows by
     ``rho dh``; element 1's elastic energy changes) to the reel work. Returns ``dh`` [m].
     """
+    pos, vel, natural, aux = state.pos, state.vel, state.natural, state.aux
+    n = state.n_deployed[0]
     ea = kp.ea
     ex = pos[1, 0] - pos[0, 0]
     ey = pos[1, 1] - pos[0, 1]
@@ -369,10 +384,11 @@ def reel_servo(pos, vel, natural, n, dt, tension_cmd, kp, aux):
 
 
 @njit(cache=True)
-def flux_power(pos, vel, rate, rho):
+def flux_power(state, rate, rho):
     """Power of the momentum-flux force ``-(rho/2) rate^2 e_1`` on node 1 [W]."""
     if rate == 0.0:
         return 0.0
+    pos, vel = state.pos, state.vel
     ex = pos[1, 0] - pos[0, 0]
     ey = pos[1, 1] - pos[0, 1]
     ez = pos[1, 2] - pos[0, 2]
@@ -383,7 +399,10 @@ def flux_power(pos, vel, rate, rho):
 
 
 @njit(cache=True)
-def lorentz_power(lorentz, vel, n):
+def lorentz_power(state, work):
+    """Power of the node Lorentz forces ``work.lorentz`` at the node velocities [W]."""
+    lorentz, vel = work.lorentz, state.vel
+    n = state.n_deployed[0]
     p = 0.0
     for j in range(1, n + 1):
         p += lorentz[j, 0] * vel[j, 0] + lorentz[j, 1] * vel[j, 1] + lorentz[j, 2] * vel[j, 2]
@@ -403,8 +422,10 @@ def equilibrium_tension(length, omega, m2, rho):
 
 
 @njit(cache=True)
-def lorentz_resultant(pos, n, current, bx, by, bz):
+def lorentz_resultant(state, current, bx, by, bz):
     """Resultant Lorentz force on the tether [N]: ``I (r_n - s0) x B`` (the element forces sum to it)."""
+    pos = state.pos
+    n = state.n_deployed[0]
     dx = pos[n, 0] - pos[0, 0]
     dy = pos[n, 1] - pos[0, 1]
     dz = pos[n, 2] - pos[0, 2]
@@ -412,29 +433,32 @@ def lorentz_resultant(pos, n, current, bx, by, bz):
 
 
 @njit(cache=True)
-def manage_elements(pos, vel, natural, n, kp, mass, aux):
+def manage_elements(state, work, kp):
     """Insert or remove the deployer element when its natural length crosses ``h*`` or ``h**``.
 
-    The jump of the Jacobi integral is booked in ``aux`` (``AUX_W_EVENTS``, ``AUX_N_EVENTS``).
-    Returns the new number of deployed elements. ``mass`` is a work array.
+    The jump of the Jacobi integral is booked in ``state.aux`` (``AUX_W_EVENTS``,
+    ``AUX_N_EVENTS``); ``state.n_deployed`` is updated. ``work.mass`` is used as scratch.
     """
+    natural, aux = state.natural, state.aux
+    n = state.n_deployed[0]
     if natural[1] > kp.insert_length and n < kp.n_total:
-        j_before = jacobi_integral(pos, vel, natural, n, kp, mass)
-        n = insert_element(pos, vel, natural, n, kp)
-        aux[AUX_W_EVENTS] += jacobi_integral(pos, vel, natural, n, kp, mass) - j_before
+        j_before = jacobi_integral(state, work, kp)
+        insert_element(state, kp)
+        aux[AUX_W_EVENTS] += jacobi_integral(state, work, kp) - j_before
         aux[AUX_N_EVENTS] += 1.0
     elif natural[1] < kp.remove_length and n > 1:
-        j_before = jacobi_integral(pos, vel, natural, n, kp, mass)
-        n = remove_element(pos, vel, natural, n, kp, mass)
-        aux[AUX_W_EVENTS] += jacobi_integral(pos, vel, natural, n, kp, mass) - j_before
+        j_before = jacobi_integral(state, work, kp)
+        remove_element(state, work, kp)
+        aux[AUX_W_EVENTS] += jacobi_integral(state, work, kp) - j_before
         aux[AUX_N_EVENTS] += 1.0
-    return n
 
 
 @njit(cache=True)
-def step_status(pos, vel, n, kp, total):
+def step_status(state, kp, total):
     """``STATUS_NONFINITE`` if the chord, the tip velocity or ``total`` is not finite,
     ``STATUS_TUMBLING`` if the chord is beyond the tumble angle from the local vertical, else OK."""
+    pos, vel = state.pos, state.vel
+    n = state.n_deployed[0]
     cx = pos[n, 0] - pos[0, 0]
     cy = pos[n, 1] - pos[0, 1]
     cz = pos[n, 2] - pos[0, 2]
@@ -447,8 +471,11 @@ def step_status(pos, vel, n, kp, total):
 
 
 @njit(cache=True)
-def backup_state(pos, vel, natural, n, backup_pos, backup_vel, backup_nat):
-    """Copy rows ``0..n`` of the state into the backup arrays (see :func:`restore_state`)."""
+def backup_state(state, work):
+    """Copy rows ``0..n`` of the state into the backup arrays of ``work`` (see :func:`restore_state`)."""
+    pos, vel, natural = state.pos, state.vel, state.natural
+    n = state.n_deployed[0]
+    backup_pos, backup_vel, backup_nat = work.backup_pos, work.backup_vel, work.backup_nat
     for j in range(n + 1):
         backup_nat[j] = natural[j]
         for c in range(3):
@@ -457,8 +484,12 @@ def backup_state(pos, vel, natural, n, backup_pos, backup_vel, backup_nat):
 
 
 @njit(cache=True)
-def restore_state(pos, vel, natural, n_total, backup_n, backup_pos, backup_vel, backup_nat):
-    """Put back the state saved by :func:`backup_state` (``backup_n`` deployed elements), zero above."""
+def restore_state(state, work, n_total, backup_n):
+    """Put back the state saved by :func:`backup_state` (``backup_n`` deployed elements), zero above
+    up to row ``n_total``; ``state.n_deployed`` becomes ``backup_n``."""
+    pos, vel, natural = state.pos, state.vel, state.natural
+    backup_pos, backup_vel, backup_nat = work.backup_pos, work.backup_vel, work.backup_nat
+    state.n_deployed[0] = backup_n
     for j in range(n_total + 1):
         natural[j] = 0.0
         for c in range(3):

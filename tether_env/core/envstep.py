@@ -285,7 +285,7 @@ def flexible_env_step(state, work, kp, cfg, buf, n_sub, dt, action):
         for _ in range(cfg.n_inner):
             current = lag_controls(ctrl, applied, cfg)
             if cfg.wave_law == 1:
-                measure(state, kp, work.mass, buf.meas)
+                measure(state, work, kp, buf.meas)
                 applied[CTRL_VY], applied[CTRL_VZ] = _law_velocity(buf.meas, current, applied[CTRL_TENSION], kp, cfg)
             else:
                 applied[CTRL_VY] = ctrl[CTRL_VY]
@@ -298,7 +298,7 @@ def flexible_env_step(state, work, kp, cfg, buf, n_sub, dt, action):
             # max_slack_s would count one slack instant as a step's worth of slack
             slack_s, longest_slack_s = slack_after(deployer_tension(state, kp), inner_s, slack_s, longest_slack_s)
     buf.meas[E_IMPULSE_PREVIOUS] = buf.meas[E_IMPULSE_Y]
-    measure(state, kp, work.mass, buf.meas)
+    measure(state, work, kp, buf.meas)
     aux = state.aux
     buf.meas[E_IMPULSE_X] = aux[AUX_IMPULSE_X]
     buf.meas[E_IMPULSE_Y] = aux[AUX_IMPULSE_Y]

@@ -25,8 +25,10 @@ from .status import STATUS_NONFINITE, STATUS_OK
 
 
 @njit(cache=True)
-def _drift(pos, vel, n, dt, cw, sw, s_over, c_over):
+def _drift(state, dt, cw, sw, s_over, c_over):
     """Exact flow of ``dr/dt = v, dv/dt = -2 w k x v`` for ``dt`` (nodes 1..n, in place)."""
+    pos, vel = state.pos, state.vel
+    n = state.n_deployed[0]
     for j in range(1, n + 1):
         vx = vel[j, 0]
         vy = vel[j, 1]
@@ -38,7 +40,10 @@ def _drift(pos, vel, n, dt, cw, sw, s_over, c_over):
 
 
 @njit(cache=True)
-def _kick(vel, acc, n, half):
+def _kick(state, work, half):
+    """Half kick ``v += half a`` (nodes 1..n, in place) with the accelerations in ``work.acc``."""
+    vel, acc = state.vel, work.acc
+    n = state.n_deployed[0]
     for j in range(1, n + 1):
         vel[j, 0] += half * acc[j, 0]
         vel[j, 1] += half * acc[j, 1]
@@ -46,8 +51,10 @@ def _kick(vel, acc, n, half):
 
 
 @njit(cache=True)
-def _kick_and_lorentz_power(vel, acc, lorentz, n, half):
+def _kick_and_lorentz_power(state, work, half):
     """Half kick, then the power of the Lorentz forces at the new velocities [W] (one pass)."""
+    vel, acc, lorentz = state.vel, work.acc, work.lorentz
+    n = state.n_deployed[0]
     p = 0.0
     for j in range(1, n + 1):
         vx = vel[j, 0] + half * acc[j, 0]
@@ -83,13 +90,11 @@ def advance_explicit(state, work, kp, n_steps, dt, current, tension_cmd, att_vy,
     Returns:
         ``(status, time_s)``: a :mod:`.status` code and the time it refers to.
     """
-    pos, vel, natural, n_arr, aux = state
-    acc, mass, tension, lorentz = work.acc, work.mass, work.tension, work.lorentz
-    backup_pos, backup_vel, backup_nat = work.backup_pos, work.backup_vel, work.backup_nat
-    n = n_arr[0]
+    pos, natural, n_arr, aux = state.pos, state.natural, state.n_deployed, state.aux
+    tension = work.tension
     n_total = kp.n_total
-    backup_state(pos, vel, natural, n, backup_pos, backup_vel, backup_nat)
-    backup_n = n
+    backup_state(state, work)
+    backup_n = n_arr[0]
     backup_time = aux[AUX_TIME]
     backup_rate = aux[AUX_REEL_RATE]
 
@@ -109,56 +114,53 @@ def advance_explicit(state, work, kp, n_steps, dt, current, tension_cmd, att_vy,
         reel_rate = 0.0
 
     bx, by, bz = field_at_time(t, kp)
-    compute_accelerations(pos, vel, natural, n, current, bx, by, bz, reel_rate, kp, acc, mass, tension, lorentz)
-    p_lor_old = lorentz_power(lorentz, vel, n)
-    f_old_x, f_old_y, f_old_z = lorentz_resultant(pos, n, current, bx, by, bz)
+    compute_accelerations(state, work, kp, current, bx, by, bz, reel_rate)
+    p_lor_old = lorentz_power(state, work)
+    f_old_x, f_old_y, f_old_z = lorentz_resultant(state, current, bx, by, bz)
     p_damp_old = tension[0]
-    p_reel_old = flux_power(pos, vel, reel_rate, rho)
+    p_reel_old = flux_power(state, reel_rate, rho)
     status = STATUS_OK
     for step in range(n_steps):
-        _kick(vel, acc, n, half)
+        _kick(state, work, half)
         x1 = pos[1, 0]
         y1 = pos[1, 1] - pos[0, 1]
         z1 = pos[1, 2] - pos[0, 2]
-        _drift(pos, vel, n, dt, cw, sw, s_over, c_over)
-        dy, dz = move_attachment(pos, vel, att_vy, att_vz, dt, lim)
+        _drift(state, dt, cw, sw, s_over, c_over)
+        dy, dz = move_attachment(state, att_vy, att_vz, dt, lim)
         # time-centred attachment work: element 1 at mid-step
         aux[AUX_W_ATTACH] += attachment_work(
             0.5 * (pos[1, 0] + x1) - pos[0, 0], 0.5 * (pos[1, 1] - pos[0, 1] + y1),
             0.5 * (pos[1, 2] - pos[0, 2] + z1), natural[1], dy, dz, ea)
         if not reel_locked:
-            reel_rate = reel_servo(pos, vel, natural, n, dt, tension_cmd, kp, aux) / dt
+            reel_rate = reel_servo(state, kp, dt, tension_cmd) / dt
             # element management (rare): insertion / removal, with the jump of J recorded
-            n = manage_elements(pos, vel, natural, n, kp, mass, aux)
+            manage_elements(state, work, kp)
         t += dt
         bx, by, bz = field_at_time(t, kp)
-        total = compute_accelerations(pos, vel, natural, n, current, bx, by, bz, reel_rate, kp, acc, mass, tension,
-                                      lorentz)
-        p_lor = _kick_and_lorentz_power(vel, acc, lorentz, n, half)
+        total = compute_accelerations(state, work, kp, current, bx, by, bz, reel_rate)
+        p_lor = _kick_and_lorentz_power(state, work, half)
         aux[AUX_W_LORENTZ] += half * (p_lor + p_lor_old)
         p_lor_old = p_lor
-        f_x, f_y, f_z = lorentz_resultant(pos, n, current, bx, by, bz)
+        f_x, f_y, f_z = lorentz_resultant(state, current, bx, by, bz)
         aux[AUX_IMPULSE_X] += half * (f_x + f_old_x)
         aux[AUX_IMPULSE_Y] += half * (f_y + f_old_y)
         aux[AUX_IMPULSE_Z] += half * (f_z + f_old_z)
         f_old_x, f_old_y, f_old_z = f_x, f_y, f_z
-        p_reel = flux_power(pos, vel, reel_rate, rho)
+        p_reel = flux_power(state, reel_rate, rho)
         if kp.axial_damping > 0.0:
             aux[AUX_W_DAMPING] += half * (tension[0] + p_damp_old)
             p_damp_old = tension[0]
         aux[AUX_W_REEL] += half * (p_reel + p_reel_old)
         p_reel_old = p_reel
         # failure checks: non-finite state, tumbling chord
-        status = step_status(pos, vel, n, kp, total)
+        status = step_status(state, kp, total)
         if status != STATUS_OK:
             break
     if status == STATUS_NONFINITE:
-        restore_state(pos, vel, natural, n_total, backup_n, backup_pos, backup_vel, backup_nat)
-        n_arr[0] = backup_n
+        restore_state(state, work, n_total, backup_n)
         aux[AUX_REEL_RATE] = backup_rate
         aux[AUX_TIME] = backup_time
         return status, t
-    n_arr[0] = n
     aux[AUX_TIME] = t
     aux[AUX_REEL_RATE] = reel_rate
     return status, t

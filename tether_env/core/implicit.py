@@ -233,12 +233,16 @@ def _interior_scalar(l0, l1, h, dt, ea, eta):
 
 
 @njit(cache=True)
-def _newton_pass(pos, vel, natural, n, dt, current, bx, by, bz, tension_cmd, deployed_others, m10, kp, mass, wk):
+def _newton_pass(state, work, kp, dt, current, bx, by, bz, tension_cmd, deployed_others, m10):
     """Residual, Jacobian and forward block-Thomas sweep at the iterate ``x1`` in one pass.
 
     Element ``i+1`` is evaluated while node ``i`` is assembled; the factors ``W_i, y_i`` of
-    ``J dx = -R`` go to ``wk``. Returns ``(sum |R_i|^2/m_i, h1_end)``.
+    ``J dx = -R`` go to ``work.newton``. ``work.mass`` holds the node masses at the step's start.
+    Returns ``(sum |R_i|^2/m_i, h1_end)``.
     """
+    pos, vel, natural = state.pos, state.vel, state.natural
+    n = state.n_deployed[0]
+    mass, wk = work.mass, work.newton
     w = kp.omega
     w2 = w * w
     ea = kp.ea
@@ -474,13 +478,17 @@ def _step_back(n, wk, frac):
 
 
 @njit(cache=True)
-def implicit_step(pos, vel, natural, n, dt, t0, s1y, s1z, current, tension_cmd, kp, aux, mass, wk, solver):
-    """One implicit step of ``dt`` from the state in ``pos, vel, natural`` (see the module docstring).
+def implicit_step(state, work, kp, dt, t0, s1y, s1z, current, tension_cmd):
+    """One implicit step of ``dt`` from ``state`` (see the module docstring); ``work`` is scratch
+    (its ``solver`` statistics accumulate).
 
-    ``pos[0]`` is the attachment point at ``t0``; it moves linearly to ``(pos[0, 0], s1y, s1z)``.
+    ``state.pos[0]`` is the attachment point at ``t0``; it moves linearly to ``(pos[0, 0], s1y, s1z)``.
     On success the state (and ``pos[0]``, ``natural[1]``) is overwritten, the works are added to
-    ``aux`` and ``(True, dh1/dt)`` is returned; on failure nothing changes and ``(False, 0)``.
+    ``state.aux`` and ``(True, dh1/dt)`` is returned; on failure nothing changes and ``(False, 0)``.
     """
+    pos, vel, natural, aux = state.pos, state.vel, state.natural, state.aux
+    n = state.n_deployed[0]
+    mass, wk, solver = work.mass, work.newton, work.solver
     tol = kp.newton_tolerance
     max_iter = kp.newton_max_iterations
     bx, by, bz = field_at_time(t0 + 0.5 * dt, kp)
@@ -513,8 +521,7 @@ def implicit_step(pos, vel, natural, n, dt, t0, s1y, s1z, current, tension_cmd, 
     ok = False
     nback = 0
     while True:
-        phi, h1e = _newton_pass(pos, vel, natural, n, dt, current, bx, by, bz, tension_cmd, deployed_others, m10, kp,
-                                mass, wk)
+        phi, h1e = _newton_pass(state, work, kp, dt, current, bx, by, bz, tension_cmd, deployed_others, m10)
         if it > 0 and lam > 1.0 / 64.0 and (not math.isfinite(phi) or (
                 phi > (1.0 - 1e-4 * lam) * phi_old and lam * dprev > 1e-7)):
             # Armijo backtracking along the last Newton direction
@@ -660,13 +667,11 @@ def advance_implicit(state, work, kp, n_steps, dt, current, tension_cmd, att_vy,
     steps (recursively, to ``dt/64``); if that fails too the status is ``STATUS_NONFINITE`` and
     the state is restored.
     """
-    pos, vel, natural, n_arr, aux = state
-    mass, wk, backup_pos, backup_vel, backup_nat, solver = (work.mass, work.newton, work.backup_pos, work.backup_vel,
-                                                            work.backup_nat, work.solver)
-    n = n_arr[0]
+    pos, aux = state.pos, state.aux
+    solver = work.solver
     n_total = kp.n_total
-    backup_state(pos, vel, natural, n, backup_pos, backup_vel, backup_nat)
-    backup_n = n
+    backup_state(state, work)
+    backup_n = state.n_deployed[0]
     backup_time = aux[AUX_TIME]
     backup_rate = aux[AUX_REEL_RATE]
     lim = kp.offset_limit
@@ -680,7 +685,7 @@ def advance_implicit(state, work, kp, n_steps, dt, current, tension_cmd, att_vy,
         oy = pos[0, 1]
         oz = pos[0, 2]
         # prescribed attachment motion over the step (offset-limit logic of the explicit kernel)
-        move_attachment(pos, vel, att_vy, att_vz, dt, lim)
+        move_attachment(state, att_vy, att_vz, dt, lim)
         ny = pos[0, 1]
         nz = pos[0, 2]
         pos[0, 1] = oy
@@ -695,8 +700,8 @@ def advance_implicit(state, work, kp, n_steps, dt, current, tension_cmd, att_vy,
             span = ticks >> level
             h = dt * span / ticks
             f1 = (done + span) / ticks
-            ok, rate = implicit_step(pos, vel, natural, n, h, t + dt * done / ticks, oy + f1 * (ny - oy),
-                                     oz + f1 * (nz - oz), current, tension_cmd, kp, aux, mass, wk, solver)
+            ok, rate = implicit_step(state, work, kp, h, t + dt * done / ticks, oy + f1 * (ny - oy),
+                                     oz + f1 * (nz - oz), current, tension_cmd)
             if ok:
                 done += span
                 moved += rate * h
@@ -715,19 +720,17 @@ def advance_implicit(state, work, kp, n_steps, dt, current, tension_cmd, att_vy,
             break
         if not reel_locked:
             reel_rate = moved / dt
-            n = manage_elements(pos, vel, natural, n, kp, mass, aux)
+            manage_elements(state, work, kp)
         t += dt
-        status = step_status(pos, vel, n, kp, 0.0)
+        status = step_status(state, kp, 0.0)
         if status != STATUS_OK:
             break
     if status == STATUS_NONFINITE:
-        restore_state(pos, vel, natural, n_total, backup_n, backup_pos, backup_vel, backup_nat)
-        n_arr[0] = backup_n
+        restore_state(state, work, n_total, backup_n)
         aux[AUX_REEL_RATE] = backup_rate
         aux[AUX_TIME] = backup_time
         aux[AUX_TENSION_VALID] = 0.0
         return status, t
-    n_arr[0] = n
     aux[AUX_TIME] = t
     aux[AUX_REEL_RATE] = reel_rate
     return status, t

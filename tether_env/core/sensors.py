@@ -38,7 +38,7 @@ def deployer_tension(state, kp):
 
 
 @njit(cache=True)
-def measure(state, kp, mass, out):
+def measure(state, work, kp, out):
     """Sensor measurements into ``out`` (length ``MEASURE_SIZE``, SI units; modified in place).
 
     Libration angles from the chord ``d = r_n - s0`` (Eq. 9 convention): ``theta =
@@ -47,8 +47,8 @@ def measure(state, kp, mass, out):
     cos ph)``. The attachment angle is the angle of element 1 from the chord in those directions;
     the deflection is the midpoint (half the deployed natural length) projected on them. The
     tension at the deployer is the last implicit step's mean when there is one
-    (``AUX_TENSION_VALID``), else Hooke's law on element 1 now. ``mass`` is a work array
-    (modified in place); ``out`` may be longer than ``MEASURE_SIZE``.
+    (``AUX_TENSION_VALID``), else Hooke's law on element 1 now. ``work.mass`` is used as
+    scratch; ``out`` may be longer than ``MEASURE_SIZE``.
     """
     pos, vel, natural, n_arr, aux = state
     n = n_arr[0]
@@ -115,7 +115,7 @@ def measure(state, kp, mass, out):
     mz -= pos[0, 2]
     out[M_DEFL_IN] = -mx * st + my * ct
     out[M_DEFL_OUT] = -mx * sp * ct - my * sp * st + mz * cp
-    out[M_ENERGY] = jacobi_integral(pos, vel, natural, n, kp, mass)
+    out[M_ENERGY] = jacobi_integral(state, work, kp)
     bx, by, bz = field_at_time(aux[AUX_TIME], kp)
     out[M_BX] = bx
     out[M_BY] = by

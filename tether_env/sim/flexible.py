@@ -214,8 +214,7 @@ class FlexibleSimulator(Simulator):
 
     def energy(self) -> float:
         """Jacobi integral [J] (physics notes 2.3)."""
-        s = self.state
-        return float(jacobi_integral(s.pos, s.vel, s.natural, self.n_deployed, self.kp, self.work.mass))
+        return float(jacobi_integral(self.state, self.work, self.kp))
 
     def energy_budget(self) -> dict:
         """Works accumulated since the last reset [J] and the change of ``J`` they explain."""
@@ -271,11 +270,11 @@ class FlexibleSimulator(Simulator):
 
     def measure_into(self, out: np.ndarray) -> None:
         """The measurement vector (``core.sensors.M_*``) into ``out`` (see :func:`tether_env.core.sensors.measure`)."""
-        measure(self.state, self.kp, self.work.mass, out)
+        measure(self.state, self.work, self.kp, out)
 
     def measure_array(self) -> np.ndarray:
         """The raw measurement vector (layout ``core.sensors.M_*``); a view, overwritten by the next call."""
-        measure(self.state, self.kp, self.work.mass, self._meas)
+        measure(self.state, self.work, self.kp, self._meas)
         return self._meas
 
     def measure(self) -> Measurements:
