@@ -132,7 +132,7 @@ def test_quadratic_newton_convergence():
     wk[1:n + 1, K_X1:K_X1 + 3] = pos[1:n + 1] + dt * vel[1:n + 1]
     d = []
     for _ in range(12):
-        im._newton_pass(s, sim.work, kp, dt, c["current"], bx, by, bz, -1.0, 0.0, mass[1])
+        im._newton_pass(pos, vel, nat, n, dt, c["current"], bx, by, bz, -1.0, 0.0, mass[1], kp, mass, wk)
         d.append(im._back_substitute(n, wk))
     d = np.array(d)
     k = int(np.argmax(d < 1e-3))  # first update inside the basin

@@ -292,7 +292,7 @@ def remove_element(state, work, kp):
 
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def move_attachment(state, vy, vz, dt, lim):
     """Move the attachment point for ``dt``; only outward motion stops at the offset limit.
 
@@ -383,7 +383,7 @@ def reel_servo(state, kp, dt, tension_cmd):
     return dh
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def flux_power(state, rate, rho):
     """Power of the momentum-flux force ``-(rho/2) rate^2 e_1`` on node 1 [W]."""
     if rate == 0.0:
@@ -398,7 +398,7 @@ def flux_power(state, rate, rho):
     return -0.5 * rho * rate * rate * (ex * vel[1, 0] + ey * vel[1, 1] + ez * vel[1, 2]) / d1
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def lorentz_power(state, work):
     """Power of the node Lorentz forces ``work.lorentz`` at the node velocities [W]."""
     lorentz, vel = work.lorentz, state.vel
@@ -421,7 +421,7 @@ def equilibrium_tension(length, omega, m2, rho):
     return 3.0 * omega * omega * length * (m2 + 0.5 * rho * length)
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def lorentz_resultant(state, current, bx, by, bz):
     """Resultant Lorentz force on the tether [N]: ``I (r_n - s0) x B`` (the element forces sum to it)."""
     pos = state.pos
@@ -453,7 +453,7 @@ def manage_elements(state, work, kp):
         aux[AUX_N_EVENTS] += 1.0
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def step_status(state, kp, total):
     """``STATUS_NONFINITE`` if the chord, the tip velocity or ``total`` is not finite,
     ``STATUS_TUMBLING`` if the chord is beyond the tumble angle from the local vertical, else OK."""

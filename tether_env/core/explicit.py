@@ -24,7 +24,7 @@ from .state import (
 from .status import STATUS_NONFINITE, STATUS_OK
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def _drift(state, dt, cw, sw, s_over, c_over):
     """Exact flow of ``dr/dt = v, dv/dt = -2 w k x v`` for ``dt`` (nodes 1..n, in place)."""
     pos, vel = state.pos, state.vel
@@ -39,7 +39,7 @@ def _drift(state, dt, cw, sw, s_over, c_over):
         vel[j, 1] = -vx * sw + vy * cw
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def _kick(state, work, half):
     """Half kick ``v += half a`` (nodes 1..n, in place) with the accelerations in ``work.acc``."""
     vel, acc = state.vel, work.acc
@@ -50,7 +50,7 @@ def _kick(state, work, half):
         vel[j, 2] += half * acc[j, 2]
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def _kick_and_lorentz_power(state, work, half):
     """Half kick, then the power of the Lorentz forces at the new velocities [W] (one pass)."""
     vel, acc, lorentz = state.vel, work.acc, work.lorentz

@@ -233,16 +233,13 @@ def _interior_scalar(l0, l1, h, dt, ea, eta):
 
 
 @njit(cache=True)
-def _newton_pass(state, work, kp, dt, current, bx, by, bz, tension_cmd, deployed_others, m10):
+def _newton_pass(pos, vel, natural, n, dt, current, bx, by, bz, tension_cmd, deployed_others, m10, kp, mass, wk):
     """Residual, Jacobian and forward block-Thomas sweep at the iterate ``x1`` in one pass.
 
     Element ``i+1`` is evaluated while node ``i`` is assembled; the factors ``W_i, y_i`` of
-    ``J dx = -R`` go to ``work.newton``. ``work.mass`` holds the node masses at the step's start.
-    Returns ``(sum |R_i|^2/m_i, h1_end)``.
+    ``J dx = -R`` go to ``wk`` (``work.newton``); ``mass`` holds the node masses at the step's
+    start. Returns ``(sum |R_i|^2/m_i, h1_end)``.
     """
-    pos, vel, natural = state.pos, state.vel, state.natural
-    n = state.n_deployed[0]
-    mass, wk = work.mass, work.newton
     w = kp.omega
     w2 = w * w
     ea = kp.ea
@@ -521,7 +518,8 @@ def implicit_step(state, work, kp, dt, t0, s1y, s1z, current, tension_cmd):
     ok = False
     nback = 0
     while True:
-        phi, h1e = _newton_pass(state, work, kp, dt, current, bx, by, bz, tension_cmd, deployed_others, m10)
+        phi, h1e = _newton_pass(pos, vel, natural, n, dt, current, bx, by, bz, tension_cmd, deployed_others, m10, kp,
+                                mass, wk)
         if it > 0 and lam > 1.0 / 64.0 and (not math.isfinite(phi) or (
                 phi > (1.0 - 1e-4 * lam) * phi_old and lam * dprev > 1e-7)):
             # Armijo backtracking along the last Newton direction
