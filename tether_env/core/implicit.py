@@ -51,6 +51,9 @@ reads this step mean (:func:`.sensors.measure`), the load that the momentum bala
 uses. With 1 s steps the end-of-step strain of a slack/taut switching element aliases the axial
 waves the step does not resolve; the step mean does not.
 
+The element energy, its difference quotients and the deployer element's discrete gradient are
+in :mod:`.gradients`.
+
 Newton tolerance and iteration limit come from ``kp.newton_tolerance`` and
 ``kp.newton_max_iterations`` (``params.NumericsParams``); ``work.solver`` accumulates statistics
 (layout ``SV_*``).
@@ -65,6 +68,7 @@ from .continuum import (
     backup_state, manage_elements, move_attachment, node_masses, restore_state, step_status,
 )
 from .field import field_at_time
+from .gradients import dq_length, element_scalar, interior_scalar, reel_discrete_gradient
 from .state import (
     AUX_IMPULSE_X, AUX_IMPULSE_Y, AUX_IMPULSE_Z, AUX_REEL_RATE, AUX_TENSION_MEAN, AUX_TENSION_VALID, AUX_TIME, AUX_W_ATTACH, AUX_W_DAMPING,
     AUX_W_LORENTZ, AUX_W_REEL, K_D0, K_DX, K_L0, K_W, K_X1, K_Y, SV_BACKTRACKS, SV_FAILS, SV_HALVINGS,
@@ -73,57 +77,6 @@ from .state import (
 from .status import STATUS_NONFINITE, STATUS_OK
 
 MAX_HALVINGS = 6  # a failed step is redone in halves, down to dt / 2**MAX_HALVINGS
-
-
-# ---------------------------------------------------------------------------------------------
-# element energy and its difference quotients
-# ---------------------------------------------------------------------------------------------
-@njit(cache=True)
-def dq_length(l0, l1, h, ea):
-    """``(V(l1,h) - V(l0,h))/(l1 - l0)`` and its partials in ``l1`` and ``h``, ``V = EA (l-h)_+^2/(2h)``."""
-    a = l1 - h
-    b = l0 - h
-    c = 0.5 * ea / h
-    if a > 0.0 and b > 0.0:
-        g = a + b
-        ga = 1.0
-        gb = 1.0
-    elif a > 0.0:
-        den = a - b
-        g = a * a / den
-        ga = a * (a - 2.0 * b) / (den * den)
-        gb = a * a / (den * den)
-    elif b > 0.0:
-        den = b - a
-        g = b * b / den
-        ga = b * b / (den * den)
-        gb = b * (b - 2.0 * a) / (den * den)
-    else:
-        return 0.0, 0.0, 0.0
-    return c * g, c * ga, -c * g / h - c * (ga + gb)
-
-
-@njit(cache=True)
-def servo_length(l1, h0, dt, tension_cmd, deployed_others, kp):
-    """Deployer natural length at the end of the step and ``dh1/dl1`` (0 when a limit is active)."""
-    k = 1.0 / (1.0 + tension_cmd / kp.ea)
-    dh = l1 * k - h0
-    dhdl = k
-    travel = kp.reel_speed_limit * dt
-    if dh > travel:
-        dh = travel
-        dhdl = 0.0
-    elif dh < -travel:
-        dh = -travel
-        dhdl = 0.0
-    if deployed_others + h0 + dh > kp.full_length:
-        dh = kp.full_length - deployed_others - h0
-        dhdl = 0.0
-    h_min = 0.25 * kp.remove_length
-    if h0 + dh < h_min:
-        dh = h_min - h0
-        dhdl = 0.0
-    return h0 + dh, dhdl
 
 
 # ---------------------------------------------------------------------------------------------
@@ -147,91 +100,9 @@ def _gk(ax, ay, az, l0, dx, dy, dz, l1, s, ds):
             gz * dx, gz * dy, beta + gz * dz)
 
 
-@njit(cache=True)
-def _v_taut(l, h, ea):
-    """Element energy ``EA (l-h)_+^2/(2h)``, its gradient and Hessian in ``(l, h)``."""
-    e = l - h
-    if e <= 0.0:
-        return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
-    ih = 1.0 / h
-    v = 0.5 * ea * e * e * ih
-    vl = ea * e * ih
-    vh = -0.5 * ea * e * (l + h) * ih * ih
-    hll = ea * ih
-    hlh = -ea * l * ih * ih
-    hhh = ea * l * l * ih * ih * ih
-    return v, vl, vh, hll, hlh, hhh
-
-
-REEL_DG_FLOOR = 1e-6  # m: below this |(dl, dh)| the midpoint gradient is used uncorrected
-
-
-@njit(cache=True)
-def reel_discrete_gradient(l0, l1, h0, h1, sigma, ea):
-    """Gonzalez discrete gradient of ``V(l, h)`` between ``(l0, h0)`` and ``(l1, h1)``.
-
-    ``Q = grad V(z_m) + [dV - grad V(z_m) . dz] dz/|dz|^2``, so ``Q_l dl + Q_h dh = dV`` exactly;
-    exact along paths of constant strain (the tension servo's), second order. ``sigma`` is
-    ``dh1/dl1``. Returns ``(Q_l, dQ_l/dl1, Q_h)``. With ``dh = 0`` it equals the difference
-    quotient ``(V(l1) - V(l0))/(l1 - l0)``.
-    """
-    lm = 0.5 * (l0 + l1)
-    hm = 0.5 * (h0 + h1)
-    _v, gl, gh, hll, hlh, hhh = _v_taut(lm, hm, ea)
-    pl = l1 - l0
-    ph = h1 - h0
-    p2 = pl * pl + ph * ph
-    dql = 0.5 * (hll + sigma * hlh)
-    if p2 <= REEL_DG_FLOOR * REEL_DG_FLOOR:
-        return gl, dql, gh
-    v1, vl1, vh1, _a, _b, _c = _v_taut(l1, h1, ea)
-    v0, _d, _e, _f, _g, _h = _v_taut(l0, h0, ea)
-    nn = v1 - v0 - gl * pl - gh * ph
-    c = nn / p2
-    dn = (vl1 - gl - 0.5 * (hll * pl + hlh * ph)) + sigma * (vh1 - gh - 0.5 * (hlh * pl + hhh * ph))
-    dc = (dn - 2.0 * c * (pl + sigma * ph)) / p2
-    return gl + c * pl, dql + dc * pl + c, gh + c * ph
-
-
-@njit(cache=True)
-def _element_scalar(j, l0, l1, h, dt, tension_cmd, deployed_others, kp):
-    """``(S, dS/dl1, h_end, Q_h)`` of element ``j`` (servo and 2-D discrete gradient for element 1)."""
-    ea = kp.ea
-    h_end = h
-    qh = 0.0
-    if j == 1 and tension_cmd >= 0.0:
-        h_end, dhdl = servo_length(l1, h, dt, tension_cmd, deployed_others, kp)
-        s, ds, qh = reel_discrete_gradient(l0, l1, h, h_end, dhdl, ea)
-    else:
-        s, ds, _unused = dq_length(l0, l1, h, ea)
-    eta = kp.axial_damping
-    if eta > 0.0 and s > 0.0:
-        hd = 0.5 * (h + h_end)
-        sd = eta * (l1 - l0) / (dt * hd)
-        dsd = eta / (dt * hd)
-        if s + sd < 0.0:
-            sd = -s
-            dsd = -ds
-        s += sd
-        ds += dsd
-    return s, ds, h_end, qh
-
-
-@njit(cache=True)
-def _interior_scalar(l0, l1, h, dt, ea, eta):
-    """``(S, dS/dl1)`` of an element of fixed natural length (discrete gradient + damping)."""
-    s, ds, _unused = dq_length(l0, l1, h, ea)
-    if eta > 0.0 and s > 0.0:
-        sd = eta * (l1 - l0) / (dt * h)
-        dsd = eta / (dt * h)
-        if s + sd < 0.0:
-            sd = -s
-            dsd = -ds
-        s += sd
-        ds += dsd
-    return s, ds
-
-
+# Unlike the kernels around it, this one takes the arrays themselves: it runs once per Newton
+# iteration, and passing the two containers (14 arrays, each reference-counted per call) made the
+# implicit orbit 3.5 % slower (measured).
 @njit(cache=True)
 def _newton_pass(pos, vel, natural, n, dt, current, bx, by, bz, tension_cmd, deployed_others, m10, kp, mass, wk):
     """Residual, Jacobian and forward block-Thomas sweep at the iterate ``x1`` in one pass.
@@ -258,7 +129,7 @@ def _newton_pass(pos, vel, natural, n, dt, current, bx, by, bz, tension_cmd, dep
     ay = wk[1, K_D0 + 1]
     az = wk[1, K_D0 + 2]
     l0 = wk[1, K_L0]
-    s, ds, h1e, _qh = _element_scalar(1, l0, l1, natural[1], dt, tension_cmd, deployed_others, kp)
+    s, ds, h1e, _qh = element_scalar(1, l0, l1, natural[1], dt, tension_cmd, deployed_others, kp)
     gcx, gcy, gcz, kc00, kc01, kc02, kc10, kc11, kc12, kc20, kc21, kc22 = _gk(ax, ay, az, l0, dx, dy, dz, l1, s, ds)
     mx = 0.5 * (ax + dx)
     my = 0.5 * (ay + dy)
@@ -290,7 +161,7 @@ def _newton_pass(pos, vel, natural, n, dt, current, bx, by, bz, tension_cmd, dep
             ay = wk[i + 1, K_D0 + 1]
             az = wk[i + 1, K_D0 + 2]
             l0 = wk[i + 1, K_L0]
-            s, ds = _interior_scalar(l0, l1, natural[i + 1], dt, ea, eta)
+            s, ds = interior_scalar(l0, l1, natural[i + 1], dt, ea, eta)
             gnx, gny, gnz, kn00, kn01, kn02, kn10, kn11, kn12, kn20, kn21, kn22 = _gk(ax, ay, az, l0, dx, dy, dz,
                                                                                       l1, s, ds)
             mx = 0.25 * (ax + dx)  # half of the midpoint element vector: each end gets half the load
@@ -584,7 +455,7 @@ def implicit_step(state, work, kp, dt, t0, s1y, s1z, current, tension_cmd):
     dy = wk[1, K_X1 + 1] - wk[0, K_X1 + 1]
     dz = wk[1, K_X1 + 2] - wk[0, K_X1 + 2]
     l1 = math.sqrt(dx * dx + dy * dy + dz * dz)
-    s1, _ds, h1e, qh = _element_scalar(1, l0, l1, h10, dt, tension_cmd, deployed_others, kp)
+    s1, _ds, h1e, qh = element_scalar(1, l0, l1, h10, dt, tension_cmd, deployed_others, kp)
     sc = s1 / (l0 + l1)
     w_att = -sc * ((ay + dy) * (s1y - pos[0, 1]) + (az + dz) * (s1z - pos[0, 2]))
     w_reel = 0.0
@@ -609,7 +480,7 @@ def implicit_step(state, work, kp, dt, t0, s1y, s1z, current, tension_cmd):
             l1 = math.sqrt(dx * dx + dy * dy + dz * dz)
             l0 = wk[j, K_L0]
             h = natural[j]
-            s, _ds, he, _qh = _element_scalar(j, l0, l1, h, dt, tension_cmd, deployed_others, kp)
+            s, _ds, he, _qh = element_scalar(j, l0, l1, h, dt, tension_cmd, deployed_others, kp)
             if j == 1 and not locked:
                 q, _a, _b = reel_discrete_gradient(l0, l1, h, he, 0.0, ea)
             else:

@@ -414,7 +414,7 @@ class TetherLibrationEnv(gym.Env):
             gym.logger.warn("render() called without a render_mode; pass render_mode='rgb_array' or 'human'")
             return None
         if self._renderer is None:
-            from .render import TetherRenderer
+            from .render import TetherRenderer  # matplotlib, only when rendering
 
             self._renderer = TetherRenderer(self.render_mode, self.config.render_exaggeration,
                                             self.config.tether.full_length)

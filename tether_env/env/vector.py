@@ -267,7 +267,7 @@ def make_sb3_vec(num_envs: int, **kwargs):
     ``TimeLimit.truncated`` at an episode's end. ``seed(s)`` then ``reset()`` seeds copy ``i`` with
     ``s + i``. ``VecNormalize``, ``VecMonitor`` and ``evaluate_policy`` work on it.
     """
-    from stable_baselines3.common.vec_env.base_vec_env import VecEnv
+    from stable_baselines3.common.vec_env.base_vec_env import VecEnv  # torch, only for the SB3 face
 
     class _SB3Batch(VecEnv):
         def __init__(self):

@@ -43,7 +43,7 @@ def transverse_mode_frequency(tether: TetherParams, mode: int = 1) -> float:
     the root below ``pi/2`` is the pendulum-like libration itself). ``c = sqrt(T/rho)`` with the
     mean of the tensions at the deployer and at the tip (notes 2.5).
     """
-    from scipy.optimize import brentq
+    from scipy.optimize import brentq  # optional: scipy is not a dependency of the package
 
     ratio = tether.tether_mass / tether.subsatellite_mass
     kl = brentq(lambda x: x * math.tan(x) - ratio, mode * math.pi + 1e-12, (mode + 0.5) * math.pi - 1e-9)

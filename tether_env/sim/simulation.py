@@ -233,7 +233,7 @@ class Simulator:
         rows = [last]
         bar = None
         if progress:
-            from tqdm.auto import tqdm
+            from tqdm.auto import tqdm  # the progress bar only: tqdm.auto costs 0.13 s at import
 
             bar = tqdm(total=n_steps, desc=f"{self.model_name} run", unit="step")
         for k in range(n_steps):
