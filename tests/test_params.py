@@ -4,7 +4,9 @@ import math
 import pytest
 
 from tether_env import TASKS, InitialConditions, NumericsParams, TetherParams, analysis, task
-from tether_env.sim.params import default_time_step, stable_time_step_limit
+from tether_env.core.envstep import SYSTEM_FIELDS
+from tether_env.core.params import KernelParams
+from tether_env.sim.params import RANDOMIZABLE, default_time_step, kernel_params, stable_time_step_limit
 
 
 def test_seed_parameters_and_orbit():
@@ -85,3 +87,15 @@ def test_initial_conditions_si_conversion():
     assert ic.length_ratio_rate * t.full_length * t.orbit_rate == pytest.approx(15.0)
     with pytest.raises(ValueError, match="length_ratio"):
         InitialConditions(length_ratio=1.5)
+
+
+def test_randomizable_fields_set_the_kernels_system_row():
+    """Each randomizable TetherParams field changes exactly the KernelParams field its entry names,
+    and those are the fields of the kernels' system row (core.envstep.SYSTEM_FIELDS), each once."""
+    assert sorted(r.kernel_field for r in RANDOMIZABLE) == sorted(SYSTEM_FIELDS)
+    base = TetherParams(dipole="tilted")
+    for r in RANDOMIZABLE:
+        value = getattr(base, r.name)
+        changed = base.replace(**{r.name: 0.5 * value if r.relative else value + 1.0})
+        a, b = kernel_params(base), kernel_params(changed)
+        assert [f for f in KernelParams._fields if getattr(a, f) != getattr(b, f)] == [r.kernel_field], r.name

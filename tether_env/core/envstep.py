@@ -398,7 +398,9 @@ def episode_end(status, meas, slack_s, longest_slack_s, cfg):
     return END_NONE, slack_s, d
 
 
-# fields of KernelParams that domain randomization changes per episode (one row per batch copy)
+# fields of KernelParams that domain randomization changes per episode (one row per batch copy), in
+# the order of with_system's row; the TetherParams fields behind them are tether_env.sim.params.RANDOMIZABLE
+# (tests/test_params.py checks that the two name the same fields)
 SYSTEM_FIELDS = ("rho", "ea", "m2", "dipole_tilt", "dipole_ra0", "node")
 
 

@@ -24,7 +24,8 @@ from functools import cached_property
 from ..core.continuum import equilibrium_tension
 from ..core.envstep import EnvKernelConfig
 from ..sim.params import (
-    DEFAULT_CONTROL_DT, NumericsParams, TetherParams, check_real, default_time_step, param, validate_fields,
+    DEFAULT_CONTROL_DT, RANDOMIZABLE, NumericsParams, TetherParams, check_real, default_time_step, param,
+    randomization_text, randomized, validate_fields,
 )
 from .rewards import DEFAULT_WEIGHTS, REWARD_TERMS
 from ..sim.models import MODELS
@@ -87,10 +88,8 @@ class EnvConfig:
     actuator_lag_s: float = param(0.0, "time constant of a first-order lag between the commanded and the applied "
                                   "current and tension (0: none)", 0.0, 600.0, unit="s")
     randomize: dict | None = field(default=None, metadata={
-        "doc": "domain randomization, drawn at every reset: ``{name: half-width}`` with names "
-               "``axial_stiffness``, ``subsatellite_mass``, ``linear_density`` (relative, in [0, 0.9]: "
-               "``x (1 + U(-r, r))``) and ``dipole_tilt_deg``, ``dipole_right_ascension_deg``, ``node_deg`` "
-               "(absolute, in [0, 180] deg); the agent's action and observation scales keep the nominal values",
+        "doc": f"domain randomization, drawn at every reset: ``{{name: half-width}}`` with names "
+               f"{randomization_text()}; the agent's action and observation scales keep the nominal values",
         "text": "``None`` or a dict"})
     tether: TetherParams | None = field(default=None, metadata={"internal": True})  # None: the task's
     numerics: NumericsParams | None = field(default=None, metadata={"internal": True})
@@ -274,8 +273,10 @@ class EnvConfig:
         )
 
 
-RELATIVE_RANDOMIZATION = ("axial_stiffness", "subsatellite_mass", "linear_density")
-ANGLE_RANDOMIZATION = ("dipole_tilt_deg", "dipole_right_ascension_deg", "node_deg")
+# the randomizable fields by kind (derived from tether_env.sim.params.RANDOMIZABLE, their one home)
+RELATIVE_RANDOMIZATION = tuple(r.name for r in RANDOMIZABLE if r.relative)
+ANGLE_RANDOMIZATION = tuple(r.name for r in RANDOMIZABLE if not r.relative)
+_RANDOMIZABLE = {r.name: r for r in RANDOMIZABLE}
 
 
 def _check_randomize(spec):
@@ -286,32 +287,17 @@ def _check_randomize(spec):
         raise ValueError(f"randomize must be None or a dict of half-widths, got {spec!r}")
     out = {}
     for name, value in spec.items():
-        if name in RELATIVE_RANDOMIZATION:
-            out[name] = check_real(f"randomize[{name!r}]", value, 0.0, 0.9)
-        elif name in ANGLE_RANDOMIZATION:
-            out[name] = check_real(f"randomize[{name!r}]", value, 0.0, 180.0)
-        else:
-            allowed = ", ".join(repr(n) for n in RELATIVE_RANDOMIZATION + ANGLE_RANDOMIZATION)
+        if name not in _RANDOMIZABLE:
+            allowed = ", ".join(repr(r.name) for r in RANDOMIZABLE)
             raise ValueError(f"randomize keys must be from {allowed}, got {name!r}")
+        out[name] = check_real(f"randomize[{name!r}]", value, 0.0, _RANDOMIZABLE[name].max_half_width)
     return out
 
 
 def randomized_tether(tether: TetherParams, spec: dict | None, rng) -> TetherParams:
-    """``tether`` with the randomized fields drawn from ``rng`` (no draw at all when ``spec`` is empty)."""
-    if not spec:
-        return tether
-    changes = {}
-    for name in RELATIVE_RANDOMIZATION + ANGLE_RANDOMIZATION:  # a fixed order: reproducible draws
-        if name in spec:
-            u = float(rng.uniform(-1.0, 1.0))
-            base = getattr(tether, name)
-            changes[name] = base * (1.0 + spec[name] * u) if name in RELATIVE_RANDOMIZATION else base + spec[name] * u
-    if "dipole_tilt_deg" in changes:
-        changes["dipole_tilt_deg"] = min(max(changes["dipole_tilt_deg"], 0.0), 90.0)
-    for name in ("dipole_right_ascension_deg", "node_deg"):
-        if name in changes:
-            changes[name] = (changes[name] + 360.0) % 720.0 - 360.0  # within the allowed [-360, 360]
-    return tether.replace(**changes)
+    """``tether`` with the randomized fields drawn from ``rng`` (no draw at all when ``spec`` is empty;
+    :func:`tether_env.sim.params.randomized`)."""
+    return randomized(tether, spec, rng)
 
 
 def arguments_table() -> str:

@@ -191,6 +191,73 @@ class TetherParams:
 
 
 @dataclass(frozen=True)
+class Randomizable:
+    """A field of :class:`TetherParams` that domain randomization draws anew at every reset.
+
+    A half-width ``r`` draws ``x (1 + r U(-1, 1))`` (``relative``) or ``x + r U(-1, 1)`` in the
+    field's unit (absolute); an absolute draw beyond the field's allowed range is wrapped
+    (``wrap``: angles, by 720 deg into [-360, 360]) or clipped to it.
+    """
+
+    name: str  # the TetherParams field, a key of ``EnvConfig.randomize``
+    kernel_field: str  # the KernelParams field it sets (an entry of the kernels' system row, core.envstep.SYSTEM_FIELDS)
+    relative: bool
+    max_half_width: float  # allowed half-widths: [0, max_half_width] (relative: a fraction; absolute: the unit)
+    unit: str = ""  # of an absolute half-width
+    wrap: bool = False
+
+
+#: The randomizable fields, in the order of the draws (reproducible: every reset draws them in this order).
+RANDOMIZABLE = (
+    Randomizable("axial_stiffness", "ea", True, 0.9),
+    Randomizable("subsatellite_mass", "m2", True, 0.9),
+    Randomizable("linear_density", "rho", True, 0.9),
+    Randomizable("dipole_tilt_deg", "dipole_tilt", False, 180.0, "deg"),
+    Randomizable("dipole_right_ascension_deg", "dipole_ra0", False, 180.0, "deg", wrap=True),
+    Randomizable("node_deg", "node", False, 180.0, "deg", wrap=True),
+)
+
+
+def randomization_text() -> str:
+    """The allowed ``randomize`` names and half-widths, in words (for documentation)."""
+    groups = []
+    for r in RANDOMIZABLE:
+        key = (r.relative, r.max_half_width, r.unit)
+        if groups and groups[-1][0] == key:
+            groups[-1][1].append(r.name)
+        else:
+            groups.append((key, [r.name]))
+    parts = []
+    for (relative, high, unit), names in groups:
+        kind = "relative" if relative else "absolute"
+        rule = ": ``x (1 + U(-r, r))``" if relative else ""
+        parts.append(f"{', '.join(f'``{n}``' for n in names)} ({kind}, in [0, {high:g}]{' ' + unit if unit else ''}{rule})")
+    return " and ".join(parts)
+
+
+def randomized(tether: TetherParams, half_widths: dict, rng) -> TetherParams:
+    """``tether`` with the fields named in ``half_widths`` drawn from ``rng`` (see :class:`Randomizable`);
+    no draw at all when ``half_widths`` is empty. One uniform draw per named field, in the order of
+    :data:`RANDOMIZABLE`."""
+    if not half_widths:
+        return tether
+    changes = {}
+    for r in RANDOMIZABLE:
+        if r.name in half_widths:
+            u = float(rng.uniform(-1.0, 1.0))
+            base = getattr(tether, r.name)
+            changes[r.name] = base * (1.0 + half_widths[r.name] * u) if r.relative else base + half_widths[r.name] * u
+    for r in RANDOMIZABLE:
+        if r.name in changes and not r.relative:
+            if r.wrap:
+                changes[r.name] = (changes[r.name] + 360.0) % 720.0 - 360.0  # within the allowed [-360, 360]
+            else:
+                allowed = _TETHER_ALLOWED[r.name]
+                changes[r.name] = min(max(changes[r.name], allowed.low), allowed.high)
+    return tether.replace(**changes)
+
+
+@dataclass(frozen=True)
 class NumericsParams:
     """Discretization and integration of the continuum model (ranges declared with the fields)."""
 
@@ -279,6 +346,9 @@ def default_time_step(tether: TetherParams, numerics: NumericsParams, safety: fl
     if limit >= 1.0:
         return float(math.floor(limit))
     return 1.0 / math.ceil(1.0 / limit)
+
+
+_TETHER_ALLOWED = {f.name: f.metadata["allowed"] for f in fields(TetherParams) if "allowed" in f.metadata}
 
 
 def kernel_params(tether: TetherParams, numerics: NumericsParams | None = None) -> KernelParams:
