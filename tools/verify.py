@@ -13,7 +13,10 @@ import time
 
 import numpy as np
 
-from tether_env import analysis
+from baselines.reproduce import FLEX_DT, run_spec
+from tether_env.core.state import AUX_W_ATTACH, AUX_W_DAMPING, AUX_W_EVENTS, AUX_W_LORENTZ, AUX_W_REEL
+from tether_env.env import TetherLibrationEnv
+from tether_env.sim import analysis
 from tether_env.sim.flexible import FlexibleSimulator
 from tether_env.sim.params import InitialConditions, NumericsParams, TetherParams
 from tether_env.sim.rigid import RigidSimulator
@@ -26,9 +29,6 @@ def random_action_budget(actuators, duration_rad: float = 20.0, seed: int = 0, i
     the steps of the absolute increments of every work (Lorentz, attachment, reel, element events,
     damping). The episode runs ``duration_rad`` of orbit or until it ends (``end`` says how).
     """
-    from tether_env.core.state import AUX_W_ATTACH, AUX_W_DAMPING, AUX_W_EVENTS, AUX_W_LORENTZ, AUX_W_REEL
-    from tether_env.env import TetherLibrationEnv
-
     slots = [AUX_W_LORENTZ, AUX_W_ATTACH, AUX_W_REEL, AUX_W_EVENTS, AUX_W_DAMPING]
     env = TetherLibrationEnv(actuators=actuators, duration=duration_rad, integrator=integrator)
     env.reset(seed=seed)
@@ -53,8 +53,6 @@ def random_action_budget(actuators, duration_rad: float = 20.0, seed: int = 0, i
 
 def smooth_control_budget(duration_rad: float = 20.0) -> dict:
     """Energy budget under smooth controls: ``I = 0.5 sin(w t)`` A, attachment ``0.1 cos(t/300 s)`` m/s."""
-    from tether_env.core.state import AUX_W_ATTACH, AUX_W_LORENTZ
-
     sim = FlexibleSimulator(initial=InitialConditions.from_degrees(theta_deg=3.0, phi_deg=5.0))
     w = sim.tether.orbit_rate
     gross = 0.0
@@ -71,8 +69,6 @@ def smooth_control_budget(duration_rad: float = 20.0) -> dict:
 
 def _retrieval(dt: float, dphi_deg: float = 0.0, duration: float = 25.0):
     """Table 1 retrieval with the reference law and wave absorption: ``(w t, |deflection| [m], length [m])``."""
-    from baselines.reproduce import run_spec
-
     spec = dict(case="verify", name="retrieval", model="flexible", task="retrieval", gains="retrieval", wave=True,
                 duration=duration, time_step=dt)
     if dphi_deg:
@@ -91,8 +87,6 @@ def retrieval_convergence(cut_rad: float = 17.5) -> dict:
     the tether's motion amplifies a 1e-6 deg change of the start to tens of percent, so the step
     can only be asked not to matter more than that.
     """
-    from baselines.reproduce import FLEX_DT
-
     runs = {"default": _retrieval(FLEX_DT), "half": _retrieval(FLEX_DT / 2),
             "plus": _retrieval(FLEX_DT, 1e-6), "minus": _retrieval(FLEX_DT, -1e-6)}
 
