@@ -61,6 +61,7 @@ Newton tolerance and iteration limit come from ``kp.newton_tolerance`` and
 from __future__ import annotations
 
 import math
+import warnings
 
 from numba import njit
 
@@ -68,6 +69,7 @@ from .continuum import (
     backup_state, manage_elements, move_attachment, node_masses, restore_state, step_status,
 )
 from .field import field_at_time
+from . import gradients
 from .gradients import dq_length, element_scalar, interior_scalar, reel_discrete_gradient
 from .state import (
     AUX_IMPULSE_X, AUX_IMPULSE_Y, AUX_IMPULSE_Z, AUX_REEL_RATE, AUX_TENSION_MEAN, AUX_TENSION_VALID, AUX_TIME, AUX_W_ATTACH, AUX_W_DAMPING,
@@ -77,6 +79,16 @@ from .state import (
 from .status import STATUS_NONFINITE, STATUS_OK
 
 MAX_HALVINGS = 6  # a failed step is redone in halves, down to dt / 2**MAX_HALVINGS
+
+_MOVED = ("servo_length", "REEL_DG_FLOOR")  # now in .gradients
+
+
+def __getattr__(name):
+    if name in _MOVED:
+        warnings.warn(f"tether_env.core.implicit.{name} is now tether_env.core.gradients.{name}", DeprecationWarning,
+                      stacklevel=2)
+        return getattr(gradients, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 # ---------------------------------------------------------------------------------------------
