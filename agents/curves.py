@@ -16,29 +16,11 @@ import math
 import os
 
 import numpy as np
+import yaml
 
-# two-sided 95 % quantiles of Student's t, t_{0.975, df}, df = 1..30 (beyond: the normal 1.960)
-_T975 = (12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160, 2.145,
-         2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048,
-         2.045, 2.042)
+from tether_env.provenance import stamp_figure
 
-
-def t975(df: int) -> float:
-    """``t_{0.975, df}``: the two-sided 95 % quantile of Student's t with ``df`` >= 1 degrees of freedom."""
-    if df < 1:
-        raise ValueError(f"df must be at least 1, got {df}")
-    return _T975[df - 1] if df <= len(_T975) else 1.960
-
-
-def seed_interval(values) -> tuple[float, float]:
-    """Mean and the half-width of its 95 % interval across seeds (``nan`` half-width for one seed)."""
-    x = np.asarray(values, dtype=float)
-    if x.size == 0:
-        raise ValueError("seed_interval needs at least one value")
-    if x.size == 1:
-        return float(x[0]), float("nan")
-    return float(x.mean()), float(t975(x.size - 1) * x.std(ddof=1) / math.sqrt(x.size))
-
+from tether_env.benchmark.stats import seed_interval, t975  # noqa: F401  (t975: re-exported)
 
 X_AXES = {"timesteps": "environment steps", "epoch": "epochs of behaviour cloning"}
 COUNTS = ("successes", "failures")  # episode counts: a linear axis
@@ -58,8 +40,6 @@ def evaluation_rows(cfg: dict, x: str = "timesteps") -> list[dict]:
 
 def read_run(run_dir: str, x: str = "timesteps") -> dict:
     """``config.yaml`` of a ``train.py`` run: its evaluations and the reference's evaluation score."""
-    import yaml
-
     path = os.path.join(run_dir, "config.yaml")
     if not os.path.exists(path):
         raise FileNotFoundError(f"{path}: not a train.py run directory (no config.yaml)")
@@ -77,12 +57,10 @@ def plot_learning_curves(run_dirs, out: str, metric: str = "J_phi_theta", title:
     """Plot ``metric`` of the evaluations of every run against ``x`` (:func:`evaluation_rows`: the
     environment steps, or the epochs of behaviour cloning); returns the final values, their mean
     and 95 % half-width across runs, and the reference's value."""
-    import matplotlib
+    import matplotlib  # optional at import: only the plot needs it
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-
-    from tether_env.provenance import stamp_figure
 
     runs = [(os.path.basename(os.path.normpath(d)), read_run(d, x)) for d in run_dirs]
     for d, (_, cfg) in zip(run_dirs, runs):

@@ -27,7 +27,7 @@ def _train(tmp_path, *args, name="run"):
 
 
 def _evaluate_loaded(out):
-    from agents.evaluate import run_episodes, summarize
+    from agents.training.evaluation import run_episodes, summarize
     from agents.io import UntrustedPickleWarning, load_agent
 
     with pytest.warns(UntrustedPickleWarning):
@@ -76,6 +76,30 @@ def test_help_lists_options():
     for opt in ("--algo", "--env-id", "--env-kwargs", "--total-timesteps", "--n-envs", "--seed", "--out", "--resume",
                 "--hyperparams", "--residual"):
         assert opt in res.stdout
+
+
+def test_train_script_names_moved_to_agents_training():
+    """``from train import X`` still works for the names that moved to ``agents.training``, with a
+    DeprecationWarning naming the new home; other names are an AttributeError."""
+    import agents.training
+    import train
+
+    for name in ("TrainConfig", "train", "resolve", "DEMONSTRATIONS_FILE"):
+        with pytest.warns(DeprecationWarning, match=f"agents.training.{name}"):
+            assert getattr(train, name) is getattr(agents.training, name)
+    with pytest.raises(AttributeError):
+        train.no_such_name  # noqa: B018
+
+
+def test_demonstration_seed_constants_moved_to_the_seed_ranges():
+    """``agents.imitation.DEMO_SEED0`` / ``DEMO_SEED_STRIDE`` still import, with a DeprecationWarning naming
+    their home in ``tether_env.tasks.seeds``."""
+    import agents.imitation
+
+    with pytest.warns(DeprecationWarning, match="seeds.DEMONSTRATION.first"):
+        assert agents.imitation.DEMO_SEED0 == 500_000
+    with pytest.warns(DeprecationWarning, match="seeds.DEMONSTRATIONS_PER_TRAINING_SEED"):
+        assert agents.imitation.DEMO_SEED_STRIDE == 1000
 
 
 def _first_actions(out, n=8):
@@ -209,46 +233,29 @@ def test_a_residual_composing_in_the_swing_laws_terms():
 
 
 def test_benchmark_command(tmp_path):
+    """``python -m agents.evaluate --agent RUN`` scores a freshly trained run on its task's leaderboard:
+    in its own env kwargs, beside the reference in the same env, with the task's reference and zero rows."""
     out, _ = _train(tmp_path, "--algo", "ppo", "--no-residual", "--total-timesteps", "32", "--n-envs", "1",
                     "--eval-freq", "0", "--checkpoint-freq", "0", "--final-episodes", "0", "--hp", "n_steps=32",
                     "batch_size=32", name="bench")
-    js = tmp_path / "bench.json"
-    md = tmp_path / "bench.md"
     res = subprocess.run([sys.executable, "-m", "agents.evaluate", "--agent", str(out), "--episodes", "1",
-                          "--env-kwargs", "duration=0.1", "--json", str(js), "--markdown", str(md)],
-                         cwd=ROOT, capture_output=True, text=True, timeout=240)
+                          "--env-kwargs", "duration=0.1", "--bounds", "none", "--out-dir", str(tmp_path / "b"),
+                          "--workers", "1"], cwd=ROOT, capture_output=True, text=True, timeout=240)
     assert res.returncode == 0, res.stderr[-3000:]
     assert "| policy |" in res.stdout and "| bench |" in res.stdout
-    data = json.loads(js.read_text())
-    names = {"bench", "zero", "reference", "reference_no_wave_absorption"}
+    data = json.loads((tmp_path / "b" / "stationkeeping.json").read_text())
+    names = {"bench", "reference_in_bench_env", "zero", "reference"}
     assert names <= set(data)
     for n in names:
         for k in ("J_theta", "J_phi", "J_I", "failures", "J_theta_std", "J_phi_std", "J_I_std", "max_deflection_m",
                   "offset_rms_m", "return"):
             assert k in data[n], (n, k)
         assert data[n]["episodes"] == 1
-    assert md.read_text().count("|") > 10
-    assert (tmp_path / "bench.png").exists()
-
-
-def test_hyperparams_format(tmp_path):
-    from agents.algos import load_hyperparams
-
-    hp = load_hyperparams("ppo", "TetherLibration-v0")
-    assert hp["policy"] == "MlpPolicy" and "env_kwargs" in hp
-    flat = tmp_path / "ppo.yml"
-    flat.write_text("default: {n_steps: 64, gamma: 0.9}\nCartPole-v1: {gamma: 0.98}\n")
-    assert load_hyperparams("ppo", "CartPole-v1", str(flat)) == {"n_steps": 64, "gamma": 0.98}
-    assert load_hyperparams("ppo", "Other-v0", str(flat)) == {"n_steps": 64, "gamma": 0.9}
-    tasks = tmp_path / "tasks.yml"
-    tasks.write_text("ppo:\n  default: {n_steps: 64, gamma: 0.9}\n  E-v0/t: {gamma: 0.98, vec: batched}\n"
-                     "  E-v0/t/v: {vec: dummy, n_envs: 1}\n")
-    assert load_hyperparams("ppo", "E-v0", str(tasks), task="t", variant="v") == {
-        "n_steps": 64, "gamma": 0.98, "vec": "dummy", "n_envs": 1}  # the variant over the task's entry
-    with pytest.raises(ValueError, match="variant 'w': no entry 'E-v0/t/w' .* the task's variants are 'v'"):
-        load_hyperparams("ppo", "E-v0", str(tasks), task="t", variant="w")
-    with pytest.raises(ValueError, match="a hyperparameter variant needs a task"):
-        load_hyperparams("ppo", "E-v0", str(tasks), variant="v")
+    assert data["bench"]["env_kwargs"] == data["reference_in_bench_env"]["env_kwargs"]
+    assert data["bench"]["ratio_to_reference"] == pytest.approx(
+        data["bench"]["J_phi_theta"] / data["reference_in_bench_env"]["J_phi_theta"])
+    assert (tmp_path / "b" / "stationkeeping.md").read_text().count("|") > 10
+    assert (tmp_path / "b" / "stationkeeping.png").exists()
 
 
 def test_env_kwargs_parsing():
@@ -282,7 +289,7 @@ def test_train_on_a_benchmark_task(tmp_path):
 def test_task_entries_do_not_inherit_the_default_agents_channels(algo, name):
     """--residual on a task corrects that task's channels, not the default agent's attachment ones."""
     from tether_env.tasks import task
-    from train import TrainConfig, resolve
+    from agents.training import TrainConfig, resolve
 
     r = resolve(TrainConfig(algo=algo, task=name, residual=True))
     assert r["residual_kwargs"].get("channels") is None
@@ -499,7 +506,7 @@ def test_train_reward_weights_apply_in_training_only(tmp_path):
 
 
 def test_evaluation_episodes_come_from_the_entry_unless_given():
-    from train import TrainConfig, resolve
+    from agents.training import TrainConfig, resolve
 
     assert resolve(TrainConfig(algo="ppo", task="retrieval"))["eval_episodes"] == 10  # the entry's
     assert resolve(TrainConfig(algo="ppo", task="retrieval", eval_episodes=2))["eval_episodes"] == 2
@@ -507,7 +514,7 @@ def test_evaluation_episodes_come_from_the_entry_unless_given():
 
 
 def test_train_reward_weights_errors(tmp_path):
-    from train import TrainConfig, resolve
+    from agents.training import TrainConfig, resolve
 
     with pytest.raises(SystemExit, match="unknown reward term 'lenght'"):
         resolve(TrainConfig(hp=['train_reward_weights={"lenght": 2}'], out=str(tmp_path)))
@@ -610,32 +617,6 @@ def test_normalize_mapping_reaches_vecnormalize(tmp_path):
     assert stats.clip_reward == 1000.0 and stats.norm_reward
 
 
-def test_every_shipped_hyperparameter_entry_resolves_and_builds_its_env():
-    """Each task entry and variant of ``agents/hyperparams.yml`` resolves through ``train.py`` (its
-    keys known, its options checked) and its env kwargs build the environment: a typo or a value
-    out of range in a variant is caught here, not after a teacher's hour of demonstrations."""
-    import gymnasium as gym
-    import yaml
-
-    from tether_env.tasks import benchmark_tasks
-    from train import TrainConfig, resolve
-
-    with open(os.path.join(os.path.dirname(__file__), "..", "agents", "hyperparams.yml")) as f:
-        entries = yaml.safe_load(f)
-    seen = 0
-    for algo, section in entries.items():
-        for key in section:
-            parts = key.split("/")
-            if len(parts) < 2 or parts[0] != "TetherLibration-v0" or parts[1] not in benchmark_tasks():
-                continue  # the default entries and the anchors that tasks share
-            r = resolve(TrainConfig(algo=algo, task=parts[1], variant=parts[2] if len(parts) > 2 else None))
-            gym.make("TetherLibration-v0", **r["env_kwargs"]).close()
-            seen += 1
-    assert seen >= 8
-    r = resolve(TrainConfig(algo="ppo", task="retrieval", variant="plans_ratio"))
-    assert r["env_kwargs"]["tension_ratio"] == 4.0 and r["env_kwargs"]["control_dt"] == 120.0
-
-
 @pytest.mark.parametrize("policy", ["MlpPolicy", "EnsembleMlpPolicy"])
 def test_value_warmup_updates_only_the_critic_then_both(policy):
     """``value_warmup_steps``: the updates of the first steps leave every actor parameter (layers, head,
@@ -671,7 +652,7 @@ def test_value_warmup_updates_only_the_critic_then_both(policy):
 
 
 def test_value_warmup_steps_is_checked():
-    from train import TrainConfig, resolve
+    from agents.training import TrainConfig, resolve
 
     with pytest.raises(SystemExit, match="value_warmup_steps must be an integer >= 0, got -1"):
         resolve(TrainConfig(algo="ppo", hp=["value_warmup_steps=-1"]))

@@ -13,7 +13,7 @@ import time
 
 import numpy as np
 
-from baselines.reproduce import FLEX_DT, run_spec
+from baselines.paper.reproduce import FLEX_DT, run_spec
 from tether_env.core.state import AUX_W_ATTACH, AUX_W_DAMPING, AUX_W_EVENTS, AUX_W_LORENTZ, AUX_W_REEL
 from tether_env.env import TetherLibrationEnv
 from tether_env.sim import analysis
