@@ -124,7 +124,7 @@ def test_sb3_vec_env_matches_dummy_vec_env_and_works_with_wrappers():
     from baselines import ReferencePolicy
 
     scored = VecMonitor(tether_env.make_sb3_vec(2, **SHORT))
-    mean, _ = evaluate_policy(ReferencePolicy(scored), scored, n_eval_episodes=2, warn=False)
+    mean, _ = evaluate_policy(ReferencePolicy(scored.config), scored, n_eval_episodes=2, warn=False)
     assert np.isfinite(mean) and mean < 0.0
 
 

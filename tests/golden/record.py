@@ -79,7 +79,7 @@ def run_env_case(kwargs: dict, seed: int, source: str, steps: int) -> dict:
     if source == "reference":
         from baselines import ReferencePolicy
 
-        policy = ReferencePolicy(env)
+        policy = ReferencePolicy(env.unwrapped.config)
     rows = {k: [] for k in ("obs", "reward", "terminated", "truncated", "action", *INFO_FLOATS, *INFO_ARRAYS)}
     for _ in range(steps):
         if policy is None:
