@@ -18,7 +18,6 @@ import numpy as np
 import torch as th
 from gymnasium import spaces
 
-from baselines._config import spaces_of
 from tether_env.env import EnvConfig
 
 from .envs import observation_indices
@@ -68,7 +67,7 @@ class AgentPolicy:
             options = dict(residual)
             base = make_reference(config, wave_absorbing=options.get("wave_absorbing", True),
                                   base=options.get("base", "reference"), **(options.get("reference_kwargs") or {}))
-            _, action_space = spaces_of(config)
+            action_space = config.action_space
             names = tuple(config.action_names)
             compose = _check_compose(options.get("compose", "action"), base, options.get("channels"))
             self.residual = {"base": base, "scale": float(options.get("scale", 0.3)), "compose": compose,

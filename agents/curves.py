@@ -12,7 +12,6 @@ seeds). The held-out benchmark seeds are never involved: ``agents.evaluate --tas
 from __future__ import annotations
 
 import argparse
-import math
 import os
 
 import numpy as np
@@ -60,7 +59,7 @@ def plot_learning_curves(run_dirs, out: str, metric: str = "J_phi_theta", title:
     import matplotlib  # optional at import: only the plot needs it
 
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # after the backend is chosen
 
     runs = [(os.path.basename(os.path.normpath(d)), read_run(d, x)) for d in run_dirs]
     for d, (_, cfg) in zip(run_dirs, runs):

@@ -29,9 +29,12 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import yaml
+from stable_baselines3.common.vec_env import VecNormalize
 
+from tether_env import ENV_ID
 from tether_env.paths import AGENTS_DIR
 from .algos import ALGOS
+from .envs import make_vec_env
 
 MODEL_FILE = "model.zip"
 VECNORM_FILE = "vecnormalize.pkl"
@@ -170,8 +173,6 @@ def detect_algo(data: dict[str, Any]) -> str | None:
 def _load_vecnormalize(path: str, observation_space: Any):
     """Unpickle ``vecnormalize.pkl``, check it holds ``VecNormalize`` statistics for ``observation_space``,
     and return them (a ``VecNormalize`` without its environment)."""
-    from stable_baselines3.common.vec_env import VecNormalize
-
     try:
         with open(path, "rb") as f:
             vn = pickle.load(f)
@@ -203,7 +204,7 @@ class LoadedAgent:
 
     @property
     def env_id(self) -> str:
-        return self.config.get("env_id", "TetherLibration-v0")
+        return self.config.get("env_id", ENV_ID)
 
     @property
     def env_kwargs(self) -> dict[str, Any]:
@@ -215,10 +216,6 @@ class LoadedAgent:
 
     def make_env(self, env_kwargs: dict[str, Any] | None = None, seed: int | None = None):
         """A 1-env ``DummyVecEnv`` like the training one, with frozen normalisation (rewards raw)."""
-        from stable_baselines3.common.vec_env import VecNormalize
-
-        from .envs import make_vec_env
-
         kw = self.env_kwargs
         kw.update(env_kwargs or {})
         venv = make_vec_env(self.env_id, 1, kw, self.residual, seed=seed, subprocess=False,

@@ -11,12 +11,7 @@ from __future__ import annotations
 
 import warnings
 
-import numpy as np
-from gymnasium import spaces
-
-from tether_env.core.envstep import OBS_BOUND
 from tether_env.env import EnvConfig
-from tether_env.env.spaces import OBS_SIZE
 
 
 def env_config(env) -> EnvConfig:
@@ -44,12 +39,3 @@ def config_of(obj, owner: str) -> EnvConfig:
     warnings.warn(f"{owner}(env, ...) is deprecated and will be removed in 0.3: pass the environment's "
                   f"configuration, {owner}(env.unwrapped.config, ...)", DeprecationWarning, stacklevel=3)
     return config
-
-
-def spaces_of(config: EnvConfig) -> tuple[spaces.Box, spaces.Box]:
-    """``(observation_space, action_space)`` of an environment of ``config``, as
-    :class:`tether_env.env.TetherLibrationEnv` builds them (observations within ``OBS_BOUND``, actions
-    in ``[-1, 1]`` per channel)."""
-    observation = spaces.Box(-OBS_BOUND, OBS_BOUND, (OBS_SIZE,), dtype=np.float32)
-    action = spaces.Box(-1.0, 1.0, (len(config.action_names),), dtype=np.float32)
-    return observation, action

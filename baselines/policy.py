@@ -28,7 +28,7 @@ import numpy as np
 from tether_env.sim.params import TetherParams
 from tether_env.sim.simulation import Controls
 
-from ._config import config_of, spaces_of
+from ._config import config_of
 from .mission_function import MissionFunctionLaw, MissionGains, gains_for
 from .wave_absorbing import WaveAbsorbingLaw, eq40_tension
 
@@ -155,7 +155,7 @@ class ReferencePolicy:
         self.actuators = config.actuators
         self.action_names = config.action_names
         self.tether: TetherParams = config.tether
-        self.observation_space, self.action_space = spaces_of(config)
+        self.observation_space, self.action_space = config.observation_space, config.action_space
         wave_opts = {k: gain_overrides.pop(k) for k in WAVE_OPTIONS if k in gain_overrides}
         gain_overrides.setdefault("target_length_ratio", config.target_length / self.tether.full_length)
         self.gains = gains_for(self.task, **gain_overrides)

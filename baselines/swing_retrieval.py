@@ -56,7 +56,7 @@ import numpy as np
 from tether_env.env import EnvConfig
 from tether_env.sim.params import param, validate_fields
 
-from ._config import config_of, spaces_of
+from ._config import config_of
 
 
 @dataclass(frozen=True)
@@ -153,7 +153,7 @@ def reel_law_setup(law, config: EnvConfig, options_cls, overrides: dict, kind: s
     law.codec = config.codec
     law.tether = config.tether
     law.target_length = float(config.target_length)
-    law.observation_space, law.action_space = spaces_of(config)
+    law.observation_space, law.action_space = config.observation_space, config.action_space
     return options
 
 

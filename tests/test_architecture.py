@@ -21,14 +21,15 @@ LAYERS = (
     ("tether_env.core", 1), ("tether_env.sim", 2), ("tether_env.tasks", 3), ("tether_env.env", 4),
     ("tether_env.benchmark", 5), ("tether_env", 5),
     ("baselines", 6), ("baselines.optimal", 7), ("baselines.receding_horizon", 8), ("baselines.controllers", 8),
-    ("baselines.paper", 8), ("baselines.reproduce", 8),
+    ("baselines.paper", 8),
+    # the paper's modules' old paths: deprecated shims that forward to baselines.paper
+    ("baselines.reproduce", 8), ("baselines.reproduce_report", 8), ("baselines.findings", 8),
+    ("baselines.derive_mission_function", 8),
     ("agents", 9), ("agents.evaluate", 10), ("train", 10), ("tools", 10), ("examples", 10),
 )
 MAX_FILE_LINES = 700
 MAX_FUNCTION_LINES = 100
 MAX_FUNCTION_IMPORTS = 60
-# a deprecation shim reaches up to where a moved name lives now: the one kind of upward import allowed
-SHIMS = ("tether_env._deprecated", "tether_env.tasks")
 
 
 def _source_files():
@@ -108,7 +109,7 @@ def test_layers_only_import_downwards():
     upward = []
     for m in FILES:
         for target, line, _ in imports(m, top_level_only=False):
-            if layer(target) > layer(m) and m not in SHIMS:
+            if layer(target) > layer(m):
                 upward.append(f"{FILES[m]}:{line}: {m} (layer {layer(m)}) imports {target} (layer {layer(target)})")
     assert upward == []
 

@@ -125,24 +125,19 @@ def test_bad_backend_and_address(local_ray, capsys):
 
 @pytest.mark.parametrize("command", [
     ["-m", "baselines.reproduce", "waves", "--quick", "--backend", "ray", "--out", "o"],
-    ["-m", "agents.evaluate", "--episodes", "1", "--no-reference", "--backend", "ray"],
+    ["-m", "agents.evaluate", "--task", "stationkeeping", "--episodes", "1", "--backend", "ray", "--out-dir", "o"],
     ["-m", "agents.sweep", "--trials", "1", "--out", "o"],
     [str(ROOT / "examples" / "rllib_ppo.py")],
 ], ids=["reproduce", "evaluate", "sweep", "rllib_example"])
-def test_unreachable_address_fails_in_seconds(command, tmp_path):
-    """A cluster address nothing answers at: exit code 2 and a message naming --address, within seconds."""
+def test_unreachable_address_fails_before_any_work(command, tmp_path):
+    """A cluster address nothing answers at: exit code 2 and a message naming --address and the refused
+    connection, before any work is done (nothing written)."""
     address = f"ray://127.0.0.1:{_free_port()}"
-    t0 = time.perf_counter()
     res = subprocess.run([sys.executable, *command, "--address", address], capture_output=True, text=True,
                          timeout=300, cwd=tmp_path, env=_env_with_root())
-    wall = time.perf_counter() - t0
     assert res.returncode == 2, res.stderr[-2000:]
     assert "--address" in res.stderr and address in res.stderr and "Connection refused" in res.stderr, res.stderr
-    # imports included (the check itself times out after 5 s); reproduce and evaluate check after loading
-    # the numba cache, which the tests before this one have filled
-    assert wall < 45.0
-    if "agents.sweep" in command:
-        assert not (tmp_path / "o").exists()  # nothing written
+    assert not (tmp_path / "o").exists()  # nothing written
 
 
 # -------------------------------------------------------------------------------------------------

@@ -18,9 +18,14 @@ from __future__ import annotations
 
 import multiprocessing
 import os
+import socket
+import threading
+import time
 from collections.abc import Callable, Sequence
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from typing import Any
+
+from tqdm.auto import tqdm
 
 BACKENDS = ("local", "ray")
 
@@ -34,9 +39,6 @@ def _watch_parent(parent_pid: int) -> None:
     A ``forkserver`` worker is the forkserver's child, not the command's; when the command is
     killed (``kill PID``, a job scheduler's timeout) the worker would otherwise run its current
     job, possibly a minutes-long solve, to the end. A daemon thread polls the command's pid."""
-    import threading
-    import time
-
     def watch():
         while True:
             time.sleep(PARENT_POLL_S)
@@ -60,8 +62,6 @@ def check_backend(backend: str, address: str | None = None) -> None:
 
 def _check_reachable(address: str) -> None:
     """Fail fast (5 s) when ``host:port`` or ``ray://host:port`` does not accept connections."""
-    import socket
-
     target = address.split("://", 1)[-1]
     if address == "auto" or ":" not in target:
         return
@@ -82,7 +82,7 @@ def connect_ray(address: str | None, what: str = "backend='ray'", **init_kwargs)
     the ``ImportError``; ``init_kwargs`` go to ``ray.init``. An unreachable cluster or a failed start
     raises ``ConnectionError`` naming the address."""
     try:
-        import ray
+        import ray  # optional: the 'ray' extra
     except ImportError as e:
         raise ImportError(f"{what} needs Ray: pip install -e \".[ray]\"") from e
     if ray.is_initialized():
@@ -120,8 +120,6 @@ def run_cases(fn: Callable[[Any], Any], items: Sequence[Any], backend: str = "lo
             :func:`tether_env.env.prebuild_cache`, so that the workers load the compiled kernels
             instead of compiling them all at once).
     """
-    from tqdm.auto import tqdm
-
     check_backend(backend, address)
     if workers is not None and (isinstance(workers, bool) or not isinstance(workers, int) or workers < 1):
         raise ValueError(f"workers must be an integer >= 1 or None, got {workers!r}")

@@ -27,22 +27,30 @@ when tuning. Prints one JSON line (the means, ``successes``, the options).
 from __future__ import annotations
 
 import argparse
+import copy
 import json
 import math
 import os
-import sys
 from types import SimpleNamespace
 
 import gymnasium as gym
 import numpy as np
+import torch
+import yaml
+from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-if ROOT not in sys.path:
-    sys.path.insert(0, ROOT)
+from agents.algos import make_model
+from agents.envs import _build_env
+from agents.imitation import (
+    DEMONSTRATIONS_FILE, Demonstrations, ImitationConfig, clone_policy, composed_action, loss_units,
+)
+from agents.training.evaluation import run_episodes
+from tether_env import ENV_ID
+from tether_env.env import parse_env_kwargs
+from tether_env.env.config import RELATIVE_RANDOMIZATION as RELATIVE
+from tether_env.tasks import task as get_task
+from tether_env.tasks.seeds import HELDOUT, TUNING
 
-from tether_env.tasks.seeds import HELDOUT, TUNING  # noqa: E402
-#: the randomized parameters' names, as ``tether_env.env.config.randomized_tether`` draws them
-RELATIVE = ("axial_stiffness", "subsatellite_mass", "linear_density")
 
 
 class SystemFeature(gym.Wrapper):
@@ -91,9 +99,8 @@ class SystemFeature(gym.Wrapper):
 
 def _thunk(config: dict, env_kwargs: dict, residual, observe_system: bool):
     def make():
-        from agents.envs import _build_env
 
-        env = _build_env(config.get("env_id", "TetherLibration-v0"), env_kwargs, residual, None, None,
+        env = _build_env(config.get("env_id", ENV_ID), env_kwargs, residual, None, None,
                          time_feature=bool(config.get("time_feature", False)))
         return SystemFeature(env) if observe_system else env
     return make
@@ -118,9 +125,6 @@ def scale_floor(demos, scale: float) -> dict:
     (clipped to ``[-1, 1]``), and ``scale_floor_loss``, the mean squared error of the best action
     within the range, ``clip(reference + scale * clip((optimal - reference) / scale, -1, 1), -1, 1)``:
     no fit of the composition can go below it. ``ablation`` reports it over the fitted episodes."""
-    import torch
-
-    from agents.imitation import composed_action
 
     ref = np.clip(np.asarray(demos.reference, dtype=float), -1.0, 1.0)
     opt = np.asarray(demos.optimal, dtype=float)
@@ -135,14 +139,7 @@ def ablation(run: str, observe_system: bool = False, scale: float | None = None,
     (see the module docstring); the means of the task's metrics over the episodes. The actor is
     built as ``train.py`` built it (``agents.algos.make_model``, the run's seed), so that without
     changes the refit is the run's own fit."""
-    import copy
 
-    import yaml
-    from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
-
-    from agents.algos import make_model
-    from agents.training.evaluation import run_episodes
-    from agents.imitation import DEMONSTRATIONS_FILE, Demonstrations, ImitationConfig, clone_policy, loss_units
 
     with open(os.path.join(run, "config.yaml")) as f:
         config = yaml.safe_load(f)
@@ -169,7 +166,7 @@ def ablation(run: str, observe_system: bool = False, scale: float | None = None,
     model = make_model(config.get("algo", "ppo"), venv, hp, seed=seed)
     rows = clone_policy(model, demos, float(residual["scale"]) if residual else 1.0, icfg, normalize=venv,
                         seed=seed, progress=False,
-                        units=loss_units(icfg, config.get("env_id", "TetherLibration-v0"), train_kw, residual,
+                        units=loss_units(icfg, config.get("env_id", ENV_ID), train_kw, residual,
                                          demos.observations))
     score_kw = {**train_kw, **(env_kwargs or {})}
     score = VecNormalize(DummyVecEnv([_thunk(config, score_kw, residual, observe_system)]), norm_reward=False,
@@ -181,7 +178,6 @@ def ablation(run: str, observe_system: bool = False, scale: float | None = None,
     episodes = run_episodes(model, score, list(seeds), task_metrics=True)
     venv.close()
     score.close()
-    from tether_env.tasks import task as get_task
 
     primary = get_task(config["task"]).primary_metric if config.get("task") else "J_phi_theta"
     keys = dict.fromkeys((primary, "J_phi_theta", "J_theta", "J_phi", "J_I"))  # the task's primary metric first
@@ -196,7 +192,6 @@ def ablation(run: str, observe_system: bool = False, scale: float | None = None,
 
 
 def main(argv=None) -> dict:
-    from tether_env.env import parse_env_kwargs
 
     p = argparse.ArgumentParser(prog="python tools/clone_ablation.py", description=__doc__.split("\n\n")[0])
     p.add_argument("run", help="run directory of a cloned agent (config.yaml, demonstrations.npz)")

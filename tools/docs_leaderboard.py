@@ -110,7 +110,7 @@ def plot_ratios(runs: list[dict], path: pathlib.Path) -> None:
     import matplotlib  # optional at import: only figures need it
 
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # after the backend is chosen
 
     items = []
     for k, run in enumerate(runs):

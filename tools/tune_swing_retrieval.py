@@ -29,17 +29,18 @@ import csv
 import dataclasses
 import json
 import os
-import sys
 import time
 
 import numpy as np
+from tqdm.auto import tqdm
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-if ROOT not in sys.path:
-    sys.path.insert(0, ROOT)
-
-from tether_env.tasks.seeds import HELDOUT, TUNING, VALIDATION  # noqa: E402
-from baselines.swing_retrieval import SwingRetrievalGains  # noqa: E402
+from agents.evaluate import policy_factory
+from baselines.swing_retrieval import SwingRetrievalGains
+from tether_env.benchmark import EpisodeJob, run_jobs
+from tether_env.benchmark.rows import summarize
+from tether_env.provenance import command_line, machine, stamp_figure
+from tether_env.tasks import task
+from tether_env.tasks.seeds import HELDOUT, TUNING, VALIDATION
 
 TUNED = tuple(f.name for f in dataclasses.fields(SwingRetrievalGains) if f.name != "rate_scale")  # the searched gains
 
@@ -64,10 +65,6 @@ def score(gains: dict, seeds, workers: int | None = None) -> dict:
     """``{"successes", "episodes", "time_to_target_rad", "failures": {reason: count}}`` of the law with
     ``gains`` on the retrieval benchmark env over ``seeds`` (the benchmark's own episodes and summary,
     :func:`tether_env.benchmark.rows.summarize`)."""
-    from agents.evaluate import policy_factory
-    from tether_env.benchmark import EpisodeJob, run_jobs
-    from tether_env.benchmark.rows import summarize
-    from tether_env.tasks import task
 
     spec = task("retrieval")
     factory = policy_factory("baseline", ("swing_retrieval", dict(gains)))
@@ -88,12 +85,11 @@ def check_seeds(seed0: int, episodes: int, what: str) -> None:
 
 def plot(trials: list[dict], validated: list[dict], path: str, command: str) -> None:
     """``study.png``: the trials' successes in order, and the validated trials on both seed sets."""
-    import matplotlib
+    import matplotlib  # optional at import: only the figure needs it
 
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # after the backend is chosen
 
-    from tether_env.provenance import stamp_figure
 
     n = trials[0]["episodes"]
     fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4))
@@ -161,10 +157,8 @@ def main(argv=None) -> dict:
     check_seeds(args.validate_seed0, args.episodes, "the validation seeds")
     if max(args.seed0, args.validate_seed0) < min(args.seed0, args.validate_seed0) + args.episodes:
         raise SystemExit("the tuning and validation seeds overlap: the validation must be on other seeds")
-    import optuna
-    from tqdm.auto import tqdm
+    import optuna  # optional: the 'ray' extra
 
-    from tether_env.provenance import command_line, machine
 
     optuna.logging.set_verbosity(optuna.logging.WARNING)
     t0 = time.perf_counter()

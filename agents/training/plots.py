@@ -33,7 +33,7 @@ def plot_training_curve(out: str, eval_rows, reference_scores, title: str):
     import matplotlib  # optional at import: only a run's end plots
 
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # after the backend is chosen
 
     ts, ret = read_monitor(os.path.join(out, "monitor"))
     fig, axes = plt.subplots(1, 2, figsize=(11, 4))

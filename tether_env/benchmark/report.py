@@ -75,7 +75,7 @@ def plot_task_histories(res: dict, path: str):
     import matplotlib  # optional at import: only figures need it
 
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # after the backend is chosen
 
     omega = task(res["task"]).tether.orbit_rate
     fig, axes = plt.subplots(5, 1, figsize=(9, 12), sharex=True)

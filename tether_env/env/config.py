@@ -21,15 +21,19 @@ import warnings
 from dataclasses import dataclass, field, fields, replace
 from functools import cached_property
 
+import numpy as np
+
 from ..core.continuum import equilibrium_tension
-from ..core.envstep import EnvKernelConfig
+from gymnasium import spaces
+
+from ..core.envstep import CTRL_SIZE, ENV_MEASURE_SIZE, EPISODE_SIZE, OBS_BOUND, EnvBuffers, EnvKernelConfig
 from ..sim.params import (
     DEFAULT_CONTROL_DT, RANDOMIZABLE, NumericsParams, TetherParams, check_real, default_time_step, param,
     randomization_text, randomized, validate_fields,
 )
 from .rewards import DEFAULT_WEIGHTS, REWARD_TERMS
 from ..sim.models import MODELS
-from .spaces import ACTUATORS, ANGLE_SCALE, ATTACH_ANGLE_SCALE, LENGTH_RATE_SCALE, Codec, action_channels
+from .spaces import OBS_SIZE, ACTUATORS, ANGLE_SCALE, ATTACH_ANGLE_SCALE, LENGTH_RATE_SCALE, Codec, action_channels
 from ..tasks.registry import ALIASES, DEFAULT_TASK, TASKS, InitialSpread, Task, task
 
 _TETHER_FIELDS = frozenset(f.name for f in fields(TetherParams))
@@ -250,6 +254,26 @@ class EnvConfig:
         }
         return Codec(scales, self.action_names, t, self.attachment_speed, self.full_action_tension,
                      float(self.tension_ratio or 0.0))
+
+    @property
+    def observation_space(self) -> spaces.Box:
+        """The observation space: ``Box(-OBS_BOUND, OBS_BOUND, (OBS_SIZE,), float32)`` (a new one each time:
+        a space carries its own random generator)."""
+        return spaces.Box(-OBS_BOUND, OBS_BOUND, (OBS_SIZE,), dtype=np.float32)
+
+    @property
+    def action_space(self) -> spaces.Box:
+        """The action space: ``Box(-1, 1, (n,), float32)``, a channel per enabled actuator (a new one each time)."""
+        return spaces.Box(-1.0, 1.0, (len(self.action_names),), dtype=np.float32)
+
+    def new_buffers(self, copies: int | None = None) -> EnvBuffers:
+        """The compiled step's arrays, zeroed (:class:`tether_env.core.envstep.EnvBuffers`); with ``copies``,
+        each array but the shared observation sources and scales gets a leading axis of that many copies."""
+        lead = () if copies is None else (int(copies),)
+        sizes = ((CTRL_SIZE, np.float64), (ENV_MEASURE_SIZE, np.float64), (OBS_SIZE, np.float32),
+                 (len(REWARD_TERMS), np.float64), (CTRL_SIZE, np.float64), (EPISODE_SIZE, np.float64))
+        return EnvBuffers(*(np.zeros(lead + (n,), dtype=t) for n, t in sizes), self.codec.observation_sources(),
+                          self.codec.observation_scales())
 
     def kernel_config(self) -> EnvKernelConfig:
         """The plain-float configuration of the compiled step."""

@@ -14,12 +14,10 @@ import string
 
 import gymnasium as gym
 import numpy as np
-from gymnasium import spaces
 
-from .config import EnvConfig, arguments_table, randomized_tether
 from ..core.envstep import (
-    CTRL_SIZE, END_DEFLECTION, END_NONE, END_SIMULATOR, END_SLACK, ENV_MEASURE_SIZE, OBS_BOUND, EnvBuffers,
-    E_CONTROL_CURRENT, E_CURRENT, E_IMPULSE_X, E_IMPULSE_Z, EP_DEFLECTION, EP_END, EP_SLACK, EPISODE_SIZE, observe,
+    END_DEFLECTION, END_NONE, END_SIMULATOR, END_SLACK, OBS_BOUND, E_CONTROL_CURRENT, E_CURRENT, E_IMPULSE_X,
+    E_IMPULSE_Z, EP_DEFLECTION, EP_END, EP_SLACK, EnvBuffers, observe,
 )
 from ..core.sensors import (
     M_ANGLE_IN, M_ANGLE_OUT, M_DEFL_IN, M_DEFL_OUT, M_ENERGY, M_LENGTH, M_LENGTH_RATE, M_OFFSET_Y, M_OFFSET_Z, M_PHI,
@@ -27,11 +25,12 @@ from ..core.sensors import (
 )
 from ..sim.models import make_simulator
 from ..sim.params import InitialConditions, NumericsParams, check_real, fields_table
-from .rewards import COST_INFO_KEYS, REWARD_TERMS, reward, reward_table
 from ..sim.simulation import Controls
-from .spaces import OBS_SIZE, Codec
 from ..tasks.registry import TASKS, InitialSpread, task
+from .config import EnvConfig, arguments_table, randomized_tether
 from .registration import ENV_ID
+from .rewards import COST_INFO_KEYS, reward, reward_table
+from .spaces import OBS_SIZE, Codec
 
 INITIAL_KEYS = ("theta_deg", "theta_rate", "phi_deg", "phi_rate", "length_m", "length_rate_mps")
 
@@ -267,14 +266,11 @@ class TetherLibrationEnv(gym.Env):
             raise ValueError(f"render_mode must be one of (None, 'human', 'rgb_array'), got {render_mode!r}")
         self.render_mode = render_mode
         self.config = cfg = EnvConfig.from_kwargs(**kwargs)
-        self.action_space = spaces.Box(-1.0, 1.0, (len(cfg.action_names),), dtype=np.float32)
-        self.observation_space = spaces.Box(-OBS_BOUND, OBS_BOUND, (OBS_SIZE,), dtype=np.float32)
+        self.action_space = cfg.action_space
+        self.observation_space = cfg.observation_space
         self._kernel_cfg = cfg.kernel_config()
         self._weights = cfg.weights
-        codec = cfg.codec
-        self._buf = EnvBuffers(np.zeros(CTRL_SIZE), np.zeros(ENV_MEASURE_SIZE), np.zeros(OBS_SIZE, dtype=np.float32),
-                               np.zeros(len(REWARD_TERMS)), np.zeros(CTRL_SIZE), np.zeros(EPISODE_SIZE),
-                               codec.observation_sources(), codec.observation_scales())
+        self._buf = cfg.new_buffers()
         self._target_length = cfg.target_length
         self._max_steps = cfg.max_steps
         self._action_shape = self.action_space.shape
@@ -283,6 +279,10 @@ class TetherLibrationEnv(gym.Env):
         self._done = True
         self._started = False  # reset() not called yet
         self._renderer = None
+
+    def use_buffers(self, buffers: EnvBuffers) -> None:
+        """Work on ``buffers`` from now on (one copy's rows of a batch: :mod:`tether_env.env.vector`)."""
+        self._buf = buffers
 
     @property
     def codec(self) -> Codec:

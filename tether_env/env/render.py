@@ -15,7 +15,10 @@ from __future__ import annotations
 
 import math
 
+import matplotlib
 import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
 
 FRAME_SIZE = (640, 400)  # width, height [px] of an rgb_array frame
 DPI = 80
@@ -47,11 +50,11 @@ def transverse_exaggerated(nodes: np.ndarray, exaggeration: float):
 def _backend_is_interactive(backend: str) -> bool:
     """Whether the matplotlib ``backend`` can open a window (works across matplotlib versions)."""
     try:  # matplotlib >= 3.9
-        from matplotlib.backends import BackendFilter, backend_registry
+        from matplotlib.backends import BackendFilter, backend_registry  # the version decides which exists
 
         names = backend_registry.list_builtin(BackendFilter.INTERACTIVE)
     except ImportError:
-        from matplotlib import rcsetup
+        from matplotlib import rcsetup  # matplotlib < 3.9
 
         names = rcsetup.interactive_bk
     return backend.lower() in {b.lower() for b in names}
@@ -70,25 +73,17 @@ class TetherRenderer:
         self._interactive = False
 
     def _setup(self):
-        import matplotlib
-
         if self.mode == "human":
-            import matplotlib.pyplot as plt
+            import matplotlib.pyplot as plt  # a window only: importing pyplot picks a GUI backend
 
             self._interactive = _backend_is_interactive(matplotlib.get_backend())
             if self._interactive:
                 plt.ion()
                 self._fig = plt.figure(figsize=(FRAME_SIZE[0] / DPI, FRAME_SIZE[1] / DPI), dpi=DPI)
             else:  # headless: draw off-screen
-                from matplotlib.backends.backend_agg import FigureCanvasAgg
-                from matplotlib.figure import Figure
-
                 self._fig = Figure(figsize=(FRAME_SIZE[0] / DPI, FRAME_SIZE[1] / DPI), dpi=DPI)
                 self._canvas = FigureCanvasAgg(self._fig)
         else:
-            from matplotlib.backends.backend_agg import FigureCanvasAgg
-            from matplotlib.figure import Figure
-
             self._fig = Figure(figsize=(FRAME_SIZE[0] / DPI, FRAME_SIZE[1] / DPI), dpi=DPI)
             self._canvas = FigureCanvasAgg(self._fig)
         self._axes = self._fig.subplots(1, 2)
@@ -120,7 +115,7 @@ class TetherRenderer:
             fontsize=9,
         )
         if self.mode == "human" and self._interactive:
-            import matplotlib.pyplot as plt
+            import matplotlib.pyplot as plt  # a window only (see _setup)
 
             self._fig.canvas.draw_idle()
             plt.pause(1e-3)
@@ -132,7 +127,7 @@ class TetherRenderer:
 
     def close(self):
         if self._fig is not None and self.mode == "human" and self._interactive:
-            import matplotlib.pyplot as plt
+            import matplotlib.pyplot as plt  # a window only (see _setup)
 
             plt.close(self._fig)
         self._fig = None

@@ -69,19 +69,17 @@ class _Batch:
                              "continuum model); use gym.make_vec(..., vectorization_mode='sync') for model='rigid'")
         self.state = _stack(first.sim.state, self.num_envs)
         self.work = _stack(first.sim.work, self.num_envs)
-        b = first._buf
-        self.buf = EnvBuffers(*(np.zeros((self.num_envs,) + a.shape, dtype=a.dtype) for a in b[:6]),
-                              b.obs_source, b.obs_scale)
+        self.buf = b = self.config.new_buffers(self.num_envs)
         self.systems = np.zeros((self.num_envs, len(SYSTEM_FIELDS)))
         for i, env in enumerate(self.envs):  # each copy works on its rows of the batch
             env.sim.use_arrays(FlexibleState(*(a[i] for a in self.state)), FlexibleWork(*(a[i] for a in self.work)))
-            env._buf = EnvBuffers(*(a[i] for a in self.buf[:6]), b.obs_source, b.obs_scale)
+            env.use_buffers(EnvBuffers(*(a[i] for a in self.buf[:6]), b.obs_source, b.obs_scale))
             env.sim.reset()
             self.systems[i] = system_row(env.sim.kernel_params)
         self.codes = np.zeros(self.num_envs, dtype=np.int64)
         self.steps = np.zeros(self.num_envs, dtype=np.int64)
-        self._weights = first._weights
-        self._kernel_cfg = first._kernel_cfg
+        self._weights = self.config.weights
+        self._kernel_cfg = self.config.kernel_config()
         self._inner_substeps = self._kernel_cfg.inner_substeps
         self._time_step = first.sim.dt
         self._noise = self.config.obs_noise_scale > 0.0

@@ -18,7 +18,7 @@ and :attr:`Simulator.kernel_params`.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, fields
 
 import numpy as np
 
