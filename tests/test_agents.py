@@ -26,6 +26,26 @@ def _train(tmp_path, *args, name="run"):
     return out, res
 
 
+def _acts_as_trained(out):
+    """The saved agent, loaded and run by the benchmark harness on the final comparison's seed, gives
+    the metrics the training run recorded for the model in memory (``final_comparison``)."""
+    import yaml
+
+    from agents.agent_policy import agent_factory
+    from tether_env.benchmark import EpisodeJob, run_episode
+    from tether_env.tasks.seeds import EVALUATION
+
+    cfg = yaml.safe_load((out / "config.yaml").read_text())
+    recorded = cfg["final_comparison"]["agent"]
+    assert recorded["episodes"] == 1
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        loaded = run_episode(EpisodeJob("loaded", agent_factory(str(out)), cfg["env_kwargs"], EVALUATION.first))
+    for k in ("J_theta", "J_phi", "J_phi_theta", "J_I", "max_deflection_m"):
+        assert loaded[k] == recorded[k], k
+    assert loaded["return"] == pytest.approx(recorded["return"], abs=1e-6)  # Monitor rounds the return
+
+
 def _evaluate_loaded(out):
     from agents.training.evaluation import run_episodes, summarize
     from agents.io import UntrustedPickleWarning, load_agent
@@ -68,6 +88,7 @@ def test_smoke_train_save_load_evaluate(tmp_path, algo, extra):
     assert "successes" in cfg["final_comparison"]["agent"]
     agent, _ = _evaluate_loaded(out)
     assert agent.config["algo"] == algo
+    _acts_as_trained(out)
 
 
 def test_help_lists_options():
@@ -176,6 +197,7 @@ def test_residual_training_smoke(tmp_path):
                       "--eval-freq", "32", "--checkpoint-freq", "0", "--hp", "n_steps=32", "batch_size=32")
     assert "reference" in res.stdout
     _evaluate_loaded(out)
+    _acts_as_trained(out)  # the residual base law rebuilt from the saved configuration
 
 
 def test_residual_around_the_swing_retrieval_law(tmp_path):
@@ -301,7 +323,12 @@ def test_train_on_the_batched_env_with_evaluation(tmp_path):
     out, res = _train(tmp_path, "--vec", "batched", "--algo", "ppo", "--no-residual", "--total-timesteps", "64",
                       "--n-envs", "2", "--eval-freq", "32", "--checkpoint-freq", "0", "--failure-penalty", "5",
                       "--hp", "n_steps=16", "batch_size=32", "n_epochs=1", name="batched")
-    assert (out / "model.zip").exists() and (out / "vecnormalize.pkl").exists() and (out / "evaluations.csv").exists()
+    import csv
+
+    with open(out / "evaluations.csv") as fh:
+        rows = list(csv.DictReader(fh))
+    assert [int(r["timesteps"]) for r in rows] == [32, 64]  # every --eval-freq environment steps of the two copies
+    _acts_as_trained(out)  # trained on the batched env, scored on the plain one
 
 
 def test_libration_shaping_telescopes_to_the_energy_change():

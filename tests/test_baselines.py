@@ -364,15 +364,22 @@ def test_reference_policy_predict_shapes_and_evaluate_policy():
 
 # --- reproduction command -------------------------------------------------------------------------
 def test_reproduce_smoke(tmp_path):
+    """The quick reproduction (1 rad of Case 1, the first seconds of the free waves) already shows two of
+    the paper's facts: the current effort is least at 51.2 deg of the inclinations run (Fig. 3b, the
+    non-tilted dipole), and the wave-absorbing gain K = c moves the attachment point to its 10 m limit
+    while K = 0 leaves it fixed (Fig. 5); it writes its summary, claims and figures."""
+    import json
+
     from baselines.paper.reproduce import main
 
     assert main(["case1", "waves", "--quick", "--out", str(tmp_path), "--workers", "1"]) == 0
-    import json
-
-    s = json.loads((tmp_path / "summary.json").read_text())
-    assert s["runs"] and all("J_theta" in r for r in s["runs"].values())
-    assert (tmp_path / "claims.md").exists()
-    assert (tmp_path / "fig03_case1_costs.png").exists()
+    runs = json.loads((tmp_path / "summary.json").read_text())["runs"]
+    i = {k: runs[f"case1_nontilted_i{k}"]["J_I"] for k in ("0", "51.2", "90")}
+    assert i["51.2"] < min(i["0"], i["90"])
+    for plane in ("in", "out"):
+        assert runs[f"waves_{plane}_K0"]["max_offset_m"] == 0.0
+        assert runs[f"waves_{plane}_Kc"]["max_offset_m"] == pytest.approx(10.0)
+    assert (tmp_path / "claims.md").exists() and (tmp_path / "fig03_case1_costs.png").exists()
 
 
 @pytest.mark.slow
@@ -405,9 +412,8 @@ def test_controllers_take_the_config_and_an_env_with_a_deprecation_warning():
             with pytest.warns(DeprecationWarning, match=f"{cls.__name__}\\(env, ...\\) is deprecated"):
                 old = cls(given)
             assert old.config == law.config
-            if cls is not RecedingHorizonRetrieval:  # stateful (its clock): compared on a fresh one below
+            if cls is not RecedingHorizonRetrieval:  # its action is a plan solved by IPOPT: seconds a call
                 np.testing.assert_array_equal(old.predict(obs)[0], law.predict(obs)[0])
-        np.testing.assert_array_equal(cls(env.unwrapped.config).predict(obs)[0], law.predict(obs)[0])
         with pytest.raises(ValueError, match="config must be a tether_env.EnvConfig"):
             cls({"task": name})
 

@@ -382,26 +382,56 @@ def test_small_librations_at_analytic_periods(model):
 
 
 # --- vectorized use -------------------------------------------------------------------------------
+def _single_env_steps(seed, actions):
+    """Observations, rewards and termination flags of one env stepped by hand with ``actions``."""
+    env = gym.make(ENV_ID, duration=SHORT)
+    obs, _ = env.reset(seed=seed)
+    out = [(obs, None, None)]
+    for a in actions:
+        obs, r, term, trunc, _ = env.step(a)
+        out.append((obs, r, term or trunc))
+    return out
+
+
 def test_async_vector_env():
-    venv = gym.vector.AsyncVectorEnv([lambda: gym.make("tether_env:" + ENV_ID, duration=SHORT) for _ in range(2)], context="spawn")
-    obs, infos = venv.reset(seed=[0, 1])
-    assert obs.shape == (2, len(OBS_NAMES))
-    for _ in range(3):
-        obs, rew, term, trunc, infos = venv.step(venv.action_space.sample())
-        assert rew.shape == (2,)
+    """Gymnasium's AsyncVectorEnv (spawned workers): each copy steps exactly as a single env, step by step."""
+    rng = np.random.default_rng(5)
+    actions = rng.uniform(-1.0, 1.0, size=(3, 2, 4)).astype(np.float32)
+    venv = gym.vector.AsyncVectorEnv([lambda: gym.make("tether_env:" + ENV_ID, duration=SHORT) for _ in range(2)],
+                                     context="spawn")
+    obs, _ = venv.reset(seed=[0, 1])
+    steps = [(obs, None)]
+    for a in actions:
+        obs, rew, term, trunc, _ = venv.step(a)
+        steps.append((obs, rew))
     venv.close()
+    for i, seed in enumerate((0, 1)):
+        single = _single_env_steps(seed, actions[:, i])
+        for (vobs, vrew), (sobs, srew, _) in zip(steps, single):
+            np.testing.assert_array_equal(vobs[i], sobs)
+            if srew is not None:
+                assert vrew[i] == srew
 
 
 def test_sb3_subproc_vec_env():
+    """SB3's SubprocVecEnv (forked workers): each copy steps exactly as a single env seeded ``seed + i``."""
     from stable_baselines3.common.vec_env import SubprocVecEnv
 
+    rng = np.random.default_rng(6)
+    actions = rng.uniform(-1.0, 1.0, size=(3, 2, 4)).astype(np.float32)
     venv = SubprocVecEnv([lambda: gym.make(ENV_ID, duration=SHORT) for _ in range(2)], start_method="fork")
-    venv.seed(0)
-    obs = venv.reset()
-    assert obs.shape == (2, len(OBS_NAMES))
-    for _ in range(3):
-        obs, rew, done, infos = venv.step(np.zeros((2, 4), np.float32))
+    venv.seed(10)
+    steps = [(venv.reset(), None)]
+    for a in actions:
+        obs, rew, done, _ = venv.step(a)
+        steps.append((obs, rew))
     venv.close()
+    for i in range(2):
+        single = _single_env_steps(10 + i, actions[:, i])
+        for (vobs, vrew), (sobs, srew, _) in zip(steps, single):
+            np.testing.assert_array_equal(vobs[i], sobs)
+            if srew is not None:
+                assert vrew[i] == srew
 
 
 def test_range_and_range_rate_observation():

@@ -22,7 +22,6 @@ RTOL_RHS = 1e-12
 RTOL_TRAJ = 1e-9
 
 # largest relative differences seen, reported at the end of the module's tests
-MAX_SEEN = {"dpos": 0.0, "dvel": 0.0, "jacobi": 0.0, "traj_pos": 0.0, "traj_vel": 0.0}
 
 
 def rel(a, b):
@@ -91,8 +90,6 @@ def test_rhs_matches_naive(N, dipole, damping):
             assert rdpos.shape == rdvel.shape == (n + 1, 3)
             assert np.all(rdpos[0] == 0.0) and np.all(rdvel[0] == 0.0)
             e_pos, e_vel = rel(dpos, rdpos), rel(dvel, rdvel)
-            MAX_SEEN["dpos"] = max(MAX_SEEN["dpos"], e_pos)
-            MAX_SEEN["dvel"] = max(MAX_SEEN["dvel"], e_vel)
             assert e_pos <= RTOL_RHS, (n, e_pos)
             assert e_vel <= RTOL_RHS, (n, e_vel)
             n_slack_total += int(np.sum(tension == 0.0))
@@ -150,7 +147,6 @@ def test_jacobi_matches_naive(N):
             j_kernel = continuum.jacobi_integral(*containers(pos, vel, natural, n, N), kp)
             j_ref = naive_jacobi(pos, vel, natural, n, tether, numerics)
             e = abs(j_kernel - j_ref) / abs(j_ref)
-            MAX_SEEN["jacobi"] = max(MAX_SEEN["jacobi"], e)
             assert e <= RTOL_RHS, (n, j_kernel, j_ref)
             # kernel node masses sum to the whole deployed tether plus m2
             continuum.node_masses(natural, n, kp, mass)
@@ -178,8 +174,6 @@ def _trajectory_errors(tether, pos_noise, vel_noise, n_steps, seed=11):
         p, v = naive_step(p, v, natural, n, dt, 1.0, k * dt, tether, sim.numerics)
     e_pos = rel(sim.node_positions(), p)
     e_vel = rel(sim.node_velocities(), v)
-    MAX_SEEN["traj_pos"] = max(MAX_SEEN["traj_pos"], e_pos)
-    MAX_SEEN["traj_vel"] = max(MAX_SEEN["traj_vel"], e_vel)
     return e_pos, e_vel, sim
 
 
@@ -202,8 +196,3 @@ def test_trajectory_with_slack_elements_short():
     assert np.any(sim.element_tensions() == 0.0)
     assert e_pos <= RTOL_TRAJ
     assert e_vel <= RTOL_TRAJ
-
-
-def test_report_max_seen():
-    """Not a check: prints the largest relative differences (run with -s to see them)."""
-    print("\nmax relative differences:", {k: f"{v:.2e}" for k, v in MAX_SEEN.items()})

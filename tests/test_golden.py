@@ -20,6 +20,10 @@ REFERENCE = np.load(os.path.join(HERE, "trajectories.npz"))
 
 
 def _compare(name: str, got: dict):
+    recorded = {k.split("/", 1)[1] for k in REFERENCE.files if k.startswith(name + "/")}
+    assert recorded, f"{name}: no recording"
+    assert set(got) == recorded, (f"{name}: keys recorded but not produced {sorted(recorded - set(got))}, "
+                                  f"produced but not recorded {sorted(set(got) - recorded)}")
     for key, value in got.items():
         ref = REFERENCE[f"{name}/{key}"]
         assert ref.shape == value.shape, f"{name}/{key}: shape {value.shape} vs recorded {ref.shape}"

@@ -3,8 +3,10 @@ from __future__ import annotations
 
 import math
 
+from ..tasks.metrics import METRIC_INFO
+
 LABELS = {"J_phi_theta": "J_theta+J_phi", "drag_impulse_Ns": "drag impulse [N s]",
-          "time_to_target_rad": "time to target [rad]", "J_I": "J_I [A^2 rad]"}
+          "time_to_target_rad": "time to target [rad]", "J_I": "J_I [A^2]"}
 
 
 def fmt(x) -> str:
@@ -20,3 +22,13 @@ def fmt(x) -> str:
 def label(metric: str) -> str:
     """The column label of ``metric``."""
     return LABELS.get(metric, metric)
+
+
+def header(metric: str, maximize: bool | None = None) -> str:
+    """A column header: the label, its unit and which way is better (``maximize`` for the task's primary
+    metric; else the metric's own direction, :data:`tether_env.tasks.metrics.METRIC_INFO`)."""
+    _, unit, higher = METRIC_INFO.get(metric, ("", "", None))
+    higher = higher if maximize is None else maximize
+    name = LABELS.get(metric, metric).split(" [")[0]
+    arrow = "" if higher is None else (" ↑" if higher else " ↓")
+    return f"{name} [{unit}]{arrow}" if unit else f"{name}{arrow}"

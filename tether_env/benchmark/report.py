@@ -10,7 +10,7 @@ import numpy as np
 from ..provenance import stamp_figure
 from ..tasks import task
 from ..tasks.seeds import purpose_of
-from .format import fmt, label
+from .format import fmt, header, label
 
 
 def _purpose(seed: int) -> str:
@@ -27,11 +27,13 @@ def task_markdown(res: dict) -> str:
     lines = [f"### {res['task']}", "",
              f"{res['description']}. Primary metric: **{plabel}** ({arrow}); success: {res['success_criterion']}. "
              f"{n} {_purpose(res['seeds'][0])} episodes (seeds "
-             f"{res['seeds'][0]}..{res['seeds'][-1]}), mean ± std; env kwargs "
+             f"{res['seeds'][0]}..{res['seeds'][-1]}), mean ± std (↑ higher is better, ↓ lower; the J integrals over the nondimensional time w t); env kwargs "
              f"`{json.dumps(res['env_kwargs'])}`.", ""]
-    cols = [(primary, plabel)] + [(k, label(k)) for k in ("J_theta", "J_phi", "J_I") if k != primary]
-    head = "| policy | " + " | ".join(c[1] for c in cols) + " | success | / reference | / bound |"
-    lines += [head, "|---" * (len(cols) + 4) + "|"]
+    cols = [(primary, header(primary, res["maximize"]))] + [(k, header(k)) for k in ("J_theta", "J_phi", "J_I")
+                                                             if k != primary]
+    head = ("| policy | " + " | ".join(c[1] for c in cols) + " | success ↑ | / reference | / bound | "
+            "paired to the reference [95 %] | verdict |")
+    lines += [head, "|---" * (len(cols) + 6) + "|"]
     for name, r in res["policies"].items():
         cells = []
         for k, _ in cols:
@@ -46,7 +48,10 @@ def task_markdown(res: dict) -> str:
         rr = "–" if r.get("ratio_to_reference") is None else f"{r['ratio_to_reference']:.3f}"
         rb = "–" if r.get("ratio_to_bound") is None else f"{r['ratio_to_bound']:.3f}"
         shown = f"**{name}**" if name == res.get("bound_name") else name
-        lines.append(f"| {shown} | " + " | ".join(cells) + f" | {succ} | {rr} | {rb} |")
+        p = r.get("paired_to_reference")
+        paired = "–" if not p else f"{fmt(p['difference'])} [{fmt(p['low_95'])}, {fmt(p['high_95'])}]"
+        lines.append(f"| {shown} | " + " | ".join(cells) + f" | {succ} | {rr} | {rb} | {paired} | "
+                     f"{p['verdict'] if p else '–'} |")
     lines.append("")
     lines.append("Rows: " + "; ".join(f"`{k}`: {v['description']}" for k, v in res["policies"].items()) + ".")
     if res["notes"]:

@@ -30,7 +30,7 @@ from .format import fmt, label
 from .harness import EpisodeJob, run_jobs
 from .policies import zero_policy
 from .rows import bound_rows, ratio_on_common_seeds, seed_groups, summarize
-from .stats import rise_difference, seed_interval
+from .stats import paired_difference, rise_difference, seed_interval
 
 ZERO_DESCRIPTION = ("zero action: no control current (the mission current alone where there is one), the reel at "
                     "the equilibrium tension")
@@ -172,8 +172,32 @@ def _add_bound_rows(rows, histories, bound: BoundSource, bound_recs: dict, seeds
     return brecs, notes
 
 
-def _ratios(rows: dict, plan, agents, nominal_of: dict, env_kwargs: dict, primary: str, bound_name: str | None):
-    """``ratio_to_reference`` and ``ratio_to_bound`` of every row (primary metric, on common seeds)."""
+VERDICT_RULE = ("verdict: the paired difference of the primary metric to the reference in the same env over the "
+                "same seeds, with its 95 % interval (Student's t); 'better' when the interval excludes 0 on the "
+                "better side and no success is lost, 'worse' when it excludes 0 on the other side or a success is "
+                "lost, 'no clear difference' otherwise")
+
+
+def verdict(row: dict, base: dict, primary: str, maximize: bool) -> dict | None:
+    """The paired comparison of ``row`` with ``base`` on their common seeds (see :data:`VERDICT_RULE`):
+    ``{"difference", "low_95", "high_95", "seeds", "successes_lost", "verdict"}``, or ``None`` with
+    fewer than two common seeds."""
+    common = [s for s in base["per_seed"] if row["per_seed"].get(s) is not None and base["per_seed"][s] is not None]
+    if len(common) < 2:
+        return None
+    d, lo, hi = paired_difference([row["per_seed"][s] for s in common], [base["per_seed"][s] for s in common])
+    lost = max(0, int(base.get("success", 0)) - int(row.get("success", 0)))
+    better = lo > 0.0 if maximize else hi < 0.0
+    worse = hi < 0.0 if maximize else lo > 0.0
+    word = "worse" if worse or lost else ("better" if better else "no clear difference")
+    return {"difference": d, "low_95": lo, "high_95": hi, "seeds": len(common), "successes_lost": lost,
+            "verdict": word}
+
+
+def _ratios(rows: dict, plan, agents, nominal_of: dict, env_kwargs: dict, primary: str, bound_name: str | None,
+            maximize: bool):
+    """``ratio_to_reference`` and ``ratio_to_bound`` of every row (primary metric, on common seeds), and
+    the ``paired_to_reference`` verdict of every row but the references'."""
     ref = rows["reference"]
     bound = rows.get(bound_name) if bound_name else None
     same_env = {name for name, _, kw, _ in plan if canonical_kwargs(kw) == canonical_kwargs(env_kwargs)}
@@ -188,6 +212,8 @@ def _ratios(rows: dict, plan, agents, nominal_of: dict, env_kwargs: dict, primar
         if name in nominal_of.values():
             base = rows.get("reference_nominal")
         row["ratio_to_reference"] = ratio_on_common_seeds(row, base) if base and base.get(primary) else None
+        if base is not None and base is not row and name != "reference_nominal":
+            row["paired_to_reference"] = verdict(row, base, primary, maximize)
         row["ratio_to_bound"] = None
         if bound is not None and name in same_env:
             row["ratio_to_bound"] = ratio_on_common_seeds(row, bound)
@@ -302,12 +328,12 @@ def score_task(name: str, reference: Any, reference_description: str = "the refe
         brecs, bnotes = _add_bound_rows(rows, histories, bound, bound_recs, seeds, primary, env_kwargs)
         notes += bnotes + _bound_checks(spec, brecs, bound_recs, episodes_by["reference"], bound)
         bound_name = bound.name
-    _ratios(rows, plan, agents, nominal_of, env_kwargs, primary, bound_name)
+    _ratios(rows, plan, agents, nominal_of, env_kwargs, primary, bound_name, spec.maximize)
     groups = seed_groups(rows, [an for an, _ in agents], primary)
     notes += _group_notes(groups, primary)
     derived: dict = {"seed_groups": groups} if groups else {}
     notes += _nominal_comparisons(rows, nominal_of, groups, primary, derived)
-    notes += list(spec.notes)
+    notes += list(spec.notes) + [VERDICT_RULE]
     return {"task": spec.name, "description": spec.description, "env_kwargs": json.loads(json.dumps(env_kwargs)),
             "primary_metric": primary, "maximize": spec.maximize,
             "success_criterion": spec.success.describe(spec.target_length),

@@ -15,13 +15,14 @@ from .registry import Task
 METRICS = ("J_theta", "J_phi", "J_phi_theta", "J_I", "J_I_total", "max_angle_deg", "final_angle_deg",
            "max_deflection_m", "final_length_m", "time_to_target_rad", "drag_impulse_Ns", "offset_rms_m",
            "offset_max_m", "offset_saturated_frac")
-# what each metric is, its unit and which way is better (True: higher)
+# what each metric is, its unit and which way is better (True: higher, None: neither); the J integrals
+# run over the nondimensional time w t, so their unit is that of the integrand squared
 METRIC_INFO = {
-    "J_theta": ("Eq. 44, 1/2 int theta^2 d(w t)", "rad^3", False),
-    "J_phi": ("Eq. 43, 1/2 int phi^2 d(w t)", "rad^3", False),
-    "J_phi_theta": ("Eq. 45, J_theta + J_phi", "rad^3", False),
-    "J_I": ("Eq. 46 of the control current, 1/2 int I_c^2 d(w t)", "A^2 rad", False),
-    "J_I_total": ("Eq. 46 of the total current (mission current included)", "A^2 rad", False),
+    "J_theta": ("Eq. 44, 1/2 int theta^2 d(w t)", "rad^2", False),
+    "J_phi": ("Eq. 43, 1/2 int phi^2 d(w t)", "rad^2", False),
+    "J_phi_theta": ("Eq. 45, J_theta + J_phi", "rad^2", False),
+    "J_I": ("Eq. 46 of the control current, 1/2 int I_c^2 d(w t)", "A^2", False),
+    "J_I_total": ("Eq. 46 of the total current (mission current included)", "A^2", False),
     "max_angle_deg": ("the largest |theta|, |phi| of the episode", "deg", False),
     "final_angle_deg": ("the largest of |theta|, |phi| at the end", "deg", False),
     "max_deflection_m": ("the largest midpoint distance from the chord", "m", False),
