@@ -21,11 +21,13 @@ def parser_from_dataclass(cls, prog: str | None = None, description: str | None 
         name = "--" + f.name.replace("_", "-")
         default = f.default if f.default is not dataclasses.MISSING else (
             f.default_factory() if f.default_factory is not dataclasses.MISSING else None)
-        h = helps.get(f.name, "") + f" (default: {default!r})"
+        h = helps.get(f.name, "")
         t = hints[f.name]
         args = typing.get_args(t)
         base = next((a for a in args if a is not type(None)), t) if args else t
         kind = f.metadata.get("kind")
+        if "default" not in h and base is not bool:  # BooleanOptionalAction states its default itself
+            h += f" (default: {default!r})"
         if kind == "list":
             p.add_argument(name, nargs="*", default=default, help=h)
         elif kind == "kv":

@@ -33,18 +33,26 @@ def evaluation_row(model, train_env, eval_venv, seeds) -> dict:
 
 
 class ProgressBar(BaseCallback):
-    """A ``tqdm`` bar of the environment steps, on stderr."""
+    """A ``tqdm`` bar of the environment steps, on stderr.
 
-    def __init__(self, total):
+    Its total is the steps the algorithm will take: ``model.learn`` stops at the first whole rollout
+    (on-policy: ``n_steps`` of every copy) at or beyond the steps asked for, so the bar counts to that.
+    """
+
+    def __init__(self):
         super().__init__()
-        self.total = total
         self.bar = None
 
     def _on_training_start(self):
-        self.bar = tqdm(total=self.total, unit="step", dynamic_ncols=True, file=sys.stderr)
+        rollout = int(getattr(self.model, "n_steps", 1)) * self.training_env.num_envs
+        start = self.model.num_timesteps
+        steps = max(int(self.locals["total_timesteps"]) - start, 0)  # learn's own total (a resumed run's too)
+        total = start + -(-steps // rollout) * rollout  # whole rollouts
+        self.bar = tqdm(total=total, initial=start, unit=" env steps", unit_scale=False, dynamic_ncols=True,
+                        file=sys.stderr, desc="training")
 
     def _on_step(self):
-        self.bar.update(self.training_env.num_envs)
+        self.bar.update(min(self.training_env.num_envs, self.bar.total - self.bar.n))
         return True
 
     def _on_training_end(self):
@@ -128,5 +136,5 @@ def make_callbacks(cfg, run, eval_env_factory, reference_scores, n_envs):
     if run.get("value_warmup_steps"):
         cbs.append(value_warmup_callback(run["value_warmup_steps"]))
     if cfg.progress_bar:
-        cbs.append(ProgressBar(run["total"]))
+        cbs.append(ProgressBar())
     return cbs, ev
