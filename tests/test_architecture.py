@@ -173,3 +173,31 @@ def test_one_literal_for_the_env_id_and_the_heldout_seed(value):
     where = [f"{FILES[m]}:{n.lineno}" for m, tree in TREES.items() for n in _constants(tree)
              if type(n.value) is type(value) and n.value == value]
     assert len(where) == 1, where
+
+
+def _layout_rows() -> dict[str, str]:
+    """The development page's layout table: ``{folder: the row's text}``."""
+    page = open(os.path.join(ROOT, "docs", "development.md")).read()
+    rows = {}
+    for line in page.split("\n"):
+        m = re.match(r"\| `([\w/.]+/)`(?:, `[\w/.]+`)* \| (.*) \|$", line)
+        if m:
+            rows[m.group(1)] = m.group(2)
+    return rows
+
+
+def test_the_documented_layout_is_the_tree():
+    """Every folder of modules has a row on the development page, and its row names every module in it;
+    every folder the table names exists."""
+    rows = _layout_rows()
+    folders = {}
+    for m, path in FILES.items():
+        folder = os.path.relpath(os.path.dirname(path), ROOT) + "/"
+        stem = os.path.basename(path)[:-3]
+        if stem not in ("__init__", "__main__") and folder != "./":  # train.py: the command at the top
+            folders.setdefault(folder, []).append(stem)
+    missing_rows = sorted(f for f in folders if f not in rows)
+    unnamed = sorted(f"{f}{stem}.py" for f, stems in folders.items() if f in rows
+                     for stem in stems if f"`{stem}`" not in rows[f] and f"`{stem}.py`" not in rows[f])
+    gone = sorted(f for f in rows if not os.path.isdir(os.path.join(ROOT, f)))
+    assert (missing_rows, unnamed, gone) == ([], [], [])
