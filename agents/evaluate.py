@@ -55,7 +55,7 @@ from tether_env.tasks import DEFAULT_TASK, benchmark_tasks, task
 from tether_env.tasks.seeds import EVALUATION, HELDOUT
 
 from .agent_policy import agent_factory
-from .io import AgentLoadError, _resolve, read_config, shipped_agents
+from .io import AgentLoadError, _resolve, read_config, shipped_agents, starts_from
 
 HELDOUT_SEED0 = HELDOUT.first  # kept for code that imports it from here
 EVAL_SEED0 = EVALUATION.first
@@ -117,8 +117,8 @@ def run_job(job: EpisodeJob) -> dict:
                                   job.keep_history))
 
 
-def task_agents(task_name: str, paths=None) -> list[tuple[str, str, dict]]:
-    """``(name, path, env kwargs)`` of the agents trained for ``task_name`` (``config.yaml``: ``task``, or
+def task_agents(task_name: str, paths=None) -> list[tuple[str, str, dict, str]]:
+    """``(name, path, env kwargs, starts_from)`` of the agents trained for ``task_name`` (``config.yaml``: ``task``, or
     ``env_kwargs["task"]``, default the default task) among ``paths`` (``None``: the shipped agents;
     ``[]``: none). The configuration is read without unpickling anything."""
     want = task(task_name).name
@@ -132,7 +132,7 @@ def task_agents(task_name: str, paths=None) -> list[tuple[str, str, dict]]:
         except ValueError:
             continue
         if t == want:
-            out.append((cfg.get("name") or os.path.basename(os.path.normpath(run_dir)), path, kw))
+            out.append((cfg.get("name") or os.path.basename(os.path.normpath(run_dir)), path, kw, starts_from(cfg)))
     return out
 
 
@@ -143,7 +143,7 @@ def user_policies(specs) -> list[PolicyEntry]:
         name, _, target = spec.rpartition("=") if "=" in spec else ("", "", spec)
         resolve_factory(target)
         out.append(PolicyEntry(name or target.rpartition(":")[2], target,
-                               description=f"a user's policy ({target})"))
+                               description=f"a user's policy ({target})", starts_from="user"))
     return out
 
 
@@ -151,10 +151,11 @@ def task_entries(spec, agent_paths=None, baselines: bool = True, policies=()) ->
     """The rows beside the reference and the zero policy: the task's hand-made laws, its agents, the user's."""
     entries = []
     if baselines:
-        entries += [PolicyEntry(name, functools.partial(make_controller, name), description=CONTROLLERS[name].description)
+        entries += [PolicyEntry(name, functools.partial(make_controller, name), description=CONTROLLERS[name].description,
+                                starts_from="hand-made law")
                     for name in scored_controllers(spec.name)]
-    entries += [PolicyEntry(name, agent_factory(path), env_kwargs=kw, agent=True)
-                for name, path, kw in task_agents(spec.name, agent_paths)]
+    entries += [PolicyEntry(name, agent_factory(path), env_kwargs=kw, agent=True, starts_from=origin)
+                for name, path, kw, origin in task_agents(spec.name, agent_paths)]
     return entries + list(policies)
 
 
@@ -213,7 +214,8 @@ def score_policy(factory, task_name: str, name: str = "policy", episodes: int = 
     ``success``, ``failures``, ``episodes``, ``per_seed``, ``ratio_to_reference`` and
     ``ratio_to_bound`` (``None`` without a bound). The whole leaderboard is :func:`task_benchmark`.
     """
-    entry = PolicyEntry(name, factory, description=f"a user's policy ({factory if isinstance(factory, str) else name})")
+    entry = PolicyEntry(name, factory, description=f"a user's policy ({factory if isinstance(factory, str) else name})",
+                        starts_from="user")
     res = task_benchmark(task_name, episodes, seed0, overrides, agent_paths=[], bounds=bounds, backend=backend,
                          workers=workers, address=address, progress=progress, baselines=False, policies=[entry])
     return res["policies"][name]

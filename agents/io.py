@@ -44,6 +44,21 @@ PICKLE_WARNING = ("Loading {path}: Stable-Baselines3 model files and VecNormaliz
                   "pickles and can execute arbitrary code when loaded. Only load agents from a trusted source.")
 
 
+def starts_from(config: dict) -> str:
+    """What a trained agent started from, by its run configuration: ``"clone:<teacher>"`` (fitted to a
+    teacher's demonstrations: the bound, a law, the receding-horizon plans), ``"residual:<law>"`` (a
+    correction around a law inside the action) or ``"scratch"`` (neither; potential-based shaping and
+    wrappers that only add observations still count as scratch). ``config["starts_from"]`` when recorded."""
+    if config.get("starts_from"):
+        return str(config["starts_from"])
+    imitation = config.get("imitation")
+    if imitation:
+        return f"clone:{(imitation or {}).get('teacher') or 'bound'}"
+    if config.get("residual"):
+        return f"residual:{(config.get('residual_kwargs') or {}).get('base') or 'reference'}"
+    return "scratch"
+
+
 class UntrustedPickleWarning(UserWarning):
     """Emitted whenever a pickled agent file is loaded."""
 
@@ -209,6 +224,11 @@ class LoadedAgent:
     @property
     def env_kwargs(self) -> dict[str, Any]:
         return dict(self.config.get("env_kwargs") or {})
+
+    @property
+    def starts_from(self) -> str:
+        """:func:`starts_from` of this agent's configuration."""
+        return starts_from(self.config)
 
     @property
     def residual(self) -> dict[str, Any] | None:

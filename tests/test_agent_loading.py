@@ -193,3 +193,19 @@ def test_run_dir_without_model(run):
     with pytest.raises(FileNotFoundError) as info:
         _load(run)
     assert MODEL_FILE in str(info.value) and str(run) in str(info.value)
+
+
+def test_starts_from_says_what_an_agent_started_from():
+    """``scratch``: neither a clone nor a residual; ``residual:<law>``; ``clone:<teacher>`` (a clone fitted
+    as a residual is a clone first); a recorded value wins; every shipped agent records its own."""
+    from agents.io import read_config, shipped_agents, starts_from
+
+    assert starts_from({}) == "scratch"
+    assert starts_from({"residual": True}) == "residual:reference"
+    assert starts_from({"residual": True, "residual_kwargs": {"base": "swing_retrieval"}}) == "residual:swing_retrieval"
+    assert starts_from({"residual": True, "imitation": {"episodes": 3}}) == "clone:bound"
+    assert starts_from({"imitation": {"teacher": "receding_horizon", "labels": "plans"}}) == "clone:receding_horizon"
+    assert starts_from({"residual": True, "starts_from": "scratch"}) == "scratch"
+    for path in shipped_agents():
+        cfg = read_config(path)
+        assert cfg.get("starts_from") == starts_from({k: v for k, v in cfg.items() if k != "starts_from"}), path

@@ -221,7 +221,8 @@ def test_robust_task_scores_its_agents_on_the_nominal_task_too():
     agents = task_agents("robust_stationkeeping")
     if not agents:
         pytest.skip("no shipped agent for robust_stationkeeping")
-    name, path, _ = agents[0]
+    name, path, _, origin = agents[0]
+    assert origin.startswith("clone:") or origin.startswith("scratch")
     res = task_benchmark("robust_stationkeeping", 2, overrides={"duration": 0.3}, agent_paths=[path],
                          bounds="none", workers=2, progress=False)
     rows = res["policies"]

@@ -38,7 +38,7 @@ from agents.algos import ALGOS, make_model
 from agents.cli import parser_from_dataclass
 from agents.envs import make_vec_env
 from agents.training.evaluation import evaluate_reference, run_episodes, summarize
-from agents.io import CONFIG_FILE, MODEL_FILE, PICKLE_WARNING, VECNORM_FILE
+from agents.io import CONFIG_FILE, MODEL_FILE, PICKLE_WARNING, VECNORM_FILE, starts_from
 
 from tether_env.tasks import seeds
 
@@ -202,6 +202,7 @@ def _run_record(r, model, out, ev, wall, learn_s, steps_done, imitation, referen
     evaluations, the imitation's result and the final comparison."""
     train_s = max(learn_s - ev.eval_s, 1e-9)  # rollouts and updates, the evaluations left out
     config = dict(r)
+    config["starts_from"] = starts_from(config)
     config.update({"name": os.path.basename(os.path.normpath(out)), "training_wall_time_s": round(wall, 1),
                    "learn_wall_time_s": round(learn_s, 1), "timesteps_done": int(model.num_timesteps),
                    "steps_per_s": round(steps_done / max(learn_s, 1e-9), 1),

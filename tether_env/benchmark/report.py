@@ -31,9 +31,9 @@ def task_markdown(res: dict) -> str:
              f"`{json.dumps(res['env_kwargs'])}`.", ""]
     cols = [(primary, header(primary, res["maximize"]))] + [(k, header(k)) for k in ("J_theta", "J_phi", "J_I")
                                                              if k != primary]
-    head = ("| policy | " + " | ".join(c[1] for c in cols) + " | success ↑ | / reference | / bound | "
+    head = ("| policy | starts from | " + " | ".join(c[1] for c in cols) + " | success ↑ | / reference | / bound | "
             "paired to the reference [95 %] | verdict |")
-    lines += [head, "|---" * (len(cols) + 6) + "|"]
+    lines += [head, "|---" * (len(cols) + 7) + "|"]
     for name, r in res["policies"].items():
         cells = []
         for k, _ in cols:
@@ -50,7 +50,7 @@ def task_markdown(res: dict) -> str:
         shown = f"**{name}**" if name == res.get("bound_name") else name
         p = r.get("paired_to_reference")
         paired = "–" if not p else f"{fmt(p['difference'])} [{fmt(p['low_95'])}, {fmt(p['high_95'])}]"
-        lines.append(f"| {shown} | " + " | ".join(cells) + f" | {succ} | {rr} | {rb} | {paired} | "
+        lines.append(f"| {shown} | {r.get('starts_from') or '–'} | " + " | ".join(cells) + f" | {succ} | {rr} | {rb} | {paired} | "
                      f"{p['verdict'] if p else '–'} |")
     lines.append("")
     lines.append("Rows: " + "; ".join(f"`{k}`: {v['description']}" for k, v in res["policies"].items()) + ".")

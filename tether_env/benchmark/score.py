@@ -41,13 +41,15 @@ class PolicyEntry:
     """A policy to score: its row name, its factory (``factory(config) -> policy``), the env kwargs it
     runs in (``None``: the task's benchmark kwargs), a one-line description, and whether it is a
     trained agent (agents are grouped by training seed, ``<name>_s<k>``, and scored on the nominal
-    task too)."""
+    task too), and what it starts from (an agent's ``scratch``, ``residual:<law>`` or
+    ``clone:<teacher>``; a law's or a bound's kind)."""
 
     name: str
     factory: Any
     env_kwargs: dict | None = None
     description: str = ""
     agent: bool = False
+    starts_from: str = ""
 
 
 @dataclass(frozen=True)
@@ -96,30 +98,31 @@ def nominal_kwargs(spec: Task, kw: dict, task_kw: dict, overrides: dict) -> dict
 
 
 def _plan(spec: Task, reference: Any, reference_description: str, entries, env_kwargs: dict, overrides: dict):
-    """The rows to run: ``[(name, factory, kwargs, description)]``, the agents ``[(name, in the task's
-    kwargs)]``, ``{agent: its nominal row}`` and notes."""
-    plan = [("reference", reference, env_kwargs, reference_description),
-            ("zero", zero_policy, env_kwargs, ZERO_DESCRIPTION)]
+    """The rows to run: ``[(name, factory, kwargs, description, starts_from)]``, the agents ``[(name, in
+    the task's kwargs)]``, ``{agent: its nominal row}`` and notes."""
+    plan = [("reference", reference, env_kwargs, reference_description, "the paper's law"),
+            ("zero", zero_policy, env_kwargs, ZERO_DESCRIPTION, "")]
     if spec.nominal:
         plan.append(("reference_nominal", reference, task(spec.nominal).env_kwargs(**overrides),
                      f"the reference on the nominal task ({spec.nominal}), same seeds: the randomized task's cost "
-                     f"rise is measured against it"))
+                     f"rise is measured against it", "the paper's law"))
     agents, nominal_of, notes = [], {}, []
     for e in entries:
         name = e.name
         while name in [p[0] for p in plan]:
             name += "_2"
         kw = dict(env_kwargs) if e.env_kwargs is None else {**e.env_kwargs, **overrides}
-        plan.append((name, e.factory, kw, e.description or ("trained agent" if e.agent else "")))
+        plan.append((name, e.factory, kw, e.description or ("trained agent" if e.agent else ""), e.starts_from))
         same = canonical_kwargs(kw) == canonical_kwargs(env_kwargs)
         if e.agent:
             agents.append((name, same))
         if same and e.agent and spec.nominal:  # the agent on the nominal task too: its own cost rise
             nominal_of[name] = f"{name}_nominal"
             plan.append((nominal_of[name], e.factory, nominal_kwargs(spec, kw, env_kwargs, overrides),
-                         f"that agent on the nominal task ({spec.nominal}), same seeds"))
+                         f"that agent on the nominal task ({spec.nominal}), same seeds", e.starts_from))
         if not same:
-            plan.append((f"reference_in_{name}_env", reference, kw, "the reference policy in that agent's env kwargs"))
+            plan.append((f"reference_in_{name}_env", reference, kw, "the reference policy in that agent's env kwargs",
+                         "the paper's law"))
             notes.append(f"{name} was trained with env kwargs {json.dumps(e.env_kwargs)}, not the task's benchmark "
                          f"kwargs: it is scored in its own (with the overrides), next to reference_in_{name}_env, the "
                          f"reference policy in the same env; its ratio to the bound is not defined")
@@ -162,13 +165,14 @@ def _add_bound_rows(rows, histories, bound: BoundSource, bound_recs: dict, seeds
     plain_kw = json.loads(json.dumps(env_kwargs))
     if "bound" in brows:
         rows[bound.name] = {**brows["bound"], "env_kwargs": plain_kw, "description": bound.description,
-                            "source": bound.source}
+                            "source": bound.source, "starts_from": "optimal control"}
         h = bound_recs.get(str(seeds[0]), {}).get("history")
         if h:
             histories[bound.name] = {k: np.asarray(v, dtype=float) for k, v in h.items()}
     if "flexible" in brows:
         rows["open_loop_optimal_flexible"] = {**brows["flexible"], "env_kwargs": plain_kw,
-                                              "description": bound.flexible_description}
+                                              "description": bound.flexible_description,
+                                              "starts_from": "optimal control"}
     return brecs, notes
 
 
@@ -200,7 +204,7 @@ def _ratios(rows: dict, plan, agents, nominal_of: dict, env_kwargs: dict, primar
     the ``paired_to_reference`` verdict of every row but the references'."""
     ref = rows["reference"]
     bound = rows.get(bound_name) if bound_name else None
-    same_env = {name for name, _, kw, _ in plan if canonical_kwargs(kw) == canonical_kwargs(env_kwargs)}
+    same_env = {name for name, _, kw, _, _ in plan if canonical_kwargs(kw) == canonical_kwargs(env_kwargs)}
     same_env |= {bound_name, "open_loop_optimal_flexible"}
     own_reference = {an: f"reference_in_{an}_env" for an, same in agents if not same}
     for name, row in rows.items():
@@ -303,7 +307,7 @@ def score_task(name: str, reference: Any, reference_description: str = "the refe
     primary = spec.primary_metric
     plan, agents, nominal_of, notes = _plan(spec, reference, reference_description, entries, env_kwargs, overrides)
     jobs: list[Any] = [EpisodeJob(pn, factory, kw, seed, keep_history=(k == 0))
-                       for pn, factory, kw, _ in plan for k, seed in enumerate(seeds)]
+                       for pn, factory, kw, _, _ in plan for k, seed in enumerate(seeds)]
     bound_recs = dict(bound.records) if bound is not None else {}
     notes += list(extra_notes)
     if bound is not None:
@@ -319,9 +323,10 @@ def score_task(name: str, reference: Any, reference_description: str = "the refe
             bound_recs[str(res["seed"])] = res
     rows: dict[str, dict] = {}
     histories: dict[str, dict] = {}
-    for pn, _, kw, desc in plan:
+    for pn, _, kw, desc, origin in plan:
         eps = episodes_by[pn]
-        rows[pn] = {**summarize(eps, primary), "env_kwargs": json.loads(json.dumps(kw)), "description": desc}
+        rows[pn] = {**summarize(eps, primary), "env_kwargs": json.loads(json.dumps(kw)), "description": desc,
+                    "starts_from": origin}
         histories[pn] = eps[0].get("history")
     bound_name = None
     if bound is not None:

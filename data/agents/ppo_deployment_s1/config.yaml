@@ -1,4 +1,5 @@
 algo: ppo
+starts_from: 'residual:reference'
 env_id: TetherLibration-v0
 task: deployment
 env_kwargs:

@@ -1,4 +1,5 @@
 algo: ppo
+starts_from: 'clone:bound'
 env_id: TetherLibration-v0
 task: robust_stationkeeping
 env_kwargs:

@@ -1,4 +1,5 @@
 algo: ppo
+starts_from: 'clone:receding_horizon'
 env_id: TetherLibration-v0
 task: retrieval
 env_kwargs:

@@ -1,4 +1,5 @@
 algo: ppo
+starts_from: 'residual:swing_retrieval'
 env_id: TetherLibration-v0
 task: retrieval
 env_kwargs:

@@ -1,4 +1,5 @@
 algo: sac
+starts_from: 'scratch'
 env_id: TetherLibration-v0
 task: stationkeeping
 env_kwargs:
