@@ -6,7 +6,7 @@ import math
 from ..tasks.metrics import METRIC_INFO
 
 LABELS = {"J_phi_theta": "J_theta+J_phi", "drag_impulse_Ns": "drag impulse [N s]",
-          "time_to_target_rad": "time to target [rad]", "J_I": "J_I [A^2]"}
+          "time_to_target_rad": "time to target [rad]", "J_I": "J_I control [A^2]", "J_I_total": "J_I total [A^2]"}
 
 
 def fmt(x) -> str:
