@@ -104,30 +104,28 @@ def retrieval_convergence(cut_rad: float = 17.5) -> dict:
             "full_step_length_m": abs(full["default"][1] - full["half"][1]), "full_spread_length_m": spread_l}
 
 
-def rows() -> list[dict]:
-    """Run every check; returns rows with ``check, expected, measured, tolerance, ok``."""
-    tp = TetherParams()
-    w = tp.orbit_rate
-    orbit = tp.orbit_period
+def _row(check, expected, measured, tol, ok) -> dict:
+    return {"check": check, "expected": expected, "measured": measured, "tolerance": tol, "ok": bool(ok)}
+
+
+def libration_rows(tp: TetherParams) -> list[dict]:
+    """Libration periods of both models, the Jacobi integral and the rigid invariant."""
+    w, orbit = tp.orbit_rate, tp.orbit_period
     out = []
-
-    def add(check, expected, measured, tol, ok):
-        out.append({"check": check, "expected": expected, "measured": measured, "tolerance": tol, "ok": bool(ok)})
-
     w_in, w_out = analysis.libration_frequencies(tp)
     for name, model in (("rigid", RigidSimulator), ("flexible", FlexibleSimulator)):
         tol = 0.01 if name == "rigid" else 0.03
         h = model(initial=InitialConditions.from_degrees(theta_deg=1.0, phi_deg=1.0)).run(2.5 * orbit, control_dt=5.0)
         p_in = analysis.crossing_period(h["time_s"], h["theta"])
         p_out = analysis.crossing_period(h["time_s"], h["phi"])
-        add(f"{name}: in-plane libration period [s]", 2 * math.pi / w_in, p_in, f"{tol:.0%}",
-            abs(p_in * w_in / (2 * math.pi) - 1) < tol)
-        add(f"{name}: out-of-plane libration period [s]", 2 * math.pi / w_out, p_out, f"{tol:.0%}",
-            abs(p_out * w_out / (2 * math.pi) - 1) < tol)
+        out.append(_row(f"{name}: in-plane libration period [s]", 2 * math.pi / w_in, p_in, f"{tol:.0%}",
+                        abs(p_in * w_in / (2 * math.pi) - 1) < tol))
+        out.append(_row(f"{name}: out-of-plane libration period [s]", 2 * math.pi / w_out, p_out, f"{tol:.0%}",
+                        abs(p_out * w_out / (2 * math.pi) - 1) < tol))
         if name == "flexible":
             e = h["energy"]
-            add("flexible: Jacobi integral drift over 2.5 orbits (relative)", 0.0, float(np.ptp(e) / abs(e[0])), "1e-5",
-                np.ptp(e) / abs(e[0]) < 1e-5)
+            out.append(_row("flexible: Jacobi integral drift over 2.5 orbits (relative)", 0.0,
+                            float(np.ptp(e) / abs(e[0])), "1e-5", np.ptp(e) / abs(e[0]) < 1e-5))
 
     rigid = RigidSimulator(initial=InitialConditions.from_degrees(theta_deg=10.0, phi_deg=10.0))
     values = []
@@ -136,83 +134,114 @@ def rows() -> list[dict]:
         th, thr, ph, phr = rigid.state[:4]
         values.append(phr**2 + 4 * math.sin(ph) ** 2 + (thr**2 + 3 * math.sin(th) ** 2) * math.cos(ph) ** 2)
     values = np.array(values)
-    add("rigid: invariant E drift over 20 rad (relative)", 0.0, float(np.ptp(values) / values[0]), "1e-8",
-        np.ptp(values) / values[0] < 1e-8)
+    out.append(_row("rigid: invariant E drift over 20 rad (relative)", 0.0, float(np.ptp(values) / values[0]), "1e-8",
+                    np.ptp(values) / values[0] < 1e-8))
+    return out
 
+
+def mode_rows(tp: TetherParams) -> list[dict]:
+    """The energy budget under current and attachment motion, the static tension and the elastic modes."""
+    out = []
     sim = FlexibleSimulator(initial=InitialConditions.from_degrees(theta_deg=5.0, phi_deg=5.0))
     rng = np.random.default_rng(7)
     for _ in range(500):
         sim.advance(2.0, current=rng.uniform(-1.75, 1.75), attachment_velocity=rng.uniform(-1.0, 1.0, 2))
     b = sim.energy_budget()
     rel = abs(b["residual"]) / (abs(b["lorentz"]) + abs(b["attachment"]))
-    add("flexible: energy budget residual, current + attachment motion (relative to the work)", 0.0, rel, "1e-3",
-        rel < 1e-3)
+    out.append(_row("flexible: energy budget residual, current + attachment motion (relative to the work)", 0.0, rel,
+                    "1e-3", rel < 1e-3))
 
     sim = FlexibleSimulator(initial=InitialConditions())
     sim.scale_stretch(0.5)  # half the static stretch: it rings about equilibrium without going slack
     h = sim.run(4000.0, control_dt=1.0)
     t_eq = analysis.equilibrium_tension(tp)
     t_mean = float(h["tension"][200:].mean())
-    add("flexible: mean deployer tension, started at half the static stretch [N]", t_eq, t_mean, "2%", abs(t_mean / t_eq - 1) < 0.02)
+    out.append(_row("flexible: mean deployer tension, started at half the static stretch [N]", t_eq, t_mean, "2%",
+                    abs(t_mean / t_eq - 1) < 0.02))
     axial = analysis.longitudinal_frequency(tp)
     peak = analysis.spectral_peak(h["tension"][200:], 1.0, low=0.02)
-    add("flexible: longitudinal mode [rad/s]", axial, peak, "5%", abs(peak / axial - 1) < 0.05)
+    out.append(_row("flexible: longitudinal mode [rad/s]", axial, peak, "5%", abs(peak / axial - 1) < 0.05))
 
     sim = FlexibleSimulator(initial=InitialConditions())
     sim.add_transverse_shape(50.0, 2)
     h = sim.run(6000.0, control_dt=2.0)
     expected = analysis.transverse_mode_frequency(tp)
     peak = analysis.spectral_peak(h["deflection"][:, 1], 2.0, low=0.01)
-    add("flexible: first transverse mode [rad/s]", expected, peak, "5%", abs(peak / expected - 1) < 0.05)
+    out.append(_row("flexible: first transverse mode [rad/s]", expected, peak, "5%", abs(peak / expected - 1) < 0.05))
+    return out
 
+
+def convergence_rows(tp: TetherParams) -> list[dict]:
+    """Convergence ratios in the step and the element count, and the stiff-tether limit against the rigid rod."""
+    out = []
     ic = InitialConditions.from_degrees(theta_deg=5.0, phi_deg=5.0)
     for integrator, base, n_dt in (("implicit", 1.0, 0.25), ("explicit", 1 / 33, 1 / 88)):
         runs = [analysis.libration_history(FlexibleSimulator(
             numerics=NumericsParams(time_step=base / 2**k, integrator=integrator), initial=ic)) for k in range(3)]
         ratio = np.abs(runs[0] - runs[1]).max() / np.abs(runs[1] - runs[2]).max()
-        add(f"flexible ({integrator}): convergence ratio when halving dt from {base:.3g} s (2nd order: 4)", 4.0,
-            float(ratio), "15%", abs(ratio / 4 - 1) < 0.15)
+        out.append(_row(f"flexible ({integrator}): convergence ratio when halving dt from {base:.3g} s (2nd order: 4)",
+                        4.0, float(ratio), "15%", abs(ratio / 4 - 1) < 0.15))
         runs = [analysis.libration_history(FlexibleSimulator(
             numerics=NumericsParams(n_elements=n, time_step=n_dt, integrator=integrator), initial=ic)) for n in (15, 30, 60)]
         ratio = np.abs(runs[0] - runs[1]).max() / np.abs(runs[1] - runs[2]).max()
-        add(f"flexible ({integrator}): convergence ratio when doubling N from 15 (2nd order: 4)", 4.0, float(ratio),
-            "3 to 5.5", 3.0 < ratio < 5.5)
+        out.append(_row(f"flexible ({integrator}): convergence ratio when doubling N from 15 (2nd order: 4)", 4.0,
+                        float(ratio), "3 to 5.5", 3.0 < ratio < 5.5))
 
     ic = InitialConditions.from_degrees(theta_deg=10.0, phi_deg=10.0)
     for current in (0.0, 1.0):
-        f = analysis.libration_history(FlexibleSimulator(tether=tp.replace(axial_stiffness=100 * tp.axial_stiffness), initial=ic), current)
+        f = analysis.libration_history(FlexibleSimulator(tether=tp.replace(axial_stiffness=100 * tp.axial_stiffness),
+                                                         initial=ic), current)
         r = analysis.libration_history(RigidSimulator(initial=ic), current)
         diff = float(np.degrees(np.abs(f - r).max()))
-        add(f"EA x 100 flexible vs rigid, max angle difference over an orbit at {current:g} A [deg]", 0.0, diff,
-            "0.2 deg", diff < 0.2)
+        out.append(_row(f"EA x 100 flexible vs rigid, max angle difference over an orbit at {current:g} A [deg]", 0.0,
+                        diff, "0.2 deg", diff < 0.2))
+    return out
 
+
+def budget_and_retrieval_rows(tp: TetherParams) -> list[dict]:
+    """The scheme's energy bookkeeping under random and smooth actions, and the retrieval's step convergence."""
+    w = tp.orbit_rate
+    out = []
     for actuators, label in ((("current", "offset"), "current + attachment, reel locked"),
                              (("current", "tension", "offset"), "all actuators")):
         r = random_action_budget(actuators)
-        add(f"flexible: energy budget residual / gross work, uniform random actions every 1 s, {label} "
-            f"({r['time_s'] * w:.1f} rad, {r['end']})", 0.0, r["relative"], "1e-2", r["relative"] <= 1e-2)
+        out.append(_row(f"flexible: energy budget residual / gross work, uniform random actions every 1 s, {label} "
+                        f"({r['time_s'] * w:.1f} rad, {r['end']})", 0.0, r["relative"], "1e-2", r["relative"] <= 1e-2))
     r = smooth_control_budget()
-    add("flexible: energy budget residual / gross work, smooth current and attachment motion (20 rad)", 0.0,
-        r["relative"], "1e-3", r["relative"] <= 1e-3)
+    out.append(_row("flexible: energy budget residual / gross work, smooth current and attachment motion (20 rad)", 0.0,
+                    r["relative"], "1e-3", r["relative"] <= 1e-3))
     rc = retrieval_convergence()
-    add(f"flexible: retrieval (reference law, wave absorption), default vs half step, to {rc['cut_rad']:g} rad: "
-        "max deflection difference", 0.0, rc["deflection"], "5%", rc["deflection"] <= 0.05)
-    add(f"flexible: same, to {rc['cut_rad']:g} rad: length difference", 0.0, rc["length"], "2%", rc["length"] <= 0.02)
-    add("flexible: same over 25 rad: max deflection, step difference [m] vs spread of starts 1e-6 deg apart [m]",
-        rc["full_spread_deflection_m"], rc["full_step_deflection_m"], "<= spread",
-        rc["full_step_deflection_m"] <= rc["full_spread_deflection_m"])
-    add("flexible: same over 25 rad: final length, step difference [m] vs spread of starts 1e-6 deg apart [m]",
-        rc["full_spread_length_m"], rc["full_step_length_m"], "<= spread",
-        rc["full_step_length_m"] <= rc["full_spread_length_m"])
+    out.append(_row(f"flexible: retrieval (reference law, wave absorption), default vs half step, to {rc['cut_rad']:g} rad: "
+                    "max deflection difference", 0.0, rc["deflection"], "5%", rc["deflection"] <= 0.05))
+    out.append(_row(f"flexible: same, to {rc['cut_rad']:g} rad: length difference", 0.0, rc["length"], "2%",
+                    rc["length"] <= 0.02))
+    out.append(_row("flexible: same over 25 rad: max deflection, step difference [m] vs spread of starts 1e-6 deg apart [m]",
+                    rc["full_spread_deflection_m"], rc["full_step_deflection_m"], "<= spread",
+                    rc["full_step_deflection_m"] <= rc["full_spread_deflection_m"]))
+    out.append(_row("flexible: same over 25 rad: final length, step difference [m] vs spread of starts 1e-6 deg apart [m]",
+                    rc["full_spread_length_m"], rc["full_step_length_m"], "<= spread",
+                    rc["full_step_length_m"] <= rc["full_spread_length_m"]))
+    return out
 
+
+def equatorial_rows(tp: TetherParams) -> list[dict]:
+    """An equatorial orbit in a non-tilted dipole keeps the motion in the orbit plane."""
     sim = FlexibleSimulator(tether=tp.replace(inclination_deg=0.0), initial=InitialConditions.from_degrees(theta_deg=5.0))
     worst = 0.0
     for k in range(300):
         sim.advance(10.0, current=1.75 if (k // 10) % 2 else -1.75)
         worst = max(worst, abs(sim.measure().phi))
-    add("equatorial orbit, non-tilted dipole: max |phi| from phi = phi' = 0 under +-1.75 A [rad]", 0.0, worst, "1e-12",
-        worst < 1e-12)
-    return out
+    return [_row("equatorial orbit, non-tilted dipole: max |phi| from phi = phi' = 0 under +-1.75 A [rad]", 0.0, worst,
+                 "1e-12", worst < 1e-12)]
+
+
+ROW_GROUPS = (libration_rows, mode_rows, convergence_rows, budget_and_retrieval_rows, equatorial_rows)
+
+
+def rows() -> list[dict]:
+    """Run every check; returns rows with ``check, expected, measured, tolerance, ok``."""
+    tp = TetherParams()
+    return [row for group in ROW_GROUPS for row in group(tp)]
 
 
 def markdown(table: list[dict]) -> str:
