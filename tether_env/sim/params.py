@@ -12,7 +12,9 @@ Attachment" (the paper), Table 1, and the physics notes.
 """
 from __future__ import annotations
 
+import decimal
 import math
+import numbers
 from dataclasses import dataclass, field, fields, replace
 
 import numpy as np
@@ -27,21 +29,39 @@ EARTH_ROTATION_RATE = 7.2921159e-5  # rad/s
 DEFAULT_CONTROL_DT = 1.0
 
 
-def check_real(name: str, value, low=None, high=None, low_open=False, high_open=False) -> float:
-    """Return ``float(value)``, or raise ``ValueError`` naming ``name`` and the allowed range.
-
-    Non-numbers, booleans, NaN and infinities are rejected; ``low``/``high`` are inclusive unless
-    ``low_open``/``high_open``.
-    """
+def interval_text(low=None, high=None, low_open=False, high_open=False, unit: str = "") -> str:
+    """``"[0, 100] A"``: an interval in the notation of the error messages and the documentation."""
     lb = "(" if (low_open or low is None) else "["
     hb = ")" if (high_open or high is None) else "]"
-    allowed = f"{lb}{'-inf' if low is None else f'{low:g}'}, {'+inf' if high is None else f'{high:g}'}{hb}"
-    if isinstance(value, bool):
+    text = f"{lb}{'-inf' if low is None else f'{low:g}'}, {'+inf' if high is None else f'{high:g}'}{hb}"
+    return f"{text} {unit}" if unit else text
+
+
+def _as_float(value):
+    """``float(value)`` of a real number (``int``, ``float``, NumPy real scalars, ``Decimal``, ``Fraction``) or
+    of a string that spells one; ``None`` for anything else (booleans, complex numbers, arrays, ``None``)."""
+    if isinstance(value, (bool, np.bool_)):
+        return None
+    if isinstance(value, (numbers.Real, decimal.Decimal, str)):
+        try:
+            return float(value)
+        except (TypeError, ValueError, OverflowError, decimal.InvalidOperation):
+            return None
+    return None
+
+
+def check_real(name: str, value, low=None, high=None, low_open=False, high_open=False, unit: str = "") -> float:
+    """Return ``float(value)``, or raise ``ValueError`` naming ``name``, its unit and the allowed range.
+
+    A real number (``int``, ``float``, a NumPy real scalar, ``Decimal``, ``Fraction``) or a string
+    that spells one (``"1e-3"``, as YAML reads it) is converted once, here; booleans, complex
+    numbers, arrays, NaN and infinities are rejected. ``low``/``high`` are inclusive unless
+    ``low_open``/``high_open``.
+    """
+    allowed = interval_text(low, high, low_open, high_open, unit)
+    v = _as_float(value)
+    if v is None:
         raise ValueError(f"{name} must be a real number in {allowed}, got {value!r}")
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a real number in {allowed}, got {value!r}") from None
     ok = math.isfinite(v)
     if ok and low is not None:
         ok = v > low if low_open else v >= low
@@ -52,14 +72,33 @@ def check_real(name: str, value, low=None, high=None, low_open=False, high_open=
     return v
 
 
+def check_integer(name: str, value, low=None, high=None) -> int:
+    """Return ``int(value)`` for an integer (or an integral real number, or a string of one) in
+    ``[low, high]``, else raise ``ValueError`` naming ``name`` and the range."""
+    v = None
+    if isinstance(value, (int, np.integer)) and not isinstance(value, (bool, np.bool_)):
+        v = int(value)
+    elif isinstance(value, str):
+        try:
+            v = int(value.strip())
+        except ValueError:
+            f = _as_float(value)
+            v = int(f) if f is not None and math.isfinite(f) and f == int(f) else None
+    else:
+        f = _as_float(value)
+        v = int(f) if f is not None and math.isfinite(f) and f == int(f) else None
+    if v is None or (low is not None and v < low) or (high is not None and v > high):
+        raise ValueError(f"{name} must be an integer in {interval_text(low, high)}, got {value!r}")
+    return v
+
 
 @dataclass(frozen=True)
 class Allowed:
     """The allowed values of one parameter: a real range (or integers in it), or a set of choices.
 
-    It both checks a value (:meth:`check`, raising ``ValueError`` that names the parameter and this
-    range) and describes itself (:meth:`describe`, for documentation tables), so that a range is
-    written once, next to its parameter.
+    It both checks a value (:meth:`check`, raising ``ValueError`` that names the parameter, its
+    unit and this range) and describes itself (:meth:`describe`, for documentation tables), so
+    that a range is written once, next to its parameter.
     """
 
     low: float | None = None
@@ -69,9 +108,11 @@ class Allowed:
     integer: bool = False
     choices: tuple | None = None
     optional: bool = False  # None is allowed too (meaning a documented default)
+    unit: str = ""
 
     def check(self, name: str, value):
-        """``value`` unchanged if allowed, else ``ValueError`` naming ``name`` and the range."""
+        """``value`` converted (``float``, ``int`` or the choice) if allowed, else ``ValueError`` naming
+        ``name``, the unit and the range."""
         if value is None and self.optional:
             return value
         if self.choices is not None:
@@ -79,20 +120,15 @@ class Allowed:
                 return value
             raise ValueError(f"{name} must be one of {', '.join(repr(c) for c in self.choices)}, got {value!r}")
         if self.integer:
-            if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or not (
-                    (self.low is None or value >= self.low) and (self.high is None or value <= self.high)):
-                raise ValueError(f"{name} must be an integer in {self._interval()}, got {value!r}")
-            return value
-        check_real(name, value, self.low, self.high, self.low_open, self.high_open)
-        return value
+            return check_integer(name, value, self.low, self.high)
+        return check_real(name, value, self.low, self.high, self.low_open, self.high_open, self.unit)
 
     def _interval(self) -> str:
-        lb = "(" if (self.low_open or self.low is None) else "["
-        hb = ")" if (self.high_open or self.high is None) else "]"
-        return f"{lb}{'-inf' if self.low is None else f'{self.low:g}'}, {'+inf' if self.high is None else f'{self.high:g}'}{hb}"
+        return interval_text(self.low, self.high, self.low_open, self.high_open)
 
-    def describe(self, unit: str = "") -> str:
+    def describe(self, unit: str | None = None) -> str:
         """``"[0, 180] deg"``, ``"integer [2, 2000]"`` or ``"'a', 'b'"`` (for documentation tables)."""
+        unit = self.unit if unit is None else unit
         if self.choices is not None:
             text = ", ".join(f"``{c!r}``" for c in self.choices)
         else:
@@ -103,16 +139,18 @@ class Allowed:
 def param(default, doc: str, low=None, high=None, *, low_open=False, high_open=False, integer=False, choices=None,
           optional=False, unit: str = ""):
     """A dataclass field carrying its allowed values and its documentation (see :func:`validate_fields`)."""
-    allowed = Allowed(low, high, low_open, high_open, integer, tuple(choices) if choices else None, optional)
+    allowed = Allowed(low, high, low_open, high_open, integer, tuple(choices) if choices else None, optional, unit)
     return field(default=default, metadata={"allowed": allowed, "doc": doc, "unit": unit})
 
 
 def validate_fields(obj) -> None:
-    """Check every field of the dataclass ``obj`` that was declared with :func:`param`."""
+    """Check every field of the dataclass ``obj`` that was declared with :func:`param`, and store the
+    converted value (a number given as a string or a ``Decimal`` becomes a ``float``: numbers are
+    converted once, where the parameters are built)."""
     for f in fields(obj):
         allowed = f.metadata.get("allowed")
         if allowed is not None:
-            allowed.check(f.name, getattr(obj, f.name))
+            object.__setattr__(obj, f.name, allowed.check(f.name, getattr(obj, f.name)))
 
 
 def fields_table(cls, names=None) -> str:
@@ -142,7 +180,8 @@ class TetherParams:
     axial_damping: float = param(0.0, "Kelvin-Voigt material damping ``eta`` of the flexible model: the tension is "
                                  "``EA eps + eta d(eps)/dt`` while taut (0: none, as in the paper)", 0.0, 1.0e9, unit="N s")
     orbit_radius: float = param(6_600_000.0, "radius ``R`` of the mother satellite's circular orbit", 6.4e6, 1.0e8, unit="m")
-    mu_earth: float = param(MU_EARTH, "Earth's gravitational parameter", 0.0, None, low_open=True, unit="m^3/s^2")
+    mu_earth: float = param(MU_EARTH, "Earth's gravitational parameter (the range keeps the orbit rate "
+                            "``sqrt(mu / R^3)`` between 3e-8 and 2 rad/s)", 1.0e9, 1.0e21, unit="m^3/s^2")
     inclination_deg: float = param(51.2, "orbit inclination ``i``", 0.0, 180.0, unit="deg")
     node_deg: float = param(0.0, "right ascension of the ascending node ``Omega``", -360.0, 360.0, unit="deg")
     initial_latitude_argument_deg: float = param(0.0, "argument of latitude ``u`` at t = 0", -360.0, 360.0, unit="deg")
@@ -195,8 +234,9 @@ class Randomizable:
     """A field of :class:`TetherParams` that domain randomization draws anew at every reset.
 
     A half-width ``r`` draws ``x (1 + r U(-1, 1))`` (``relative``) or ``x + r U(-1, 1)`` in the
-    field's unit (absolute); an absolute draw beyond the field's allowed range is wrapped
-    (``wrap``: angles, by 720 deg into [-360, 360]) or clipped to it.
+    field's unit (absolute); a draw beyond the field's allowed range is wrapped (``wrap``: angles,
+    by 720 deg into [-360, 360]) or clipped to it (so ``axial_stiffness = 1e10`` N drawn with
+    ``r = 0.5`` gives at most 1e10 N, the top of its range).
     """
 
     name: str  # the TetherParams field, a key of ``EnvConfig.randomize``
@@ -248,10 +288,10 @@ def randomized(tether: TetherParams, half_widths: dict, rng) -> TetherParams:
             base = getattr(tether, r.name)
             changes[r.name] = base * (1.0 + half_widths[r.name] * u) if r.relative else base + half_widths[r.name] * u
     for r in RANDOMIZABLE:
-        if r.name in changes and not r.relative:
+        if r.name in changes:
             if r.wrap:
                 changes[r.name] = (changes[r.name] + 360.0) % 720.0 - 360.0  # within the allowed [-360, 360]
-            else:
+            else:  # a relative draw is positive (half-widths below 1); clipped to the top of its range
                 allowed = _TETHER_ALLOWED[r.name]
                 changes[r.name] = min(max(changes[r.name], allowed.low), allowed.high)
     return tether.replace(**changes)
@@ -276,7 +316,8 @@ class NumericsParams:
                             choices=("implicit", "explicit"))
     newton_tolerance: float = param(1e-8, "implicit integrator: Newton stops when the position update is below this",
                                     1e-11, 1e-3, unit="m")
-    newton_max_iterations: int = param(25, "implicit integrator: Newton iterations before a step is halved", 2, 200,
+    newton_max_iterations: int = param(25, "implicit integrator: Newton iterations before a step is halved (from 5: "
+                                       "with fewer, bang-bang actions make the solves fail at once)", 5, 200,
                                        integer=True)
 
     def __post_init__(self):
@@ -386,6 +427,20 @@ def kernel_params(tether: TetherParams, numerics: NumericsParams | None = None) 
     )
 
 
+# The allowed initial states (nondimensional rates: derivatives with respect to w t): (name, low, high, low open).
+INITIAL_RANGES = (
+    ("theta", -math.pi / 2, math.pi / 2, False),
+    ("theta_rate", -10.0, 10.0, False),
+    ("phi", -math.pi / 2, math.pi / 2, False),
+    ("phi_rate", -10.0, 10.0, False),
+    ("length_ratio", 0.0, 1.0, True),
+    ("length_ratio_rate", -10.0, 10.0, False),
+)
+INITIAL_UNITS = {"theta": "rad", "phi": "rad", "theta_rate": "(nondimensional, per rad of w t)",
+                 "phi_rate": "(nondimensional, per rad of w t)", "length_ratio": "(l / L_f)",
+                 "length_ratio_rate": "(nondimensional, L_f w)"}
+
+
 @dataclass(frozen=True)
 class InitialConditions:
     """Initial state in the paper's form ``{theta, theta', phi, phi', lambda, lambda'}``.
@@ -403,12 +458,9 @@ class InitialConditions:
     length_ratio_rate: float = 0.0
 
     def __post_init__(self):
-        check_real("theta", self.theta, -math.pi / 2, math.pi / 2)
-        check_real("phi", self.phi, -math.pi / 2, math.pi / 2)
-        check_real("theta_rate", self.theta_rate, -10.0, 10.0)
-        check_real("phi_rate", self.phi_rate, -10.0, 10.0)
-        check_real("length_ratio", self.length_ratio, 0.0, 1.0, low_open=True)
-        check_real("length_ratio_rate", self.length_ratio_rate, -10.0, 10.0)
+        for name, low, high, low_open in INITIAL_RANGES:
+            object.__setattr__(self, name, check_real(name, getattr(self, name), low, high, low_open,
+                                                      unit=INITIAL_UNITS[name]))
 
     @classmethod
     def from_degrees(cls, theta_deg=0.0, theta_rate=0.0, phi_deg=0.0, phi_rate=0.0, length_ratio=1.0, length_ratio_rate=0.0):
