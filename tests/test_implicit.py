@@ -18,7 +18,8 @@ from tether_env.core.state import (  # noqa: E402
     K_X1, SV_ITERS, SV_MAX_SEEN, SV_STEPS, FlexibleState, new_work,
 )
 from tether_env.sim.flexible import FlexibleSimulator  # noqa: E402
-from tether_env.sim.simulation import STATUS_NONFINITE, STATUS_OK  # noqa: E402
+from tether_env.sim.simulation import STATUS_MESSAGES, STATUS_OK  # noqa: E402
+from tether_env.core.status import STATUS_NEWTON  # noqa: E402
 
 TASK = task("stationkeeping")
 IMPLICIT = TASK.numerics  # the default integrator
@@ -159,13 +160,15 @@ def test_semantics_like_explicit_integrator():
 
 
 def test_failure_restores_state():
-    """A NaN current makes every solve fail: status NONFINITE and the state of the call's start."""
+    """A NaN current makes every solve fail: the Newton status (its own reason, not a non-finite state) and
+    the state of the call's start, which is finite."""
     sim = FlexibleSimulator(TASK.tether, IMPLICIT, TASK.initial)
     sim.advance(5.0, 0.5)
     pos, vel, t = sim.state.pos.copy(), sim.state.vel.copy(), sim.time_s
     status, _ = im.advance_implicit(sim.state, sim.work, sim.kp, 3, 1.0, float("nan"), -1.0, 0.0, 0.0)
-    assert status == STATUS_NONFINITE
+    assert status == STATUS_NEWTON and "Newton" in STATUS_MESSAGES[status]
     assert np.array_equal(sim.state.pos, pos) and np.array_equal(sim.state.vel, vel)
+    assert np.all(np.isfinite(sim.state.pos)) and np.all(np.isfinite(sim.state.vel))
     assert sim.state.aux[AUX_TIME] == t and sim.state.aux[AUX_TENSION_VALID] == 0.0
 
 

@@ -59,7 +59,7 @@ from numba import njit
 
 from .field import field_at_time
 from .state import AUX_N_EVENTS, AUX_W_EVENTS, AUX_W_REEL
-from .status import STATUS_NONFINITE, STATUS_OK, STATUS_TUMBLING
+from .status import DIVERGED_LENGTH, STATUS_DIVERGED, STATUS_NONFINITE, STATUS_OK, STATUS_TUMBLING
 
 
 @njit(cache=True)
@@ -456,7 +456,9 @@ def manage_elements(state, work, kp):
 @njit(cache=True, inline='always')
 def step_status(state, kp, total):
     """``STATUS_NONFINITE`` if the chord, the tip velocity or ``total`` is not finite,
-    ``STATUS_TUMBLING`` if the chord is beyond the tumble angle from the local vertical, else OK."""
+    ``STATUS_DIVERGED`` if the chord or ``total`` (the summed element lengths, or 0) exceeds
+    ``DIVERGED_LENGTH`` full lengths, ``STATUS_TUMBLING`` if the chord is beyond the tumble angle
+    from the local vertical, else OK."""
     pos, vel = state.pos, state.vel
     n = state.n_deployed[0]
     cx = pos[n, 0] - pos[0, 0]
@@ -465,6 +467,9 @@ def step_status(state, kp, total):
     chord = math.sqrt(cx * cx + cy * cy + cz * cz)
     if not (math.isfinite(total) and math.isfinite(chord) and math.isfinite(vel[n, 0] + vel[n, 1] + vel[n, 2])):
         return STATUS_NONFINITE
+    runaway = DIVERGED_LENGTH * kp.full_length
+    if chord > runaway or total > runaway:
+        return STATUS_DIVERGED
     if cx < kp.cos_tumble * chord:
         return STATUS_TUMBLING
     return STATUS_OK

@@ -56,7 +56,7 @@ in :mod:`.gradients`.
 
 Newton tolerance and iteration limit come from ``kp.newton_tolerance`` and
 ``kp.newton_max_iterations`` (``params.NumericsParams``); ``work.solver`` accumulates statistics
-(layout ``SV_*``).
+(layout ``SV_*``) from the simulator's last reset.
 """
 from __future__ import annotations
 
@@ -74,9 +74,9 @@ from .gradients import dq_length, element_scalar, interior_scalar, reel_discrete
 from .state import (
     AUX_IMPULSE_X, AUX_IMPULSE_Y, AUX_IMPULSE_Z, AUX_REEL_RATE, AUX_TENSION_MEAN, AUX_TENSION_VALID, AUX_TIME, AUX_W_ATTACH, AUX_W_DAMPING,
     AUX_W_LORENTZ, AUX_W_REEL, K_D0, K_DX, K_L0, K_W, K_X1, K_Y, SV_BACKTRACKS, SV_FAILS, SV_HALVINGS,
-    SV_ITERS, SV_MAX_SEEN, SV_STEPS,
+    SV_ITERS, SV_LIMIT, SV_MAX_SEEN, SV_STEPS,
 )
-from .status import STATUS_NONFINITE, STATUS_OK
+from .status import STATUS_NEWTON, STATUS_NONFINITE, STATUS_OK, STATUS_WORK
 
 MAX_HALVINGS = 6  # a failed step is redone in halves, down to dt / 2**MAX_HALVINGS
 
@@ -545,8 +545,11 @@ def advance_implicit(state, work, kp, n_steps, dt, current, tension_cmd, att_vy,
     Same arguments, state layout, ``aux`` accumulators, status codes, attachment limit logic,
     reel servo semantics, element insertion/removal and failure restore as
     :func:`.explicit.advance_explicit`. A step whose Newton solve fails is redone as two half
-    steps (recursively, to ``dt/64``); if that fails too the status is ``STATUS_NONFINITE`` and
-    the state is restored.
+    steps (recursively, to ``dt/64``); if that fails too the status is ``STATUS_NEWTON`` and the
+    state is restored to the one at the start of the call (finite: a failed solve commits nothing).
+    With ``work.solver[SV_LIMIT] > 0`` the call stops the same way, with ``STATUS_WORK``, once the
+    Newton iterations and backtracking passes counted in ``work.solver`` (``SV_ITERS +
+    SV_BACKTRACKS``) exceed it (a bound on the work).
     """
     pos, aux = state.pos, state.aux
     solver = work.solver
@@ -594,10 +597,13 @@ def advance_implicit(state, work, kp, n_steps, dt, current, tension_cmd, att_vy,
                 if level > MAX_HALVINGS:
                     failed = True
                     break
+            if solver[SV_LIMIT] > 0.0 and solver[SV_ITERS] + solver[SV_BACKTRACKS] > solver[SV_LIMIT]:
+                failed = True  # the iterations the caller allows are used up
+                break
         pos[0, 1] = ny if not failed else pos[0, 1]
         pos[0, 2] = nz if not failed else pos[0, 2]
         if failed:
-            status = STATUS_NONFINITE
+            status = STATUS_NEWTON if level > MAX_HALVINGS else STATUS_WORK
             break
         if not reel_locked:
             reel_rate = moved / dt
@@ -606,7 +612,7 @@ def advance_implicit(state, work, kp, n_steps, dt, current, tension_cmd, att_vy,
         status = step_status(state, kp, 0.0)
         if status != STATUS_OK:
             break
-    if status == STATUS_NONFINITE:
+    if status == STATUS_NONFINITE or status == STATUS_NEWTON or status == STATUS_WORK:
         restore_state(state, work, n_total, backup_n)
         aux[AUX_REEL_RATE] = backup_rate
         aux[AUX_TIME] = backup_time

@@ -30,9 +30,11 @@ AUX_SIZE = 13
 # vector d0 and length l0, the block-Thomas factors W_j (3x3) and y_j, the Newton update dx_j.
 K_X1, K_D0, K_L0, K_W, K_Y, K_DX = 0, 3, 6, 7, 16, 19
 NEWTON_SIZE = 22
-# Layout of ``FlexibleWork.solver``: statistics of the implicit integrator's Newton solves.
-SV_ITERS, SV_STEPS, SV_HALVINGS, SV_MAX_SEEN, SV_BACKTRACKS, SV_FAILS = range(6)
-SOLVER_SIZE = 6
+# Layout of ``FlexibleWork.solver``: statistics of the implicit integrator's Newton solves, and
+# SV_LIMIT: the count of Newton iterations (SV_ITERS) at which an advance stops (0: no limit; the
+# environment's step sets it, to bound a step's work).
+SV_ITERS, SV_STEPS, SV_HALVINGS, SV_MAX_SEEN, SV_BACKTRACKS, SV_FAILS, SV_LIMIT = range(7)
+SOLVER_SIZE = 7
 
 
 class FlexibleState(NamedTuple):
@@ -65,7 +67,8 @@ class FlexibleWork(NamedTuple):
         backup_pos, backup_vel, backup_nat: the state at the start of an advance, restored on
             failure so that no non-finite value is ever left behind.
         newton: the implicit integrator's per-node Newton rows ``(N+2, NEWTON_SIZE)``.
-        solver: its statistics (``SV_*``; they accumulate until reset).
+        solver: its statistics (``SV_*``; they accumulate from the simulator's reset, which zeroes them)
+            and the iteration limit ``SV_LIMIT``.
     """
 
     acc: np.ndarray

@@ -131,7 +131,8 @@ class FlexibleSimulator(Simulator):
         self.work = work
 
     def reset(self, initial: InitialConditions | None = None):
-        """Put the tether straight along the chord of ``initial`` (see :func:`straight_tether_state`)."""
+        """Put the tether straight along the chord of ``initial`` (see :func:`straight_tether_state`); the
+        implicit integrator's statistics (``work.solver``) start again from zero."""
         self.initial = initial or self.initial
         pos, vel, natural, n, rate = straight_tether_state(self.tether, self.numerics, self.initial)
         N = self.numerics.n_elements
@@ -145,6 +146,7 @@ class FlexibleSimulator(Simulator):
         s.natural[: N + 1] = natural
         s.n_deployed[0] = n
         s.aux[AUX_REEL_RATE] = rate
+        self.work.solver[:] = 0.0  # the Newton statistics count from the reset
         self.time_s = 0.0
         self.status = RunStatus()
         self.energy0 = self.energy()

@@ -23,7 +23,8 @@ from dataclasses import dataclass, fields
 import numpy as np
 
 from ..core.status import (  # noqa: F401  (re-exported)
-    STATUS_MESSAGES, STATUS_NONFINITE, STATUS_OK, STATUS_TUMBLING, STATUS_UNRESOLVED,
+    STATUS_DIVERGED, STATUS_MESSAGES, STATUS_NEWTON, STATUS_NONFINITE, STATUS_OK, STATUS_TUMBLING, STATUS_UNRESOLVED,
+    STATUS_WORK,
 )
 from ..core.params import KernelParams
 from .params import DEFAULT_CONTROL_DT, InitialConditions, NumericsParams, TetherParams, check_real
