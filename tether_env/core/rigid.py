@@ -260,7 +260,24 @@ def inverse_time_scale(state, deriv):
 
 
 @njit(cache=True)
-def advance_rigid(state, time_s, n_steps, dtau, current, tension, fixed_length, kp):
+def reel_limits(state, kp):
+    """The reel's limits on the rod after a step with the reel running (``state`` modified in place):
+    the length stops at the tether's full length (``lambda <= 1``: the reel brakes to rest there,
+    ``lambda' <= 0``) and the length rate stays within ``+-reel_speed_limit``, as the flexible
+    model's reel (:func:`tether_env.core.continuum.reel_servo`)."""
+    if state[I_LAMBDA] > 1.0:
+        state[I_LAMBDA] = 1.0
+        if state[I_LAMBDA_RATE] > 0.0:
+            state[I_LAMBDA_RATE] = 0.0
+    v_max = kp.reel_speed_limit / (kp.full_length * kp.omega)
+    if state[I_LAMBDA_RATE] > v_max:
+        state[I_LAMBDA_RATE] = v_max
+    elif state[I_LAMBDA_RATE] < -v_max:
+        state[I_LAMBDA_RATE] = -v_max
+
+
+@njit(cache=True)
+def advance_rigid(state, time_s, n_steps, dtau, current, tension, fixed_length, kp, limits=False):
     """Advance ``state`` over ``n_steps`` steps of ``dtau`` (nondimensional time) with classical RK4.
 
     ``state`` is **modified in place**. A step whose ``dtau`` resolves the state
@@ -288,6 +305,9 @@ def advance_rigid(state, time_s, n_steps, dtau, current, tension, fixed_length, 
         n_steps: number of steps.
         dtau: step in ``w t`` [rad]; see ``DTAU_MAX``.
         current, tension, fixed_length, kp: as in :func:`rigid_rhs`.
+        limits: apply the reel's limits (:func:`reel_limits`) after every (sub)step when the
+            length is free (the environment's step does; the simulator API does not, so that its
+            recorded runs stay as they were).
 
     Returns:
         ``(status_code, time_s)``: a status code of :mod:`tether_env.simulation` and the time [s]
@@ -335,6 +355,8 @@ def advance_rigid(state, time_s, n_steps, dtau, current, tension, fixed_length, 
             rigid_rhs(tmp, k4, current, tension, fixed_length, t + dt_h, kp)
             for k in range(N_STATE):
                 state[k] = state[k] + h / 6.0 * (k1[k] + 2.0 * k2[k] + 2.0 * k3[k] + k4[k])
+            if limits and not fixed_length:
+                reel_limits(state, kp)
             if last:
                 t_new = t0 + (n + 1) * dt_s
             else:
@@ -389,14 +411,15 @@ def lorentz_resultant(state, time_s, current, kp):
 
 
 @njit(cache=True)
-def advance_interval(state, aux, kp, duration_s, current, tension):
+def advance_interval(state, aux, kp, duration_s, current, tension, limits=False):
     """Advance by ``duration_s`` [s] under constant controls: RK4 steps of at most ``DTAU_MAX``.
 
     ``current`` [A] (already within the limit), ``tension`` [N] (negative: the reel is locked,
     ``lambda'`` is set to 0 first and held there). ``state`` and ``aux`` (layout ``RA_*``) are
     modified in place: the time, the controls the measurement needs, and the impulse of the
     Lorentz force over the interval by the trapezoid rule (at the interval's start and at the
-    time the run reached). Returns ``(status, time_s)`` of :func:`advance_rigid`.
+    time the run reached). ``limits``: the reel's limits (:func:`reel_limits`). Returns
+    ``(status, time_s)`` of :func:`advance_rigid`.
     """
     w = kp.omega
     n_steps = max(1, int(math.ceil(duration_s * w / DTAU_MAX - 1e-9)))
@@ -408,7 +431,7 @@ def advance_interval(state, aux, kp, duration_s, current, tension):
         state[I_LAMBDA_RATE] = 0.0
     aux[RA_CURRENT] = current
     aux[RA_TENSION] = -1.0 if fixed else tension
-    code, t = advance_rigid(state, t0, n_steps, dtau, current, 0.0 if fixed else tension, fixed, kp)
+    code, t = advance_rigid(state, t0, n_steps, dtau, current, 0.0 if fixed else tension, fixed, kp, limits)
     if code == STATUS_OK:
         aux[RA_TIME] = t0 + duration_s  # exact, no accumulated round-off from the steps
     else:
