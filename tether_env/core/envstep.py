@@ -21,7 +21,7 @@ from .continuum import equilibrium_tension
 from .params import KernelParams
 from .integrate import advance
 from .rigid import RA_IMPULSE_X, RA_IMPULSE_Y, RA_IMPULSE_Z, RA_TIME, advance_interval, measure_rigid
-from .state import AUX_IMPULSE_X, AUX_IMPULSE_Y, AUX_IMPULSE_Z, FlexibleState, FlexibleWork
+from .state import AUX_IMPULSE_X, AUX_IMPULSE_Y, AUX_IMPULSE_Z, SV_BACKTRACKS, SV_ITERS, SV_LIMIT, FlexibleState, FlexibleWork
 from .sensors import (
     M_ANGLE_IN, M_ANGLE_OUT, M_BX, M_BY, M_BZ, M_DEFL_IN, M_DEFL_OUT, M_LENGTH, M_PHI, M_PHI_RATE,
     M_TENSION, M_THETA, M_THETA_RATE, M_TIME, MEASURE_SIZE, deployer_tension, measure,
@@ -42,6 +42,13 @@ ENV_MEASURE_SIZE = MEASURE_SIZE + 9
 COST_NAMES = ("theta", "phi", "current", "length", "deflection", "thrust")
 DEFLECTION_SCALE = 1000.0  # m: the deflection cost is in km^2
 OBS_BOUND = 1000.0  # observation entries are clipped to +-OBS_BOUND (finite Box bounds)
+# Each scaled quantity of the costs is clipped to +-COST_CLIP (``cost_terms``). Within the model's ranges
+# none comes near it: the angles stay within pi, the current within its limit, the length within L_f
+# (so |l - l_target| / L_f <= 1), the deflection below max_deflection <= 100 km before the episode ends
+# and the thrust's mean force within about twice its scale; a diverging state (deflections of 1e20 m were
+# seen) is clipped there, so that |reward| <= w dt (COST_CLIP^2 / 2 (w_theta + w_phi + w_current
+# + w_length) + COST_CLIP^2 w_deflection + COST_CLIP w_thrust) (``EnvConfig.reward_bound``).
+COST_CLIP = 100.0
 
 # Why an episode ends (``episode_end``): nothing, the simulator stopped, persistent slack, deflection.
 END_NONE, END_SIMULATOR, END_SLACK, END_DEFLECTION = 0, 1, 2, 3
@@ -82,6 +89,7 @@ class EnvKernelConfig(NamedTuple):
     inner_substeps: int  # integrator steps per inner interval
     plain: int  # 1: no mission current, law or lag: the step is one integrator call
     thrust_scale: float  # w / (current_limit L_f mu_m / R^3) [1/(N s)], the thrust cost per unit impulse
+    newton_budget: float  # Newton iterations and backtracks one step may take (implicit integrator; 0: no limit)
 
 
 class EnvBuffers(NamedTuple):
@@ -166,22 +174,34 @@ def map_action(action, length, cfg, ctrl):
 
 
 @njit(cache=True)
+def _bounded(x):
+    """``x`` clipped to ``+-COST_CLIP``."""
+    return min(max(x, -COST_CLIP), COST_CLIP)
+
+
+@njit(cache=True)
 def cost_terms(meas, cfg, terms):
-    """The per-step costs (``COST_NAMES``) into ``terms``: ``1/2 x^2 w dt`` for each scaled ``x``."""
+    """The per-step costs (``COST_NAMES``) into ``terms``: ``1/2 x^2 w dt`` for each scaled ``x``.
+
+    Each scaled quantity (the angles [rad], ``I / current_limit``, ``(l - l_target) / L_f``, the
+    deflections in km, the thrust's mean force over ``current_limit L_f mu_m / R^3``) is clipped to
+    ``+-COST_CLIP``, so that a step that ends in a diverging state cannot hand out an absurd reward;
+    within the model's ranges none comes near it (see :data:`COST_CLIP`).
+    """
     half_dtau = 0.5 * cfg.dtau
-    th = meas[M_THETA]
-    ph = meas[M_PHI]
-    ir = meas[E_CURRENT] / cfg.current_limit
-    le = (meas[M_LENGTH] - cfg.target_length) / cfg.full_length
-    di = meas[M_DEFL_IN] / DEFLECTION_SCALE
-    do = meas[M_DEFL_OUT] / DEFLECTION_SCALE
+    th = _bounded(meas[M_THETA])
+    ph = _bounded(meas[M_PHI])
+    ir = _bounded(meas[E_CURRENT] / cfg.current_limit)
+    le = _bounded((meas[M_LENGTH] - cfg.target_length) / cfg.full_length)
+    di = _bounded(meas[M_DEFL_IN] / DEFLECTION_SCALE)
+    do = _bounded(meas[M_DEFL_OUT] / DEFLECTION_SCALE)
     terms[0] = half_dtau * th * th
     terms[1] = half_dtau * ph * ph
     terms[2] = half_dtau * ir * ir
     terms[3] = half_dtau * le * le
     terms[4] = half_dtau * (di * di + do * do)
     impulse = meas[E_IMPULSE_Y] - meas[E_IMPULSE_PREVIOUS]  # over this step [N s]
-    terms[5] = impulse * cfg.thrust_scale
+    terms[5] = min(max(impulse * cfg.thrust_scale, -COST_CLIP * cfg.dtau), COST_CLIP * cfg.dtau)
 
 
 @njit(cache=True)
@@ -264,10 +284,14 @@ def flexible_env_step(state, work, kp, cfg, buf, n_sub, dt, action):
 
     Returns ``(code, time_s)``: -1 for a non-finite action (nothing touched), else the
     integrator's status code. ``buf.meas`` holds the previous measurement on entry (its length
-    sets ``T_eq``).
+    sets ``T_eq``). The implicit integrator may spend at most ``cfg.newton_budget`` Newton
+    iterations on the step (``STATUS_WORK`` beyond: a bound on the work of a step whose solves
+    keep failing and halving).
     """
     if map_action(action, buf.meas[M_LENGTH], cfg, buf.ctrl) < 0:
         return -1, state.aux[0]
+    if cfg.newton_budget > 0.0:  # bounds the step's work: advance stops with STATUS_WORK beyond it
+        work.solver[SV_LIMIT] = work.solver[SV_ITERS] + work.solver[SV_BACKTRACKS] + cfg.newton_budget
     ctrl = buf.ctrl
     applied = buf.applied
     slack_s = buf.episode[EP_SLACK]
@@ -297,6 +321,7 @@ def flexible_env_step(state, work, kp, cfg, buf, n_sub, dt, action):
             # slack timed at every inner interval: sampled once a step, a step of more than
             # max_slack_s would count one slack instant as a step's worth of slack
             slack_s, longest_slack_s = slack_after(deployer_tension(state, kp), inner_s, slack_s, longest_slack_s)
+    work.solver[SV_LIMIT] = 0.0  # the simulator's own advance has no limit
     buf.meas[E_IMPULSE_PREVIOUS] = buf.meas[E_IMPULSE_Y]
     measure(state, work, kp, buf.meas)
     aux = state.aux
@@ -317,7 +342,9 @@ def rigid_env_step(state, aux, kp, cfg, buf, action):
     ``n_inner`` inner intervals, at the start of each the lagged controls moving towards the
     commands and the current adding to the mission current. The attachment velocity does not
     apply to the rod (no wave-absorbing law). The Lorentz impulse is the trapezoid over each
-    interval (:func:`.rigid.advance_interval`). The deployer tension is the commanded one (or the
+    interval (:func:`.rigid.advance_interval`). The reel keeps its limits (:func:`.rigid.reel_limits`:
+    the length within the tether's full length, its rate within ``reel_speed_limit``, as the
+    flexible model's reel). The deployer tension is the commanded one (or the
     constraint tension of a locked reel), so slack is timed from the tension at the step's end.
 
     Returns ``(code, time_s)`` as :func:`flexible_env_step`.
@@ -345,7 +372,7 @@ def rigid_env_step(state, aux, kp, cfg, buf, action):
         if tension >= 0.0:
             tension = min(tension, kp.tension_limit)
         current = min(max(current, -kp.current_limit), kp.current_limit)
-        status, t = advance_interval(state, aux, kp, duration, current, tension)
+        status, t = advance_interval(state, aux, kp, duration, current, tension, True)
         if status != 0:
             break
     buf.meas[E_IMPULSE_PREVIOUS] = buf.meas[E_IMPULSE_Y]

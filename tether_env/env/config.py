@@ -26,10 +26,11 @@ import numpy as np
 from ..core.continuum import equilibrium_tension
 from gymnasium import spaces
 
-from ..core.envstep import CTRL_SIZE, ENV_MEASURE_SIZE, EPISODE_SIZE, OBS_BOUND, EnvBuffers, EnvKernelConfig
+from ..core.rigid import DTAU_MAX
+from ..core.envstep import COST_CLIP, CTRL_SIZE, ENV_MEASURE_SIZE, EPISODE_SIZE, OBS_BOUND, EnvBuffers, EnvKernelConfig
 from ..sim.params import (
     DEFAULT_CONTROL_DT, RANDOMIZABLE, NumericsParams, TetherParams, check_real, default_time_step, param,
-    randomization_text, randomized, validate_fields,
+    randomization_text, randomized, stable_time_step_limit, validate_fields,
 )
 from .rewards import DEFAULT_WEIGHTS, REWARD_TERMS
 from ..sim.models import MODELS
@@ -108,10 +109,14 @@ class EnvConfig:
                 object.__setattr__(self, name, getattr(spec, name))
             elif not isinstance(value, cls):
                 raise ValueError(f"{name} must be a {cls.__name__} or None, got {value!r}")
+        _check_scales(self.tether)
         # ranges that depend on the system: checked first, so the message gives the actual bound
-        check_real("attachment_speed", self.attachment_speed, 0.0, self.tether.attachment_speed_limit, low_open=True)
+        object.__setattr__(self, "attachment_speed", check_real(
+            "attachment_speed", self.attachment_speed, 0.0, self.tether.attachment_speed_limit, low_open=True,
+            unit="m/s"))
         if self.tension_max is not None:
-            check_real("tension_max", self.tension_max, 0.0, self.tether.tension_limit, low_open=True)
+            object.__setattr__(self, "tension_max", check_real(
+                "tension_max", self.tension_max, 0.0, self.tether.tension_limit, low_open=True, unit="N"))
         validate_fields(self)
         acts = self.actuators
         if isinstance(acts, str):
@@ -130,8 +135,12 @@ class EnvConfig:
                                  "(the law drives the attachment point)")
         object.__setattr__(self, "task", spec.name)
         object.__setattr__(self, "actuators", tuple(a for a in ACTUATORS if a in acts))
-        check_real("mission_current", self.mission_current, -self.tether.current_limit, self.tether.current_limit)
+        object.__setattr__(self, "mission_current", check_real(
+            "mission_current", self.mission_current, -self.tether.current_limit, self.tether.current_limit, unit="A"))
         object.__setattr__(self, "randomize", _check_randomize(self.randomize))
+        _check_system(self)
+        _check_spread(self)
+        _check_work(self)
 
     @classmethod
     def from_kwargs(cls, **kwargs) -> "EnvConfig":
@@ -242,6 +251,16 @@ class EnvConfig:
         """Reward weights in the order of :data:`tether_env.env.rewards.REWARD_TERMS`."""
         return tuple(float(getattr(self, t.weight_kwarg)) for t in REWARD_TERMS)
 
+    @property
+    def reward_bound(self) -> float:
+        """The largest ``|reward|`` of a step: ``w dt (COST_CLIP^2 / 2 (w_theta + w_phi + w_current + w_length)
+        + COST_CLIP^2 w_deflection + COST_CLIP w_thrust)``, the costs' scaled quantities being clipped to
+        ``+-COST_CLIP`` (:func:`tether_env.core.envstep.cost_terms`)."""
+        w = dict(zip((t.name for t in REWARD_TERMS), self.weights))
+        x = COST_CLIP
+        squares = 0.5 * x * x * (w["theta"] + w["phi"] + w["current"] + w["length"]) + x * x * w["deflection"]
+        return self.tether.orbit_rate * float(self.control_dt) * (squares + x * w["thrust"])
+
     @cached_property
     def codec(self) -> Codec:
         """The observation and action codec of this configuration."""
@@ -295,7 +314,132 @@ class EnvConfig:
             plain=int(self.plain),
             thrust_scale=t.orbit_rate / (float(t.current_limit) * float(t.full_length) * t.field_scale)
             if t.current_limit > 0.0 and t.field_scale > 0.0 else 0.0,
+            newton_budget=self.newton_budget,
         )
+
+    @property
+    def newton_budget(self) -> float:
+        """The Newton iterations one step may take (the flexible model's implicit integrator; 0 otherwise):
+        :data:`NEWTON_PER_STEP` a step on average or :data:`NEWTON_FLOOR` element-iterations, the larger."""
+        if self.model != "flexible" or self.numerics.integrator != "implicit":
+            return 0.0
+        return float(max(NEWTON_PER_STEP * self.n_substeps, NEWTON_FLOOR / self.numerics.n_elements))
+
+
+# The work of one step, in units of one explicit element-step (about 25 ns on the development machine):
+# an implicit element-step is 3 units a Newton iteration, 8 iterations in violent runs (measured: 75 ns
+# an element and iteration); a rigid RK4 step about 16 units. A step may need at most MAX_STEP_WORK units
+# (about half a second there), so that no step takes more than seconds even with every Newton solve
+# at its slowest; a configuration that needs more is refused at make, with what to change.
+IMPLICIT_WORK = 24.0
+RIGID_WORK = 16.0
+MAX_STEP_WORK = 2.0e7
+# Newton solves that keep failing halve their step, down to 1/64, which can cost a hundred times
+# the estimate; the implicit integrator may therefore spend at most NEWTON_PER_STEP iterations
+# (backtracking passes included) per integrator step on average, or NEWTON_FLOOR element-iterations
+# (about 0.75 s there), the larger, on one environment step (``EnvConfig.newton_budget``), and stops
+# with its reason beyond. For the 45-element model that is 222,000 iterations a step, against 2 to 8
+# per integrator step in normal and violent runs: a step of up to 70 s stays below it even if every
+# solve failed and halved down to the last level (127 x 25 iterations with the default
+# newton_max_iterations).
+NEWTON_PER_STEP = 24.0
+NEWTON_FLOOR = 1.0e7
+
+# Limits that scale the environment's actions, observations or costs: zero is not a limit there.
+_SCALE_LIMITS = (
+    ("current_limit", "A", "the current's action, observation and cost scale; leave 'current' out of actuators "
+                           "to switch the current off"),
+    ("offset_limit", "m", "the offset observation's scale; leave 'offset' out of actuators to fix the attachment"),
+    ("attachment_speed_limit", "m/s", "the bound of attachment_speed, the attachment velocity at a = 1"),
+    ("dipole_strength", "T m^3", "the scale of the field observation and of the thrust cost"),
+)
+
+
+def _check_scales(tether: TetherParams) -> None:
+    """The limits the environment divides by (:data:`_SCALE_LIMITS`) must be positive."""
+    allowed = {f.name: f.metadata["allowed"] for f in fields(TetherParams)}
+    for name, unit, why in _SCALE_LIMITS:
+        value = getattr(tether, name)
+        if not value > 0.0:
+            raise ValueError(f"{name} must be in (0, {allowed[name].high:g}] {unit} for the environment ({why}), "
+                             f"got {value!r}")
+
+
+def _stiffest(cfg) -> TetherParams:
+    """The system with the shortest axial wave transit that domain randomization can draw."""
+    spec = cfg.randomize or {}
+    t = cfg.tether
+    ea = t.axial_stiffness * (1.0 + spec.get("axial_stiffness", 0.0))
+    rho = t.linear_density * (1.0 - spec.get("linear_density", 0.0))
+    return t.replace(axial_stiffness=min(ea, 1.0e10), linear_density=rho)
+
+
+def _check_system(cfg) -> None:
+    """The explicit integrator's step must be within its stability limit for every system the
+    configuration can draw."""
+    if cfg.model != "flexible" or cfg.numerics.integrator != "explicit":
+        return
+    limit = stable_time_step_limit(_stiffest(cfg), cfg.numerics)
+    if cfg.time_step > limit:
+        drawn = " (with the randomized axial_stiffness and linear_density at their extremes)" if cfg.randomize else ""
+        given = cfg.numerics.time_step
+        raise ValueError(f"time_step must be in (0, {limit:.4g}] s for the explicit integrator on this system, its "
+                         f"stability limit{drawn}; got {'the default ' if given is None else ''}{cfg.time_step:.4g} s "
+                         f"(pass a smaller time_step or integrator='implicit')")
+
+
+def _check_spread(cfg) -> None:
+    """The task's initial state plus its reset noise must stay within the allowed initial states
+    (:class:`tether_env.sim.params.InitialConditions`, rates within +-10 w)."""
+    ic = task(cfg.task).initial
+    spread = cfg.spread
+    w = cfg.tether.orbit_rate
+    for name, angle in (("theta_range_deg", ic.theta), ("phi_range_deg", ic.phi)):
+        room = 90.0 - abs(math.degrees(angle))
+        if getattr(spread, name) > room:
+            raise ValueError(f"{name} must be in [0, {room:g}] deg for task {cfg.task!r} (the initial angle "
+                             f"{math.degrees(angle):g} deg plus the noise stays within +-90 deg), "
+                             f"got {getattr(spread, name)!r}")
+    room = (10.0 - max(abs(ic.theta_rate), abs(ic.phi_rate))) * w * (1.0 - 1e-9)
+    if spread.rate_range > room:
+        raise ValueError(f"rate_range must be in [0, {room:.4g}] rad/s for this orbit (the libration rates at reset "
+                         f"stay within +-10 w, w = {w:.4g} rad/s at orbit_radius = {cfg.tether.orbit_radius:g} m), "
+                         f"got {spread.rate_range!r}")
+
+
+def step_work(cfg) -> float:
+    """The estimated work of one step of the configuration ``cfg`` (units of :data:`MAX_STEP_WORK`)."""
+    if cfg.model == "rigid":
+        interval = cfg.control_dt / cfg.n_inner
+        steps = max(1, math.ceil(interval * cfg.tether.orbit_rate / DTAU_MAX - 1e-9))
+        return float(cfg.n_inner) * steps * RIGID_WORK
+    per = IMPLICIT_WORK if cfg.numerics.integrator == "implicit" else 1.0
+    return float(cfg.n_substeps) * cfg.numerics.n_elements * per
+
+
+def _check_work(cfg) -> None:
+    """Refuse a configuration whose steps would take more than seconds (:func:`step_work`)."""
+    work = step_work(cfg)
+    if work <= MAX_STEP_WORK:
+        return
+    advice = ["a smaller control_dt"]
+    if cfg.model == "rigid":
+        what = f"{cfg.n_inner:.3g} inner intervals of RK4 steps of at most {DTAU_MAX:g} rad of w t"
+    else:
+        what = (f"{cfg.n_substeps:.3g} {cfg.numerics.integrator} integrator steps of {cfg.time_step:.3g} s on "
+                f"{cfg.numerics.n_elements} elements")
+        advice.append("fewer n_elements")
+        if cfg.numerics.time_step is not None:
+            advice.append("a larger time_step")
+        if cfg.numerics.integrator == "explicit":
+            advice.append("integrator='implicit' (its step is not limited by the axial waves)")
+            if cfg.tether.axial_damping > 0.0:
+                advice.append("less axial_damping (it shrinks the explicit step)")
+    if not cfg.plain and cfg.inner_dt < cfg.control_dt:
+        advice.append("a larger inner_dt")
+    raise ValueError(f"one step of control_dt = {cfg.control_dt:g} s needs an estimated {what}: {work:.3g} work "
+                     f"units, more than the {MAX_STEP_WORK:.3g} a step may take (about half a second); use "
+                     + ", ".join(advice))
 
 
 # the randomizable fields by kind (derived from tether_env.sim.params.RANDOMIZABLE, their one home)

@@ -35,6 +35,40 @@ from .spaces import OBS_SIZE, Codec
 INITIAL_KEYS = ("theta_deg", "theta_rate", "phi_deg", "phi_rate", "length_m", "length_rate_mps")
 
 
+def initial_range(key: str, tether) -> tuple:
+    """``(low, high, low_open, unit)`` of the reset option ``options["initial"][key]`` in its own unit: the
+    allowed initial states of :class:`tether_env.sim.params.InitialConditions` (angles within +-90 deg,
+    rates within +-10 w, the length in (0, L_f]) converted with the system's orbit rate ``w``."""
+    w = tether.orbit_rate
+    lf = tether.full_length
+    return {"theta_deg": (-90.0, 90.0, False, "deg"), "phi_deg": (-90.0, 90.0, False, "deg"),
+            "theta_rate": (-10.0 * w, 10.0 * w, False, "rad/s"), "phi_rate": (-10.0 * w, 10.0 * w, False, "rad/s"),
+            "length_m": (0.0, lf, True, "m"), "length_rate_mps": (-10.0 * lf * w, 10.0 * lf * w, False, "m/s")}[key]
+
+
+def as_action(action, shape: tuple, name: str = "action") -> np.ndarray:
+    """``action`` as a float64 array of ``shape`` (the action space's, or the batch's), or ``ValueError``.
+
+    Real numbers only (integers, floats, NumPy real arrays or anything that converts to one, e.g. a
+    list or a tensor); complex numbers, booleans, strings, dicts and other objects are refused with a
+    message naming the action, as is an array of another size. A non-finite entry is refused later, by
+    the compiled step, which leaves the state untouched.
+    """
+    try:
+        raw = np.asarray(action)
+    except (TypeError, ValueError) as e:  # ragged sequences
+        raise ValueError(f"{name} must be an array of real numbers of shape {shape}, got {action!r:.200} ({e})") from None
+    if raw.dtype.kind not in "iuf":
+        raise ValueError(f"{name} must be an array of real numbers of shape {shape}, got {action!r:.200} "
+                         f"(dtype {raw.dtype})")
+    a = np.array(raw, dtype=np.float64, order="C")  # a new array: the compiled step's exact argument type
+    if a.shape != shape:
+        if a.size != int(np.prod(shape)):
+            raise ValueError(f"{name} must have shape {shape}, got {np.shape(action)}")
+        a = a.reshape(shape)
+    return a
+
+
 def _tasks_table() -> str:
     rows = ["| task | initial ``theta, theta', phi, phi'`` [deg, nondimensional], ``l`` [km], ``dl/dt`` [m/s] "
             "| target length | description |", "|---|---|---|---|"]
@@ -321,12 +355,11 @@ class TetherLibrationEnv(gym.Env):
             "length_rate_mps": ic.length_ratio_rate * t.full_length * w,
         }
         for k, v in over.items():
-            values[k] = check_real(f"options['initial'][{k!r}]", v)
-        if not 0.0 < values["length_m"] <= t.full_length:
-            raise ValueError(f"options['initial']['length_m'] must be in (0, {t.full_length:g}], got {values['length_m']!r}")
+            low, high, low_open, unit = initial_range(k, t)
+            values[k] = check_real(f"options['initial'][{k!r}]", v, low, high, low_open, unit=unit)
         try:
             return InitialConditions.from_si(t, **values)
-        except ValueError as e:
+        except ValueError as e:  # not expected: the task's state and its noise are checked at make
             raise ValueError(f"invalid initial conditions: {e}") from None
 
     def _info(self, costs: list | None) -> dict:
@@ -378,13 +411,7 @@ class TetherLibrationEnv(gym.Env):
     def step(self, action):
         if not self._started:
             raise RuntimeError("call reset() before step()")
-        a = np.asarray(action, dtype=np.float64)
-        shape = self._action_shape
-        if a.shape != shape:
-            if a.size == shape[0]:
-                a = a.reshape(shape)
-            else:
-                raise ValueError(f"action must have shape {shape}, got {np.shape(action)}")
+        a = as_action(action, self._action_shape)
         if self._done:
             raise RuntimeError("the episode has ended: call reset() before step()")
         buf = self._buf
