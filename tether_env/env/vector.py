@@ -3,9 +3,9 @@
 * :class:`TetherLibrationVectorEnv` -- a ``gymnasium.vector.VectorEnv``; what
   ``gym.make_vec("TetherLibration-v0", num_envs=N, vectorization_mode="vector_entry_point", **kwargs)``
   returns. Next-step autoreset (``metadata["autoreset_mode"]``), as Gymnasium's own vector envs.
-* :func:`make_sb3_vec` -- the same batch as a Stable-Baselines3 ``VecEnv`` (class name
-  ``TetherSB3VecEnv``, defined when SB3 is imported): same-step autoreset with ``terminal_observation`` and
-  ``TimeLimit.truncated`` in the infos, as SB3 expects.
+* :func:`make_sb3_vec` -- the same batch as a Stable-Baselines3 ``VecEnv``
+  (:class:`tether_env.env.sb3.TetherSB3VecEnv`, in its own module because it imports SB3): same-step
+  autoreset with ``terminal_observation`` and ``TimeLimit.truncated`` in the infos, as SB3 expects.
 
 Each copy is a :class:`~tether_env.env.TetherLibrationEnv` whose arrays are views into stacked
 batch arrays: resets, seeding and episode bookkeeping are the single environment's own code, and
@@ -13,9 +13,22 @@ a step is :func:`tether_env.core.envstep.batched_env_step` (numba ``prange`` ove
 advanced by the single environment's compiled step). So copy ``i`` equals a single environment
 with the matching seed and actions, bit for bit. The flexible model only: the batched kernel
 steps the continuum model (use ``vectorization_mode="sync"`` for the rigid one).
+
+Threads (:class:`ThreadChoice`): the parallel kernel runs on at most as many threads as the cores
+this process may use (``os.sched_getaffinity``), numba's thread count and the copies; idle OpenMP
+workers sleep instead of spinning (``OMP_WAIT_POLICY=PASSIVE`` unless set otherwise); and as other
+processes may hold those cores, the batch times the parallel and the one-thread kernel against each
+other now and then and steps with the faster. Both give the same numbers: every copy is advanced by
+the same compiled step, whichever thread runs it.
+
+Both faces pickle at any point (the compiled entry points are dropped and found again; the copies'
+arrays are views into the batch's again after unpickling) and continue bit-identically.
 """
 from __future__ import annotations
 
+import os
+import statistics
+import time
 from typing import Any
 
 import gymnasium as gym
@@ -34,7 +47,7 @@ from ..core.sensors import (
     M_PHI, M_PHI_RATE, M_TENSION, M_THETA, M_THETA_RATE, M_TIME,
 )
 from ..core.state import AUX_TIME, FlexibleState, FlexibleWork
-from .libration import TetherLibrationEnv, end_reason, step_info
+from .libration import TetherLibrationEnv, as_action, end_reason
 from .rewards import REWARD_TERMS
 
 # info keys read straight from the measurement vector (the single environment's ``_info``)
@@ -43,6 +56,67 @@ _INFO_SCALARS = (("time_s", M_TIME), ("theta", M_THETA), ("phi", M_PHI), ("theta
                  ("tension", M_TENSION), ("energy", M_ENERGY))
 _INFO_PAIRS = (("offset", M_OFFSET_Y, M_OFFSET_Z), ("attachment_angle", M_ANGLE_IN, M_ANGLE_OUT),
                ("deflection", M_DEFL_IN, M_DEFL_OUT))
+
+
+def usable_cores() -> int:
+    """The cores this process may run on (its CPU affinity; all of them where that is unknown)."""
+    try:
+        return len(os.sched_getaffinity(0))
+    except (AttributeError, OSError):  # not on Linux
+        return os.cpu_count() or 1
+
+
+class ThreadChoice:
+    """Whether the next batched step runs the parallel kernel (on :attr:`threads` threads) or the serial one.
+
+    ``threads = min(numba's thread count, usable_cores(), copies)``. A core this process may use can
+    still be busy with other processes: three trainings side by side, Ray workers. Then the parallel
+    kernel waits for its slowest thread and can be slower than one thread (measured: 0.22-0.51 of
+    the single environment with two CPU-bound neighbours on 2 cores). So the batch probes: every
+    :data:`EVERY` steps it runs :data:`PROBE` steps of each kernel in turn, and steps with the one
+    whose median step time was smaller until the next probe. The choice changes only the speed.
+    """
+
+    PROBE = 3
+    EVERY = 200
+
+    def __init__(self, copies: int):
+        self.copies = int(copies)
+        self.parallel = True
+        self._n = 0
+        self._times = {True: [], False: []}
+
+    @property
+    def threads(self) -> int:
+        """The parallel kernel's threads now (numba's count may change, e.g. ``numba.set_num_threads``)."""
+        return max(1, min(numba.get_num_threads(), usable_cores(), self.copies))
+
+    def next(self, threads: int) -> bool:
+        """Whether the next step runs in parallel (``threads``: :attr:`threads`)."""
+        if threads <= 1:
+            return False
+        phase = self._n % (self.EVERY + 2 * self.PROBE)
+        if phase < 2 * self.PROBE:
+            return phase % 2 == 0
+        return self.parallel
+
+    def record(self, parallel: bool, seconds: float) -> None:
+        """The wall time of the step just taken (with the kernel :meth:`next` chose)."""
+        phase = self._n % (self.EVERY + 2 * self.PROBE)
+        self._n += 1
+        if phase >= 2 * self.PROBE:
+            return
+        self._times[parallel].append(seconds)
+        if phase == 2 * self.PROBE - 1 and self._times[True] and self._times[False]:
+            self.parallel = statistics.median(self._times[True]) < statistics.median(self._times[False])
+            self._times = {True: [], False: []}
+
+
+def _prefer_yielding_workers() -> None:
+    """Idle OpenMP workers sleep instead of spinning (read when numba's OpenMP pool starts, at the first
+    parallel call; an explicit ``OMP_WAIT_POLICY`` is kept). Spinning workers took the cores from the
+    Python side of every step and from other processes."""
+    os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
 
 
 def _stack(template: tuple, n: int) -> tuple:
@@ -71,9 +145,8 @@ class _Batch:
         self.work = _stack(first.sim.work, self.num_envs)
         self.buf = b = self.config.new_buffers(self.num_envs)
         self.systems = np.zeros((self.num_envs, len(SYSTEM_FIELDS)))
-        for i, env in enumerate(self.envs):  # each copy works on its rows of the batch
-            env.sim.use_arrays(FlexibleState(*(a[i] for a in self.state)), FlexibleWork(*(a[i] for a in self.work)))
-            env.use_buffers(EnvBuffers(*(a[i] for a in self.buf[:6]), b.obs_source, b.obs_scale))
+        self._link_copies()  # each copy works on its rows of the batch
+        for i, env in enumerate(self.envs):
             env.sim.reset()
             self.systems[i] = system_row(env.sim.kernel_params)
         self.codes = np.zeros(self.num_envs, dtype=np.int64)
@@ -84,6 +157,25 @@ class _Batch:
         self._time_step = first.sim.dt
         self._noise = self.config.obs_noise_scale > 0.0
         self._kernels = {}
+        self.threads = ThreadChoice(self.num_envs)
+        _prefer_yielding_workers()
+
+    # -- pickling: the compiled entry points are found again; the copies work on the batch's rows again
+    def __getstate__(self):
+        state = self.__dict__.copy()
+        state["_kernels"] = {}
+        return state
+
+    def __setstate__(self, state):
+        self.__dict__.update(state)
+        self._link_copies()
+
+    def _link_copies(self) -> None:
+        """Make each copy's arrays views of its rows of the batch (pickling copies views as arrays)."""
+        b = self.buf
+        for i, env in enumerate(self.envs):
+            env.sim.use_arrays(FlexibleState(*(a[i] for a in self.state)), FlexibleWork(*(a[i] for a in self.work)))
+            env.use_buffers(EnvBuffers(*(a[i] for a in b[:6]), b.obs_source, b.obs_scale))
 
     @property
     def ends(self) -> np.ndarray:
@@ -99,25 +191,29 @@ class _Batch:
 
     def advance(self, actions, active) -> None:
         """One compiled call: step the ``active`` copies (codes and the copies' buffers updated in place)."""
-        a = np.asarray(actions, dtype=np.float64)
-        shape = (self.num_envs,) + self.envs[0].action_space.shape
-        if a.shape != shape:
-            if a.size == int(np.prod(shape)):
-                a = a.reshape(shape)
-            else:
-                raise ValueError(f"actions must have shape {shape}, got {np.shape(actions)}")
+        a = as_action(actions, (self.num_envs,) + self.envs[0].action_space.shape, "actions")
         bad = active & ~np.isfinite(a).all(axis=1)
         if bad.any():
             raise ValueError(f"actions must be finite, got non-finite values for copies {np.flatnonzero(bad).tolist()}")
-        # one copy or one thread: skip the parallel dispatch, which only adds latency then
-        parallel = self.num_envs > 1 and numba.get_num_threads() > 1
         args = (self.state, self.work, self.envs[0].sim.kernel_params, self.systems, self._kernel_cfg, self.buf,
-                self._inner_substeps, self._time_step, np.ascontiguousarray(a), active, self.codes)
+                self._inner_substeps, self._time_step, a, active, self.codes)
+        threads = self.threads.threads
+        parallel = self.threads.next(threads)  # one copy or one thread: the serial kernel, no parallel dispatch
         kernel = self._kernels.get(parallel)
         if kernel is None:  # resolved once: numba's per-call type dispatch costs more than a short step
             kernel = self._kernels[parallel] = entry_point(batched_env_step if parallel else batched_env_step_serial,
                                                            *args)
-        kernel(*args)
+        t0 = time.perf_counter()
+        if parallel and threads < numba.get_num_threads():
+            before = numba.get_num_threads()
+            numba.set_num_threads(threads)
+            try:
+                kernel(*args)
+            finally:
+                numba.set_num_threads(before)
+        else:
+            kernel(*args)
+        self.threads.record(parallel, time.perf_counter() - t0)
         self.steps[active] += 1
         for i in np.flatnonzero(active & (self.codes != 0)):  # failures are rare: the simulator's status
             self.envs[i].sim.record_stop(int(self.codes[i]), self.state.aux[i, AUX_TIME])
@@ -259,86 +355,13 @@ class TetherLibrationVectorEnv(gym.vector.VectorEnv):
 
 
 def make_sb3_vec(num_envs: int, **kwargs):
-    """A Stable-Baselines3 ``VecEnv`` of ``num_envs`` batched copies (same-step autoreset).
+    """A Stable-Baselines3 ``VecEnv`` of ``num_envs`` batched copies (same-step autoreset):
+    :class:`tether_env.env.sb3.TetherSB3VecEnv` (see there).
 
     Infos are SB3's list of dicts: the single environment's info, plus ``terminal_observation`` and
     ``TimeLimit.truncated`` at an episode's end. ``seed(s)`` then ``reset()`` seeds copy ``i`` with
     ``s + i``. ``VecNormalize``, ``VecMonitor`` and ``evaluate_policy`` work on it.
     """
-    from stable_baselines3.common.vec_env.base_vec_env import VecEnv  # torch, only for the SB3 face
+    from .sb3 import TetherSB3VecEnv  # optional: SB3 and torch, for the SB3 face only
 
-    class _SB3Batch(VecEnv):
-        def __init__(self):
-            self._batch = _Batch(num_envs, **kwargs)
-            first = self._batch.envs[0]
-            self.config = self._batch.config
-            super().__init__(self._batch.num_envs, first.observation_space, first.action_space)
-            self._actions = None
-
-        def reset(self):
-            b = self._batch
-            obs = np.zeros((self.num_envs,) + self.observation_space.shape, dtype=np.float32)
-            for i in range(self.num_envs):
-                opts = self._options[i] or None
-                obs[i], self.reset_infos[i] = b.reset_copy(i, seed=self._seeds[i], options=opts)
-            self._reset_seeds()
-            self._reset_options()
-            return obs
-
-        def step_async(self, actions):
-            self._actions = actions
-
-        def step_wait(self):
-            b = self._batch
-            n = self.num_envs
-            active = np.ones(n, dtype=bool)
-            b.advance(self._actions, active)
-            terminated = b.ends != END_NONE
-            truncated = b.truncations(terminated)
-            dones = terminated | truncated
-            rewards = b.rewards().astype(np.float32)
-            obs = b.observations(np.arange(n))
-            # the single environment's info per copy, from one copy of the measurements (Python
-            # floats by one tolist, the vector entries row views): per-key arrays and a loop over
-            # copies and keys cost a third of the compiled step with 64 copies
-            meas = b.buf.meas.copy()
-            rows = meas.tolist()
-            costs = b.buf.terms.tolist()
-            target = self.config.target_length
-            time_limit = (truncated & ~terminated).tolist()
-            ended = terminated.tolist()
-            done = dones.tolist()
-            infos = []
-            for i in range(n):
-                info = step_info(meas[i], rows[i], costs[i], target)
-                info["TimeLimit.truncated"] = time_limit[i]
-                if ended[i]:
-                    info["termination_reason"] = b.reasons(i)
-                if done[i]:
-                    info["terminal_observation"] = obs[i].copy()
-                    obs[i], self.reset_infos[i] = b.reset_copy(i)
-                infos.append(info)
-            return obs, rewards, dones, infos
-
-        def close(self):
-            for env in self._batch.envs:
-                env.close()
-
-        def _targets(self, indices):
-            return [self._batch.envs[i] for i in self._get_indices(indices)]
-
-        def get_attr(self, attr_name, indices=None):
-            return [getattr(e, attr_name) for e in self._targets(indices)]
-
-        def set_attr(self, attr_name, value, indices=None):
-            for e in self._targets(indices):
-                setattr(e, attr_name, value)
-
-        def env_method(self, method_name, *method_args, indices=None, **method_kwargs):
-            return [getattr(e, method_name)(*method_args, **method_kwargs) for e in self._targets(indices)]
-
-        def env_is_wrapped(self, wrapper_class, indices=None):
-            return [isinstance(e, wrapper_class) for e in self._targets(indices)]
-
-    _SB3Batch.__name__ = _SB3Batch.__qualname__ = "TetherSB3VecEnv"
-    return _SB3Batch()
+    return TetherSB3VecEnv(num_envs, **kwargs)
