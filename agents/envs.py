@@ -347,6 +347,48 @@ def vec_libration_shaping(venv, weight: float, gamma: float):
     return VecLibrationShaping(venv)
 
 
+def vec_time_feature(venv, max_steps: int, time_limit_terminal: bool = False):
+    """:class:`TimeFeature` for a ``VecEnv`` (the batched env): each copy's observation gains the
+    fraction of its episode still to come, ``1 - k / max_steps`` after ``k`` steps (1 at a reset,
+    also in the reset observation that replaces a finished episode's; the finished episode's
+    ``terminal_observation`` carries its own count). ``time_limit_terminal`` (training only): a copy's
+    end at the time limit is reported as a termination (``TimeLimit.truncated`` set to ``False``, so
+    the learner does not bootstrap beyond the end). Outermost below ``VecNormalize``: the wrappers
+    inside it see the environment's own flags and observations."""
+    if isinstance(max_steps, bool) or not isinstance(max_steps, (int, np.integer)) or max_steps < 1:
+        raise ValueError(f"max_steps must be an integer number of steps >= 1, got {max_steps!r}")
+    box = venv.observation_space
+    space = gym.spaces.Box(np.append(box.low, 0.0).astype(box.dtype), np.append(box.high, 1.0).astype(box.dtype),
+                           dtype=box.dtype)
+
+    class VecTimeFeature(VecEnvWrapper):
+        def __init__(self):
+            super().__init__(venv, observation_space=space)
+            self.steps = np.zeros(self.num_envs, dtype=np.int64)
+
+        def _remaining(self, steps):
+            return np.maximum(0.0, 1.0 - steps / max_steps)
+
+        def reset(self):
+            self.steps[:] = 0
+            obs = self.venv.reset()
+            return np.column_stack([obs, self._remaining(self.steps)]).astype(space.dtype)
+
+        def step_wait(self):
+            obs, rewards, dones, infos = self.venv.step_wait()
+            self.steps += 1
+            for i in np.flatnonzero(dones):
+                info = infos[i]
+                info["terminal_observation"] = np.append(info["terminal_observation"],
+                                                         self._remaining(self.steps[i])).astype(space.dtype)
+                if time_limit_terminal:
+                    info["TimeLimit.truncated"] = False
+            self.steps[dones] = 0
+            return np.column_stack([obs, self._remaining(self.steps)]).astype(space.dtype), rewards, dones, infos
+
+    return VecTimeFeature()
+
+
 def make_vec_env(env_id: str, n_envs: int = 1, env_kwargs: dict[str, Any] | None = None,
                  residual: dict[str, Any] | None = None, seed: int | None = None, monitor_dir: str | None = None,
                  subprocess: bool | None = None, failure_penalty: float = 0.0, vec: str = "auto",
@@ -366,8 +408,9 @@ def make_vec_env(env_id: str, n_envs: int = 1, env_kwargs: dict[str, Any] | None
     task's success criterion (training only; not with ``time_limit_terminal``, which hides the
     time limit from it).
 
-    ``time_feature`` appends :class:`TimeFeature`'s remaining-time entry to the observation;
-    ``time_limit_terminal`` (training only) makes its time limit a termination.
+    ``time_feature`` appends :class:`TimeFeature`'s remaining-time entry to the observation
+    (:func:`vec_time_feature` with ``vec="batched"``); ``time_limit_terminal`` (training only) makes
+    its time limit a termination.
 
     ``libration_shaping`` > 0 adds :func:`vec_libration_shaping` with that weight and ``gamma``
     (outside the monitor: the recorded returns stay the environment's own).
@@ -388,9 +431,9 @@ def make_vec_env(env_id: str, n_envs: int = 1, env_kwargs: dict[str, Any] | None
         raise ValueError("time_limit_terminal needs time_feature: without the time in the observation the "
                          "episode's end is not a state the learner can see")
     if vec == "batched":
-        if time_feature or final_angle_penalty or observation_entries:
-            raise ValueError("time_feature, final_angle_penalty and observation_entries are not available with "
-                             "vec='batched'; use vec='dummy' or 'subproc'")
+        if final_angle_penalty or observation_entries:
+            raise ValueError("final_angle_penalty and observation_entries are not available with vec='batched'; use "
+                             "vec='dummy' or 'subproc'")
 
         if canonical_env_id(env_id) != canonical_env_id(ENV_ID):
             raise ValueError(f"vec='batched' needs env_id {ENV_ID!r}, got {env_id!r}")
@@ -413,9 +456,9 @@ def make_vec_env(env_id: str, n_envs: int = 1, env_kwargs: dict[str, Any] | None
         if spec.success.length_tolerance_m is None:
             raise ValueError(f"final_length_penalty needs a task whose success criterion has a length tolerance "
                              f"(task {spec.name!r} has none)")
-        if time_limit_terminal:
-            raise ValueError("final_length_penalty does not combine with time_limit_terminal (the time limit is "
-                             "then reported as a termination)")
+        if time_limit_terminal and vec != "batched":  # the batch's time feature is outside the penalty
+            raise ValueError("final_length_penalty does not combine with time_limit_terminal outside vec='batched' "
+                             "(the time limit is then reported as a termination)")
         venv = vec_final_length_penalty(venv, float(final_length_penalty), spec.success)
     if time_to_target_cost or limit_penalty:
         spec = get_task((env_kwargs or {}).get("task", "stationkeeping"))
@@ -424,6 +467,8 @@ def make_vec_env(env_id: str, n_envs: int = 1, env_kwargs: dict[str, Any] | None
         venv = vec_success_cost(venv, spec, float(time_to_target_cost), float(limit_penalty), step_rad)
     if libration_shaping:
         venv = vec_libration_shaping(venv, float(libration_shaping), float(gamma))
+    if vec == "batched" and time_feature:
+        venv = vec_time_feature(venv, int(venv.get_attr("config", [0])[0].max_steps), time_limit_terminal)
     if seed is not None:
         venv.seed(seed)
     return venv

@@ -424,9 +424,55 @@ def test_time_feature_counts_down_and_makes_the_time_limit_terminal():
 
     with pytest.raises(ValueError, match="time_limit_terminal needs time_feature"):
         make_vec_env("TetherLibration-v0", 1, kw, time_limit_terminal=True)
-    with pytest.raises(ValueError, match="time_feature, final_angle_penalty and observation_entries are not "
-                                         "available with vec='batched'"):
-        make_vec_env("TetherLibration-v0", 2, kw, vec="batched", time_feature=True)
+    with pytest.raises(ValueError, match="final_angle_penalty and observation_entries are not available with "
+                                         "vec='batched'"):
+        make_vec_env("TetherLibration-v0", 2, kw, vec="batched", final_angle_penalty=1.0)
+
+
+def test_the_batched_time_feature_counts_as_the_single_envs():
+    """On the batched env the time feature is the single env's TimeFeature: 1 - k/max_steps after k
+    steps, the same observations copy by copy, 0 in the terminal observation at the time limit and
+    1 in the reset observation that replaces it; with time_limit_terminal the time limit is a
+    termination there too, and an early failure stays one."""
+    from stable_baselines3.common.vec_env import DummyVecEnv
+
+    from agents.envs import env_factory, make_vec_env, vec_time_feature
+
+    kw = {"task": "electrodynamic", "control_dt": 60.0, "duration": 0.3, "actuators": ["current"]}
+    batched = make_vec_env("TetherLibration-v0", 2, kw, vec="batched", time_feature=True, time_limit_terminal=True)
+    single = DummyVecEnv([env_factory("TetherLibration-v0", kw, rank=i, time_feature=True) for i in range(2)])
+    max_steps = batched.get_attr("config", [0])[0].max_steps
+    assert batched.observation_space.shape == single.observation_space.shape == (23,)
+    batched.seed(3)
+    single.seed(3)
+    ob, os_ = batched.reset(), single.reset()
+    np.testing.assert_array_equal(ob, os_)
+    assert np.all(ob[:, -1] == 1.0)
+    rng = np.random.default_rng(0)
+    for k in range(1, max_steps + 1):
+        a = rng.uniform(-1, 1, size=(2, 1)).astype(np.float32)
+        ob, _, db, ib = batched.step(a)
+        os_, _, ds, is_ = single.step(a)
+        assert list(db) == list(ds) == [k == max_steps] * 2
+        np.testing.assert_allclose(ob, os_, rtol=0, atol=1e-6)
+    for i in range(2):
+        np.testing.assert_allclose(ib[i]["terminal_observation"], is_[i]["terminal_observation"], rtol=0, atol=1e-6)
+        assert ib[i]["terminal_observation"][-1] == 0.0 and ob[i, -1] == 1.0
+        assert ib[i]["TimeLimit.truncated"] is False and is_[i]["TimeLimit.truncated"] is True
+
+    fail = {"task": "stationkeeping", "control_dt": 60.0, "duration": 20.0, "max_deflection": 0.01}
+    v = make_vec_env("TetherLibration-v0", 1, fail, vec="batched", time_feature=True, time_limit_terminal=True)
+    v.seed(0)
+    v.reset()
+    done = [False]
+    k = 0
+    while not done[0]:
+        _, _, done, infos = v.step(np.zeros((1,) + v.action_space.shape, dtype=np.float32))
+        k += 1
+    assert k < v.get_attr("config", [0])[0].max_steps and infos[0].get("termination_reason")
+    assert infos[0]["terminal_observation"][-1] == pytest.approx(1.0 - k / v.get_attr("config", [0])[0].max_steps)
+    with pytest.raises(ValueError, match="max_steps must be an integer"):
+        vec_time_feature(v, 0)
 
 
 def test_observation_entries_are_the_named_entries_of_the_observation():
