@@ -162,3 +162,19 @@ TetherLibration-v0/deployment:
   n_timesteps: 1000000
   eval_freq: 200000
   policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, log_std_init: -2.5}
+
+# From scratch (--variant scratch): no residual, no clone; docs/learning/record.md
+TetherLibration-v0/stationkeeping/scratch:
+  vec: batched
+  n_envs: 32
+  residual: false
+  imitation: null
+  time_feature: true
+  libration_shaping: 1.0
+  n_steps: 128
+  batch_size: 1024
+  n_epochs: 10
+  gamma: 0.99
+  n_timesteps: 1000000
+  eval_freq: 50000
+  policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, log_std_init: -1.0}
