@@ -4,7 +4,7 @@
     python -m agents.evaluate --task NAME --episodes N [--json FILE] [--markdown FILE] [--plot FILE]
                               [--env-kwargs K=V ...] [--bounds auto|shipped|compute|none]
                               [--backend local|ray] [--address A] [--workers W] [--agent PATH ...]
-                              [--policy [NAME=]module:factory ...] [--no-baselines]
+                              [--with-shipped] [--policy [NAME=]module:factory ...] [--no-baselines]
     python -m agents.evaluate --task all --episodes N --out-dir DIR
     python -m agents.evaluate [--agent PATH ...] --episodes N     (each agent's task, in turn)
 
@@ -22,7 +22,8 @@ training, training-time evaluation, tuning or demonstrations). Rows:
   ``receding_horizon`` on the retrieval task; ``--no-baselines`` leaves them out);
 * every agent trained for the task (``data/agents/*/config.yaml`` with ``task: NAME`` or
   ``env_kwargs.task == NAME``; default stationkeeping), each in its own env kwargs, with
-  ``reference_in_<agent>_env`` beside it when those differ from the task's;
+  ``reference_in_<agent>_env`` beside it when those differ from the task's (``--agent`` replaces
+  the shipped agents; ``--with-shipped`` scores both);
 * every ``--policy`` given: a factory ``factory(config) -> policy`` (any object with SB3's
   ``predict``, or a callable observation -> action);
 * ``optimal_rigid`` -- the bound (``baselines.optimal.task_bound``), read from
@@ -248,9 +249,12 @@ def run_task_cli(args, p, agent_paths=None) -> dict:
     if args.out_dir:
         args.json = args.json or os.path.join(args.out_dir, f"{args.task}.json")
         args.markdown = args.markdown or os.path.join(args.out_dir, f"{args.task}.md")
+    paths = args.agent if agent_paths is None else agent_paths
+    if args.with_shipped and paths is not None:
+        paths = list(paths) + [s for s in shipped_agents() if s not in paths]
     try:
         res = task_benchmark(args.task, args.episodes, args.seed0, parse_env_kwargs(args.env_kwargs),
-                             args.agent if agent_paths is None else agent_paths, args.bounds, args.backend,
+                             paths, args.bounds, args.backend,
                              args.workers, args.address, baselines=not args.no_baselines,
                              policies=user_policies(args.policy))
     except (ConnectionError, ImportError, ValueError, TypeError) as e:
@@ -266,6 +270,8 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--agent", action="append", default=None,
                    help="run directory or model zip (repeatable); default: the agents in data/agents/. "
                         "SB3 files are pickles: only load trusted agents.")
+    p.add_argument("--with-shipped", action="store_true",
+                   help="score the task's shipped agents (data/agents/) beside the agents given with --agent")
     p.add_argument("--policy", action="append", default=None, metavar="[NAME=]MODULE:FACTORY",
                    help="a policy factory to score beside the others (repeatable): factory(config) returns an "
                         "object with SB3's predict, or a callable observation -> action")

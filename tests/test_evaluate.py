@@ -13,7 +13,9 @@ import os
 import numpy as np
 import pytest
 
+from agents import evaluate
 from agents.evaluate import main, score_policy, task_agents, task_benchmark
+from agents.io import shipped_agents
 from baselines.optimal import BOUND_NAME, load_bounds
 from tether_env.benchmark import EpisodeJob, run_episode, task_markdown, zero_policy
 from tether_env.benchmark.report import plotted_policies
@@ -308,3 +310,23 @@ def test_score_policy_is_the_policys_leaderboard_row():
     assert row["ratio_to_reference"] == pytest.approx(np.mean(list(zero["per_seed"].values()))
                                                       / np.mean(list(ref["per_seed"].values())), rel=1e-12)
     assert row["ratio_to_bound"] is None and row["episodes"] == 2
+
+
+def test_with_shipped_scores_the_shipped_agents_beside_the_ones_given(monkeypatch, tmp_path):
+    """``--agent RUN`` replaces the shipped agents; ``--with-shipped`` scores both (each once)."""
+    seen = []
+
+    def fake_benchmark(name, episodes, seed0, overrides, agent_paths, *args, **kwargs):
+        seen.append(list(agent_paths))
+        return {"task": name, "policies": {}}
+
+    monkeypatch.setattr(evaluate, "task_benchmark", fake_benchmark)
+    monkeypatch.setattr(evaluate, "write_outputs", lambda res, *a: res)
+    run = str(tmp_path / "run")
+    main(["--task", "electrodynamic", "--agent", run])
+    main(["--task", "electrodynamic", "--agent", run, "--with-shipped"])
+    shipped = shipped_agents()
+    assert seen[0] == [run]
+    assert seen[1] == [run] + shipped and len(shipped) > 0
+    main(["--task", "electrodynamic", "--agent", shipped[0], "--with-shipped"])
+    assert seen[2] == shipped
