@@ -1,7 +1,7 @@
 # The receding-horizon teacher's plan nodes for the retrieval task, as (observation, action) rows of
 # the 120 s plan clone in the ratio tension map (--variant plans_ratio: control_dt 120 s,
 # tension_ratio 4, the observation entries of that entry plus the time left). Fitted by
-# --variant plans_ratio_fit (agents/hyperparams.yml).
+# --variant plans_ratio_fit (agents/hyperparams/ppo.yml).
 file: retrieval_plans_ratio.npz
 recorded_by: >-
   python train.py --task retrieval --algo ppo --variant plans_ratio --seed 0 --eval-episodes 0
