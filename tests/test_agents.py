@@ -254,6 +254,7 @@ def test_a_residual_composing_in_the_swing_laws_terms():
                         channels=["current"])
 
 
+@pytest.mark.slow  # tens of seconds on 2 cores: the slow tier, which .ci/run also runs
 def test_benchmark_command(tmp_path):
     """``python -m agents.evaluate --agent RUN`` scores a freshly trained run on its task's leaderboard:
     in its own env kwargs, beside the reference in the same env, with the task's reference and zero rows."""
@@ -555,6 +556,7 @@ def test_final_angle_penalty_charges_only_the_last_step():
         env_factory("TetherLibration-v0", {"task": "deployment"}, final_angle_penalty=1.0)()
 
 
+@pytest.mark.slow  # tens of seconds on 2 cores: the slow tier, which .ci/run also runs
 def test_train_reward_weights_apply_in_training_only(tmp_path):
     """``train_reward_weights`` reweights the training reward (the monitor's episode returns), while the
     saved env kwargs, and so every evaluation, keep the task's reward."""

@@ -53,6 +53,7 @@ def test_system_feature_reports_the_drawn_system():
         np.testing.assert_array_equal(feats[:3], 0.0)
 
 
+@pytest.mark.slow  # tens of seconds on 2 cores: the slow tier, which .ci/run also runs
 def test_ablation_refits_a_cloned_run(tmp_path):
     """A cloned run refitted with the system observed, another scale and fit options, scored with a
     changed scoring env; errors name what is wrong."""

@@ -109,6 +109,7 @@ def test_agents_scored_in_their_own_env(tiny):
     assert any(a in n and "own" in n for n in out["_benchmark"]["notes"])
 
 
+@pytest.mark.slow  # tens of seconds on 2 cores: the slow tier, which .ci/run also runs
 def test_local_and_ray_agree():
     pytest.importorskip("ray")
     kw = dict(name="electrodynamic", episodes=1, overrides={"duration": 0.3}, agent_paths=[], bounds="compute",

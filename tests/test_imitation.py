@@ -264,6 +264,7 @@ def swing_dagger_run(out, episodes, rounds, duration):
                        eval_episodes=0, final_episodes=0, checkpoint_freq=0, progress_bar=False, tensorboard=False)
 
 
+@pytest.mark.slow  # tens of seconds on 2 cores: the slow tier, which .ci/run also runs
 def test_dagger_flies_the_clone_and_records_the_teachers_labels(tmp_path):
     """DAgger's recording: the episode flown is the trained agent's own (the benchmark's episode of the
     saved agent on that seed, through SB3's predict and the agent's wrappers), each target is the
@@ -602,6 +603,7 @@ def test_plan_demonstrations_are_the_teachers_plan_nodes():
                                    progress=False)
 
 
+@pytest.mark.slow  # tens of seconds on 2 cores: the slow tier, which .ci/run also runs
 def test_train_clones_the_plans_and_dagger_plans_from_the_clones_states(tmp_path):
     """train.py with ``labels: plans``: the demonstrations are plan nodes, the agent observes the chosen
     entries and the time left; in a DAgger round the flown episode is the saved agent's own (the

@@ -350,6 +350,7 @@ def test_shipped_bounds_consistent(name):
                                rtol=1e-12, atol=1e-15)
 
 
+@pytest.mark.slow  # tens of seconds on 2 cores: the slow tier, which .ci/run also runs
 @pytest.mark.skipif("stationkeeping" not in SHIPPED, reason="no shipped stationkeeping bounds")
 def test_shipped_stationkeeping_bounds_recomputed():
     """Two seeds solved again give the shipped values (about 30 s)."""

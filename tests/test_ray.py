@@ -153,6 +153,7 @@ ppo:
 """
 
 
+@pytest.mark.slow  # tens of seconds on 2 cores: the slow tier, which .ci/run also runs
 def test_sweep_two_trials(local_ray, tmp_path, capsys):
     import yaml
 
@@ -258,6 +259,7 @@ def test_sweep_default_spaces_parse(capsys):
 # -------------------------------------------------------------------------------------------------
 # the RLlib example
 # -------------------------------------------------------------------------------------------------
+@pytest.mark.slow  # tens of seconds on 2 cores: the slow tier, which .ci/run also runs
 def test_rllib_example(local_ray, capsys):
     import math
 

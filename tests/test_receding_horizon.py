@@ -34,6 +34,7 @@ def first_plan():
     return policy, initial, plans
 
 
+@pytest.mark.slow  # tens of seconds on 2 cores: the slow tier, which .ci/run also runs
 def test_a_plan_is_a_trajectory_of_the_rigid_simulator_within_its_constraints(first_plan):
     policy, initial, (plan, again) = first_plan
     assert plan["converged"], plan["status"]
@@ -64,6 +65,7 @@ def test_a_plan_is_a_trajectory_of_the_rigid_simulator_within_its_constraints(fi
     assert np.all(np.abs(u[0]) <= t.current_limit + 1e-6)  # IPOPT's bound tolerance (the env clips the action)
 
 
+@pytest.mark.slow  # tens of seconds on 2 cores: the slow tier, which .ci/run also runs
 def test_flown_on_the_rigid_model_the_environment_follows_the_plan():
     env = make_env("retrieval", model="rigid")
     policy = RecedingHorizonRetrieval(env.unwrapped.config, replan_steps=10 ** 6)  # the first plan only
