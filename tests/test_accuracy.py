@@ -1,0 +1,80 @@
+"""The accuracy report (``tools/accuracy.py``) and the facts the accuracy page states.
+
+The order test is independent of the tool: the implicit step is the midpoint rule, second order
+for smooth forcing with the reel locked, so the tip position's error against a run at a 64 times
+smaller step falls by 4 per halving. The slow tests hold the reel-running numbers the accuracy
+page quotes (docs/physics/accuracy.md): if the scheme is improved they fail, and the page must be
+updated with them.
+"""
+from __future__ import annotations
+
+import json
+import math
+import os
+import sys
+
+import numpy as np
+import pytest
+
+from tether_env.sim.flexible import FlexibleSimulator
+from tether_env.sim.params import InitialConditions, NumericsParams
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "tools"))
+
+import accuracy  # noqa: E402
+
+
+def _tip(dt: float, duration: float = 1200.0) -> np.ndarray:
+    """Tip position [m] after ``duration`` under ``I = 0.5 sin(w t)`` A held 10 s, reel locked, 10 elements."""
+    sim = FlexibleSimulator(numerics=NumericsParams(n_elements=10, time_step=dt),
+                            initial=InitialConditions.from_degrees(theta_deg=10.0, phi_deg=5.0))
+    w = sim.tether.orbit_rate
+    for k in range(int(duration / 10.0)):
+        sim.advance(10.0, current=0.5 * math.sin(w * 10.0 * k))
+    return sim.node_positions()[-1]
+
+
+def test_the_implicit_step_is_second_order_with_the_reel_locked():
+    ref = _tip(1.0 / 32)
+    errors = [float(np.linalg.norm(_tip(dt) - ref)) for dt in (2.0, 1.0, 0.5)]
+    ratios = [a / b for a, b in zip(errors, errors[1:])]
+    assert errors[1] > 1e-5  # a real error, not round-off
+    assert all(3.3 < r < 4.7 for r in ratios), (errors, ratios)
+
+
+def test_the_horizon_is_where_the_perturbed_run_overtakes_the_step_error():
+    err = np.array([0.0, 1.0, 2.0, 3.0, 4.0, 5.0])
+    spread = np.array([1e-9, 1e-3, 0.5, 2.5, 9.0, 20.0])
+    assert accuracy.horizon_index(err, spread) == 4  # running max 9 > 4, first
+    assert accuracy.horizon_index(err, np.full(6, 1e-9)) == 5  # never grows: the whole run
+    # a start value larger than the error (an angle's 1e-9 rad) does not count until it has grown
+    assert accuracy.horizon_index(np.array([0.0, 1e-12, 2e-12, 3e-9]), np.array([1e-9, 1e-9, 1.5e-9, 4e-9])) == 3
+
+
+def test_quick_report(tmp_path):
+    path = tmp_path / "accuracy.json"
+    report = accuracy.main(["--quick", "--json", str(path)])
+    stored = json.loads(path.read_text())
+    assert stored["command"] and stored["machine"]["cpu"]
+    assert [c["case"] for c in stored["cases"]] == ["random", "stationkeeping"]
+    for case in report["cases"]:
+        assert set(case["quantities"]) == {q[0] for q in accuracy.QUANTITIES}
+        for q in case["quantities"].values():
+            assert 0.0 <= q["horizon_s"] <= case["duration_s"]
+            assert all(math.isfinite(e) and e >= 0.0 for e in q["errors"].values())
+    random_case, keeping = report["cases"]
+    # the stationkeeping reel is locked: the same length at every step
+    assert keeping["quantities"]["length"]["errors"] == {"1": 0.0, "2": 0.0, "4": 0.0}
+    # random tension commands run the reel: the energy change errs, less at smaller steps
+    e = random_case["quantities"]["energy_change"]["errors"]
+    assert e["1"] > e["2"] > e["4"] > 0.0
+    assert "| random | energy_change [J] |" in accuracy.markdown(report)
+
+
+@pytest.mark.slow
+def test_the_reel_running_error_is_what_the_docs_state():
+    # docs/physics/accuracy.md: 6.98, 1.62 and 0.28 m at 1, 1/4 and 1/16 s, first order
+    r = accuracy.reel_running()
+    e = r["errors_m"]
+    assert 5.5 < e["1"] < 8.5 and 1.2 < e["0.25"] < 2.1 and 0.18 < e["0.0625"] < 0.4, e
+    assert all(0.8 < o < 1.5 for o in r["orders"]), r["orders"]

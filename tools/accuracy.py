@@ -1,0 +1,412 @@
+"""The flexible model's error against converged solutions (``python tools/accuracy.py``).
+
+Each case is run at the default integrator step ``dt`` (``NumericsParams.time_step``; 1 s for
+the implicit integrator), at ``dt/2`` and ``dt/4``, and at ``dt/64``, the converged reference;
+the reference is run a second time with its start turned by 1e-9 rad in ``theta`` (the whole
+tether rotated about the orbit normal). The cases:
+
+* ``random``: uniform random controls of every actuator (current, deployer tension, attachment
+  velocity) held 1 s each, from the vertical, fully deployed tether;
+* one per benchmark task: the reference controller's actions recorded in the task's benchmark
+  environment at the default step on one tuning seed (``tether_env.tasks.seeds.TUNING``), then
+  replayed open loop in the same environment with a smaller integrator step (env kwarg
+  ``time_step``; the environment's inner laws, the wave-absorbing attachment and the actuator
+  lag, run at their own fixed period whatever the step).
+
+For each quantity -- ``theta``, ``phi``, the deployed length, the midpoint deflection
+``|d|``, its running maximum, the deployer tension and the energy change ``J(t) - J(0)`` -- the
+error of a run is its largest distance from the reference over the *deterministic horizon*: up
+to the first sample where the perturbed reference has moved further from the reference than the
+default step has (the running maxima of the two distances), the perturbation having at least
+doubled from its start. Past it a difference of the size of
+the step error is made by a 1e-9 rad change of the start, so a pointwise comparison means
+nothing there. The horizon is found at the default step and used for ``dt/2`` and ``dt/4`` too;
+``order`` is ``log2`` of the ratio of successive errors (2 for a second-order scheme).
+
+``--metrics`` adds each task's benchmark metric and success count at ``dt``, ``dt/2`` and
+``dt/4`` (:mod:`tools.step_convergence`, the reference controller), on the held-out seeds by
+default (measured, not tuned on).
+
+    python tools/accuracy.py                       # the report: docs/physics/accuracy.json and a Markdown table
+    python tools/accuracy.py --metrics             # with the benchmark metrics on 50 held-out seeds (slow)
+    python tools/accuracy.py --quick --json /tmp/a.json   # seconds: short runs, reference at dt/16
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import sys
+import time
+import warnings
+
+import gymnasium as gym
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # the sibling step_convergence
+
+import step_convergence  # noqa: E402
+import verify  # noqa: E402
+
+from agents.evaluate import policy_factory  # noqa: E402
+from tether_env.benchmark.policies import build_policy  # noqa: E402
+from tether_env.core.sensors import M_DEFL_IN, M_DEFL_OUT, M_ENERGY, M_LENGTH, M_PHI, M_TENSION, M_THETA, M_TIME  # noqa: E402
+from tether_env.env import ENV_ID  # noqa: E402
+from tether_env.provenance import command_line, machine  # noqa: E402
+from tether_env.sim import analysis  # noqa: E402
+from tether_env.sim.flexible import FlexibleSimulator  # noqa: E402
+from tether_env.sim.params import InitialConditions, NumericsParams, TetherParams, default_time_step  # noqa: E402
+from tether_env.tasks import benchmark_tasks, task  # noqa: E402
+from tether_env.tasks.seeds import HELDOUT, TUNING  # noqa: E402
+
+DEFAULT_JSON = os.path.join("docs", "physics", "accuracy.json")
+PERTURBATION = 1e-9  # rad, the start change that sets the deterministic horizon
+DIVISORS = (1, 2, 4)  # the steps measured: dt / divisor
+GROWTH = 2.0  # the perturbation counts once it has grown this much
+REFERENCE_DIVISOR = 64  # the converged solution: dt / 64
+QUICK_REFERENCE_DIVISOR = 16
+QUANTITIES = (  # name, unit, what
+    ("theta", "rad", "in-plane libration angle"),
+    ("phi", "rad", "out-of-plane libration angle"),
+    ("length", "m", "deployed (natural) length"),
+    ("deflection", "m", "midpoint deflection |d| from the chord"),
+    ("max_deflection", "m", "running maximum of |d|"),
+    ("tension", "N", "deployer tension"),
+    ("energy_change", "J", "J(t) - J(0), the Jacobi integral's change"),
+)
+REEL_STEPS = (1.0, 1.0 / 4, 1.0 / 16)  # s, the reel-running case's steps (first order: a factor 4 between them)
+REEL_REFERENCE_STEP = 1.0 / 64  # s
+LATE_RETRIEVAL_CUT = 17.5  # rad of w t: the retrieval is deterministic up to here (1e-6 deg starts agree)
+RANDOM_HOLD = 1.0  # s, each random control is held this long
+RANDOM_DURATION = 60.0  # s (the horizon under random actions is some 10-30 s)
+
+
+# -- sampling and perturbing ----------------------------------------------------------------
+def sample(sim) -> list[float]:
+    """``[t, theta, phi, length, |d|, tension, J]`` of the simulator now (SI units)."""
+    m = sim.measure_array()
+    return [float(m[M_TIME]), float(m[M_THETA]), float(m[M_PHI]), float(m[M_LENGTH]),
+            float(math.hypot(m[M_DEFL_IN], m[M_DEFL_OUT])), float(m[M_TENSION]), float(m[M_ENERGY])]
+
+
+def series(rows) -> dict:
+    """The sampled rows as time series of :data:`QUANTITIES` (and ``time_s``)."""
+    a = np.asarray(rows, dtype=float)
+    return {"time_s": a[:, 0], "theta": a[:, 1], "phi": a[:, 2], "length": a[:, 3], "deflection": a[:, 4],
+            "max_deflection": np.maximum.accumulate(a[:, 4]), "tension": a[:, 5], "energy_change": a[:, 6] - a[0, 6]}
+
+
+def turn_theta(sim: FlexibleSimulator, angle: float) -> None:
+    """Rotate every node's position and velocity about the orbit normal (z) by ``angle`` [rad]: ``theta += angle``."""
+    c, s = math.cos(angle), math.sin(angle)
+    n = sim.n_deployed + 1
+    for arr in (sim.state.pos, sim.state.vel):
+        x, y = arr[:n, 0].copy(), arr[:n, 1].copy()
+        arr[:n, 0] = c * x - s * y
+        arr[:n, 1] = s * x + c * y
+
+
+# -- the random-action case -----------------------------------------------------------------
+def random_controls(tether: TetherParams, duration: float, seed: int) -> list:
+    """Uniform random ``(current [A], tension [N], (v_y, v_z) [m/s])`` for each hold of :data:`RANDOM_HOLD`.
+
+    The current over its limit, the tension over ``[0, 2 T_eq(L)]``, the attachment velocity over its limit.
+    """
+    rng = np.random.default_rng(seed)
+    teq = analysis.equilibrium_tension(tether)
+    n = int(round(duration / RANDOM_HOLD))
+    out = []
+    for _ in range(n):
+        i, t, vy, vz = rng.uniform(-1.0, 1.0, 4)
+        out.append((i * tether.current_limit, (t + 1.0) * teq,
+                    (vy * tether.attachment_speed_limit, vz * tether.attachment_speed_limit)))
+    return out
+
+
+def run_random(controls, time_step: float, perturb: float = 0.0) -> dict:
+    """The random controls on the flexible simulator (Table 1 system, vertical, full length) at ``time_step``."""
+    sim = FlexibleSimulator(TetherParams(), NumericsParams(time_step=time_step), InitialConditions())
+    if perturb:
+        turn_theta(sim, perturb)
+    rows = [sample(sim)]
+    for current, tension, vel in controls:
+        status = sim.advance(RANDOM_HOLD, current=current, tension=tension, attachment_velocity=vel)
+        if not status.ok:
+            break
+        rows.append(sample(sim))
+    return series(rows)
+
+
+# -- the benchmark tasks' cases ---------------------------------------------------------------
+def _env(name: str, time_step: float | None):
+    kwargs = task(name).env_kwargs() if time_step is None else task(name).env_kwargs(time_step=time_step)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        return gym.make(ENV_ID, **kwargs)
+
+
+def reference_actions(name: str, seed: int, max_steps: int | None = None) -> np.ndarray:
+    """The reference controller's actions ``(steps, n_actions)`` on task ``name``'s benchmark env (default step)."""
+    env = _env(name, None)
+    policy = build_policy(policy_factory("reference", True), env.unwrapped.config)
+    obs, _ = env.reset(seed=seed)
+    actions, state, start = [], None, True
+    while max_steps is None or len(actions) < max_steps:
+        action, state = policy.predict(obs, state=state, episode_start=np.array([start]), deterministic=True)
+        start = False
+        actions.append(np.asarray(action, dtype=np.float64).copy())
+        obs, _, terminated, truncated, _ = env.step(action)
+        if terminated or truncated:
+            break
+    env.close()
+    return np.asarray(actions)
+
+
+def replay(name: str, seed: int, actions: np.ndarray, time_step: float, perturb: float = 0.0) -> dict:
+    """``actions`` replayed open loop in task ``name``'s benchmark env at integrator step ``time_step``."""
+    env = _env(name, time_step)
+    env.reset(seed=seed)
+    sim = env.unwrapped.sim
+    if perturb:
+        turn_theta(sim, perturb)
+    rows = [sample(sim)]
+    for a in actions:
+        _, _, terminated, _, _ = env.step(a.astype(np.float32))
+        rows.append(sample(sim))
+        if terminated:
+            break
+    env.close()
+    return series(rows)
+
+
+# -- the comparison -------------------------------------------------------------------------
+def _trim(runs: dict) -> dict:
+    """All runs cut to the shortest (a run that ended early)."""
+    n = min(len(r["time_s"]) for r in runs.values())
+    return {k: {q: v[:n] for q, v in r.items()} for k, r in runs.items()}
+
+
+def horizon_index(err: np.ndarray, spread: np.ndarray) -> int:
+    """The first sample where the running maximum of ``spread`` exceeds that of ``err`` and has *grown*, to more
+    than :data:`GROWTH` times its start (an angle starts ``PERTURBATION`` apart); the last sample if never."""
+    e, d = np.maximum.accumulate(err), np.maximum.accumulate(spread)
+    past = np.nonzero((d > e) & (d > GROWTH * spread[0]))[0]
+    return int(past[0]) if past.size else len(err) - 1
+
+
+def compare(runs: dict, divisors=DIVISORS) -> dict:
+    """Errors against ``runs["reference"]`` over the deterministic horizon (see the module docstring).
+
+    ``runs`` maps each divisor (and ``"reference"``, ``"perturbed"``) to :func:`series`. Returns, per
+    quantity, the horizon [s], the reference's largest magnitude there (``scale``), the error at each
+    divisor, and the orders ``log2(e(dt/k) / e(dt/2k))``.
+    """
+    runs = _trim(runs)
+    ref, pert = runs["reference"], runs["perturbed"]
+    t = ref["time_s"]
+    out = {}
+    for name, unit, _ in QUANTITIES:
+        err = {k: np.abs(runs[k][name] - ref[name]) for k in divisors}
+        spread = np.abs(pert[name] - ref[name])
+        i = horizon_index(err[divisors[0]], spread)
+        errors = {str(k): float(err[k][: i + 1].max()) for k in divisors}
+        orders = [math.log2(errors[str(a)] / errors[str(b)]) if errors[str(b)] > 0.0 and errors[str(a)] > 0.0
+                  else None for a, b in zip(divisors, divisors[1:])]
+        out[name] = {"unit": unit, "horizon_s": float(t[i]), "whole_run": bool(i == len(t) - 1),
+                     "scale": float(np.abs(ref[name][: i + 1]).max()), "spread": float(spread[: i + 1].max()),
+                     "errors": errors, "orders": orders}
+    return {"duration_s": float(t[-1]), "quantities": out}
+
+
+def run_case(make_run, dt0: float, ref_div: int, divisors=DIVISORS) -> dict:
+    """``make_run(time_step, perturb) -> series`` at every divisor, the reference and its perturbed twin."""
+    runs = {k: make_run(dt0 / k, 0.0) for k in divisors}
+    runs["reference"] = make_run(dt0 / ref_div, 0.0)
+    runs["perturbed"] = make_run(dt0 / ref_div, PERTURBATION)
+    return compare(runs, divisors)
+
+
+def random_case(dt0: float, ref_div: int, duration: float, seed: int) -> dict:
+    controls = random_controls(TetherParams(), duration, seed)
+    out = run_case(lambda ts, p: run_random(controls, ts, p), dt0, ref_div)
+    out.update(case="random", description=f"random controls of every actuator held {RANDOM_HOLD:g} s, "
+                                          f"{duration:g} s from the vertical (control seed {seed})")
+    return out
+
+
+def task_case(name: str, dt0: float, ref_div: int, seed: int, max_steps: int | None) -> dict:
+    actions = reference_actions(name, seed, max_steps)
+    out = run_case(lambda ts, p: replay(name, seed, actions, ts, p), dt0, ref_div)
+    out.update(case=name, description=f"the reference's {len(actions)} actions on task {name!r}, "
+                                      f"seed {seed}, replayed open loop")
+    return out
+
+
+# -- the known limits: the reel running, the late retrieval ---------------------------------
+def reel_run(time_step: float, duration: float = 2000.0, hold: float = 10.0, ratio: float = 0.8,
+             current: float = 0.3) -> float:
+    """Deployed length [m] after ``duration`` of the deployment task's start under ``T = ratio T_eq(l)``
+    (``l`` sampled every ``hold`` s) and ``current`` A, at integrator step ``time_step``."""
+    spec = task("deployment")
+    sim = FlexibleSimulator(spec.tether, spec.numerics.replace(time_step=time_step), spec.initial)
+    for _ in range(int(round(duration / hold))):
+        length = float(sim.measure_array()[M_LENGTH])
+        sim.advance(hold, current=current, tension=ratio * analysis.equilibrium_tension(spec.tether, length))
+    return float(sim.measure_array()[M_LENGTH])
+
+
+def reel_running(steps=REEL_STEPS, reference=REEL_REFERENCE_STEP, duration: float = 2000.0) -> dict:
+    """The deployed length's error against the run at ``reference`` [s] for each step, and the orders."""
+    ref = reel_run(reference, duration)
+    errors = {f"{s:g}": abs(reel_run(s, duration) - ref) for s in steps}
+    e = list(errors.values())
+    orders = [math.log2(a / b) / math.log2(s0 / s1) if a > 0 and b > 0 else None
+              for a, b, s0, s1 in zip(e, e[1:], steps, steps[1:])]
+    return {"description": f"deployment from the task's start, T = 0.8 T_eq(l) sampled every 10 s, 0.3 A, "
+                           f"{duration:g} s: deployed length against the step {reference:g} s",
+            "reference_step_s": reference, "length_m": ref, "errors_m": errors, "orders": orders}
+
+
+def late_retrieval(divisors=(2, 4, 8), cut: float = LATE_RETRIEVAL_CUT) -> dict:
+    """The Table 1 retrieval with the reference law (closed loop, :func:`verify._retrieval`) at the default step
+    and at smaller ones: the largest pointwise difference of ``|d|`` and of the length up to ``cut`` rad."""
+    dt0 = float(verify.FLEX_DT)
+    tau, d0, l0 = verify._retrieval(dt0, duration=cut)
+    m = tau <= cut
+    out = {"cut_rad": cut, "peak_deflection_m": float(d0[m].max()), "deflection_m": {}, "length_m": {}}
+    for k in divisors:
+        _, d, length = verify._retrieval(dt0 / k, duration=cut)
+        n = min(len(d), len(d0))
+        mm = m[:n]
+        out["deflection_m"][str(k)] = float(np.abs(d[:n] - d0[:n])[mm].max())
+        out["length_m"][str(k)] = float(np.abs(length[:n] - l0[:n])[mm].max())
+    return out
+
+
+# -- the benchmark metrics (tools/step_convergence.py) ---------------------------------------
+def metric_convergence(name: str, seeds: int, seed0: int, steps, workers=None) -> dict:
+    """The reference's benchmark metric and successes on task ``name`` at each step (:mod:`tools.step_convergence`)."""
+    argv = ["--policy", "reference", "--task", name, "--seeds", str(seeds), "--seed0", str(seed0),
+            "--steps", *map(str, steps)]
+    if workers:
+        argv += ["--workers", str(workers)]
+    res = step_convergence.main(argv)
+    primary = task(name).primary_metric
+    base = res[steps[0]]
+    out = {"metric": primary, "seeds": f"{seed0}..{seed0 + seeds - 1}", "steps": {}}
+    for s in steps:
+        rows = res[s]
+        vals = np.array([rows[k]["primary"] for k in base], dtype=float)
+        ref_vals = np.array([base[k]["primary"] for k in base], dtype=float)
+        rel = np.abs(vals - ref_vals) / np.maximum(np.abs(ref_vals), 1e-300)
+        out["steps"][str(s)] = {
+            "successes": int(sum(rows[k]["success"] for k in base)), "mean": float(vals.mean()),
+            "same_outcome": int(sum(rows[k]["success"] == base[k]["success"] for k in base)),
+            "median_rel_diff": float(np.median(rel)), "max_rel_diff": float(rel.max())}
+    return out
+
+
+# -- the report -----------------------------------------------------------------------------
+def _fmt(x) -> str:
+    if x is None:
+        return "-"
+    return "0" if x == 0.0 else f"{x:.3g}"
+
+
+def markdown(report: dict) -> str:
+    """The report's tables (Markdown)."""
+    dt0 = report["time_step_s"]
+    lines = [f"Errors against the converged solution (step {dt0:g}/{report['reference_divisor']} s) over the "
+             "deterministic horizon (`python tools/accuracy.py`):", "",
+             f"| case | quantity | horizon [s] | scale | error at {dt0:g} s | at {dt0 / 2:g} s | at {dt0 / 4:g} s "
+             "| orders |", "|---|---|---|---|---|---|---|---|"]
+    for case in report["cases"]:
+        for name, unit, _ in QUANTITIES:
+            q = case["quantities"][name]
+            e = q["errors"]
+            hz = f"{q['horizon_s']:.0f}" + (" (all)" if q["whole_run"] else "")
+            lines.append(f"| {case['case']} | {name} [{unit}] | {hz} | {_fmt(q['scale'])} | {_fmt(e['1'])} "
+                         f"| {_fmt(e['2'])} | {_fmt(e['4'])} | {', '.join(_fmt(o) for o in q['orders'])} |")
+    reel = report.get("reel_running")
+    if reel:
+        steps = ", ".join(f"{float(k):g} s: {v:.3g} m" for k, v in reel["errors_m"].items())
+        lines += ["", f"Reel running ({reel['description']}): {steps}; orders "
+                  f"{', '.join(_fmt(o) for o in reel['orders'])}."]
+    late = report.get("late_retrieval")
+    if late:
+        diffs = ", ".join(f"dt/{k}: {v:.3g} m ({100 * v / late['peak_deflection_m']:.2g} % of the peak)"
+                          for k, v in late["deflection_m"].items())
+        lengths = ", ".join(f"dt/{k}: {v:.3g} m" for k, v in late["length_m"].items())
+        lines += ["", f"Late retrieval (Table 1, the reference law, closed loop, up to {late['cut_rad']:g} rad): "
+                  f"largest |d| difference from the default step {diffs}, peak {late['peak_deflection_m']:.3g} m; "
+                  f"length {lengths}."]
+    if report.get("metrics"):
+        lines += ["", "The reference's benchmark metric at smaller steps (`python tools/accuracy.py --metrics`, "
+                  "which runs `tools/step_convergence.py`):", "",
+                  "| task | metric | seeds | step [s] | successes | mean | same outcome as the default step "
+                  "| median / max per-seed difference |", "|---|---|---|---|---|---|---|---|"]
+        for name, m in report["metrics"].items():
+            for s, r in m["steps"].items():
+                lines.append(f"| {name} | {m['metric']} | {m['seeds']} | {s} | {r['successes']} | {r['mean']:.5g} "
+                             f"| {r['same_outcome']} | {100 * r['median_rel_diff']:.2g} % / "
+                             f"{100 * r['max_rel_diff']:.2g} % |")
+    return "\n".join(lines)
+
+
+def build_report(args) -> dict:
+    dt0 = float(default_time_step(TetherParams(), NumericsParams()))
+    ref_div = QUICK_REFERENCE_DIVISOR if args.quick else REFERENCE_DIVISOR
+    duration = 10.0 if args.quick else RANDOM_DURATION
+    max_steps = 3 if args.quick else None
+    tasks = args.tasks if args.tasks is not None else (["stationkeeping"] if args.quick else list(benchmark_tasks()))
+    t0 = time.process_time()
+    cases = [random_case(dt0, ref_div, duration, TUNING.first)]
+    for name in tasks:
+        cases.append(task_case(name, dt0, ref_div, args.seed, max_steps))
+        print(f"  {name}: done ({time.process_time() - t0:.0f} s CPU)", file=sys.stderr)
+    report = {"command": command_line(), "machine": machine(), "time_step_s": dt0, "reference_divisor": ref_div,
+              "perturbation_rad": PERTURBATION, "divisors": list(DIVISORS), "cases": cases}
+    if args.metrics:
+        steps = [dt0 / k for k in DIVISORS]
+        report["metrics"] = {name: metric_convergence(name, args.metric_seeds, args.metric_seed0, steps, args.workers)
+                             for name in tasks}
+    if not args.quick:
+        report["reel_running"] = reel_running()
+        report["late_retrieval"] = late_retrieval()
+    report["cpu_s"] = time.process_time() - t0
+    return report
+
+
+def main(argv=None) -> dict:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--quick", action="store_true", help="seconds: 10 s of random controls, 3 control steps of "
+                   f"stationkeeping, reference at dt/{QUICK_REFERENCE_DIVISOR}")
+    p.add_argument("--tasks", nargs="*", default=None, help="benchmark tasks to replay (default: all)")
+    p.add_argument("--seed", type=int, default=TUNING.first, help=f"the tasks' reset seed (a tuning seed, "
+                   f"default {TUNING.first})")
+    p.add_argument("--metrics", action="store_true", help="add the benchmark metrics at dt, dt/2, dt/4 (slow)")
+    p.add_argument("--metric-seeds", type=int, default=50)
+    p.add_argument("--metric-seed0", type=int, default=HELDOUT.first,
+                   help=f"first seed of the metrics (default {HELDOUT.first}, the held-out seeds: measured only)")
+    p.add_argument("--workers", type=int, default=None)
+    p.add_argument("--json", default=DEFAULT_JSON, help=f"where to write the report (default {DEFAULT_JSON})")
+    args = p.parse_args(argv)
+    if args.tasks is not None:
+        bad = [t for t in args.tasks if t not in benchmark_tasks()]
+        if bad:
+            p.error(f"--tasks must be among {', '.join(benchmark_tasks())}, got {', '.join(bad)}")
+    if args.seed not in TUNING:
+        p.error(f"--seed must be a tuning seed ({TUNING.first}..{TUNING.stop - 1}), got {args.seed}")
+    report = build_report(args)
+    print(markdown(report))
+    if args.json:
+        os.makedirs(os.path.dirname(os.path.abspath(args.json)), exist_ok=True)
+        with open(args.json, "w") as f:
+            json.dump(report, f, indent=1)
+        print(f"wrote {args.json} ({report['cpu_s']:.0f} s CPU)", file=sys.stderr)
+    return report
+
+
+if __name__ == "__main__":
+    main()
