@@ -64,6 +64,7 @@ DEFAULT_JSON = os.path.join("docs", "physics", "accuracy.json")
 PERTURBATION = 1e-9  # rad, the start change that sets the deterministic horizon
 DIVISORS = (1, 2, 4)  # the steps measured: dt / divisor
 GROWTH = 2.0  # the perturbation counts once it has grown this much
+FLOOR = 1e-6  # ... and is more than this fraction of the quantity's largest magnitude (not round-off)
 REFERENCE_DIVISOR = 64  # the converged solution: dt / 64
 QUICK_REFERENCE_DIVISOR = 16
 QUANTITIES = (  # name, unit, what
@@ -187,11 +188,12 @@ def _trim(runs: dict) -> dict:
     return {k: {q: v[:n] for q, v in r.items()} for k, r in runs.items()}
 
 
-def horizon_index(err: np.ndarray, spread: np.ndarray) -> int:
-    """The first sample where the running maximum of ``spread`` exceeds that of ``err`` and has *grown*, to more
-    than :data:`GROWTH` times its start (an angle starts ``PERTURBATION`` apart); the last sample if never."""
+def horizon_index(err: np.ndarray, spread: np.ndarray, floor: float = 0.0) -> int:
+    """The first sample where the running maximum of ``spread`` exceeds that of ``err``, has *grown* to more than
+    :data:`GROWTH` times its start (an angle starts ``PERTURBATION`` apart) and exceeds ``floor`` (round-off:
+    :data:`FLOOR` times the quantity's largest magnitude); the last sample if it never does."""
     e, d = np.maximum.accumulate(err), np.maximum.accumulate(spread)
-    past = np.nonzero((d > e) & (d > GROWTH * spread[0]))[0]
+    past = np.nonzero((d > e) & (d > GROWTH * spread[0]) & (d > floor))[0]
     return int(past[0]) if past.size else len(err) - 1
 
 
@@ -209,27 +211,36 @@ def compare(runs: dict, divisors=DIVISORS) -> dict:
     for name, unit, _ in QUANTITIES:
         err = {k: np.abs(runs[k][name] - ref[name]) for k in divisors}
         spread = np.abs(pert[name] - ref[name])
-        i = horizon_index(err[divisors[0]], spread)
+        i = horizon_index(err[divisors[0]], spread, FLOOR * float(np.abs(ref[name]).max()))
         errors = {str(k): float(err[k][: i + 1].max()) for k in divisors}
+        worst = int(np.argmax(err[divisors[0]][: i + 1]))
         orders = [math.log2(errors[str(a)] / errors[str(b)]) if errors[str(b)] > 0.0 and errors[str(a)] > 0.0
                   else None for a, b in zip(divisors, divisors[1:])]
         out[name] = {"unit": unit, "horizon_s": float(t[i]), "whole_run": bool(i == len(t) - 1),
                      "scale": float(np.abs(ref[name][: i + 1]).max()), "spread": float(spread[: i + 1].max()),
+                     "worst_time_s": float(t[worst]),
                      "errors": errors, "orders": orders}
     return {"duration_s": float(t[-1]), "quantities": out}
 
 
-def run_case(make_run, dt0: float, ref_div: int, divisors=DIVISORS) -> dict:
-    """``make_run(time_step, perturb) -> series`` at every divisor, the reference and its perturbed twin."""
+def run_case(make_run, dt0: float, ref_div: int, divisors=DIVISORS) -> tuple[dict, dict]:
+    """``make_run(time_step, perturb) -> series`` at every divisor, the reference and its perturbed twin:
+    ``(compare(runs), runs)``."""
     runs = {k: make_run(dt0 / k, 0.0) for k in divisors}
     runs["reference"] = make_run(dt0 / ref_div, 0.0)
     runs["perturbed"] = make_run(dt0 / ref_div, PERTURBATION)
-    return compare(runs, divisors)
+    return compare(runs, divisors), _trim(runs)
 
 
-def random_case(dt0: float, ref_div: int, duration: float, seed: int) -> dict:
+def random_case(dt0: float, ref_div: int, duration: float, seed: int, at: float = 10.0) -> dict:
+    """The random-control case; ``energy_at`` is the relative error of ``J(at) - J(0)`` at each divisor."""
     controls = random_controls(TetherParams(), duration, seed)
-    out = run_case(lambda ts, p: run_random(controls, ts, p), dt0, ref_div)
+    out, runs = run_case(lambda ts, p: run_random(controls, ts, p), dt0, ref_div)
+    i = int(np.searchsorted(runs["reference"]["time_s"], at - 1e-9))
+    ref = runs["reference"]["energy_change"][i]
+    out["energy_at"] = {"time_s": float(runs["reference"]["time_s"][i]), "reference_J": float(ref),
+                        "relative_errors": {str(k): float(abs(runs[k]["energy_change"][i] / ref - 1.0))
+                                            for k in DIVISORS}}
     out.update(case="random", description=f"random controls of every actuator held {RANDOM_HOLD:g} s, "
                                           f"{duration:g} s from the vertical (control seed {seed})")
     return out
@@ -237,7 +248,7 @@ def random_case(dt0: float, ref_div: int, duration: float, seed: int) -> dict:
 
 def task_case(name: str, dt0: float, ref_div: int, seed: int, max_steps: int | None) -> dict:
     actions = reference_actions(name, seed, max_steps)
-    out = run_case(lambda ts, p: replay(name, seed, actions, ts, p), dt0, ref_div)
+    out, _ = run_case(lambda ts, p: replay(name, seed, actions, ts, p), dt0, ref_div)
     out.update(case=name, description=f"the reference's {len(actions)} actions on task {name!r}, "
                                       f"seed {seed}, replayed open loop")
     return out
@@ -328,6 +339,12 @@ def markdown(report: dict) -> str:
             hz = f"{q['horizon_s']:.0f}" + (" (all)" if q["whole_run"] else "")
             lines.append(f"| {case['case']} | {name} [{unit}] | {hz} | {_fmt(q['scale'])} | {_fmt(e['1'])} "
                          f"| {_fmt(e['2'])} | {_fmt(e['4'])} | {', '.join(_fmt(o) for o in q['orders'])} |")
+    for case in report["cases"]:
+        if "energy_at" in case:
+            ea = case["energy_at"]
+            rel = ", ".join(f"{100 * v:.2g} % at {dt0 / int(k):g} s" for k, v in ea["relative_errors"].items())
+            lines += ["", f"Random controls, the energy change over the first {ea['time_s']:g} s "
+                      f"({ea['reference_J']:.4g} J converged): errs by {rel}."]
     reel = report.get("reel_running")
     if reel:
         steps = ", ".join(f"{float(k):g} s: {v:.3g} m" for k, v in reel["errors_m"].items())

@@ -4,6 +4,11 @@ Each row runs the simulator, measures one quantity and compares it with an analy
 a conservation law, the other model or a convergence rate. The flexible model runs with its default
 (implicit) integrator unless a row names the explicit one. The README's table is this
 command's Markdown output (``--markdown``). The same facts are asserted by the test-suite.
+
+The energy rows are the implicit scheme's conservation check: its discrete gradient closes the
+budget to the Newton tolerance at any step, so they show the scheme is implemented consistently,
+not that its trajectories are accurate. The error against converged solutions is measured by
+``python tools/accuracy.py`` (docs/physics/accuracy.md).
 """
 from __future__ import annotations
 
@@ -104,6 +109,9 @@ def retrieval_convergence(cut_rad: float = 17.5) -> dict:
             "full_step_length_m": abs(full["default"][1] - full["half"][1]), "full_spread_length_m": spread_l}
 
 
+CONSERVATION = " [conservation check: holds by construction, not accuracy]"
+
+
 def _row(check, expected, measured, tol, ok) -> dict:
     return {"check": check, "expected": expected, "measured": measured, "tolerance": tol, "ok": bool(ok)}
 
@@ -124,7 +132,8 @@ def libration_rows(tp: TetherParams) -> list[dict]:
                         abs(p_out * w_out / (2 * math.pi) - 1) < tol))
         if name == "flexible":
             e = h["energy"]
-            out.append(_row("flexible: Jacobi integral drift over 2.5 orbits (relative)", 0.0,
+            out.append(_row("flexible: Jacobi integral drift over 2.5 orbits (relative)" + CONSERVATION,
+                            0.0,
                             float(np.ptp(e) / abs(e[0])), "1e-5", np.ptp(e) / abs(e[0]) < 1e-5))
 
     rigid = RigidSimulator(initial=InitialConditions.from_degrees(theta_deg=10.0, phi_deg=10.0))
@@ -148,7 +157,8 @@ def mode_rows(tp: TetherParams) -> list[dict]:
         sim.advance(2.0, current=rng.uniform(-1.75, 1.75), attachment_velocity=rng.uniform(-1.0, 1.0, 2))
     b = sim.energy_budget()
     rel = abs(b["residual"]) / (abs(b["lorentz"]) + abs(b["attachment"]))
-    out.append(_row("flexible: energy budget residual, current + attachment motion (relative to the work)", 0.0, rel,
+    out.append(_row("flexible: energy budget residual, current + attachment motion (relative to the work)" + CONSERVATION,
+                    0.0, rel,
                     "1e-3", rel < 1e-3))
 
     sim = FlexibleSimulator(initial=InitialConditions())
@@ -179,12 +189,12 @@ def convergence_rows(tp: TetherParams) -> list[dict]:
         runs = [analysis.libration_history(FlexibleSimulator(
             numerics=NumericsParams(time_step=base / 2**k, integrator=integrator), initial=ic)) for k in range(3)]
         ratio = np.abs(runs[0] - runs[1]).max() / np.abs(runs[1] - runs[2]).max()
-        out.append(_row(f"flexible ({integrator}): convergence ratio when halving dt from {base:.3g} s (2nd order: 4)",
+        out.append(_row(f"flexible ({integrator}): convergence ratio of successive differences when halving dt from {base:.3g} s (2nd order: 4, order log2 ratio)",
                         4.0, float(ratio), "15%", abs(ratio / 4 - 1) < 0.15))
         runs = [analysis.libration_history(FlexibleSimulator(
             numerics=NumericsParams(n_elements=n, time_step=n_dt, integrator=integrator), initial=ic)) for n in (15, 30, 60)]
         ratio = np.abs(runs[0] - runs[1]).max() / np.abs(runs[1] - runs[2]).max()
-        out.append(_row(f"flexible ({integrator}): convergence ratio when doubling N from 15 (2nd order: 4)", 4.0,
+        out.append(_row(f"flexible ({integrator}): convergence ratio of successive differences when doubling N from 15 (2nd order: 4, order log2 ratio)", 4.0,
                         float(ratio), "3 to 5.5", 3.0 < ratio < 5.5))
 
     ic = InitialConditions.from_degrees(theta_deg=10.0, phi_deg=10.0)
@@ -206,13 +216,13 @@ def budget_and_retrieval_rows(tp: TetherParams) -> list[dict]:
                              (("current", "tension", "offset"), "all actuators")):
         r = random_action_budget(actuators)
         out.append(_row(f"flexible: energy budget residual / gross work, uniform random actions every 1 s, {label} "
-                        f"({r['time_s'] * w:.1f} rad, {r['end']})", 0.0, r["relative"], "1e-2", r["relative"] <= 1e-2))
+                        f"({r['time_s'] * w:.1f} rad, {r['end']}){CONSERVATION}", 0.0, r["relative"], "1e-2", r["relative"] <= 1e-2))
     r = smooth_control_budget()
-    out.append(_row("flexible: energy budget residual / gross work, smooth current and attachment motion (20 rad)", 0.0,
+    out.append(_row("flexible: energy budget residual / gross work, smooth current and attachment motion (20 rad)" + CONSERVATION, 0.0,
                     r["relative"], "1e-3", r["relative"] <= 1e-3))
     rc = retrieval_convergence()
     out.append(_row(f"flexible: retrieval (reference law, wave absorption), default vs half step, to {rc['cut_rad']:g} rad: "
-                    "max deflection difference", 0.0, rc["deflection"], "5%", rc["deflection"] <= 0.05))
+                    "max deflection difference (of the maxima, not the histories)", 0.0, rc["deflection"], "5%", rc["deflection"] <= 0.05))
     out.append(_row(f"flexible: same, to {rc['cut_rad']:g} rad: length difference", 0.0, rc["length"], "2%",
                     rc["length"] <= 0.02))
     out.append(_row("flexible: same over 25 rad: max deflection, step difference [m] vs spread of starts 1e-6 deg apart [m]",
