@@ -330,15 +330,15 @@ def markdown(report: dict) -> str:
     dt0 = report["time_step_s"]
     lines = [f"Errors against the converged solution (step {dt0:g}/{report['reference_divisor']} s) over the "
              "deterministic horizon (`python tools/accuracy.py`):", "",
-             f"| case | quantity | horizon [s] | scale | error at {dt0:g} s | at {dt0 / 2:g} s | at {dt0 / 4:g} s "
-             "| orders |", "|---|---|---|---|---|---|---|---|"]
+             f"| case | quantity | horizon [s] | scale | error at {dt0:g} s | (at [s]) | at {dt0 / 2:g} s "
+             f"| at {dt0 / 4:g} s | orders |", "|---|---|---|---|---|---|---|---|---|"]
     for case in report["cases"]:
         for name, unit, _ in QUANTITIES:
             q = case["quantities"][name]
             e = q["errors"]
             hz = f"{q['horizon_s']:.0f}" + (" (all)" if q["whole_run"] else "")
             lines.append(f"| {case['case']} | {name} [{unit}] | {hz} | {_fmt(q['scale'])} | {_fmt(e['1'])} "
-                         f"| {_fmt(e['2'])} | {_fmt(e['4'])} | {', '.join(_fmt(o) for o in q['orders'])} |")
+                         f"| {q['worst_time_s']:.0f} | {_fmt(e['2'])} | {_fmt(e['4'])} | {', '.join(_fmt(o) for o in q['orders'])} |")
     for case in report["cases"]:
         if "energy_at" in case:
             ea = case["energy_at"]

@@ -6,7 +6,8 @@ tables and figures, and the leaderboard entries of the site's nav (``mkdocs.yml`
     python tools/update_docs.py --no-run   # write from the files already in docs/, measuring nothing
     python tools/update_docs.py --check    # list what is out of date and exit 1 (writes nothing)
 
-Sources: ``docs/verification.md`` and ``docs/benchmark.txt`` (what the measurement writes), the
+Sources: ``docs/verification.md`` and ``docs/benchmark.txt`` (what the measurement writes),
+``docs/physics/accuracy.json`` (``python tools/accuracy.py --metrics``), the
 benchmark's ``docs/benchmark/<task>.json`` (``python -m agents.evaluate --task all --out-dir
 docs/benchmark``), ``docs/reproduction/claims.md`` (``python -m baselines.paper``),
 ``docs/agents_benchmark.md``, the shipped bounds in ``data/bounds/``, the task, seed and controller
@@ -16,6 +17,7 @@ outside the markers is left as it is; a benchmark task without a page gets one.
 from __future__ import annotations
 
 import argparse
+import json
 import math
 import pathlib
 import re
@@ -23,8 +25,9 @@ import subprocess
 import sys
 import textwrap
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))  # the sibling docs_leaderboard
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))  # the siblings docs_leaderboard and accuracy
 
+import accuracy  # noqa: E402
 import docs_leaderboard as board  # noqa: E402
 
 from baselines.controllers import CONTROLLERS  # noqa: E402
@@ -74,6 +77,11 @@ def convergence_table() -> str:
             ratio = float(cells[2])
             rows.append(f"| {cells[0]} | {cells[2]} | {math.log2(ratio):.2f} | {cells[4]} |")
     return "\n".join(rows)
+
+
+def accuracy_tables() -> str:
+    """The accuracy report (``docs/physics/accuracy.json``, written by ``python tools/accuracy.py``) as Markdown."""
+    return accuracy.markdown(json.loads((DOCS / "physics/accuracy.json").read_text()))
 
 
 def claims_table() -> str:
@@ -167,7 +175,7 @@ def sections() -> dict[pathlib.Path, dict[str, str]]:
         ROOT / "README.md": {"tasks": tasks_table("docs/leaderboard/"),
                              "headline": board.headline_table(names, "docs/leaderboard/")},
         DOCS / "physics/model.md": {"tetherparams": fields_table(TetherParams)},
-        DOCS / "physics/accuracy.md": {"convergence": convergence_table()},
+        DOCS / "physics/accuracy.md": {"convergence": convergence_table(), "accuracy": accuracy_tables()},
         DOCS / "physics/verification.md": {"verification": verification_table()},
         DOCS / "physics/performance.md": {"benchmark": performance_block()},
         DOCS / "paper.md": {"claims": claims_table()},
