@@ -329,16 +329,18 @@ def markdown(report: dict) -> str:
     """The report's tables (Markdown)."""
     dt0 = report["time_step_s"]
     lines = [f"Errors against the converged solution (step {dt0:g}/{report['reference_divisor']} s) over the "
-             "deterministic horizon (`python tools/accuracy.py`):", "",
-             f"| case | quantity | horizon [s] | scale | error at {dt0:g} s | (at [s]) | at {dt0 / 2:g} s "
-             f"| at {dt0 / 4:g} s | orders |", "|---|---|---|---|---|---|---|---|---|"]
+             "deterministic horizon (`python tools/accuracy.py`); \"spread\" is what the 1e-9 rad start change "
+             "makes over the horizon, and an error marked * is not above it:", "",
+             f"| case | quantity | horizon [s] | scale | spread | error at {dt0:g} s | (at [s]) | at {dt0 / 2:g} s "
+             f"| at {dt0 / 4:g} s | orders |", "|---|---|---|---|---|---|---|---|---|---|"]
     for case in report["cases"]:
         for name, unit, _ in QUANTITIES:
             q = case["quantities"][name]
-            e = q["errors"]
+            e = {k: _fmt(v) + ("*" if 0.0 < v <= q["spread"] else "") for k, v in q["errors"].items()}
             hz = f"{q['horizon_s']:.0f}" + (" (all)" if q["whole_run"] else "")
-            lines.append(f"| {case['case']} | {name} [{unit}] | {hz} | {_fmt(q['scale'])} | {_fmt(e['1'])} "
-                         f"| {q['worst_time_s']:.0f} | {_fmt(e['2'])} | {_fmt(e['4'])} | {', '.join(_fmt(o) for o in q['orders'])} |")
+            lines.append(f"| {case['case']} | {name} [{unit}] | {hz} | {_fmt(q['scale'])} | {_fmt(q['spread'])} "
+                         f"| {e['1']} | {q['worst_time_s']:.0f} | {e['2']} | {e['4']} "
+                         f"| {', '.join(_fmt(o) for o in q['orders'])} |")
     for case in report["cases"]:
         if "energy_at" in case:
             ea = case["energy_at"]
