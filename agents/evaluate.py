@@ -51,6 +51,7 @@ from tether_env.benchmark import (
 )
 from tether_env.benchmark import EpisodeJob as HarnessJob
 from tether_env.env import parse_env_kwargs
+from tether_env.env.config import EnvConfig
 from tether_env.tasks import DEFAULT_TASK, benchmark_tasks, task
 from tether_env.tasks.seeds import EVALUATION, HELDOUT
 
@@ -292,6 +293,22 @@ def parser() -> argparse.ArgumentParser:
     return p
 
 
+def check_env_kwargs(p: argparse.ArgumentParser, env_kwargs, task_names) -> dict:
+    """The parsed ``--env-kwargs``, checked by building each task's environment configuration with them
+    (:class:`tether_env.env.config.EnvConfig`), so that a typo or a bad value fails at once, here, with
+    argparse's message, not in the worker processes."""
+    try:
+        overrides = parse_env_kwargs(env_kwargs)
+    except ValueError as e:
+        p.error(f"--env-kwargs: {e}")
+    for name in task_names:
+        try:
+            EnvConfig.from_kwargs(**task(name).env_kwargs(**overrides))
+        except (TypeError, ValueError) as e:
+            p.error(f"--env-kwargs: {e}")
+    return overrides
+
+
 def main(argv=None) -> dict:
     p = parser()
     args = p.parse_args(argv)
@@ -305,6 +322,11 @@ def main(argv=None) -> dict:
     if args.workers is not None and args.workers < 1:
         p.error(f"--workers must be at least 1, got {args.workers}")
     if args.task is not None:
+        try:
+            names = benchmark_tasks() if args.task == "all" else [task(args.task).name]
+        except ValueError as e:
+            p.error(str(e))
+        check_env_kwargs(p, args.env_kwargs, names)
         return run_task_cli(args, p)
     if args.out_dir is None and (args.json or args.markdown or args.plot):
         p.error("without --task the agents' tasks are scored in turn: use --out-dir instead of --json/--markdown/"
@@ -318,6 +340,7 @@ def main(argv=None) -> dict:
             p.error(f"cannot load agent: {e}")
         name = task(cfg.get("task") or (cfg.get("env_kwargs") or {}).get("task") or DEFAULT_TASK).name
         by_task.setdefault(name, []).append(path)
+    check_env_kwargs(p, args.env_kwargs, list(by_task))
     return {name: run_task_cli(argparse.Namespace(**{**vars(args), "task": name}), p, group)
             for name, group in by_task.items()}
 

@@ -32,6 +32,7 @@ import yaml
 from stable_baselines3.common.vec_env import VecNormalize
 
 from tether_env import ENV_ID
+from tether_env.env.config import EnvConfig
 from tether_env.paths import AGENTS_DIR
 from .algos import ALGOS
 from .envs import make_vec_env
@@ -88,9 +89,10 @@ def _resolve(path: str) -> tuple[str, str]:
 
 
 def read_config(run_dir: str) -> dict[str, Any]:
-    """The mapping in ``run_dir/config.yaml``; ``{}`` if there is no such file or it is empty.
+    """The mapping in ``run_dir/config.yaml``; ``{}`` if there is no such file.
 
-    Raises :class:`AgentLoadError` if the file is not valid YAML or does not hold a mapping.
+    Raises :class:`AgentLoadError` if the file is empty (an agent loaded from it would silently get
+    the default environment), is not valid YAML or does not hold a mapping.
     """
     p = os.path.join(run_dir, CONFIG_FILE)
     if not os.path.exists(p):
@@ -101,10 +103,28 @@ def read_config(run_dir: str) -> dict[str, Any]:
     except (yaml.YAMLError, UnicodeDecodeError) as e:
         raise AgentLoadError(p, f"not valid YAML ({e})") from e
     if config is None:
-        return {}
+        raise AgentLoadError(p, "empty: it should hold the run's configuration (algo, env_id, env_kwargs, ...); "
+                                "delete the file to load the model with the default environment")
     if not isinstance(config, dict):
         raise AgentLoadError(p, f"invalid config: expected a mapping, found a {type(config).__name__}")
     return config
+
+
+def _check_env_kwargs(config: dict[str, Any], config_path: str) -> None:
+    """The ``env_kwargs`` of ``config`` build a :class:`tether_env.env.config.EnvConfig` (for the env id of this
+    package), else :class:`AgentLoadError` naming ``config_path`` and the kwarg: a typo fails at load, not at
+    the first ``make_env``."""
+    kwargs = config.get("env_kwargs")
+    if kwargs is None:
+        return
+    if not isinstance(kwargs, dict):
+        raise AgentLoadError(config_path, f"invalid env_kwargs: expected a mapping, found {kwargs!r:.200}")
+    if config.get("env_id", ENV_ID) != ENV_ID:
+        return
+    try:
+        EnvConfig.from_kwargs(**kwargs)
+    except (TypeError, ValueError) as e:
+        raise AgentLoadError(config_path, f"invalid env_kwargs: {e}") from None
 
 
 def _read_model_data(model_path: str) -> dict[str, Any]:
@@ -278,6 +298,7 @@ def load_agent(path: str, name: str | None = None, device: str = "cpu") -> Loade
         warnings.warn(f"{config_path} not found: the environment configuration of {model_path} is unknown; "
                       "make_env() will use the defaults (TetherLibration-v0, default env kwargs, no residual "
                       "wrapper)", UserWarning, stacklevel=2)
+    _check_env_kwargs(config, config_path)
     data = _read_model_data(model_path)
     algo = str(config.get("algo") or "").lower()
     if algo:

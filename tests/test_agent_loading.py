@@ -209,3 +209,25 @@ def test_starts_from_says_what_an_agent_started_from():
     for path in shipped_agents():
         cfg = read_config(path)
         assert cfg.get("starts_from") == starts_from({k: v for k, v in cfg.items() if k != "starts_from"}), path
+
+
+def test_config_env_kwargs_typo_fails_at_load(run):
+    """A misspelt env kwarg fails at load, naming the file and the kwarg (not at the first make_env)."""
+    text = (run / CONFIG_FILE).read_text()
+    assert "  control_dt:" in text
+    (run / CONFIG_FILE).write_text(text.replace("  control_dt:", "  contrl_dt:", 1))
+    e = _raises(run, CONFIG_FILE, "invalid env_kwargs")
+    assert "'contrl_dt'" in str(e)
+
+
+def test_config_env_kwargs_bad_value_fails_at_load(run):
+    text = (run / CONFIG_FILE).read_text()
+    (run / CONFIG_FILE).write_text(text.replace("  control_dt: 2.0\n", "  control_dt: -3.0\n", 1))
+    e = _raises(run, CONFIG_FILE, "invalid env_kwargs")
+    assert "control_dt must be in [0.05, 600] s" in str(e)
+
+
+@pytest.mark.parametrize("text", ["", "\n# nothing\n"], ids=["empty", "comment-only"])
+def test_empty_config_is_refused(run, text):
+    (run / CONFIG_FILE).write_text(text)
+    _raises(run, CONFIG_FILE, "empty")

@@ -15,6 +15,7 @@ import torch
 import tether_env
 from tether_env import ENV_ID
 from tether_env.env import parse_env_kwargs
+from tether_env.env.config import EnvConfig
 from tether_env.env.rewards import REWARD_TERMS
 from tether_env.env.spaces import OBS_NAMES
 from tether_env.provenance import machine
@@ -85,6 +86,33 @@ class TrainConfig:
 
 
 DEFAULT_RESIDUAL_SCALE = 0.3
+# the counts among the options and their smallest values (None: the hyperparameter entry's)
+COUNT_OPTIONS = (("total_timesteps", 1), ("n_envs", 1), ("eval_freq", 0), ("eval_episodes", 0),
+                 ("checkpoint_freq", 0), ("final_episodes", 0), ("torch_threads", 1), ("verbose", 0))
+
+
+def option_error(values: dict) -> str | None:
+    """The first count of ``values`` (option name -> value) below its smallest value (:data:`COUNT_OPTIONS`),
+    as a command-line message, or ``None``."""
+    for name, low in COUNT_OPTIONS:
+        value = values.get(name)
+        if value is None:
+            continue
+        if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < low:
+            return f"--{name.replace('_', '-')} must be an integer >= {low}, got {value!r}"
+    return None
+
+
+def env_kwargs_error(env_id: str, env_kwargs: dict) -> str | None:
+    """Why ``env_kwargs`` cannot build the environment ``env_id`` (checked for this package's environment by
+    building its :class:`tether_env.env.config.EnvConfig`), or ``None``: a typo fails before any worker starts."""
+    if env_id != ENV_ID:
+        return None
+    try:
+        EnvConfig.from_kwargs(**env_kwargs)
+    except (TypeError, ValueError) as e:
+        return f"--env-kwargs: {e}"
+    return None
 
 
 def hardware() -> dict:
@@ -99,6 +127,9 @@ def versions() -> dict:
 def resolve(cfg: TrainConfig) -> dict:
     """The resolved configuration: hyperparameter entry + explicit options."""
     algo = cfg.algo.lower()
+    problem = option_error(dataclasses.asdict(cfg))
+    if problem:
+        raise SystemExit(problem)
     if algo not in ALGOS:
         raise SystemExit(f"--algo must be one of {sorted(ALGOS)}, got {cfg.algo!r}")
     hp_path = cfg.hyperparams or HYPERPARAMS_PATH
@@ -115,6 +146,9 @@ def resolve(cfg: TrainConfig) -> dict:
     meta, kwargs = split_hyperparams(hp)
     env_kwargs = {**task_env_kwargs, **dict(meta.get("env_kwargs") or {})}
     env_kwargs.update(parse_env_kwargs(cfg.env_kwargs))
+    problem = env_kwargs_error(cfg.env_id, env_kwargs)
+    if problem:
+        raise SystemExit(problem)
     residual = cfg.residual if cfg.residual is not None else bool(meta.get("residual", False))
     scale = cfg.residual_scale if cfg.residual_scale is not None else float(meta.get("residual_scale",
                                                                                      DEFAULT_RESIDUAL_SCALE))
@@ -135,6 +169,9 @@ def resolve(cfg: TrainConfig) -> dict:
     normalize = cfg.normalize if cfg.normalize is not None else meta.get("normalize", False)
     n_envs = cfg.n_envs if cfg.n_envs is not None else int(meta.get("n_envs", 1))
     total = cfg.total_timesteps if cfg.total_timesteps is not None else int(float(meta.get("n_timesteps", 100000)))
+    problem = option_error({"n_envs": n_envs, "total_timesteps": total})
+    if problem:
+        raise SystemExit(f"{problem} (from the hyperparameter entry)")
     out = cfg.out or os.path.join("runs", f"{algo}-{_dt.datetime.now().strftime('%Y%m%d-%H%M%S')}")
     hp_resolved = dict(kwargs)
     for k in ("policy", "noise_type", "noise_std"):

@@ -43,7 +43,7 @@ from agents.io import CONFIG_FILE, MODEL_FILE, PICKLE_WARNING, VECNORM_FILE, sta
 from tether_env.tasks import seeds
 
 from .callbacks import make_callbacks
-from .config import TrainConfig, hardware, resolve, versions
+from .config import TrainConfig, hardware, option_error, resolve, versions
 from .imitate import imitate, keep_fitted_observation_statistics
 from .plots import plot_training_curve
 
@@ -53,7 +53,11 @@ SUMMARY_KEYS = ("return", "J_theta", "J_phi", "J_phi_theta", "J_I", "failures", 
 def main(argv=None):
     """The command: parse the options into a :class:`TrainConfig` and :func:`train`."""
     parser = parser_from_dataclass(TrainConfig, prog="train.py", description=__doc__)
-    return train(TrainConfig(**vars(parser.parse_args(argv))))
+    options = vars(parser.parse_args(argv))
+    problem = option_error(options)  # at once, with argparse's message (train() checks them too)
+    if problem:
+        parser.error(problem)
+    return train(TrainConfig(**options))
 
 
 def train(cfg: TrainConfig) -> dict:

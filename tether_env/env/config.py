@@ -459,7 +459,9 @@ def _check_randomize(spec):
         if name not in _RANDOMIZABLE:
             allowed = ", ".join(repr(r.name) for r in RANDOMIZABLE)
             raise ValueError(f"randomize keys must be from {allowed}, got {name!r}")
-        out[name] = check_real(f"randomize[{name!r}]", value, 0.0, _RANDOMIZABLE[name].max_half_width)
+        r = _RANDOMIZABLE[name]
+        out[name] = check_real(f"randomize[{name!r}]", value, 0.0, r.max_half_width,
+                               unit=r.unit if not r.relative else "(a fraction of the value)")
     return out
 
 
