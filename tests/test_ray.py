@@ -312,6 +312,7 @@ def _cache_files(directory) -> dict[str, float]:
 
 
 @pytest.mark.slow
+@pytest.mark.timeout(1800)  # the processes' own limits: 1200 s together, then 300 s for one more
 def test_numba_cache_eight_processes_at_once(tmp_path):
     """8 fresh processes compile into one empty cache directory at the same time (with the same process id
     where PID namespaces are available): all succeed, agree, and leave a cache that a later process loads."""
@@ -374,6 +375,7 @@ RAY_DRIVER = textwrap.dedent("""
 
 
 @pytest.mark.slow
+@pytest.mark.timeout(1500)  # its subprocess may take up to 900 s, then the Ray workers run
 def test_numba_cache_ray_workers(local_ray, tmp_path):
     """run_cases(backend="ray") with 8 items, workers and driver on an empty cache directory: the driver builds
     the cache before the tasks start, the workers only read it, and every episode succeeds."""

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import decimal
 import math
+import os
 import pickle
 import re
 
@@ -359,3 +360,15 @@ def test_train_refuses_bad_counts_and_env_kwargs_at_once(capsys, monkeypatch):
         train_config.resolve(train_config.TrainConfig(env_kwargs=["contrl_dt=1"]))
     with pytest.raises(SystemExit, match="--total-timesteps must be an integer >= 1"):
         train_config.resolve(train_config.TrainConfig(total_timesteps=0))
+
+
+def test_every_test_has_a_time_limit():
+    """pytest-timeout's default limit is set for the whole suite (a hang fails instead of stalling it), and the
+    [test] extra installs what the suite needs for it and for the fuzz tests."""
+    import tomllib
+
+    with open(os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "pyproject.toml"), "rb") as f:
+        project = tomllib.load(f)
+    assert 300 <= project["tool"]["pytest"]["ini_options"]["timeout"] <= 1800
+    extra = " ".join(project["project"]["optional-dependencies"]["test"])
+    assert "pytest-timeout" in extra and "hypothesis" in extra
