@@ -9,8 +9,9 @@ bit. The long fuzzer with a summary table is ``tools/fuzz.py``.
 from __future__ import annotations
 
 import math
+import os
+import sys
 import warnings
-from dataclasses import fields
 
 import gymnasium as gym
 import numpy as np
@@ -21,11 +22,13 @@ from hypothesis import strategies as st
 import tether_env  # noqa: F401  (registers the environment)
 from tether_env import ENV_ID
 from tether_env.env import TetherLibrationEnv
-from tether_env.env.config import EnvConfig, step_work
+from tether_env.env.config import step_work
 from tether_env.env.libration import INITIAL_KEYS, initial_range
 from tether_env.env.vector import TetherLibrationVectorEnv
-from tether_env.sim.params import RANDOMIZABLE, NumericsParams, TetherParams
-from tether_env.tasks.registry import InitialSpread
+from tether_env.sim.params import TetherParams
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "tools"))
+import fuzz  # noqa: E402  (tools/fuzz.py: the kwarg edges and the long fuzzer)
 
 FUZZ = settings(derandomize=True, deadline=None, database=None, print_blob=True,
                 suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
@@ -33,51 +36,8 @@ FUZZ = settings(derandomize=True, deadline=None, database=None, print_blob=True,
 SUITE_STEP_WORK = 1.0e6
 
 
-def edge_values(allowed) -> list:
-    """Values at and just beyond the edges of an ``Allowed`` range (or its choices and a wrong one)."""
-    if allowed.choices is not None:
-        return list(allowed.choices) + ["no-such-choice"]
-    out = []
-    step = 1 if allowed.integer else None
-    for bound, sign, is_open in ((allowed.low, -1.0, allowed.low_open), (allowed.high, 1.0, allowed.high_open)):
-        if bound is None:
-            continue
-        delta = step or max(abs(bound) * 1e-6, 1e-9)
-        inside = bound - sign * delta if (is_open or step) else bound
-        out += [int(inside) if step else inside, bound, int(bound + sign * delta) if step else bound + sign * delta]
-    if allowed.optional:
-        out.append(None)
-    return out
-
-
-def _kwarg_edges() -> dict:
-    edges = {}
-    for cls in (EnvConfig, TetherParams, NumericsParams, InitialSpread):
-        for f in fields(cls):
-            allowed = f.metadata.get("allowed")
-            if allowed is not None and f.name != "task":
-                edges[f.name] = edge_values(allowed)
-    edges["task"] = ["stationkeeping", "deployment", "retrieval", "electrodynamic", "robust_stationkeeping",
-                     "case2", "no-such-task"]
-    edges["actuators"] = [("current",), ("tension",), ("offset",), ("current", "tension"), (), ("thrusters",)]
-    edges["randomize"] = [{r.name: r.max_half_width} for r in RANDOMIZABLE] + [{"no_such_field": 0.1}]
-    # numbers spelt other ways
-    edges["control_dt"] += ["2.5", "abc", True, 1 + 1j]
-    edges["subsatellite_mass"] += ["100", np.float32(50.0)]
-    return edges
-
-
-KWARG_EDGES = _kwarg_edges()
+KWARG_EDGES = fuzz.kwarg_edges()
 KWARG_NAMES = sorted(KWARG_EDGES)
-
-
-def _finite_info(info: dict) -> bool:
-    for k, v in info.items():
-        if isinstance(v, str):
-            continue
-        if not np.all(np.isfinite(np.asarray(v, dtype=float))):
-            return False
-    return True
 
 
 def check_step(env, cfg, out) -> bool:
@@ -85,7 +45,7 @@ def check_step(env, cfg, out) -> bool:
     obs, r, term, trunc, info = out
     assert obs.dtype == np.float32 and np.all(np.isfinite(obs)) and env.observation_space.contains(obs)
     assert isinstance(r, float) and math.isfinite(r) and abs(r) <= cfg.reward_bound, (r, cfg.reward_bound)
-    assert _finite_info(info), info
+    assert fuzz.finite_info(info), info
     if term:
         assert isinstance(info["termination_reason"], str) and info["termination_reason"]
     return not (term or trunc)
@@ -115,7 +75,7 @@ def test_kwargs_at_range_edges(data):
         return  # accepted; stepped by tools/fuzz.py
     event("accepted and stepped")
     obs, info = env.reset(seed=data.draw(st.integers(0, 2**31 - 1), label="seed"))
-    assert np.all(np.isfinite(obs)) and env.observation_space.contains(obs) and _finite_info(info)
+    assert np.all(np.isfinite(obs)) and env.observation_space.contains(obs) and fuzz.finite_info(info)
     rng = np.random.default_rng(0)
     for _ in range(3):
         if not check_step(env, cfg, env.step(rng.choice([-1.0, 1.0], size=env.action_space.shape))):
@@ -234,3 +194,21 @@ def test_gym_make_refusals_name_the_kwarg():
         gym.make(ENV_ID, control_dt=0.0)
     with pytest.raises(TypeError, match="'contrl_dt'"):
         gym.make(ENV_ID, contrl_dt=1.0)
+
+
+def test_long_fuzzer_counts_and_prints_its_table(capsys):
+    """tools/fuzz.py on a few thousand steps: its table, and none of the problems it counts."""
+    out = fuzz.main(["--steps", "3000", "--seed", "1"])
+    text = capsys.readouterr().out
+    counts = out["counts"]
+    assert counts["steps"] == 3000 and counts["configurations"] > counts["configurations accepted"] > 0
+    assert "| refused parameter | refusals | without the allowed range |" in text
+    assert all(counts.get(p, 0) == 0 for p in fuzz.PROBLEMS), {p: counts.get(p) for p in fuzz.PROBLEMS}
+    assert not out["unranged"], out["examples"]
+
+
+def test_refusal_labels():
+    label, named, ranged = fuzz.refusal_label(ValueError("control_dt must be in [0.05, 600] s, got 0.0"), ["control_dt"])
+    assert (label, named, ranged) == ("control_dt", True, True)
+    label, named, ranged = fuzz.refusal_label(ValueError("something is wrong"), ["control_dt"])
+    assert (label, named, ranged) == ("unnamed", False, False)
