@@ -19,6 +19,8 @@ from ..core.envstep import (
     END_DEFLECTION, END_NONE, END_SIMULATOR, END_SLACK, OBS_BOUND, E_CONTROL_CURRENT, E_CURRENT, E_IMPULSE_X,
     E_IMPULSE_Z, EP_DEFLECTION, EP_END, EP_SLACK, EnvBuffers, observe,
 )
+from ..core.envstep import COST_CLIP
+from ..core.status import STATUS_MESSAGES
 from ..core.sensors import (
     M_ANGLE_IN, M_ANGLE_OUT, M_DEFL_IN, M_DEFL_OUT, M_ENERGY, M_LENGTH, M_LENGTH_RATE, M_OFFSET_Y, M_OFFSET_Z, M_PHI,
     M_PHI_RATE, M_TENSION, M_THETA, M_THETA_RATE, M_TIME,
@@ -27,7 +29,7 @@ from ..sim.models import make_simulator
 from ..sim.params import InitialConditions, NumericsParams, check_real, fields_table
 from ..sim.simulation import Controls
 from ..tasks.registry import TASKS, InitialSpread, task
-from .config import EnvConfig, arguments_table, randomized_tether
+from .config import MAX_STEP_WORK, EnvConfig, arguments_table, randomized_tether
 from .registration import ENV_ID
 from .rewards import COST_INFO_KEYS, reward, reward_table
 from .spaces import OBS_SIZE, Codec
@@ -155,6 +157,15 @@ _DOC = string.Template(r"""Libration and transverse-wave control of a 20 km elec
     the ``info`` terms in the order above, so it equals the negative weighted sum exactly. It is a
     Python ``float``.
 
+    The reward is bounded: each scaled quantity of the costs (the angles [rad], ``I / current_limit``,
+    ``(l - l_target) / L_f``, the deflections in km, the thrust's mean force over its scale) is
+    clipped to ``+-COST_CLIP`` = $cost_clip (:data:`tether_env.core.envstep.COST_CLIP`), so that
+    ``|reward| <= env.unwrapped.config.reward_bound`` = ``w dt (COST_CLIP^2 / 2 (w_theta + w_phi +
+    w_current + w_length) + COST_CLIP^2 w_deflection + COST_CLIP w_thrust)`` ($reward_bound at the
+    defaults). Within the model's ranges no quantity comes near the clip (the length stays within
+    ``L_f``, the deflection below ``max_deflection`` <= 100 km before the episode ends); it only
+    caps the step that ends in a diverging state.
+
     ## Starting State
 
     The task's initial state plus uniform noise (:class:`tether_env.tasks.InitialSpread`, each
@@ -169,9 +180,8 @@ _DOC = string.Template(r"""Libration and transverse-wave control of a 20 km elec
 
     ## Episode End
 
-    * ``terminated`` (``info["termination_reason"]`` says why): the simulator stops (numerical
-      divergence or tumbling, the chord beyond 90 deg from the local vertical; the simulator's
-      reason is given); persistent slack (tension at the deployer zero without a break for more
+    * ``terminated`` (``info["termination_reason"]`` says why): the simulator stops (its reason is
+      given, one of the texts below); persistent slack (tension at the deployer zero without a break for more
       than ``max_slack_s``, 60 s; timed at every inner interval of ``inner_dt``, or once a step
       when a step is one integrator call, ``config.plain``); ``|deflection|`` (the norm of the
       midpoint's in- and out-of-plane distance from the chord) beyond ``max_deflection`` (2000 m).
@@ -179,6 +189,12 @@ _DOC = string.Template(r"""Libration and transverse-wave control of a 20 km elec
       ``ceil(duration / (w control_dt))`` steps (``env.unwrapped.config.max_steps``; 16986 steps
       for 20 rad at 1 s). The environment truncates itself, whatever ``duration`` and
       ``control_dt`` are; the registration sets no ``max_episode_steps``.
+
+    The simulator's reasons (:data:`tether_env.core.status.STATUS_MESSAGES`); the state left behind is
+    finite (a step that fails restores the state at its start), so the observation, the reward and
+    the info of the terminating step are finite too:
+
+    $statuses
 
     ## Info
 
@@ -192,8 +208,31 @@ _DOC = string.Template(r"""Libration and transverse-wave control of a 20 km elec
 
     ``gym.make("TetherLibration-v0", render_mode=None, **kwargs)``; ``render_mode`` is ``None``,
     ``"human"`` or ``"rgb_array"``. An unknown name raises ``TypeError``, a bad value
-    ``ValueError`` naming the allowed values. The environment's own kwargs
-    (:class:`tether_env.env.config.EnvConfig`):
+    ``ValueError`` naming the parameter, its unit and the allowed values. Numbers may be given as
+    ``int``, ``float``, NumPy scalars, ``Decimal`` or strings that spell them (``"1e-3"``, as YAML
+    and the command line give them); they are converted once, to ``float`` (booleans, complex
+    numbers and arrays are refused). Beyond each kwarg's own range, ``gym.make`` refuses a
+    configuration the model cannot run, saying what to change:
+
+    * a zero ``current_limit``, ``offset_limit``, ``attachment_speed_limit`` or ``dipole_strength``
+      (the scales of actions, observations and costs; leave the actuator out of ``actuators`` to
+      switch it off);
+    * reset noise the allowed initial states cannot hold (``theta_range_deg``, ``phi_range_deg``
+      beyond 90 deg with the task's angle; ``rate_range`` beyond ``10 w``, which shrinks at higher
+      ``orbit_radius``);
+    * an explicit ``time_step`` beyond the integrator's stability limit (for the stiffest system
+      ``randomize`` can draw);
+    * a step of more than $max_work work units (about half a second on the development machine;
+      :func:`tether_env.env.config.step_work`: integrator steps times elements, an implicit step
+      counting 24, or rigid RK4 steps counting 16 each), with the estimated count, e.g. the explicit
+      integrator with ``axial_damping`` 1e9 N s at 600 s steps (1.6e10 substeps). The implicit
+      integrator may also spend only so many Newton iterations on one step
+      (``config.newton_budget``): beyond, the episode ends with its reason.
+
+    Reset options are checked in their own units (``theta_rate`` in rad/s within ``+-10 w``,
+    ``length_m`` in (0, ``L_f``] m); an action must be an array of real numbers of the action
+    space's size (complex numbers, booleans, strings and other objects are refused naming the
+    action). The environment's own kwargs (:class:`tether_env.env.config.EnvConfig`):
 
     $arguments
 
@@ -253,6 +292,14 @@ _DOC = string.Template(r"""Libration and transverse-wave control of a 20 km elec
       them were joined. It is timed at every inner interval now; the benchmark's episodes measured
       again at its 10 and 60 s steps are unchanged but for two of one retrieval agent's (section
       "The benchmark").
+      Later, without changing a run that worked: configurations that crashed or never ended are
+      refused at make (zero scale limits, reset noise the initial states cannot hold, unstable
+      explicit steps, steps of unbounded work); numbers given as strings are converted; the cost
+      terms are clipped at ``COST_CLIP`` (a terminating step of a diverging run could return
+      -7e30); the rigid model's reel keeps the full length and the reel speed limit (it paid out
+      without end); a failed Newton solve, a step's Newton budget used up and a runaway beyond ten
+      full lengths end the episode with their own reasons (a Newton failure was reported as a
+      non-finite state); complex, boolean and string actions are refused.
     """)
 
 
@@ -465,7 +512,9 @@ TetherLibrationEnv.__doc__ = _DOC.substitute(
     tasks=_indent(_tasks_table()), actions=_indent(Codec.action_table()),
     observations=_indent(Codec.observation_table()), rewards=_indent(reward_table()),
     spread=_indent(fields_table(InitialSpread)), arguments=_indent(arguments_table()),
-    numerics=_indent(fields_table(NumericsParams)),
+    numerics=_indent(fields_table(NumericsParams)), cost_clip=f"{COST_CLIP:g}",
+    reward_bound=f"{EnvConfig().reward_bound:.4g}", max_work=f"{MAX_STEP_WORK:.3g}",
+    statuses=_indent("\n".join(f"* {text}" for text in STATUS_MESSAGES.values())),
 )
 
 
