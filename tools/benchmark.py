@@ -21,6 +21,8 @@ in the modules of ``tools/bench/``; :data:`SECTIONS` is the ordered registry, ex
 * ``env``: environment steps per second (default kwargs, random actions), directly, through
   ``gym.make``, and the share of wall time outside the compiled step call.
 * ``vector``: the batched environment against the single one and ``SubprocVecEnv``.
+* ``contention``: the batched environment (64 copies) against the single one with 0, 1 and 2
+  CPU-bound neighbour processes on the machine.
 * ``training``: PPO training throughput of ``train.py`` (``SubprocVecEnv`` and the batched env).
 
 The script lives outside the installed package: it needs the source checkout (``tools/``, ``train.py``).
@@ -39,6 +41,7 @@ for _path in (TOOLS_DIR, ROOT):  # the bench package and rk4_yardstick; train.py
         sys.path.insert(0, _path)
 
 from bench.common import section_machine  # noqa: E402
+from bench.contention import benchmark_contention, section_contention  # noqa: E402
 from bench.env import benchmark_env, section_env  # noqa: E402
 from bench.report import format_report  # noqa: E402
 from bench.simulator import (  # noqa: E402
@@ -49,7 +52,7 @@ from bench.training import benchmark_training, section_training  # noqa: E402
 from bench.vector import benchmark_vector, section_vector  # noqa: E402
 
 __all__ = ["SECTIONS", "register_section", "run_benchmark", "main", "format_report", "benchmark_env",
-           "benchmark_vector", "benchmark_training"]
+           "benchmark_vector", "benchmark_contention", "benchmark_training"]
 
 SECTIONS = [
     ("machine", section_machine),
@@ -62,6 +65,7 @@ SECTIONS = [
     ("fresh_process", section_fresh_process),
     ("env", section_env),
     ("vector", section_vector),
+    ("contention", section_contention),
     ("training", section_training),
 ]
 

@@ -47,10 +47,11 @@ from tether_env.tasks import benchmark_tasks  # noqa: E402
 from tether_env.tasks.registry import InitialSpread  # noqa: E402
 
 SLOW_STEP_S = 5.0
+AT_ONCE = 10  # a configuration whose episodes end at their first step this many times in a row is left
 WORK_PER_CONFIG = 2.0e8  # step-work units (tether_env.env.config.step_work) spent on one configuration at most
 # how a message states the allowed values: an interval, the choices, or the rule a combination breaks
 _RANGE = re.compile(r"[\[(]-?[\d.e+inf-]+, [+-]?[\d.e+inf-]+[\])]|must be one of|must be from|non-empty subset|"
-                    r"must be None or|must keep")
+                    r"must be None or|must keep|must be [<>]=|a step may take")
 
 
 def edge_values(allowed) -> list:
@@ -246,7 +247,11 @@ def run_config(kw: dict, rng, t: Tally, budget_steps: int) -> int:
     steps = int(min(budget_steps, max(3, WORK_PER_CONFIG / max(step_work(cfg), 1.0))))
     n = env.action_space.shape[0]
     taken = 0
+    at_once = 0  # episodes in a row that ended at their first step
     while taken < steps:
+        if at_once >= AT_ONCE:  # a system that cannot be run (e.g. too soft a tether): the next one
+            t.c["configurations whose episodes all end at once"] += 1
+            break
         options = draw_options(rng) if rng.random() < 0.25 else None
         seed = int(rng.integers(2**31))
         try:
@@ -282,6 +287,7 @@ def run_config(kw: dict, rng, t: Tally, budget_steps: int) -> int:
                 going = check_step(env, cfg, out, t, context, time.perf_counter() - t0)
                 taken += 1
                 k += 1
+            at_once = at_once + 1 if (not going and k == 1) else 0
             if not going and rng.random() < 0.1:
                 try:
                     env.step(np.zeros(n))
@@ -307,6 +313,8 @@ def report(t: Tally, args, wall: float) -> str:
             ("resets", c["resets"]), ("resets with extreme options", c["resets with extreme options"]),
             ("reset options refused", c["refused reset options"]), ("bad actions refused", c["bad actions refused"]),
             ("steps after the end refused", c["steps after the end refused"]),
+            (f"configurations left after {AT_ONCE} episodes in a row ended at their first step",
+             c["configurations whose episodes all end at once"]),
             ("slowest step [s]", f"{t.slowest:.3f}")]
     rows += [(p, c[p]) for p in PROBLEMS]
     lines = [f"python tools/fuzz.py --steps {args.steps} --seed {args.seed}"

@@ -5,6 +5,7 @@
   element count, the plain-NumPy reference, the rigid model, a fresh process.
 * :mod:`.env` -- environment steps per second and the share of time outside compiled code.
 * :mod:`.vector` -- the batched environment against the single one and ``SubprocVecEnv``.
+* :mod:`.contention` -- the same with CPU-bound neighbour processes on the machine.
 * :mod:`.training` -- PPO training throughput of ``train.py``.
 * :mod:`.report` -- the text report of a results dict.
 

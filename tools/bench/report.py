@@ -111,6 +111,18 @@ def _vector(v: dict) -> list[str]:
     return lines
 
 
+def _contention(c: dict) -> list[str]:
+    lines = ["", f"Batched environment ({c['n_envs']} copies) against the single one with CPU-bound neighbour processes "
+                 f"(control_dt = {c['control_dt']:g} s, random actions)",
+             f"  {'neighbours':>10} {'single':>10} {'batched':>10} {'x single':>9} {'parallel kernel':>16}"]
+    for row in c["rows"]:
+        lines.append(f"  {row['neighbours']:>10} {row['single']:>10.0f} {row['batched']:>10.0f} {row['ratio']:>8.2f}x "
+                     f"{'yes' if row.get('parallel_chosen') else 'no':>16}")
+    lines.append("  (steps/s, the batch's summed over its copies; each the best of the rounds, the two timed in turn; "
+                 "'parallel kernel': the batch's choice at the end)")
+    return lines
+
+
 def _training(t: dict) -> list[str]:
     lines = ["", f"PPO training throughput (python train.py --vec VEC --n-envs N [--no-residual], control_dt = "
                  f"{t['control_dt']:g} s, no evaluations)",
@@ -125,7 +137,8 @@ def _training(t: dict) -> list[str]:
 
 # the formatter of each section's results, in the report's order
 FORMATTERS = {"flexible45": _flexible45, "yardstick": _yardstick, "scaling": _scaling, "naive": _naive,
-              "rigid": _rigid, "fresh_process": _fresh_process, "env": _env, "vector": _vector, "training": _training}
+              "rigid": _rigid, "fresh_process": _fresh_process, "env": _env, "vector": _vector, "contention": _contention,
+              "training": _training}
 
 
 def format_report(r: dict) -> str:
