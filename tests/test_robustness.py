@@ -20,8 +20,8 @@ import pytest
 import tether_env  # noqa: F401  (registers the environment)
 from tether_env import ENV_ID
 from tether_env.core.envstep import COST_CLIP, COST_NAMES, M_DEFL_IN, M_DEFL_OUT, cost_terms
-from tether_env.core.state import SV_ITERS, SV_STEPS
-from tether_env.core.status import STATUS_MESSAGES, STATUS_NEWTON, STATUS_NONFINITE
+from tether_env.core.state import SV_ITERS, SV_LIMIT, SV_STEPS
+from tether_env.core.status import STATUS_MESSAGES, STATUS_NEWTON, STATUS_NONFINITE, STATUS_WORK
 from tether_env.env import TetherLibrationEnv
 from tether_env.env.config import MAX_STEP_WORK, EnvConfig, step_work
 from tether_env.env.rewards import reward
@@ -183,6 +183,19 @@ def test_newton_failure_has_its_own_reason():
     assert "Newton" in info["termination_reason"] and "non-finite" not in info["termination_reason"]
     assert STATUS_MESSAGES[STATUS_NEWTON] != STATUS_MESSAGES[STATUS_NONFINITE]
     assert np.array_equal(sim.state.pos, pos) and np.all(np.isfinite(obs)) and math.isfinite(r)
+
+
+def test_newton_budget_of_a_step_ends_the_episode_with_its_reason():
+    """A step that uses up its Newton budget stops with its own reason and the state of its start."""
+    env = gym.make(ENV_ID, **SHORT).unwrapped
+    assert env.config.newton_budget >= 24.0 * env.config.n_substeps  # the default budget: far above normal use
+    env.reset(seed=0)
+    env._kernel_cfg = env._kernel_cfg._replace(newton_budget=3.0)  # fewer iterations than one step needs
+    pos = env.sim.state.pos.copy()
+    obs, r, term, _, info = env.step(np.ones(env.action_space.shape))
+    assert term and info["termination_reason"] == STATUS_MESSAGES[STATUS_WORK]
+    assert np.array_equal(env.sim.state.pos, pos) and np.all(np.isfinite(obs)) and math.isfinite(r)
+    assert env.sim.work.solver[SV_LIMIT] == 0.0  # the simulator's own advance has no limit afterwards
 
 
 def test_smallest_newton_iteration_limit_is_usable_with_bang_bang():

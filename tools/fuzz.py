@@ -234,8 +234,9 @@ def check_step(env, cfg, out, t: Tally, context: str, seconds: float) -> bool:
     return not (term or trunc)
 
 
-def run_config(kw: dict, rng, t: Tally, budget_steps: int) -> int:
-    """Make, reset and step one configuration; the steps taken."""
+def run_config(kw: dict, rng, t: Tally, budget_steps: int, deadline: float = math.inf) -> int:
+    """Make, reset and step one configuration (until ``deadline``, a ``time.perf_counter`` value); the steps
+    taken."""
     context = json.dumps(kw, default=repr)
     try:
         env = TetherLibrationEnv(**kw)
@@ -270,6 +271,8 @@ def run_config(kw: dict, rng, t: Tally, budget_steps: int) -> int:
             going = True
             k = 0
             while going and taken < steps:
+                if time.perf_counter() > deadline:  # --minutes: within a configuration too
+                    return taken
                 if rng.random() < 0.02:
                     bad = str(rng.choice(BAD_ACTIONS))
                     before = env.node_positions().copy()
@@ -346,14 +349,15 @@ def main(argv=None) -> dict:
     t = Tally()
     t.slow_s = args.slow_s
     t0 = time.perf_counter()
+    deadline = t0 + 60.0 * args.minutes if args.minutes else math.inf
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # deprecation and checker warnings: not what is counted
         while t.c["steps"] < args.steps:
-            if args.minutes and time.perf_counter() - t0 > 60.0 * args.minutes:
+            if time.perf_counter() > deadline:
                 break
             t.c["configurations"] += 1
             budget = min(int(rng.integers(100, 1000)), args.steps - t.c["steps"])
-            run_config(draw_config(rng, edges), rng, t, budget)
+            run_config(draw_config(rng, edges), rng, t, budget, deadline)
     wall = time.perf_counter() - t0
     print(report(t, args, wall))
     out = {"counts": dict(t.c), "refused": dict(t.refused), "unranged": dict(t.unranged), "ends": dict(t.ends),
