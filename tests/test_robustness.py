@@ -139,6 +139,8 @@ def test_a_terminating_step_of_a_runaway_tether_has_a_bounded_reward():
 
 
 def test_reward_bound_formula():
+    """By construction (the formula of the docs written again): guards the documented bound against a change
+    of the code's; that the bound holds is the two tests above."""
     cfg = EnvConfig(control_dt=2.0, deflection_cost_weight=3.0)
     w = dict(zip(COST_NAMES, cfg.weights))
     x = COST_CLIP
@@ -367,12 +369,14 @@ def test_train_refuses_bad_counts_and_env_kwargs_at_once(capsys, monkeypatch):
 
     monkeypatch.setattr(run, "train", lambda cfg: pytest.fail("training started"))
     err = _cli_error(run.main, ["--total-timesteps", "-5"], capsys)
-    assert "train.py: error: --total-timesteps must be an integer >= 1, got -5" in err
+    assert "train.py: error: --total-timesteps must be an integer >= 0, got -5" in err
     assert "--n-envs must be an integer >= 1, got 0" in _cli_error(run.main, ["--n-envs", "0"], capsys)
     with pytest.raises(SystemExit, match="unexpected keyword argument 'contrl_dt'"):
         train_config.resolve(train_config.TrainConfig(env_kwargs=["contrl_dt=1"]))
-    with pytest.raises(SystemExit, match="--total-timesteps must be an integer >= 1"):
-        train_config.resolve(train_config.TrainConfig(total_timesteps=0))
+    with pytest.raises(SystemExit, match="--total-timesteps must be an integer >= 0"):
+        train_config.resolve(train_config.TrainConfig(total_timesteps=-1))
+    with pytest.raises(SystemExit, match="--eval-episodes must be an integer >= 0, got -2"):
+        train_config.resolve(train_config.TrainConfig(eval_episodes=-2))
 
 
 def test_every_test_has_a_time_limit():

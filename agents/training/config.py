@@ -86,8 +86,9 @@ class TrainConfig:
 
 
 DEFAULT_RESIDUAL_SCALE = 0.3
-# the counts among the options and their smallest values (None: the hyperparameter entry's)
-COUNT_OPTIONS = (("total_timesteps", 1), ("n_envs", 1), ("eval_freq", 0), ("eval_episodes", 0),
+# the counts among the options and their smallest values (None: the hyperparameter entry's); no
+# reinforcement-learning steps at all is a run too (behaviour cloning only)
+COUNT_OPTIONS = (("total_timesteps", 0), ("n_envs", 1), ("eval_freq", 0), ("eval_episodes", 0),
                  ("checkpoint_freq", 0), ("final_episodes", 0), ("torch_threads", 1), ("verbose", 0))
 
 
