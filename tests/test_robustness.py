@@ -157,6 +157,18 @@ def test_explicit_step_of_unbounded_work_is_refused_with_the_substep_count():
     assert "a smaller control_dt" in msg and "integrator='implicit'" in msg and "less axial_damping" in msg
 
 
+def test_explicit_default_step_of_a_very_soft_tether_is_within_the_time_step_range():
+    """A soft, heavy tether's explicit stability limit is beyond the 10 s a time_step may be: the default step
+    stays within it (a configuration without time_step used to be refused naming time_step)."""
+    kw = dict(integrator="explicit", n_elements=30, axial_stiffness=1.0, linear_density=10.0, control_dt=37.5)
+    env = gym.make(ENV_ID, **kw)
+    cfg = env.unwrapped.config
+    assert cfg.time_step <= 10.0 and cfg.n_substeps == 4
+    env.reset(seed=0)
+    obs, r, *_ = env.step(np.zeros(env.action_space.shape))
+    assert np.all(np.isfinite(obs)) and abs(r) <= cfg.reward_bound
+
+
 def test_rigid_long_steps_are_one_compiled_call_or_refused():
     """Rigid model, 600 s steps with 0.012 s inner intervals: within the work bound and one compiled step
     (it used to run 49,484 Python intervals, 26-31 s a step); a thousand times finer is refused."""

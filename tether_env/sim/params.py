@@ -361,9 +361,13 @@ def stable_time_step_limit(tether: TetherParams, numerics: NumericsParams) -> fl
 IMPLICIT_TIME_STEP = 1.0  # s, the implicit integrator's default step (the README's "Integrator" section)
 
 
+_TIME_STEP_MAX = next(f.metadata["allowed"].high for f in fields(NumericsParams) if f.name == "time_step")  # s
+
+
 def default_time_step(tether: TetherParams, numerics: NumericsParams, safety: float = 0.5) -> float:
     """Default integrator step [s]: 1 s for the implicit integrator; for the explicit one ``safety``
-    times its stability limit, rounded down to 1/n s.
+    times its stability limit, rounded down to 1/n s (or to whole seconds, at most the 10 s that
+    ``time_step`` may be).
 
     The implicit step is chosen by accuracy: it resolves the axial mode (64 steps a period), the
     transverse modes and every control interval of 1 s or more, and is the cheapest per simulated
@@ -384,8 +388,8 @@ def default_time_step(tether: TetherParams, numerics: NumericsParams, safety: fl
     if numerics.integrator == "implicit":
         return IMPLICIT_TIME_STEP
     limit = safety * stable_time_step_limit(tether, numerics)
-    if limit >= 1.0:
-        return float(math.floor(limit))
+    if limit >= 1.0:  # a very soft or heavy tether: at most the largest step a user may set
+        return float(min(math.floor(limit), _TIME_STEP_MAX))
     return 1.0 / math.ceil(1.0 / limit)
 
 
