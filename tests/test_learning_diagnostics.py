@@ -62,3 +62,12 @@ def test_credit_summary_of_known_rows():
     assert s["immediate_sign_agrees"] == 0.5 and s["shaped_sign_agrees"] == 0.5
     assert s["return_std"] == pytest.approx(np.sqrt(2.0)) and s["median_abs_dR_over_return_std"] == pytest.approx(
         3.0 / np.sqrt(2.0))
+
+
+def test_reward_terms_split_the_return():
+    """Bookkeeping (holds by the reward's definition): the weighted terms sum to the return, and the
+    reference spends current, so its current term is negative."""
+    from learning_diagnostics import _reference, episode
+    e = episode("stationkeeping", TUNING.first, _reference, env_kwargs=KW)
+    assert sum(e["reward_terms"].values()) == pytest.approx(e["return"], rel=1e-9)
+    assert e["reward_terms"]["current"] < 0.0 and e["reward_terms"]["phi"] < 0.0

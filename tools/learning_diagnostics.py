@@ -44,6 +44,7 @@ from agents.envs import libration_energy  # noqa: E402
 from baselines.controllers import make_controller  # noqa: E402
 from tether_env import ENV_ID  # noqa: E402
 from tether_env.benchmark.harness import record  # noqa: E402
+from tether_env.env.rewards import REWARD_TERMS  # noqa: E402
 from tether_env.tasks import episode_metrics, task  # noqa: E402
 from tether_env.tasks.seeds import TUNING  # noqa: E402
 
@@ -136,8 +137,9 @@ def credit_summary(rows: list[dict], returns: list[float]) -> dict:
 
 
 def episode(task_name: str, seed: int, factory, env_kwargs: dict | None = None) -> dict:
-    """One episode of the policy ``factory(config)``: the task's metrics, the return, the actions and the
-    reference's actions at the same observations."""
+    """One episode of the policy ``factory(config)``: the task's metrics, the return, the actions, the
+    reference's actions at the same observations and ``reward_terms`` (``{term: -w c}`` summed over the
+    episode, the return's split into :data:`REWARD_TERMS`)."""
     env = _env(task_name, env_kwargs)
     config = env.unwrapped.config
     policy, reference = factory(config), make_controller("reference", config, wave_absorbing=True)
@@ -145,6 +147,8 @@ def episode(task_name: str, seed: int, factory, env_kwargs: dict | None = None) 
     history: dict[str, list] = {}
     record(info, history)
     actions, ref_actions, total, first = [], [], 0.0, True
+    weights = dict(zip((t.name for t in REWARD_TERMS), config.weights))
+    terms = dict.fromkeys(weights, 0.0)
     term = trunc = False
     while not (term or trunc):
         a, _ = policy.predict(obs, episode_start=np.array([first]), deterministic=True)
@@ -154,9 +158,16 @@ def episode(task_name: str, seed: int, factory, env_kwargs: dict | None = None) 
         ref_actions.append(np.asarray(ra, dtype=float).reshape(-1))
         obs, r, term, trunc, info = env.step(a)
         total += float(r)
+        for t in REWARD_TERMS:
+            terms[t.name] -= weights[t.name] * float(info[t.info_key])
         record(info, history)
     metrics = episode_metrics({k: np.asarray(v) for k, v in history.items()}, config.task_spec, bool(term))
-    return {"metrics": metrics, "return": total, "actions": np.array(actions), "reference_actions": np.array(ref_actions)}
+    return {"metrics": metrics, "return": total, "actions": np.array(actions), "reference_actions": np.array(ref_actions),
+            "reward_terms": terms}
+
+
+def _mean_terms(eps: list[dict]) -> dict:
+    return {t: float(np.mean([e["reward_terms"][t] for e in eps])) for t in eps[0]["reward_terms"]}
 
 
 def _reference(config, **gains):
@@ -193,7 +204,8 @@ def main(argv=None):
             eps = [episode(a.task, s, lambda c, k5=k5: _reference(c, k5=k5)) for s in seeds]
             out["curve"].append({"k5": k5, **{m: float(np.mean([e["metrics"][m] for e in eps]))
                                               for m in ("J_phi_theta", "J_I")},
-                                 "return": float(np.mean([e["return"] for e in eps]))})
+                                 "return": float(np.mean([e["return"] for e in eps])),
+                                 "reward_terms": _mean_terms(eps)})
     else:
         out["policies"] = []
         for name, factory in [("reference", _reference)] + [(os.path.basename(os.path.normpath(r)), agent_factory(r))
@@ -205,7 +217,8 @@ def main(argv=None):
                                     "sign_agrees_with_reference": float(np.mean(np.sign(act) == np.sign(ref))),
                                     "mean_abs_action": float(np.mean(np.abs(act))),
                                     **{m: float(np.mean([e["metrics"][m] for e in eps])) for m in ("J_phi_theta", "J_I")},
-                                    "return": float(np.mean([e["return"] for e in eps]))})
+                                    "return": float(np.mean([e["return"] for e in eps])),
+                                 "reward_terms": _mean_terms(eps)})
     print(json.dumps(out, indent=1))
 
 
