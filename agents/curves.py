@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import re
 
 import numpy as np
 import yaml
@@ -37,13 +38,34 @@ def evaluation_rows(cfg: dict, x: str = "timesteps") -> list[dict]:
     return [r for r in rows if "J_phi_theta" in r]
 
 
+def _resumed_from(cfg: dict) -> str | None:
+    """The run directory a ``--resume`` run started from (the checkpoint's, or the one above its
+    ``checkpoints/``), when it has a ``config.yaml``."""
+    if not cfg.get("resume"):
+        return None
+    d = os.path.dirname(os.path.abspath(cfg["resume"]))
+    for cand in (d, os.path.dirname(d)):
+        if os.path.exists(os.path.join(cand, "config.yaml")):
+            return cand
+    return None
+
+
 def read_run(run_dir: str, x: str = "timesteps") -> dict:
-    """``config.yaml`` of a ``train.py`` run: its evaluations and the reference's evaluation score."""
+    """``config.yaml`` of a ``train.py`` run: its evaluations and the reference's evaluation score. A
+    run resumed from another (``--resume``, its steps counted on) has the evaluations of the run it
+    resumed from first, those after the checkpoint's steps left out: one curve from step 0."""
     path = os.path.join(run_dir, "config.yaml")
     if not os.path.exists(path):
         raise FileNotFoundError(f"{path}: not a train.py run directory (no config.yaml)")
     with open(path) as f:
         cfg = yaml.safe_load(f) or {}
+    parent = _resumed_from(cfg) if x == "timesteps" and cfg.get("evaluations") else None
+    if parent is not None and os.path.abspath(parent) != os.path.abspath(run_dir):
+        own, up = cfg["evaluations"], read_run(parent, x)
+        steps = re.search(r"_(\d+)_steps\.zip$", cfg["resume"])  # a checkpoint; else the run's final model
+        start = int(steps.group(1)) if steps else int(up.get("timesteps_done") or own[0]["timesteps"])
+        before = [e for e in evaluation_rows(up, x) if e["timesteps"] <= start and e["timesteps"] < own[0]["timesteps"]]
+        cfg = {**cfg, "evaluations": before + list(own)}
     if not evaluation_rows(cfg, x):
         what = "behaviour-cloning evaluations (no imitation, or eval_every 0 and no evaluation seeds)" \
             if x == "epoch" else "evaluations (trained with --eval-freq 0?)"

@@ -76,3 +76,19 @@ def test_curves_along_the_cloning_epochs(tmp_path):
         plot_learning_curves([plain], str(tmp_path / "x.png"), x="epoch")
     with pytest.raises(ValueError, match="x must be one of"):
         plot_learning_curves([plain], str(tmp_path / "x.png"), x="wall")
+
+
+def test_a_resumed_run_continues_the_curve_of_the_run_it_resumed_from(tmp_path):
+    first = _run(tmp_path, "first", [0.1, 0.05, 0.045, 0.044])  # evaluated at 1000..4000 steps
+    d = tmp_path / "resumed"
+    d.mkdir()
+    evals = [{"timesteps": 2000 + 1000 * k, "J_phi_theta": v, "J_I": 10.0} for k, v in ((1, 0.04), (2, 0.039))]
+    (d / "config.yaml").write_text(yaml.safe_dump({
+        "evaluations": evals, "resume": f"{first}/checkpoints/rl_model_2000_steps.zip",
+        "reference_eval": {"J_phi_theta": 0.036}}))
+    res = plot_learning_curves([str(d)], str(tmp_path / "x.png"))
+    assert res["final"] == [0.039]
+    from agents.curves import read_run
+    rows = read_run(str(d))["evaluations"]
+    assert [e["timesteps"] for e in rows] == [1000, 2000, 3000, 4000]  # the first run's after 2000 left out
+    assert [e["J_phi_theta"] for e in rows] == [0.1, 0.05, 0.04, 0.039]
