@@ -58,6 +58,11 @@ TetherLibration-v0/electrodynamic:
   <<: *imitation_task
   residual_scale: 1.0
 
+# Electrodynamic, --variant demonstrations: the same clone fitted on the bound's shipped demonstrations
+# (data/demonstrations/electrodynamic_bound_s0.yaml) instead of solving them again; the README's main job
+TetherLibration-v0/electrodynamic/demonstrations:
+  imitation: {demonstrations: data/demonstrations/electrodynamic_bound_s0.npz, episodes: 120, epochs: 300}
+
 # Retrieval, the reel tasks' common part: docs/learning/record.md
 TetherLibration-v0/reel_tasks: &reel_task
   env_kwargs: {}
