@@ -10,6 +10,8 @@ import warnings
 import numpy as np
 import pytest
 
+from agents.training.run import _primary_metric, _summary
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SHORT = {"control_dt": 10.0, "duration": 0.25}  # 25 steps an episode
 
@@ -734,3 +736,17 @@ def test_value_warmup_steps_is_checked():
     with pytest.raises(SystemExit, match="value_warmup_steps freezes an actor-critic's actor: --algo ppo or a2c"):
         resolve(TrainConfig(algo="sac", hp=["value_warmup_steps=100"]))
     assert resolve(TrainConfig(algo="ppo", hp=["value_warmup_steps=100"]))["value_warmup_steps"] == 100
+
+
+def test_the_final_comparison_ranks_by_the_tasks_primary_metric():
+    """train.py's final comparison reports the task's primary metric (the benchmark's), not J_theta+J_phi
+    alone: the drag impulse on the electrodynamic task, J_theta+J_phi without a task."""
+    assert _primary_metric({"task": "electrodynamic"}) == "drag_impulse_Ns"
+    assert _primary_metric({"env_kwargs": {"task": "retrieval"}}) == "time_to_target_rad"
+    assert _primary_metric({"env_kwargs": {}}) == "J_phi_theta"
+    keys = ("J_theta", "J_phi", "J_phi_theta", "J_I", "J_I_total", "max_deflection_m", "offset_rms_m", "offset_max_m",
+            "offset_saturated_frac", "return", "steps")
+    episodes = [{**dict.fromkeys(keys, 1.0), "drag_impulse_Ns": d, "failed": False, "success": True, "seed": s,
+                 "termination_reason": None} for s, d in ((1, 100.0), (2, 300.0))]
+    s = _summary(episodes, "drag_impulse_Ns")
+    assert s["drag_impulse_Ns"] == 200.0 and s["primary_metric"] == "drag_impulse_Ns" and s["episodes"] == 2

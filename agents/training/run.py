@@ -30,6 +30,7 @@ import sys
 import time
 import warnings
 
+import numpy as np
 import torch
 import yaml
 from stable_baselines3.common.vec_env import VecNormalize
@@ -40,7 +41,7 @@ from agents.envs import make_vec_env
 from agents.training.evaluation import evaluate_reference, run_episodes, summarize
 from agents.io import CONFIG_FILE, MODEL_FILE, PICKLE_WARNING, VECNORM_FILE, starts_from
 
-from tether_env.tasks import seeds
+from tether_env.tasks import METRIC_INFO, seeds, task
 
 from .callbacks import make_callbacks
 from .config import TrainConfig, hardware, option_error, resolve, versions
@@ -195,10 +196,26 @@ def _final_comparison(cfg: TrainConfig, r: dict, model, out: str) -> dict:
         e = VecNormalize.load(os.path.join(out, VECNORM_FILE), e)
         e.training = False
         e.norm_reward = False
-    final["agent"] = summarize(run_episodes(model, e, final_seeds))
+    metric = _primary_metric(r)
+    final["agent"] = _summary(run_episodes(model, e, final_seeds, task_metrics=True), metric)
     e.close()
-    final["reference"] = summarize(evaluate_reference(r["env_id"], r["env_kwargs"], final_seeds))
+    final["reference"] = _summary(evaluate_reference(r["env_id"], r["env_kwargs"], final_seeds, task_metrics=True),
+                                  metric)
     return final
+
+
+def _primary_metric(r: dict) -> str:
+    """The metric the run's task ranks policies by (the benchmark's), ``J_phi_theta`` without a task."""
+    name = r.get("task") or (r.get("env_kwargs") or {}).get("task")
+    return task(name).primary_metric if name else "J_phi_theta"
+
+
+def _summary(episodes, metric: str) -> dict:
+    """:func:`summarize`, with the task's primary metric's mean beside the others."""
+    out = summarize(episodes)
+    out.setdefault(metric, float(np.mean([ep[metric] for ep in episodes])))
+    out["primary_metric"] = metric
+    return out
 
 
 def _run_record(r, model, out, ev, wall, learn_s, steps_done, imitation, reference_scores, final) -> dict:
@@ -215,9 +232,9 @@ def _run_record(r, model, out, ev, wall, learn_s, steps_done, imitation, referen
                    "versions": versions(), "date": _dt.datetime.now().isoformat(timespec="seconds"),
                    "evaluations": ev.rows, "imitation_result": imitation, "reference_eval": reference_scores and
                    {k: reference_scores[k] for k in SUMMARY_KEYS},
-                   "final_comparison": {k: {m: v[m] for m in ("return", "J_theta", "J_phi", "J_phi_theta", "J_I",
-                                                                "max_deflection_m", "failures", "successes",
-                                                                "episodes")}
+                   "final_comparison": {k: {m: v[m] for m in dict.fromkeys((
+                       "return", "J_theta", "J_phi", "J_phi_theta", "J_I", "max_deflection_m", "failures", "successes",
+                       "episodes", v["primary_metric"]))}
                                         for k, v in final.items()}})
     return config
 
@@ -246,12 +263,20 @@ def _print_summary(cfg: TrainConfig, config: dict, final: dict, steps_done, lear
     if not final:
         return
     print(f"final comparison on {cfg.final_episodes} evaluation seeds:")
-    print("| policy | return | J_theta | J_phi | J_theta+J_phi | J_I | failures |")
-    print("|---|---|---|---|---|---|---|")
+    metric = final["agent"]["primary_metric"]
+    extra = metric != "J_phi_theta"  # the task's own metric as a column of its own
+    print("| policy | return | J_theta | J_phi | J_theta+J_phi | J_I | failures |" + (f" {metric} |" if extra else ""))
+    print("|---|---|---|---|---|---|---|" + ("---|" if extra else ""))
     for k, v in final.items():
         print(f"| {k} | {v['return']:.5g} | {v['J_theta']:.4g} | {v['J_phi']:.4g} | {v['J_phi_theta']:.4g} | "
-              f"{v['J_I']:.4g} | {v['failures']}/{v['episodes']} |")
+              f"{v['J_I']:.4g} | {v['failures']}/{v['episodes']} |" + (f" {v[metric]:.5g} |" if extra else ""))
     if "reference" in final:
         a, b = final["agent"], final["reference"]
-        print(f"agent vs reference: J_theta+J_phi {100 * (a['J_phi_theta'] / b['J_phi_theta'] - 1):+.1f} %, "
-              f"J_I {100 * (a['J_I'] / b['J_I'] - 1):+.1f} %")
+        metric = a["primary_metric"]
+        _meaning, unit, higher = METRIC_INFO[metric]
+        print(f"agent vs reference: {metric} [{unit}] {100 * (a[metric] / b[metric] - 1):+.1f} % "
+              f"({'higher' if higher else 'lower'} is better; the task's primary metric), "
+              f"J_I {100 * (a['J_I'] / b['J_I'] - 1):+.1f} % (lower is better)")
+        name = config.get("task")
+        print("the benchmark on the held-out seeds: python -m agents.evaluate "
+              + (f"--task {name} " if name else "") + f"--agent {out}")
