@@ -58,8 +58,7 @@ TetherLibration-v0/electrodynamic:
   <<: *imitation_task
   residual_scale: 1.0
 
-# Electrodynamic, --variant demonstrations: the same clone fitted on the bound's shipped demonstrations
-# (data/demonstrations/electrodynamic_bound_s0.yaml) instead of solving them again; the README's main job
+# Electrodynamic, --variant demonstrations (the main job; fitted on data/demonstrations/): docs/learning/record.md
 TetherLibration-v0/electrodynamic/demonstrations:
   imitation: {demonstrations: data/demonstrations/electrodynamic_bound_s0.npz, episodes: 120, epochs: 300}
 
