@@ -102,7 +102,7 @@ def test_the_current_does_negative_work_on_the_librations_eqs_12_13():
 
 
 def test_it_retrieves_the_flexible_tether_on_a_tuning_seed():
-    from agents.evaluate import run_episodes, reference_venv
+    from agents.training.evaluation import reference_venv, run_episodes
     from tether_env.tasks import task
 
     venv = reference_venv(ENV_ID, task("retrieval").env_kwargs())
@@ -148,7 +148,7 @@ def test_the_step_convergence_tool_scores_as_the_benchmark_harness():
     import importlib.util
     import os
 
-    from agents.evaluate import reference_venv, run_episodes
+    from agents.training.evaluation import reference_venv, run_episodes
     from tether_env.tasks import task
 
     path = os.path.join(os.path.dirname(__file__), os.pardir, "tools", "step_convergence.py")
