@@ -10,6 +10,8 @@ import matplotlib
 import numpy as np
 import pytest
 
+from bitwise import same
+
 matplotlib.use("Agg")
 
 import tether_env  # noqa: E402,F401  (registers the environment)
@@ -32,17 +34,6 @@ def _rollout(env, actions, seed=0):
     for a in actions:
         out.append(env.step(a))
     return out
-
-
-def _same(a, b):
-    """Bit-identical comparison of nested obs / reward / info structures."""
-    if isinstance(a, dict):
-        return a.keys() == b.keys() and all(_same(a[k], b[k]) for k in a)
-    if isinstance(a, (tuple, list)):
-        return len(a) == len(b) and all(_same(x, y) for x, y in zip(a, b))
-    if isinstance(a, np.ndarray):
-        return a.dtype == b.dtype and a.shape == b.shape and a.tobytes() == b.tobytes()
-    return type(a) is type(b) and (a == b or (a != a and b != b))
 
 
 # --- registration and checkers -------------------------------------------------------------------
@@ -93,7 +84,7 @@ def test_determinism_and_pickle(model):
     actions = rng.uniform(-1.2, 1.2, size=(40, 4)).astype(np.float32)
     a = _rollout(TetherLibrationEnv(**kw), actions)
     b = _rollout(TetherLibrationEnv(**kw), actions)
-    assert _same(a, b)
+    assert same(a, b)
     # pickle round-trip in the middle of an episode continues identically
     env = TetherLibrationEnv(**kw)
     env.reset(seed=0)
@@ -102,11 +93,11 @@ def test_determinism_and_pickle(model):
     clone = pickle.loads(pickle.dumps(env))
     rest_a = [env.step(x) for x in actions[20:]]
     rest_b = [clone.step(x) for x in actions[20:]]
-    assert _same(rest_a, rest_b)
-    assert _same(rest_a, a[21:])
+    assert same(rest_a, rest_b)
+    assert same(rest_a, a[21:])
     # a different seed gives a different start
     c = TetherLibrationEnv(**kw).reset(seed=2)
-    assert not _same(a[0], c)
+    assert not same(a[0], c)
 
 
 # --- reward, info, observation ---------------------------------------------------------------------
@@ -169,7 +160,7 @@ def test_info_and_observation_contents():
     e1, e2 = TetherLibrationEnv(), TetherLibrationEnv()
     e1.reset(seed=0)
     e2.reset(seed=0)
-    assert _same(e1.step(np.array([5, -3, 2, -9], np.float32)), e2.step(np.array([1, -1, 1, -1], np.float32)))
+    assert same(e1.step(np.array([5, -3, 2, -9], np.float32)), e2.step(np.array([1, -1, 1, -1], np.float32)))
     # task targets
     assert TetherLibrationEnv(task="retrieval").reset(seed=0)[1]["target_length"] == pytest.approx(400.0)
     info = TetherLibrationEnv(task="deployment", **QUIET).reset(seed=0)[1]
@@ -337,7 +328,7 @@ def test_bad_actions_and_options():
     after = (env.sim.state.pos, env.sim.state.vel, env._buf.meas, env._steps)
     assert all(np.array_equal(x, y) for x, y in zip(before[:3], after[:3])) and before[3] == after[3]
     a = np.full(4, -0.2, np.float32)
-    assert _same(env.step(a), twin.step(a))  # the state was left untouched
+    assert same(env.step(a), twin.step(a))  # the state was left untouched
     rigid = TetherLibrationEnv(model="rigid")
     rigid.reset(seed=0)
     with pytest.raises(ValueError, match="finite"):

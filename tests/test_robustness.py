@@ -17,6 +17,8 @@ import gymnasium as gym
 import numpy as np
 import pytest
 
+from bitwise import same
+
 import tether_env  # noqa: F401  (registers the environment)
 from tether_env import ENV_ID
 from tether_env.core.envstep import COST_CLIP, COST_NAMES, M_DEFL_IN, M_DEFL_OUT, cost_terms
@@ -41,8 +43,8 @@ def _refused(match: str, **kwargs) -> str:
 # --- crashes on accepted inputs ------------------------------------------------------------------
 @pytest.mark.parametrize("name, unit", [("current_limit", "A"), ("dipole_strength", "T m^3"), ("offset_limit", "m")])
 def test_zero_scale_limits_are_refused_at_make(name, unit):
-    """A zero limit the environment divides by is outside its range at make (it used to pass make and
-    raise ZeroDivisionError at reset); the message says how to switch the actuator off instead."""
+    """A zero limit the environment divides by is outside its range at make; the message says how to
+    switch the actuator off instead."""
     msg = _refused(name, **{name: 0.0})
     assert f"{name} must be in (0, " in msg and f"] {unit}" in msg and "got 0.0" in msg
     if name != "dipole_strength":
@@ -89,7 +91,7 @@ def test_non_numbers_are_refused_naming_the_kwarg_and_unit(name, value, unit):
 
 # --- values that run away ------------------------------------------------------------------------
 def test_rigid_retrieval_with_negative_tension_stays_within_the_full_length():
-    """The rigid reel stops at the full length and the reel speed limit (it used to pay out to 63,561 km)."""
+    """The rigid reel stops at the full length and the reel speed limit."""
     env = gym.make(ENV_ID, model="rigid", task="retrieval", control_dt=600.0)
     cfg = env.unwrapped.config
     channel = cfg.actuators.index("tension")
@@ -124,7 +126,7 @@ def test_cost_terms_are_clipped_so_a_diverging_state_keeps_the_reward_bound():
 
 def test_a_terminating_step_of_a_runaway_tether_has_a_bounded_reward():
     """A tether too soft for the gravity gradient (EA 6.9 N) at 575 s steps ends as diverged, its state
-    finite, its reward within the bound (it used to give -2.3e14)."""
+    finite, its reward within the bound."""
     env = gym.make(ENV_ID, axial_stiffness=6.9, control_dt=575.0)
     cfg = env.unwrapped.config
     env.reset(seed=0)
@@ -159,7 +161,7 @@ def test_explicit_step_of_unbounded_work_is_refused_with_the_substep_count():
 
 def test_explicit_default_step_of_a_very_soft_tether_is_within_the_time_step_range():
     """A soft, heavy tether's explicit stability limit is beyond the 10 s a time_step may be: the default step
-    stays within it (a configuration without time_step used to be refused naming time_step)."""
+    stays within it."""
     kw = dict(integrator="explicit", n_elements=30, axial_stiffness=1.0, linear_density=10.0, control_dt=37.5)
     env = gym.make(ENV_ID, **kw)
     cfg = env.unwrapped.config
@@ -171,7 +173,7 @@ def test_explicit_default_step_of_a_very_soft_tether_is_within_the_time_step_ran
 
 def test_rigid_long_steps_are_one_compiled_call_or_refused():
     """Rigid model, 600 s steps with 0.012 s inner intervals: within the work bound and one compiled step
-    (it used to run 49,484 Python intervals, 26-31 s a step); a thousand times finer is refused."""
+   ; a thousand times finer is refused."""
     kw = dict(model="rigid", control_dt=600.0, inner_dt=0.012, mission_current=0.5)
     env = gym.make(ENV_ID, **kw)
     cfg = env.unwrapped.config
@@ -213,8 +215,8 @@ def test_newton_budget_of_a_step_ends_the_episode_with_its_reason():
 
 
 def test_smallest_newton_iteration_limit_is_usable_with_bang_bang():
-    """The documented minimum of newton_max_iterations runs bang-bang episodes (2 used to end every one
-    at its first step); below it is refused naming the range."""
+    """The documented minimum of newton_max_iterations runs bang-bang episodes; below it is refused
+    naming the range."""
     msg = _refused("newton_max_iterations", newton_max_iterations=4)
     assert "newton_max_iterations must be an integer in [5, 200]" in msg
     env = gym.make(ENV_ID, newton_max_iterations=5, control_dt=1.0, duration=0.03)
@@ -276,7 +278,7 @@ def test_reset_option_rates_are_checked_in_rad_per_s():
 
 def test_rate_range_is_checked_against_the_orbit():
     """At a higher orbit the rate bound (10 w) is smaller: a rate_range beyond it is refused at make naming the
-    bound in rad/s (it used to make every reset fail); within it every reset works."""
+    bound in rad/s; within it every reset works."""
     radius = 4.2e7
     w = TetherParams(orbit_radius=radius).orbit_rate
     msg = _refused("rate_range", orbit_radius=radius, rate_range=1e-3)
@@ -295,7 +297,7 @@ def test_randomize_half_widths_are_refused_with_their_unit():
 
 def test_randomized_draws_stay_in_range_over_seeds():
     """Every randomizable field at a large half-width and a value at the edge of its range: 20 resets work
-    and each drawn value is within its field's range (8 of 20 used to fail)."""
+    and each drawn value is within its field's range."""
     edge = dict(axial_stiffness=1e10, subsatellite_mass=1e4)
     allowed = {f.name: f.metadata["allowed"] for f in TetherParams.__dataclass_fields__.values()
                if "allowed" in f.metadata}
@@ -315,16 +317,6 @@ def _run(venv, actions):
     return [venv.step(a) for a in actions]
 
 
-def _same(a, b):
-    if isinstance(a, dict):
-        return a.keys() == b.keys() and all(_same(a[k], b[k]) for k in a)
-    if isinstance(a, (tuple, list)):
-        return len(a) == len(b) and all(_same(x, y) for x, y in zip(a, b))
-    if isinstance(a, np.ndarray):
-        return a.dtype == b.dtype and a.shape == b.shape and a.tobytes() == b.tobytes()
-    return type(a) is type(b) and (a == b or (a != a and b != b))
-
-
 def test_batched_env_pickles_after_a_step_and_continues_bit_identically():
     venv = TetherLibrationVectorEnv(num_envs=3, **SHORT)
     venv.reset(seed=3)
@@ -332,7 +324,7 @@ def test_batched_env_pickles_after_a_step_and_continues_bit_identically():
     actions = rng.uniform(-1, 1, (16,) + venv.action_space.shape)
     _run(venv, actions[:4])
     copy = pickle.loads(pickle.dumps(venv))
-    assert _same(_run(venv, actions[4:]), _run(copy, actions[4:]))  # through autoresets (11 steps an episode)
+    assert same(_run(venv, actions[4:]), _run(copy, actions[4:]))  # through autoresets (11 steps an episode)
     # the copies of the unpickled batch still work on its rows
     assert np.shares_memory(copy._batch.envs[1].sim.state.pos, copy._batch.state.pos)
 
@@ -347,7 +339,7 @@ def test_sb3_face_pickles_after_a_step_and_continues_bit_identically():
         venv.step(a)
     copy = pickle.loads(pickle.dumps(venv))
     assert type(copy).__name__ == "TetherSB3VecEnv"
-    assert _same([venv.step(a) for a in actions[4:]], [copy.step(a) for a in actions[4:]])
+    assert same([venv.step(a) for a in actions[4:]], [copy.step(a) for a in actions[4:]])
 
 
 # --- the command line ------------------------------------------------------------------------------
