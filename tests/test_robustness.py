@@ -21,7 +21,7 @@ from bitwise import same
 
 import tether_env  # noqa: F401  (registers the environment)
 from tether_env import ENV_ID
-from tether_env.core.envstep import COST_CLIP, COST_NAMES, M_DEFL_IN, M_DEFL_OUT, cost_terms
+from tether_env.core.envstep import COST_CLIP, COST_NAMES, E_IMPULSE_PREVIOUS, M_DEFL_IN, M_DEFL_OUT, cost_terms
 from tether_env.core.state import SV_ITERS, SV_LIMIT, SV_STEPS
 from tether_env.core.status import STATUS_MESSAGES, STATUS_NEWTON, STATUS_NONFINITE, STATUS_WORK
 from tether_env.env import TetherLibrationEnv
@@ -140,15 +140,27 @@ def test_a_terminating_step_of_a_runaway_tether_has_a_bounded_reward():
     assert np.all(np.isfinite(env.unwrapped.node_positions()))
 
 
-def test_reward_bound_formula():
-    """By construction (the formula of the docs written again): guards the documented bound against a change
-    of the code's; that the bound holds is the two tests above."""
-    cfg = EnvConfig(control_dt=2.0, deflection_cost_weight=3.0)
-    w = dict(zip(COST_NAMES, cfg.weights))
-    x = COST_CLIP
-    expected = cfg.tether.orbit_rate * 2.0 * (0.5 * x * x * (w["theta"] + w["phi"] + w["current"] + w["length"])
-                                              + x * x * w["deflection"] + x * w["thrust"])
-    assert cfg.reward_bound == pytest.approx(expected, rel=1e-12)
+def test_the_reward_bound_is_the_kernels_worst_step():
+    """``EnvConfig.reward_bound`` is the reward of the worst step the compiled cost kernel can score:
+    every scaled quantity far beyond the clip (angles, current, length, both deflections, the impulse of
+    either sign) gives ``-reward_bound``, and no finite measurement gives less."""
+    cfg = EnvConfig(control_dt=2.0, deflection_cost_weight=3.0, current_cost_weight=0.5,
+                    length_cost_weight=2.0, thrust_cost_weight=1.5)
+    kcfg = cfg.kernel_config()
+    meas = cfg.new_buffers().meas.copy()
+    terms = np.zeros(len(COST_NAMES))
+    worst = 0.0
+    for sign in (-1.0, 1.0):
+        meas[:] = sign * 1e30  # every measured quantity, the impulse of this step included
+        meas[E_IMPULSE_PREVIOUS] = 0.0
+        cost_terms(meas, kcfg, terms)
+        worst = min(worst, reward(cfg.weights, terms.tolist()))
+    assert worst == pytest.approx(-cfg.reward_bound, rel=1e-12)
+    rng = np.random.default_rng(0)
+    for _ in range(200):
+        meas[:] = rng.standard_normal(meas.shape) * 10.0 ** rng.uniform(-3, 30, meas.shape)
+        cost_terms(meas, kcfg, terms)
+        assert reward(cfg.weights, terms.tolist()) >= -cfg.reward_bound * (1 + 1e-12)
 
 
 # --- steps that never end -------------------------------------------------------------------------

@@ -55,18 +55,21 @@ def _env(task_name: str, env_kwargs: dict | None = None):
     return gym.make(ENV_ID, **task(task_name).env_kwargs(**(env_kwargs or {})))
 
 
-def _fly(env, policy, obs, first: bool = True) -> tuple[list, list]:
-    """Fly ``policy`` from ``obs`` to the episode's end: ``(rewards, observations after each step)``."""
-    rewards, observations = [], []
+def _fly(env, policy, obs, first: bool = True, snapshot_at=()) -> tuple[list, list, dict]:
+    """Fly ``policy`` from ``obs`` to the episode's end: ``(rewards, observations after each step,
+    {k: (a copy of the env, its observation) before decision k, for k in snapshot_at})``."""
+    rewards, observations, snapshots = [], [], {}
     done = False
     while not done:
+        if len(rewards) in snapshot_at:
+            snapshots[len(rewards)] = (copy.deepcopy(env), obs.copy())
         a, _ = policy.predict(obs, episode_start=np.array([first]), deterministic=True)
         first = False
         obs, r, term, trunc, _ = env.step(a)
         rewards.append(float(r))
         observations.append(obs)
         done = term or trunc
-    return rewards, observations
+    return rewards, observations, snapshots
 
 
 def decision_effects(task_name: str, seed: int, steps, values, channel: str = "current", shaping: float = 0.0,
@@ -83,20 +86,7 @@ def decision_effects(task_name: str, seed: int, steps, values, channel: str = "c
     policy = make_controller("reference", env.unwrapped.config, wave_absorbing=True)
     ch = list(env.unwrapped.config.action_names).index(channel)
     obs, _ = env.reset(seed=int(seed))
-    snapshots = {}
-    todo = sorted(set(int(k) for k in steps))
-    k, done, first = 0, False, True
-    ref_rewards, ref_obs = [], []
-    while not done:
-        if k in todo:
-            snapshots[k] = (copy.deepcopy(env), obs.copy())
-        a, _ = policy.predict(obs, episode_start=np.array([first]), deterministic=True)
-        first = False
-        obs, r, term, trunc, _ = env.step(a)
-        ref_rewards.append(float(r))
-        ref_obs.append(obs)
-        done = term or trunc
-        k += 1
+    ref_rewards, ref_obs, snapshots = _fly(env, policy, obs, snapshot_at={int(k) for k in steps})
     out = []
     for k, (snap, o) in snapshots.items():
         ref_a, _ = policy.predict(o, episode_start=np.array([k == 0]), deterministic=True)
@@ -105,7 +95,7 @@ def decision_effects(task_name: str, seed: int, steps, values, channel: str = "c
             a = np.array(ref_a, dtype=np.float32).copy()
             a[ch] = float(v)
             o1, r1, term, trunc, _ = e.step(a)
-            rest, _ = ([], []) if (term or trunc) else _fly(e, policy, o1, first=False)
+            rest = [] if (term or trunc) else _fly(e, policy, o1, first=False)[0]
             alt = np.array([float(r1)] + rest)
             ref = np.array(ref_rewards[k:])
             n = max(len(alt), len(ref))
