@@ -65,16 +65,24 @@ def test_quick_report(tmp_path):
     random_case, keeping = report["cases"]
     # the stationkeeping reel is locked: the same length at every step
     assert keeping["quantities"]["length"]["errors"] == {"1": 0.0, "2": 0.0, "4": 0.0}
-    # random tension commands run the reel: the energy change errs, less at smaller steps
+    # random tension commands run the reel: the energy change errs, less at smaller steps than at the default
     e = random_case["quantities"]["energy_change"]["errors"]
-    assert e["1"] > e["2"] > e["4"] > 0.0
+    assert e["1"] > max(e["2"], e["4"]) and min(e["2"], e["4"]) > 0.0
     assert "| random | energy_change [J] |" in accuracy.markdown(report)
+
+
+def test_the_reel_events_are_located_within_the_step():
+    # deployment under 0.8 T_eq for 400 s (8 insertions): against dt/64 the default step errs by 0.1 m in the
+    # length; an insertion taken at the end of the step that crossed h* erred by 1.8 m (first order)
+    ref = accuracy.reel_run(1.0 / 64, 400.0)
+    assert abs(accuracy.reel_run(1.0, 400.0) - ref) < 0.3
 
 
 @pytest.mark.slow
 def test_the_reel_running_error_is_what_the_docs_state():
-    # docs/physics/accuracy.md: 6.98, 1.62 and 0.28 m at 1, 1/4 and 1/16 s, first order
+    # docs/physics/accuracy.md: 0.13 m at the default step against the converged run, below 1 m
     r = accuracy.reel_running()
     e = r["errors_m"]
-    assert 5.5 < e["1"] < 8.5 and 1.2 < e["0.25"] < 2.1 and 0.18 < e["0.0625"] < 0.4, e
-    assert all(0.8 < o < 1.5 for o in r["orders"]), r["orders"]
+    assert 0.05 < e["1"] < 1.0, e
+    # once the step resolves the deployer element's axial waves the error falls at about second order
+    assert e["0.0078125"] < 0.25 * e["0.03125"], e

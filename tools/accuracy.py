@@ -76,8 +76,8 @@ QUANTITIES = (  # name, unit, what
     ("tension", "N", "deployer tension"),
     ("energy_change", "J", "J(t) - J(0), the Jacobi integral's change"),
 )
-REEL_STEPS = (1.0, 1.0 / 4, 1.0 / 16)  # s, the reel-running case's steps (first order: a factor 4 between them)
-REEL_REFERENCE_STEP = 1.0 / 64  # s
+REEL_STEPS = tuple(2.0 ** -k for k in range(8))  # s, the reel-running case's steps: 1 s to 1/128 s
+REEL_REFERENCE_STEP = 1.0 / 1024  # s (1/128 s to 1/1024 s agree to 1 mm)
 LATE_RETRIEVAL_CUT = 17.5  # rad of w t: the retrieval is deterministic up to here (1e-6 deg starts agree)
 RANDOM_HOLD = 1.0  # s, each random control is held this long
 RANDOM_DURATION = 60.0  # s (the horizon under random actions is some 10-30 s)

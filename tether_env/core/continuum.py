@@ -433,20 +433,24 @@ def lorentz_resultant(state, current, bx, by, bz):
 
 
 @njit(cache=True)
-def manage_elements(state, work, kp):
+def manage_elements(state, work, kp, reach=0.0, direction=0):
     """Insert or remove the deployer element when its natural length crosses ``h*`` or ``h**``.
 
-    The jump of the Jacobi integral is booked in ``state.aux`` (``AUX_W_EVENTS``,
-    ``AUX_N_EVENTS``); ``state.n_deployed`` is updated. ``work.mass`` is used as scratch.
+    ``reach`` [m] widens both thresholds (for an event due within a moment, taken now);
+    ``direction`` > 0 allows only an insertion (the reel paying out), < 0 only a removal, 0 both:
+    an element removed where its length meets ``h**`` leaves one of length ``h*``, which must not
+    be split again unless the reel pays out. The jump of the Jacobi integral is booked in
+    ``state.aux`` (``AUX_W_EVENTS``, ``AUX_N_EVENTS``); ``state.n_deployed`` is updated.
+    ``work.mass`` is used as scratch.
     """
     natural, aux = state.natural, state.aux
     n = state.n_deployed[0]
-    if natural[1] > kp.insert_length and n < kp.n_total:
+    if natural[1] > kp.insert_length - reach and n < kp.n_total and direction >= 0:
         j_before = jacobi_integral(state, work, kp)
         insert_element(state, kp)
         aux[AUX_W_EVENTS] += jacobi_integral(state, work, kp) - j_before
         aux[AUX_N_EVENTS] += 1.0
-    elif natural[1] < kp.remove_length and n > 1:
+    elif natural[1] < kp.remove_length + reach and n > 1 and direction <= 0:
         j_before = jacobi_integral(state, work, kp)
         remove_element(state, work, kp)
         aux[AUX_W_EVENTS] += jacobi_integral(state, work, kp) - j_before

@@ -44,7 +44,12 @@ is redone as two half steps (down to ``dt/64``), the attachment moving linearly 
 Stopping rule: ``|dx|_inf <= tol`` or, from the second iteration, the contraction estimate
 ``theta/(1-theta) |dx| <= tol`` with ``theta = |dx_k|/|dx_{k-1}|`` (Hairer-Wanner).
 
-Element insertion/removal, the tumbling/non-finite checks and the failure restore are those of
+Reel events (:func:`next_reel_event`): where the deployer element's natural length stops being smooth
+within a step (the servo reaching the commanded tension after running at its speed limit, an element
+insertion or removal at ``h*`` / ``h**``, the reel reaching the full length or its floor), the step is
+ended at the event and continued after it, so that no event is taken up to a step late (that made the
+deployed length first order in ``dt``: 7 m after a 2,000 s deployment at 1 s, 0.13 m with the events
+located; docs/physics/accuracy.md). The tumbling/non-finite checks and the failure restore are those of
 the explicit integrator, after each step. The force element 1 exerted over the last step (its
 discrete-gradient tension) is kept in ``aux[AUX_TENSION_MEAN]``: the deployer's tension sensor
 reads this step mean (:func:`.sensors.measure`), the load that the momentum balance of the step
@@ -66,7 +71,7 @@ import warnings
 from numba import njit
 
 from .continuum import (
-    backup_state, manage_elements, move_attachment, node_masses, restore_state, step_status,
+    backup_state, jacobi_integral, manage_elements, move_attachment, node_masses, restore_state, step_status,
 )
 from .field import field_at_time
 from . import gradients
@@ -539,6 +544,135 @@ def implicit_step(state, work, kp, dt, t0, s1y, s1z, current, tension_cmd):
 
 
 @njit(cache=True)
+def _advance_span(state, work, kp, dt, t, a, b, oy, oz, ny, nz, current, tension_cmd):
+    """The part ``[a, b]`` (fractions of the step ``dt`` from ``t``) as one implicit step, redone as
+    halves on failure (down to 1/2**MAX_HALVINGS of the part); the attachment moves linearly from
+    ``(oy, oz)`` at the step's start to ``(ny, nz)`` at its end. Returns ``(ok, reel travel [m],
+    impulse of element 1's step-mean tension [N s])``."""
+    solver = work.solver
+    span_dt = (b - a) * dt
+    ticks = 1 << MAX_HALVINGS
+    done = 0
+    level = 0
+    moved = 0.0
+    impulse = 0.0
+    while done < ticks:
+        span = ticks >> level
+        h = span_dt * span / ticks
+        f1 = a + (b - a) * (done + span) / ticks
+        ok, rate = implicit_step(state, work, kp, h, t + a * dt + span_dt * done / ticks, oy + f1 * (ny - oy),
+                                 oz + f1 * (nz - oz), current, tension_cmd)
+        if ok:
+            done += span
+            moved += rate * h
+            impulse += state.aux[AUX_TENSION_MEAN] * h
+            if level > 0 and done % (span << 1) == 0:
+                level -= 1  # back to the coarser sub-step once on its grid
+        else:
+            level += 1
+            solver[SV_HALVINGS] += 1
+            if level > MAX_HALVINGS:
+                return False, moved, impulse
+        if solver[SV_LIMIT] > 0.0 and solver[SV_ITERS] + solver[SV_BACKTRACKS] > solver[SV_LIMIT]:
+            return False, moved, impulse  # the iterations the caller allows are used up
+    return True, moved, impulse
+
+
+MIN_SEGMENT_S = 1e-3  # s: no step is ended at an event closer than this to either end (nor closer than a quarter
+# step): shorter steps would add rounding noise (the velocity update 2 (x1 - x0)/dt - v0 loses digits as dt
+# shrinks); a reel event sooner than this is taken at once
+MAX_SEGMENTS = 8  # events located within one step, at most
+JUMP_FRACTION = 1.0 / 16.0  # a reel catch-up shorter than this fraction of the step is taken at once
+
+
+@njit(cache=True)
+def _catch_up_jump(state, work, kp, l0, h_new, tau):
+    """Set the deployer element's natural length to ``h_new`` at once, in place of a reel ramp of ``tau``
+    seconds at full speed: node 1 gets the impulse ``(T_new - T_old) tau / 2`` along element 1 by which the
+    ramp's tension (rising linearly) falls short of the new one's over ``tau``, so that the two agree to
+    ``O(tau^2)``. The Jacobi integral's change is booked as reel work."""
+    pos, vel, natural, aux = state.pos, state.vel, state.natural, state.aux
+    j_before = jacobi_integral(state, work, kp)
+    t_old = max(kp.ea * (l0 / natural[1] - 1.0), 0.0)
+    t_new = max(kp.ea * (l0 / h_new - 1.0), 0.0)
+    natural[1] = h_new
+    node_masses(natural, state.n_deployed[0], kp, work.mass)
+    g = 0.5 * (t_new - t_old) * tau / (work.mass[1] * l0)
+    for c in range(3):
+        vel[1, c] += g * (pos[1, c] - pos[0, c])
+    aux[AUX_W_REEL] += jacobi_integral(state, work, kp) - j_before
+
+
+@njit(cache=True)
+def next_reel_event(state, work, kp, remaining, min_seg, jump_max, tension_cmd, att_vy, att_vz):
+    """Time [s] to the next event of the reel, between ``min_seg`` and ``remaining - min_seg`` seconds, or 0.
+
+    The events are the points where the deployer element's natural length ``h_1(t)`` stops being
+    smooth: (1) the tension servo is ideal up to its speed limit ``v_max``, so a step that starts
+    with element 1 away from the commanded tension ``T_c`` (a new command, a removed element, the
+    start of a run) has the reel run at ``+-v_max`` until ``h_1 = |d_1| / (1 + T_c/EA)``, then
+    track it; (2) ``h_1`` crosses ``h*`` or ``h**`` (element insertion, removal); (3) the deployed
+    length reaches ``L_f`` or ``h_1`` its floor ``h**/4`` (the reel stops). A step across one of
+    them is only first order (the servo's end-of-step constraint and the linear ``h_1`` inside the
+    step average the two sides, an insertion late by up to a step), so :func:`advance_implicit`
+    ends a step at each. Times come from the geometry and the rates now (the reel rate: tracking
+    ``k dl_1/dt`` or ``+-v_max``). A catch-up shorter than ``jump_max`` is taken here at once
+    (:func:`_catch_up_jump`), an element event due within ``min_seg`` by :func:`.continuum.manage_elements`
+    (an insertion only while the reel pays out, a removal only while it reels in: the element
+    left by an event at its threshold sits at the other threshold).
+    """
+    pos, vel, natural = state.pos, state.vel, state.natural
+    for _ in range(4):
+        n = state.n_deployed[0]
+        ex = pos[1, 0] - pos[0, 0]
+        ey = pos[1, 1] - pos[0, 1]
+        ez = pos[1, 2] - pos[0, 2]
+        l0 = math.sqrt(ex * ex + ey * ey + ez * ez)
+        if not l0 > 0.0:
+            return 0.0
+        k = 1.0 / (1.0 + tension_cmd / kp.ea)
+        others = 0.0
+        for j in range(2, n + 1):
+            others += natural[j]
+        h0 = natural[1]
+        h_min = 0.25 * kp.remove_length
+        h_max = kp.full_length - others
+        target = max(min(l0 * k, h_max), h_min)
+        v = kp.reel_speed_limit
+        ldot = (ex * vel[1, 0] + ey * (vel[1, 1] - att_vy) + ez * (vel[1, 2] - att_vz)) / l0
+        rate = k * ldot  # tracking
+        delta = target - h0
+        if delta != 0.0:
+            closing = v - rate if delta > 0.0 else v + rate
+            tau = abs(delta) / closing if closing > 0.0 else math.inf
+            if tau < jump_max:
+                _catch_up_jump(state, work, kp, l0, target, tau)
+                continue
+            if tau < remaining - min_seg:
+                return tau
+            rate = v if delta > 0.0 else -v  # saturated throughout
+        rate = max(min(rate, v), -v)
+        # element events: due within min_seg (or passed) -> now; else their time
+        if n < kp.n_total and rate > 0.0 and h0 + rate * min_seg >= kp.insert_length:
+            manage_elements(state, work, kp, max(kp.insert_length - h0, 0.0) + 1e-9, 1)
+            continue
+        if n > 1 and rate < 0.0 and h0 + rate * min_seg <= kp.remove_length:
+            manage_elements(state, work, kp, max(h0 - kp.remove_length, 0.0) + 1e-9, -1)
+            continue
+        tau = math.inf
+        if rate > 0.0 and h0 < h_max:
+            tau = (h_max - h0) / rate
+            if n < kp.n_total:
+                tau = min(tau, (kp.insert_length - h0) / rate)
+        elif rate < 0.0 and h0 > h_min:
+            tau = (h0 - h_min) / -rate
+            if n > 1:
+                tau = min(tau, (h0 - kp.remove_length) / -rate)
+        return tau if min_seg <= tau < remaining - min_seg else 0.0
+    return 0.0
+
+
+@njit(cache=True)
 def advance_implicit(state, work, kp, n_steps, dt, current, tension_cmd, att_vy, att_vz):
     """Advance the continuum model by ``n_steps`` implicit steps of ``dt`` under constant controls.
 
@@ -550,6 +684,7 @@ def advance_implicit(state, work, kp, n_steps, dt, current, tension_cmd, att_vy,
     With ``work.solver[SV_LIMIT] > 0`` the call stops the same way, with ``STATUS_WORK``, once the
     Newton iterations and backtracking passes counted in ``work.solver`` (``SV_ITERS +
     SV_BACKTRACKS``) exceed it (a bound on the work).
+    A step with the reel running ends early at each reel event (:func:`next_reel_event`).
     """
     pos, aux = state.pos, state.aux
     solver = work.solver
@@ -565,6 +700,8 @@ def advance_implicit(state, work, kp, n_steps, dt, current, tension_cmd, att_vy,
     if reel_locked:
         reel_rate = 0.0
     status = STATUS_OK
+    margin = min(MIN_SEGMENT_S, 0.25 * dt) / dt  # the shortest part of a step, as a fraction of it
+    jump_max = max(margin * dt, JUMP_FRACTION * dt)  # reel catch-ups shorter than this are taken at once
     for step in range(n_steps):
         oy = pos[0, 1]
         oz = pos[0, 2]
@@ -574,40 +711,35 @@ def advance_implicit(state, work, kp, n_steps, dt, current, tension_cmd, att_vy,
         nz = pos[0, 2]
         pos[0, 1] = oy
         pos[0, 2] = oz
-        # sub-stepping only on failure: time in ticks of dt / 2^MAX_HALVINGS, sub-step 2^(MAX-level) ticks
-        ticks = 1 << MAX_HALVINGS
-        done = 0
-        level = 0
-        failed = False
+        # the step, ended early at each reel event (next_reel_event)
+        a = 0.0
         moved = 0.0
-        while done < ticks:
-            span = ticks >> level
-            h = dt * span / ticks
-            f1 = (done + span) / ticks
-            ok, rate = implicit_step(state, work, kp, h, t + dt * done / ticks, oy + f1 * (ny - oy),
-                                     oz + f1 * (nz - oz), current, tension_cmd)
-            if ok:
-                done += span
-                moved += rate * h
-                if level > 0 and done % (span << 1) == 0:
-                    level -= 1  # back to the coarser sub-step once on its grid
-            else:
-                level += 1
-                solver[SV_HALVINGS] += 1
-                if level > MAX_HALVINGS:
-                    failed = True
-                    break
-            if solver[SV_LIMIT] > 0.0 and solver[SV_ITERS] + solver[SV_BACKTRACKS] > solver[SV_LIMIT]:
-                failed = True  # the iterations the caller allows are used up
+        impulse = 0.0
+        ok = True
+        for seg in range(MAX_SEGMENTS):
+            b = 1.0
+            if not reel_locked and seg < MAX_SEGMENTS - 1:
+                tau = next_reel_event(state, work, kp, (1.0 - a) * dt, margin * dt, jump_max, tension_cmd,
+                                      (ny - oy) / dt, (nz - oz) / dt)
+                if tau > 0.0:
+                    b = a + tau / dt
+            ok, moved_s, impulse_s = _advance_span(state, work, kp, dt, t, a, b, oy, oz, ny, nz, current, tension_cmd)
+            moved += moved_s
+            impulse += impulse_s
+            if not ok or b >= 1.0:
                 break
-        pos[0, 1] = ny if not failed else pos[0, 1]
-        pos[0, 2] = nz if not failed else pos[0, 2]
-        if failed:
-            status = STATUS_NEWTON if level > MAX_HALVINGS else STATUS_WORK
+            a = b
+        if not ok:
+            over = solver[SV_LIMIT] > 0.0 and solver[SV_ITERS] + solver[SV_BACKTRACKS] > solver[SV_LIMIT]
+            status = STATUS_WORK if over else STATUS_NEWTON
             break
+        if a > 0.0:
+            aux[AUX_TENSION_MEAN] = impulse / dt  # the step's mean, over its parts
+        pos[0, 1] = ny
+        pos[0, 2] = nz
         if not reel_locked:
             reel_rate = moved / dt
-            manage_elements(state, work, kp)
+            manage_elements(state, work, kp, 0.0, 1 if moved > 0.0 else -1)
         t += dt
         status = step_status(state, kp, 0.0)
         if status != STATUS_OK:

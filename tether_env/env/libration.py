@@ -300,6 +300,9 @@ _DOC = string.Template(r"""Libration and transverse-wave control of a 20 km elec
       without end); a failed Newton solve, a step's Newton budget used up and a runaway beyond ten
       full lengths end the episode with their own reasons (a Newton failure was reported as a
       non-finite state); complex, boolean and string actions are refused.
+      The implicit integrator now locates the reel's events within a step (it took them up to a
+      step late): episodes with the reel locked are bit-identical, those with it running differ
+      by the step error they had (the deployed length 7 m at 2,000 s, now 0.13 m).
     """)
 
 
