@@ -182,3 +182,12 @@ TetherLibration-v0/stationkeeping/scratch:
   n_timesteps: 1000000
   eval_freq: 50000
   policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, log_std_init: -1.0}
+
+# Deployment from scratch (--variant scratch): no residual, no clone; docs/learning/record.md
+TetherLibration-v0/deployment/scratch:
+  residual: false
+  time_feature: true
+  libration_shaping: 1.0
+  n_timesteps: 3000000
+  eval_freq: 250000
+  policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, log_std_init: -1.5}
