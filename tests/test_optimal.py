@@ -371,7 +371,10 @@ def test_shipped_bounds_recomputed_slow(name):
     old = data["seeds"][str(SEED0)]
     new = task_bound(name, SEED0, flexible_replay=False)
     key = task(name).primary_metric
-    assert new["metrics"][key] == pytest.approx(old["metrics"][key], rel=1e-6)
+    # rel 2e-6: the bound's current budget is the reference's J_I on the flexible model, which moved by 1e-5 when
+    # the integrator began to locate the reel's events within a step (deployment: the bound by 1.1e-6); the
+    # shipped reel-task bounds were solved before
+    assert new["metrics"][key] == pytest.approx(old["metrics"][key], rel=2e-6)
 
 
 def test_bounds_summary_table():
