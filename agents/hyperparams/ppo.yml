@@ -188,6 +188,6 @@ TetherLibration-v0/deployment/scratch:
   residual: false
   time_feature: true
   libration_shaping: 1.0
-  n_timesteps: 3000000
+  n_timesteps: 2000000
   eval_freq: 250000
   policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, log_std_init: -1.5}
