@@ -78,6 +78,35 @@ def test_the_reel_events_are_located_within_the_step():
     assert abs(accuracy.reel_run(1.0, 400.0) - ref) < 0.3
 
 
+def test_the_reel_length_error_is_carried_by_undamped_axial_waves():
+    # the retrieval's tension law alone for 200 s (docs/physics/accuracy.md): in the paper's undamped tether the
+    # deployed length at the default step errs by 2.4 m against dt/32; a Kelvin-Voigt damping of 300 N s, which
+    # damps the element-scale axial waves and barely the librations, brings it to 0.24 m. If the scheme comes to
+    # resolve or damp those waves itself, the first number falls and the page must say so.
+    w = accuracy.TetherParams().orbit_rate
+
+    def error(eta):
+        ref = accuracy.retrieval_run(1.0 / 32, 200.0 * w, law_current=False, wave=False, axial_damping=eta)[2]
+        return float(np.abs(accuracy.retrieval_run(1.0, 200.0 * w, law_current=False, wave=False,
+                                                   axial_damping=eta)[2] - ref).max())
+
+    undamped, damped = error(0.0), error(300.0)
+    assert undamped > 1.0 and damped < 0.5, (undamped, damped)
+
+
+@pytest.mark.slow
+def test_the_late_retrieval_agrees_up_to_its_deterministic_horizon():
+    # docs/physics/accuracy.md: a 1e-9 rad start change moves the deflection by 1 % of its peak from about
+    # 15.4 rad on; up to there the default step and its half agree within 5 % of the peak (1.6 %), the length
+    # within 2 % (0.08 %); beyond it they differ by some 23 %, which no step can be asked to remove
+    r = accuracy.late_retrieval(divisors=(1, 2, 8))
+    peak = r["peak_deflection_m"]
+    assert 14.5 < r["horizon_rad"] < 16.5, r
+    assert r["deflection_to_horizon_m"]["2"] < 0.05 * peak, r
+    assert r["length_to_horizon_m"]["2"] < 0.02 * r["final_length_m"], r
+    assert r["spread_after_horizon_m"] > 0.03 * peak, r  # the horizon is real: a 1e-9 rad change matters after it
+
+
 @pytest.mark.slow
 def test_the_reel_running_error_is_what_the_docs_state():
     # docs/physics/accuracy.md: 0.13 m at the default step against the converged run, below 1 m

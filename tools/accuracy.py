@@ -56,9 +56,13 @@ from tether_env.env import ENV_ID  # noqa: E402
 from tether_env.provenance import command_line, machine  # noqa: E402
 from tether_env.sim import analysis  # noqa: E402
 from tether_env.sim.flexible import FlexibleSimulator  # noqa: E402
+from tether_env.sim.params import DEFAULT_CONTROL_DT as CONTROL_DT  # noqa: E402
 from tether_env.sim.params import InitialConditions, NumericsParams, TetherParams, default_time_step  # noqa: E402
 from tether_env.tasks import benchmark_tasks, task  # noqa: E402
 from tether_env.tasks.seeds import HELDOUT, TUNING  # noqa: E402
+
+from baselines.mission_function import gains_for  # noqa: E402
+from baselines.policy import ReferenceController  # noqa: E402
 
 DEFAULT_JSON = os.path.join("docs", "physics", "accuracy.json")
 PERTURBATION = 1e-9  # rad, the start change that sets the deterministic horizon
@@ -78,7 +82,8 @@ QUANTITIES = (  # name, unit, what
 )
 REEL_STEPS = tuple(2.0 ** -k for k in range(8))  # s, the reel-running case's steps: 1 s to 1/128 s
 REEL_REFERENCE_STEP = 1.0 / 1024  # s (1/128 s to 1/1024 s agree to 1 mm)
-LATE_RETRIEVAL_CUT = 17.5  # rad of w t: the retrieval is deterministic up to here (1e-6 deg starts agree)
+LATE_RETRIEVAL_CUT = 17.5  # rad of w t: how far the late retrieval is compared
+HORIZON_FRACTION = 0.01  # the late retrieval's horizon: a 1e-9 rad start change moves |d| by 1 % of its peak
 RANDOM_HOLD = 1.0  # s, each random control is held this long
 RANDOM_DURATION = 60.0  # s (the horizon under random actions is some 10-30 s)
 
@@ -279,19 +284,84 @@ def reel_running(steps=REEL_STEPS, reference=REEL_REFERENCE_STEP, duration: floa
             "reference_step_s": reference, "length_m": ref, "errors_m": errors, "orders": orders}
 
 
-def late_retrieval(divisors=(2, 4, 8), cut: float = LATE_RETRIEVAL_CUT) -> dict:
-    """The Table 1 retrieval with the reference law (closed loop, :func:`verify._retrieval`) at the default step
-    and at smaller ones: the largest pointwise difference of ``|d|`` and of the length up to ``cut`` rad."""
+def retrieval_run(time_step: float, duration_rad: float, dphi: float = 0.0, law_current: bool = True,
+                  wave: bool = True, axial_damping: float = 0.0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The Table 1 retrieval under the reference law, closed loop, sampled every control interval:
+    ``(w t, |d| [m], deployed length [m])``. ``dphi`` [rad] turns the start's ``phi``; ``law_current``
+    and ``wave`` switch the law's current and its wave-absorbing attachment (off: no current, the
+    attachment fixed; the tension law alone); ``axial_damping`` is the Kelvin-Voigt ``eta`` [N s]
+    (0 in the paper)."""
+    spec = task("retrieval")
+    tether = spec.tether.replace(axial_damping=axial_damping)
+    initial = InitialConditions(**{**spec.initial.__dict__, "phi": spec.initial.phi + dphi})
+    sim = FlexibleSimulator(tether, spec.numerics.replace(time_step=time_step), initial)
+    ctl = ReferenceController(tether, gains_for("retrieval"), current=law_current, wave_absorbing=wave,
+                              length_rate_source="range")
+    w = tether.orbit_rate
+    rows = []
+    m = sim.measure()
+    for _ in range(int(round(duration_rad / w / CONTROL_DT))):
+        c = ctl(m)
+        if not sim.advance(CONTROL_DT, c.current, c.tension, c.attachment_velocity).ok:
+            break
+        m = sim.measure()
+        rows.append((m.time_s * w, math.hypot(*m.deflection), m.length))
+    a = np.asarray(rows)
+    return a[:, 0], a[:, 1], a[:, 2]
+
+
+def late_retrieval(divisors=(1, 2, 4, 8), cut: float = LATE_RETRIEVAL_CUT) -> dict:
+    """The retrieval with the reference law (:func:`retrieval_run`) at the default step and smaller ones: the
+    largest pointwise differences of ``|d|`` and of the length from the default step, up to the deterministic
+    horizon and up to ``cut`` rad. The horizon: where a start turned by +-PERTURBATION in ``phi`` moves ``|d|``
+    by more than HORIZON_FRACTION of its peak, at the finest step (both signs; the earlier)."""
     dt0 = float(verify.FLEX_DT)
-    tau, d0, l0 = verify._retrieval(dt0, duration=cut)
-    m = tau <= cut
-    out = {"cut_rad": cut, "peak_deflection_m": float(d0[m].max()), "deflection_m": {}, "length_m": {}}
-    for k in divisors:
-        _, d, length = verify._retrieval(dt0 / k, duration=cut)
-        n = min(len(d), len(d0))
-        mm = m[:n]
-        out["deflection_m"][str(k)] = float(np.abs(d[:n] - d0[:n])[mm].max())
-        out["length_m"][str(k)] = float(np.abs(length[:n] - l0[:n])[mm].max())
+    runs = {k: retrieval_run(dt0 / k, cut) for k in divisors}
+    fine = divisors[-1]
+    tau, d_fine, _ = runs[fine]
+    peak = float(runs[1][1].max())
+    spread = np.zeros_like(d_fine)
+    for sign in (1.0, -1.0):
+        _, d_p, _ = retrieval_run(dt0 / fine, cut, dphi=sign * PERTURBATION)
+        n = min(len(d_p), len(d_fine))
+        spread[:n] = np.maximum(spread[:n], np.abs(d_p[:n] - d_fine[:n]))
+    over = np.nonzero(spread > HORIZON_FRACTION * peak)[0]
+    horizon = float(tau[over[0]]) if len(over) else float(tau[-1])
+    out = {"cut_rad": cut, "horizon_rad": horizon, "horizon_fraction": HORIZON_FRACTION,
+           "peak_deflection_m": peak, "spread_after_horizon_m": float(spread[tau > horizon].max(initial=0.0)),
+           "deflection_m": {}, "length_m": {}, "deflection_to_horizon_m": {}, "length_to_horizon_m": {}}
+    _, d0, l0 = runs[1]
+    for k in divisors[1:]:
+        _, d, length = runs[k]
+        n = min(len(d), len(d0), len(tau))
+        upto, before = tau[:n] <= cut, tau[:n] <= horizon
+        dd, dl = np.abs(d[:n] - d0[:n]), np.abs(length[:n] - l0[:n])
+        out["deflection_m"][str(k)] = float(dd[upto].max())
+        out["length_m"][str(k)] = float(dl[upto].max())
+        out["deflection_to_horizon_m"][str(k)] = float(dd[before].max())
+        out["length_to_horizon_m"][str(k)] = float(dl[before].max())
+    out["final_length_m"] = float(l0[-1])
+    return out
+
+
+def reel_law_retrieval(divisors=(1, 2, 4, 8, 16, 32), ref_divisor: int = 64, duration_s: float = 500.0,
+                       dampings=(0.0, 300.0)) -> dict:
+    """Where the retrieval's length error comes from: the tension law alone (no current, attachment fixed) for the
+    first ``duration_s`` (well inside its deterministic horizon), the deployed length's largest error against the
+    run at ``dt/ref_divisor``, without axial damping (the paper's model) and with a Kelvin-Voigt ``eta`` [N s]."""
+    dt0 = float(verify.FLEX_DT)
+    w = TetherParams().orbit_rate
+    out = {"duration_s": duration_s, "reference_divisor": ref_divisor, "cases": {}}
+    for eta in dampings:
+        ref = retrieval_run(dt0 / ref_divisor, duration_s * w, law_current=False, wave=False, axial_damping=eta)[2]
+        errors = {}
+        for k in divisors:
+            length = retrieval_run(dt0 / k, duration_s * w, law_current=False, wave=False, axial_damping=eta)[2]
+            n = min(len(length), len(ref))
+            errors[str(k)] = float(np.abs(length[:n] - ref[:n]).max())
+        e = list(errors.values())
+        out["cases"][f"{eta:g}"] = {"errors_m": errors,
+                                    "orders": [math.log2(a / b) if a > 0 and b > 0 else None for a, b in zip(e, e[1:])]}
     return out
 
 
@@ -354,12 +424,25 @@ def markdown(report: dict) -> str:
                   f"{', '.join(_fmt(o) for o in reel['orders'])}."]
     late = report.get("late_retrieval")
     if late:
-        diffs = ", ".join(f"dt/{k}: {v:.3g} m ({100 * v / late['peak_deflection_m']:.2g} % of the peak)"
-                          for k, v in late["deflection_m"].items())
-        lengths = ", ".join(f"dt/{k}: {v:.3g} m" for k, v in late["length_m"].items())
-        lines += ["", f"Late retrieval (Table 1, the reference law, closed loop, up to {late['cut_rad']:g} rad): "
-                  f"largest |d| difference from the default step {diffs}, peak {late['peak_deflection_m']:.3g} m; "
-                  f"length {lengths}."]
+        peak = late["peak_deflection_m"]
+
+        def diffs(key):
+            return ", ".join(f"dt/{k}: {v:.3g} m ({100 * v / peak:.2g} %)" for k, v in late[key].items())
+        lines += ["", f"Late retrieval (Table 1, the reference law, closed loop; peak |d| {peak:.3g} m): a start "
+                  f"turned by +-1e-9 rad in phi moves |d| by more than {100 * late['horizon_fraction']:g} % of "
+                  f"the peak from {late['horizon_rad']:.2f} rad on (at the finest step; by up to "
+                  f"{late['spread_after_horizon_m']:.3g} m after it). Largest difference from the default step up to "
+                  f"there: |d| {diffs('deflection_to_horizon_m')}; length "
+                  f"{', '.join(f'dt/{k}: {v:.3g} m' for k, v in late['length_to_horizon_m'].items())}. Up to "
+                  f"{late['cut_rad']:g} rad: |d| {diffs('deflection_m')}; length "
+                  f"{', '.join(f'dt/{k}: {v:.3g} m' for k, v in late['length_m'].items())}."]
+    rl = report.get("reel_law_retrieval")
+    if rl:
+        for eta, c in rl["cases"].items():
+            errs = ", ".join(f"dt/{k}: {v:.3g} m" for k, v in c["errors_m"].items())
+            lines += ["", f"The retrieval's tension law alone (no current, attachment fixed), first "
+                      f"{rl['duration_s']:g} s, axial damping {eta} N s: deployed length against dt/"
+                      f"{rl['reference_divisor']}: {errs}; orders {', '.join(_fmt(o) for o in c['orders'])}."]
     if report.get("metrics"):
         lines += ["", "The reference's benchmark metric at smaller steps (`python tools/accuracy.py --metrics`, "
                   "which runs `tools/step_convergence.py`):", "",
@@ -393,6 +476,7 @@ def build_report(args) -> dict:
     if not args.quick:
         report["reel_running"] = reel_running()
         report["late_retrieval"] = late_retrieval()
+        report["reel_law_retrieval"] = reel_law_retrieval()
     report["cpu_s"] = time.process_time() - t0
     return report
 

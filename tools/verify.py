@@ -87,10 +87,10 @@ def retrieval_convergence(cut_rad: float = 17.5) -> dict:
     """The retrieval at the default step, at half of it, and at the default step from starts 1e-6 deg
     apart; largest midpoint deflection and length, up to ``cut_rad`` and over the whole 25 rad.
 
-    Returns the relative step differences up to ``cut_rad`` (the run is deterministic there), and
-    over 25 rad the step differences next to the spread of the perturbed starts: after about 20 rad
-    the tether's motion amplifies a 1e-6 deg change of the start to tens of percent, so the step
-    can only be asked not to matter more than that.
+    Returns the relative step differences of the maxima up to ``cut_rad``, and over 25 rad the step
+    differences next to the spread of the perturbed starts: from about 15 rad on the tether's motion
+    amplifies a tiny change of the start (``tools/accuracy.py`` measures where), and by 20 rad a 1e-6 deg
+    change moves it by tens of percent, so the step can only be asked not to matter more than that.
     """
     runs = {"default": _retrieval(FLEX_DT), "half": _retrieval(FLEX_DT / 2),
             "plus": _retrieval(FLEX_DT, 1e-6), "minus": _retrieval(FLEX_DT, -1e-6)}
