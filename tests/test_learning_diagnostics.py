@@ -71,3 +71,21 @@ def test_reward_terms_split_the_return():
     e = episode("stationkeeping", TUNING.first, _reference, env_kwargs=KW)
     assert sum(e["reward_terms"].values()) == pytest.approx(e["return"], rel=1e-9)
     assert e["reward_terms"]["current"] < 0.0 and e["reward_terms"]["phi"] < 0.0
+
+
+def test_a_swapped_channel_is_the_references_and_the_other_the_agents():
+    """``swap``: the agent's action with one channel the reference's at the same observation."""
+    from learning_diagnostics import _reference, swapped
+
+    class Constant:  # an "agent" far from the reference on both channels
+        def predict(self, obs, state=None, episode_start=None, deterministic=True):
+            return np.full(2, 0.123, dtype=np.float32), None
+
+    env = gym.make(ENV_ID, **task("deployment").env_kwargs(duration=0.1))
+    config = env.unwrapped.config
+    obs, _ = env.reset(seed=TUNING.first)
+    ref, _ = _reference(config).predict(obs, episode_start=np.array([True]))
+    for channel in (0, 1):
+        a, _ = swapped(lambda c: Constant(), channel)(config).predict(obs, episode_start=np.array([True]))
+        assert a[channel] == np.float32(ref[channel]) and a[1 - channel] == np.float32(0.123)
+    assert not np.allclose(ref, 0.123)

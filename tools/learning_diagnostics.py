@@ -4,6 +4,7 @@
                                          [--values -1,0,1] [--channel current] [--shaping 1.0]
     python tools/learning_diagnostics.py tradeoff --task stationkeeping [--k5 2e9,2e8,...] [--seeds 10]
     python tools/learning_diagnostics.py actions --task stationkeeping [--agent RUN ...] [--seeds 10]
+    python tools/learning_diagnostics.py swap --task deployment --agent RUN [--seeds 10]
 
 * ``credit``: the credit of one decision. On each seed the reference flies the episode; at each
   chosen decision ``k`` the environment is copied and the decision replaced by each of
@@ -22,6 +23,9 @@
 * ``actions``: how often each policy's current sits at the saturation limit (|a| >= 0.99) and how
   often its sign agrees with the reference's at the same state (the reference's action computed on
   the policy's own observations).
+* ``swap``: which action channel holds an agent back. The agent flies with one channel replaced by
+  the reference's action at the same observation (each channel in turn): if handing over a channel
+  brings the agent to the reference's score, that channel is what it has not learnt.
 
 Seeds: the tuning seeds (``tether_env.tasks.seeds.TUNING``) by default; never the held-out ones.
 Prints one JSON document.
@@ -156,6 +160,22 @@ def episode(task_name: str, seed: int, factory, env_kwargs: dict | None = None) 
             "reward_terms": terms}
 
 
+def swapped(factory, channel: int):
+    """A policy factory: the policy of ``factory`` with action ``channel`` taken from the reference."""
+    def make(config):
+        policy, reference = factory(config), _reference(config)
+
+        class Swapped:
+            def predict(self, obs, state=None, episode_start=None, deterministic=True):
+                a, _ = policy.predict(obs, episode_start=episode_start, deterministic=deterministic)
+                ra, _ = reference.predict(obs, episode_start=episode_start, deterministic=deterministic)
+                a = np.array(a, dtype=np.float32, copy=True)
+                a[..., channel] = np.asarray(ra, dtype=np.float32)[..., channel]
+                return a, None
+        return Swapped()
+    return make
+
+
 def _mean_terms(eps: list[dict]) -> dict:
     return {t: float(np.mean([e["reward_terms"][t] for e in eps])) for t in eps[0]["reward_terms"]}
 
@@ -166,7 +186,7 @@ def _reference(config, **gains):
 
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    p.add_argument("what", choices=("credit", "tradeoff", "actions"))
+    p.add_argument("what", choices=("credit", "tradeoff", "actions", "swap"))
     p.add_argument("--task", default="stationkeeping")
     p.add_argument("--seeds", type=int, default=5, help="episodes, on the tuning seeds TUNING.first + k")
     p.add_argument("--seed0", type=int, default=TUNING.first)
@@ -176,7 +196,7 @@ def main(argv=None):
     p.add_argument("--shaping", type=float, default=1.0, help="credit: the libration shaping weight W")
     p.add_argument("--gamma", type=float, default=0.99)
     p.add_argument("--k5", default="2e9,2e8,1e8,5e7,2e7,1e7", help="tradeoff: the reference's current gains")
-    p.add_argument("--agent", nargs="*", default=[], help="actions: run directories of agents")
+    p.add_argument("--agent", nargs="*", default=[], help="actions, swap: run directories of agents")
     a = p.parse_args(argv)
     seeds = [a.seed0 + i for i in range(a.seeds)]
     out = {"task": a.task, "seeds": seeds, "what": a.what}
@@ -196,6 +216,23 @@ def main(argv=None):
                                               for m in ("J_phi_theta", "J_I")},
                                  "return": float(np.mean([e["return"] for e in eps])),
                                  "reward_terms": _mean_terms(eps)})
+    elif a.what == "swap":
+        channels = _env(a.task).unwrapped.config.action_names
+        out["channels"] = list(channels)
+        out["policies"] = []
+        for run in a.agent:
+            agent = agent_factory(run)
+            base = os.path.basename(os.path.normpath(run))
+            named = [("reference", _reference), (base, agent)]
+            named += [(f"{base} with the reference's {c}", swapped(agent, i)) for i, c in enumerate(channels)]
+            for name, factory in named:
+                if name == "reference" and any(p["name"] == "reference" for p in out["policies"]):
+                    continue
+                eps = [episode(a.task, s, factory) for s in seeds]
+                out["policies"].append({"name": name, **{m: float(np.mean([e["metrics"][m] for e in eps]))
+                                                         for m in ("J_phi_theta", "J_I")},
+                                        "successes": int(sum(bool(e["metrics"].get("success")) for e in eps)),
+                                        "return": float(np.mean([e["return"] for e in eps]))})
     else:
         out["policies"] = []
         for name, factory in [("reference", _reference)] + [(os.path.basename(os.path.normpath(r)), agent_factory(r))
