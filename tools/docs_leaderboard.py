@@ -31,7 +31,9 @@ LEARNING_CAPTIONS = {"": "learning curves of the shipped agents, every training 
                      "imitation": "behaviour cloning of the bound: the closed-loop cost on the evaluation seeds "
                                   "along the fit",
                      "finetune": "the plan clone fine-tuned with PPO: successes on the training-time evaluation "
-                                 "seeds"}
+                                 "seeds",
+                     "scratch": "PPO from scratch (not shipped): every training seed on the training-time "
+                                "evaluation seeds, mean and 95 % interval"}
 
 
 def rel(path: pathlib.Path) -> str:

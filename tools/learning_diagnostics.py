@@ -25,7 +25,9 @@
   the policy's own observations).
 * ``swap``: which action channel holds an agent back. The agent flies with one channel replaced by
   the reference's action at the same observation (each channel in turn): if handing over a channel
-  brings the agent to the reference's score, that channel is what it has not learnt.
+  brings the agent to the reference's score, that channel is what it has not learnt. Printed with
+  the reference's own action spread per channel after the first quarter of the episode (how fine
+  the modulation is that the agent must find under its exploration noise).
 
 Seeds: the tuning seeds (``tether_env.tasks.seeds.TUNING``) by default; never the held-out ones.
 Prints one JSON document.
@@ -229,10 +231,14 @@ def main(argv=None):
                 if name == "reference" and any(p["name"] == "reference" for p in out["policies"]):
                     continue
                 eps = [episode(a.task, s, factory) for s in seeds]
-                out["policies"].append({"name": name, **{m: float(np.mean([e["metrics"][m] for e in eps]))
-                                                         for m in ("J_phi_theta", "J_I")},
-                                        "successes": int(sum(bool(e["metrics"].get("success")) for e in eps)),
-                                        "return": float(np.mean([e["return"] for e in eps]))})
+                row = {"name": name, **{m: float(np.mean([e["metrics"][m] for e in eps])) for m in ("J_phi_theta", "J_I")},
+                       "successes": int(sum(bool(e["metrics"].get("success")) for e in eps)),
+                       "return": float(np.mean([e["return"] for e in eps]))}
+                if name == "reference":  # how finely it modulates each channel once under way
+                    row["action_std_after_first_quarter"] = {
+                        c: float(np.mean([np.std(e["actions"][len(e["actions"]) // 4:, i]) for e in eps]))
+                        for i, c in enumerate(channels)}
+                out["policies"].append(row)
     else:
         out["policies"] = []
         for name, factory in [("reference", _reference)] + [(os.path.basename(os.path.normpath(r)), agent_factory(r))

@@ -83,17 +83,24 @@ def _retrieval(dt: float, dphi_deg: float = 0.0, duration: float = 25.0):
     return tau, np.hypot(rec["defl_in"], rec["defl_out"]), np.asarray(rec["length"])
 
 
+PERTURBED_STARTS_DEG = (1e-6, -1e-6, 3e-6, -3e-6, 1e-5, -1e-5)  # deg of phi: the retrieval's sensitivity
+
+
 def retrieval_convergence(cut_rad: float = 17.5) -> dict:
-    """The retrieval at the default step, at half of it, and at the default step from starts 1e-6 deg
-    apart; largest midpoint deflection and length, up to ``cut_rad`` and over the whole 25 rad.
+    """The retrieval at the default step, at half of it, and at the default step from starts turned by
+    :data:`PERTURBED_STARTS_DEG`; largest midpoint deflection and length, up to ``cut_rad`` and over the
+    whole 25 rad.
 
     Returns the relative step differences of the maxima up to ``cut_rad``, and over 25 rad the step
-    differences next to the spread of the perturbed starts: from about 15 rad on the tether's motion
-    amplifies a tiny change of the start (``tools/accuracy.py`` measures where), and by 20 rad a 1e-6 deg
-    change moves it by tens of percent, so the step can only be asked not to matter more than that.
+    differences next to the spread (largest minus smallest) over the default and the perturbed starts:
+    from about 15 rad on the tether's motion amplifies a tiny change of the start (``tools/accuracy.py``
+    measures where), and by 25 rad changes of 1e-6 to 1e-5 deg move it by hundreds of metres, so the
+    step can only be asked not to matter more than that. One pair of starts is a sample of one: the
+    spread is taken over several.
     """
-    runs = {"default": _retrieval(FLEX_DT), "half": _retrieval(FLEX_DT / 2),
-            "plus": _retrieval(FLEX_DT, 1e-6), "minus": _retrieval(FLEX_DT, -1e-6)}
+    runs = {"default": _retrieval(FLEX_DT), "half": _retrieval(FLEX_DT / 2)}
+    for dphi in PERTURBED_STARTS_DEG:
+        runs[dphi] = _retrieval(FLEX_DT, dphi)
 
     def at(name, cut):
         tau, d, length = runs[name]
@@ -102,11 +109,13 @@ def retrieval_convergence(cut_rad: float = 17.5) -> dict:
 
     (d0, l0), (d1, l1) = at("default", cut_rad), at("half", cut_rad)
     full = {k: at(k, 1e9) for k in runs}
-    spread_d = max(full[k][0] for k in ("default", "plus", "minus")) - min(full[k][0] for k in ("default", "plus", "minus"))
-    spread_l = max(full[k][1] for k in ("default", "plus", "minus")) - min(full[k][1] for k in ("default", "plus", "minus"))
+    starts = [full[k] for k in runs if k != "half"]
+    spread_d = max(d for d, _ in starts) - min(d for d, _ in starts)
+    spread_l = max(x for _, x in starts) - min(x for _, x in starts)
     return {"cut_rad": cut_rad, "deflection": abs(d0 / d1 - 1.0), "length": abs(l0 / l1 - 1.0),
             "full_step_deflection_m": abs(full["default"][0] - full["half"][0]), "full_spread_deflection_m": spread_d,
-            "full_step_length_m": abs(full["default"][1] - full["half"][1]), "full_spread_length_m": spread_l}
+            "full_step_length_m": abs(full["default"][1] - full["half"][1]), "full_spread_length_m": spread_l,
+            "starts": len(starts)}
 
 
 CONSERVATION = " [conservation check: holds by construction, not accuracy]"
@@ -225,10 +234,11 @@ def budget_and_retrieval_rows(tp: TetherParams) -> list[dict]:
                     "max deflection difference (of the maxima, not the histories)", 0.0, rc["deflection"], "5%", rc["deflection"] <= 0.05))
     out.append(_row(f"flexible: same, to {rc['cut_rad']:g} rad: length difference", 0.0, rc["length"], "2%",
                     rc["length"] <= 0.02))
-    out.append(_row("flexible: same over 25 rad: max deflection, step difference [m] vs spread of starts 1e-6 deg apart [m]",
+    starts = f"spread of {rc['starts']} starts up to 1e-5 deg apart [m]"
+    out.append(_row(f"flexible: same over 25 rad: max deflection, step difference [m] vs {starts}",
                     rc["full_spread_deflection_m"], rc["full_step_deflection_m"], "<= spread",
                     rc["full_step_deflection_m"] <= rc["full_spread_deflection_m"]))
-    out.append(_row("flexible: same over 25 rad: final length, step difference [m] vs spread of starts 1e-6 deg apart [m]",
+    out.append(_row(f"flexible: same over 25 rad: final length, step difference [m] vs {starts}",
                     rc["full_spread_length_m"], rc["full_step_length_m"], "<= spread",
                     rc["full_step_length_m"] <= rc["full_spread_length_m"]))
     return out

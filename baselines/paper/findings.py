@@ -36,11 +36,12 @@ FINDINGS: dict[str, str] = {
         "the 1.75 A current excites). The half-step rerun grows too (earlier), so this is not an "
         "artefact of the default step; the energy budget closes to 1e-5 J in both."),
     "ret_numerics": (
-        "Up to about 18 rad the two steps agree to 0.4 % in maximum deflection and 0.07 % in length "
-        "(verification table). Later the motion is chaotic: starts 1e-6 deg apart at the same step end "
-        "about 160 m apart in maximum deflection and 200 m in final length, more than the two steps "
-        "differ. The late phase is sensitive, not under-resolved; the 5 % criterion over the whole run "
-        "cannot be met by any step."),
+        "Up to 17.5 rad the two steps agree to 0.4 % in maximum deflection and 0.02 % in length "
+        "(verification table), and the deflection histories agree within 1.6 % of their peak up to 15.4 rad, "
+        "where a 1e-9 rad change of the start begins to move them (accuracy page). Later the motion is "
+        "chaotic: seven starts up to 1e-5 deg apart at the same step end up to 323 m apart in maximum "
+        "deflection and 444 m in final length, more than the two steps differ. The late phase is "
+        "sensitive, not under-resolved; the 5 % criterion over the whole run cannot be met by any step."),
     "_general": (
         "Length rate used by the mission-function law in the flexible runs: the range rate of the "
         "subsatellite (Measurements.range_rate, the rate of its distance from the attachment point); rigid runs use the "
