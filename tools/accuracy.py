@@ -48,6 +48,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # the sibling st
 
 import step_convergence  # noqa: E402
 import verify  # noqa: E402
+from verify import retrieval_run  # noqa: E402  (the retrieval under the reference law)
 
 from agents.evaluate import policy_factory  # noqa: E402
 from tether_env.benchmark.policies import build_policy  # noqa: E402
@@ -56,13 +57,10 @@ from tether_env.env import ENV_ID  # noqa: E402
 from tether_env.provenance import command_line, machine  # noqa: E402
 from tether_env.sim import analysis  # noqa: E402
 from tether_env.sim.flexible import FlexibleSimulator  # noqa: E402
-from tether_env.sim.params import DEFAULT_CONTROL_DT as CONTROL_DT  # noqa: E402
 from tether_env.sim.params import InitialConditions, NumericsParams, TetherParams, default_time_step  # noqa: E402
 from tether_env.tasks import benchmark_tasks, task  # noqa: E402
 from tether_env.tasks.seeds import HELDOUT, TUNING  # noqa: E402
 
-from baselines.mission_function import gains_for  # noqa: E402
-from baselines.policy import ReferenceController  # noqa: E402
 
 DEFAULT_JSON = os.path.join("docs", "physics", "accuracy.json")
 PERTURBATION = 1e-9  # rad, the start change that sets the deterministic horizon
@@ -284,32 +282,6 @@ def reel_running(steps=REEL_STEPS, reference=REEL_REFERENCE_STEP, duration: floa
             "reference_step_s": reference, "length_m": ref, "errors_m": errors, "orders": orders}
 
 
-def retrieval_run(time_step: float, duration_rad: float, dphi: float = 0.0, law_current: bool = True,
-                  wave: bool = True, axial_damping: float = 0.0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """The Table 1 retrieval under the reference law, closed loop, sampled every control interval:
-    ``(w t, |d| [m], deployed length [m])``. ``dphi`` [rad] turns the start's ``phi``; ``law_current``
-    and ``wave`` switch the law's current and its wave-absorbing attachment (off: no current, the
-    attachment fixed; the tension law alone); ``axial_damping`` is the Kelvin-Voigt ``eta`` [N s]
-    (0 in the paper)."""
-    spec = task("retrieval")
-    tether = spec.tether.replace(axial_damping=axial_damping)
-    initial = InitialConditions(**{**spec.initial.__dict__, "phi": spec.initial.phi + dphi})
-    sim = FlexibleSimulator(tether, spec.numerics.replace(time_step=time_step), initial)
-    ctl = ReferenceController(tether, gains_for("retrieval"), current=law_current, wave_absorbing=wave,
-                              length_rate_source="range")
-    w = tether.orbit_rate
-    rows = []
-    m = sim.measure()
-    for _ in range(int(round(duration_rad / w / CONTROL_DT))):
-        c = ctl(m)
-        if not sim.advance(CONTROL_DT, c.current, c.tension, c.attachment_velocity).ok:
-            break
-        m = sim.measure()
-        rows.append((m.time_s * w, math.hypot(*m.deflection), m.length))
-    a = np.asarray(rows)
-    return a[:, 0], a[:, 1], a[:, 2]
-
-
 def late_retrieval(divisors=(1, 2, 4, 8), cut: float = LATE_RETRIEVAL_CUT) -> dict:
     """The retrieval with the reference law (:func:`retrieval_run`) at the default step and smaller ones: the
     largest pointwise differences of ``|d|`` and of the length from the default step, up to the deterministic
@@ -322,7 +294,7 @@ def late_retrieval(divisors=(1, 2, 4, 8), cut: float = LATE_RETRIEVAL_CUT) -> di
     peak = float(runs[1][1].max())
     spread = np.zeros_like(d_fine)
     for sign in (1.0, -1.0):
-        _, d_p, _ = retrieval_run(dt0 / fine, cut, dphi=sign * PERTURBATION)
+        _, d_p, _ = retrieval_run(dt0 / fine, cut, phi=task("retrieval").initial.phi + sign * PERTURBATION)
         n = min(len(d_p), len(d_fine))
         spread[:n] = np.maximum(spread[:n], np.abs(d_p[:n] - d_fine[:n]))
     over = np.nonzero(spread > HORIZON_FRACTION * peak)[0]

@@ -72,15 +72,25 @@ def smooth_control_budget(duration_rad: float = 20.0) -> dict:
     return {"relative": abs(sim.energy_budget()["residual"]) / gross}
 
 
-def _retrieval(dt: float, dphi_deg: float = 0.0, duration: float = 25.0):
-    """Table 1 retrieval with the reference law and wave absorption: ``(w t, |deflection| [m], length [m])``."""
-    spec = dict(case="verify", name="retrieval", model="flexible", task="retrieval", gains="retrieval", wave=True,
-                duration=duration, time_step=dt)
-    if dphi_deg:
-        spec["initial"] = dict(phi=math.radians(15.0 + dphi_deg))
+def retrieval_run(time_step: float, duration_rad: float = 25.0, phi: float | None = None, law_current: bool = True,
+                  wave: bool = True, axial_damping: float = 0.0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The Table 1 retrieval under the reference law, closed loop (:func:`baselines.paper.reproduce.run_spec`),
+    sampled every control interval: ``(w t, |deflection| [m], deployed length [m])``. ``phi`` [rad]: the
+    start's out-of-plane angle (default the task's); ``law_current`` and ``wave`` switch the law's current and
+    its wave-absorbing attachment (off: no current, the attachment fixed; the tension law alone);
+    ``axial_damping``: the Kelvin-Voigt ``eta`` [N s] (0 in the paper)."""
+    spec = dict(case="verify", name="retrieval", model="flexible", task="retrieval", gains="retrieval", wave=wave,
+                current=law_current, duration=duration_rad, time_step=time_step, axial_damping=axial_damping)
+    if phi is not None:
+        spec["initial"] = dict(phi=phi)
     rec = run_spec(spec)["record"]
     tau = np.asarray(rec["time_s"]) * TetherParams().orbit_rate
     return tau, np.hypot(rec["defl_in"], rec["defl_out"]), np.asarray(rec["length"])
+
+
+def _retrieval(dt: float, dphi_deg: float = 0.0):
+    """The retrieval over 25 rad at step ``dt``, the start's phi turned by ``dphi_deg`` from 15 deg."""
+    return retrieval_run(dt, phi=math.radians(15.0 + dphi_deg) if dphi_deg else None)
 
 
 PERTURBED_STARTS_DEG = (1e-6, -1e-6, 3e-6, -3e-6, 1e-5, -1e-5)  # deg of phi: the retrieval's sensitivity

@@ -137,7 +137,8 @@ def run_spec(spec: dict) -> dict:
     t_wall = time.perf_counter()
     pre = task(spec["task"])
     tether = pre.tether.replace(inclination_deg=spec.get("inclination", pre.tether.inclination_deg),
-                                dipole=spec.get("dipole", pre.tether.dipole))
+                                dipole=spec.get("dipole", pre.tether.dipole),
+                                axial_damping=spec.get("axial_damping", pre.tether.axial_damping))
     w = tether.orbit_rate
     initial = pre.initial
     if "initial" in spec:
