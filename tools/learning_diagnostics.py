@@ -221,24 +221,22 @@ def main(argv=None):
     elif a.what == "swap":
         channels = _env(a.task).unwrapped.config.action_names
         out["channels"] = list(channels)
-        out["policies"] = []
+        named = [("reference", _reference)]
         for run in a.agent:
-            agent = agent_factory(run)
-            base = os.path.basename(os.path.normpath(run))
-            named = [("reference", _reference), (base, agent)]
-            named += [(f"{base} with the reference's {c}", swapped(agent, i)) for i, c in enumerate(channels)]
-            for name, factory in named:
-                if name == "reference" and any(p["name"] == "reference" for p in out["policies"]):
-                    continue
-                eps = [episode(a.task, s, factory) for s in seeds]
-                row = {"name": name, **{m: float(np.mean([e["metrics"][m] for e in eps])) for m in ("J_phi_theta", "J_I")},
-                       "successes": int(sum(bool(e["metrics"].get("success")) for e in eps)),
-                       "return": float(np.mean([e["return"] for e in eps]))}
-                if name == "reference":  # how finely it modulates each channel once under way
-                    row["action_std_after_first_quarter"] = {
-                        c: float(np.mean([np.std(e["actions"][len(e["actions"]) // 4:, i]) for e in eps]))
-                        for i, c in enumerate(channels)}
-                out["policies"].append(row)
+            agent, base = agent_factory(run), os.path.basename(os.path.normpath(run))
+            named += [(base, agent)] + [(f"{base} with the reference's {c}", swapped(agent, i))
+                                        for i, c in enumerate(channels)]
+        out["policies"] = []
+        for name, factory in named:
+            eps = [episode(a.task, s, factory) for s in seeds]
+            row = {"name": name, **{m: float(np.mean([e["metrics"][m] for e in eps])) for m in ("J_phi_theta", "J_I")},
+                   "successes": int(sum(bool(e["metrics"].get("success")) for e in eps)),
+                   "return": float(np.mean([e["return"] for e in eps]))}
+            if name == "reference":  # how finely it modulates each channel once under way
+                row["action_std_after_first_quarter"] = {
+                    c: float(np.mean([np.std(e["actions"][len(e["actions"]) // 4:, i]) for e in eps]))
+                    for i, c in enumerate(channels)}
+            out["policies"].append(row)
     else:
         out["policies"] = []
         for name, factory in [("reference", _reference)] + [(os.path.basename(os.path.normpath(r)), agent_factory(r))
