@@ -128,9 +128,10 @@ def random_controls(tether: TetherParams, duration: float, seed: int) -> list:
     return out
 
 
-def run_random(controls, time_step: float, perturb: float = 0.0) -> dict:
-    """The random controls on the flexible simulator (Table 1 system, vertical, full length) at ``time_step``."""
-    sim = FlexibleSimulator(TetherParams(), NumericsParams(time_step=time_step), InitialConditions())
+def run_random(controls, time_step: float, perturb: float = 0.0, rtol: float | None = None) -> dict:
+    """The random controls on the flexible simulator (Table 1 system, vertical, full length) at ``time_step``
+    (the largest step with the step-size control's tolerance ``rtol``)."""
+    sim = FlexibleSimulator(TetherParams(), NumericsParams(time_step=time_step, rtol=rtol), InitialConditions())
     if perturb:
         turn_theta(sim, perturb)
     rows = [sample(sim)]
@@ -143,8 +144,10 @@ def run_random(controls, time_step: float, perturb: float = 0.0) -> dict:
 
 
 # -- the benchmark tasks' cases ---------------------------------------------------------------
-def _env(name: str, time_step: float | None):
+def _env(name: str, time_step: float | None, rtol: float | None = None):
     kwargs = task(name).env_kwargs() if time_step is None else task(name).env_kwargs(time_step=time_step)
+    if rtol is not None:
+        kwargs["rtol"] = rtol
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         return gym.make(ENV_ID, **kwargs)
@@ -167,9 +170,11 @@ def reference_actions(name: str, seed: int, max_steps: int | None = None) -> np.
     return np.asarray(actions)
 
 
-def replay(name: str, seed: int, actions: np.ndarray, time_step: float, perturb: float = 0.0) -> dict:
-    """``actions`` replayed open loop in task ``name``'s benchmark env at integrator step ``time_step``."""
-    env = _env(name, time_step)
+def replay(name: str, seed: int, actions: np.ndarray, time_step: float, perturb: float = 0.0,
+           rtol: float | None = None) -> dict:
+    """``actions`` replayed open loop in task ``name``'s benchmark env at integrator step ``time_step`` (the
+    largest step with the step-size control's tolerance ``rtol``)."""
+    env = _env(name, time_step, rtol)
     env.reset(seed=seed)
     sim = env.unwrapped.sim
     if perturb:
@@ -259,11 +264,12 @@ def task_case(name: str, dt0: float, ref_div: int, seed: int, max_steps: int | N
 
 # -- the known limits: the reel running, the late retrieval ---------------------------------
 def reel_run(time_step: float, duration: float = 2000.0, hold: float = 10.0, ratio: float = 0.8,
-             current: float = 0.3) -> float:
+             current: float = 0.3, rtol: float | None = None) -> float:
     """Deployed length [m] after ``duration`` of the deployment task's start under ``T = ratio T_eq(l)``
-    (``l`` sampled every ``hold`` s) and ``current`` A, at integrator step ``time_step``."""
+    (``l`` sampled every ``hold`` s) and ``current`` A, at integrator step ``time_step`` (the largest step
+    with the step-size control's tolerance ``rtol``)."""
     spec = task("deployment")
-    sim = FlexibleSimulator(spec.tether, spec.numerics.replace(time_step=time_step), spec.initial)
+    sim = FlexibleSimulator(spec.tether, spec.numerics.replace(time_step=time_step, rtol=rtol), spec.initial)
     for _ in range(int(round(duration / hold))):
         length = float(sim.measure_array()[M_LENGTH])
         sim.advance(hold, current=current, tension=ratio * analysis.equilibrium_tension(spec.tether, length))

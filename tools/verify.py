@@ -73,14 +73,17 @@ def smooth_control_budget(duration_rad: float = 20.0) -> dict:
 
 
 def retrieval_run(time_step: float, duration_rad: float = 25.0, phi: float | None = None, law_current: bool = True,
-                  wave: bool = True, axial_damping: float = 0.0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+                  wave: bool = True, axial_damping: float = 0.0, rtol: float | None = None
+                  ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The Table 1 retrieval under the reference law, closed loop (:func:`baselines.paper.reproduce.run_spec`),
     sampled every control interval: ``(w t, |deflection| [m], deployed length [m])``. ``phi`` [rad]: the
     start's out-of-plane angle (default the task's); ``law_current`` and ``wave`` switch the law's current and
     its wave-absorbing attachment (off: no current, the attachment fixed; the tension law alone);
-    ``axial_damping``: the Kelvin-Voigt ``eta`` [N s] (0 in the paper)."""
+    ``axial_damping``: the Kelvin-Voigt ``eta`` [N s] (0 in the paper); ``rtol``: the step-size control's
+    tolerance (``time_step`` the largest step; ``None``: fixed steps)."""
     spec = dict(case="verify", name="retrieval", model="flexible", task="retrieval", gains="retrieval", wave=wave,
-                current=law_current, duration=duration_rad, time_step=time_step, axial_damping=axial_damping)
+                current=law_current, duration=duration_rad, time_step=time_step, axial_damping=axial_damping,
+                rtol=rtol)
     if phi is not None:
         spec["initial"] = dict(phi=phi)
     rec = run_spec(spec)["record"]

@@ -148,7 +148,8 @@ def run_spec(spec: dict) -> dict:
     if rigid:
         sim = RigidSimulator(tether, pre.numerics, initial)
     else:
-        sim = FlexibleSimulator(tether, pre.numerics.replace(time_step=spec.get("time_step", FLEX_DT)), initial)
+        sim = FlexibleSimulator(tether, pre.numerics.replace(time_step=spec.get("time_step", FLEX_DT),
+                                                                        rtol=spec.get("rtol", pre.numerics.rtol)), initial)
         if "mode_wave" in spec:
             sim.set_nodes(*_first_mode_nodes(sim, *spec["mode_wave"]))
     ctl = ReferenceController(tether, gains, current=spec.get("current", True), wave_absorbing=spec["wave"],

@@ -438,7 +438,7 @@ def with_system(kp, row):
                         kp.n_total, kp.insert_length, kp.remove_length, kp.field_scale, kp.inclination, row[5],
                         kp.latitude_argument0, kp.tilted, row[3], row[4], kp.earth_rate, kp.current_limit,
                         kp.offset_limit, kp.attachment_speed_limit, kp.tension_limit, kp.reel_speed_limit,
-                        kp.cos_tumble, kp.integrator, kp.newton_tolerance, kp.newton_max_iterations)
+                        kp.cos_tumble, kp.integrator, kp.newton_tolerance, kp.newton_max_iterations, kp.rtol, kp.atol)
 
 
 def system_row(kp) -> np.ndarray:

@@ -38,3 +38,5 @@ class KernelParams(NamedTuple):
     integrator: int  # 0 explicit, 1 implicit (core.integrate)
     newton_tolerance: float  # [m]
     newton_max_iterations: int
+    rtol: float  # step-doubling tolerance, relative to the deployed length (0: fixed steps; core.adaptive)
+    atol: float  # its absolute part [m]

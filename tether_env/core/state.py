@@ -32,9 +32,12 @@ K_X1, K_D0, K_L0, K_W, K_Y, K_DX = 0, 3, 6, 7, 16, 19
 NEWTON_SIZE = 22
 # Layout of ``FlexibleWork.solver``: statistics of the implicit integrator's Newton solves, and
 # SV_LIMIT: the count of Newton iterations (SV_ITERS) at which an advance stops (0: no limit; the
-# environment's step sets it, to bound a step's work).
+# environment's step sets it, to bound a step's work). The step-size control (``core.adaptive``) keeps
+# its accepted and rejected trial steps, the steps it took at its floor without meeting the tolerance,
+# and its next step [s] (0: none yet) there too.
 SV_ITERS, SV_STEPS, SV_HALVINGS, SV_MAX_SEEN, SV_BACKTRACKS, SV_FAILS, SV_LIMIT = range(7)
-SOLVER_SIZE = 7
+SV_ACCEPTED, SV_REJECTED, SV_AT_FLOOR, SV_NEXT_STEP = range(7, 11)
+SOLVER_SIZE = 11
 
 
 class FlexibleState(NamedTuple):

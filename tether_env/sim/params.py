@@ -316,12 +316,22 @@ class NumericsParams:
                             choices=("implicit", "explicit"))
     newton_tolerance: float = param(1e-8, "implicit integrator: Newton stops when the position update is below this",
                                     1e-11, 1e-3, unit="m")
+    rtol: float | None = param(None, "implicit integrator: a tolerance on each step's local error (node positions, "
+                               "velocities times the step, deployed length; step doubling, "
+                               ":mod:`tether_env.core.adaptive`), relative to the deployed length; steps of at most "
+                               "``time_step``; ``None``: fixed steps of ``time_step`` (what it buys and costs: the "
+                               "accuracy page)", 0.0, 0.1, low_open=True, optional=True)
+    atol: float = param(0.0, "implicit integrator: the absolute part of the ``rtol`` tolerance (unused without "
+                        "``rtol``)", 0.0, 1000.0, unit="m")
     newton_max_iterations: int = param(25, "implicit integrator: Newton iterations before a step is halved (from 5: "
                                        "with fewer, bang-bang actions make the solves fail at once)", 5, 200,
                                        integer=True)
 
     def __post_init__(self):
         validate_fields(self)
+        if self.rtol is not None and self.integrator != "implicit":
+            raise ValueError(f"rtol applies to the implicit integrator only (the explicit step is set by its "
+                             f"stability limit), got rtol={self.rtol!r} with integrator={self.integrator!r}")
         if self.insert_ratio - 1.0 < self.remove_ratio - 1e-12:
             raise ValueError(
                 f"insert_ratio - 1 must be >= remove_ratio so that a split element is not removed at once, "
@@ -428,6 +438,8 @@ def kernel_params(tether: TetherParams, numerics: NumericsParams | None = None) 
         integrator=1 if numerics.integrator == "implicit" else 0,
         newton_tolerance=float(numerics.newton_tolerance),
         newton_max_iterations=int(numerics.newton_max_iterations),
+        rtol=float(numerics.rtol or 0.0),
+        atol=float(numerics.atol),
     )
 
 
