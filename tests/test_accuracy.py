@@ -64,11 +64,16 @@ def test_quick_report(tmp_path):
             assert all(math.isfinite(e) and e >= 0.0 for e in q["errors"].values())
     random_case, keeping = report["cases"]
     # the stationkeeping reel is locked: the same length at every step
-    assert keeping["quantities"]["length"]["errors"] == {"1": 0.0, "2": 0.0, "4": 0.0}
+    assert set(keeping["quantities"]["length"]["errors"].values()) == {0.0}
+    # the step-size control's rows: its work counted against the default step's, its steps at most the default
+    for r in accuracy.TOLERANCES:
+        key = f"rtol={r:g}"
+        assert keeping["cost"][key] > 1.0 and keeping["tolerance_steps"][key]["accepted"] >= keeping["duration_s"]
     # random tension commands run the reel: the energy change errs, less at smaller steps than at the default
     e = random_case["quantities"]["energy_change"]["errors"]
     assert e["1"] > max(e["2"], e["4"]) and min(e["2"], e["4"]) > 0.0
     assert "| random | energy_change [J] |" in accuracy.markdown(report)
+    assert "| stationkeeping | rtol=1e-07 |" in accuracy.markdown(report)
 
 
 def test_the_reel_events_are_located_within_the_step():
@@ -99,7 +104,7 @@ def test_the_late_retrieval_agrees_up_to_its_deterministic_horizon():
     # docs/physics/accuracy.md: a 1e-9 rad start change moves the deflection by 1 % of its peak from about
     # 15.4 rad on; up to there the default step and its half agree within 5 % of the peak (1.6 %), the length
     # within 2 % (0.08 %); beyond it they differ by some 23 %, which no step can be asked to remove
-    r = accuracy.late_retrieval(divisors=(1, 2, 8))
+    r = accuracy.late_retrieval(divisors=(1, 2, 8), tolerances=())
     peak = r["peak_deflection_m"]
     assert 14.5 < r["horizon_rad"] < 16.5, r
     assert r["deflection_to_horizon_m"]["2"] < 0.05 * peak, r

@@ -52,6 +52,7 @@ from verify import retrieval_run  # noqa: E402  (the retrieval under the referen
 
 from agents.evaluate import policy_factory  # noqa: E402
 from tether_env.benchmark.policies import build_policy  # noqa: E402
+from tether_env.core.state import SV_ACCEPTED, SV_AT_FLOOR, SV_ITERS, SV_REJECTED  # noqa: E402
 from tether_env.core.sensors import M_DEFL_IN, M_DEFL_OUT, M_ENERGY, M_LENGTH, M_PHI, M_TENSION, M_THETA, M_TIME  # noqa: E402
 from tether_env.env import ENV_ID  # noqa: E402
 from tether_env.provenance import command_line, machine  # noqa: E402
@@ -84,6 +85,7 @@ LATE_RETRIEVAL_CUT = 17.5  # rad of w t: how far the late retrieval is compared
 HORIZON_FRACTION = 0.01  # the late retrieval's horizon: a 1e-9 rad start change moves |d| by 1 % of its peak
 RANDOM_HOLD = 1.0  # s, each random control is held this long
 RANDOM_DURATION = 60.0  # s (the horizon under random actions is some 10-30 s)
+TOLERANCES = (1e-7, 1e-9)  # the step-size control's rtol measured (steps of at most dt; tether_env.core.adaptive)
 
 
 # -- sampling and perturbing ----------------------------------------------------------------
@@ -99,6 +101,14 @@ def series(rows) -> dict:
     a = np.asarray(rows, dtype=float)
     return {"time_s": a[:, 0], "theta": a[:, 1], "phi": a[:, 2], "length": a[:, 3], "deflection": a[:, 4],
             "max_deflection": np.maximum.accumulate(a[:, 4]), "tension": a[:, 5], "energy_change": a[:, 6] - a[0, 6]}
+
+
+def step_counts(sim) -> dict:
+    """The implicit integrator's Newton iterations (its work: an iteration costs the same at any step), and the
+    step-size control's accepted steps, rejected trials and steps at its floor, so far."""
+    sv = sim.work.solver
+    return {"newton_iterations": int(sv[SV_ITERS]), "accepted": int(sv[SV_ACCEPTED]),
+            "rejected": int(sv[SV_REJECTED]), "at_floor": int(sv[SV_AT_FLOOR])}
 
 
 def turn_theta(sim: FlexibleSimulator, angle: float) -> None:
@@ -140,7 +150,7 @@ def run_random(controls, time_step: float, perturb: float = 0.0, rtol: float | N
         if not status.ok:
             break
         rows.append(sample(sim))
-    return series(rows)
+    return {**series(rows), "steps": step_counts(sim)}
 
 
 # -- the benchmark tasks' cases ---------------------------------------------------------------
@@ -186,7 +196,7 @@ def replay(name: str, seed: int, actions: np.ndarray, time_step: float, perturb:
         if terminated:
             break
     env.close()
-    return series(rows)
+    return {**series(rows), "steps": step_counts(sim)}
 
 
 # -- the comparison -------------------------------------------------------------------------
@@ -205,22 +215,24 @@ def horizon_index(err: np.ndarray, spread: np.ndarray, floor: float = 0.0) -> in
     return int(past[0]) if past.size else len(err) - 1
 
 
-def compare(runs: dict, divisors=DIVISORS) -> dict:
+def compare(runs: dict, divisors=DIVISORS, tolerances=()) -> dict:
     """Errors against ``runs["reference"]`` over the deterministic horizon (see the module docstring).
 
-    ``runs`` maps each divisor (and ``"reference"``, ``"perturbed"``) to :func:`series`. Returns, per
-    quantity, the horizon [s], the reference's largest magnitude there (``scale``), the error at each
-    divisor, and the orders ``log2(e(dt/k) / e(dt/2k))``.
+    ``runs`` maps each divisor (and ``"reference"``, ``"perturbed"``, and ``"rtol=<r>"`` for each of
+    ``tolerances``) to :func:`series`. Returns, per quantity, the horizon [s], the reference's largest
+    magnitude there (``scale``), the error at each divisor (and at each tolerance, over the same
+    horizon), and the orders ``log2(e(dt/k) / e(dt/2k))``.
     """
     runs = _trim(runs)
     ref, pert = runs["reference"], runs["perturbed"]
     t = ref["time_s"]
     out = {}
+    keys = [*divisors, *(f"rtol={r:g}" for r in tolerances)]
     for name, unit, _ in QUANTITIES:
-        err = {k: np.abs(runs[k][name] - ref[name]) for k in divisors}
+        err = {k: np.abs(runs[k][name] - ref[name]) for k in keys}
         spread = np.abs(pert[name] - ref[name])
         i = horizon_index(err[divisors[0]], spread, FLOOR * float(np.abs(ref[name]).max()))
-        errors = {str(k): float(err[k][: i + 1].max()) for k in divisors}
+        errors = {str(k): float(err[k][: i + 1].max()) for k in keys}
         worst = int(np.argmax(err[divisors[0]][: i + 1]))
         orders = [math.log2(errors[str(a)] / errors[str(b)]) if errors[str(b)] > 0.0 and errors[str(a)] > 0.0
                   else None for a, b in zip(divisors, divisors[1:])]
@@ -231,24 +243,39 @@ def compare(runs: dict, divisors=DIVISORS) -> dict:
     return {"duration_s": float(t[-1]), "quantities": out}
 
 
-def run_case(make_run, dt0: float, ref_div: int, divisors=DIVISORS) -> tuple[dict, dict]:
-    """``make_run(time_step, perturb) -> series`` at every divisor, the reference and its perturbed twin:
-    ``(compare(runs), runs)``."""
-    runs = {k: make_run(dt0 / k, 0.0) for k in divisors}
-    runs["reference"] = make_run(dt0 / ref_div, 0.0)
-    runs["perturbed"] = make_run(dt0 / ref_div, PERTURBATION)
-    return compare(runs, divisors), _trim(runs)
+def run_case(make_run, dt0: float, ref_div: int, divisors=DIVISORS, tolerances=TOLERANCES) -> tuple[dict, dict]:
+    """``make_run(time_step, perturb, rtol) -> series`` at every divisor, at the default step with each of
+    ``tolerances``, the reference and its perturbed twin: ``(compare(runs), runs)``; the comparison adds each
+    run's Newton iterations over the default step's (``cost``) and the step-size control's step counts."""
+    runs, steps = {}, {}
+
+    def run(key, *args):
+        runs[key] = make_run(*args)
+        steps[key] = runs[key].pop("steps")
+
+    for k in divisors:
+        run(k, dt0 / k, 0.0, None)
+    for r in tolerances:
+        run(f"rtol={r:g}", dt0, 0.0, r)
+    run("reference", dt0 / ref_div, 0.0, None)
+    run("perturbed", dt0 / ref_div, PERTURBATION, None)
+    out = compare(runs, divisors, tolerances)
+    base = steps[divisors[0]]["newton_iterations"]
+    out["cost"] = {str(k): v["newton_iterations"] / base for k, v in steps.items() if k != "perturbed"}
+    out["tolerance_steps"] = {k: v for k, v in steps.items() if str(k).startswith("rtol=")}
+    return out, _trim(runs)
 
 
 def random_case(dt0: float, ref_div: int, duration: float, seed: int, at: float = 10.0) -> dict:
-    """The random-control case; ``energy_at`` is the relative error of ``J(at) - J(0)`` at each divisor."""
+    """The random-control case; ``energy_at`` is the relative error of ``J(at) - J(0)`` at each divisor and
+    tolerance."""
     controls = random_controls(TetherParams(), duration, seed)
-    out, runs = run_case(lambda ts, p: run_random(controls, ts, p), dt0, ref_div)
+    out, runs = run_case(lambda ts, p, r: run_random(controls, ts, p, r), dt0, ref_div)
     i = int(np.searchsorted(runs["reference"]["time_s"], at - 1e-9))
     ref = runs["reference"]["energy_change"][i]
     out["energy_at"] = {"time_s": float(runs["reference"]["time_s"][i]), "reference_J": float(ref),
                         "relative_errors": {str(k): float(abs(runs[k]["energy_change"][i] / ref - 1.0))
-                                            for k in DIVISORS}}
+                                            for k in [*DIVISORS, *(f"rtol={r:g}" for r in TOLERANCES)]}}
     out.update(case="random", description=f"random controls of every actuator held {RANDOM_HOLD:g} s, "
                                           f"{duration:g} s from the vertical (control seed {seed})")
     return out
@@ -256,7 +283,7 @@ def random_case(dt0: float, ref_div: int, duration: float, seed: int, at: float 
 
 def task_case(name: str, dt0: float, ref_div: int, seed: int, max_steps: int | None) -> dict:
     actions = reference_actions(name, seed, max_steps)
-    out, _ = run_case(lambda ts, p: replay(name, seed, actions, ts, p), dt0, ref_div)
+    out, _ = run_case(lambda ts, p, r: replay(name, seed, actions, ts, p, r), dt0, ref_div)
     out.update(case=name, description=f"the reference's {len(actions)} actions on task {name!r}, "
                                       f"seed {seed}, replayed open loop")
     return out
@@ -276,8 +303,10 @@ def reel_run(time_step: float, duration: float = 2000.0, hold: float = 10.0, rat
     return float(sim.measure_array()[M_LENGTH])
 
 
-def reel_running(steps=REEL_STEPS, reference=REEL_REFERENCE_STEP, duration: float = 2000.0) -> dict:
-    """The deployed length's error against the run at ``reference`` [s] for each step, and the orders."""
+def reel_running(steps=REEL_STEPS, reference=REEL_REFERENCE_STEP, duration: float = 2000.0,
+                 tolerances=TOLERANCES) -> dict:
+    """The deployed length's error against the run at ``reference`` [s] for each step, and the orders; and at the
+    first step with the step-size control at each of ``tolerances``."""
     ref = reel_run(reference, duration)
     errors = {f"{s:g}": abs(reel_run(s, duration) - ref) for s in steps}
     e = list(errors.values())
@@ -285,10 +314,12 @@ def reel_running(steps=REEL_STEPS, reference=REEL_REFERENCE_STEP, duration: floa
               for a, b, s0, s1 in zip(e, e[1:], steps, steps[1:])]
     return {"description": f"deployment from the task's start, T = 0.8 T_eq(l) sampled every 10 s, 0.3 A, "
                            f"{duration:g} s: deployed length against the step {reference:g} s",
-            "reference_step_s": reference, "length_m": ref, "errors_m": errors, "orders": orders}
+            "reference_step_s": reference, "length_m": ref, "errors_m": errors, "orders": orders,
+            "tolerance_errors_m": {f"rtol={r:g}": abs(reel_run(steps[0], duration, rtol=r) - ref)
+                                   for r in tolerances}}
 
 
-def late_retrieval(divisors=(1, 2, 4, 8), cut: float = LATE_RETRIEVAL_CUT) -> dict:
+def late_retrieval(divisors=(1, 2, 4, 8), cut: float = LATE_RETRIEVAL_CUT, tolerances=TOLERANCES) -> dict:
     """The retrieval with the reference law (:func:`retrieval_run`) at the default step and smaller ones: the
     largest pointwise differences of ``|d|`` and of the length from the default step, up to the deterministic
     horizon and up to ``cut`` rad. The horizon: where a start turned by +-PERTURBATION in ``phi`` moves ``|d|``
@@ -318,6 +349,14 @@ def late_retrieval(divisors=(1, 2, 4, 8), cut: float = LATE_RETRIEVAL_CUT) -> di
         out["length_m"][str(k)] = float(dl[upto].max())
         out["deflection_to_horizon_m"][str(k)] = float(dd[before].max())
         out["length_to_horizon_m"][str(k)] = float(dl[before].max())
+    # the default step and the step-size control against the finest fixed step, up to the horizon
+    out["to_finest_to_horizon_m"] = {}
+    for key, (_, d, length) in [("1", runs[1]), *((f"rtol={r:g}", retrieval_run(dt0, cut, rtol=r))
+                                                  for r in tolerances)]:
+        n = min(len(d), len(d_fine), len(tau))
+        before = tau[:n] <= horizon
+        out["to_finest_to_horizon_m"][key] = {"deflection": float(np.abs(d[:n] - d_fine[:n])[before].max()),
+                                              "length": float(np.abs(length[:n] - runs[fine][2][:n])[before].max())}
     out["final_length_m"] = float(l0[-1])
     return out
 
@@ -389,17 +428,38 @@ def markdown(report: dict) -> str:
             lines.append(f"| {case['case']} | {name} [{unit}] | {hz} | {_fmt(q['scale'])} | {_fmt(q['spread'])} "
                          f"| {e['1']} | {q['worst_time_s']:.0f} | {e['2']} | {e['4']} "
                          f"| {', '.join(_fmt(o) for o in q['orders'])} |")
+    if any("cost" in case for case in report["cases"]):
+        names = [n for n, _, _ in QUANTITIES if n != "max_deflection"]
+        lines += ["", f"The step-size control (`rtol`, steps of at most {dt0:g} s) against fixed steps, errors over the "
+                  "same horizons; \"work\" is the Newton iterations over the default step's (an iteration costs "
+                  "the same at any step), \"mean step\" the run's duration over its accepted steps:", "",
+                  "| case | setting | work | mean step [s] | steps at the floor | "
+                  + " | ".join(f"{n} [{u}]" for n, u, _ in QUANTITIES if n != "max_deflection") + " |",
+                  "|---|---|---|---|---|" + "---|" * len(names)]
+        for case in report["cases"]:
+            if "cost" not in case:
+                continue
+            q = case["quantities"]
+            for key in [*map(str, report["divisors"]), *case["tolerance_steps"]]:
+                setting = f"fixed {dt0 / int(key):g} s" if key.isdigit() else key
+                st = case["tolerance_steps"].get(key)
+                mean = _fmt(case["duration_s"] / st["accepted"]) if st and st["accepted"] else "-"
+                floor = str(st["at_floor"]) if st else "-"
+                lines.append(f"| {case['case']} | {setting} | {case['cost'][key]:.3g} | {mean} | {floor} | "
+                             + " | ".join(_fmt(q[n]["errors"][key]) for n in names) + " |")
     for case in report["cases"]:
         if "energy_at" in case:
             ea = case["energy_at"]
-            rel = ", ".join(f"{100 * v:.2g} % at {dt0 / int(k):g} s" for k, v in ea["relative_errors"].items())
+            rel = ", ".join(f"{100 * v:.2g} % " + (f"at {dt0 / int(k):g} s" if k.isdigit() else f"with {k}")
+                            for k, v in ea["relative_errors"].items())
             lines += ["", f"Random controls, the energy change over the first {ea['time_s']:g} s "
                       f"({ea['reference_J']:.4g} J converged): errs by {rel}."]
     reel = report.get("reel_running")
     if reel:
         steps = ", ".join(f"{float(k):g} s: {v:.3g} m" for k, v in reel["errors_m"].items())
+        tol = ", ".join(f"{k}: {v:.3g} m" for k, v in reel.get("tolerance_errors_m", {}).items())
         lines += ["", f"Reel running ({reel['description']}): {steps}; orders "
-                  f"{', '.join(_fmt(o) for o in reel['orders'])}."]
+                  f"{', '.join(_fmt(o) for o in reel['orders'])}" + (f"; at {dt0:g} s with {tol}." if tol else ".")]
     late = report.get("late_retrieval")
     if late:
         peak = late["peak_deflection_m"]
@@ -414,6 +474,11 @@ def markdown(report: dict) -> str:
                   f"{', '.join(f'dt/{k}: {v:.3g} m' for k, v in late['length_to_horizon_m'].items())}. Up to "
                   f"{late['cut_rad']:g} rad: |d| {diffs('deflection_m')}; length "
                   f"{', '.join(f'dt/{k}: {v:.3g} m' for k, v in late['length_m'].items())}."]
+        fin = late.get("to_finest_to_horizon_m")
+        if fin:
+            lines[-1] += (" Against the finest step up to the horizon: " + "; ".join(
+                f"{'the default step' if k == '1' else k} |d| {v['deflection']:.3g} m ({100 * v['deflection'] / peak:.2g} "
+                f"%), length {v['length']:.3g} m" for k, v in fin.items()) + ".")
     rl = report.get("reel_law_retrieval")
     if rl:
         for eta, c in rl["cases"].items():
