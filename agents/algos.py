@@ -16,7 +16,8 @@ rl-zoo3's flat format (top-level keys are env ids / ``default``, e.g. a copy of 
 ``ppo.yml``) or one section per algorithm (``ppo: {default: ..., ...}``, as
 ``agents.sweep``'s ``best_hyperparams.yml``). Keys that are not constructor arguments of the
 algorithm (``n_timesteps``, ``n_envs``, ``normalize``, ``env_kwargs``, ``residual``,
-``residual_scale``, ``noise_type``, ``noise_std``, ``policy``, ...) are handled by
+``residual_scale``, ``noise_type``, ``noise_std``, ``policy``, ``log_std_init_channels`` (the
+exploration per action channel, where ``policy_kwargs.log_std_init`` sets one for all), ...) are handled by
 :func:`split_hyperparams`.
 """
 from __future__ import annotations
@@ -26,6 +27,7 @@ import os
 from typing import Any
 
 import numpy as np
+import torch as th
 import torch.nn as nn
 import yaml
 from stable_baselines3 import A2C, DDPG, PPO, SAC, TD3
@@ -53,7 +55,7 @@ META_KEYS = ("n_timesteps", "n_envs", "normalize", "env_kwargs", "residual", "re
              "libration_shaping", "time_feature", "observation_entries", "final_angle_penalty", "final_length_penalty",
              "time_to_target_cost", "limit_penalty",
              "train_reward_weights", "imitation", "value_warmup_steps",
-             "noise_type", "noise_std", "policy", "eval_freq", "eval_episodes", "vec")
+             "noise_type", "noise_std", "policy", "eval_freq", "eval_episodes", "vec", "log_std_init_channels")
 
 ACTIVATIONS = {"tanh": "Tanh", "relu": "ReLU", "elu": "ELU", "leaky_relu": "LeakyReLU", "gelu": "GELU"}
 
@@ -197,7 +199,25 @@ def make_model(algo: str, env, hyperparams: dict[str, Any], seed: int | None = N
     policy = meta.get("policy", "MlpPolicy")
     if policy in POLICIES:  # the project's own policy classes, by name
         policy = POLICIES[policy]
-    return ALGOS[algo](policy, env, seed=seed, tensorboard_log=tensorboard_log, verbose=verbose, **kwargs)
+    model = ALGOS[algo](policy, env, seed=seed, tensorboard_log=tensorboard_log, verbose=verbose, **kwargs)
+    if meta.get("log_std_init_channels") is not None:
+        set_log_std(model.policy, meta["log_std_init_channels"])
+    return model
+
+
+def set_log_std(policy, values) -> None:
+    """Start a Gaussian policy's exploration per action channel: ``log_std`` set to ``values`` (one per
+    channel, in the action's order), where ``policy_kwargs.log_std_init`` sets one value for all."""
+    log_std = getattr(policy, "log_std", None)
+    if log_std is None:
+        raise ValueError("log_std_init_channels needs a Gaussian policy with a state-independent log_std "
+                         "(PPO, A2C: not SAC, TQC or gSDE)")
+    values = [float(v) for v in values]
+    if len(values) != log_std.shape[0] or not all(-20.0 <= v <= 2.0 for v in values):
+        raise ValueError(f"log_std_init_channels must be {log_std.shape[0]} numbers in [-20, 2] (one per action "
+                         f"channel), got {values!r}")
+    with th.no_grad():
+        log_std.copy_(th.tensor(values, dtype=log_std.dtype))
 
 
 def actor_parameters(policy) -> list:

@@ -116,3 +116,21 @@ def test_the_files_comments_point_to_the_record():
     for heading in ("## Stationkeeping", "## Robust stationkeeping", "## Electrodynamic", "## Retrieval",
                     "## Deployment", "## The default agent"):
         assert heading in record
+
+
+def test_log_std_init_channels_sets_the_exploration_per_channel():
+    import gymnasium as gym
+    import pytest
+    import torch as th
+
+    from agents.algos import make_model
+
+    env = gym.make("TetherLibration-v0", task="deployment", actuators=["current", "tension"])
+    hp = {"policy": "MlpPolicy", "n_steps": 64, "batch_size": 64, "log_std_init_channels": [-1.5, -3.0],
+          "policy_kwargs": {"log_std_init": -1.0}}
+    model = make_model("ppo", env, hp, seed=0)
+    assert th.allclose(model.policy.log_std, th.tensor([-1.5, -3.0]))
+    with pytest.raises(ValueError, match="log_std_init_channels must be 2 numbers"):
+        make_model("ppo", env, {**hp, "log_std_init_channels": [-1.0]}, seed=0)
+    with pytest.raises(ValueError, match="state-independent log_std"):
+        make_model("sac", env, {"policy": "MlpPolicy", "log_std_init_channels": [-1.0, -1.0]}, seed=0)
