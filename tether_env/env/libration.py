@@ -271,6 +271,13 @@ _DOC = string.Template(r"""Libration and transverse-wave control of a 20 km elec
     partial step (``control_dt`` = 0.5 s at 1/21 s) made the Verlet composition unstable, the
     energy growing without any input.
 
+    Accuracy: ``time_step`` sets the implicit integrator's step (the step, not the control
+    interval); ``rtol`` (with ``atol``) lets the step follow a tolerance on its local error
+    instead, ``time_step`` then the largest step. The benchmark's figures are converged at the
+    default fixed 1 s step (their means move by 0.01-0.13 % at 0.5 and 0.25 s); the errors of the
+    trajectories themselves at each setting, and what ``rtol`` costs, are on the docs' accuracy
+    page (``python tools/accuracy.py``).
+
     Performance (``python tools/benchmark.py``): one compiled call per step, 22,000-37,000 steps/s
     under uniform random actions at ``control_dt`` = 1 s on one core of the 2-core development
     machine, depending on the shared host's load (random deployer tensions are the slowest case:
@@ -302,7 +309,9 @@ _DOC = string.Template(r"""Libration and transverse-wave control of a 20 km elec
       non-finite state); complex, boolean and string actions are refused.
       The implicit integrator now locates the reel's events within a step (it took them up to a
       step late): episodes with the reel locked are bit-identical, those with it running differ
-      by the step error they had (the deployed length 7 m at 2,000 s, now 0.13 m).
+      by the step error they had (the deployed length 7 m at 2,000 s, now 0.13 m). The kwargs
+      ``rtol`` and ``atol`` (the integrator's step chosen by its local error) were added, off by
+      default.
     """)
 
 
