@@ -30,8 +30,9 @@ def parser_from_dataclass(cls, prog: str | None = None, description: str | None 
             h += f" (default: {default!r})"
         if kind == "list":
             p.add_argument(name, nargs="*", default=default, help=h)
-        elif kind == "kv":
-            p.add_argument(name, nargs="*", default=default, metavar="JSON|KEY=VALUE", help=h)
+        elif kind == "kv":  # repeated flags add up (``--hp a=1 --hp b=2``): the last must not drop the first
+            p.add_argument(name, nargs="*", action="extend", default=list(default or []), metavar="JSON|KEY=VALUE",
+                           help=h + "; repeatable")
         elif base is bool:
             p.add_argument(name, action=argparse.BooleanOptionalAction, default=default, help=h)
         else:

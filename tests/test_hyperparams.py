@@ -130,7 +130,23 @@ def test_log_std_init_channels_sets_the_exploration_per_channel():
           "policy_kwargs": {"log_std_init": -1.0}}
     model = make_model("ppo", env, hp, seed=0)
     assert th.allclose(model.policy.log_std, th.tensor([-1.5, -3.0]))
+    # train.py's --hp reaches make_model
+    from agents.training.config import TrainConfig, resolve
+
+    r = resolve(TrainConfig(algo="ppo", task="deployment", variant="scratch", hp=["log_std_init_channels=[-1.5,-3]"]))
+    assert r["hyperparams"]["log_std_init_channels"] == [-1.5, -3]
     with pytest.raises(ValueError, match="log_std_init_channels must be 2 numbers"):
         make_model("ppo", env, {**hp, "log_std_init_channels": [-1.0]}, seed=0)
     with pytest.raises(ValueError, match="state-independent log_std"):
         make_model("sac", env, {"policy": "MlpPolicy", "log_std_init_channels": [-1.0, -1.0]}, seed=0)
+
+
+def test_repeated_hp_flags_add_up():
+    """``--hp a=1 --hp b=2`` keeps both (the last flag used to replace the first without a word)."""
+    from agents.cli import parser_from_dataclass
+    from agents.training.config import TrainConfig
+
+    args = parser_from_dataclass(TrainConfig).parse_args(["--hp", "learning_rate=lin_3e-4", "--hp", "target_kl=0.02",
+                                                          "n_epochs=5"])
+    assert args.hp == ["learning_rate=lin_3e-4", "target_kl=0.02", "n_epochs=5"]
+    assert parser_from_dataclass(TrainConfig).parse_args([]).hp == []

@@ -175,7 +175,7 @@ def resolve(cfg: TrainConfig) -> dict:
         raise SystemExit(f"{problem} (from the hyperparameter entry)")
     out = cfg.out or os.path.join("runs", f"{algo}-{_dt.datetime.now().strftime('%Y%m%d-%H%M%S')}")
     hp_resolved = dict(kwargs)
-    for k in ("policy", "noise_type", "noise_std"):
+    for k in ("policy", "noise_type", "noise_std", "log_std_init_channels"):  # meta keys make_model takes
         if k in meta:
             hp_resolved[k] = meta[k]
     resolved = {"algo": algo, "env_id": cfg.env_id, "task": cfg.task, "env_kwargs": env_kwargs,
