@@ -86,6 +86,7 @@ HORIZON_FRACTION = 0.01  # the late retrieval's horizon: a 1e-9 rad start change
 RANDOM_HOLD = 1.0  # s, each random control is held this long
 RANDOM_DURATION = 60.0  # s (the horizon under random actions is some 10-30 s)
 TOLERANCES = (1e-7, 1e-9)  # the step-size control's rtol measured (steps of at most dt; tether_env.core.adaptive)
+WORK_DIVISORS = (8, 16)  # fixed steps dt/8, dt/16 beside them: the same work as the control's, spent evenly
 
 
 # -- sampling and perturbing ----------------------------------------------------------------
@@ -215,11 +216,11 @@ def horizon_index(err: np.ndarray, spread: np.ndarray, floor: float = 0.0) -> in
     return int(past[0]) if past.size else len(err) - 1
 
 
-def compare(runs: dict, divisors=DIVISORS, tolerances=()) -> dict:
+def compare(runs: dict, divisors=DIVISORS, tolerances=(), extra_divisors=()) -> dict:
     """Errors against ``runs["reference"]`` over the deterministic horizon (see the module docstring).
 
-    ``runs`` maps each divisor (and ``"reference"``, ``"perturbed"``, and ``"rtol=<r>"`` for each of
-    ``tolerances``) to :func:`series`. Returns, per quantity, the horizon [s], the reference's largest
+    ``runs`` maps each divisor (and ``"reference"``, ``"perturbed"``, each of ``extra_divisors``, and
+    ``"rtol=<r>"`` for each of ``tolerances``) to :func:`series`. Returns, per quantity, the horizon [s], the reference's largest
     magnitude there (``scale``), the error at each divisor (and at each tolerance, over the same
     horizon), and the orders ``log2(e(dt/k) / e(dt/2k))``.
     """
@@ -227,7 +228,7 @@ def compare(runs: dict, divisors=DIVISORS, tolerances=()) -> dict:
     ref, pert = runs["reference"], runs["perturbed"]
     t = ref["time_s"]
     out = {}
-    keys = [*divisors, *(f"rtol={r:g}" for r in tolerances)]
+    keys = [*divisors, *extra_divisors, *(f"rtol={r:g}" for r in tolerances)]
     for name, unit, _ in QUANTITIES:
         err = {k: np.abs(runs[k][name] - ref[name]) for k in keys}
         spread = np.abs(pert[name] - ref[name])
@@ -243,23 +244,25 @@ def compare(runs: dict, divisors=DIVISORS, tolerances=()) -> dict:
     return {"duration_s": float(t[-1]), "quantities": out}
 
 
-def run_case(make_run, dt0: float, ref_div: int, divisors=DIVISORS, tolerances=TOLERANCES) -> tuple[dict, dict]:
-    """``make_run(time_step, perturb, rtol) -> series`` at every divisor, at the default step with each of
-    ``tolerances``, the reference and its perturbed twin: ``(compare(runs), runs)``; the comparison adds each
-    run's Newton iterations over the default step's (``cost``) and the step-size control's step counts."""
+def run_case(make_run, dt0: float, ref_div: int, divisors=DIVISORS, tolerances=TOLERANCES,
+             extra_divisors=WORK_DIVISORS) -> tuple[dict, dict]:
+    """``make_run(time_step, perturb, rtol) -> series`` at every divisor and extra divisor, at the default step
+    with each of ``tolerances``, the reference and its perturbed twin: ``(compare(runs), runs)``; the comparison
+    adds each run's Newton iterations over the default step's (``cost``) and the step-size control's step
+    counts."""
     runs, steps = {}, {}
 
     def run(key, *args):
         runs[key] = make_run(*args)
         steps[key] = runs[key].pop("steps")
 
-    for k in divisors:
+    for k in (*divisors, *extra_divisors):
         run(k, dt0 / k, 0.0, None)
     for r in tolerances:
         run(f"rtol={r:g}", dt0, 0.0, r)
     run("reference", dt0 / ref_div, 0.0, None)
     run("perturbed", dt0 / ref_div, PERTURBATION, None)
-    out = compare(runs, divisors, tolerances)
+    out = compare(runs, divisors, tolerances, extra_divisors)
     base = steps[divisors[0]]["newton_iterations"]
     out["cost"] = {str(k): v["newton_iterations"] / base for k, v in steps.items() if k != "perturbed"}
     out["tolerance_steps"] = {k: v for k, v in steps.items() if str(k).startswith("rtol=")}
@@ -440,7 +443,8 @@ def markdown(report: dict) -> str:
             if "cost" not in case:
                 continue
             q = case["quantities"]
-            for key in [*map(str, report["divisors"]), *case["tolerance_steps"]]:
+            fixed = [k for k in case["cost"] if k.isdigit()]
+            for key in [*fixed, *case["tolerance_steps"]]:
                 setting = f"fixed {dt0 / int(key):g} s" if key.isdigit() else key
                 st = case["tolerance_steps"].get(key)
                 mean = _fmt(case["duration_s"] / st["accepted"]) if st and st["accepted"] else "-"
