@@ -27,9 +27,10 @@ def test_make_vec_returns_the_batched_env():
 @pytest.mark.parametrize("kwargs", [
     SHORT, dict(SHORT, obs_noise_scale=0.05, actuators=("current", "offset")),
     dict(control_dt=2.0, duration=0.03, task="deployment"),
+    dict(control_dt=2.0, duration=0.03, task="deployment", rtol=1e-7),  # the step-size control, reel running
     dict(SHORT, mission_current=0.8, attachment_law="wave_absorbing", actuator_lag_s=5.0, inner_dt=2.0,
          randomize={"subsatellite_mass": 0.2, "axial_stiffness": 0.2, "dipole_tilt_deg": 3.0}, dipole="tilted"),
-], ids=["short", "noise", "deployment", "task-suite-options"])
+], ids=["short", "noise", "deployment", "deployment-rtol", "task-suite-options"])
 def test_each_copy_equals_a_single_env_across_autoresets(kwargs):
     n = 4
     venv = TetherLibrationVectorEnv(num_envs=n, **kwargs)
