@@ -23,8 +23,10 @@ STATUS_MESSAGES = {
                     "newton_max_iterations or use smaller steps); the state is finite and restored to the start "
                     "of the interval"),
     STATUS_WORK: ("the implicit integrator used up the Newton iterations one step may take (its solves kept "
-                  "failing and halving the step: the motion is stiffer than the time step resolves; use a smaller "
-                  "control_dt or time_step, or fewer n_elements); the state is finite and restored to the start "
+                  "failing and halving the step, or the rtol step-size control kept shrinking it: the motion is "
+                  "stiffer than the time step resolves or the tolerance allows; use a smaller "
+                  "control_dt or time_step, a larger rtol, or fewer n_elements); the state is finite and restored "
+                  "to the start "
                   "of the interval"),
     STATUS_DIVERGED: (f"state diverged: the tether stretched beyond {DIVERGED_LENGTH:g} times its full length (a "
                       "tether too soft for the gravity gradient, or an unstable integration); the state is finite"),
