@@ -266,13 +266,18 @@ def success_cost_flags(criterion, info, reached: bool, broken: bool) -> tuple[bo
     return bool(criterion.arrived(info["length"], float(info["target_length"]))), False
 
 
-def vec_success_cost(venv, spec, time_weight: float, limit_penalty: float, step_rad: float):
+def vec_success_cost(venv, spec, time_weight: float, limit_penalty: float, step_rad: float,
+                     episode_steps: int | None = None):
     """Training-time costs that follow a task's success criterion (``spec.success``) and its
     time-to-target metric: ``reward -= time_weight * step_rad`` every step until the length first
     comes within the criterion's tolerance of the target, and ``reward -= limit_penalty`` once, at
     the step where a libration angle or the midpoint deflection first breaks the criterion's limit
     (the episode goes on; the success is lost). Per copy, reset with its episode. ``step_rad`` is
-    one decision in ``w t``. A ``VecEnv`` wrapper, so it works with every ``vec`` kind."""
+    one decision in ``w t``. With ``episode_steps`` (the episode's decisions), an episode that ends
+    early (a termination, not the time limit) before reaching the target is also charged the time
+    cost of the decisions it did not take, as the metric counts an episode that never arrives: ending
+    early is then never cheaper in time than going on. A ``VecEnv`` wrapper, so it works with every
+    ``vec`` kind."""
     crit = spec.success
     if crit.length_tolerance_m is None:
         raise ValueError(f"time_to_target_cost needs a task whose success criterion has a length tolerance "
@@ -282,6 +287,7 @@ def vec_success_cost(venv, spec, time_weight: float, limit_penalty: float, step_
         def reset(self):
             self.reached = np.zeros(self.num_envs, dtype=bool)
             self.broken = np.zeros(self.num_envs, dtype=bool)
+            self.steps = np.zeros(self.num_envs, dtype=np.int64)
             return self.venv.reset()
 
         def step_wait(self):
@@ -294,8 +300,13 @@ def vec_success_cost(venv, spec, time_weight: float, limit_penalty: float, step_
                 elif not (broken or self.reached[i] or reached):
                     rewards[i] -= time_weight * step_rad
                 self.reached[i], self.broken[i] = reached, broken
+                self.steps[i] += 1
                 if dones[i]:
+                    early = not info.get("TimeLimit.truncated", False)
+                    if episode_steps is not None and early and not reached:
+                        rewards[i] -= time_weight * step_rad * max(0, episode_steps - int(self.steps[i]))
                     self.reached[i] = self.broken[i] = False
+                    self.steps[i] = 0
             return obs, rewards, dones, infos
 
     return VecSuccessCost(venv)
@@ -395,13 +406,14 @@ def make_vec_env(env_id: str, n_envs: int = 1, env_kwargs: dict[str, Any] | None
                  libration_shaping: float = 0.0, gamma: float = 0.99, time_feature: bool = False,
                  time_limit_terminal: bool = False, final_angle_penalty: float = 0.0,
                  final_length_penalty: float = 0.0, time_to_target_cost: float = 0.0, limit_penalty: float = 0.0,
-                 observation_entries=None):
+                 observation_entries=None, early_end_time_cost: bool = False):
     """``n_envs`` monitored envs as a Stable-Baselines3 ``VecEnv``.
 
     ``observation_entries``: the agent observes only these entries (:class:`ObservationEntries`).
 
     ``time_to_target_cost`` or ``limit_penalty`` > 0 adds :func:`vec_success_cost` for the task's
-    success criterion (training only).
+    success criterion (training only); ``early_end_time_cost`` charges an early end the time cost of
+    the decisions left (its ``episode_steps``).
 
     ``final_angle_penalty`` > 0 adds :class:`FinalAnglePenalty` (training only);
     ``final_length_penalty`` > 0 adds :func:`vec_final_length_penalty` with the tolerance of the
@@ -464,7 +476,8 @@ def make_vec_env(env_id: str, n_envs: int = 1, env_kwargs: dict[str, Any] | None
         spec = get_task((env_kwargs or {}).get("task", "stationkeeping"))
         config = venv.get_attr("config", [0])[0]
         step_rad = float(config.control_dt) * float(config.tether.orbit_rate)
-        venv = vec_success_cost(venv, spec, float(time_to_target_cost), float(limit_penalty), step_rad)
+        venv = vec_success_cost(venv, spec, float(time_to_target_cost), float(limit_penalty), step_rad,
+                                int(config.max_steps) if early_end_time_cost else None)
     if libration_shaping:
         venv = vec_libration_shaping(venv, float(libration_shaping), float(gamma))
     if vec == "batched" and time_feature:

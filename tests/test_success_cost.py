@@ -174,3 +174,52 @@ def test_end_of_episode_penalties_start_where_the_rule_at_half_its_limit_breaks(
     wrapped = FinalAnglePenalty(env, 10.0)
     assert wrapped.margin.final_angle_deg == 1.0 and not wrapped.margin.final_broken(np.radians(1.0), 0.0)
     env.close()
+
+
+def test_an_early_end_is_charged_the_time_left():
+    """With ``episode_steps`` an episode that terminates before reaching the target pays the time cost of the
+    decisions it did not take (so ending early is never cheaper in time than going on); one that reaches the
+    time limit, or the target, pays nothing more."""
+    import gymnasium as gym
+    from stable_baselines3.common.vec_env import VecEnv
+
+    from agents.envs import vec_success_cost
+    from tether_env.tasks import task
+
+    spec = task("retrieval")
+    far = {"theta": 0.0, "phi": 0.0, "deflection": np.zeros(2), "length": 20000.0, "target_length": spec.target_length}
+
+    class Scripted(VecEnv):
+        """One copy whose episode ends at step ``end`` (terminated unless ``limit``)."""
+        def __init__(self, end, limit):
+            super().__init__(1, gym.spaces.Box(-1, 1, (1,)), gym.spaces.Box(-1, 1, (1,)))
+            self.end, self.limit, self.t = end, limit, 0
+
+        def reset(self):
+            self.t = 0
+            return np.zeros((1, 1), dtype=np.float32)
+
+        def step_async(self, actions):
+            pass
+
+        def step_wait(self):
+            self.t += 1
+            done = self.t == self.end
+            info = dict(far, **({"TimeLimit.truncated": True} if done and self.limit else {}))
+            return np.zeros((1, 1), dtype=np.float32), np.zeros(1), np.array([done]), [info]
+
+        def close(self): pass
+        def get_attr(self, name, indices=None): return [None]
+        def set_attr(self, name, value, indices=None): pass
+        def env_method(self, name, *args, indices=None, **kwargs): return [None]
+        def env_is_wrapped(self, wrapper_class, indices=None): return [False]
+        def seed(self, seed=None): return [None]
+
+    def total(end, limit, episode_steps):
+        venv = vec_success_cost(Scripted(end, limit), spec, 1.0, 0.0, 0.01, episode_steps)
+        venv.reset()
+        return sum(float(venv.step(np.zeros((1, 1)))[1][0]) for _ in range(end))
+
+    assert total(30, False, None) == pytest.approx(-0.30)  # the former cost: the steps taken only
+    assert total(30, False, 100) == pytest.approx(-1.00)  # terminated at 30 of 100: charged the 70 left
+    assert total(100, True, 100) == pytest.approx(-1.00)  # the time limit: nothing more

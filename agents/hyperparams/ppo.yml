@@ -94,6 +94,18 @@ TetherLibration-v0/retrieval:
   eval_episodes: 10
   policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, log_std_init: -2.5}
 
+# Retrieval from scratch (--variant scratch): no residual, no clone; an early end pays the time it did not
+# spend, so ending the episode is never a shortcut: docs/learning/record.md
+TetherLibration-v0/retrieval/scratch:
+  residual: false
+  residual_base: reference
+  residual_compose: action
+  time_feature: true
+  early_end_time_cost: true
+  n_timesteps: 1500000
+  eval_freq: 250000
+  policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, log_std_init: -1.0}
+
 # Retrieval, clones of the receding-horizon plans: docs/learning/record.md
 TetherLibration-v0/retrieval/plans: &plan_clone
   vec: dummy

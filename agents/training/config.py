@@ -197,6 +197,7 @@ def resolve(cfg: TrainConfig) -> dict:
                 "final_length_penalty": float(meta.get("final_length_penalty", 0.0)),
                 "time_to_target_cost": float(meta.get("time_to_target_cost", 0.0)),
                 "limit_penalty": float(meta.get("limit_penalty", 0.0)),
+                "early_end_time_cost": bool(meta.get("early_end_time_cost", False)),
                 "train_reward_weights": _train_reward_weights(meta.get("train_reward_weights")),
                 "imitation": _imitation(meta.get("imitation"), cfg.task, algo),
                 "value_warmup_steps": _value_warmup_steps(meta.get("value_warmup_steps", 0), algo),

@@ -121,6 +121,7 @@ def _training_venv(cfg: TrainConfig, r: dict, gamma: float):
                         time_feature=r["time_feature"], time_limit_terminal=r["time_feature"],
                         final_angle_penalty=r["final_angle_penalty"], final_length_penalty=r["final_length_penalty"],
                         time_to_target_cost=r["time_to_target_cost"], limit_penalty=r["limit_penalty"],
+                        early_end_time_cost=r.get("early_end_time_cost", False),
                         observation_entries=r["observation_entries"])
 
 
