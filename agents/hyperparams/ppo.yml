@@ -94,14 +94,14 @@ TetherLibration-v0/retrieval:
   eval_episodes: 10
   policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, log_std_init: -2.5}
 
-# Retrieval from scratch (--variant scratch): no residual, no clone; an early end pays the time it did not
-# spend, so ending the episode is never a shortcut: docs/learning/record.md
+# Retrieval from scratch (--variant scratch), no residual, no clone: docs/learning/record.md
 TetherLibration-v0/retrieval/scratch:
   residual: false
   residual_base: reference
   residual_compose: action
   time_feature: true
-  early_end_time_cost: true
+  early_end_time_cost: true   # an early end pays the time it did not spend: never a shortcut
+  train_reward_weights: {theta: 0.0, phi: 0.0, current: 0.0, length: 5.0, deflection: 0.0, thrust: 0.0}
   n_timesteps: 1500000
   eval_freq: 250000
   policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, log_std_init: -1.0}
