@@ -97,8 +97,6 @@ TetherLibration-v0/retrieval:
 # Retrieval from scratch (--variant scratch), no residual, no clone: docs/learning/record.md
 TetherLibration-v0/retrieval/scratch:
   residual: false
-  residual_base: reference
-  residual_compose: action
   time_feature: true
   early_end_time_cost: true   # an early end pays the time it did not spend: never a shortcut
   train_reward_weights: {theta: 0.0, phi: 0.0, current: 0.0, length: 5.0, deflection: 0.0, thrust: 0.0}
