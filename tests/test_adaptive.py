@@ -10,7 +10,7 @@ import tether_env  # noqa: F401  (registers the environment)
 from tether_env import InitialConditions, NumericsParams, task
 from tether_env.core import adaptive
 from tether_env.core.implicit import advance_implicit
-from tether_env.core.state import AUX_TIME, SV_ACCEPTED, SV_AT_FLOOR, SV_NEXT_STEP, SV_REJECTED
+from tether_env.core.state import AUX_TIME, SV_ACCEPTED, SV_AT_FLOOR, SV_NEXT_STEP
 from tether_env.core.status import STATUS_NEWTON
 from tether_env.sim.flexible import FlexibleSimulator
 
@@ -70,7 +70,7 @@ def test_the_span_and_the_largest_step_are_kept():
     sv = sim.work.solver
     assert sim.time_s == t0 + 7.3
     assert 0.0 < sv[SV_NEXT_STEP] <= sim.dt
-    assert sv[SV_ACCEPTED] > 7 and sv[SV_REJECTED] >= 0 and sv[SV_AT_FLOOR] == 0
+    assert sv[SV_ACCEPTED] > 7 and sv[SV_AT_FLOOR] == 0
 
 
 def test_the_floor_ends_the_shrinking():

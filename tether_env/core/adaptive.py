@@ -63,18 +63,22 @@ def _load(state, pos, vel, natural, aux, n):
 
 
 @njit(cache=True)
-def error_ratio(state, whole_pos, whole_vel, whole_natural, whole_n, rtol, atol, step):
+def _deployed_length(natural, n):
+    """The summed natural lengths of elements ``1..n`` [m]."""
+    length = 0.0
+    for j in range(1, n + 1):
+        length += natural[j]
+    return length
+
+
+@njit(cache=True)
+def error_ratio(state, whole_pos, whole_vel, whole_length, whole_n, rtol, atol, step):
     """The halves' estimated local error over the tolerance: ``max |x_halves - x_whole| / (2**p - 1)``
     over the node positions and the velocities times ``step`` (nodes matched from the subsatellite) and
     the deployed length, divided by ``atol + rtol * l`` (``l`` the halves' deployed length [m])."""
     n = state.n_deployed[0]
-    pos, natural = state.pos, state.natural
-    length = 0.0
-    whole_length = 0.0
-    for j in range(1, n + 1):
-        length += natural[j]
-    for j in range(1, whole_n + 1):
-        whole_length += whole_natural[j]
+    pos = state.pos
+    length = _deployed_length(state.natural, n)
     diff = abs(length - whole_length)
     for k in range(min(n, whole_n)):  # node n - k of the halves is node whole_n - k of the whole step
         a = n - k
@@ -105,7 +109,7 @@ def advance_adaptive(state, work, kp, n_steps, dt, current, tension_cmd, att_vy,
     start_nat, start_aux = np.empty(rows), np.empty(state.aux.shape[0])
     trial_pos, trial_vel = np.empty((rows, 3)), np.empty((rows, 3))
     trial_nat, trial_aux = np.empty(rows), np.empty(state.aux.shape[0])
-    whole_pos, whole_vel, whole_nat = np.empty((rows, 3)), np.empty((rows, 3)), np.empty(rows)
+    whole_pos, whole_vel = np.empty((rows, 3)), np.empty((rows, 3))
     start_n = _save(state, start_pos, start_vel, start_nat, start_aux)
     t0 = state.aux[AUX_TIME]
     span = n_steps * dt
@@ -124,7 +128,7 @@ def advance_adaptive(state, work, kp, n_steps, dt, current, tension_cmd, att_vy,
         whole_n = state.n_deployed[0]
         whole_pos[:, :] = state.pos
         whole_vel[:, :] = state.vel
-        whole_nat[:] = state.natural
+        whole_length = _deployed_length(state.natural, whole_n)
         _load(state, trial_pos, trial_vel, trial_nat, trial_aux, trial_n)
         if whole_status == STATUS_WORK:
             status = STATUS_WORK
@@ -135,7 +139,7 @@ def advance_adaptive(state, work, kp, n_steps, dt, current, tension_cmd, att_vy,
             break
         failed = (whole_status == STATUS_NEWTON or whole_status == STATUS_NONFINITE
                   or half_status == STATUS_NEWTON or half_status == STATUS_NONFINITE)
-        ratio = np.inf if failed else error_ratio(state, whole_pos, whole_vel, whole_nat, whole_n, kp.rtol, kp.atol,
+        ratio = np.inf if failed else error_ratio(state, whole_pos, whole_vel, whole_length, whole_n, kp.rtol, kp.atol,
                                                        step)
         if ratio <= 1.0 or step <= floor * (1.0 + 1e-12):
             if failed:
