@@ -20,7 +20,9 @@ environment's raw reward: higher is better) or one of the costs ``J_phi_theta`` 
 early (a failure) has a shorter cost integral, so a failing agent can look good on any of
 them: the searcher sees ``objective`` = the metric, worsened by ``--failure-cost`` times the
 fraction of failed evaluation episodes (so, by default, any failure-free trial ranks above every
-failing one).
+failing one). ``--failure unsuccessful`` counts every episode that misses the task's success
+criterion as failed (a deployment short of its length, a retrieval that never reaches its target),
+not only the early ends.
 
 Search space: ``--search-space default`` (the built-in one for ``ppo`` and ``sac``, shown by
 ``--print-search-space``) or a YAML file, either a mapping of hyperparameter to distribution or
@@ -140,6 +142,7 @@ class TrialSettings:
     metric: str
     mode: str
     failure_cost: float
+    failure: str = "early_end"
 
 
 def train_config(settings: TrialSettings, params: dict, out: str | None):
@@ -157,10 +160,20 @@ def train_config(settings: TrialSettings, params: dict, out: str | None):
     return training.TrainConfig(**options)
 
 
-def objective(metrics: dict, metric: str, mode: str, failure_cost: float) -> float:
-    """The searcher's value: ``metric`` worsened by ``failure_cost`` times the failed fraction of episodes."""
-    value = float(metrics[metric])
-    frac = metrics["failures"] / max(metrics["episodes"], 1)
+FAILURES = ("early_end", "unsuccessful")
+
+
+def objective(metrics: dict, metric: str, mode: str, failure_cost: float, failure: str = "early_end") -> float:
+    """The searcher's value: ``metric`` worsened by ``failure_cost`` times the failed fraction of episodes.
+
+    ``failure``: what counts as a failed episode, ``early_end`` (the episode terminated early) or
+    ``unsuccessful`` (it missed the task's success criterion, e.g. a deployment short of its length).
+    """
+    if failure not in FAILURES:
+        raise ValueError(f"failure must be one of {', '.join(FAILURES)}, got {failure!r}")
+    episodes = max(metrics["episodes"], 1)
+    failed = metrics["failures"] if failure == "early_end" else metrics["episodes"] - metrics["successes"]
+    frac = failed / episodes
     return value - failure_cost * frac if mode == "max" else value + failure_cost * frac
 
 
@@ -189,9 +202,9 @@ def run_trial(params: dict, settings: TrialSettings) -> dict:
     final = config["final_comparison"]
     agent, ref = final["agent"], final.get("reference", {})
     out = {k: agent[k] for k in ("return", "J_theta", "J_phi", "J_phi_theta", "J_I", "max_deflection_m",
-                                 "failures", "episodes")}
+                                 "failures", "successes", "episodes")}
     out.update({f"reference_{k}": ref[k] for k in ("return", "J_phi_theta", "J_I", "failures") if k in ref})
-    out["objective"] = objective(out, settings.metric, settings.mode, settings.failure_cost)
+    out["objective"] = objective(out, settings.metric, settings.mode, settings.failure_cost, settings.failure)
     out.update({"eval_seed0": seeds.EVALUATION.first, "timesteps": int(config["timesteps_done"]),
                 "learn_s": float(config["learn_wall_time_s"]), "wall_s": round(time.time() - t0, 1),
                 "run_dir": run_dir})
@@ -384,7 +397,7 @@ def _short(v):
 # outputs
 # -------------------------------------------------------------------------------------------------
 ROW_METRICS = ("objective", "return", "J_theta", "J_phi", "J_phi_theta", "J_I", "max_deflection_m", "failures",
-               "episodes", "reference_return", "reference_J_phi_theta", "reference_J_I", "reference_failures",
+               "successes", "episodes", "reference_return", "reference_J_phi_theta", "reference_J_I", "reference_failures",
                "eval_seed0", "timesteps", "learn_s", "wall_s", "run_dir")
 
 
@@ -483,6 +496,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--failure-cost", type=float, default=DEFAULT_FAILURE_COST,
                    help=f"objective penalty per failed fraction of the evaluation episodes (default "
                         f"{DEFAULT_FAILURE_COST:g}, in the metric's units)")
+    p.add_argument("--failure", default="early_end", choices=FAILURES,
+                   help="what --failure-cost counts as a failed episode: early_end (terminated early; default) or "
+                        "unsuccessful (missed the task's success criterion)")
     p.add_argument("--eval-episodes", type=int, default=3,
                    help=f"evaluation episodes per trial, seeds {seeds.EVALUATION.first} + k (default 3)")
     p.add_argument("--seed", type=int, default=seeds.TRAINING.first,
@@ -587,7 +603,8 @@ def main(argv=None) -> dict:
         algo=args.algo, env_id=args.env_id, env_kwargs=env_kwargs, timesteps=args.timesteps_per_trial,
         seed=args.seed, eval_episodes=args.eval_episodes,
         hyperparams=os.path.abspath(args.hyperparams) if args.hyperparams else None, train_options=train_options,
-        runs_dir=os.path.join(out, "runs"), metric=args.metric, mode=mode, failure_cost=args.failure_cost)
+        runs_dir=os.path.join(out, "runs"), metric=args.metric, mode=mode, failure_cost=args.failure_cost,
+        failure=args.failure)
     try:
         training.resolve(train_config(settings, fixed, out=os.devnull))
     except (TypeError, ValueError, SystemExit) as e:

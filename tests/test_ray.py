@@ -254,6 +254,12 @@ def test_sweep_default_spaces_parse(capsys):
         assert "learning_rate" in dists and not fixed
     assert sweep.objective({"return": -0.1, "failures": 1, "episodes": 2}, "return", "max", 1000.0) == -500.1
     assert sweep.objective({"J_I": 3.0, "failures": 0, "episodes": 2}, "J_I", "min", 1000.0) == 3.0
+    # a deployment that ends on time but short of its length: no early end, one of two unsuccessful
+    short = {"J_phi_theta": 0.5, "failures": 0, "successes": 1, "episodes": 2}
+    assert sweep.objective(short, "J_phi_theta", "min", 2.0) == 0.5
+    assert sweep.objective(short, "J_phi_theta", "min", 2.0, "unsuccessful") == 1.5
+    with pytest.raises(ValueError, match="failure must be one of"):
+        sweep.objective(short, "J_phi_theta", "min", 2.0, "tumbled")
 
 
 # -------------------------------------------------------------------------------------------------
