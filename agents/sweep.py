@@ -171,6 +171,7 @@ def objective(metrics: dict, metric: str, mode: str, failure_cost: float, failur
     """
     if failure not in FAILURES:
         raise ValueError(f"failure must be one of {', '.join(FAILURES)}, got {failure!r}")
+    value = float(metrics[metric])
     episodes = max(metrics["episodes"], 1)
     failed = metrics["failures"] if failure == "early_end" else metrics["episodes"] - metrics["successes"]
     frac = failed / episodes

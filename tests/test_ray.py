@@ -252,6 +252,13 @@ def test_sweep_default_spaces_parse(capsys):
         sweep.check_keys(algo, space)
         dists, fixed = sweep.optuna_space(space)
         assert "learning_rate" in dists and not fixed
+    # the shipped search spaces (agents/search_spaces) name only real hyperparameters
+    folder = os.path.join(os.path.dirname(sweep.__file__), "search_spaces")
+    for name in sorted(os.listdir(folder)):
+        algo = name.split("_")[0]
+        space = sweep.load_search_space(os.path.join(folder, name), algo)
+        sweep.check_keys(algo, space)
+        assert sweep.optuna_space(space)[0], name
     assert sweep.objective({"return": -0.1, "failures": 1, "episodes": 2}, "return", "max", 1000.0) == -500.1
     assert sweep.objective({"J_I": 3.0, "failures": 0, "episodes": 2}, "J_I", "min", 1000.0) == 3.0
     # a deployment that ends on time but short of its length: no early end, one of two unsuccessful
