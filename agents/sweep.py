@@ -378,7 +378,7 @@ def _progress_callback(n_trials: int, metric: str, mode: str, runs_dir: str):
                 self.best = v
             print(f"[sweep] {self.finished}/{n_trials} done ({trial.trial_id}, {r.get('wall_s', 0):.0f} s): "
                   f"objective {v:.5g} ({metric} {r[metric]:.5g}, J_theta+J_phi {r['J_phi_theta']:.4g}, "
-                  f"failures {r['failures']}/{r['episodes']}) | best {self.best:.5g} | "
+                  f"failures {r['failures']}/{r['episodes']}, successes {r['successes']}) | best {self.best:.5g} | "
                   f"{time.time() - self.t0:.0f} s elapsed", file=sys.stderr, flush=True)
 
         def on_trial_error(self, iteration, trials, trial, **info):
@@ -463,7 +463,7 @@ def write_outputs(out: str, rows: list[dict], best: dict | None, settings: Trial
     entry = best_entry(settings, best["params"])
     head = (f"# Best of {len(rows)} trials of python -m agents.sweep (trial {best['trial_id']}): objective "
             f"{best['objective']:.6g}, {settings.metric} {best[settings.metric]:.6g} ({meta['mode']}), "
-            f"failures {best['failures']}/{best['episodes']}\n"
+            f"failures {best['failures']}/{best['episodes']}, successes {best['successes']}\n"
             f"# on the evaluation seeds {best['eval_seed0']}..{best['eval_seed0'] + settings.eval_episodes - 1} "
             f"after {best['timesteps']} steps (n_timesteps below: the trial budget).\n"
             f"# Sampled: {json.dumps(best['params'])}\n"
@@ -665,7 +665,7 @@ def main(argv=None) -> dict:
     print(f"[sweep] {len(rows)} trials in {wall:.0f} s ({meta['errors']} failed); best {best['trial_id']}: "
           f"objective {best['objective']:.6g}, {args.metric} {best[args.metric]:.6g}, J_theta+J_phi "
           f"{best['J_phi_theta']:.5g} (reference {best.get('reference_J_phi_theta') or float('nan'):.5g}), "
-          f"failures {best['failures']}/{best['episodes']}")
+          f"failures {best['failures']}/{best['episodes']}, successes {best['successes']}")
     print(f"[sweep] best hyperparameters: {json.dumps(best['params'])}")
     print(f"[sweep] wrote {os.path.join(out, 'trials.csv')}, trials.json, best_hyperparams.yml, sweep.json, tune/")
     return {"best": best, "trials": rows, "out": out}
