@@ -330,19 +330,28 @@ def libration_energy(obs) -> np.ndarray:
     return 0.5 * (thr ** 2 + 3.0 * th ** 2) + 0.5 * (phr ** 2 + 4.0 * ph ** 2)
 
 
-def vec_libration_shaping(venv, weight: float, gamma: float):
-    """Potential-based shaping (Ng, Harada & Russell 1999) with the potential
-    ``Phi(s) = -weight * libration_energy(s)``: ``reward += gamma Phi(s') - Phi(s)``.
+def length_error(obs) -> np.ndarray:
+    """``|l - l_target| / L_f`` of observations ``obs`` (``(n, 22)``, the env's scaled vector; entries
+    beyond the 22nd are ignored): the distance of the deployed length from the task's target, in units
+    of the full length."""
+    o = np.asarray(obs, dtype=np.float64)
+    o = (o.reshape(1, -1) if o.ndim == 1 else o)[:, : len(OBS_NAMES)]
+    # both entries are divided by the full length L_f (tether_env.env.spaces)
+    return np.abs(o[:, OBS_NAMES.index("length")] - o[:, OBS_NAMES.index("target_length")])
 
-    Training-time only, applied below ``VecNormalize`` on the env's own observations. A current
-    that damps the libration lowers the energy within the step, so the credit for it arrives at
-    once instead of over the following periods; the optimal policy of the discounted problem is
-    unchanged. At an episode's end ``s'`` is the terminal observation.
+
+def vec_potential_shaping(venv, potential, gamma: float):
+    """Potential-based shaping (Ng, Harada & Russell 1999): ``reward += gamma Phi(s') - Phi(s)`` with
+    ``Phi = potential(obs)`` (a function of the ``(n, 22)`` observations, one value per copy).
+
+    Training-time only, applied below ``VecNormalize`` on the env's own observations. The shaping
+    terms of an episode telescope, so the optimal policy of the discounted problem is unchanged;
+    what changes is when the credit arrives. At an episode's end ``s'`` is the terminal observation.
     """
-    class VecLibrationShaping(VecEnvWrapper):
+    class VecPotentialShaping(VecEnvWrapper):
         def reset(self):
             obs = self.venv.reset()
-            self.potential = -weight * libration_energy(obs)
+            self.potential = potential(obs)
             return obs
 
         def step_wait(self):
@@ -350,12 +359,32 @@ def vec_libration_shaping(venv, weight: float, gamma: float):
             nxt = obs.copy()
             for k in np.flatnonzero(dones):
                 nxt[k] = infos[k]["terminal_observation"]
-            after = -weight * libration_energy(nxt)
+            after = potential(nxt)
             rewards = (rewards + gamma * after - self.potential).astype(rewards.dtype)
-            self.potential = np.where(dones, -weight * libration_energy(obs), after)
+            self.potential = np.where(dones, potential(obs), after)
             return obs, rewards, dones, infos
 
-    return VecLibrationShaping(venv)
+    return VecPotentialShaping(venv)
+
+
+def vec_libration_shaping(venv, weight: float, gamma: float):
+    """:func:`vec_potential_shaping` with ``Phi(s) = -weight * libration_energy(s)``.
+
+    A current that damps the libration lowers the energy within the step, so the credit for it
+    arrives at once instead of over the following periods.
+    """
+    return vec_potential_shaping(venv, lambda obs: -weight * libration_energy(obs), gamma)
+
+
+def vec_length_shaping(venv, weight: float, gamma: float):
+    """:func:`vec_potential_shaping` with ``Phi(s) = -weight * length_error(s)``.
+
+    Every metre reeled towards the target pays ``weight / L_f`` at once (less the discount's
+    ``(1 - gamma) Phi``), and a metre reeled away costs as much: the progress of a deployment or a
+    retrieval is credited in the step that makes it, and the total over an episode is only the
+    difference between its first and its last potential.
+    """
+    return vec_potential_shaping(venv, lambda obs: -weight * length_error(obs), gamma)
 
 
 def vec_time_feature(venv, max_steps: int, time_limit_terminal: bool = False):
@@ -406,7 +435,7 @@ def make_vec_env(env_id: str, n_envs: int = 1, env_kwargs: dict[str, Any] | None
                  libration_shaping: float = 0.0, gamma: float = 0.99, time_feature: bool = False,
                  time_limit_terminal: bool = False, final_angle_penalty: float = 0.0,
                  final_length_penalty: float = 0.0, time_to_target_cost: float = 0.0, limit_penalty: float = 0.0,
-                 observation_entries=None, early_end_time_cost: bool = False):
+                 observation_entries=None, early_end_time_cost: bool = False, length_shaping: float = 0.0):
     """``n_envs`` monitored envs as a Stable-Baselines3 ``VecEnv``.
 
     ``observation_entries``: the agent observes only these entries (:class:`ObservationEntries`).
@@ -425,7 +454,8 @@ def make_vec_env(env_id: str, n_envs: int = 1, env_kwargs: dict[str, Any] | None
     its time limit a termination.
 
     ``libration_shaping`` > 0 adds :func:`vec_libration_shaping` with that weight and ``gamma``
-    (outside the monitor: the recorded returns stay the environment's own).
+    (outside the monitor: the recorded returns stay the environment's own); ``length_shaping`` > 0
+    likewise :func:`vec_length_shaping`.
 
     ``vec``: ``"batched"`` -- one compiled call steps all copies (``tether_env.make_sb3_vec``,
     ``VecMonitor``, the residual and penalty wrappers applied to the batch); ``"subproc"`` --
@@ -439,6 +469,9 @@ def make_vec_env(env_id: str, n_envs: int = 1, env_kwargs: dict[str, Any] | None
         raise ValueError(f"n_envs must be an integer >= 1, got {n_envs!r}")
     if monitor_dir:
         os.makedirs(monitor_dir, exist_ok=True)
+    if (libration_shaping or length_shaping) and observation_entries:
+        raise ValueError("libration_shaping and length_shaping read the env's whole observation; they do not combine "
+                         "with observation_entries")
     if time_limit_terminal and not time_feature:
         raise ValueError("time_limit_terminal needs time_feature: without the time in the observation the "
                          "episode's end is not a state the learner can see")
@@ -480,6 +513,8 @@ def make_vec_env(env_id: str, n_envs: int = 1, env_kwargs: dict[str, Any] | None
                                 int(config.max_steps) if early_end_time_cost else None)
     if libration_shaping:
         venv = vec_libration_shaping(venv, float(libration_shaping), float(gamma))
+    if length_shaping:
+        venv = vec_length_shaping(venv, float(length_shaping), float(gamma))
     if vec == "batched" and time_feature:
         venv = vec_time_feature(venv, int(venv.get_attr("config", [0])[0].max_steps), time_limit_terminal)
     if seed is not None:

@@ -373,6 +373,54 @@ def test_libration_shaping_telescopes_to_the_energy_change():
     assert diff == pytest.approx(expected, rel=1e-4, abs=1e-7)
 
 
+def test_length_shaping_telescopes_to_the_length_change():
+    """Length shaping with gamma = 1 adds Phi(s_T) - Phi(s_0) over an episode, where
+    Phi = -weight |l - l_target| / L_f from the info's SI length and target (an independent decoding of
+    the observation); with gamma < 1 the sum differs from it, so the test can tell the two apart."""
+    import numpy as np
+    from stable_baselines3.common.vec_env import DummyVecEnv
+
+    from agents.envs import env_factory, vec_length_shaping
+    from tether_env import TetherParams
+
+    kw = {"task": "retrieval", "control_dt": 10.0, "duration": 0.05}
+    full = TetherParams().full_length
+
+    def potential(info):
+        return -3.0 * abs(info["length"] - info["target_length"]) / full
+
+    def shaped_sum(gamma):
+        raw = DummyVecEnv([env_factory("TetherLibration-v0", kw)])
+        shaped = vec_length_shaping(DummyVecEnv([env_factory("TetherLibration-v0", kw)]), 3.0, gamma)
+        raw.seed(5)
+        shaped.seed(5)
+        raw.reset()
+        shaped.reset()
+        start = potential(raw.reset_infos[0])
+        rng = np.random.default_rng(1)
+        diff, done = 0.0, False
+        while not done:
+            a = rng.uniform(-1, 1, size=(1,) + raw.action_space.shape).astype(np.float32)
+            _, r0, d0, i0 = raw.step(a)
+            _, r1, _, _ = shaped.step(a)
+            diff += float(r1[0]) - float(r0[0])
+            done = bool(d0[0])
+        return diff, potential(i0[0]) - start
+
+    diff, expected = shaped_sum(1.0)
+    assert abs(expected) > 1e-4  # the reel moved the length
+    assert diff == pytest.approx(expected, rel=1e-4, abs=1e-7)
+    assert abs(shaped_sum(0.9)[0] - expected) > 1e-3
+
+
+def test_shaping_refuses_a_partial_observation():
+    from agents.envs import make_vec_env
+
+    with pytest.raises(ValueError, match="observation_entries"):
+        make_vec_env("TetherLibration-v0", 1, {"task": "retrieval"}, vec="dummy", length_shaping=1.0,
+                     observation_entries=["theta", "phi"])
+
+
 def test_time_feature_counts_down_and_makes_the_time_limit_terminal():
     """TimeFeature appends 1 - k/max_steps; in training the time limit becomes a termination (no
     bootstrap past the end), in evaluation the environment's own truncation stays; an early

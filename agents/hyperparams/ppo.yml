@@ -104,6 +104,16 @@ TetherLibration-v0/retrieval/scratch:
   eval_freq: 250000
   policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, log_std_init: -1.0}
 
+# Retrieval from scratch, the length's progress as a potential-based shaping: docs/learning/record.md
+TetherLibration-v0/retrieval/scratch_shaped:
+  residual: false
+  time_feature: true
+  early_end_time_cost: true
+  length_shaping: 20.0
+  n_timesteps: 1500000
+  eval_freq: 250000
+  policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, log_std_init: -1.0}
+
 # Retrieval, clones of the receding-horizon plans: docs/learning/record.md
 TetherLibration-v0/retrieval/plans: &plan_clone
   vec: dummy

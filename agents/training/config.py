@@ -191,6 +191,7 @@ def resolve(cfg: TrainConfig) -> dict:
                 "eval_episodes": cfg.eval_episodes if cfg.eval_episodes is not None
                 else int(meta.get("eval_episodes", 3)),
                 "libration_shaping": float(meta.get("libration_shaping", 0.0)),
+                "length_shaping": float(meta.get("length_shaping", 0.0)),
                 "time_feature": bool(meta.get("time_feature", False)),
                 "observation_entries": _observation_entries(meta.get("observation_entries")),
                 "final_angle_penalty": float(meta.get("final_angle_penalty", 0.0)),
