@@ -110,6 +110,8 @@ TetherLibration-v0/retrieval/scratch_shaped:
   time_feature: true
   early_end_time_cost: true
   length_shaping: 20.0
+  failure_penalty: 10.0   # an early end already pays the time it did not spend
+  limit_penalty: 0.0
   n_timesteps: 1500000
   eval_freq: 250000
   policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, log_std_init: -1.0}
