@@ -89,3 +89,13 @@ def test_a_swapped_channel_is_the_references_and_the_other_the_agents():
         a, _ = swapped(lambda c: Constant(), channel)(config).predict(obs, episode_start=np.array([True]))
         assert a[channel] == np.float32(ref[channel]) and a[1 - channel] == np.float32(0.123)
     assert not np.allclose(ref, 0.123)
+    # another partner: the swing retrieval law's tension on the retrieval
+    from learning_diagnostics import _controller
+
+    env = gym.make(ENV_ID, **task("retrieval").env_kwargs(duration=0.1))
+    config = env.unwrapped.config
+    obs, _ = env.reset(seed=TUNING.first)
+    law, _ = _controller("swing_retrieval")(config).predict(obs, episode_start=np.array([True]))
+    a, _ = swapped(lambda c: Constant(), 1, _controller("swing_retrieval"))(config).predict(
+        obs, episode_start=np.array([True]))
+    assert a[1] == np.float32(law[1]) and a[0] == np.float32(0.123) and law[1] != np.float32(0.123)

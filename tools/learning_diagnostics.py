@@ -159,13 +159,16 @@ def episode(task_name: str, seed: int, factory, env_kwargs: dict | None = None) 
         record(info, history)
     metrics = episode_metrics({k: np.asarray(v) for k, v in history.items()}, config.task_spec, bool(term))
     return {"metrics": metrics, "return": total, "actions": np.array(actions), "reference_actions": np.array(ref_actions),
-            "reward_terms": terms}
+            "reward_terms": terms, "terminated": bool(term)}
 
 
-def swapped(factory, channel: int):
-    """A policy factory: the policy of ``factory`` with action ``channel`` taken from the reference."""
+def swapped(factory, channel: int, partner=None):
+    """A policy factory: the policy of ``factory`` with action ``channel`` taken from ``partner`` (a
+    policy factory; the reference by default)."""
+    partner = partner or _reference
+
     def make(config):
-        policy, reference = factory(config), _reference(config)
+        policy, reference = factory(config), partner(config)
 
         class Swapped:
             def predict(self, obs, state=None, episode_start=None, deterministic=True):
@@ -186,6 +189,12 @@ def _reference(config, **gains):
     return make_controller("reference", config, wave_absorbing=True, **gains)
 
 
+def _controller(name: str):
+    """The policy factory of the controller ``name`` (``baselines.controllers``; the reference with its
+    wave-absorbing law)."""
+    return _reference if name == "reference" else (lambda config: make_controller(name, config))
+
+
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("what", choices=("credit", "tradeoff", "actions", "swap"))
@@ -199,6 +208,9 @@ def main(argv=None):
     p.add_argument("--gamma", type=float, default=0.99)
     p.add_argument("--k5", default="2e9,2e8,1e8,5e7,2e7,1e7", help="tradeoff: the reference's current gains")
     p.add_argument("--agent", nargs="*", default=[], help="actions, swap: run directories of agents")
+    p.add_argument("--partner", default="reference",
+                   help="swap: the controller whose channel replaces the agent's (default the reference; e.g. "
+                        "swing_retrieval on the retrieval, where the reference never arrives)")
     a = p.parse_args(argv)
     seeds = [a.seed0 + i for i in range(a.seeds)]
     out = {"task": a.task, "seeds": seeds, "what": a.what}
@@ -221,18 +233,22 @@ def main(argv=None):
     elif a.what == "swap":
         channels = _env(a.task).unwrapped.config.action_names
         out["channels"] = list(channels)
-        named = [("reference", _reference)]
+        partner = _controller(a.partner)
+        out["partner"] = a.partner
+        named = [(a.partner, partner)]
         for run in a.agent:
             agent, base = agent_factory(run), os.path.basename(os.path.normpath(run))
-            named += [(base, agent)] + [(f"{base} with the reference's {c}", swapped(agent, i))
+            named += [(base, agent)] + [(f"{base} with the {a.partner}'s {c}", swapped(agent, i, partner))
                                         for i, c in enumerate(channels)]
         out["policies"] = []
         for name, factory in named:
             eps = [episode(a.task, s, factory) for s in seeds]
-            row = {"name": name, **{m: float(np.mean([e["metrics"][m] for e in eps])) for m in ("J_phi_theta", "J_I")},
+            row = {"name": name, **{m: float(np.mean([e["metrics"][m] for e in eps]))
+                                    for m in ("J_phi_theta", "J_I", "final_length_m")},
                    "successes": int(sum(bool(e["metrics"].get("success")) for e in eps)),
+                   "early_ends": int(sum(e["terminated"] for e in eps)),
                    "return": float(np.mean([e["return"] for e in eps]))}
-            if name == "reference":  # how finely it modulates each channel once under way
+            if name == a.partner:  # how finely it modulates each channel once under way
                 row["action_std_after_first_quarter"] = {
                     c: float(np.mean([np.std(e["actions"][len(e["actions"]) // 4:, i]) for e in eps]))
                     for i, c in enumerate(channels)}
