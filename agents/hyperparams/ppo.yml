@@ -104,6 +104,20 @@ TetherLibration-v0/retrieval/scratch:
   eval_freq: 250000
   policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, log_std_init: -1.0}
 
+# Retrieval from scratch on the slow time scale, a decision every 120 s: docs/learning/record.md
+TetherLibration-v0/retrieval/scratch_coarse:
+  residual: false
+  time_feature: true
+  early_end_time_cost: true
+  train_reward_weights: {theta: 0.0, phi: 0.0, current: 0.0, length: 5.0, deflection: 0.0, thrust: 0.0}
+  env_kwargs: {control_dt: 120.0, tension_ratio: 4.0}
+  gamma: 0.98   # 0.998 per 10 s decision, the same horizon in time
+  n_steps: 64
+  batch_size: 1024
+  n_timesteps: 300000
+  eval_freq: 50000
+  policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, log_std_init: -1.0}
+
 # Retrieval from scratch, the length's progress as a potential-based shaping: docs/learning/record.md
 TetherLibration-v0/retrieval/scratch_shaped:
   residual: false
