@@ -140,6 +140,25 @@ def test_unreachable_address_fails_before_any_work(command, tmp_path):
     assert not (tmp_path / "o").exists()  # nothing written
 
 
+@pytest.mark.slow  # starts a Ray instance of its own (about 15 s)
+def test_a_local_instance_runs_its_workers_at_the_callers_priority(tmp_path):
+    """Ray's own default starts workers at nice 15, so that any other job on the machine starves them;
+    the project's local instance (``connect_ray(None)``) runs them at the caller's priority."""
+    script = textwrap.dedent("""
+        import os
+        from tether_env.parallel import connect_ray
+        os.environ.pop("RAY_worker_niceness", None)
+        ray = connect_ray(None)
+        print("nice", ray.get(ray.remote(lambda: os.nice(0)).remote()), os.nice(0))
+        ray.shutdown()
+    """)
+    res = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=300,
+                         cwd=tmp_path, env=_env_with_root())
+    assert res.returncode == 0, res.stderr[-2000:]
+    worker, caller = map(int, res.stdout.split("nice")[-1].split())
+    assert worker == caller
+
+
 # -------------------------------------------------------------------------------------------------
 # the sweep
 # -------------------------------------------------------------------------------------------------

@@ -78,7 +78,8 @@ def _check_reachable(address: str) -> None:
 
 def connect_ray(address: str | None, what: str = "backend='ray'", **init_kwargs):
     """``ray``, initialized: the caller's running instance, the cluster at ``address`` (checked to
-    answer within 5 s first) or a new local instance on every core. ``what`` names the feature in
+    answer within 5 s first) or a new local instance on every core (its workers at the caller's
+    priority, not Ray's default nice 15; ``RAY_worker_niceness`` in the environment wins). ``what`` names the feature in
     the ``ImportError``; ``init_kwargs`` go to ``ray.init``. An unreachable cluster or a failed start
     raises ``ConnectionError`` naming the address."""
     try:
@@ -93,6 +94,9 @@ def connect_ray(address: str | None, what: str = "backend='ray'", **init_kwargs)
                               **init_kwargs}
     if address is None:
         kwargs["num_cpus"] = os.cpu_count() or 1
+        # Ray starts its workers at nice 15: beside any other job on the machine (a training run, a
+        # test suite) the work asked for here would then get only the CPU left over
+        os.environ.setdefault("RAY_worker_niceness", "0")
     else:
         kwargs["address"] = address
     try:
