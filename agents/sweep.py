@@ -20,9 +20,9 @@ environment's raw reward: higher is better) or one of the costs ``J_phi_theta`` 
 early (a failure) has a shorter cost integral, so a failing agent can look good on any of
 them: the searcher sees ``objective`` = the metric, worsened by ``--failure-cost`` times the
 fraction of failed evaluation episodes (so, by default, any failure-free trial ranks above every
-failing one). ``--failure unsuccessful`` counts every episode that misses the task's success
-criterion as failed (a deployment short of its length, a retrieval that never reaches its target),
-not only the early ends.
+failing one). ``--unsuccessful-cost`` adds a penalty per fraction of the episodes that miss the
+task's success criterion (a deployment that ends on time but short of its length, a retrieval that
+never reaches its target), so that among the trials without early ends the successful ones rank first.
 
 Search space: ``--search-space default`` (the built-in one for ``ppo`` and ``sac``, shown by
 ``--print-search-space``) or a YAML file, either a mapping of hyperparameter to distribution or
@@ -142,7 +142,7 @@ class TrialSettings:
     metric: str
     mode: str
     failure_cost: float
-    failure: str = "early_end"
+    unsuccessful_cost: float = 0.0
 
 
 def train_config(settings: TrialSettings, params: dict, out: str | None):
@@ -160,22 +160,16 @@ def train_config(settings: TrialSettings, params: dict, out: str | None):
     return training.TrainConfig(**options)
 
 
-FAILURES = ("early_end", "unsuccessful")
-
-
-def objective(metrics: dict, metric: str, mode: str, failure_cost: float, failure: str = "early_end") -> float:
-    """The searcher's value: ``metric`` worsened by ``failure_cost`` times the failed fraction of episodes.
-
-    ``failure``: what counts as a failed episode, ``early_end`` (the episode terminated early) or
-    ``unsuccessful`` (it missed the task's success criterion, e.g. a deployment short of its length).
-    """
-    if failure not in FAILURES:
-        raise ValueError(f"failure must be one of {', '.join(FAILURES)}, got {failure!r}")
+def objective(metrics: dict, metric: str, mode: str, failure_cost: float, unsuccessful_cost: float = 0.0) -> float:
+    """The searcher's value: ``metric`` worsened by ``failure_cost`` times the fraction of episodes that
+    ended early and by ``unsuccessful_cost`` times the fraction that missed the task's success criterion
+    (an early end is both; a deployment that ends on time short of its length only the second)."""
     value = float(metrics[metric])
     episodes = max(metrics["episodes"], 1)
-    failed = metrics["failures"] if failure == "early_end" else metrics["episodes"] - metrics["successes"]
-    frac = failed / episodes
-    return value - failure_cost * frac if mode == "max" else value + failure_cost * frac
+    penalty = failure_cost * metrics["failures"] / episodes
+    if unsuccessful_cost:
+        penalty += unsuccessful_cost * (metrics["episodes"] - metrics["successes"]) / episodes
+    return value - penalty if mode == "max" else value + penalty
 
 
 def run_trial(params: dict, settings: TrialSettings) -> dict:
@@ -205,7 +199,8 @@ def run_trial(params: dict, settings: TrialSettings) -> dict:
     out = {k: agent[k] for k in ("return", "J_theta", "J_phi", "J_phi_theta", "J_I", "max_deflection_m",
                                  "failures", "successes", "episodes")}
     out.update({f"reference_{k}": ref[k] for k in ("return", "J_phi_theta", "J_I", "failures") if k in ref})
-    out["objective"] = objective(out, settings.metric, settings.mode, settings.failure_cost, settings.failure)
+    out["objective"] = objective(out, settings.metric, settings.mode, settings.failure_cost,
+                               settings.unsuccessful_cost)
     out.update({"eval_seed0": seeds.EVALUATION.first, "timesteps": int(config["timesteps_done"]),
                 "learn_s": float(config["learn_wall_time_s"]), "wall_s": round(time.time() - t0, 1),
                 "run_dir": run_dir})
@@ -497,9 +492,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--failure-cost", type=float, default=DEFAULT_FAILURE_COST,
                    help=f"objective penalty per failed fraction of the evaluation episodes (default "
                         f"{DEFAULT_FAILURE_COST:g}, in the metric's units)")
-    p.add_argument("--failure", default="early_end", choices=FAILURES,
-                   help="what --failure-cost counts as a failed episode: early_end (terminated early; default) or "
-                        "unsuccessful (missed the task's success criterion)")
+    p.add_argument("--unsuccessful-cost", type=float, default=0.0,
+                   help="objective penalty per fraction of the evaluation episodes that miss the task's success "
+                        "criterion (default 0, in the metric's units; an early end pays both costs)")
     p.add_argument("--eval-episodes", type=int, default=3,
                    help=f"evaluation episodes per trial, seeds {seeds.EVALUATION.first} + k (default 3)")
     p.add_argument("--seed", type=int, default=seeds.TRAINING.first,
@@ -537,8 +532,9 @@ def _check_args(args, p) -> tuple[dict, dict, dict, dict]:
         p.error(f"--max-concurrent must be >= 1, got {args.max_concurrent}")
     if not args.cpus_per_trial > 0:
         p.error(f"--cpus-per-trial must be > 0, got {args.cpus_per_trial}")
-    if not (math.isfinite(args.failure_cost) and args.failure_cost >= 0):
-        p.error(f"--failure-cost must be a finite number >= 0, got {args.failure_cost}")
+    for opt, v in (("--failure-cost", args.failure_cost), ("--unsuccessful-cost", args.unsuccessful_cost)):
+        if not (math.isfinite(v) and v >= 0):
+            p.error(f"{opt} must be a finite number >= 0, got {v}")
     if args.hyperparams is not None and not os.path.isfile(args.hyperparams):
         p.error(f"--hyperparams: no such file {args.hyperparams!r}")
     try:
@@ -605,7 +601,7 @@ def main(argv=None) -> dict:
         seed=args.seed, eval_episodes=args.eval_episodes,
         hyperparams=os.path.abspath(args.hyperparams) if args.hyperparams else None, train_options=train_options,
         runs_dir=os.path.join(out, "runs"), metric=args.metric, mode=mode, failure_cost=args.failure_cost,
-        failure=args.failure)
+        unsuccessful_cost=args.unsuccessful_cost)
     try:
         training.resolve(train_config(settings, fixed, out=os.devnull))
     except (TypeError, ValueError, SystemExit) as e:

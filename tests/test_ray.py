@@ -282,10 +282,12 @@ def test_sweep_default_spaces_parse(capsys):
     assert sweep.objective({"J_I": 3.0, "failures": 0, "episodes": 2}, "J_I", "min", 1000.0) == 3.0
     # a deployment that ends on time but short of its length: no early end, one of two unsuccessful
     short = {"J_phi_theta": 0.5, "failures": 0, "successes": 1, "episodes": 2}
-    assert sweep.objective(short, "J_phi_theta", "min", 2.0) == 0.5
-    assert sweep.objective(short, "J_phi_theta", "min", 2.0, "unsuccessful") == 1.5
-    with pytest.raises(ValueError, match="failure must be one of"):
-        sweep.objective(short, "J_phi_theta", "min", 2.0, "tumbled")
+    assert sweep.objective(short, "J_phi_theta", "min", 1000.0) == 0.5
+    assert sweep.objective(short, "J_phi_theta", "min", 1000.0, 2.0) == 1.5
+    # an early end (also unsuccessful) pays both costs
+    tumbled = {"J_phi_theta": 0.1, "failures": 1, "successes": 0, "episodes": 2}
+    assert sweep.objective(tumbled, "J_phi_theta", "min", 1000.0, 2.0) == pytest.approx(0.1 + 500.0 + 2.0)
+    assert sweep.objective({**tumbled, "return": -1.0}, "return", "max", 0.0, 2.0) == -3.0
 
 
 # -------------------------------------------------------------------------------------------------
