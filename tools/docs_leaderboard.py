@@ -33,7 +33,9 @@ LEARNING_CAPTIONS = {"": "learning curves of the shipped agents, every training 
                      "finetune": "the plan clone fine-tuned with PPO: successes on the training-time evaluation "
                                  "seeds",
                      "scratch": "PPO from scratch (not shipped): every training seed on the training-time "
-                                "evaluation seeds, mean and 95 % interval"}
+                                "evaluation seeds, mean and 95 % interval",
+                     "scratch_coarse": "PPO from scratch deciding every 120 s (not shipped): every training seed on "
+                                       "the training-time evaluation seeds, mean and 95 % interval"}
 
 
 def rel(path: pathlib.Path) -> str:
