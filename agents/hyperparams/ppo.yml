@@ -227,3 +227,19 @@ TetherLibration-v0/deployment/scratch:
   n_timesteps: 2000000
   eval_freq: 250000
   policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, log_std_init: -1.5}
+
+# Deployment from scratch, the Optuna study's best trial (agents/search_spaces): docs/learning/record.md
+TetherLibration-v0/deployment/scratch_tuned:
+  residual: false
+  time_feature: true
+  libration_shaping: 1.0
+  final_length_penalty: 30.0
+  learning_rate: 0.0003655249434246481
+  n_epochs: 3
+  batch_size: 1024
+  clip_range: 0.2
+  gamma: 0.995
+  ent_coef: 9.10732922964131e-07
+  n_timesteps: 750000
+  eval_freq: 150000
+  policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, log_std_init: -2.0}
