@@ -228,7 +228,7 @@ TetherLibration-v0/deployment/scratch:
   eval_freq: 250000
   policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, log_std_init: -1.5}
 
-# Deployment from scratch, the Optuna study's best trial (agents/search_spaces): docs/learning/record.md
+# Deployment from scratch, trial 8 of the Optuna study (agents/search_spaces): docs/learning/record.md
 TetherLibration-v0/deployment/scratch_tuned:
   residual: false
   time_feature: true
