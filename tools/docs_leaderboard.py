@@ -35,7 +35,9 @@ LEARNING_CAPTIONS = {"": "learning curves of the shipped agents, every training 
                      "scratch": "PPO from scratch (not shipped): every training seed on the training-time "
                                 "evaluation seeds, mean and 95 % interval",
                      "scratch_coarse": "PPO from scratch deciding every 120 s (not shipped): every training seed on "
-                                       "the training-time evaluation seeds, mean and 95 % interval"}
+                                       "the training-time evaluation seeds, mean and 95 % interval",
+                     "scratch_tuned": "PPO from scratch with a trial of the Optuna study (not shipped): every "
+                                      "training seed on the training-time evaluation seeds, mean and 95 % interval"}
 
 
 def rel(path: pathlib.Path) -> str:
