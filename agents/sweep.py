@@ -393,8 +393,8 @@ def _short(v):
 # outputs
 # -------------------------------------------------------------------------------------------------
 ROW_METRICS = ("objective", "return", "J_theta", "J_phi", "J_phi_theta", "J_I", "max_deflection_m", "failures",
-               "successes", "episodes", "reference_return", "reference_J_phi_theta", "reference_J_I", "reference_failures",
-               "eval_seed0", "timesteps", "learn_s", "wall_s", "run_dir")
+               "successes", "episodes", "reference_return", "reference_J_phi_theta", "reference_J_I",
+               "reference_failures", "eval_seed0", "timesteps", "learn_s", "wall_s", "run_dir")
 
 
 def trial_rows(results) -> list[dict]:

@@ -79,9 +79,9 @@ def _check_reachable(address: str) -> None:
 def connect_ray(address: str | None, what: str = "backend='ray'", **init_kwargs):
     """``ray``, initialized: the caller's running instance, the cluster at ``address`` (checked to
     answer within 5 s first) or a new local instance on every core (its workers at the caller's
-    priority, not Ray's default nice 15; ``RAY_worker_niceness`` in the environment wins). ``what`` names the feature in
-    the ``ImportError``; ``init_kwargs`` go to ``ray.init``. An unreachable cluster or a failed start
-    raises ``ConnectionError`` naming the address."""
+    priority, not Ray's default nice 15; ``RAY_worker_niceness`` in the environment wins). ``what``
+    names the feature in the ``ImportError``; ``init_kwargs`` go to ``ray.init``. An unreachable
+    cluster or a failed start raises ``ConnectionError`` naming the address."""
     try:
         import ray  # optional: the 'ray' extra
     except ImportError as e:

@@ -47,7 +47,7 @@ sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__)))) 
 
 from agents.agent_policy import agent_factory  # noqa: E402
 from agents.envs import libration_energy  # noqa: E402
-from baselines.controllers import make_controller  # noqa: E402
+from baselines.controllers import CONTROLLERS, make_controller  # noqa: E402
 from tether_env import ENV_ID  # noqa: E402
 from tether_env.benchmark.harness import record  # noqa: E402
 from tether_env.env.rewards import REWARD_TERMS  # noqa: E402
@@ -208,7 +208,7 @@ def main(argv=None):
     p.add_argument("--gamma", type=float, default=0.99)
     p.add_argument("--k5", default="2e9,2e8,1e8,5e7,2e7,1e7", help="tradeoff: the reference's current gains")
     p.add_argument("--agent", nargs="*", default=[], help="actions, swap: run directories of agents")
-    p.add_argument("--partner", default="reference",
+    p.add_argument("--partner", default="reference", choices=sorted(CONTROLLERS),
                    help="swap: the controller whose channel replaces the agent's (default the reference; e.g. "
                         "swing_retrieval on the retrieval, where the reference never arrives)")
     a = p.parse_args(argv)
