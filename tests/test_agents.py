@@ -334,14 +334,39 @@ def test_train_on_the_batched_env_with_evaluation(tmp_path):
     _acts_as_trained(out)  # trained on the batched env, scored on the plain one
 
 
+def _shaped_minus_raw(kw, wrap, potential, seed, action_seed):
+    """One episode of random actions in a raw env and in ``wrap(env)``: the sum of the shaped reward's
+    excess over the raw one, ``potential(info_T) - potential(info_0)`` from the raw env's infos, the
+    number of steps and ``potential(info_0)``."""
+    import numpy as np
+    from stable_baselines3.common.vec_env import DummyVecEnv
+
+    from agents.envs import env_factory
+
+    raw = DummyVecEnv([env_factory("TetherLibration-v0", kw)])
+    shaped = wrap(DummyVecEnv([env_factory("TetherLibration-v0", kw)]))
+    raw.seed(seed)
+    shaped.seed(seed)
+    raw.reset()
+    shaped.reset()
+    start = potential(raw.reset_infos[0])
+    rng = np.random.default_rng(action_seed)
+    diff, done, steps = 0.0, False, 0
+    while not done:
+        a = rng.uniform(-1, 1, size=(1,) + raw.action_space.shape).astype(np.float32)
+        _, r0, d0, i0 = raw.step(a)
+        _, r1, d1, _ = shaped.step(a)
+        assert d0[0] == d1[0]
+        diff += float(r1[0]) - float(r0[0])
+        done, steps = bool(d0[0]), steps + 1
+    return diff, potential(i0[0]) - start, steps, start
+
+
 def test_libration_shaping_telescopes_to_the_energy_change():
     """Potential-based shaping with gamma = 1 adds Phi(s_T) - Phi(s_0) over an episode, where
     Phi = -weight * E and E = 1/2 (theta'^2 + 3 theta^2 + phi'^2 + 4 phi^2) from the info's SI
     angles and rates (divided by the orbit rate): an independent decoding of the observation."""
-    import numpy as np
-    from stable_baselines3.common.vec_env import DummyVecEnv
-
-    from agents.envs import env_factory, vec_libration_shaping
+    from agents.envs import vec_libration_shaping
     from tether_env import TetherParams
 
     kw = {"task": "stationkeeping", "control_dt": 60.0, "duration": 0.5, "actuators": ["current"]}
@@ -351,24 +376,9 @@ def test_libration_shaping_telescopes_to_the_energy_change():
         return 0.5 * ((info["theta_rate"] / w) ** 2 + 3 * info["theta"] ** 2
                       + (info["phi_rate"] / w) ** 2 + 4 * info["phi"] ** 2)
 
-    raw = DummyVecEnv([env_factory("TetherLibration-v0", kw)])
-    shaped = vec_libration_shaping(DummyVecEnv([env_factory("TetherLibration-v0", kw)]), 2.0, 1.0)
-    raw.seed(3)
-    shaped.seed(3)
-    raw.reset()
-    shaped.reset()
-    start = energy(raw.reset_infos[0])
-    rng = np.random.default_rng(0)
-    diff, done, steps = 0.0, False, 0
-    while not done:
-        a = rng.uniform(-1, 1, size=(1, 1)).astype(np.float32)
-        _, r0, d0, i0 = raw.step(a)
-        _, r1, d1, _ = shaped.step(a)
-        assert d0[0] == d1[0]
-        diff += float(r1[0]) - float(r0[0])
-        done, steps = bool(d0[0]), steps + 1
-    assert steps > 3 and start > 1e-3
-    expected = -2.0 * energy(i0[0]) + 2.0 * start
+    diff, expected, steps, start = _shaped_minus_raw(kw, lambda v: vec_libration_shaping(v, 2.0, 1.0),
+                                                     lambda info: -2.0 * energy(info), seed=3, action_seed=0)
+    assert steps > 3 and -start / 2.0 > 1e-3  # the start's libration energy
     assert abs(expected) > 1e-5  # the current moved the energy
     assert diff == pytest.approx(expected, rel=1e-4, abs=1e-7)
 
@@ -377,10 +387,7 @@ def test_length_shaping_telescopes_to_the_length_change():
     """Length shaping with gamma = 1 adds Phi(s_T) - Phi(s_0) over an episode, where
     Phi = -weight |l - l_target| / L_f from the info's SI length and target (an independent decoding of
     the observation); with gamma < 1 the sum differs from it, so the test can tell the two apart."""
-    import numpy as np
-    from stable_baselines3.common.vec_env import DummyVecEnv
-
-    from agents.envs import env_factory, vec_length_shaping
+    from agents.envs import vec_length_shaping
     from tether_env import TetherParams
 
     kw = {"task": "retrieval", "control_dt": 10.0, "duration": 0.05}
@@ -390,22 +397,8 @@ def test_length_shaping_telescopes_to_the_length_change():
         return -3.0 * abs(info["length"] - info["target_length"]) / full
 
     def shaped_sum(gamma):
-        raw = DummyVecEnv([env_factory("TetherLibration-v0", kw)])
-        shaped = vec_length_shaping(DummyVecEnv([env_factory("TetherLibration-v0", kw)]), 3.0, gamma)
-        raw.seed(5)
-        shaped.seed(5)
-        raw.reset()
-        shaped.reset()
-        start = potential(raw.reset_infos[0])
-        rng = np.random.default_rng(1)
-        diff, done = 0.0, False
-        while not done:
-            a = rng.uniform(-1, 1, size=(1,) + raw.action_space.shape).astype(np.float32)
-            _, r0, d0, i0 = raw.step(a)
-            _, r1, _, _ = shaped.step(a)
-            diff += float(r1[0]) - float(r0[0])
-            done = bool(d0[0])
-        return diff, potential(i0[0]) - start
+        return _shaped_minus_raw(kw, lambda v: vec_length_shaping(v, 3.0, gamma), potential, seed=5,
+                                 action_seed=1)[:2]
 
     diff, expected = shaped_sum(1.0)
     assert abs(expected) > 1e-4  # the reel moved the length
