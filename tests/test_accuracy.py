@@ -76,6 +76,46 @@ def test_quick_report(tmp_path):
     assert "| stationkeeping | rtol=1e-07 |" in accuracy.markdown(report)
 
 
+def test_every_task_has_a_shipped_agent_to_replay():
+    from agents.io import shipped_agents
+    from tether_env.tasks import benchmark_tasks
+
+    assert set(accuracy.AGENTS) == set(benchmark_tasks())
+    shipped = {os.path.basename(p) for p in shipped_agents()}
+    for name, path in zip(accuracy.AGENTS, accuracy.default_agents()):
+        assert os.path.basename(path) in shipped
+        assert accuracy.step_convergence.agent_task(path)[0] == name  # trained for the task it stands for
+
+
+def test_quick_agents_report_replays_the_agent_in_its_own_env(tmp_path):
+    path = tmp_path / "agents.json"
+    report = accuracy.main(["--quick", "--agents", "--tasks", "deployment", "--json", str(path)])
+    assert json.loads(path.read_text())["policy"] == "agents"
+    [case] = report["cases"]
+    assert case["task"] == "deployment" and case["agent"] == accuracy.AGENTS["deployment"]
+    # the agent decides every 10 s (its control_dt), so three of its actions span 30 s
+    assert case["duration_s"] == pytest.approx(30.0)
+    q = case["quantities"]
+    assert set(q) == {n for n, _, _ in accuracy.QUANTITIES}
+    # the reel runs under the agent's tension: the length errs at the default step, and less at half of it
+    assert q["length"]["errors"]["1"] > q["length"]["errors"]["2"] > 0.0
+    assert "cost" not in case
+    assert f"| deployment: {accuracy.AGENTS['deployment']} | length [m] |" in accuracy.markdown(report)
+
+
+def test_the_step_convergence_tool_runs_an_agent_in_its_task(tmp_path, capsys):
+    tool = accuracy.step_convergence
+    with pytest.raises(SystemExit):
+        tool.main(["--agent", accuracy.default_agents(["deployment"])[0], "--task", "retrieval"])
+    assert "differs from the task 'deployment'" in capsys.readouterr().err
+    with pytest.raises(OSError):
+        tool.agent_task(str(tmp_path / "missing"))
+    (tmp_path / "config.yaml").write_text("task: no_such_task\n")
+    (tmp_path / "model.zip").write_bytes(b"")
+    with pytest.raises(ValueError, match="not trained for a benchmark task"):
+        tool.agent_task(str(tmp_path))
+
+
 def test_the_reel_events_are_located_within_the_step():
     # deployment under 0.8 T_eq for 400 s (8 insertions): against dt/64 the default step errs by 0.1 m in the
     # length; an insertion taken at the end of the step that crossed h* erred by 1.8 m (first order)

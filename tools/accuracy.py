@@ -30,6 +30,11 @@ default (measured, not tuned on).
     python tools/accuracy.py                       # the report: docs/physics/accuracy.json and a Markdown table
     python tools/accuracy.py --metrics             # with the benchmark metrics on 50 held-out seeds (slow)
     python tools/accuracy.py --quick --json /tmp/a.json   # seconds: short runs, reference at dt/16
+    python tools/accuracy.py --agents --metrics    # the shipped agents' actions: docs/physics/accuracy_agents.json
+
+``--agents`` replays a saved agent's recorded actions instead (each task's best shipped agent, training seed 0,
+by default), in the env kwargs it was trained in, at the fixed steps only; with ``--metrics`` it scores the agent
+closed loop at each step as the benchmark does.
 """
 from __future__ import annotations
 
@@ -51,6 +56,7 @@ import verify  # noqa: E402
 from verify import retrieval_run  # noqa: E402  (the retrieval under the reference law)
 
 from agents.evaluate import policy_factory  # noqa: E402
+from agents.io import TRAINED_DIR  # noqa: E402
 from tether_env.benchmark.policies import build_policy  # noqa: E402
 from tether_env.core.state import SV_ACCEPTED, SV_AT_FLOOR, SV_ITERS, SV_REJECTED  # noqa: E402
 from tether_env.core.sensors import M_DEFL_IN, M_DEFL_OUT, M_ENERGY, M_LENGTH, M_PHI, M_TENSION, M_THETA, M_TIME  # noqa: E402
@@ -64,6 +70,14 @@ from tether_env.tasks.seeds import HELDOUT, TUNING  # noqa: E402
 
 
 DEFAULT_JSON = os.path.join("docs", "physics", "accuracy.json")
+AGENTS_JSON = os.path.join("docs", "physics", "accuracy_agents.json")
+AGENTS = {  # the agents replayed by --agents: each task's best shipped agent on the leaderboard, training seed 0
+    "stationkeeping": "ppo_imitation_stationkeeping_s0",
+    "deployment": "ppo_deployment_s0",
+    "retrieval": "ppo_plans_finetune_retrieval_s0",
+    "electrodynamic": "ppo_imitation_electrodynamic_s0",
+    "robust_stationkeeping": "ppo_imitation_robust_stationkeeping_s0",
+}
 PERTURBATION = 1e-9  # rad, the start change that sets the deterministic horizon
 DIVISORS = (1, 2, 4)  # the steps measured: dt / divisor
 GROWTH = 2.0  # the perturbation counts once it has grown this much
@@ -155,8 +169,11 @@ def run_random(controls, time_step: float, perturb: float = 0.0, rtol: float | N
 
 
 # -- the benchmark tasks' cases ---------------------------------------------------------------
-def _env(name: str, time_step: float | None, rtol: float | None = None):
-    kwargs = task(name).env_kwargs() if time_step is None else task(name).env_kwargs(time_step=time_step)
+def _env(env_kwargs: dict, time_step: float | None, rtol: float | None = None):
+    """The environment of ``env_kwargs`` at integrator step ``time_step`` (``None``: the default)."""
+    kwargs = dict(env_kwargs)
+    if time_step is not None:
+        kwargs["time_step"] = time_step
     if rtol is not None:
         kwargs["rtol"] = rtol
     with warnings.catch_warnings():
@@ -164,10 +181,13 @@ def _env(name: str, time_step: float | None, rtol: float | None = None):
         return gym.make(ENV_ID, **kwargs)
 
 
-def reference_actions(name: str, seed: int, max_steps: int | None = None) -> np.ndarray:
-    """The reference controller's actions ``(steps, n_actions)`` on task ``name``'s benchmark env (default step)."""
-    env = _env(name, None)
-    policy = build_policy(policy_factory("reference", True), env.unwrapped.config)
+def recorded_actions(env_kwargs: dict, factory, seed: int, max_steps: int | None = None) -> np.ndarray:
+    """The actions ``(steps, n_actions)`` of the policy ``factory(config)`` in the environment of ``env_kwargs``
+    (default step), closed loop from reset ``seed``."""
+    env = _env(env_kwargs, None)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # an agent's pickle warning: the shipped agents are the project's own
+        policy = build_policy(factory, env.unwrapped.config)
     obs, _ = env.reset(seed=seed)
     actions, state, start = [], None, True
     while max_steps is None or len(actions) < max_steps:
@@ -181,11 +201,16 @@ def reference_actions(name: str, seed: int, max_steps: int | None = None) -> np.
     return np.asarray(actions)
 
 
-def replay(name: str, seed: int, actions: np.ndarray, time_step: float, perturb: float = 0.0,
+def reference_actions(name: str, seed: int, max_steps: int | None = None) -> np.ndarray:
+    """The reference controller's actions ``(steps, n_actions)`` on task ``name``'s benchmark env (default step)."""
+    return recorded_actions(task(name).env_kwargs(), policy_factory("reference", True), seed, max_steps)
+
+
+def replay(env_kwargs: dict, seed: int, actions: np.ndarray, time_step: float, perturb: float = 0.0,
            rtol: float | None = None) -> dict:
-    """``actions`` replayed open loop in task ``name``'s benchmark env at integrator step ``time_step`` (the
+    """``actions`` replayed open loop in the environment of ``env_kwargs`` at integrator step ``time_step`` (the
     largest step with the step-size control's tolerance ``rtol``)."""
-    env = _env(name, time_step, rtol)
+    env = _env(env_kwargs, time_step, rtol)
     env.reset(seed=seed)
     sim = env.unwrapped.sim
     if perturb:
@@ -285,10 +310,27 @@ def random_case(dt0: float, ref_div: int, duration: float, seed: int, at: float 
 
 
 def task_case(name: str, dt0: float, ref_div: int, seed: int, max_steps: int | None) -> dict:
+    """The reference's recorded actions on task ``name`` replayed at each step, with the step-size control."""
+    kwargs = task(name).env_kwargs()
     actions = reference_actions(name, seed, max_steps)
-    out, _ = run_case(lambda ts, p, r: replay(name, seed, actions, ts, p, r), dt0, ref_div)
+    out, _ = run_case(lambda ts, p, r: replay(kwargs, seed, actions, ts, p, r), dt0, ref_div)
     out.update(case=name, description=f"the reference's {len(actions)} actions on task {name!r}, "
                                       f"seed {seed}, replayed open loop")
+    return out
+
+
+def agent_case(path: str, dt0: float, ref_div: int, seed: int, max_steps: int | None) -> dict:
+    """A saved agent's recorded actions, in the env kwargs it was trained in, replayed at each fixed step."""
+    name, kwargs = step_convergence.agent_task(path)
+    actions = recorded_actions(kwargs, policy_factory("agent", path), seed, max_steps)
+    out, _ = run_case(lambda ts, p, r: replay(kwargs, seed, actions, ts, p, r), dt0, ref_div,
+                      tolerances=(), extra_divisors=())
+    agent = os.path.basename(os.path.normpath(path))
+    for key in ("cost", "tolerance_steps"):  # the step-size control is measured on the reference's cases
+        out.pop(key, None)
+    out.update(case=f"{name}: {agent}", task=name, agent=agent,
+               description=f"agent {agent}'s {len(actions)} actions on task {name!r} (its env kwargs), "
+                           f"seed {seed}, replayed open loop")
     return out
 
 
@@ -386,10 +428,11 @@ def reel_law_retrieval(divisors=(1, 2, 4, 8, 16, 32), ref_divisor: int = 64, dur
 
 
 # -- the benchmark metrics (tools/step_convergence.py) ---------------------------------------
-def metric_convergence(name: str, seeds: int, seed0: int, steps, workers=None) -> dict:
-    """The reference's benchmark metric and successes on task ``name`` at each step (:mod:`tools.step_convergence`)."""
-    argv = ["--policy", "reference", "--task", name, "--seeds", str(seeds), "--seed0", str(seed0),
-            "--steps", *map(str, steps)]
+def metric_convergence(name: str, seeds: int, seed0: int, steps, workers=None, agent: str | None = None) -> dict:
+    """The benchmark metric and successes on task ``name`` at each step (:mod:`tools.step_convergence`): of the
+    reference, or of the saved agent at ``agent`` (in its own env kwargs)."""
+    who = ["--policy", "reference", "--task", name] if agent is None else ["--agent", agent]
+    argv = [*who, "--seeds", str(seeds), "--seed0", str(seed0), "--steps", *map(str, steps)]
     if workers:
         argv += ["--workers", str(workers)]
     res = step_convergence.main(argv)
@@ -418,8 +461,10 @@ def _fmt(x) -> str:
 def markdown(report: dict) -> str:
     """The report's tables (Markdown)."""
     dt0 = report["time_step_s"]
+    agents = report.get("policy") == "agents"
+    command = "`python tools/accuracy.py --agents`" if agents else "`python tools/accuracy.py`"
     lines = [f"Errors against the converged solution (step {dt0:g}/{report['reference_divisor']} s) over the "
-             "deterministic horizon (`python tools/accuracy.py`); \"spread\" is what the 1e-9 rad start change "
+             f"deterministic horizon ({command}); \"spread\" is what the 1e-9 rad start change "
              "makes over the horizon, and an error marked * is not above it:", "",
              f"| case | quantity | horizon [s] | scale | spread | error at {dt0:g} s | (at [s]) | at {dt0 / 2:g} s "
              f"| at {dt0 / 4:g} s | orders |", "|---|---|---|---|---|---|---|---|---|---|"]
@@ -491,8 +536,10 @@ def markdown(report: dict) -> str:
                       f"{rl['duration_s']:g} s, axial damping {eta} N s: deployed length against dt/"
                       f"{rl['reference_divisor']}: {errs}; orders {', '.join(_fmt(o) for o in c['orders'])}."]
     if report.get("metrics"):
-        lines += ["", "The reference's benchmark metric at smaller steps (`python tools/accuracy.py --metrics`, "
-                  "which runs `tools/step_convergence.py`):", "",
+        whose = ("The agents' benchmark metric (each in its own env kwargs) at smaller steps (`python "
+                 "tools/accuracy.py --agents --metrics`" if agents else
+                 "The reference's benchmark metric at smaller steps (`python tools/accuracy.py --metrics`")
+        lines += ["", whose + ", which runs `tools/step_convergence.py`):", "",
                   "| task | metric | seeds | step [s] | successes | mean | same outcome as the default step "
                   "| median / max per-seed difference |", "|---|---|---|---|---|---|---|---|"]
         for name, m in report["metrics"].items():
@@ -508,22 +555,48 @@ def build_report(args) -> dict:
     ref_div = QUICK_REFERENCE_DIVISOR if args.quick else REFERENCE_DIVISOR
     duration = 10.0 if args.quick else RANDOM_DURATION
     max_steps = 3 if args.quick else None
-    tasks = args.tasks if args.tasks is not None else (["stationkeeping"] if args.quick else list(benchmark_tasks()))
     t0 = time.process_time()
+    steps = [dt0 / k for k in DIVISORS]
+    if args.agents is not None:
+        return agents_report(args.agents or default_agents(args.tasks), dt0, ref_div, max_steps, steps, args, t0)
+    tasks = args.tasks if args.tasks is not None else (["stationkeeping"] if args.quick else list(benchmark_tasks()))
     cases = [random_case(dt0, ref_div, duration, TUNING.first)]
     for name in tasks:
         cases.append(task_case(name, dt0, ref_div, args.seed, max_steps))
         print(f"  {name}: done ({time.process_time() - t0:.0f} s CPU)", file=sys.stderr)
-    report = {"command": command_line(), "machine": machine(), "time_step_s": dt0, "reference_divisor": ref_div,
-              "perturbation_rad": PERTURBATION, "divisors": list(DIVISORS), "cases": cases}
+    report = {"command": command_line(), "machine": machine(), "policy": "reference", "time_step_s": dt0,
+              "reference_divisor": ref_div, "perturbation_rad": PERTURBATION, "divisors": list(DIVISORS),
+              "cases": cases}
     if args.metrics:
-        steps = [dt0 / k for k in DIVISORS]
         report["metrics"] = {name: metric_convergence(name, args.metric_seeds, args.metric_seed0, steps, args.workers)
                              for name in tasks}
     if not args.quick:
         report["reel_running"] = reel_running()
         report["late_retrieval"] = late_retrieval()
         report["reel_law_retrieval"] = reel_law_retrieval()
+    report["cpu_s"] = time.process_time() - t0
+    return report
+
+
+def default_agents(tasks=None) -> list[str]:
+    """The shipped agents of :data:`AGENTS` (of ``tasks``, default every task's)."""
+    return [os.path.join(TRAINED_DIR, AGENTS[name]) for name in (tasks or AGENTS)]
+
+
+def agents_report(paths, dt0: float, ref_div: int, max_steps: int | None, steps, args, t0: float) -> dict:
+    """The agents' recorded actions replayed at each step, and (``args.metrics``) their benchmark metrics."""
+    cases, metrics = [], {}
+    for path in paths:
+        cases.append(agent_case(path, dt0, ref_div, args.seed, max_steps))
+        print(f"  {cases[-1]['case']}: done ({time.process_time() - t0:.0f} s CPU)", file=sys.stderr)
+        if args.metrics:
+            metrics[cases[-1]["case"]] = metric_convergence(cases[-1]["task"], args.metric_seeds, args.metric_seed0,
+                                                            steps, args.workers, agent=path)
+    report = {"command": command_line(), "machine": machine(), "policy": "agents", "time_step_s": dt0,
+              "reference_divisor": ref_div, "perturbation_rad": PERTURBATION, "divisors": list(DIVISORS),
+              "cases": cases}
+    if metrics:
+        report["metrics"] = metrics
     report["cpu_s"] = time.process_time() - t0
     return report
 
@@ -539,9 +612,15 @@ def main(argv=None) -> dict:
     p.add_argument("--metric-seeds", type=int, default=50)
     p.add_argument("--metric-seed0", type=int, default=HELDOUT.first,
                    help=f"first seed of the metrics (default {HELDOUT.first}, the held-out seeds: measured only)")
+    p.add_argument("--agents", nargs="*", default=None, metavar="RUN_DIR",
+                   help="replay saved agents' actions instead of the reference's (no paths: the best shipped "
+                        f"agent of each task in --tasks, training seed 0); the report goes to {AGENTS_JSON}")
     p.add_argument("--workers", type=int, default=None)
-    p.add_argument("--json", default=DEFAULT_JSON, help=f"where to write the report (default {DEFAULT_JSON})")
+    p.add_argument("--json", default=None, help=f"where to write the report (default {DEFAULT_JSON}, with "
+                                                f"--agents {AGENTS_JSON})")
     args = p.parse_args(argv)
+    if args.json is None:
+        args.json = DEFAULT_JSON if args.agents is None else AGENTS_JSON
     if args.tasks is not None:
         bad = [t for t in args.tasks if t not in benchmark_tasks()]
         if bad:

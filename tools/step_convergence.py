@@ -8,6 +8,10 @@ between steps while the rates agree; a score that moves with the step is a numer
 
     python tools/step_convergence.py                          # swing retrieval law, retrieval, 50 tuning seeds
     python tools/step_convergence.py --policy reference --task deployment --seeds 20
+    python tools/step_convergence.py --agent data/agents/ppo_deployment_s0 --seed0 1000000   # a saved agent
+
+An agent (``--agent RUN_DIR``) runs in the env kwargs it was trained in (its ``config.yaml``), as the
+benchmark scores it, with only ``time_step`` changed; its task is the one it was trained for.
 """
 from __future__ import annotations
 
@@ -17,7 +21,7 @@ import time
 
 import numpy as np
 
-from agents.evaluate import policy_factory
+from agents.evaluate import policy_factory, task_agents
 from tether_env.benchmark import EpisodeJob, run_jobs
 from tether_env.tasks import benchmark_tasks, task
 from tether_env.tasks.seeds import HELDOUT, TUNING
@@ -31,10 +35,26 @@ def _job(policy: str, task_name: str, seed: int, time_step: float) -> EpisodeJob
     return EpisodeJob(policy, policy_factory(kind, payload), task(task_name).env_kwargs(time_step=time_step), int(seed))
 
 
+def agent_task(path: str) -> tuple[str, dict]:
+    """``(task name, env kwargs)`` the saved agent at ``path`` was trained with (read without unpickling)."""
+    for name in benchmark_tasks():
+        found = task_agents(name, [path])
+        if found:
+            return name, dict(found[0][2])
+    raise ValueError(f"--agent {path!r} was not trained for a benchmark task ({', '.join(benchmark_tasks())})")
+
+
+def _agent_job(path: str, env_kwargs: dict, seed: int, time_step: float) -> EpisodeJob:
+    """The saved agent's episode in its own env kwargs at integrator step ``time_step``."""
+    return EpisodeJob(path, policy_factory("agent", path), {**env_kwargs, "time_step": time_step}, int(seed))
+
+
 def main(argv=None) -> dict:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--policy", default="swing_retrieval", choices=POLICIES)
-    p.add_argument("--task", default="retrieval")
+    p.add_argument("--agent", default=None, metavar="RUN_DIR",
+                   help="a saved agent (run directory) instead of --policy; its own task and env kwargs")
+    p.add_argument("--task", default=None, help="benchmark task (default retrieval, or the agent's)")
     p.add_argument("--seeds", type=int, default=50, help="number of seeds, from --seed0")
     p.add_argument("--seed0", type=int, default=TUNING.first,
                    help=f"first seed (default {TUNING.first}, the tuning seeds; the held-out ones are "
@@ -42,6 +62,16 @@ def main(argv=None) -> dict:
     p.add_argument("--steps", type=float, nargs="+", default=[1.0, 0.5, 0.25], help="integrator steps [s]")
     p.add_argument("--workers", type=int, default=None)
     args = p.parse_args(argv)
+    agent_kwargs = None
+    if args.agent is not None:
+        try:
+            agent_name, agent_kwargs = agent_task(args.agent)
+        except (ValueError, OSError) as e:
+            p.error(str(e))
+        if args.task is not None and args.task != agent_name:
+            p.error(f"--task {args.task!r} differs from the task {agent_name!r} the agent was trained for")
+        args.task = agent_name
+    args.task = args.task or "retrieval"
     if args.task not in benchmark_tasks():
         p.error(f"--task must be one of {', '.join(benchmark_tasks())}, got {args.task!r}")
     if args.seeds < 1:
@@ -50,12 +80,16 @@ def main(argv=None) -> dict:
         p.error(f"--steps must be in (0, 10] s, got {args.steps}")
     t0 = time.perf_counter()
     primary = task(args.task).primary_metric
-    items = [_job(args.policy, args.task, args.seed0 + k, float(s)) for s in args.steps for k in range(args.seeds)]
+    if agent_kwargs is None:
+        items = [_job(args.policy, args.task, args.seed0 + k, float(s)) for s in args.steps for k in range(args.seeds)]
+    else:
+        items = [_agent_job(args.agent, agent_kwargs, args.seed0 + k, float(s))
+                 for s in args.steps for k in range(args.seeds)]
     episodes = run_jobs(items, workers=args.workers, progress=True, desc="episodes")
     res = [{"seed": job.seed, "time_step": float(job.env_kwargs["time_step"]), "success": bool(e["success"]),
             "primary": e[primary]} for job, e in zip(items, episodes)]
     out = {}
-    print(f"{args.policy} on {args.task}, seeds {args.seed0}..{args.seed0 + args.seeds - 1}")
+    print(f"{args.agent or args.policy} on {args.task}, seeds {args.seed0}..{args.seed0 + args.seeds - 1}")
     for s in args.steps:
         rs = [r for r in res if r["time_step"] == s]
         out[s] = {r["seed"]: r for r in rs}
