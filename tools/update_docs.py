@@ -7,7 +7,8 @@ tables and figures, and the leaderboard entries of the site's nav (``mkdocs.yml`
     python tools/update_docs.py --check    # list what is out of date and exit 1 (writes nothing)
 
 Sources: ``docs/verification.md`` and ``docs/benchmark.txt`` (what the measurement writes),
-``docs/physics/accuracy.json`` (``python tools/accuracy.py --metrics``), the
+``docs/physics/accuracy.json`` (``python tools/accuracy.py --metrics``) and
+``docs/physics/accuracy_agents.json`` (``python tools/accuracy.py --agents --metrics``), the
 benchmark's ``docs/benchmark/<task>.json`` (``python -m agents.evaluate --task all --out-dir
 docs/benchmark``), ``docs/reproduction/claims.md`` (``python -m baselines.paper``),
 ``docs/agents_benchmark.md``, the shipped bounds in ``data/bounds/``, the task, seed and controller
@@ -82,6 +83,12 @@ def convergence_table() -> str:
 def accuracy_tables() -> str:
     """The accuracy report (``docs/physics/accuracy.json``, written by ``python tools/accuracy.py``) as Markdown."""
     return accuracy.markdown(json.loads((DOCS / "physics/accuracy.json").read_text()))
+
+
+def accuracy_agents_tables() -> str:
+    """The shipped agents' accuracy report (``docs/physics/accuracy_agents.json``, ``python tools/accuracy.py
+    --agents --metrics``) as Markdown."""
+    return accuracy.markdown(json.loads((DOCS / "physics/accuracy_agents.json").read_text()))
 
 
 def claims_table() -> str:
@@ -175,7 +182,8 @@ def sections() -> dict[pathlib.Path, dict[str, str]]:
         ROOT / "README.md": {"tasks": tasks_table("docs/leaderboard/"),
                              "headline": board.headline_table(names, "docs/leaderboard/")},
         DOCS / "physics/model.md": {"tetherparams": fields_table(TetherParams)},
-        DOCS / "physics/accuracy.md": {"convergence": convergence_table(), "accuracy": accuracy_tables()},
+        DOCS / "physics/accuracy.md": {"convergence": convergence_table(), "accuracy": accuracy_tables(),
+                                             "accuracy_agents": accuracy_agents_tables()},
         DOCS / "physics/verification.md": {"verification": verification_table()},
         DOCS / "physics/performance.md": {"benchmark": performance_block()},
         DOCS / "paper.md": {"claims": claims_table()},

@@ -10,6 +10,7 @@ from tether_env import ENV_ID
 from tether_env.core import entry_point
 from tether_env.core.integrate import advance
 from tether_env.env import TetherLibrationEnv
+from tether_env.tasks import task
 
 from .common import REPEATS
 
@@ -118,8 +119,20 @@ def benchmark_env(n_steps: int = 10000, control_dt: float = 1.0, seed: int = 0, 
     return out
 
 
+ENV_KEYS = ("steps_per_s", "us_per_step", "kernel_us_per_step", "physics_us_per_step", "overhead_share",
+            "overhead_share_vs_physics", "steps_per_s_gym_make")
+SPEED_TASK = "stationkeeping"  # the task whose regime the speed goal names: its actuators, at 1 s decisions
+
+
 def section_env(results, quick):
-    """Environment steps per second (default configuration, random actions) and overhead share."""
-    r = benchmark_env(n_steps=2000 if quick else 10000, control_dt=1.0)
-    results["env"] = {k: r[k] for k in ("steps_per_s", "us_per_step", "kernel_us_per_step", "physics_us_per_step",
-                                         "overhead_share", "overhead_share_vs_physics", "steps_per_s_gym_make") if k in r}
+    """Environment steps per second (default configuration, random actions) and overhead share; the same in the
+    stationkeeping task's configuration (current only, wave-absorbing attachment: the reel locked) at 1 s
+    decisions."""
+    n = 2000 if quick else 10000
+    r = benchmark_env(n_steps=n, control_dt=1.0)
+    results["env"] = {k: r[k] for k in ENV_KEYS if k in r}
+    kwargs = {k: v for k, v in task(SPEED_TASK).env_kwargs().items() if k != "control_dt"}
+    r = benchmark_env(n_steps=n, control_dt=1.0, **kwargs)
+    results["env"]["task"] = {"name": SPEED_TASK, "env_kwargs": {k: (list(v) if isinstance(v, tuple) else v)
+                                                                  for k, v in kwargs.items()},
+                              **{k: r[k] for k in ENV_KEYS if k in r}}

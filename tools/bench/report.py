@@ -88,6 +88,14 @@ def _env(e: dict) -> list[str]:
              f"of which integration {e['physics_us_per_step']:.1f} us",
              f"  wall time outside the compiled step call {100 * e['overhead_share']:.0f} %, outside the integrator "
              f"{100 * e['overhead_share_vs_physics']:.0f} % (target <= 30 %)"]
+    t = e.get("task")
+    if t:
+        kw = ", ".join(f"{k}={v}" for k, v in t["env_kwargs"].items() if k != "task")
+        lines += [f"  the {t['name']} task's configuration ({kw}; the reel locked), control_dt = 1 s:",
+                  f"  steps per second          {t['steps_per_s']:12.0f}   (through gym.make: "
+                  f"{t.get('steps_per_s_gym_make', float('nan')):.0f}; target >= 30000 on a quiet host)",
+                  f"  per step                  {t['us_per_step']:12.1f} us; compiled step call "
+                  f"{t['kernel_us_per_step']:.1f} us, of which integration {t['physics_us_per_step']:.1f} us"]
     return lines
 
 
