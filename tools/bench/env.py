@@ -17,14 +17,16 @@ from .common import REPEATS
 
 def _runner(actions, seed):
     """``run(env, record=None) -> wall s``: the pre-drawn ``actions`` from a seeded reset, resetting at
-    episode ends; ``record`` receives each step's applied controls and whether the episode ended."""
+    episode ends; ``record`` receives each step's applied controls (what the integrator got: with the
+    wave-absorbing law the attachment velocity is the law's, not the action's) and whether the episode
+    ended."""
     def run(e, record=None):
         e.reset(seed=seed)
         t0 = time.perf_counter()
         for k in range(len(actions)):
             _, _, term, trunc, _ = e.step(actions[k])
             if record is not None:
-                record.append((e.unwrapped._buf.ctrl.copy(), term or trunc))
+                record.append((e.unwrapped._buf.applied.copy(), term or trunc))
             if term or trunc:
                 e.reset()
         return time.perf_counter() - t0
