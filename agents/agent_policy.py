@@ -27,6 +27,11 @@ from .residual import _channels, _check_compose, compose_action, make_reference
 _LOADED: dict[str, LoadedAgent] = {}  # agents already loaded in this process, by path
 
 
+def is_recurrent(model) -> bool:
+    """Whether ``model``'s policy keeps a hidden state between steps (sb3-contrib's ``RecurrentPPO``)."""
+    return hasattr(model.policy, "lstm_actor")
+
+
 def model_predictor(model):
     """``predict(obs_batch) -> actions`` doing what ``model.predict(obs, deterministic=True)`` does
     (SB3's ``BasePolicy.predict``), with the policy put in evaluation mode once instead of every step."""
@@ -50,14 +55,16 @@ def model_predictor(model):
 class AgentPolicy:
     """A loaded agent acting on ``TetherLibration-v0`` observations of the configuration ``config``.
 
-    ``predict`` is stateful within an episode (the time feature's step count, a stateful base law):
-    an ``episode_start`` that is set starts a new episode.
+    ``predict`` is stateful within an episode (the time feature's step count, a stateful base law, a recurrent
+    policy's LSTM state): an ``episode_start`` that is set starts a new episode.
     """
 
     def __init__(self, agent: LoadedAgent, config: EnvConfig):
         cfg = agent.config
         self.agent = agent
-        self.predict_batch = model_predictor(agent.model)
+        self.recurrent = is_recurrent(agent.model)
+        self.predict_batch = None if self.recurrent else model_predictor(agent.model)
+        self._hidden = None  # a recurrent policy's LSTM state within the episode
         self.normalization = agent.normalization
         self.entries = observation_indices(cfg["observation_entries"]) if cfg.get("observation_entries") else None
         self.max_steps = config.max_steps if cfg.get("time_feature") else None
@@ -110,8 +117,14 @@ class AgentPolicy:
             self._steps, self._base_state, self._first = 0, None, True
         obs = np.asarray(observation)
         ref = self._reference(obs) if self.residual is not None else None
+        start = self._first
         self._first = False
-        action = self.predict_batch(self._observe(obs, ref))[0]
+        if self.recurrent:  # the LSTM state is carried from step to step and cleared at an episode's start
+            batch, self._hidden = self.agent.model.predict(self._observe(obs, ref), state=None if start else self._hidden,
+                                                           episode_start=np.array([start]), deterministic=True)
+            action = batch[0]
+        else:
+            action = self.predict_batch(self._observe(obs, ref))[0]
         if self.residual is not None:
             action = self._applied(obs, ref, action)
         self._steps += 1

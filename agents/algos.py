@@ -1,7 +1,7 @@
 """Algorithm factory and hyperparameters (rl-zoo3 style YAML).
 
 ``agents/hyperparams/<algo>.yml`` holds the entries of one algorithm (``ppo.yml``, ``sac.yml``,
-``tqc.yml``, ``td3.yml``, ``a2c.yml``), keyed by environment id with a ``default`` key, as
+``tqc.yml``, ``td3.yml``, ``a2c.yml``, ``recurrent_ppo.yml``), keyed by environment id with a ``default`` key, as
 rl-zoo3's per-algorithm files are::
 
     default: {policy: MlpPolicy, n_steps: 1024, ...}
@@ -40,9 +40,10 @@ from .policies import POLICIES
 
 ALGOS: dict[str, type] = {"ppo": PPO, "sac": SAC, "td3": TD3, "a2c": A2C, "ddpg": DDPG}
 try:  # optional: sb3-contrib (the 'tqc' extra)
-    from sb3_contrib import TQC  # type: ignore
+    from sb3_contrib import TQC, RecurrentPPO  # type: ignore
 
     ALGOS["tqc"] = TQC
+    ALGOS["recurrent_ppo"] = RecurrentPPO  # PPO with an LSTM policy (policy: MlpLstmPolicy)
 except ImportError:  # pragma: no cover - depends on the installation
     pass
 

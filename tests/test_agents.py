@@ -68,9 +68,11 @@ def _evaluate_loaded(out):
     ("sac", ["--hp", "learning_starts=20", "batch_size=16"]),
     ("td3", ["--hp", "learning_starts=20", "batch_size=16"]),
     ("tqc", ["--hp", "learning_starts=20", "batch_size=16"]),  # sb3-contrib, in the test extra
+    # sb3-contrib's LSTM PPO: the harness must carry its hidden state from step to step as SB3's evaluation does
+    ("recurrent_ppo", ["--hp", "n_steps=32", "batch_size=32", "n_epochs=1"]),
 ])
 def test_smoke_train_save_load_evaluate(tmp_path, algo, extra):
-    n_envs = "2" if algo == "ppo" else "1"  # PPO through SubprocVecEnv
+    n_envs = "2" if algo in ("ppo", "recurrent_ppo") else "1"  # PPO through SubprocVecEnv
     out, res = _train(tmp_path, "--algo", algo, "--no-residual", "--total-timesteps", "64", "--n-envs", n_envs,
                       "--eval-freq", "32", "--checkpoint-freq", "32", *extra)
     for f in ("model.zip", "vecnormalize.pkl", "config.yaml", "training_curve.png", "evaluations.csv"):

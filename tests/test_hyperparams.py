@@ -68,7 +68,7 @@ def test_every_shipped_hyperparameter_entry_resolves_and_builds_its_env():
     for name in sorted(os.listdir(HYPERPARAMS_PATH)):
         with open(os.path.join(HYPERPARAMS_PATH, name)) as f:
             entries[os.path.splitext(name)[0]] = yaml.safe_load(f)
-    assert sorted(entries) == ["a2c", "ppo", "sac", "td3", "tqc"]
+    assert sorted(entries) == ["a2c", "ppo", "recurrent_ppo", "sac", "td3", "tqc"]
     seen = 0
     for algo, section in entries.items():
         for key in section:
