@@ -124,3 +124,20 @@ def test_entries_in_other_env_kwargs_get_their_own_reference():
     assert rows["zero_at_10s"]["ratio_to_reference"] == pytest.approx(
         rows["zero_at_10s"]["J_phi_theta"] / rows["reference_in_zero_at_10s_env"]["J_phi_theta"])
     assert make_env("stationkeeping").unwrapped.config.control_dt == 60.0
+
+
+def test_a_stale_bound_record_is_reported_with_the_size_of_the_change():
+    from types import SimpleNamespace
+
+    from tether_env.benchmark.score import _bound_checks
+    from tether_env.tasks import task
+
+    spec = task("deployment")  # J_phi_theta, lower is better
+    stored = {"1": {"reference": {"J_phi_theta": 0.50, "J_I": 3.0}}, "2": {"reference": {"J_phi_theta": 0.40, "J_I": 2.0}}}
+    bounds = {"1": {"J_phi_theta": 0.30}, "2": {"J_phi_theta": 0.45}}
+    now = [{"seed": 1, "J_phi_theta": 0.50, "J_I": 3.0}, {"seed": 2, "J_phi_theta": 0.40, "J_I": 2.002}]
+    notes = _bound_checks(spec, bounds, stored, now, SimpleNamespace(recompute_hint="python -m baselines.optimal"))
+    assert any("on 1 seeds" in n and "by up to 0.001 of its value" in n for n in notes), notes
+    assert any("bound is worse than the reference (2)" in n for n in notes), notes
+    same = _bound_checks(spec, {"1": bounds["1"]}, stored, now[:1], SimpleNamespace(recompute_hint=""))
+    assert not any("WARNING" in n for n in same) and any("at least as good" in n for n in same)

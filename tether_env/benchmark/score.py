@@ -134,24 +134,30 @@ def _bound_checks(spec: Task, brecs: dict, bound_recs: dict, reference_episodes,
     primary = spec.primary_metric
     ref_seed = {str(e["seed"]): e for e in reference_episodes}
     stale, worse = [], []
+    largest = 0.0  # the largest relative difference of a stale record
     sign = -1.0 if spec.maximize else 1.0
     for s, r in brecs.items():
         e = ref_seed.get(s)
         if e is None:
             continue
         stored = bound_recs[s].get("reference", {})
+        differs = False
         for k in (primary, "J_I"):
             a, b = stored.get(k), e.get(k)
-            if a is not None and b is not None and abs(a - b) > 1e-9 * max(abs(a), abs(b), 1e-12):
-                stale.append(s)
-                break
+            if a is not None and b is not None:
+                rel = abs(a - b) / max(abs(a), abs(b), 1e-12)
+                if rel > 1e-9:
+                    differs = True
+                    largest = max(largest, rel)
+        if differs:
+            stale.append(s)
         if e.get(primary) is not None and sign * (r[primary] - e[primary]) > 0:
             worse.append(s)
     notes = []
     if stale:
         notes.append(f"WARNING: on {len(stale)} seeds the reference's {primary} or J_I differs from the one the "
-                     f"bounds were computed with: the environment changed since; recompute them "
-                     f"({bound.recompute_hint})")
+                     f"bounds were computed with, by up to {largest:.2g} of its value: the environment changed since; "
+                     f"recompute them ({bound.recompute_hint})")
     if worse:
         notes.append(f"on {len(worse)} seeds the bound is worse than the reference ({', '.join(worse)})")
     elif brecs:
