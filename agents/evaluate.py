@@ -119,6 +119,12 @@ def run_job(job: EpisodeJob) -> dict:
                                   job.keep_history))
 
 
+def trained_task(config: dict) -> str:
+    """The task a saved agent was trained for, from its ``config.yaml`` mapping: ``task``, else
+    ``env_kwargs["task"]``, else the default task (``ValueError`` for a task that is not registered)."""
+    return task(config.get("task") or (config.get("env_kwargs") or {}).get("task") or DEFAULT_TASK).name
+
+
 def task_agents(task_name: str, paths=None) -> list[tuple[str, str, dict, str]]:
     """``(name, path, env kwargs, starts_from)`` of the agents trained for ``task_name`` (``config.yaml``: ``task``, or
     ``env_kwargs["task"]``, default the default task) among ``paths`` (``None``: the shipped agents;
@@ -130,7 +136,7 @@ def task_agents(task_name: str, paths=None) -> list[tuple[str, str, dict, str]]:
         cfg = read_config(run_dir)
         kw = dict(cfg.get("env_kwargs") or {})
         try:
-            t = task(cfg.get("task") or kw.get("task") or DEFAULT_TASK).name
+            t = trained_task(cfg)
         except ValueError:
             continue
         if t == want:
@@ -344,7 +350,7 @@ def main(argv=None) -> dict:
             cfg = read_config(_resolve(path)[0])
         except (AgentLoadError, FileNotFoundError) as e:
             p.error(f"cannot load agent: {e}")
-        name = task(cfg.get("task") or (cfg.get("env_kwargs") or {}).get("task") or DEFAULT_TASK).name
+        name = trained_task(cfg)
         by_task.setdefault(name, []).append(path)
     check_env_kwargs(p, args.env_kwargs, list(by_task))
     return {name: run_task_cli(argparse.Namespace(**{**vars(args), "task": name}), p, group)

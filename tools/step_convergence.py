@@ -21,7 +21,8 @@ import time
 
 import numpy as np
 
-from agents.evaluate import policy_factory, task_agents
+from agents.evaluate import policy_factory, trained_task
+from agents.io import _resolve, read_config
 from tether_env.benchmark import EpisodeJob, run_jobs
 from tether_env.tasks import benchmark_tasks, task
 from tether_env.tasks.seeds import HELDOUT, TUNING
@@ -37,11 +38,14 @@ def _job(policy: str, task_name: str, seed: int, time_step: float) -> EpisodeJob
 
 def agent_task(path: str) -> tuple[str, dict]:
     """``(task name, env kwargs)`` the saved agent at ``path`` was trained with (read without unpickling)."""
-    for name in benchmark_tasks():
-        found = task_agents(name, [path])
-        if found:
-            return name, dict(found[0][2])
-    raise ValueError(f"--agent {path!r} was not trained for a benchmark task ({', '.join(benchmark_tasks())})")
+    cfg = read_config(_resolve(path)[0])
+    try:
+        name = trained_task(cfg)
+    except ValueError:
+        name = None
+    if name not in benchmark_tasks():
+        raise ValueError(f"--agent {path!r} was not trained for a benchmark task ({', '.join(benchmark_tasks())})")
+    return name, dict(cfg.get("env_kwargs") or {})
 
 
 def _agent_job(path: str, env_kwargs: dict, seed: int, time_step: float) -> EpisodeJob:
