@@ -15,7 +15,7 @@ from tether_env import InitialConditions, NumericsParams, task  # noqa: E402
 from tether_env.core import implicit as im  # noqa: E402
 from tether_env.core.state import (  # noqa: E402
     AUX_TENSION_VALID, AUX_TIME, AUX_W_ATTACH, AUX_W_DAMPING, AUX_W_EVENTS, AUX_W_LORENTZ, AUX_W_REEL, K_D0, K_L0,
-    K_X1, SV_ITERS, SV_MAX_SEEN, SV_STEPS, FlexibleState, new_work,
+    K_X1, SV_BACKTRACKS, SV_FAILS, SV_ITERS, SV_MAX_SEEN, SV_STEPS, FlexibleState, new_work,
 )
 from tether_env.sim.flexible import FlexibleSimulator  # noqa: E402
 from tether_env.sim.simulation import STATUS_MESSAGES, STATUS_OK  # noqa: E402
@@ -143,6 +143,25 @@ def test_quadratic_newton_convergence():
     fresh.advance(200.0, 0.5)
     stats = fresh.work.solver
     assert stats[SV_ITERS] / stats[SV_STEPS] == 2.0 and stats[SV_MAX_SEEN] == 2
+
+
+def test_reel_locked_first_newton_step_is_taken_whole():
+    """With the reel locked and the attachment moving at every step (the wave-absorbing law at 1 s
+    decisions), the first Newton step raises the residual in most steps; it is taken whole, not
+    halved: no backtracking pass, and fewer passes a step than the 5.2 the halving cost. The solution
+    itself is checked against the NumPy reference in the "violent" case above (attachment moving,
+    reel locked)."""
+    from tether_env.env.libration import make_env
+
+    env = make_env("stationkeeping", control_dt=1.0).unwrapped
+    env.reset(seed=3)
+    rng = np.random.default_rng(0)
+    for _ in range(300):
+        env.step(rng.uniform(-1.0, 1.0, env.action_space.shape).astype(np.float32))
+    stats = env.sim.work.solver
+    assert stats[SV_STEPS] == 300 and stats[SV_FAILS] == 0
+    assert stats[SV_BACKTRACKS] <= 3  # from 0.86 a step with the first step halved
+    assert (stats[SV_ITERS] + stats[SV_BACKTRACKS]) / stats[SV_STEPS] < 4.6
 
 
 def test_semantics_like_explicit_integrator():

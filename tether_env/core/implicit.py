@@ -41,6 +41,14 @@ and flux terms of node 1 are left out of the Jacobian (relative size ~1e-3; they
 convergence linear at that rate while the reel runs). Safeguards: Armijo backtracking on the
 mass-weighted residual norm, and, if Newton still fails (``max_iter`` or non-finite), the step
 is redone as two half steps (down to ``dt/64``), the attachment moving linearly throughout.
+With the reel locked, the first Newton step from the predictor is taken whole (only a non-finite
+residual is backtracked): when the attachment moves at every step (the wave-absorbing law at 1 s
+decisions), that step raises the residual of the element-scale waves it excites in 86 % of the
+steps, and halving it cost a pass without saving an iteration (5.2 passes a step, 4.2 without;
+no solve failed either way). With the reel running the check stays on the first step too: there
+the servo's travel makes that step long, and taking it whole moved the swing law's retrieval
+(a tuning seed at 0.25 s) to 19.6 rad to the target, against 16.6 with the check, 16.6 with a
+100 times tighter tolerance and 16.7 converged at 1/16 s.
 Stopping rule: ``|dx|_inf <= tol`` or, from the second iteration, the contraction estimate
 ``theta/(1-theta) |dx| <= tol`` with ``theta = |dx_k|/|dx_{k-1}|`` (Hairer-Wanner).
 
@@ -409,9 +417,10 @@ def implicit_step(state, work, kp, dt, t0, s1y, s1z, current, tension_cmd):
     while True:
         phi, h1e = _newton_pass(pos, vel, natural, n, dt, current, bx, by, bz, tension_cmd, deployed_others, m10, kp,
                                 mass, wk)
-        if it > 0 and lam > 1.0 / 64.0 and (not math.isfinite(phi) or (
+        if it > 0 and lam > 1.0 / 64.0 and (not math.isfinite(phi) or ((it > 1 or not locked) and
                 phi > (1.0 - 1e-4 * lam) * phi_old and lam * dprev > 1e-7)):
-            # Armijo backtracking along the last Newton direction
+            # Armijo backtracking along the last Newton direction; with the reel locked the first
+            # step from the predictor is taken whole (see the module docstring)
             _step_back(n, wk, 0.5 * lam)
             lam *= 0.5
             nback += 1
