@@ -148,7 +148,7 @@ def test_quadratic_newton_convergence():
 def test_reel_locked_first_newton_step_is_taken_whole():
     """With the reel locked and the attachment moving at every step (the wave-absorbing law at 1 s
     decisions), the first Newton step raises the residual in most steps; it is taken whole, not
-    halved: no backtracking pass, and fewer passes a step than the 5.2 the halving cost. The solution
+    halved: no backtracking pass (the halving took 242 here), and fewer passes a step. The solution
     itself is checked against the NumPy reference in the "violent" case above (attachment moving,
     reel locked)."""
     from tether_env.env.libration import make_env

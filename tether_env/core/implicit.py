@@ -43,9 +43,10 @@ mass-weighted residual norm, and, if Newton still fails (``max_iter`` or non-fin
 is redone as two half steps (down to ``dt/64``), the attachment moving linearly throughout.
 With the reel locked, the first Newton step from the predictor is taken whole (only a non-finite
 residual is backtracked): when the attachment moves at every step (the wave-absorbing law at 1 s
-decisions), that step raises the residual of the element-scale waves it excites in 86 % of the
-steps, and halving it cost a pass without saving an iteration (5.2 passes a step, 4.2 without;
-no solve failed either way). With the reel running the check stays on the first step too: there
+decisions), that step raises the residual of the element-scale waves it excites in most steps,
+and halving it cost a pass without saving an iteration (10,000 random-current steps: 5.82
+iterations and 0.63 backtracks a step with the halving, 5.73 and none without; no solve failed
+either way). With the reel running the check stays on the first step too: there
 the servo's travel makes that step long, and taking it whole moved the swing law's retrieval
 (a tuning seed at 0.25 s) to 19.6 rad to the target, against 16.6 with the check, 16.6 with a
 100 times tighter tolerance and 16.7 converged at 1/16 s.
