@@ -46,10 +46,11 @@ residual is backtracked): when the attachment moves at every step (the wave-abso
 decisions), that step raises the residual of the element-scale waves it excites in most steps,
 and halving it cost a pass without saving an iteration (10,000 random-current steps: 5.82
 iterations and 0.63 backtracks a step with the halving, 5.73 and none without; no solve failed
-either way). With the reel running the check stays on the first step too: there
-the servo's travel makes that step long, and taking it whole moved the swing law's retrieval
-(a tuning seed at 0.25 s) to 19.6 rad to the target, against 16.6 with the check, 16.6 with a
-100 times tighter tolerance and 16.7 converged at 1/16 s.
+either way). With the reel running the check stays on the first step too, which keeps
+reel-running results bit-identical; what taking that step whole would do there could not be
+told from round-off: the swing law's retrieval on a tuning seed at 1 s reaches the target at
+18.3 rad with the check, at 20.0 rad (too late) without it, and at 16.6 rad with the check and a
+100 times tighter Newton tolerance (16.7 rad converged, at 1/16 s).
 Stopping rule: ``|dx|_inf <= tol`` or, from the second iteration, the contraction estimate
 ``theta/(1-theta) |dx| <= tol`` with ``theta = |dx_k|/|dx_{k-1}|`` (Hairer-Wanner).
 
