@@ -228,6 +228,20 @@ TetherLibration-v0/deployment/scratch:
   eval_freq: 250000
   policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, log_std_init: -1.5}
 
+# Deployment from scratch on the slow time scale, a decision every 120 s (retrieval's scratch_coarse
+# recipe; tension ratio 2 covers the reference's 0.44-1.18 T_eq): docs/learning/record.md
+TetherLibration-v0/deployment/scratch_coarse:
+  residual: false
+  time_feature: true
+  libration_shaping: 1.0
+  env_kwargs: {control_dt: 120.0, tension_ratio: 2.0}
+  gamma: 0.98   # 0.998 per 10 s decision, the same horizon in time
+  n_steps: 64
+  batch_size: 1024
+  n_timesteps: 300000
+  eval_freq: 50000
+  policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, log_std_init: -1.0}
+
 # Deployment from scratch, trial 8 of the Optuna study (agents/search_spaces): docs/learning/record.md
 TetherLibration-v0/deployment/scratch_tuned:
   residual: false
