@@ -219,6 +219,23 @@ TetherLibration-v0/stationkeeping/scratch:
   eval_freq: 50000
   policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, log_std_init: -1.0}
 
+# Electrodynamic from scratch (--variant scratch): stationkeeping's scratch entry with SAC's terminal
+# libration cost (the weight 1000, gamma 0.998 over the 425-decision episode): docs/learning/record.md
+TetherLibration-v0/electrodynamic/scratch:
+  vec: batched
+  n_envs: 32
+  residual: false
+  imitation: null
+  time_feature: true
+  libration_shaping: 1000.0
+  n_steps: 128
+  batch_size: 1024
+  n_epochs: 10
+  gamma: 0.998
+  n_timesteps: 300000
+  eval_freq: 50000
+  policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, log_std_init: -1.0}
+
 # Deployment from scratch (--variant scratch): no residual, no clone; docs/learning/record.md
 TetherLibration-v0/deployment/scratch:
   residual: false
