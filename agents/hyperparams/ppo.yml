@@ -219,20 +219,19 @@ TetherLibration-v0/stationkeeping/scratch:
   eval_freq: 50000
   policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, log_std_init: -1.0}
 
-# Electrodynamic from scratch (--variant scratch): stationkeeping's scratch entry with SAC's terminal
-# libration cost (the weight 1000, gamma 0.998 over the 425-decision episode): docs/learning/record.md
+# Electrodynamic from scratch (--variant scratch), a terminal libration cost of weight 100: docs/learning/record.md
 TetherLibration-v0/electrodynamic/scratch:
   vec: batched
   n_envs: 32
   residual: false
   imitation: null
   time_feature: true
-  libration_shaping: 1000.0
+  libration_shaping: 100.0
   n_steps: 128
   batch_size: 1024
   n_epochs: 10
   gamma: 0.998
-  n_timesteps: 300000
+  n_timesteps: 900000
   eval_freq: 50000
   policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, log_std_init: -1.0}
 
@@ -245,8 +244,7 @@ TetherLibration-v0/deployment/scratch:
   eval_freq: 250000
   policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, log_std_init: -1.5}
 
-# Deployment from scratch on the slow time scale, a decision every 120 s (retrieval's scratch_coarse
-# recipe; tension ratio 2 covers the reference's 0.44-1.18 T_eq): docs/learning/record.md
+# Deployment from scratch on the slow time scale, a decision every 120 s: docs/learning/record.md
 TetherLibration-v0/deployment/scratch_coarse:
   residual: false
   time_feature: true
