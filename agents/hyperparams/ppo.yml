@@ -231,7 +231,7 @@ TetherLibration-v0/electrodynamic/scratch:
   batch_size: 1024
   n_epochs: 10
   gamma: 0.998
-  n_timesteps: 900000
+  n_timesteps: 600000
   eval_freq: 50000
   policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, log_std_init: -1.0}
 
