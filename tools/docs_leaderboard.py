@@ -37,7 +37,11 @@ LEARNING_CAPTIONS = {"": "learning curves of the shipped agents, every training 
                      "scratch_coarse": "PPO from scratch deciding every 120 s (not shipped): every training seed on "
                                        "the training-time evaluation seeds, mean and 95 % interval",
                      "scratch_tuned": "PPO from scratch with a trial of the Optuna study (not shipped): every "
-                                      "training seed on the training-time evaluation seeds, mean and 95 % interval"}
+                                      "training seed on the training-time evaluation seeds, mean and 95 % interval",
+                     "scratch_ppo": "PPO from scratch (not shipped): successes of every training seed on the "
+                                    "training-time evaluation seeds, mean and 95 % interval",
+                     "recurrent": "RecurrentPPO from scratch (not shipped): training seeds 1 and 2 on the "
+                                  "training-time evaluation seeds, mean and 95 % interval"}
 
 
 def rel(path: pathlib.Path) -> str:
