@@ -104,19 +104,23 @@ TetherLibration-v0/retrieval/scratch:
   eval_freq: 250000
   policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, log_std_init: -1.0}
 
-# Retrieval from scratch on the slow time scale, a decision every 120 s: docs/learning/record.md
-TetherLibration-v0/retrieval/scratch_coarse:
+# The reel tasks from scratch on the slow time scale, a decision every 120 s: docs/learning/record.md
+TetherLibration-v0/coarse_scratch: &coarse_scratch   # their common part (no task of this name)
   residual: false
   time_feature: true
-  early_end_time_cost: true
-  train_reward_weights: {theta: 0.0, phi: 0.0, current: 0.0, length: 5.0, deflection: 0.0, thrust: 0.0}
-  env_kwargs: {control_dt: 120.0, tension_ratio: 4.0}
   gamma: 0.98   # 0.998 per 10 s decision, the same horizon in time
   n_steps: 64
   batch_size: 1024
   n_timesteps: 300000
   eval_freq: 50000
   policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, log_std_init: -1.0}
+
+# Retrieval from scratch on the slow time scale: docs/learning/record.md
+TetherLibration-v0/retrieval/scratch_coarse:
+  <<: *coarse_scratch
+  early_end_time_cost: true
+  train_reward_weights: {theta: 0.0, phi: 0.0, current: 0.0, length: 5.0, deflection: 0.0, thrust: 0.0}
+  env_kwargs: {control_dt: 120.0, tension_ratio: 4.0}
 
 # Retrieval from scratch, the length's progress as a potential-based shaping: docs/learning/record.md
 TetherLibration-v0/retrieval/scratch_shaped:
@@ -204,7 +208,7 @@ TetherLibration-v0/deployment:
   policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, log_std_init: -2.5}
 
 # From scratch (--variant scratch): no residual, no clone; docs/learning/record.md
-TetherLibration-v0/stationkeeping/scratch:
+TetherLibration-v0/stationkeeping/scratch: &slow_scratch
   vec: batched
   n_envs: 32
   residual: false
@@ -221,19 +225,10 @@ TetherLibration-v0/stationkeeping/scratch:
 
 # Electrodynamic from scratch (--variant scratch), a terminal libration cost of weight 100: docs/learning/record.md
 TetherLibration-v0/electrodynamic/scratch:
-  vec: batched
-  n_envs: 32
-  residual: false
-  imitation: null
-  time_feature: true
+  <<: *slow_scratch
   libration_shaping: 100.0
-  n_steps: 128
-  batch_size: 1024
-  n_epochs: 10
   gamma: 0.998
   n_timesteps: 600000
-  eval_freq: 50000
-  policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, log_std_init: -1.0}
 
 # Deployment from scratch (--variant scratch): no residual, no clone; docs/learning/record.md
 TetherLibration-v0/deployment/scratch:
@@ -244,18 +239,11 @@ TetherLibration-v0/deployment/scratch:
   eval_freq: 250000
   policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, log_std_init: -1.5}
 
-# Deployment from scratch on the slow time scale, a decision every 120 s: docs/learning/record.md
+# Deployment from scratch on the slow time scale: docs/learning/record.md
 TetherLibration-v0/deployment/scratch_coarse:
-  residual: false
-  time_feature: true
+  <<: *coarse_scratch
   libration_shaping: 1.0
   env_kwargs: {control_dt: 120.0, tension_ratio: 2.0}
-  gamma: 0.98   # 0.998 per 10 s decision, the same horizon in time
-  n_steps: 64
-  batch_size: 1024
-  n_timesteps: 300000
-  eval_freq: 50000
-  policy_kwargs: {net_arch: [64, 64], activation_fn: tanh, log_std_init: -1.0}
 
 # Deployment from scratch, trial 8 of the Optuna study (agents/search_spaces): docs/learning/record.md
 TetherLibration-v0/deployment/scratch_tuned:
