@@ -46,36 +46,54 @@ class FailurePenalty(gym.Wrapper):
         return obs, reward, terminated, truncated, info
 
 
-class FinalAnglePenalty(gym.Wrapper):
-    """Training-time shaping for a task whose success criterion bounds the final libration angle:
-    at the time limit, ``reward -= penalty * max(0, (a_T - a_lim / 2) / (a_lim / 2))`` with
-    ``a_T = max(|theta|, |phi|)`` at the end and ``a_lim`` the criterion's ``final_angle_deg``.
+def final_angle_cost(criterion, penalty: float):
+    """The training-time final-angle cost of a task whose success criterion (``criterion``, a
+    :class:`~tether_env.tasks.SuccessCriterion` with ``final_angle_deg``) bounds the final libration
+    angle: ``cost(theta, phi) = penalty * max(0, (a_T - a_lim / 2) / (a_lim / 2))`` with
+    ``a_T = max(|theta|, |phi|)`` [rad] at the end and ``a_lim`` the criterion's limit.
 
     Zero up to half the limit (where the criterion with half the limit,
     :meth:`~tether_env.tasks.SuccessCriterion.final_broken`, still holds), ``penalty`` at the limit
     (the cost of a failure, as :class:`FailurePenalty`'s), linear beyond: the learner aims inside
-    the criterion with a margin instead of at its edge. Applied outside ``Monitor``; needs the
-    task's criterion.
+    the criterion with a margin instead of at its edge. Shared by :class:`FinalAnglePenalty` and
+    :func:`vec_final_angle_penalty`.
+    """
+    limit = getattr(criterion, "final_angle_deg", None)
+    if limit is None:
+        raise ValueError("final_angle_penalty needs a task whose success criterion has final_angle_deg")
+    half_limit = 0.5 * float(np.radians(limit))
+    margin = dataclasses.replace(criterion, final_angle_deg=0.5 * float(limit))  # the rule at half the limit
+
+    def cost(theta, phi) -> float:
+        if not margin.final_broken(theta, phi):
+            return 0.0
+        final = max(abs(float(theta)), abs(float(phi)))
+        return float(penalty) * max(0.0, (final - half_limit) / half_limit)
+
+    cost.margin = margin
+    return cost
+
+
+class FinalAnglePenalty(gym.Wrapper):
+    """Training-time shaping: at the time limit, ``reward -= cost(theta, phi)`` with
+    :func:`final_angle_cost` of the environment's task. Applied outside ``Monitor``; needs the
+    task's criterion. :func:`vec_final_angle_penalty` is the same for a ``VecEnv``.
     """
 
     def __init__(self, env: gym.Env, penalty: float):
         super().__init__(env)
         spec = getattr(getattr(env.unwrapped, "config", None), "task_spec", None)
-        limit = getattr(getattr(spec, "success", None), "final_angle_deg", None)
-        if limit is None:
+        if getattr(getattr(spec, "success", None), "final_angle_deg", None) is None:
             raise ValueError("final_angle_penalty needs a task whose success criterion has final_angle_deg "
                              f"(the environment's task: {getattr(spec, 'name', None)!r})")
         self.penalty = float(penalty)
-        self.half_limit = 0.5 * float(np.radians(limit))
-        self.margin = dataclasses.replace(spec.success, final_angle_deg=0.5 * float(limit))  # the rule at half
+        self.cost = final_angle_cost(spec.success, self.penalty)
+        self.margin = self.cost.margin
 
     def step(self, action):
         obs, reward, terminated, truncated, info = self.env.step(action)
         if truncated and not terminated:
-            final = max(abs(float(info["theta"])), abs(float(info["phi"])))
-            excess = max(0.0, (final - self.half_limit) / self.half_limit) \
-                if self.margin.final_broken(info["theta"], info["phi"]) else 0.0
-            reward = float(reward) - self.penalty * excess
+            reward = float(reward) - self.cost(info["theta"], info["phi"])
         return obs, reward, terminated, truncated, info
 
 
@@ -247,6 +265,15 @@ def vec_final_length_penalty(venv, penalty: float, criterion):
         return penalty * max(0.0, (miss - half) / half)
 
     return _vec_episode_end_cost(venv, "VecFinalLengthPenalty", cost)
+
+
+def vec_final_angle_penalty(venv, penalty: float, criterion):
+    """:class:`FinalAnglePenalty` for a ``VecEnv`` (so also the batched env): where a copy reaches
+    the time limit, ``reward -= cost(theta, phi)`` with :func:`final_angle_cost` of ``criterion``
+    (the task's :class:`~tether_env.tasks.SuccessCriterion`) and the step's info (training only)."""
+    cost = final_angle_cost(criterion, penalty)
+    return _vec_episode_end_cost(venv, "VecFinalAnglePenalty",
+                                 lambda info, time_limit: cost(info["theta"], info["phi"]) if time_limit else 0.0)
 
 
 def success_cost_flags(criterion, info, reached: bool, broken: bool) -> tuple[bool, bool]:
@@ -444,7 +471,8 @@ def make_vec_env(env_id: str, n_envs: int = 1, env_kwargs: dict[str, Any] | None
     success criterion (training only); ``early_end_time_cost`` charges an early end the time cost of
     the decisions left (its ``episode_steps``).
 
-    ``final_angle_penalty`` > 0 adds :class:`FinalAnglePenalty` (training only);
+    ``final_angle_penalty`` > 0 adds :class:`FinalAnglePenalty` (:func:`vec_final_angle_penalty`
+    with ``vec="batched"``; training only);
     ``final_length_penalty`` > 0 adds :func:`vec_final_length_penalty` with the tolerance of the
     task's success criterion (training only; not with ``time_limit_terminal``, which hides the
     time limit from it).
@@ -476,9 +504,8 @@ def make_vec_env(env_id: str, n_envs: int = 1, env_kwargs: dict[str, Any] | None
         raise ValueError("time_limit_terminal needs time_feature: without the time in the observation the "
                          "episode's end is not a state the learner can see")
     if vec == "batched":
-        if final_angle_penalty or observation_entries:
-            raise ValueError("final_angle_penalty and observation_entries are not available with vec='batched'; use "
-                             "vec='dummy' or 'subproc'")
+        if observation_entries:
+            raise ValueError("observation_entries are not available with vec='batched'; use vec='dummy' or 'subproc'")
 
         if canonical_env_id(env_id) != canonical_env_id(ENV_ID):
             raise ValueError(f"vec='batched' needs env_id {ENV_ID!r}, got {env_id!r}")
@@ -488,6 +515,12 @@ def make_vec_env(env_id: str, n_envs: int = 1, env_kwargs: dict[str, Any] | None
         venv = VecMonitor(venv, filename=os.path.join(monitor_dir, "batched") if monitor_dir else None)
         if failure_penalty:
             venv = vec_failure_penalty(venv, failure_penalty)
+        if final_angle_penalty:
+            spec = get_task((env_kwargs or {}).get("task", "stationkeeping"))
+            if spec.success.final_angle_deg is None:
+                raise ValueError("final_angle_penalty needs a task whose success criterion has final_angle_deg "
+                                 f"(task {spec.name!r} has none)")
+            venv = vec_final_angle_penalty(venv, float(final_angle_penalty), spec.success)
         venv.action_space.seed(seed)
     else:
         if observation_entries:

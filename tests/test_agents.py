@@ -470,9 +470,8 @@ def test_time_feature_counts_down_and_makes_the_time_limit_terminal():
 
     with pytest.raises(ValueError, match="time_limit_terminal needs time_feature"):
         make_vec_env("TetherLibration-v0", 1, kw, time_limit_terminal=True)
-    with pytest.raises(ValueError, match="final_angle_penalty and observation_entries are not available with "
-                                         "vec='batched'"):
-        make_vec_env("TetherLibration-v0", 2, kw, vec="batched", final_angle_penalty=1.0)
+    with pytest.raises(ValueError, match="observation_entries are not available with vec='batched'"):
+        make_vec_env("TetherLibration-v0", 2, kw, vec="batched", observation_entries=["theta"])
 
 
 def test_the_batched_time_feature_counts_as_the_single_envs():
@@ -599,6 +598,37 @@ def test_final_angle_penalty_charges_only_the_last_step():
     assert r0 - r1 == pytest.approx(10.0 * (final - half) / half, rel=1e-9)
     with pytest.raises(ValueError, match="final_angle_penalty needs a task"):
         env_factory("TetherLibration-v0", {"task": "deployment"}, final_angle_penalty=1.0)()
+
+
+def test_final_angle_penalty_on_the_batched_env_charges_only_the_last_step():
+    """On the batched env (``vec="batched"``) the penalty likewise changes only the rewards of the steps at
+    which a copy reaches the time limit, by penalty * max(0, (a_T - a/2) / (a/2)) from that step's info;
+    a task without a final-angle criterion is refused."""
+    from agents.envs import make_vec_env
+    from tether_env.tasks import task
+
+    kw = {"task": "electrodynamic", "control_dt": 60.0, "duration": 0.4, "actuators": ["current"]}
+    shaped, plain = (make_vec_env("TetherLibration-v0", 2, kw, seed=3, vec="batched", final_angle_penalty=p)
+                     for p in (10.0, 0.0))
+    shaped.reset()
+    plain.reset()
+    half = np.radians(task("electrodynamic").success.final_angle_deg) / 2
+    ends, max_steps = 0, int(shaped.get_attr("config", [0])[0].max_steps)
+    for _ in range(max_steps):
+        a = np.zeros((2, 1), dtype=np.float32)
+        _, r1, d1, infos = shaped.step(a)
+        _, r0, _, _ = plain.step(a)
+        for i in range(2):
+            if d1[i]:
+                ends += 1
+                final = max(abs(infos[i]["theta"]), abs(infos[i]["phi"]))
+                assert final > 2 * half  # the mission current alone leaves the libration above the limit
+                assert r0[i] - r1[i] == pytest.approx(10.0 * (final - half) / half, rel=1e-6)
+            else:
+                assert r1[i] == r0[i]
+    assert ends == 2
+    with pytest.raises(ValueError, match="final_angle_penalty needs a task"):
+        make_vec_env("TetherLibration-v0", 2, {"task": "deployment"}, vec="batched", final_angle_penalty=1.0)
 
 
 @pytest.mark.slow  # tens of seconds on 2 cores: the slow tier, which .ci/run also runs
