@@ -123,11 +123,19 @@ def test_the_reel_events_are_located_within_the_step():
     assert abs(accuracy.reel_run(1.0, 400.0) - ref) < 0.3
 
 
-def test_the_reel_length_error_is_carried_by_undamped_axial_waves():
-    # the retrieval's tension law alone for 200 s (docs/physics/accuracy.md): in the paper's undamped tether the
-    # deployed length at the default step errs by 2.4 m against dt/32; a Kelvin-Voigt damping of 300 N s, which
-    # damps the element-scale axial waves and barely the librations, brings it to 0.24 m. If the scheme comes to
-    # resolve or damp those waves itself, the first number falls and the page must say so.
+def test_a_small_damping_does_not_hold_back_the_pay_out():
+    # deployment under 0.8 T_eq for 400 s: a Kelvin-Voigt damping of 30 N s (its strain rate l'/h - l h'/h^2)
+    # moves the deployed length by 0.008 m; with the strain rate taken as l'/h alone, paying out at constant
+    # strain was damped as stretching and the length fell short by 392 m
+    assert abs(accuracy.reel_run(1.0, 400.0, axial_damping=30.0) - accuracy.reel_run(1.0, 400.0)) < 0.1
+
+
+def test_the_reel_length_error_is_not_carried_by_undamped_axial_waves():
+    # the retrieval's tension law alone for 200 s (docs/physics/accuracy.md): the deployed length at the default
+    # step errs by 2.4 m against dt/32, and a Kelvin-Voigt damping of 300 N s (which damps the element-scale
+    # axial waves and barely the librations) leaves most of it: 1.9 m. So the reel's first-order error is not
+    # the undamped element-scale waves. If the scheme comes to remove it, the first number falls and the page
+    # must say so; if a damping comes to remove it, the second.
     w = accuracy.TetherParams().orbit_rate
 
     def error(eta):
@@ -136,7 +144,7 @@ def test_the_reel_length_error_is_carried_by_undamped_axial_waves():
                                                    axial_damping=eta)[2] - ref).max())
 
     undamped, damped = error(0.0), error(300.0)
-    assert undamped > 1.0 and damped < 0.5, (undamped, damped)
+    assert undamped > 1.0 and damped > 0.5 * undamped, (undamped, damped)
 
 
 @pytest.mark.slow

@@ -338,3 +338,43 @@ def test_axial_material_damping_rate_and_budget():
     b = sim.energy_budget()
     assert b["damping"] < 0.0
     assert abs(b["residual"]) < 1e-3 * abs(b["damping"])
+
+
+def test_kelvin_voigt_damps_the_strain_rate_not_the_pay_out():
+    """The Kelvin-Voigt tension is eta d(eps)/dt with eps = l/h - 1: nothing for the deployer element paid
+    out or hauled in at constant strain (l following h), eta (l1 - l0)/(h dt) for a fixed natural length;
+    the explicit right-hand side likewise damps element 1 not at all when node 1 moves away from the
+    attachment at (1 + eps) times the reel rate."""
+    from tether_env.core.continuum import compute_accelerations
+    from tether_env.core.gradients import kelvin_voigt
+    from tether_env.core.state import AUX_SIZE, FlexibleState, new_work
+    from tether_env.sim.numpy_reference import naive_forces
+    from tether_env.sim.params import kernel_params
+
+    eps, h0, dt, eta = 2e-4, 120.0, 0.5, 3000.0
+    for h1 in (h0 + 3.0, h0 - 3.0):  # paid out, hauled in
+        sd, dsd = kelvin_voigt((1 + eps) * h0, (1 + eps) * h1, h0, h1, 1.0 / (1 + eps), dt, eta)
+        assert abs(sd) < 1e-9 * eta and abs(dsd) < 1e-9 * eta
+    sd, dsd = kelvin_voigt(100.02, 100.05, 100.0, 100.0, 0.0, dt, eta)
+    assert sd == pytest.approx(eta * 0.03 / (100.0 * dt), rel=1e-9) and dsd == pytest.approx(eta / (100.0 * dt))
+    h, dhdl = 100.0 + 2.0, 0.9
+    num = (kelvin_voigt(100.02, 100.05 + 1e-6, 100.0, h + dhdl * 1e-6, dhdl, dt, eta)[0]
+           - kelvin_voigt(100.02, 100.05 - 1e-6, 100.0, h - dhdl * 1e-6, dhdl, dt, eta)[0]) / 2e-6
+    assert kelvin_voigt(100.02, 100.05, 100.0, h, dhdl, dt, eta)[1] == pytest.approx(num, rel=1e-6)
+
+    tether = TETHER.replace(axial_damping=eta)
+    numerics = NumericsParams(n_elements=5)
+    natural = np.array([0.0, 50.0, 400.0, 400.0, 400.0, 400.0])
+    n, rate = 5, 4.0  # reel rate dh_1/dt [m/s]
+    pos = np.zeros((6, 3))
+    pos[1:, 0] = -(1 + eps) * np.cumsum(natural[1:])  # uniformly strained, along -x
+    vel = np.zeros((6, 3))
+    vel[1:, 0] = -(1 + eps) * rate  # node 1 and all beyond it move out as element 1 is paid out
+    damped, _ = naive_forces(pos, natural, n, 0.0, np.zeros(3), rate, tether, vel)
+    undamped, _ = naive_forces(pos, natural, n, 0.0, np.zeros(3), rate, TETHER, vel)
+    assert np.abs(damped - undamped).max() < 1e-9 * eta
+    state = FlexibleState(pos, vel, natural, np.array([n], dtype=np.int64), np.zeros(AUX_SIZE))
+    work = new_work(5)
+    kp = kernel_params(tether, numerics)
+    compute_accelerations(state, work, kp, 0.0, 0.0, 0.0, 0.0, rate)
+    assert work.tension[1] == pytest.approx(TETHER.axial_stiffness * eps, rel=1e-9)

@@ -56,6 +56,8 @@ import verify  # noqa: E402
 from verify import retrieval_run  # noqa: E402  (the retrieval under the reference law)
 
 from agents.evaluate import policy_factory  # noqa: E402
+from baselines.mission_function import gains_for  # noqa: E402
+from baselines.policy import ReferenceController  # noqa: E402
 from agents.io import TRAINED_DIR  # noqa: E402
 from tether_env.benchmark.policies import build_policy  # noqa: E402
 from tether_env.core.state import SV_ACCEPTED, SV_AT_FLOOR, SV_ITERS, SV_REJECTED  # noqa: E402
@@ -336,12 +338,13 @@ def agent_case(path: str, dt0: float, ref_div: int, seed: int, max_steps: int | 
 
 # -- the known limits: the reel running, the late retrieval ---------------------------------
 def reel_run(time_step: float, duration: float = 2000.0, hold: float = 10.0, ratio: float = 0.8,
-             current: float = 0.3, rtol: float | None = None) -> float:
+             current: float = 0.3, rtol: float | None = None, axial_damping: float = 0.0) -> float:
     """Deployed length [m] after ``duration`` of the deployment task's start under ``T = ratio T_eq(l)``
     (``l`` sampled every ``hold`` s) and ``current`` A, at integrator step ``time_step`` (the largest step
-    with the step-size control's tolerance ``rtol``)."""
+    with the step-size control's tolerance ``rtol``), with a Kelvin-Voigt ``axial_damping`` [N s]."""
     spec = task("deployment")
-    sim = FlexibleSimulator(spec.tether, spec.numerics.replace(time_step=time_step, rtol=rtol), spec.initial)
+    sim = FlexibleSimulator(spec.tether.replace(axial_damping=axial_damping),
+                            spec.numerics.replace(time_step=time_step, rtol=rtol), spec.initial)
     for _ in range(int(round(duration / hold))):
         length = float(sim.measure_array()[M_LENGTH])
         sim.advance(hold, current=current, tension=ratio * analysis.equilibrium_tension(spec.tether, length))
@@ -406,24 +409,67 @@ def late_retrieval(divisors=(1, 2, 4, 8), cut: float = LATE_RETRIEVAL_CUT, toler
     return out
 
 
+def haul_in_run(time_step: float, duration_s: float, tensions) -> np.ndarray:
+    """The retrieval task's start under the tension commands ``tensions`` [N] (one a second, held; no current, the
+    attachment fixed) at integrator step ``time_step``: the deployed length [m] at each second."""
+    spec = task("retrieval")
+    sim = FlexibleSimulator(spec.tether, spec.numerics.replace(time_step=time_step), spec.initial)
+    lengths = [float(sim.measure_array()[M_LENGTH])]
+    for k in range(int(round(duration_s))):
+        sim.advance(1.0, current=0.0, tension=float(tensions[k]))
+        lengths.append(float(sim.measure_array()[M_LENGTH]))
+    return np.asarray(lengths)
+
+
+def law_tensions(time_step: float, duration_s: float) -> list:
+    """The retrieval's tension law alone (the reference controller without its current and its wave-absorbing
+    attachment, as :func:`verify.retrieval_run` with ``law_current=False, wave=False``), closed loop at step
+    ``time_step``: its tension command [N] of each second."""
+    spec = task("retrieval")
+    sim = FlexibleSimulator(spec.tether, spec.numerics.replace(time_step=time_step), spec.initial)
+    law = ReferenceController(spec.tether, gains_for("retrieval"), current=False, wave_absorbing=False)
+    commands = []
+    for _ in range(int(round(duration_s))):
+        c = law(sim.measure())
+        commands.append(float(c.tension))
+        sim.advance(1.0, current=0.0, tension=c.tension)
+    return commands
+
+
+HAUL_IN_TENSION = 25.0  # N: a constant command above the full-length equilibrium tension (17.5 N): the reel hauls in
+
+
 def reel_law_retrieval(divisors=(1, 2, 4, 8, 16, 32), ref_divisor: int = 64, duration_s: float = 500.0,
                        dampings=(0.0, 300.0)) -> dict:
     """Where the retrieval's length error comes from: the tension law alone (no current, attachment fixed) for the
     first ``duration_s`` (well inside its deterministic horizon), the deployed length's largest error against the
-    run at ``dt/ref_divisor``, without axial damping (the paper's model) and with a Kelvin-Voigt ``eta`` [N s]."""
+    run at ``dt/ref_divisor``, without axial damping (the paper's model) and with a Kelvin-Voigt ``eta`` [N s];
+    the finest run's tension commands replayed open loop at each step (no feedback: what is left is the
+    integrator's); and a constant command of :data:`HAUL_IN_TENSION` (no command jumps), its error also after
+    10 s (before the first element removal)."""
     dt0 = float(verify.FLEX_DT)
     w = TetherParams().orbit_rate
     out = {"duration_s": duration_s, "reference_divisor": ref_divisor, "cases": {}}
-    for eta in dampings:
-        ref = retrieval_run(dt0 / ref_divisor, duration_s * w, law_current=False, wave=False, axial_damping=eta)[2]
-        errors = {}
+
+    def case(run):
+        ref = run(dt0 / ref_divisor)
+        errors, early = {}, {}
         for k in divisors:
-            length = retrieval_run(dt0 / k, duration_s * w, law_current=False, wave=False, axial_damping=eta)[2]
+            length = run(dt0 / k)
             n = min(len(length), len(ref))
             errors[str(k)] = float(np.abs(length[:n] - ref[:n]).max())
+            early[str(k)] = float(abs(length[10] - ref[10]))
         e = list(errors.values())
-        out["cases"][f"{eta:g}"] = {"errors_m": errors,
-                                    "orders": [math.log2(a / b) if a > 0 and b > 0 else None for a, b in zip(e, e[1:])]}
+        return {"errors_m": errors, "errors_at_10s_m": early,
+                "orders": [math.log2(a / b) if a > 0 and b > 0 else None for a, b in zip(e, e[1:])]}
+
+    for eta in dampings:
+        out["cases"][f"{eta:g}"] = case(lambda dt, eta=eta: retrieval_run(
+            dt, duration_s * w, law_current=False, wave=False, axial_damping=eta)[2])
+    commands = law_tensions(dt0 / ref_divisor, duration_s)
+    out["open_loop"] = case(lambda dt: haul_in_run(dt, duration_s, commands))
+    out["constant_tension"] = case(lambda dt: haul_in_run(dt, duration_s, [HAUL_IN_TENSION] * int(duration_s)))
+    out["constant_tension"]["tension_N"] = HAUL_IN_TENSION
     return out
 
 
@@ -535,6 +581,15 @@ def markdown(report: dict) -> str:
             lines += ["", f"The retrieval's tension law alone (no current, attachment fixed), first "
                       f"{rl['duration_s']:g} s, axial damping {eta} N s: deployed length against dt/"
                       f"{rl['reference_divisor']}: {errs}; orders {', '.join(_fmt(o) for o in c['orders'])}."]
+        for key, what in (("open_loop", "its tension commands at dt/{r} replayed open loop"),
+                          ("constant_tension", "a constant command of {t:g} N instead")):
+            c = rl.get(key)
+            if c:
+                errs = ", ".join(f"dt/{k}: {v:.3g} m" for k, v in c["errors_m"].items())
+                early = ", ".join(f"dt/{k}: {v:.3g} m" for k, v in c["errors_at_10s_m"].items())
+                lines += ["", f"The same, {what.format(r=rl['reference_divisor'], t=c.get('tension_N', 0.0))}: "
+                          f"deployed length against dt/{rl['reference_divisor']}: {errs}; orders "
+                          f"{', '.join(_fmt(o) for o in c['orders'])}; after 10 s: {early}."]
     if report.get("metrics"):
         whose = ("The agents' benchmark metric (each in its own env kwargs) at smaller steps (`python "
                  "tools/accuracy.py --agents --metrics`" if agents else

@@ -87,10 +87,12 @@ def compute_accelerations(state, work, kp, current, bx, by, bz, reel_rate):
             for element j), the deployed count ``n``.
         work: the :class:`~.state.FlexibleWork`; written: ``acc`` (N+1, 3) [m/s^2], ``mass``
             the node masses [kg], ``tension`` the element tensions [N] (``tension[0]``: the power
-            of the damping forces [W], ``<= 0``), ``lorentz`` the node Lorentz forces [N].
+            of the damping forces on the nodes [W]; ``<= 0`` with the reel locked, while with the
+            reel running element 1's includes the work its damping tension does at the reel),
+            ``lorentz`` the node Lorentz forces [N].
         kp: ``params.KernelParams``.
         current: tether current [A]; bx, by, bz: magnetic field [T].
-        reel_rate: dh_1/dt [m/s] for the momentum-flux force on node 1.
+        reel_rate: dh_1/dt [m/s] for the momentum-flux force on node 1 and element 1's strain rate.
 
     Returns:
         Sum of the element lengths [m] (non-finite if the state is).
@@ -123,10 +125,12 @@ def compute_accelerations(state, work, kp, current, bx, by, bz, reel_rate):
         if t < 0.0:
             t = 0.0
         elif eta > 0.0 and d > 0.0:
-            # Kelvin-Voigt: eta * strain rate, d(eps)/dt = (d_j . (v_j - v_{j-1})) / (|d_j| h_j)
+            # Kelvin-Voigt: eta * strain rate, d(eps)/dt = ddot / h_j - |d_j| (dh_j/dt) / h_j^2 with
+            # ddot = d_j . (v_j - v_{j-1}) / |d_j|; only element 1's natural length moves (the reel)
             ddot = (dx * (vel[j, 0] - vel[j - 1, 0]) + dy * (vel[j, 1] - vel[j - 1, 1])
                     + dz * (vel[j, 2] - vel[j - 1, 2])) / d
-            td = eta * ddot / h
+            stretch_rate = ddot - d * reel_rate / h if j == 1 else ddot
+            td = eta * stretch_rate / h
             if t + td < 0.0:
                 td = -t
             t += td

@@ -7,8 +7,10 @@ The implicit integrator's elastic force is the Gonzalez discrete gradient of ``V
   closed form per slack/taut case (:func:`dq_length`), so no division by a small ``l1 - l0``;
 * the deployer element, whose natural length the tension servo sets (:func:`servo_length`),
   uses the discrete gradient in the two variables ``(l, h)`` (:func:`reel_discrete_gradient`);
-* Kelvin-Voigt damping adds ``eta (l1 - l0)/(dt h)`` while taut, the total kept ``>= 0``
-  (:func:`element_scalar`, :func:`interior_scalar`).
+* Kelvin-Voigt damping adds ``eta`` times the step's strain rate while taut, the total kept
+  ``>= 0`` (:func:`kelvin_voigt`): ``(l1/h1 - l0/h0)/dt``, which is ``(l1 - l0)/(dt h)`` for an
+  element of fixed natural length and vanishes for the deployer element paid out or hauled in at
+  constant strain (:func:`element_scalar`, :func:`interior_scalar`).
 
 The derivation and the evidence are in the docstring of :mod:`.implicit`.
 """
@@ -114,10 +116,23 @@ def reel_discrete_gradient(l0, l1, h0, h1, sigma, ea):
 
 
 @njit(cache=True)
+def kelvin_voigt(l0, l1, h0, h1, dhdl, dt, eta):
+    """Kelvin-Voigt damping tension ``eta d(eps)/dt`` [N] over a step of ``dt`` [s], with the strain
+    ``eps = l/h - 1`` of an element stretched from ``l0`` to ``l1`` [m] while its natural length goes
+    from ``h0`` to ``h1`` [m] (``dhdl = dh1/dl1``, the servo's): ``eta (l1/h1 - l0/h0)/dt``, and its
+    derivative in ``l1``. Constant strain (an element paid out or hauled in as ``l`` follows ``h``)
+    is not damped."""
+    sd = eta * (l1 / h1 - l0 / h0) / dt
+    dsd = eta * (1.0 / h1 - l1 * dhdl / (h1 * h1)) / dt
+    return sd, dsd
+
+
+@njit(cache=True)
 def element_scalar(j, l0, l1, h, dt, tension_cmd, deployed_others, kp):
     """``(S, dS/dl1, h_end, Q_h)`` of element ``j`` (servo and 2-D discrete gradient for element 1)."""
     ea = kp.ea
     h_end = h
+    dhdl = 0.0
     qh = 0.0
     if j == 1 and tension_cmd >= 0.0:
         h_end, dhdl = servo_length(l1, h, dt, tension_cmd, deployed_others, kp)
@@ -126,9 +141,7 @@ def element_scalar(j, l0, l1, h, dt, tension_cmd, deployed_others, kp):
         s, ds, _unused = dq_length(l0, l1, h, ea)
     eta = kp.axial_damping
     if eta > 0.0 and s > 0.0:
-        hd = 0.5 * (h + h_end)
-        sd = eta * (l1 - l0) / (dt * hd)
-        dsd = eta / (dt * hd)
+        sd, dsd = kelvin_voigt(l0, l1, h, h_end, dhdl, dt, eta)
         if s + sd < 0.0:
             sd = -s
             dsd = -ds
@@ -142,8 +155,7 @@ def interior_scalar(l0, l1, h, dt, ea, eta):
     """``(S, dS/dl1)`` of an element of fixed natural length (discrete gradient + damping)."""
     s, ds, _unused = dq_length(l0, l1, h, ea)
     if eta > 0.0 and s > 0.0:
-        sd = eta * (l1 - l0) / (dt * h)
-        dsd = eta / (dt * h)
+        sd, dsd = kelvin_voigt(l0, l1, h, h, 0.0, dt, eta)
         if s + sd < 0.0:
             sd = -s
             dsd = -ds

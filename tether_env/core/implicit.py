@@ -33,7 +33,8 @@ Implicit midpoint for positions and velocities, ``x1 - x0 = dt (v0 + v1)/2``, wi
   ``r = dh/dt``; the kinetic and potential energy carried by the mass change,
   ``dm ((|v0|^2+|v1|^2)/4 + (u0+u1)/2)``, and the flux work ``F_flux . dx_1`` are reel work.
   So ``J(t1) - J(t0)`` equals the booked works up to the Newton tolerance, in every regime.
-* Kelvin-Voigt damping (optional): ``eta (l1 - l0)/(dt h)`` added to ``S`` while taut, the total
+* Kelvin-Voigt damping (optional): ``S_d = eta (l1/h1 - l0/h0)/dt`` (the step's strain rate;
+  ``(l1 - l0)/(dt h)`` for an element of fixed natural length) added to ``S`` while taut, the total
   kept ``>= 0``; its work ``-S_d (l1 - l0)`` is booked as damping work.
 
 Newton on ``x1`` with the 3x3-block-tridiagonal Jacobian (block Thomas, O(n)); the mass-change

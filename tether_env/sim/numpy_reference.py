@@ -99,7 +99,9 @@ def naive_forces(pos, natural, n, current, field, reel_rate, tether, vel=None):
     e = np.where((length > 0.0)[:, None], d / safe[:, None], 0.0)  # unit tangents e_1..e_n
     if vel is not None and tether.axial_damping > 0.0:
         h = np.asarray(natural, dtype=float)[1:n + 1]
-        strain_rate = np.einsum("ij,ij->i", e, np.diff(np.asarray(vel, dtype=float)[: n + 1], axis=0)) / h
+        stretch_rate = np.einsum("ij,ij->i", e, np.diff(np.asarray(vel, dtype=float)[: n + 1], axis=0))
+        stretch_rate[0] -= length[0] * reel_rate / h[0]  # eps = l/h - 1 and element 1's h moves with the reel
+        strain_rate = stretch_rate / h
         taut = tension > 0.0
         tension = np.where(taut, np.maximum(tension + tether.axial_damping * strain_rate, 0.0), 0.0)
     te = tension[:, None] * e  # T_j e_j
@@ -285,9 +287,9 @@ class StepModel:
         s_el = s.copy()
         eta = t.axial_damping
         if eta > 0:
-            hd = hh.copy()
-            hd[0] = 0.5 * (self.h[1] + h1e)
-            sd = np.where(s > 0, eta * (l1 - self.l0) / (self.dt * hd), 0.0)
+            h_end = hh.copy()
+            h_end[0] = h1e
+            sd = np.where(s > 0, eta * (l1 / h_end - self.l0 / hh) / self.dt, 0.0)  # the step's strain rate
             s = np.where(s > 0, np.maximum(s + sd, 0.0), s)
         G = s[:, None] * (self.d0 + d1) / (self.l0 + l1)[:, None]  # element pulls its ends together
         n = self.n
