@@ -6,6 +6,10 @@ The stored file was produced by this script on the code as it was before the pac
 was reorganised (commit dccfda4); ``tests/test_golden.py`` replays the same seeds and actions on
 the current code and demands bit-identical observations, rewards, flags and info values. Each
 case is a function of the public API only, so the script runs on both layouts.
+
+One case was recorded again since, on purpose: ``flex_tilted_n20_noise_damped`` (axial damping with
+the reel running), after the Kelvin-Voigt strain rate came to include the deployer element's
+natural-length rate (CHANGELOG, "Fixed"); every other case is the original recording.
 """
 from __future__ import annotations
 
