@@ -147,6 +147,40 @@ def test_the_reel_length_error_is_not_carried_by_undamped_axial_waves():
     assert undamped > 1.0 and damped > 0.5 * undamped, (undamped, damped)
 
 
+def test_a_command_step_holds_every_scheme_to_first_order_and_a_smooth_command_does_not():
+    # the model problem (docs/physics/accuracy.md): a linear chain with the tether's parameters pulled by a 7.5 N
+    # force step, against its exact modal solution. The axial wave front the step launches keeps node 1's error
+    # first order in dt for the implicit midpoint rule and for the dissipative TR-BDF2 alike (5.9 and 7.6 m at
+    # 1 s, orders 0.7-1.3 down to 1/8 s); the same force rising smoothly over 60 s is second order
+    mass, stiffness = accuracy.chain_model(accuracy.task("retrieval").tether)
+    exact = 7.5 * accuracy.chain_exact_step(mass, stiffness, np.arange(1.0, 301.0))
+    # the modal solution agrees with a fine run of the scheme over the first second
+    assert exact[0] == pytest.approx(accuracy.chain_integrate(mass, stiffness, 1024, 1.0, lambda t: 7.5)[0], rel=1e-4)
+    for scheme in ("midpoint", "tr-bdf2"):
+        e = [np.abs(accuracy.chain_integrate(mass, stiffness, k, 300.0, lambda t: 7.5 if t > 0 else 0.0, scheme)
+                    - exact).max() for k in (1, 8)]
+        assert e[0] > 3.0 and math.log2(e[0] / e[1]) / 3 < 1.4, (scheme, e)
+
+    def smooth(t):
+        return 7.5 * accuracy.smoothstep(t / 60.0)
+
+    fine = accuracy.chain_integrate(mass, stiffness, 256, 300.0, smooth)
+    e = [np.abs(accuracy.chain_integrate(mass, stiffness, k, 300.0, smooth) - fine).max() for k in (2, 8)]
+    assert e[0] < 0.05 and math.log2(e[0] / e[1]) / 2 > 1.8, e
+
+
+def test_the_reel_converges_at_second_order_under_a_smooth_command():
+    # the full model, the retrieval's start, the command rising smoothly by 7.5 N over 60 s from the measured
+    # tension: the deployed length errs by 0.022 m at 1 s against dt/128 and falls at order 1.8-2.1; from the
+    # rigid model's equilibrium tension (a 1.6 N step at t = 0) by 0.56 m, at orders 0.6-1.4
+    ref = accuracy.smooth_haul_in_run(128, 95.0)
+    e = [np.abs(accuracy.smooth_haul_in_run(k, 95.0) - ref).max() for k in (1, 2, 8)]
+    assert e[0] < 0.05 and math.log2(e[1] / e[2]) / 2 > 1.7, e
+    stepped = np.abs(accuracy.smooth_haul_in_run(1, 95.0, from_measured=False)
+                     - accuracy.smooth_haul_in_run(128, 95.0, from_measured=False)).max()
+    assert stepped > 10 * e[0], (stepped, e)
+
+
 @pytest.mark.slow
 def test_the_late_retrieval_agrees_up_to_its_deterministic_horizon():
     # docs/physics/accuracy.md: a 1e-9 rad start change moves the deflection by 1 % of its peak from about
