@@ -46,7 +46,7 @@ class FailurePenalty(gym.Wrapper):
         return obs, reward, terminated, truncated, info
 
 
-def final_angle_cost(criterion, penalty: float):
+def final_angle_cost(criterion, penalty: float, task_name: str | None = None):
     """The training-time final-angle cost of a task whose success criterion (``criterion``, a
     :class:`~tether_env.tasks.SuccessCriterion` with ``final_angle_deg``) bounds the final libration
     angle: ``cost(theta, phi) = penalty * max(0, (a_T - a_lim / 2) / (a_lim / 2))`` with
@@ -56,11 +56,13 @@ def final_angle_cost(criterion, penalty: float):
     :meth:`~tether_env.tasks.SuccessCriterion.final_broken`, still holds), ``penalty`` at the limit
     (the cost of a failure, as :class:`FailurePenalty`'s), linear beyond: the learner aims inside
     the criterion with a margin instead of at its edge. Shared by :class:`FinalAnglePenalty` and
-    :func:`vec_final_angle_penalty`.
+    :func:`vec_final_angle_penalty`; ``task_name`` names the task in the error for a criterion without
+    ``final_angle_deg``.
     """
     limit = getattr(criterion, "final_angle_deg", None)
     if limit is None:
-        raise ValueError("final_angle_penalty needs a task whose success criterion has final_angle_deg")
+        raise ValueError("final_angle_penalty needs a task whose success criterion has final_angle_deg "
+                         f"(task {task_name!r} has none)")
     half_limit = 0.5 * float(np.radians(limit))
     margin = dataclasses.replace(criterion, final_angle_deg=0.5 * float(limit))  # the rule at half the limit
 
@@ -83,11 +85,8 @@ class FinalAnglePenalty(gym.Wrapper):
     def __init__(self, env: gym.Env, penalty: float):
         super().__init__(env)
         spec = getattr(getattr(env.unwrapped, "config", None), "task_spec", None)
-        if getattr(getattr(spec, "success", None), "final_angle_deg", None) is None:
-            raise ValueError("final_angle_penalty needs a task whose success criterion has final_angle_deg "
-                             f"(the environment's task: {getattr(spec, 'name', None)!r})")
         self.penalty = float(penalty)
-        self.cost = final_angle_cost(spec.success, self.penalty)
+        self.cost = final_angle_cost(getattr(spec, "success", None), self.penalty, getattr(spec, "name", None))
         self.margin = self.cost.margin
 
     def step(self, action):
@@ -267,11 +266,11 @@ def vec_final_length_penalty(venv, penalty: float, criterion):
     return _vec_episode_end_cost(venv, "VecFinalLengthPenalty", cost)
 
 
-def vec_final_angle_penalty(venv, penalty: float, criterion):
+def vec_final_angle_penalty(venv, penalty: float, criterion, task_name: str | None = None):
     """:class:`FinalAnglePenalty` for a ``VecEnv`` (so also the batched env): where a copy reaches
     the time limit, ``reward -= cost(theta, phi)`` with :func:`final_angle_cost` of ``criterion``
     (the task's :class:`~tether_env.tasks.SuccessCriterion`) and the step's info (training only)."""
-    cost = final_angle_cost(criterion, penalty)
+    cost = final_angle_cost(criterion, penalty, task_name)
     return _vec_episode_end_cost(venv, "VecFinalAnglePenalty",
                                  lambda info, time_limit: cost(info["theta"], info["phi"]) if time_limit else 0.0)
 
@@ -517,10 +516,7 @@ def make_vec_env(env_id: str, n_envs: int = 1, env_kwargs: dict[str, Any] | None
             venv = vec_failure_penalty(venv, failure_penalty)
         if final_angle_penalty:
             spec = get_task((env_kwargs or {}).get("task", "stationkeeping"))
-            if spec.success.final_angle_deg is None:
-                raise ValueError("final_angle_penalty needs a task whose success criterion has final_angle_deg "
-                                 f"(task {spec.name!r} has none)")
-            venv = vec_final_angle_penalty(venv, float(final_angle_penalty), spec.success)
+            venv = vec_final_angle_penalty(venv, float(final_angle_penalty), spec.success, spec.name)
         venv.action_space.seed(seed)
     else:
         if observation_entries:

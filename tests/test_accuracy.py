@@ -22,6 +22,7 @@ from tether_env.sim.params import InitialConditions, NumericsParams
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "tools"))
 
 import accuracy  # noqa: E402
+import reel_accuracy  # noqa: E402
 
 
 def _tip(dt: float, duration: float = 1200.0) -> np.ndarray:
@@ -119,15 +120,15 @@ def test_the_step_convergence_tool_runs_an_agent_in_its_task(tmp_path, capsys):
 def test_the_reel_events_are_located_within_the_step():
     # deployment under 0.8 T_eq for 400 s (8 insertions): against dt/64 the default step errs by 0.1 m in the
     # length; an insertion taken at the end of the step that crossed h* erred by 1.8 m (first order)
-    ref = accuracy.reel_run(1.0 / 64, 400.0)
-    assert abs(accuracy.reel_run(1.0, 400.0) - ref) < 0.3
+    ref = reel_accuracy.reel_run(1.0 / 64, 400.0)
+    assert abs(reel_accuracy.reel_run(1.0, 400.0) - ref) < 0.3
 
 
 def test_a_small_damping_does_not_hold_back_the_pay_out():
     # deployment under 0.8 T_eq for 400 s: a Kelvin-Voigt damping of 30 N s (its strain rate l'/h - l h'/h^2)
     # moves the deployed length by 0.008 m; with the strain rate taken as l'/h alone, paying out at constant
     # strain was damped as stretching and the length fell short by 392 m
-    assert abs(accuracy.reel_run(1.0, 400.0, axial_damping=30.0) - accuracy.reel_run(1.0, 400.0)) < 0.1
+    assert abs(reel_accuracy.reel_run(1.0, 400.0, axial_damping=30.0) - reel_accuracy.reel_run(1.0, 400.0)) < 0.1
 
 
 def test_the_reel_length_error_is_not_carried_by_undamped_axial_waves():
@@ -152,20 +153,21 @@ def test_a_command_step_holds_every_scheme_to_first_order_and_a_smooth_command_d
     # force step, against its exact modal solution. The axial wave front the step launches keeps node 1's error
     # first order in dt for the implicit midpoint rule and for the dissipative TR-BDF2 alike (5.9 and 7.6 m at
     # 1 s, orders 0.7-1.3 down to 1/8 s); the same force rising smoothly over 60 s is second order
-    mass, stiffness = accuracy.chain_model(accuracy.task("retrieval").tether)
-    exact = 7.5 * accuracy.chain_exact_step(mass, stiffness, np.arange(1.0, 301.0))
+    mass, stiffness = reel_accuracy.chain_model(reel_accuracy.task("retrieval").tether)
+    exact = 7.5 * reel_accuracy.chain_exact_step(mass, stiffness, np.arange(1.0, 301.0))
     # the modal solution agrees with a fine run of the scheme over the first second
-    assert exact[0] == pytest.approx(accuracy.chain_integrate(mass, stiffness, 1024, 1.0, lambda t: 7.5)[0], rel=1e-4)
+    first_second = reel_accuracy.chain_integrate(mass, stiffness, 1024, 1.0, lambda t: 7.5)[0]
+    assert exact[0] == pytest.approx(first_second, rel=1e-4)
     for scheme in ("midpoint", "tr-bdf2"):
-        e = [np.abs(accuracy.chain_integrate(mass, stiffness, k, 300.0, lambda t: 7.5 if t > 0 else 0.0, scheme)
+        e = [np.abs(reel_accuracy.chain_integrate(mass, stiffness, k, 300.0, lambda t: 7.5 if t > 0 else 0.0, scheme)
                     - exact).max() for k in (1, 8)]
         assert e[0] > 3.0 and math.log2(e[0] / e[1]) / 3 < 1.4, (scheme, e)
 
     def smooth(t):
-        return 7.5 * accuracy.smoothstep(t / 60.0)
+        return 7.5 * reel_accuracy.smoothstep(t / 60.0)
 
-    fine = accuracy.chain_integrate(mass, stiffness, 256, 300.0, smooth)
-    e = [np.abs(accuracy.chain_integrate(mass, stiffness, k, 300.0, smooth) - fine).max() for k in (2, 8)]
+    fine = reel_accuracy.chain_integrate(mass, stiffness, 256, 300.0, smooth)
+    e = [np.abs(reel_accuracy.chain_integrate(mass, stiffness, k, 300.0, smooth) - fine).max() for k in (2, 8)]
     assert e[0] < 0.05 and math.log2(e[0] / e[1]) / 2 > 1.8, e
 
 
@@ -173,11 +175,11 @@ def test_the_reel_converges_at_second_order_under_a_smooth_command():
     # the full model, the retrieval's start, the command rising smoothly by 7.5 N over 60 s from the measured
     # tension: the deployed length errs by 0.022 m at 1 s against dt/128 and falls at order 1.8-2.1; from the
     # rigid model's equilibrium tension (a 1.6 N step at t = 0) by 0.56 m, at orders 0.6-1.4
-    ref = accuracy.smooth_haul_in_run(128, 95.0)
-    e = [np.abs(accuracy.smooth_haul_in_run(k, 95.0) - ref).max() for k in (1, 2, 8)]
+    ref = reel_accuracy.smooth_haul_in_run(128, 95.0)
+    e = [np.abs(reel_accuracy.smooth_haul_in_run(k, 95.0) - ref).max() for k in (1, 2, 8)]
     assert e[0] < 0.05 and math.log2(e[1] / e[2]) / 2 > 1.7, e
-    stepped = np.abs(accuracy.smooth_haul_in_run(1, 95.0, from_measured=False)
-                     - accuracy.smooth_haul_in_run(128, 95.0, from_measured=False)).max()
+    stepped = np.abs(reel_accuracy.smooth_haul_in_run(1, 95.0, from_measured=False)
+                     - reel_accuracy.smooth_haul_in_run(128, 95.0, from_measured=False)).max()
     assert stepped > 10 * e[0], (stepped, e)
 
 
@@ -197,7 +199,7 @@ def test_the_late_retrieval_agrees_up_to_its_deterministic_horizon():
 @pytest.mark.slow
 def test_the_reel_running_error_is_what_the_docs_state():
     # docs/physics/accuracy.md: 0.13 m at the default step against the converged run, below 1 m
-    r = accuracy.reel_running()
+    r = reel_accuracy.reel_running()
     e = r["errors_m"]
     assert 0.05 < e["1"] < 1.0, e
     # once the step resolves the deployer element's axial waves the error falls at about second order

@@ -53,11 +53,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # the sibling st
 
 import step_convergence  # noqa: E402
 import verify  # noqa: E402
-from reel_accuracy import (  # noqa: E402,F401  (the reel's known limits; re-exported for the report's readers)
-    CHAIN_STEP_N, HAUL_IN_TENSION, REEL_REFERENCE_STEP, REEL_STEPS, SMOOTH_RAMP_S, chain_exact_step, chain_integrate,
-    chain_model, haul_in_run, law_tensions, reel_law_retrieval, reel_markdown, reel_order_limit, reel_run,
-    reel_running, smooth_haul_in_run, smoothstep,
-)
+from reel_accuracy import reel_law_retrieval, reel_markdown, reel_order_limit, reel_running  # noqa: E402
 from verify import retrieval_run  # noqa: E402  (the retrieval under the reference law)
 
 from agents.evaluate import policy_factory  # noqa: E402

@@ -65,11 +65,22 @@ def reel_running(steps=REEL_STEPS, reference=REEL_REFERENCE_STEP, duration: floa
                                    for r in tolerances}}
 
 
+def _orders(errors: dict) -> list:
+    """The orders between successive halvings of the step, ``log2(e_k / e_{k+1})`` (``None`` where an error is 0)."""
+    e = list(errors.values())
+    return [math.log2(x / y) if x > 0 and y > 0 else None for x, y in zip(e, e[1:])]
+
+
+def _retrieval_start(time_step: float) -> FlexibleSimulator:
+    """The flexible simulator at the retrieval task's start, at integrator step ``time_step`` [s]."""
+    spec = task("retrieval")
+    return FlexibleSimulator(spec.tether, spec.numerics.replace(time_step=time_step), spec.initial)
+
+
 def haul_in_run(time_step: float, duration_s: float, tensions) -> np.ndarray:
     """The retrieval task's start under the tension commands ``tensions`` [N] (one a second, held; no current, the
     attachment fixed) at integrator step ``time_step``: the deployed length [m] at each second."""
-    spec = task("retrieval")
-    sim = FlexibleSimulator(spec.tether, spec.numerics.replace(time_step=time_step), spec.initial)
+    sim = _retrieval_start(time_step)
     lengths = [float(sim.measure_array()[M_LENGTH])]
     for k in range(int(round(duration_s))):
         sim.advance(1.0, current=0.0, tension=float(tensions[k]))
@@ -81,9 +92,8 @@ def law_tensions(time_step: float, duration_s: float) -> list:
     """The retrieval's tension law alone (the reference controller without its current and its wave-absorbing
     attachment, as :func:`verify.retrieval_run` with ``law_current=False, wave=False``), closed loop at step
     ``time_step``: its tension command [N] of each second."""
-    spec = task("retrieval")
-    sim = FlexibleSimulator(spec.tether, spec.numerics.replace(time_step=time_step), spec.initial)
-    law = ReferenceController(spec.tether, gains_for("retrieval"), current=False, wave_absorbing=False)
+    sim = _retrieval_start(time_step)
+    law = ReferenceController(task("retrieval").tether, gains_for("retrieval"), current=False, wave_absorbing=False)
     commands = []
     for _ in range(int(round(duration_s))):
         c = law(sim.measure())
@@ -115,9 +125,7 @@ def reel_law_retrieval(divisors=(1, 2, 4, 8, 16, 32), ref_divisor: int = 64, dur
             n = min(len(length), len(ref))
             errors[str(k)] = float(np.abs(length[:n] - ref[:n]).max())
             early[str(k)] = float(abs(length[10] - ref[10]))
-        e = list(errors.values())
-        return {"errors_m": errors, "errors_at_10s_m": early,
-                "orders": [math.log2(a / b) if a > 0 and b > 0 else None for a, b in zip(e, e[1:])]}
+        return {"errors_m": errors, "errors_at_10s_m": early, "orders": _orders(errors)}
 
     for eta in dampings:
         out["cases"][f"{eta:g}"] = case(lambda dt, eta=eta: retrieval_run(
@@ -155,11 +163,18 @@ def chain_model(tether: TetherParams, n_elements: int = 45) -> tuple[np.ndarray,
     return mass, stiffness
 
 
+def chain_modes(mass: np.ndarray, stiffness: np.ndarray):
+    """``(w2, modes, root)``: the squared frequencies [rad^2/s^2] and the orthonormal modes of the symmetric
+    problem ``M^-1/2 K M^-1/2``, and ``root = M^-1/2`` (as a vector)."""
+    root = 1.0 / np.sqrt(mass)
+    w2, modes = np.linalg.eigh(root[:, None] * stiffness * root[None, :])
+    return w2, modes, root
+
+
 def chain_exact_step(mass: np.ndarray, stiffness: np.ndarray, times) -> np.ndarray:
     """Node 1's displacement [m] at ``times`` [s] under a unit force step on node 1 at t = 0 from rest, exactly:
     modal superposition of ``M x'' + K x = e_1`` (the rigid-body mode included)."""
-    root = 1.0 / np.sqrt(mass)
-    w2, modes = np.linalg.eigh(root[:, None] * stiffness * root[None, :])
+    w2, modes, root = chain_modes(mass, stiffness)
     load = modes.T @ (root * np.eye(len(mass))[0])
     elastic = w2 > 1e-12 * w2.max()
     out = []
@@ -214,22 +229,17 @@ def smooth_haul_in_run(divisor: int, duration_s: float, ramp_s: float = SMOOTH_R
     (:func:`smoothstep` over ``ramp_s``) by :data:`CHAIN_STEP_N`, set anew at each integrator step's midpoint
     (steps of ``1/divisor`` s), from the tension measured at the start (``from_measured``; else from the
     full-length equilibrium tension of the rigid model, a step at t = 0): the deployed length [m] each second."""
-    spec = task("retrieval")
+    tether = task("retrieval").tether
     dt = 1.0 / divisor
-    sim = FlexibleSimulator(spec.tether, spec.numerics.replace(time_step=dt), spec.initial)
+    sim = _retrieval_start(dt)
     start = float(sim.measure_array()[M_TENSION]) if from_measured else analysis.equilibrium_tension(
-        spec.tether, spec.tether.full_length)
+        tether, tether.full_length)
     out = []
     for s in range(int(round(duration_s * divisor))):
         sim.advance(dt, current=0.0, tension=start + CHAIN_STEP_N * smoothstep((s + 0.5) * dt / ramp_s))
         if (s + 1) % divisor == 0:
             out.append(float(sim.measure_array()[M_LENGTH]))
     return np.asarray(out)
-
-
-def _orders(errors: dict) -> list:
-    e = list(errors.values())
-    return [math.log2(x / y) if x > 0 and y > 0 else None for x, y in zip(e, e[1:])]
 
 
 def reel_order_limit(divisors=(1, 2, 4, 8, 16, 32), duration_s: float = 300.0, haul_in_s: float = 95.0,
@@ -241,8 +251,7 @@ def reel_order_limit(divisors=(1, 2, 4, 8, 16, 32), duration_s: float = 300.0, h
     model, the deployed length over ``haul_in_s`` under a smooth command (:func:`smooth_haul_in_run`) from the
     measured tension and from the equilibrium tension (a 1.6 N step at t = 0), against ``dt/ref_divisor``."""
     mass, stiffness = chain_model(task("retrieval").tether)
-    root = 1.0 / np.sqrt(mass)
-    w_max = float(np.sqrt(np.linalg.eigvalsh(root[:, None] * stiffness * root[None, :]).max()))
+    w_max = float(np.sqrt(chain_modes(mass, stiffness)[0].max()))
     exact = CHAIN_STEP_N * chain_exact_step(mass, stiffness, np.arange(1.0, duration_s + 1.0))
     out = {"duration_s": duration_s, "omega_max_rad_s": w_max, "force_step_N": CHAIN_STEP_N,
            "ramp_s": SMOOTH_RAMP_S, "chain_step": {}, "haul_in_s": haul_in_s, "reference_divisor": ref_divisor}
