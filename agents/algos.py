@@ -178,13 +178,10 @@ def split_hyperparams(hp: dict[str, Any]) -> tuple[dict[str, Any], dict[str, Any
     return meta, kwargs
 
 
-def make_model(algo: str, env, hyperparams: dict[str, Any], seed: int | None = None,
-               tensorboard_log: str | None = None, verbose: int = 0):
-    """Build ``ALGOS[algo]`` on ``env`` from a hyperparameter entry (meta keys are ignored here)."""
-    algo = algo.lower()
-    if algo not in ALGOS:
-        raise ValueError(f"algo must be one of {sorted(ALGOS)}, got {algo!r}")
-    meta, kwargs = split_hyperparams(hyperparams)
+def _algo_kwargs(kwargs: dict[str, Any]) -> dict[str, Any]:
+    """An entry's algorithm keyword arguments as the SB3 constructor takes them (schedules, policy
+    kwargs, a ``train_freq`` tuple)."""
+    kwargs = dict(kwargs)
     for k in ("learning_rate", "clip_range"):
         if k in kwargs:
             kwargs[k] = _schedule(kwargs[k])
@@ -192,6 +189,36 @@ def make_model(algo: str, env, hyperparams: dict[str, Any], seed: int | None = N
         kwargs["policy_kwargs"] = _policy_kwargs(kwargs["policy_kwargs"])
     if "train_freq" in kwargs and isinstance(kwargs["train_freq"], list):
         kwargs["train_freq"] = tuple(kwargs["train_freq"])
+    return kwargs
+
+
+def load_model(algo: str, path: str, env, overrides: dict[str, Any] | None = None, device: str = "auto",
+               tensorboard_log: str | None = None):
+    """Load a saved ``ALGOS[algo]`` model onto ``env`` to train on, with the algorithm hyperparameters in
+    ``overrides`` (e.g. ``{"learning_rate": 1e-4}``, entry format) in place of the saved ones: SB3's
+    ``load`` sets them before it rebuilds the schedules and buffers. The network is the checkpoint's,
+    so ``policy`` and ``policy_kwargs`` cannot change (``ValueError``); meta keys are not algorithm
+    hyperparameters and are refused too."""
+    algo = algo.lower()
+    if algo not in ALGOS:
+        raise ValueError(f"algo must be one of {sorted(ALGOS)}, got {algo!r}")
+    overrides = dict(overrides or {})
+    fixed = sorted(k for k in overrides if k in ("policy", "policy_kwargs") or k in META_KEYS)
+    if fixed:
+        raise ValueError(f"{', '.join(fixed)} cannot change when a saved model is loaded to train on: the "
+                         "network is the checkpoint's and meta keys are not algorithm hyperparameters")
+    return ALGOS[algo].load(path, env=env, device=device, tensorboard_log=tensorboard_log,
+                            **_algo_kwargs(overrides))
+
+
+def make_model(algo: str, env, hyperparams: dict[str, Any], seed: int | None = None,
+               tensorboard_log: str | None = None, verbose: int = 0):
+    """Build ``ALGOS[algo]`` on ``env`` from a hyperparameter entry (meta keys are ignored here)."""
+    algo = algo.lower()
+    if algo not in ALGOS:
+        raise ValueError(f"algo must be one of {sorted(ALGOS)}, got {algo!r}")
+    meta, kwargs = split_hyperparams(hyperparams)
+    kwargs = _algo_kwargs(kwargs)
     noise_type = meta.get("noise_type")
     if noise_type and algo in OFF_POLICY:
         n = env.action_space.shape[0]

@@ -173,6 +173,36 @@ def test_resume(tmp_path):
     assert cfg["eval_wall_time_s"] == 0.0 and cfg["training_steps_per_s"] >= cfg["steps_per_s"]
 
 
+def test_resume_takes_the_algorithm_hyperparameters_given_with_hp(tmp_path):
+    """``--resume`` with ``--hp learning_rate=... n_epochs=...`` trains on with those (a fine-tune at a
+    smaller step), recorded as ``resume_overrides``; without ``--hp`` the checkpoint's own are kept, and
+    the network's shape cannot change."""
+    from stable_baselines3 import PPO
+
+    common = ["--algo", "ppo", "--no-residual", "--n-envs", "1", "--eval-freq", "0", "--final-episodes", "0"]
+    out, _ = _train(tmp_path, *common, "--total-timesteps", "64", "--checkpoint-freq", "0",
+                    "--hp", "n_steps=32", "batch_size=32", "learning_rate=3e-4", name="first")
+    kept, _ = _train(tmp_path, *common, "--total-timesteps", "32", "--checkpoint-freq", "0",
+                     "--resume", str(out / "model.zip"), name="kept")
+    tuned, _ = _train(tmp_path, *common, "--total-timesteps", "32", "--checkpoint-freq", "0",
+                      "--resume", str(out / "model.zip"), "--hp", "learning_rate=1e-5", "n_epochs=3", name="tuned")
+    import yaml
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        first, k, t = (PPO.load(d / "model.zip") for d in (out, kept, tuned))
+    assert k.learning_rate == first.learning_rate == 3e-4 and k.n_epochs == first.n_epochs
+    assert t.learning_rate == 1e-5 and t.lr_schedule(1.0) == 1e-5 and t.n_epochs == 3
+    assert t.policy.optimizer.param_groups[0]["lr"] == 1e-5  # the last update stepped at it
+    assert yaml.safe_load((tuned / "config.yaml").read_text())["resume_overrides"] == {
+        "learning_rate": 1e-5, "n_epochs": 3}
+    assert yaml.safe_load((kept / "config.yaml").read_text())["resume_overrides"] == {}
+    from agents.training.config import TrainConfig, resolve
+
+    with pytest.raises(SystemExit, match="policy_kwargs cannot change on --resume"):
+        resolve(TrainConfig(resume=str(out / "model.zip"), hp=['{"policy_kwargs": {"net_arch": [8]}}']))
+
+
 def test_residual_wrapper_zero_action_is_reference():
     import gymnasium as gym
 

@@ -53,7 +53,8 @@ class TrainConfig:
         "help": "seed of the model and of the training envs (env i: seed + i)"})
     out: str | None = field(default=None, metadata={"help": "run directory (default runs/<algo>-<date-time>)"})
     resume: str | None = field(default=None, metadata={
-        "help": "checkpoint .zip to continue from (VecNormalize stats next to it are loaded too); trusted files only"})
+        "help": "checkpoint .zip to continue from (VecNormalize stats next to it are loaded too; algorithm "
+                "hyperparameters given with --hp, e.g. learning_rate=1e-4, replace the saved ones); trusted files only"})
     hyperparams: str | None = field(default=None, metadata={
         "help": "hyperparameter YAML (rl-zoo3 format, keyed by env id with a 'default' key); "
                 "default the per-algorithm files agents/hyperparams/<algo>.yml"})
@@ -202,9 +203,23 @@ def resolve(cfg: TrainConfig) -> dict:
                 "train_reward_weights": _train_reward_weights(meta.get("train_reward_weights")),
                 "imitation": _imitation(meta.get("imitation"), cfg.task, algo),
                 "value_warmup_steps": _value_warmup_steps(meta.get("value_warmup_steps", 0), algo),
+                "resume_overrides": _resume_overrides(cfg),
                 "options": dataclasses.asdict(cfg)}
     _check_plan_labels(resolved)
     return resolved
+
+
+def _resume_overrides(cfg: TrainConfig) -> dict | None:
+    """On ``--resume``, the algorithm hyperparameters given with ``--hp`` (``learning_rate``, ``clip_range``,
+    ``n_epochs``, ...), which the loaded model takes instead of its saved ones (``agents.algos.load_model``);
+    the entry's others are the checkpoint's. ``None`` without ``--resume``."""
+    if not cfg.resume:
+        return None
+    _, given = split_hyperparams(parse_env_kwargs(cfg.hp))
+    fixed = sorted(k for k in given if k in ("policy", "policy_kwargs"))
+    if fixed:
+        raise SystemExit(f"--hp {', '.join(fixed)} cannot change on --resume: the network is the checkpoint's")
+    return given
 
 
 def _value_warmup_steps(steps, algo: str) -> int:

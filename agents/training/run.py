@@ -35,7 +35,7 @@ import torch
 import yaml
 from stable_baselines3.common.vec_env import VecNormalize
 
-from agents.algos import ALGOS, make_model
+from agents.algos import load_model, make_model
 from agents.cli import parser_from_dataclass
 from agents.envs import make_vec_env
 from agents.training.evaluation import evaluate_reference, run_episodes, summarize
@@ -166,7 +166,7 @@ def _model(cfg: TrainConfig, r: dict, venv):
                   file=sys.stderr)
     if cfg.resume:
         warnings.warn(PICKLE_WARNING.format(path=cfg.resume))
-        return ALGOS[r["algo"]].load(cfg.resume, env=venv, device=cfg.device, tensorboard_log=tb)
+        return load_model(r["algo"], cfg.resume, venv, r["resume_overrides"], device=cfg.device, tensorboard_log=tb)
     hp = dict(r["hyperparams"])
     hp["device"] = cfg.device
     return make_model(r["algo"], venv, hp, seed=cfg.seed, tensorboard_log=tb, verbose=cfg.verbose)
