@@ -53,7 +53,8 @@ INHERIT_KEY = "inherit"  # an entry's "inherit: <algo>/<entry>": that entry, thi
 # keys of a hyperparameter entry that are not constructor arguments of the algorithm
 META_KEYS = ("n_timesteps", "n_envs", "normalize", "env_kwargs", "residual", "residual_scale", "residual_channels",
              "residual_base", "residual_compose", "failure_penalty",
-             "libration_shaping", "length_shaping", "time_feature", "observation_entries", "final_angle_penalty",
+             "libration_shaping", "out_of_plane_shaping", "length_shaping", "time_feature", "observation_entries",
+             "final_angle_penalty",
              "final_length_penalty",
              "time_to_target_cost", "limit_penalty", "early_end_time_cost",
              "train_reward_weights", "imitation", "value_warmup_steps",

@@ -338,6 +338,23 @@ def vec_success_cost(venv, spec, time_weight: float, limit_penalty: float, step_
     return VecSuccessCost(venv)
 
 
+def _angles(obs):
+    """``theta, phi, theta', phi'`` [rad; rates in ``d/d(w t)``] of observations ``obs`` (``(n, 22)``, the
+    env's scaled vector; entries beyond the 22nd, such as :class:`TimeFeature`'s, are ignored)."""
+    o = np.asarray(obs, dtype=np.float64)
+    o = (o.reshape(1, -1) if o.ndim == 1 else o)[:, : len(OBS_NAMES)]
+    # the observation divides angles by ANGLE_SCALE and rates by ANGLE_SCALE * w (tether_env.env.spaces)
+    return tuple(ANGLE_SCALE * o[:, OBS_NAMES.index(n)] for n in ("theta", "phi", "theta_rate", "phi_rate"))
+
+
+def out_of_plane_energy(obs) -> np.ndarray:
+    """The linearised out-of-plane libration energy ``1/2 (phi'^2 + 4 phi^2)`` [rad^2] of observations
+    ``obs`` (as :func:`libration_energy`): the roll part, which the current excites through the field's
+    inclination and which an electrodynamic agent leaves at the end when it fails the final angle."""
+    _, ph, _, phr = _angles(obs)
+    return 0.5 * (phr ** 2 + 4.0 * ph ** 2)
+
+
 def libration_energy(obs) -> np.ndarray:
     """The linearised libration energy of observations ``obs`` (``(n, 22)``, the env's scaled vector;
     entries beyond the 22nd, such as :class:`TimeFeature`'s, are ignored) [rad^2]:
@@ -347,13 +364,8 @@ def libration_energy(obs) -> np.ndarray:
     ``phi'' + 4 phi = 0`` (rigid-body pitch and roll frequencies ``sqrt(3) w`` and ``2 w``):
     this is their sum of conserved energies, which only the control changes.
     """
-    o = np.asarray(obs, dtype=np.float64)
-    o = (o.reshape(1, -1) if o.ndim == 1 else o)[:, : len(OBS_NAMES)]
-    i = {n: OBS_NAMES.index(n) for n in ("theta", "phi", "theta_rate", "phi_rate")}
-    # the observation divides angles by ANGLE_SCALE and rates by ANGLE_SCALE * w (tether_env.env.spaces)
-    th, ph = ANGLE_SCALE * o[:, i["theta"]], ANGLE_SCALE * o[:, i["phi"]]
-    thr, phr = ANGLE_SCALE * o[:, i["theta_rate"]], ANGLE_SCALE * o[:, i["phi_rate"]]
-    return 0.5 * (thr ** 2 + 3.0 * th ** 2) + 0.5 * (phr ** 2 + 4.0 * ph ** 2)
+    th, _, thr, _ = _angles(obs)
+    return 0.5 * (thr ** 2 + 3.0 * th ** 2) + out_of_plane_energy(obs)
 
 
 def length_error(obs) -> np.ndarray:
@@ -400,6 +412,13 @@ def vec_libration_shaping(venv, weight: float, gamma: float):
     arrives at once instead of over the following periods.
     """
     return vec_potential_shaping(venv, lambda obs: -weight * libration_energy(obs), gamma)
+
+
+def vec_out_of_plane_shaping(venv, weight: float, gamma: float):
+    """:func:`vec_potential_shaping` with ``Phi(s) = -weight * out_of_plane_energy(s)``: beside
+    :func:`vec_libration_shaping`, a price on the roll energy alone, which with the episode's end terminal
+    is a terminal cost on the final out-of-plane energy (the amplitude, whatever the phase)."""
+    return vec_potential_shaping(venv, lambda obs: -weight * out_of_plane_energy(obs), gamma)
 
 
 def vec_length_shaping(venv, weight: float, gamma: float):
@@ -461,7 +480,8 @@ def make_vec_env(env_id: str, n_envs: int = 1, env_kwargs: dict[str, Any] | None
                  libration_shaping: float = 0.0, gamma: float = 0.99, time_feature: bool = False,
                  time_limit_terminal: bool = False, final_angle_penalty: float = 0.0,
                  final_length_penalty: float = 0.0, time_to_target_cost: float = 0.0, limit_penalty: float = 0.0,
-                 observation_entries=None, early_end_time_cost: bool = False, length_shaping: float = 0.0):
+                 observation_entries=None, early_end_time_cost: bool = False, length_shaping: float = 0.0,
+                 out_of_plane_shaping: float = 0.0):
     """``n_envs`` monitored envs as a Stable-Baselines3 ``VecEnv``.
 
     ``observation_entries``: the agent observes only these entries (:class:`ObservationEntries`).
@@ -482,7 +502,7 @@ def make_vec_env(env_id: str, n_envs: int = 1, env_kwargs: dict[str, Any] | None
 
     ``libration_shaping`` > 0 adds :func:`vec_libration_shaping` with that weight and ``gamma``
     (outside the monitor: the recorded returns stay the environment's own); ``length_shaping`` > 0
-    likewise :func:`vec_length_shaping`.
+    likewise :func:`vec_length_shaping`, and ``out_of_plane_shaping`` > 0 :func:`vec_out_of_plane_shaping`.
 
     ``vec``: ``"batched"`` -- one compiled call steps all copies (``tether_env.make_sb3_vec``,
     ``VecMonitor``, the residual and penalty wrappers applied to the batch); ``"subproc"`` --
@@ -496,9 +516,9 @@ def make_vec_env(env_id: str, n_envs: int = 1, env_kwargs: dict[str, Any] | None
         raise ValueError(f"n_envs must be an integer >= 1, got {n_envs!r}")
     if monitor_dir:
         os.makedirs(monitor_dir, exist_ok=True)
-    if (libration_shaping or length_shaping) and observation_entries:
-        raise ValueError("libration_shaping and length_shaping read the env's whole observation; they do not combine "
-                         "with observation_entries")
+    if (libration_shaping or length_shaping or out_of_plane_shaping) and observation_entries:
+        raise ValueError("libration_shaping, out_of_plane_shaping and length_shaping read the env's whole "
+                         "observation; they do not combine with observation_entries")
     if time_limit_terminal and not time_feature:
         raise ValueError("time_limit_terminal needs time_feature: without the time in the observation the "
                          "episode's end is not a state the learner can see")
@@ -542,6 +562,8 @@ def make_vec_env(env_id: str, n_envs: int = 1, env_kwargs: dict[str, Any] | None
                                 int(config.max_steps) if early_end_time_cost else None)
     if libration_shaping:
         venv = vec_libration_shaping(venv, float(libration_shaping), float(gamma))
+    if out_of_plane_shaping:
+        venv = vec_out_of_plane_shaping(venv, float(out_of_plane_shaping), float(gamma))
     if length_shaping:
         venv = vec_length_shaping(venv, float(length_shaping), float(gamma))
     if vec == "batched" and time_feature:

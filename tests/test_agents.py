@@ -415,6 +415,33 @@ def test_libration_shaping_telescopes_to_the_energy_change():
     assert diff == pytest.approx(expected, rel=1e-4, abs=1e-7)
 
 
+def test_out_of_plane_shaping_telescopes_to_the_roll_energy_change():
+    """The out-of-plane shaping with gamma = 1 adds Phi(s_T) - Phi(s_0) with Phi = -weight * 1/2 (phi'^2
+    + 4 phi^2) from the info's SI roll angle and rate: the in-plane energy, which the current also moves,
+    is not in it (the test tells the two potentials apart)."""
+    from agents.envs import vec_out_of_plane_shaping
+    from tether_env import TetherParams
+
+    kw = {"task": "electrodynamic", "control_dt": 60.0, "duration": 0.5, "actuators": ["current"]}
+    w = TetherParams().orbit_rate
+
+    def roll(info):
+        return -5.0 * 0.5 * ((info["phi_rate"] / w) ** 2 + 4 * info["phi"] ** 2)
+
+    def pitch(info):
+        return -5.0 * 0.5 * ((info["theta_rate"] / w) ** 2 + 3 * info["theta"] ** 2)
+
+    def shaped(potential):
+        return _shaped_minus_raw(kw, lambda v: vec_out_of_plane_shaping(v, 5.0, 1.0), potential, seed=4,
+                                 action_seed=2)
+
+    diff, expected, steps, _ = shaped(roll)
+    assert steps > 3 and abs(expected) > 1e-5
+    assert diff == pytest.approx(expected, rel=1e-4, abs=1e-7)
+    _, in_plane, _, _ = shaped(pitch)
+    assert abs(in_plane) > 1e-5 and abs(diff - in_plane) > 0.1 * abs(diff)
+
+
 def test_length_shaping_telescopes_to_the_length_change():
     """Length shaping with gamma = 1 adds Phi(s_T) - Phi(s_0) over an episode, where
     Phi = -weight |l - l_target| / L_f from the info's SI length and target (an independent decoding of

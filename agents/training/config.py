@@ -54,7 +54,8 @@ class TrainConfig:
     out: str | None = field(default=None, metadata={"help": "run directory (default runs/<algo>-<date-time>)"})
     resume: str | None = field(default=None, metadata={
         "help": "checkpoint .zip to continue from (VecNormalize stats next to it are loaded too; algorithm "
-                "hyperparameters given with --hp, e.g. learning_rate=1e-4, replace the saved ones); trusted files only"})
+                "hyperparameters given with --hp, e.g. learning_rate=1e-4, replace the saved ones); "
+                "trusted files only"})
     hyperparams: str | None = field(default=None, metadata={
         "help": "hyperparameter YAML (rl-zoo3 format, keyed by env id with a 'default' key); "
                 "default the per-algorithm files agents/hyperparams/<algo>.yml"})
@@ -192,6 +193,7 @@ def resolve(cfg: TrainConfig) -> dict:
                 "eval_episodes": cfg.eval_episodes if cfg.eval_episodes is not None
                 else int(meta.get("eval_episodes", 3)),
                 "libration_shaping": float(meta.get("libration_shaping", 0.0)),
+                "out_of_plane_shaping": float(meta.get("out_of_plane_shaping", 0.0)),
                 "length_shaping": float(meta.get("length_shaping", 0.0)),
                 "time_feature": bool(meta.get("time_feature", False)),
                 "observation_entries": _observation_entries(meta.get("observation_entries")),

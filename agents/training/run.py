@@ -119,6 +119,7 @@ def _training_venv(cfg: TrainConfig, r: dict, gamma: float):
                         monitor_dir=os.path.join(r["out"], "monitor"), failure_penalty=r["failure_penalty"],
                         vec=r["vec"], libration_shaping=r["libration_shaping"], gamma=gamma,
                         length_shaping=r.get("length_shaping", 0.0),
+                        out_of_plane_shaping=r.get("out_of_plane_shaping", 0.0),
                         time_feature=r["time_feature"], time_limit_terminal=r["time_feature"],
                         final_angle_penalty=r["final_angle_penalty"], final_length_penalty=r["final_length_penalty"],
                         time_to_target_cost=r["time_to_target_cost"], limit_penalty=r["limit_penalty"],
