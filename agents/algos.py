@@ -198,18 +198,23 @@ def load_model(algo: str, path: str, env, overrides: dict[str, Any] | None = Non
     """Load a saved ``ALGOS[algo]`` model onto ``env`` to train on, with the algorithm hyperparameters in
     ``overrides`` (e.g. ``{"learning_rate": 1e-4}``, entry format) in place of the saved ones: SB3's
     ``load`` sets them before it rebuilds the schedules and buffers. The network is the checkpoint's,
-    so ``policy`` and ``policy_kwargs`` cannot change (``ValueError``); meta keys are not algorithm
-    hyperparameters and are refused too."""
+    so ``policy`` and ``policy_kwargs`` cannot change (``ValueError``); ``log_std_init_channels`` sets the
+    loaded policy's exploration (:func:`set_log_std`, e.g. a narrower one to fine-tune); the other meta
+    keys are not algorithm hyperparameters and are refused."""
     algo = algo.lower()
     if algo not in ALGOS:
         raise ValueError(f"algo must be one of {sorted(ALGOS)}, got {algo!r}")
     overrides = dict(overrides or {})
+    log_std = overrides.pop("log_std_init_channels", None)
     fixed = sorted(k for k in overrides if k in ("policy", "policy_kwargs") or k in META_KEYS)
     if fixed:
         raise ValueError(f"{', '.join(fixed)} cannot change when a saved model is loaded to train on: the "
                          "network is the checkpoint's and meta keys are not algorithm hyperparameters")
-    return ALGOS[algo].load(path, env=env, device=device, tensorboard_log=tensorboard_log,
-                            **_algo_kwargs(overrides))
+    model = ALGOS[algo].load(path, env=env, device=device, tensorboard_log=tensorboard_log,
+                             **_algo_kwargs(overrides))
+    if log_std is not None:
+        set_log_std(model.policy, log_std)
+    return model
 
 
 def make_model(algo: str, env, hyperparams: dict[str, Any], seed: int | None = None,

@@ -176,7 +176,8 @@ def test_resume(tmp_path):
 def test_resume_takes_the_algorithm_hyperparameters_given_with_hp(tmp_path):
     """``--resume`` with ``--hp learning_rate=... n_epochs=...`` trains on with those (a fine-tune at a
     smaller step), recorded as ``resume_overrides``; without ``--hp`` the checkpoint's own are kept, and
-    the network's shape cannot change."""
+    the network's shape cannot change; ``log_std_init_channels`` sets the loaded policy's exploration."""
+    import numpy as np
     from stable_baselines3 import PPO
 
     common = ["--algo", "ppo", "--no-residual", "--n-envs", "1", "--eval-freq", "0", "--final-episodes", "0"]
@@ -185,7 +186,8 @@ def test_resume_takes_the_algorithm_hyperparameters_given_with_hp(tmp_path):
     kept, _ = _train(tmp_path, *common, "--total-timesteps", "32", "--checkpoint-freq", "0",
                      "--resume", str(out / "model.zip"), name="kept")
     tuned, _ = _train(tmp_path, *common, "--total-timesteps", "32", "--checkpoint-freq", "0",
-                      "--resume", str(out / "model.zip"), "--hp", "learning_rate=1e-5", "n_epochs=3", name="tuned")
+                      "--resume", str(out / "model.zip"), "--hp", "learning_rate=1e-5", "n_epochs=3",
+                      "log_std_init_channels=[-2.5,-2.5,-2.5]", name="tuned")
     import yaml
 
     with warnings.catch_warnings():
@@ -195,7 +197,10 @@ def test_resume_takes_the_algorithm_hyperparameters_given_with_hp(tmp_path):
     assert t.learning_rate == 1e-5 and t.lr_schedule(1.0) == 1e-5 and t.n_epochs == 3
     assert t.policy.optimizer.param_groups[0]["lr"] == 1e-5  # the last update stepped at it
     assert yaml.safe_load((tuned / "config.yaml").read_text())["resume_overrides"] == {
-        "learning_rate": 1e-5, "n_epochs": 3}
+        "learning_rate": 1e-5, "n_epochs": 3, "log_std_init_channels": [-2.5] * 3}
+    # the exploration was set at the load (and moved by one small update at most)
+    assert np.allclose(t.policy.log_std.detach().numpy(), -2.5, atol=0.01)
+    assert not np.allclose(first.policy.log_std.detach().numpy(), -2.5, atol=0.5)
     assert yaml.safe_load((kept / "config.yaml").read_text())["resume_overrides"] == {}
     from agents.training.config import TrainConfig, resolve
 

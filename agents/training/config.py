@@ -213,11 +213,13 @@ def resolve(cfg: TrainConfig) -> dict:
 
 def _resume_overrides(cfg: TrainConfig) -> dict | None:
     """On ``--resume``, the algorithm hyperparameters given with ``--hp`` (``learning_rate``, ``clip_range``,
-    ``n_epochs``, ...), which the loaded model takes instead of its saved ones (``agents.algos.load_model``);
-    the entry's others are the checkpoint's. ``None`` without ``--resume``."""
+    ``n_epochs``, ...) and ``log_std_init_channels``, which the loaded model takes instead of its saved ones
+    (``agents.algos.load_model``); the entry's others are the checkpoint's. ``None`` without ``--resume``."""
     if not cfg.resume:
         return None
-    _, given = split_hyperparams(parse_env_kwargs(cfg.hp))
+    meta, given = split_hyperparams(parse_env_kwargs(cfg.hp))
+    if "log_std_init_channels" in meta:  # the loaded policy's exploration, set after the load
+        given["log_std_init_channels"] = meta["log_std_init_channels"]
     fixed = sorted(k for k in given if k in ("policy", "policy_kwargs"))
     if fixed:
         raise SystemExit(f"--hp {', '.join(fixed)} cannot change on --resume: the network is the checkpoint's")
