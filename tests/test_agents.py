@@ -208,6 +208,29 @@ def test_resume_takes_the_algorithm_hyperparameters_given_with_hp(tmp_path):
         resolve(TrainConfig(resume=str(out / "model.zip"), hp=['{"policy_kwargs": {"net_arch": [8]}}']))
 
 
+def test_resume_clips_the_rewards_as_the_entry_says(tmp_path):
+    """On ``--resume`` the saved observation statistics are kept and the entry's ``normalize`` clips
+    (here ``--hp '{"normalize": {"clip_reward": 1000}}'``) replace the checkpoint's: a terminal cost
+    larger than ten return deviations then reaches the learner whole."""
+    import pickle
+
+    common = ["--algo", "ppo", "--no-residual", "--n-envs", "1", "--eval-freq", "0", "--final-episodes", "0",
+              "--checkpoint-freq", "0"]
+    out, _ = _train(tmp_path, *common, "--total-timesteps", "64", "--hp", "n_steps=32", "batch_size=32",
+                    '{"normalize": {"clip_reward": 10.0}}', name="first")
+    lifted, _ = _train(tmp_path, *common, "--total-timesteps", "32", "--resume", str(out / "model.zip"),
+                       "--hp", '{"normalize": {"clip_reward": 1000.0}}', name="lifted")
+
+    def saved(d):
+        with open(d / "vecnormalize.pkl", "rb") as fh:
+            return pickle.load(fh)
+
+    first, after = saved(out), saved(lifted)
+    assert first.clip_reward == 10.0 and after.clip_reward == 1000.0
+    assert after.clip_obs == first.clip_obs
+    assert after.obs_rms.count > first.obs_rms.count  # the statistics went on from the checkpoint's
+
+
 def test_residual_wrapper_zero_action_is_reference():
     import gymnasium as gym
 

@@ -129,7 +129,8 @@ def _training_venv(cfg: TrainConfig, r: dict, gamma: float):
 
 def _normalized(cfg: TrainConfig, r: dict, venv, gamma: float):
     """``venv`` behind ``VecNormalize`` when the entry normalizes: new statistics, or on ``--resume``
-    those saved next to the checkpoint (a clone's kept fixed as it was fitted)."""
+    those saved next to the checkpoint (a clone's kept fixed as it was fitted), clipped as the entry's
+    ``normalize`` says (``clip_obs``, ``clip_reward``) when it says so."""
     norm = r["normalize"]
     if not norm:
         return venv
@@ -148,6 +149,9 @@ def _normalized(cfg: TrainConfig, r: dict, venv, gamma: float):
     warnings.warn(PICKLE_WARNING.format(path=stats))
     venv = VecNormalize.load(stats, venv)
     venv.training = True
+    for k in ("clip_obs", "clip_reward"):  # the entry's clips, not the checkpoint's (the statistics stay)
+        if k in nkw:
+            setattr(venv, k, float(nkw[k]))
     if r["imitation"] is not None:  # a clone resumed learns on the inputs it was fitted on
         keep_fitted_observation_statistics(venv, r["imitation"])
     return venv
