@@ -40,6 +40,9 @@ LEARNING_CAPTIONS = {"": "learning curves of the shipped agents, every training 
                                       "training seed on the training-time evaluation seeds, mean and 95 % interval",
                      "scratch_ppo": "PPO from scratch (not shipped): successes of every training seed on the "
                                     "training-time evaluation seeds, mean and 95 % interval",
+                     "scratch_ppo_finetune": "PPO from scratch, each seed's 600k model fine-tuned with a final-angle "
+                                             "cost (not shipped): successes of every training seed on the "
+                                             "training-time evaluation seeds, mean and 95 % interval",
                      "recurrent": "RecurrentPPO from scratch (not shipped): training seeds 1 and 2 on the "
                                   "training-time evaluation seeds, mean and 95 % interval"}
 
