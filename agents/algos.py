@@ -193,6 +193,13 @@ def _algo_kwargs(kwargs: dict[str, Any]) -> dict[str, Any]:
     return kwargs
 
 
+def fixed_on_load(overrides: dict[str, Any]) -> list[str]:
+    """The keys of ``overrides`` that a loaded model cannot take (:func:`load_model`): the network's
+    (``policy``, ``policy_kwargs``) and the meta keys other than ``log_std_init_channels``."""
+    return sorted(k for k in overrides if k in ("policy", "policy_kwargs")
+                  or (k in META_KEYS and k != "log_std_init_channels"))
+
+
 def load_model(algo: str, path: str, env, overrides: dict[str, Any] | None = None, device: str = "auto",
                tensorboard_log: str | None = None):
     """Load a saved ``ALGOS[algo]`` model onto ``env`` to train on, with the algorithm hyperparameters in
@@ -206,7 +213,7 @@ def load_model(algo: str, path: str, env, overrides: dict[str, Any] | None = Non
         raise ValueError(f"algo must be one of {sorted(ALGOS)}, got {algo!r}")
     overrides = dict(overrides or {})
     log_std = overrides.pop("log_std_init_channels", None)
-    fixed = sorted(k for k in overrides if k in ("policy", "policy_kwargs") or k in META_KEYS)
+    fixed = fixed_on_load(overrides)
     if fixed:
         raise ValueError(f"{', '.join(fixed)} cannot change when a saved model is loaded to train on: the "
                          "network is the checkpoint's and meta keys are not algorithm hyperparameters")

@@ -202,10 +202,15 @@ def test_resume_takes_the_algorithm_hyperparameters_given_with_hp(tmp_path):
     assert np.allclose(t.policy.log_std.detach().numpy(), -2.5, atol=0.01)
     assert not np.allclose(first.policy.log_std.detach().numpy(), -2.5, atol=0.5)
     assert yaml.safe_load((kept / "config.yaml").read_text())["resume_overrides"] == {}
+    from agents.algos import load_model
     from agents.training.config import TrainConfig, resolve
 
     with pytest.raises(SystemExit, match="policy_kwargs cannot change on --resume"):
         resolve(TrainConfig(resume=str(out / "model.zip"), hp=['{"policy_kwargs": {"net_arch": [8]}}']))
+    with pytest.raises(SystemExit, match="policy cannot change on --resume"):
+        resolve(TrainConfig(resume=str(out / "model.zip"), hp=["policy=MultiInputPolicy"]))
+    with pytest.raises(ValueError, match="libration_shaping cannot change when a saved model is loaded"):
+        load_model("ppo", str(out / "model.zip"), None, {"libration_shaping": 1.0})
 
 
 def test_resume_clips_the_rewards_as_the_entry_says(tmp_path):

@@ -21,7 +21,8 @@ from tether_env.env.spaces import OBS_NAMES
 from tether_env.provenance import machine
 from tether_env.tasks import benchmark_tasks, seeds, task
 
-from agents.algos import ALGOS, HYPERPARAMS_PATH, hyperparams_file, load_hyperparams, split_hyperparams
+from agents.algos import (ALGOS, HYPERPARAMS_PATH, fixed_on_load, hyperparams_file, load_hyperparams,
+                          split_hyperparams)
 from agents.envs import observation_indices
 from agents.imitation import PLAN_ENTRIES, ImitationConfig
 from agents.residual import BASES
@@ -220,7 +221,7 @@ def _resume_overrides(cfg: TrainConfig) -> dict | None:
     meta, given = split_hyperparams(parse_env_kwargs(cfg.hp))
     if "log_std_init_channels" in meta:  # the loaded policy's exploration, set after the load
         given["log_std_init_channels"] = meta["log_std_init_channels"]
-    fixed = sorted(k for k in given if k in ("policy", "policy_kwargs"))
+    fixed = fixed_on_load({**given, **({"policy": meta["policy"]} if "policy" in meta else {})})
     if fixed:
         raise SystemExit(f"--hp {', '.join(fixed)} cannot change on --resume: the network is the checkpoint's")
     return given
