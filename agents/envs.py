@@ -338,21 +338,28 @@ def vec_success_cost(venv, spec, time_weight: float, limit_penalty: float, step_
     return VecSuccessCost(venv)
 
 
+_ANGLE_ENTRIES = tuple(OBS_NAMES.index(n) for n in ("theta", "phi", "theta_rate", "phi_rate"))
+
+
 def _angles(obs):
     """``theta, phi, theta', phi'`` [rad; rates in ``d/d(w t)``] of observations ``obs`` (``(n, 22)``, the
     env's scaled vector; entries beyond the 22nd, such as :class:`TimeFeature`'s, are ignored)."""
     o = np.asarray(obs, dtype=np.float64)
     o = (o.reshape(1, -1) if o.ndim == 1 else o)[:, : len(OBS_NAMES)]
     # the observation divides angles by ANGLE_SCALE and rates by ANGLE_SCALE * w (tether_env.env.spaces)
-    return tuple(ANGLE_SCALE * o[:, OBS_NAMES.index(n)] for n in ("theta", "phi", "theta_rate", "phi_rate"))
+    return tuple(ANGLE_SCALE * o[:, i] for i in _ANGLE_ENTRIES)
+
+
+def _roll_energy(phi, phi_rate):
+    return 0.5 * (phi_rate ** 2 + 4.0 * phi ** 2)
 
 
 def out_of_plane_energy(obs) -> np.ndarray:
     """The linearised out-of-plane libration energy ``1/2 (phi'^2 + 4 phi^2)`` [rad^2] of observations
     ``obs`` (as :func:`libration_energy`): the roll part, which the current excites through the field's
-    inclination and which an electrodynamic agent leaves at the end when it fails the final angle."""
+    inclination."""
     _, ph, _, phr = _angles(obs)
-    return 0.5 * (phr ** 2 + 4.0 * ph ** 2)
+    return _roll_energy(ph, phr)
 
 
 def libration_energy(obs) -> np.ndarray:
@@ -364,8 +371,8 @@ def libration_energy(obs) -> np.ndarray:
     ``phi'' + 4 phi = 0`` (rigid-body pitch and roll frequencies ``sqrt(3) w`` and ``2 w``):
     this is their sum of conserved energies, which only the control changes.
     """
-    th, _, thr, _ = _angles(obs)
-    return 0.5 * (thr ** 2 + 3.0 * th ** 2) + out_of_plane_energy(obs)
+    th, ph, thr, phr = _angles(obs)  # decoded once: the shaping calls this at every training step
+    return 0.5 * (thr ** 2 + 3.0 * th ** 2) + _roll_energy(ph, phr)
 
 
 def length_error(obs) -> np.ndarray:

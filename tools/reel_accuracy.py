@@ -55,9 +55,7 @@ def reel_running(steps=REEL_STEPS, reference=REEL_REFERENCE_STEP, duration: floa
     first step with the step-size control at each of ``tolerances``."""
     ref = reel_run(reference, duration)
     errors = {f"{s:g}": abs(reel_run(s, duration) - ref) for s in steps}
-    e = list(errors.values())
-    orders = [math.log2(a / b) / math.log2(s0 / s1) if a > 0 and b > 0 else None
-              for a, b, s0, s1 in zip(e, e[1:], steps, steps[1:])]
+    orders = _orders(errors, steps)
     return {"description": f"deployment from the task's start, T = 0.8 T_eq(l) sampled every 10 s, 0.3 A, "
                            f"{duration:g} s: deployed length against the step {reference:g} s",
             "reference_step_s": reference, "length_m": ref, "errors_m": errors, "orders": orders,
@@ -65,10 +63,12 @@ def reel_running(steps=REEL_STEPS, reference=REEL_REFERENCE_STEP, duration: floa
                                    for r in tolerances}}
 
 
-def _orders(errors: dict) -> list:
-    """The orders between successive halvings of the step, ``log2(e_k / e_{k+1})`` (``None`` where an error is 0)."""
+def _orders(errors: dict, steps=None) -> list:
+    """The orders between successive steps, ``log2(e_k / e_{k+1}) / log2(s_k / s_{k+1})`` (``None`` where an
+    error is 0); without ``steps``, each step half the one before."""
     e = list(errors.values())
-    return [math.log2(x / y) if x > 0 and y > 0 else None for x, y in zip(e, e[1:])]
+    ratios = [1.0] * len(e) if steps is None else [math.log2(a / b) for a, b in zip(steps, steps[1:])]
+    return [math.log2(x / y) / r if x > 0 and y > 0 else None for x, y, r in zip(e, e[1:], ratios)]
 
 
 def _retrieval_start(time_step: float) -> FlexibleSimulator:

@@ -221,7 +221,7 @@ def _resume_overrides(cfg: TrainConfig) -> dict | None:
     meta, given = split_hyperparams(parse_env_kwargs(cfg.hp))
     if "log_std_init_channels" in meta:  # the loaded policy's exploration, set after the load
         given["log_std_init_channels"] = meta["log_std_init_channels"]
-    fixed = fixed_on_load({**given, **({"policy": meta["policy"]} if "policy" in meta else {})})
+    fixed = fixed_on_load(given) + (["policy"] if "policy" in meta else [])  # "policy" is a meta key
     if fixed:
         raise SystemExit(f"--hp {', '.join(fixed)} cannot change on --resume: the network is the checkpoint's")
     return given
