@@ -57,7 +57,7 @@ META_KEYS = ("n_timesteps", "n_envs", "normalize", "env_kwargs", "residual", "re
              "final_angle_penalty",
              "final_length_penalty",
              "time_to_target_cost", "limit_penalty", "early_end_time_cost",
-             "train_reward_weights", "imitation", "value_warmup_steps",
+             "train_reward_weights", "train_spread", "imitation", "value_warmup_steps",
              "noise_type", "noise_std", "policy", "eval_freq", "eval_episodes", "vec", "log_std_init_channels")
 
 ACTIVATIONS = {"tanh": "Tanh", "relu": "ReLU", "elu": "ELU", "leaky_relu": "LeakyReLU", "gelu": "GELU"}

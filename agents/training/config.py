@@ -19,7 +19,7 @@ from tether_env.env.config import EnvConfig
 from tether_env.env.rewards import REWARD_TERMS
 from tether_env.env.spaces import OBS_NAMES
 from tether_env.provenance import machine
-from tether_env.tasks import benchmark_tasks, seeds, task
+from tether_env.tasks import InitialSpread, benchmark_tasks, seeds, task
 
 from agents.algos import (ALGOS, HYPERPARAMS_PATH, fixed_on_load, hyperparams_file, load_hyperparams,
                           split_hyperparams)
@@ -204,6 +204,7 @@ def resolve(cfg: TrainConfig) -> dict:
                 "limit_penalty": float(meta.get("limit_penalty", 0.0)),
                 "early_end_time_cost": bool(meta.get("early_end_time_cost", False)),
                 "train_reward_weights": _train_reward_weights(meta.get("train_reward_weights")),
+                "train_spread": _train_spread(meta.get("train_spread"), cfg.env_id, env_kwargs),
                 "imitation": _imitation(meta.get("imitation"), cfg.task, algo),
                 "value_warmup_steps": _value_warmup_steps(meta.get("value_warmup_steps", 0), algo),
                 "resume_overrides": _resume_overrides(cfg),
@@ -283,6 +284,26 @@ def _observation_entries(spec) -> list[str] | None:
         return [OBS_NAMES[i] for i in observation_indices(spec)]
     except (ValueError, TypeError) as e:
         raise SystemExit(str(e)) from None
+
+
+def _train_spread(spec, env_id: str, env_kwargs: dict) -> dict:
+    """``{name: value}`` of the hyperparameter key ``train_spread``, checked: the reset noise of the
+    training environments (the fields of :class:`tether_env.tasks.InitialSpread`, such as
+    ``phi_range_deg``), a curriculum over the start spread. The evaluations and the saved agent's env
+    kwargs keep the task's spread, so the agent is scored on the task it is meant for."""
+    if not spec:
+        return {}
+    if not isinstance(spec, dict):
+        raise SystemExit(f"train_spread must be a mapping of reset-noise fields to values, got {spec!r}")
+    names = [f.name for f in dataclasses.fields(InitialSpread)]
+    unknown = sorted(set(spec) - set(names))
+    if unknown:
+        raise SystemExit(f"train_spread: unknown field(s) {', '.join(map(repr, unknown))}; the fields are "
+                         f"{', '.join(names)}")
+    problem = env_kwargs_error(env_id, {**env_kwargs, **spec})
+    if problem:
+        raise SystemExit(problem.replace("--env-kwargs", "train_spread", 1))
+    return {k: float(v) for k, v in spec.items()}
 
 
 def _train_reward_weights(spec) -> dict:
