@@ -762,6 +762,35 @@ def test_train_reward_weights_errors(tmp_path):
         resolve(TrainConfig(hp=['train_reward_weights={"length": -1}'], out=str(tmp_path)))
 
 
+def test_train_spread_widens_the_training_starts_only(tmp_path):
+    """``train_spread`` sets the training environments' reset noise: their initial roll spreads over the
+    wider range (beyond the task's 10 +- 2 deg), while the resolved env kwargs, which the evaluations and
+    the saved agent use, keep the task's spread. Unknown fields and out-of-range values are refused."""
+    from agents.envs import _angles
+    from agents.training import TrainConfig, resolve
+    from agents.training.run import _training_venv
+
+    from tether_env.tasks import task
+
+    cfg = TrainConfig(task="electrodynamic", variant="scratch", n_envs=8, vec="dummy", seed=4, out=str(tmp_path),
+                      hp=['train_spread={"phi_range_deg": 6.0}'])
+    r = resolve(cfg)
+    assert r["train_spread"] == {"phi_range_deg": 6.0} and "phi_range_deg" not in r["env_kwargs"]
+    venv = _training_venv(cfg, r, 0.99)
+    try:
+        phi0 = np.degrees(_angles(venv.reset())[1])
+        assert [c.spread.phi_range_deg for c in venv.get_attr("config")] == [6.0] * 8
+    finally:
+        venv.close()
+    ic = np.degrees(task("electrodynamic").initial.phi)
+    assert np.all(np.abs(phi0 - ic) <= 6.0 + 1e-9)
+    assert np.any(np.abs(phi0 - ic) > task("electrodynamic").spread.phi_range_deg)  # outside the task's spread
+    with pytest.raises(SystemExit, match="train_spread: unknown field.*'phi_range'.*phi_range_deg"):
+        resolve(TrainConfig(task="electrodynamic", hp=['train_spread={"phi_range": 3}'], out=str(tmp_path)))
+    with pytest.raises(SystemExit, match=r"train_spread: phi_range_deg must be in \[0, 45\] deg"):
+        resolve(TrainConfig(task="electrodynamic", hp=['train_spread={"phi_range_deg": 50}'], out=str(tmp_path)))
+
+
 @pytest.mark.parametrize("vec", ["dummy", "batched"])
 def test_final_length_penalty_on_the_last_step_only(vec):
     """At the time limit only: ``P * max(0, (|l - l_target| - tol/2) / (tol/2))`` from that step's info."""
