@@ -57,7 +57,7 @@ from tether_env.tasks import DEFAULT_TASK, benchmark_tasks, task
 from tether_env.tasks.seeds import EVALUATION, HELDOUT
 
 from .agent_policy import agent_factory
-from .io import AgentLoadError, _resolve, read_config, shipped_agents, starts_from
+from .io import AgentLoadError, _resolve, agent_name, read_config, shipped_agents, starts_from
 
 HELDOUT_SEED0 = HELDOUT.first  # kept for code that imports it from here
 EVAL_SEED0 = EVALUATION.first
@@ -132,7 +132,7 @@ def task_agents(task_name: str, paths=None) -> list[tuple[str, str, dict, str]]:
     want = task(task_name).name
     out = []
     for path in (shipped_agents() if paths is None else paths):
-        run_dir, _ = _resolve(path)
+        run_dir, model_path = _resolve(path)
         cfg = read_config(run_dir)
         kw = dict(cfg.get("env_kwargs") or {})
         try:
@@ -140,7 +140,7 @@ def task_agents(task_name: str, paths=None) -> list[tuple[str, str, dict, str]]:
         except ValueError:
             continue
         if t == want:
-            out.append((cfg.get("name") or os.path.basename(os.path.normpath(run_dir)), path, kw, starts_from(cfg)))
+            out.append((agent_name(run_dir, model_path, cfg), path, kw, starts_from(cfg)))
     return out
 
 
@@ -275,8 +275,9 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--task", default=None, help="a benchmark task (--list-tasks) or 'all'; default: the task of "
                    "each agent given (or shipped)")
     p.add_argument("--agent", action="append", default=None,
-                   help="run directory or model zip (repeatable); default: the agents in data/agents/. "
-                        "SB3 files are pickles: only load trusted agents.")
+                   help="run directory or model zip (repeatable), also a run's checkpoint "
+                        "(RUN/checkpoints/rl_model_<N>_steps.zip, with the statistics saved beside it); default: the "
+                        "agents in data/agents/. SB3 files are pickles: only load trusted agents.")
     p.add_argument("--with-shipped", action="store_true",
                    help="score the task's shipped agents (data/agents/) beside the agents given with --agent")
     p.add_argument("--policy", action="append", default=None, metavar="[NAME=]MODULE:FACTORY",

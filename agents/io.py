@@ -22,6 +22,7 @@ import json
 import os
 import pickle
 import pickletools
+import re
 import warnings
 import zipfile
 import zlib
@@ -39,6 +40,10 @@ from .envs import make_vec_env
 
 MODEL_FILE = "model.zip"
 VECNORM_FILE = "vecnormalize.pkl"
+BEST_MODEL_FILE = "best_model.zip"  # the training run's best evaluation (agents.training.callbacks)
+BEST_VECNORM_FILE = "best_vecnormalize.pkl"
+CHECKPOINT_DIR = "checkpoints"  # where a run's CheckpointCallback saves
+_CHECKPOINT_NAME = re.compile(r"^(?P<prefix>.+)_(?P<steps>\d+)_steps\.zip$")
 CONFIG_FILE = "config.yaml"
 TRAINED_DIR = AGENTS_DIR  # the shipped agents (tether_env.paths)
 PICKLE_WARNING = ("Loading {path}: Stable-Baselines3 model files and VecNormalize statistics are Python "
@@ -74,18 +79,58 @@ class AgentLoadError(ValueError):
 
 
 def _resolve(path: str) -> tuple[str, str]:
-    """``(run_dir, model_path)`` from a run directory or a model ``.zip``."""
+    """``(run_dir, model_path)`` from a run directory or a model ``.zip``; for a checkpoint a run saved
+    (``checkpoints/rl_model_<N>_steps.zip``), the run directory above ``checkpoints/``."""
     if os.path.isdir(path):
-        for name in (MODEL_FILE, "best_model.zip"):
+        for name in (MODEL_FILE, BEST_MODEL_FILE):
             p = os.path.join(path, name)
             if os.path.exists(p):
                 return path, p
         raise FileNotFoundError(errno.ENOENT, f"no {MODEL_FILE} in the run directory", path)
-    if os.path.exists(path):
-        return os.path.dirname(os.path.abspath(path)), path
-    if os.path.exists(path + ".zip"):
-        return os.path.dirname(os.path.abspath(path)), path + ".zip"
+    for p in (path, path + ".zip"):
+        if os.path.exists(p):
+            here = os.path.dirname(os.path.abspath(p))
+            above = os.path.dirname(here)
+            if (checkpoint_steps(p) is not None and os.path.basename(here) == CHECKPOINT_DIR
+                    and os.path.exists(os.path.join(above, CONFIG_FILE))):
+                return above, p
+            return here, p
     raise FileNotFoundError(errno.ENOENT, "no agent run directory or model zip", path)
+
+
+def checkpoint_steps(model_path: str) -> int | None:
+    """The training steps of a checkpoint's model zip (``<prefix>_<N>_steps.zip``, as Stable-Baselines3's
+    ``CheckpointCallback`` names them), else ``None``."""
+    m = _CHECKPOINT_NAME.match(os.path.basename(model_path))
+    return int(m.group("steps")) if m else None
+
+
+def _vecnormalize_path(run_dir: str, model_path: str) -> str | None:
+    """The ``VecNormalize`` statistics saved with the model at ``model_path``, or ``None`` if there are none:
+    a checkpoint's own (``<prefix>_vecnormalize_<N>_steps.pkl`` beside it), ``best_vecnormalize.pkl`` for
+    ``best_model.zip``, else the run's ``vecnormalize.pkl``. A checkpoint of a run that normalised but
+    without its own statistics is an :class:`AgentLoadError`: the run's final ones would not match it."""
+    m = _CHECKPOINT_NAME.match(os.path.basename(model_path))
+    run_vn = os.path.join(run_dir, VECNORM_FILE)
+    if m and os.path.dirname(os.path.abspath(model_path)) != os.path.abspath(run_dir):
+        own = os.path.join(os.path.dirname(model_path), f"{m.group('prefix')}_vecnormalize_{m.group('steps')}_steps.pkl")
+        if os.path.exists(own):
+            return own
+        if os.path.exists(run_vn):
+            raise AgentLoadError(own, "missing: the checkpoint's VecNormalize statistics (the run normalised its "
+                                      f"observations, and its final {VECNORM_FILE} would not match this checkpoint)")
+        return None
+    if os.path.basename(model_path) == BEST_MODEL_FILE and os.path.exists(os.path.join(run_dir, BEST_VECNORM_FILE)):
+        return os.path.join(run_dir, BEST_VECNORM_FILE)
+    return run_vn if os.path.exists(run_vn) else None
+
+
+def agent_name(run_dir: str, model_path: str, config: dict[str, Any]) -> str:
+    """An agent's name in tables: ``config["name"]`` (else the run directory's), and for a checkpoint
+    ``<name>_<N>steps``."""
+    name = config.get("name") or os.path.basename(os.path.normpath(run_dir))
+    steps = checkpoint_steps(model_path) if os.path.dirname(os.path.abspath(model_path)) != os.path.abspath(run_dir) else None
+    return name if steps is None else f"{name}_{steps}steps"
 
 
 def read_config(run_dir: str) -> dict[str, Any]:
@@ -330,15 +375,14 @@ def load_agent(path: str, name: str | None = None, device: str = "cpu") -> Loade
             detail = "; ".join(f"{n.upper()}: {type(e).__name__}: {e}" for n, e in errors.items())
             raise AgentLoadError(model_path, f"cannot tell the algorithm (add 'algo' to {CONFIG_FILE}); "
                                              f"loading failed with every one: {detail}") from errors[next(iter(errors))]
-    vn: str | None = os.path.join(run_dir, VECNORM_FILE)
-    if os.path.exists(vn):
+    vn = _vecnormalize_path(run_dir, model_path)
+    normalization = None
+    if vn is not None:
         warnings.warn(PICKLE_WARNING.format(path=vn), UntrustedPickleWarning, stacklevel=2)
         normalization = _load_vecnormalize(vn, model.observation_space)
-    else:
-        vn, normalization = None, None
     config = {**config, "algo": algo}  # the detected one if the config did not say
-    return LoadedAgent(name or config.get("name") or os.path.basename(os.path.normpath(run_dir)), model, config,
-                       run_dir, vn, normalization=normalization)
+    return LoadedAgent(name or agent_name(run_dir, model_path, config), model, config, run_dir, vn,
+                       normalization=normalization)
 
 
 def shipped_agents() -> list[str]:

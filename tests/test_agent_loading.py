@@ -231,3 +231,30 @@ def test_config_env_kwargs_bad_value_fails_at_load(run):
 def test_empty_config_is_refused(run, text):
     (run / CONFIG_FILE).write_text(text)
     _raises(run, CONFIG_FILE, "empty")
+
+
+def test_a_checkpoint_loads_with_its_own_statistics_and_its_run_s_configuration(run):
+    """A model zip a run's ``CheckpointCallback`` saved (``checkpoints/rl_model_<N>_steps.zip``) loads with the
+    run's ``config.yaml`` and the statistics saved beside it, not the run's final ones, and is named for its
+    steps; without its own statistics it is an error naming the missing file; ``best_model.zip`` takes
+    ``best_vecnormalize.pkl``."""
+    from agents.evaluate import task_agents, trained_task
+    from agents.io import checkpoint_steps
+
+    ckpt = run / "checkpoints"
+    ckpt.mkdir()
+    shutil.copyfile(run / MODEL_FILE, ckpt / "rl_model_1200_steps.zip")
+    shutil.copyfile(run / VECNORM_FILE, ckpt / "rl_model_vecnormalize_1200_steps.pkl")
+    agent = _load(ckpt / "rl_model_1200_steps.zip")
+    assert agent.run_dir == str(run) and agent.config["algo"] == "ppo" and agent.residual
+    assert agent.vecnormalize_path == str(ckpt / "rl_model_vecnormalize_1200_steps.pkl")
+    final = _load(run)
+    assert agent.normalization is not None and final.vecnormalize_path == str(run / VECNORM_FILE)
+    assert agent.name == final.name + "_1200steps" and checkpoint_steps(str(ckpt / "rl_model_1200_steps.zip")) == 1200
+    [(name, _, _, _)] = task_agents(trained_task(final.config), [str(ckpt / "rl_model_1200_steps.zip")])
+    assert name == agent.name  # the harness's rows carry the same name
+    os.remove(ckpt / "rl_model_vecnormalize_1200_steps.pkl")
+    _raises(ckpt / "rl_model_1200_steps.zip", "rl_model_vecnormalize_1200_steps.pkl", "missing")
+    shutil.copyfile(run / MODEL_FILE, run / "best_model.zip")
+    shutil.copyfile(run / VECNORM_FILE, run / "best_vecnormalize.pkl")
+    assert _load(run / "best_model.zip").vecnormalize_path == str(run / "best_vecnormalize.pkl")

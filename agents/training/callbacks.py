@@ -16,6 +16,7 @@ from tqdm.auto import tqdm
 from tether_env.tasks import seeds
 
 from agents.algos import value_warmup_callback
+from agents.io import BEST_MODEL_FILE, BEST_VECNORM_FILE, CHECKPOINT_DIR
 from agents.training.evaluation import run_episodes, summarize
 
 EVALUATION_KEYS = ("return", "J_theta", "J_phi", "J_phi_theta", "J_I", "max_deflection_m", "failures", "successes")
@@ -106,10 +107,10 @@ class EvalVsReference(BaseCallback):
               file=sys.stderr, flush=True)
         if row["return"] > self.best and row["failures"] == 0:
             self.best = row["return"]
-            self.model.save(os.path.join(self.run["out"], "best_model.zip"))
+            self.model.save(os.path.join(self.run["out"], BEST_MODEL_FILE))
             env = self.model.get_env()
             if isinstance(env, VecNormalize):
-                env.save(os.path.join(self.run["out"], "best_vecnormalize.pkl"))
+                env.save(os.path.join(self.run["out"], BEST_VECNORM_FILE))
 
     def _on_step(self):
         if self.cfg.eval_freq > 0 and self.num_timesteps - self.last >= self.cfg.eval_freq:
@@ -130,7 +131,7 @@ def make_callbacks(cfg, run, eval_env_factory, reference_scores, n_envs):
     cbs = []
     if cfg.checkpoint_freq > 0:
         cbs.append(CheckpointCallback(save_freq=max(cfg.checkpoint_freq // n_envs, 1),
-                                      save_path=os.path.join(run["out"], "checkpoints"), save_vecnormalize=True))
+                                      save_path=os.path.join(run["out"], CHECKPOINT_DIR), save_vecnormalize=True))
     ev = EvalVsReference(cfg, run, eval_env_factory, reference_scores)
     cbs.append(ev)
     if run.get("value_warmup_steps"):
