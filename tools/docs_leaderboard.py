@@ -41,7 +41,9 @@ LEARNING_CAPTIONS = {"": "learning curves of the shipped agents, every training 
                      "scratch_ppo": "PPO from scratch (not shipped): successes of every training seed on the "
                                     "training-time evaluation seeds, mean and 95 % interval",
                      "scratch_ppo_finetune": "PPO from scratch, each seed's 600k model fine-tuned with a final-angle "
-                                             "cost (not shipped): successes of every training seed on the "
+                                             "cost (the runs of the shipped ppo_scratch_electrodynamic agents, each "
+                                             "at the checkpoint the tuning seeds rank first): successes of every "
+                                             "training seed on the "
                                              "training-time evaluation seeds, mean and 95 % interval",
                      "recurrent": "RecurrentPPO from scratch (not shipped): training seeds 1 and 2 on the "
                                   "training-time evaluation seeds, mean and 95 % interval"}
