@@ -105,15 +105,24 @@ def checkpoint_steps(model_path: str) -> int | None:
     return int(m.group("steps")) if m else None
 
 
+def _run_checkpoint(run_dir: str, model_path: str):
+    """The name match of ``model_path`` when it is a checkpoint below ``run_dir`` (as :func:`_resolve`
+    finds one), else ``None``: a zip that merely has a checkpoint's name stays the run's own model."""
+    if os.path.dirname(os.path.abspath(model_path)) == os.path.abspath(run_dir):
+        return None
+    return _CHECKPOINT_NAME.match(os.path.basename(model_path))
+
+
 def _vecnormalize_path(run_dir: str, model_path: str) -> str | None:
     """The ``VecNormalize`` statistics saved with the model at ``model_path``, or ``None`` if there are none:
     a checkpoint's own (``<prefix>_vecnormalize_<N>_steps.pkl`` beside it), ``best_vecnormalize.pkl`` for
     ``best_model.zip``, else the run's ``vecnormalize.pkl``. A checkpoint of a run that normalised but
     without its own statistics is an :class:`AgentLoadError`: the run's final ones would not match it."""
-    m = _CHECKPOINT_NAME.match(os.path.basename(model_path))
+    m = _run_checkpoint(run_dir, model_path)
     run_vn = os.path.join(run_dir, VECNORM_FILE)
-    if m and os.path.dirname(os.path.abspath(model_path)) != os.path.abspath(run_dir):
-        own = os.path.join(os.path.dirname(model_path), f"{m.group('prefix')}_vecnormalize_{m.group('steps')}_steps.pkl")
+    if m:
+        own = os.path.join(os.path.dirname(model_path),
+                           f"{m.group('prefix')}_vecnormalize_{m.group('steps')}_steps.pkl")
         if os.path.exists(own):
             return own
         if os.path.exists(run_vn):
@@ -129,8 +138,8 @@ def agent_name(run_dir: str, model_path: str, config: dict[str, Any]) -> str:
     """An agent's name in tables: ``config["name"]`` (else the run directory's), and for a checkpoint
     ``<name>_<N>steps``."""
     name = config.get("name") or os.path.basename(os.path.normpath(run_dir))
-    steps = checkpoint_steps(model_path) if os.path.dirname(os.path.abspath(model_path)) != os.path.abspath(run_dir) else None
-    return name if steps is None else f"{name}_{steps}steps"
+    m = _run_checkpoint(run_dir, model_path)
+    return f"{name}_{m.group('steps')}steps" if m else name
 
 
 def read_config(run_dir: str) -> dict[str, Any]:

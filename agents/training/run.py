@@ -114,7 +114,7 @@ def train(cfg: TrainConfig) -> dict:
 
 def _training_venv(cfg: TrainConfig, r: dict, gamma: float):
     """The training environments (``agents.envs.make_vec_env``) with the run's training-only shaping."""
-    train_kwargs = {**r["env_kwargs"], **r.get("train_spread", {}),
+    train_kwargs = {**r["env_kwargs"], **r["train_spread"],
                     **{f"{k}_cost_weight": w for k, w in r["train_reward_weights"].items()}}
     return make_vec_env(r["env_id"], r["n_envs"], train_kwargs, r["residual_kwargs"], seed=cfg.seed,
                         monitor_dir=os.path.join(r["out"], "monitor"), failure_penalty=r["failure_penalty"],
