@@ -38,7 +38,8 @@ LEARNING_CAPTIONS = {"": "learning curves of the shipped agents, every training 
                                        "the training-time evaluation seeds, mean and 95 % interval",
                      "scratch_tuned": "PPO from scratch with a trial of the Optuna study (not shipped): every "
                                       "training seed on the training-time evaluation seeds, mean and 95 % interval",
-                     "scratch_ppo": "PPO from scratch (not shipped): successes of every training seed on the "
+                     "scratch_ppo": "PPO from scratch, the entry's runs (the shipped ppo_scratch_electrodynamic "
+                                    "agents' first 600k steps): successes of every training seed on the "
                                     "training-time evaluation seeds, mean and 95 % interval",
                      "scratch_ppo_finetune": "PPO from scratch, each seed's 600k model fine-tuned with a final-angle "
                                              "cost (the runs of the shipped ppo_scratch_electrodynamic agents, each "
