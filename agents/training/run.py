@@ -119,12 +119,12 @@ def _training_venv(cfg: TrainConfig, r: dict, gamma: float):
     return make_vec_env(r["env_id"], r["n_envs"], train_kwargs, r["residual_kwargs"], seed=cfg.seed,
                         monitor_dir=os.path.join(r["out"], "monitor"), failure_penalty=r["failure_penalty"],
                         vec=r["vec"], libration_shaping=r["libration_shaping"], gamma=gamma,
-                        length_shaping=r.get("length_shaping", 0.0),
-                        out_of_plane_shaping=r.get("out_of_plane_shaping", 0.0),
+                        length_shaping=r["length_shaping"],
+                        out_of_plane_shaping=r["out_of_plane_shaping"],
                         time_feature=r["time_feature"], time_limit_terminal=r["time_feature"],
                         final_angle_penalty=r["final_angle_penalty"], final_length_penalty=r["final_length_penalty"],
                         time_to_target_cost=r["time_to_target_cost"], limit_penalty=r["limit_penalty"],
-                        early_end_time_cost=r.get("early_end_time_cost", False),
+                        early_end_time_cost=r["early_end_time_cost"],
                         observation_entries=r["observation_entries"])
 
 
